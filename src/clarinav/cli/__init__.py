@@ -1,0 +1,1 @@
+"""Command-line interface: `clarinav COMMAND --help` documents each command."""

@@ -1,0 +1,321 @@
+"""Build a `World` from YAML or a dict, validating everything the rest of clarinav relies on.
+
+Every error names the file, line and field it is about. Checks: unknown keys, duplicate or malformed
+ids, non-convex or degenerate polygons, regions outside the bounds, overlapping regions, connections
+between regions that do not touch, a start outside every region or inside a forbidden one. Regions the
+start cannot reach are reported as warnings, not errors. A spatial index keeps this fast on maps with
+thousands of regions.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping
+from pathlib import Path as FilePath
+from typing import Any
+
+import numpy as np
+from shapely import STRtree
+from shapely.geometry import LineString, MultiLineString, Polygon
+from shapely.geometry.base import BaseGeometry
+from shapely.ops import linemerge
+
+from clarinav.errors import InputError
+from clarinav.world.model import Door, Region, World
+from clarinav.world.yaml_source import Path, SourceMap, load_yaml
+
+REGION_ID = re.compile(r"^[a-z][a-z0-9_]*$")
+RESERVED_IDS = frozenset({"true", "false", "xor"})
+WORLD_KEYS = {"name", "description", "bounds", "start", "regions", "connections", "forbidden"}
+REGION_KEYS = {"id", "name", "aliases", "kind", "shape", "attributes"}
+KINDS = ("room", "free")
+AREA_EPS = 1e-9
+LENGTH_EPS = 1e-6
+
+
+def load_world(path: str | FilePath) -> World:
+    """Load and validate a world YAML file."""
+    file = str(path)
+    try:
+        text = FilePath(path).read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise InputError(f"world file not found: {file}") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(f"cannot read world file {file}: {exc}") from None
+    data, source_map = load_yaml(text, file=file)
+    default_name = FilePath(path).stem
+    return _Builder(data, source_map, default_name).build()
+
+
+def world_from_yaml(text: str, source: str | None = None) -> World:
+    """Validate a world given as YAML text (for uploads); `source` names it in error messages."""
+    data, source_map = load_yaml(text, file=source)
+    return _Builder(data, source_map, "world").build()
+
+
+def world_from_dict(data: Mapping[str, Any], source: str | None = None) -> World:
+    """Validate a world given as plain data (the YAML contract's shape)."""
+    return _Builder(dict(data), SourceMap(source, {}), "world").build()
+
+
+class _Builder:
+    def __init__(self, data: Any, source_map: SourceMap, default_name: str) -> None:
+        self.data = data
+        self.where = source_map
+        self.default_name = default_name
+        self.warnings: list[str] = []
+
+    def fail(self, message: str, path: Path) -> InputError:
+        return InputError(message, self.where.locate(path))
+
+    def build(self) -> World:
+        data = self.data
+        if not isinstance(data, dict):
+            raise self.fail("a world must be a YAML mapping with at least 'regions'", ())
+        unknown = sorted(set(map(str, data)) - WORLD_KEYS)
+        if unknown:
+            raise self.fail(f"unknown key '{unknown[0]}' (allowed: {', '.join(sorted(WORLD_KEYS))})",
+                            (unknown[0],))
+        name = self.text(data.get("name", self.default_name), ("name",))
+        description = self.text(data.get("description", ""), ("description",), allow_empty=True)
+        regions = self.regions(data.get("regions"))
+        bounds = self.bounds(data.get("bounds"), regions)
+        self.check_overlaps(regions)
+        by_id = {region.id: region for region in regions}
+        doors = self.doors(data.get("connections"), regions, by_id)
+        forbidden = self.forbidden(data.get("forbidden", []), by_id)
+        start_region, start_point = self.start(data.get("start"), regions, forbidden)
+        world = World(name=name, description=description, bounds=bounds, regions=tuple(regions),
+                      doors=doors, start_region=start_region, start_point=start_point,
+                      forbidden=forbidden, source=self.where.file, warnings=())
+        unreachable = [r.id for r in regions if r.id not in world.reachable() and r.id not in forbidden]
+        if unreachable:
+            shown = ", ".join(unreachable[:10]) + (" ..." if len(unreachable) > 10 else "")
+            self.warnings.append(f"{len(unreachable)} region(s) cannot be reached from the start: {shown}")
+        object.__setattr__(world, "warnings", tuple(self.warnings))
+        return world
+
+    # -- scalar fields ---------------------------------------------------------------------------
+    def text(self, value: Any, path: Path, allow_empty: bool = False) -> str:
+        if not isinstance(value, str) or (not allow_empty and not value.strip()):
+            raise self.fail("expected a non-empty string", path)
+        return value.strip()
+
+    def number_pair(self, value: Any, path: Path) -> tuple[float, float]:
+        if (not isinstance(value, list) or len(value) != 2
+                or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)):
+            raise self.fail(f"expected a point [x, y], got {value!r}", path)
+        x, y = float(value[0]), float(value[1])
+        if not (np.isfinite(x) and np.isfinite(y)):
+            raise self.fail("coordinates must be finite numbers", path)
+        return (x, y)
+
+    def box(self, value: Any, path: Path) -> tuple[tuple[float, float], tuple[float, float]]:
+        if not isinstance(value, list) or len(value) != 2:
+            raise self.fail("expected a box [[xmin, ymin], [xmax, ymax]]", path)
+        low = self.number_pair(value[0], (*path, 0))
+        high = self.number_pair(value[1], (*path, 1))
+        if not (high[0] > low[0] and high[1] > low[1]):
+            raise self.fail(f"box is empty or inverted: {low} to {high} (need xmax > xmin and ymax > ymin)",
+                            path)
+        return low, high
+
+    # -- regions ---------------------------------------------------------------------------------
+    def regions(self, value: Any) -> list[Region]:
+        if value is None:
+            raise self.fail("missing required key 'regions'", ())
+        if not isinstance(value, list) or not value:
+            raise self.fail("'regions' must be a non-empty list", ("regions",))
+        regions: list[Region] = []
+        seen: dict[str, int] = {}
+        for index, item in enumerate(value):
+            region = self.region(item, ("regions", index))
+            if region.id in seen:
+                raise self.fail(f"duplicate region id '{region.id}' (first used by regions[{seen[region.id]}])",
+                                ("regions", index, "id"))
+            seen[region.id] = index
+            regions.append(region)
+        return regions
+
+    def region(self, item: Any, path: Path) -> Region:
+        if not isinstance(item, dict):
+            raise self.fail("each region must be a mapping with 'id' and 'shape'", path)
+        unknown = sorted(set(map(str, item)) - REGION_KEYS)
+        if unknown:
+            raise self.fail(f"unknown key '{unknown[0]}' (allowed: {', '.join(sorted(REGION_KEYS))})",
+                            (*path, unknown[0]))
+        if "id" not in item:
+            raise self.fail("region is missing 'id'", path)
+        region_id = item["id"]
+        if not isinstance(region_id, str) or not REGION_ID.match(region_id) or region_id in RESERVED_IDS:
+            raise self.fail(f"bad region id {region_id!r}: use lowercase snake_case ([a-z][a-z0-9_]*), "
+                            "not 'true', 'false' or 'xor'", (*path, "id"))
+        name = self.text(item.get("name", region_id.replace("_", " ")), (*path, "name"))
+        aliases = item.get("aliases", [])
+        if not isinstance(aliases, list) or not all(isinstance(a, str) and a.strip() for a in aliases):
+            raise self.fail("'aliases' must be a list of non-empty strings", (*path, "aliases"))
+        kind = item.get("kind", "room")
+        if kind not in KINDS:
+            raise self.fail(f"kind must be one of {', '.join(KINDS)}, got {kind!r}", (*path, "kind"))
+        if "shape" not in item:
+            raise self.fail(f"region '{region_id}' is missing 'shape'", path)
+        polygon = self.shape(item["shape"], (*path, "shape"))
+        attributes = self.attributes(item.get("attributes", {}), (*path, "attributes"))
+        return Region(id=region_id, name=name, polygon=polygon, kind=kind,
+                      aliases=tuple(a.strip() for a in aliases), attributes=attributes)
+
+    def attributes(self, value: Any, path: Path) -> dict[str, Any]:
+        if not isinstance(value, dict):
+            raise self.fail("'attributes' must be a mapping of names to values", path)
+        scalar = (str, int, float, bool)
+        result: dict[str, Any] = {}
+        for key, item in value.items():
+            if isinstance(item, list) and all(isinstance(v, scalar) for v in item):
+                result[str(key)] = tuple(item)
+            elif isinstance(item, scalar):
+                result[str(key)] = item
+            else:
+                raise self.fail("attribute values must be strings, numbers, booleans or lists of them",
+                                (*path, str(key)))
+        return result
+
+    def shape(self, value: Any, path: Path) -> Polygon:
+        if not isinstance(value, dict) or len(value) != 1 or next(iter(value)) not in ("box", "polygon"):
+            raise self.fail("shape must be {box: [[xmin, ymin], [xmax, ymax]]} or {polygon: [[x, y], ...]}",
+                            path)
+        kind, spec = next(iter(value.items()))
+        if kind == "box":
+            (x0, y0), (x1, y1) = self.box(spec, (*path, "box"))
+            return Polygon([(x0, y0), (x1, y0), (x1, y1), (x0, y1)])
+        return self.convex_polygon(spec, (*path, "polygon"))
+
+    def convex_polygon(self, spec: Any, path: Path) -> Polygon:
+        if not isinstance(spec, list) or len(spec) < 3:
+            raise self.fail("a polygon needs at least 3 vertices", path)
+        points = np.array([self.number_pair(p, (*path, i)) for i, p in enumerate(spec)])
+        if len(points) > 3 and np.allclose(points[0], points[-1]):
+            points = points[:-1]
+        edges = np.roll(points, -1, axis=0) - points
+        if np.any(np.linalg.norm(edges, axis=1) < LENGTH_EPS):
+            raise self.fail("polygon has repeated consecutive vertices", path)
+        cross = edges[:, 0] * np.roll(edges, -1, axis=0)[:, 1] - edges[:, 1] * np.roll(edges, -1, axis=0)[:, 0]
+        scale = np.max(np.abs(points)) + 1.0
+        turns = cross[np.abs(cross) > 1e-12 * scale * scale]
+        polygon = Polygon(points)
+        if polygon.area <= AREA_EPS or len(turns) < 3:
+            raise self.fail("polygon is degenerate (zero area)", path)
+        if not (np.all(turns > 0) or np.all(turns < 0)) or not polygon.is_valid:
+            raise self.fail("polygon is not convex (split it into convex regions)", path)
+        winding = sum(np.arctan2(c, d) for c, d in zip(cross, np.einsum(
+            "ij,ij->i", edges, np.roll(edges, -1, axis=0)), strict=True))
+        if abs(abs(winding) - 2 * np.pi) > 1e-6:
+            raise self.fail("polygon is not convex: its boundary winds around more than once", path)
+        kept = np.vstack([points[(i + 1) % len(points)] for i in range(len(points))
+                          if abs(cross[i]) > 1e-12 * scale * scale])
+        polygon = Polygon(kept)
+        return polygon if polygon.exterior.is_ccw else Polygon(kept[::-1])
+
+    # -- relations between regions --------------------------------------------------------------
+    def bounds(self, value: Any, regions: list[Region]) -> tuple[tuple[float, float], tuple[float, float]]:
+        if value is None:
+            xs = np.vstack([r.vertices for r in regions])
+            return (float(xs[:, 0].min()), float(xs[:, 1].min())), (float(xs[:, 0].max()), float(xs[:, 1].max()))
+        low, high = self.box(value, ("bounds",))
+        frame = Polygon([low, (high[0], low[1]), high, (low[0], high[1])]).buffer(LENGTH_EPS)
+        for index, region in enumerate(regions):
+            if not frame.contains(region.polygon):
+                raise self.fail(f"region '{region.id}' extends outside the bounds {list(low)} to {list(high)}",
+                                ("regions", index, "shape"))
+        return low, high
+
+    def check_overlaps(self, regions: list[Region]) -> None:
+        tree = STRtree([r.polygon for r in regions])
+        for index, region in enumerate(regions):
+            for other in tree.query(region.polygon, predicate="intersects"):
+                if other <= index:
+                    continue
+                overlap = region.polygon.intersection(regions[other].polygon).area
+                if overlap > AREA_EPS * max(1.0, min(region.polygon.area, regions[other].polygon.area)):
+                    raise self.fail(f"region '{regions[other].id}' overlaps region '{region.id}' "
+                                    f"({overlap:.3g} m^2); regions must not overlap",
+                                    ("regions", int(other), "shape"))
+
+    def doors(self, value: Any, regions: list[Region], by_id: dict[str, Region]) -> dict[frozenset[str], Door]:
+        doors: dict[frozenset[str], Door] = {}
+        if value is None:
+            tree = STRtree([r.polygon for r in regions])
+            for index, region in enumerate(regions):
+                for other in tree.query(region.polygon, predicate="intersects"):
+                    if other > index:
+                        door = _door(region, regions[int(other)])
+                        if door is not None:
+                            doors[frozenset(door.regions)] = door
+            return doors
+        if not isinstance(value, list):
+            raise self.fail("'connections' must be a list of [region, region] pairs", ("connections",))
+        for index, pair in enumerate(value):
+            path: Path = ("connections", index)
+            if not isinstance(pair, list) or len(pair) != 2 or not all(isinstance(p, str) for p in pair):
+                raise self.fail(f"a connection is a pair of region ids, got {pair!r}", path)
+            for side, region_id in enumerate(pair):
+                if region_id not in by_id:
+                    raise self.fail(f"unknown region '{region_id}' in connection", (*path, side))
+            if pair[0] == pair[1]:
+                raise self.fail(f"region '{pair[0]}' is connected to itself", path)
+            door = _door(by_id[pair[0]], by_id[pair[1]])
+            if door is None:
+                raise self.fail(f"regions '{pair[0]}' and '{pair[1]}' do not share an edge, so they cannot be "
+                                "connected", path)
+            doors[frozenset(pair)] = door
+        return doors
+
+    def forbidden(self, value: Any, by_id: dict[str, Region]) -> frozenset[str]:
+        if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
+            raise self.fail("'forbidden' must be a list of region ids", ("forbidden",))
+        for index, region_id in enumerate(value):
+            if region_id not in by_id:
+                raise self.fail(f"unknown region '{region_id}' in forbidden", ("forbidden", index))
+        return frozenset(value)
+
+    def start(self, value: Any, regions: list[Region], forbidden: frozenset[str]) -> tuple[str, tuple[float, float]]:
+        if value is None:
+            first = next((r for r in regions if r.id not in forbidden), None)
+            if first is None:
+                raise self.fail("every region is forbidden, so the robot has nowhere to start", ("forbidden",))
+            self.warnings.append(f"no 'start' given; starting in '{first.id}'")
+            return first.id, first.center
+        if isinstance(value, str):
+            region = next((r for r in regions if r.id == value), None)
+            if region is None:
+                raise self.fail(f"unknown start region '{value}'", ("start",))
+            point = region.center
+        else:
+            point = self.number_pair(value, ("start",))
+            region = next((r for r in regions if r.contains(point)), None)
+            if region is None:
+                raise self.fail(f"start {list(point)} is outside every region", ("start",))
+        if region.id in forbidden:
+            raise self.fail(f"the start region '{region.id}' is forbidden", ("start",))
+        return region.id, point
+
+
+def _door(a: Region, b: Region) -> Door | None:
+    """The longest straight piece of the boundary two regions share, if it has positive length."""
+    shared: BaseGeometry = a.polygon.boundary.intersection(b.polygon.boundary)
+    pieces: list[LineString] = []
+    if isinstance(shared, LineString):
+        pieces = [shared]
+    elif isinstance(shared, MultiLineString):
+        merged = linemerge(shared)
+        pieces = [merged] if isinstance(merged, LineString) else list(merged.geoms)
+    elif hasattr(shared, "geoms"):
+        pieces = [g for g in shared.geoms if isinstance(g, LineString)]
+    pieces = [p for p in pieces if p.length > LENGTH_EPS]
+    if not pieces:
+        return None
+    longest = max(pieces, key=lambda p: p.length)
+    coords = list(longest.coords)
+    first, last = coords[0], coords[-1]
+    ids = tuple(sorted((a.id, b.id)))
+    return Door(regions=(ids[0], ids[1]), segment=((float(first[0]), float(first[1])),
+                                                   (float(last[0]), float(last[1]))))
