@@ -1,0 +1,1 @@
+"""One module per `clarinav eval` kind; each defines register(subparsers)."""
