@@ -201,11 +201,13 @@ class _Builder:
         cross = edges[:, 0] * np.roll(edges, -1, axis=0)[:, 1] - edges[:, 1] * np.roll(edges, -1, axis=0)[:, 0]
         scale = np.max(np.abs(points)) + 1.0
         turns = cross[np.abs(cross) > 1e-12 * scale * scale]
-        polygon = Polygon(points)
-        if polygon.area <= AREA_EPS or len(turns) < 3:
+        if len(turns) < 3:
             raise self.fail("polygon is degenerate (zero area)", path)
+        polygon = Polygon(points)
         if not (np.all(turns > 0) or np.all(turns < 0)) or not polygon.is_valid:
             raise self.fail("polygon is not convex (split it into convex regions)", path)
+        if polygon.area <= AREA_EPS:
+            raise self.fail("polygon is degenerate (zero area)", path)
         winding = sum(np.arctan2(c, d) for c, d in zip(cross, np.einsum(
             "ij,ij->i", edges, np.roll(edges, -1, axis=0)), strict=True))
         if abs(abs(winding) - 2 * np.pi) > 1e-6:
