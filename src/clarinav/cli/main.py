@@ -1,6 +1,6 @@
 """The `clarinav` command: one sub-command group per module of this package.
 
-Every module in `clarinav.cli` (other than this one and `common`) defines ``register(subparsers)``, which
+Every plain module in `clarinav.cli` (other than this one and `common`) defines ``register(subparsers)``, which
 adds its sub-commands; they are found by name, so adding a command never edits this file. Command modules
 import heavy libraries inside their handlers, which keeps start-up fast.
 """
@@ -29,7 +29,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"clarinav {__version__}")
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
     for module_info in sorted(pkgutil.iter_modules(cli_package.__path__), key=lambda m: m.name):
-        if module_info.name not in SKIPPED_MODULES and not module_info.name.startswith("_"):
+        if not module_info.ispkg and module_info.name not in SKIPPED_MODULES and not module_info.name.startswith("_"):
             importlib.import_module(f"clarinav.cli.{module_info.name}").register(subparsers)
     return parser
 
