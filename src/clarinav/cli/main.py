@@ -29,8 +29,9 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"clarinav {__version__}")
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
     for module_info in sorted(pkgutil.iter_modules(cli_package.__path__), key=lambda m: m.name):
-        if not module_info.ispkg and module_info.name not in SKIPPED_MODULES and not module_info.name.startswith("_"):
-            importlib.import_module(f"clarinav.cli.{module_info.name}").register(subparsers)
+        name = module_info.name
+        if not module_info.ispkg and name not in SKIPPED_MODULES and not name.startswith("_"):
+            importlib.import_module(f"clarinav.cli.{name}").register(subparsers)
     return parser
 
 
