@@ -1,0 +1,98 @@
+"""Every schema change of the memory store, in order, for both backends side by side.
+
+Opening a store applies the steps it has not run yet in one transaction, together with the rows that
+record them in `schema_version`, so a crash mid-migration leaves the previous version intact; a lock
+(SQLite's write lock, a PostgreSQL advisory lock) keeps processes that open a store at once from
+migrating it twice. To add
+tables (users, sessions, ...), append a `Migration` with the next version number and the SQL for both
+dialects; never edit a step that has been released, since stores in the field have already run it.
+The runner lives in each backend (it needs that backend's locking); this module only says what to run.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from clarinav.memory.errors import SchemaError
+
+
+@dataclass(frozen=True)
+class Migration:
+    """One schema version: the statements that take a store from `version - 1` to `version`."""
+
+    version: int
+    description: str
+    sqlite: tuple[str, ...]
+    postgresql: tuple[str, ...]
+
+
+MIGRATIONS: tuple[Migration, ...] = (
+    Migration(
+        version=1,
+        description="preferences: one row per (user, world, key)",
+        sqlite=(
+            """
+            CREATE TABLE preferences (
+                user_id    TEXT NOT NULL,
+                world      TEXT NOT NULL,
+                key        TEXT NOT NULL,
+                regions    TEXT NOT NULL CHECK (json_valid(regions) AND json_type(regions) = 'array'),
+                utterance  TEXT NOT NULL DEFAULT '',
+                updated_at TEXT NOT NULL,
+                PRIMARY KEY (user_id, world, key)
+            )
+            """,
+        ),
+        postgresql=(
+            """
+            CREATE TABLE preferences (
+                user_id    text        NOT NULL,
+                world      text        NOT NULL,
+                key        text        NOT NULL,
+                regions    text[]      NOT NULL CHECK (cardinality(regions) > 0),
+                utterance  text        NOT NULL DEFAULT '',
+                updated_at timestamptz NOT NULL DEFAULT now(),
+                PRIMARY KEY (user_id, world, key)
+            )
+            """,
+        ),
+    ),
+)
+
+SCHEMA_VERSION_TABLE = {
+    "sqlite": """
+        CREATE TABLE IF NOT EXISTS schema_version (
+            version     INTEGER PRIMARY KEY,
+            description TEXT NOT NULL,
+            applied_at  TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))
+        )
+    """,
+    "postgresql": """
+        CREATE TABLE IF NOT EXISTS schema_version (
+            version     integer     PRIMARY KEY,
+            description text        NOT NULL,
+            applied_at  timestamptz NOT NULL DEFAULT now()
+        )
+    """,
+}
+
+
+def latest_version(migrations: Sequence[Migration] | None = None) -> int:
+    """The schema version this clarinav writes."""
+    steps = MIGRATIONS if migrations is None else migrations
+    return steps[-1].version if steps else 0
+
+
+def pending(current: int, location: str, migrations: Sequence[Migration] | None = None) -> tuple[Migration, ...]:
+    """The steps a store at version `current` still needs; SchemaError if it is newer than this code."""
+    steps = tuple(MIGRATIONS if migrations is None else migrations)
+    for expected, step in enumerate(steps, start=1):
+        if step.version != expected or not step.sqlite or not step.postgresql:
+            raise SchemaError(f"migration list is malformed at step {expected}: versions must run 1, 2, 3, ... "
+                              "and every step needs SQL for both backends")
+    latest = latest_version(steps)
+    if current > latest:
+        raise SchemaError(f"memory store {location} has schema version {current}, newer than this clarinav "
+                          f"supports ({latest}); upgrade clarinav or use another --memory location")
+    return steps[current:]
