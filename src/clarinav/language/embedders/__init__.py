@@ -1,0 +1,37 @@
+"""Sentence embedders behind one interface (`Embedder`), with a persistent cache.
+
+`get_embedder("minilm")` is the offline default (NumPy all-MiniLM-L6-v2), `"tfidf"` the no-model
+fallback (fitted on training texts), `"openai"` or `"openai:MODEL"` the paper's choice of OpenAI
+embeddings. Model-backed embedders come wrapped in the on-disk cache.
+"""
+
+from __future__ import annotations
+
+from clarinav.errors import InputError
+from clarinav.language.embedders.base import Embedder, l2_normalise
+from clarinav.language.embedders.cache import CachedEmbedder, EmbeddingCache, cache_dir
+
+EMBEDDER_CHOICES = ("minilm", "tfidf", "openai")
+
+__all__ = ["EMBEDDER_CHOICES", "CachedEmbedder", "Embedder", "EmbeddingCache", "cache_dir", "get_embedder",
+           "l2_normalise"]
+
+
+def get_embedder(spec: str = "minilm", cached: bool = True) -> Embedder:
+    """Build the embedder named by `spec`: "minilm", "tfidf" (unfitted), "openai" or "openai:MODEL"."""
+    kind, _, model = spec.partition(":")
+    if kind == "minilm":
+        from clarinav.language.embedders.minilm import MiniLMEmbedder
+
+        embedder: Embedder = MiniLMEmbedder()
+    elif kind == "tfidf":
+        from clarinav.language.embedders.tfidf import TfidfEmbedder
+
+        return TfidfEmbedder()
+    elif kind == "openai":
+        from clarinav.language.embedders.openai_embedder import DEFAULT_MODEL, OpenAIEmbedder
+
+        embedder = OpenAIEmbedder(model or DEFAULT_MODEL)
+    else:
+        raise InputError(f"unknown embedder '{spec}'; choose one of {', '.join(EMBEDDER_CHOICES)}")
+    return CachedEmbedder(embedder) if cached else embedder
