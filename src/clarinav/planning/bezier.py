@@ -1,0 +1,91 @@
+"""Bezier pieces and the length proxy shared by the convex restriction and the full GCS solve.
+
+Each region visit is one Bezier curve whose control points lie in the region's polytope, so by the convex
+hull property the whole curve does. The cost of a piece is its control polygon's length (a convex upper
+bound on the curve's length, the proxy of Kurtz & Lin 2023) plus `energy_weight` times the sum of squared
+control-point differences, which spreads the control points so the curve does not stop at every door.
+Every visit after the first also brings the middle of its piece `visit_depth` into the region, so a plan
+that must visit a room goes into it instead of grazing the corner of its doorway, and crossings keep
+`DOOR_CLEARANCE` from the ends of each door.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from math import comb
+
+import weakref
+
+import numpy as np
+from scipy.optimize import linprog
+
+from clarinav.world import Region, World
+
+DEGREE = 3
+SAMPLES_PER_PIECE = 16
+ENERGY_SCALE = 0.05
+VISIT_DEPTH = 0.5
+DOOR_CLEARANCE = 0.3
+
+_DEPTHS: weakref.WeakKeyDictionary[Region, float] = weakref.WeakKeyDictionary()
+
+
+def visit_depth(region: Region) -> float:
+    """How far inside `region` a visit reaches: `VISIT_DEPTH` metres, at most half its inscribed radius."""
+    if region not in _DEPTHS:
+        a, b = region.halfspaces
+        # Chebyshev centre: maximise r subject to A x + r <= b (rows of A are unit normals).
+        solution = linprog(c=[0.0, 0.0, -1.0], A_ub=np.column_stack([a, np.ones(len(b))]), b_ub=b,
+                           bounds=[(None, None), (None, None), (0.0, None)], method="highs")
+        radius = float(solution.x[2]) if solution.success else 0.0
+        _DEPTHS[region] = min(VISIT_DEPTH, 0.5 * radius)
+    return _DEPTHS[region]
+
+
+def door_clearance(width: float) -> float:
+    """The fraction of a door's width kept clear at each end: the robot passes through, not past, its jamb."""
+    return min(DOOR_CLEARANCE / width, 0.25) if width > 0 else 0.0
+
+
+def energy_weight(world: World) -> float:
+    """Weight of the squared-difference term, scaled by the map's typical region size (same on any map)."""
+    size = float(np.sqrt(np.median([region.polygon.area for region in world.regions])))
+    return ENERGY_SCALE / max(size, 1e-9)
+
+
+def piece_cost(points: np.ndarray, weight: float) -> float:
+    """The objective of one piece with control points `points` (shape (degree + 1, 2))."""
+    steps = np.diff(points, axis=0)
+    return float(np.linalg.norm(steps, axis=1).sum() + weight * np.sum(steps * steps))
+
+
+def bernstein(degree: int, ts: np.ndarray) -> np.ndarray:
+    """Bernstein basis, shape (len(ts), degree + 1): rows are convex weights of the control points."""
+    ts = ts[:, None]
+    k = np.arange(degree + 1)[None, :]
+    coefficients = np.array([comb(degree, i) for i in range(degree + 1)], dtype=float)[None, :]
+    return coefficients * ts**k * (1.0 - ts) ** (degree - k)
+
+
+def sample_pieces(pieces: Sequence[np.ndarray], samples: int = SAMPLES_PER_PIECE) -> tuple[np.ndarray, list[int]]:
+    """Dense waypoints along consecutive pieces and, for each, the index of the piece (visit) it lies in.
+
+    Piece i contributes its points for t in (0, 1] (piece 0 also t = 0), so a junction point is claimed by
+    the visit that ends there; it lies in both regions, and consecutive waypoints share a region.
+    """
+    degree = len(pieces[0]) - 1
+    ts = np.linspace(0.0, 1.0, samples + 1)
+    basis = bernstein(degree, ts)
+    points: list[np.ndarray] = []
+    owner: list[int] = []
+    for visit, control in enumerate(pieces):
+        curve = basis @ control
+        curve[0], curve[-1] = control[0], control[-1]
+        chosen = curve if visit == 0 else curve[1:]
+        points.append(chosen)
+        owner.extend([visit] * len(chosen))
+    return np.vstack(points), owner
+
+
+def polyline_length(points: np.ndarray) -> float:
+    return float(np.linalg.norm(np.diff(points, axis=0), axis=1).sum()) if len(points) > 1 else 0.0

@@ -1,0 +1,88 @@
+"""The world as a graph of "where the robot is and how it got there", for exact polyline costs.
+
+A node is either the start (in the start region, at the start point) or a directed door a -> b (in region
+b, standing at the midpoint of the door it came through). From a node in region b the robot may move
+to any connected region c != b, at cost |position - midpoint(b, c)|; stopping costs |position - centre(b)|.
+So a path through this graph costs exactly the length of the polyline start -> door midpoints -> centre of
+the final region, which a graph over regions alone cannot express. Forbidden regions have no nodes.
+
+Built with NumPy array operations (no Python loop over edges) and cached per world, because the same map
+is planned on many times.
+"""
+
+from __future__ import annotations
+
+import weakref
+from dataclasses import dataclass
+
+import numpy as np
+
+from clarinav.world import World
+
+START_NODE = 0
+
+
+@dataclass(frozen=True)
+class EntryGraph:
+    """Nodes 0 (start) and 1.. (directed doors); edges `tail -> head` with their polyline costs."""
+
+    region_index: dict[str, int]
+    node_region: np.ndarray      # (N,) region index the robot is in at each node
+    node_position: np.ndarray    # (N, 2) where it stands on arrival
+    stop_cost: np.ndarray        # (N,) distance from the arrival point to the region centre
+    edge_tail: np.ndarray        # (E,) node indices
+    edge_head: np.ndarray        # (E,) node indices
+    edge_cost: np.ndarray        # (E,) metres
+
+    @property
+    def num_nodes(self) -> int:
+        return len(self.node_region)
+
+
+_CACHE: weakref.WeakKeyDictionary[World, dict[frozenset[str], EntryGraph]] = weakref.WeakKeyDictionary()
+
+
+def entry_graph(world: World, blocked: frozenset[str] | None = None) -> EntryGraph:
+    """The entry graph of `world` avoiding `blocked` regions (default: the world's forbidden ones)."""
+    blocked = world.forbidden if blocked is None else blocked
+    per_world = _CACHE.setdefault(world, {})
+    if blocked not in per_world:
+        per_world[blocked] = _build(world, blocked)
+    return per_world[blocked]
+
+
+def _build(world: World, blocked: frozenset[str]) -> EntryGraph:
+    ids = world.ids
+    index = {region_id: i for i, region_id in enumerate(ids)}
+    centres = np.array([world.region(r).center for r in ids], dtype=float)
+    tails: list[int] = []
+    heads: list[int] = []
+    midpoints: list[tuple[float, float]] = []
+    for pair, door in world.doors.items():
+        a, b = tuple(pair)
+        if a in blocked or b in blocked:
+            continue
+        for source, target in ((a, b), (b, a)):
+            tails.append(index[source])
+            heads.append(index[target])
+            midpoints.append(door.midpoint)
+    door_from = np.array(tails, dtype=np.int64)
+    door_to = np.array(heads, dtype=np.int64)
+    door_mid = np.array(midpoints, dtype=float).reshape(-1, 2)
+
+    start = index[world.start_region]
+    node_region = np.concatenate([[start], door_to]).astype(np.int64)
+    node_position = np.vstack([np.asarray(world.start_point, dtype=float)[None, :], door_mid])
+    stop_cost = np.linalg.norm(node_position - centres[node_region], axis=1)
+
+    # Doors leaving each region, grouped by region: door nodes are 1 + position in the door arrays.
+    order = np.argsort(door_from, kind="stable")
+    leaving_count = np.bincount(door_from, minlength=len(ids))
+    leaving_offset = np.concatenate([[0], np.cumsum(leaving_count)])
+    counts = leaving_count[node_region]
+    edge_tail = np.repeat(np.arange(len(node_region)), counts)
+    within = np.arange(counts.sum()) - np.repeat(np.cumsum(counts) - counts, counts)
+    edge_head = 1 + order[leaving_offset[node_region[edge_tail]] + within]
+    edge_cost = np.linalg.norm(node_position[edge_head] - node_position[edge_tail], axis=1)
+    return EntryGraph(region_index=index, node_region=node_region, node_position=node_position,
+                      stop_cost=stop_cost, edge_tail=edge_tail, edge_head=edge_head, edge_cost=edge_cost)

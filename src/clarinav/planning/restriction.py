@@ -1,0 +1,129 @@
+"""Smooth trajectory through a fixed region sequence: the convex restriction of Kurtz & Lin (2023).
+
+One cubic Bezier piece per region visit, control points inside the region (shrunk by `MARGIN` so solver
+round-off cannot push the curve out), position and velocity continuous where pieces meet. Each meeting
+point is parametrised on its door segment (x = a + s (b - a), s in [0, 1] less a clearance at each end), so after solving it is put back
+on the door exactly and lies in both closed regions. The problem is a second-order cone program over only
+the free variables (the velocity-continuity equalities are eliminated by writing control points as affine
+maps of them), built with matrices and solved by Clarabel through Drake. The middle of every piece after the
+first keeps `visit_depth` from the region's walls (see `clarinav.planning.bezier`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from clarinav.planning.bezier import DEGREE, bernstein, door_clearance, energy_weight, piece_cost, visit_depth
+from clarinav.world import World
+
+MARGIN = 1e-6
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """Control points of each visit's piece (each (DEGREE + 1, 2)) and the optimised objective."""
+
+    pieces: tuple[np.ndarray, ...]
+    objective: float
+
+
+class _Affine:
+    """A 2-D point as M z + c over the decision vector z."""
+
+    def __init__(self, size: int, matrix: np.ndarray | None = None, offset: np.ndarray | None = None) -> None:
+        self.matrix = np.zeros((2, size)) if matrix is None else matrix
+        self.offset = np.zeros(2) if offset is None else offset
+
+    def __sub__(self, other: _Affine) -> _Affine:
+        return _Affine(0, self.matrix - other.matrix, self.offset - other.offset)
+
+    def __add__(self, other: _Affine) -> _Affine:
+        return _Affine(0, self.matrix + other.matrix, self.offset + other.offset)
+
+    def value(self, z: np.ndarray) -> np.ndarray:
+        return self.matrix @ z + self.offset
+
+
+def convex_restriction(world: World, regions: Sequence[str], start: Sequence[float],
+                       goal: Sequence[float]) -> Trajectory | None:
+    """The best smooth curve from `start` to `goal` visiting `regions` in order, or None if Clarabel fails."""
+    from pydrake.solvers import ClarabelSolver, MathematicalProgram
+
+    visits = len(regions)
+    doors = [world.door(regions[i], regions[i + 1]) for i in range(visits - 1)]
+    free_per_visit = DEGREE - 2
+    size = (visits - 1) + 2 * (1 + free_per_visit * visits)   # door parameters, P_0[1], inner points
+    next_column = visits - 1
+
+    def fresh_point() -> _Affine:
+        nonlocal next_column
+        point = _Affine(size)
+        point.matrix[0, next_column] = 1.0
+        point.matrix[1, next_column + 1] = 1.0
+        next_column += 2
+        return point
+
+    def junction(j: int) -> _Affine:
+        (ax, ay), (bx, by) = doors[j].segment
+        point = _Affine(size, offset=np.array([ax, ay]))
+        point.matrix[:, j] = [bx - ax, by - ay]
+        return point
+
+    pieces: list[list[_Affine]] = []
+    for i in range(visits):
+        first = _Affine(size, offset=np.asarray(start, dtype=float)) if i == 0 else junction(i - 1)
+        last = _Affine(size, offset=np.asarray(goal, dtype=float)) if i == visits - 1 else junction(i)
+        if i == 0:
+            second = fresh_point()
+        else:
+            previous = pieces[-1]
+            second = first + (previous[-1] - previous[-2])
+        inner = [fresh_point() for _ in range(free_per_visit)]
+        pieces.append([first, second, *inner, last])
+
+    program = MathematicalProgram()
+    z = program.NewContinuousVariables(size, "z")
+    if visits > 1:
+        clearance = np.array([door_clearance(door.width) for door in doors])
+        program.AddBoundingBoxConstraint(clearance, 1.0 - clearance, z[:visits - 1])
+    rows, bounds = [], []
+    middle_weights = bernstein(DEGREE, np.array([0.5]))[0]
+    for visit, (region_id, piece) in enumerate(zip(regions, pieces, strict=True)):
+        region = world.region(region_id)
+        a, b = region.halfspaces
+        for point in piece[1:-1]:
+            rows.append(a @ point.matrix)
+            bounds.append(b - MARGIN - a @ point.offset)
+        if visit > 0:
+            middle = _Affine(size, sum(w * p.matrix for w, p in zip(middle_weights, piece, strict=True)),
+                             sum(w * p.offset for w, p in zip(middle_weights, piece, strict=True)))
+            rows.append(a @ middle.matrix)
+            bounds.append(b - visit_depth(region) - a @ middle.offset)
+    program.AddLinearConstraint(np.vstack(rows), np.full(sum(len(b) for b in bounds), -np.inf),
+                                np.concatenate(bounds), z)
+    weight = energy_weight(world)
+    steps = [later - earlier for piece in pieces for earlier, later in zip(piece, piece[1:])]
+    slack = program.NewContinuousVariables(len(steps), "t")
+    program.AddLinearCost(np.ones(len(steps)), 0.0, slack)
+    quadratic = np.zeros((size, size))
+    linear = np.zeros(size)
+    for k, step in enumerate(steps):
+        cone = np.zeros((3, size + 1))
+        cone[0, size] = 1.0
+        cone[1:, :size] = step.matrix
+        program.AddLorentzConeConstraint(cone, np.concatenate([[0.0], step.offset]), [*z, slack[k]])
+        quadratic += 2.0 * weight * step.matrix.T @ step.matrix
+        linear += 2.0 * weight * step.matrix.T @ step.offset
+    program.AddQuadraticCost(quadratic, linear, z, is_convex=True)
+
+    result = ClarabelSolver().Solve(program)
+    if not result.is_success():
+        return None
+    solution = np.asarray(result.GetSolution(z), dtype=float)
+    solution[:visits - 1] = np.clip(solution[:visits - 1], 0.0, 1.0)
+    control = tuple(np.array([point.value(solution) for point in piece]) for piece in pieces)
+    objective = sum(piece_cost(points, weight) for points in control)
+    return Trajectory(pieces=control, objective=objective)
