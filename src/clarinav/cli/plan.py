@@ -1,0 +1,65 @@
+"""`clarinav plan`: a path through a world map that satisfies an LTL formula over its region ids."""
+
+from __future__ import annotations
+
+import argparse
+
+from clarinav.cli.common import (
+    EXIT_INFEASIBLE,
+    EXIT_OK,
+    add_json_flag,
+    add_world_option,
+    load_world_arg,
+    print_json,
+    report_error,
+    report_warning,
+)
+
+METHOD_CHOICES = ("discrete", "gcs")
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "plan", help="plan a path that satisfies an LTL formula",
+        description="Plan a path through the map that satisfies an LTL formula (finite traces, Spot syntax) "
+                    "whose atoms are region ids. Exit 0 with a plan, 2 on bad input, 3 when no plan exists.")
+    add_world_option(parser)
+    parser.add_argument("--ltl", required=True, metavar="FORMULA",
+                        help='e.g. "F(red_room & F green_room) & G !blue_room"')
+    parser.add_argument("--method", choices=METHOD_CHOICES, default="discrete",
+                        help="discrete: DFA x map search, then a smooth curve through the chosen regions "
+                             "(default); gcs: full Graph-of-Convex-Sets solve, which also reports a lower bound")
+    parser.add_argument("--no-smooth", action="store_true",
+                        help="return the polyline through door midpoints instead of a smooth trajectory")
+    parser.add_argument("--plot", metavar="out.png", help="also draw the map and the path (.png or .svg)")
+    add_json_flag(parser)
+    parser.set_defaults(handler=_plan)
+
+
+def _plan(args: argparse.Namespace) -> int:
+    from clarinav.errors import InputError
+    from clarinav.planning import plan, plot_plan
+
+    if args.plot and not args.plot.lower().endswith((".png", ".svg")):
+        raise InputError(f"--plot must end in .png or .svg, got '{args.plot}'")
+    world = load_world_arg(args.world, warn=not args.json)
+    result = plan(world, args.ltl, method=args.method, smooth=not args.no_smooth)
+    for message in result.warnings:
+        report_warning(message)
+    if args.plot:
+        plot_plan(world, result, args.plot)
+    if args.json:
+        print_json(result.to_json())
+    elif result.satisfiable:
+        print(f"plan for {result.ltl}")
+        print(f"  regions: {' -> '.join(result.regions)}")
+        bound = "" if result.lower_bound is None else f" (lower bound {result.lower_bound:.2f} m)"
+        print(f"  cost: {result.cost:.2f} m{bound}, {len(result.waypoints)} waypoints")
+        print(f"  planner: {result.planner}, {result.dfa_states} DFA states, {result.time_ms['total']:.0f} ms")
+        if args.plot:
+            print(f"  wrote {args.plot}")
+    if not result.satisfiable:
+        if not args.json:
+            report_error(f"no plan: {result.reason}")
+        return EXIT_INFEASIBLE
+    return EXIT_OK

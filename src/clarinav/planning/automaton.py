@@ -1,0 +1,26 @@
+"""The formula's DFA as NumPy arrays indexed by (state, region), which the product search consumes."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from clarinav.ltl import DFA, Formula, to_dfa
+from clarinav.planning.product_search import LetterAutomaton
+from clarinav.world import World
+
+
+def world_automaton(formula: Formula, world: World) -> tuple[DFA, LetterAutomaton]:
+    """Build the DFA over the world's regions (one region true at a time) and tabulate it."""
+    dfa = to_dfa(formula, world.ids)
+    return dfa, tabulate(dfa, world.ids)
+
+
+def tabulate(dfa: DFA, letters: tuple[str, ...]) -> LetterAutomaton:
+    """`table[q, r] = dfa.step(q, letters[r])`, evaluated once per state and letter."""
+    table = np.array([[dfa.step(q, letter) for letter in letters] for q in range(dfa.num_states)],
+                     dtype=np.int64).reshape(dfa.num_states, len(letters))
+    accepting = np.zeros(dfa.num_states, dtype=bool)
+    accepting[list(dfa.accepting)] = True
+    live = np.zeros(dfa.num_states, dtype=bool)
+    live[list(dfa.live)] = True
+    return LetterAutomaton(table=table, initial=int(dfa.initial), accepting=accepting, live=live)
