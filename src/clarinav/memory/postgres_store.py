@@ -111,7 +111,7 @@ def redact_password(url: str) -> str:
     fields = parse_qsl(parts.query, keep_blank_values=True)
     query = parts.query
     if any(name == "password" for name, _ in fields):
-        query = urlencode([(name, "***" if name == "password" else value) for name, value in fields])
+        query = urlencode([(name, "***" if name == "password" else value) for name, value in fields], safe="*")
     return urlunsplit(parts._replace(netloc=netloc, query=query))
 
 

@@ -1,0 +1,56 @@
+"""The key normalisation rule documented in clarinav.memory.keys."""
+
+from __future__ import annotations
+
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from clarinav.errors import InputError
+from clarinav.memory import normalise_key
+
+
+@pytest.mark.parametrize(("spoken", "canonical"), [
+    ("favourite room", "favourite room"),
+    ("Favorite room", "favourite room"),
+    ("favourite  room", "favourite room"),
+    ("  My FAVOURITE\troom ", "favourite room"),
+    ("the favorite room", "favourite room"),
+    ("favourite-room", "favourite room"),
+    ("favourite_room", "favourite room"),
+    ("Favorite colors", "favourite colours"),
+    ("colour", "colour"),
+    ("my neighbor's parlor", "neighbour parlour"),
+    ("the robot’s charging center", "robot charging centre"),
+    ("a room for their gray cat", "room for grey cat"),
+    ("Don't go there?", "dont go there"),
+    ("room 101", "room 101"),
+    ("ＦＡＶＯＲＩＴＥ room", "favourite room"),
+])
+def test_normalise_key(spoken, canonical):
+    assert normalise_key(spoken) == canonical
+
+
+def test_words_that_merely_contain_dropped_words_are_kept():
+    assert normalise_key("theatre mystery") == "theatre mystery"
+    assert normalise_key("an anteroom") == "anteroom"
+
+
+@pytest.mark.parametrize("empty", ["", "   ", "the", "my the a", "?!", "'s"])
+def test_key_with_no_words_left_is_an_input_error(empty):
+    with pytest.raises(InputError):
+        normalise_key(empty)
+
+
+def test_non_text_key_is_an_input_error():
+    with pytest.raises(InputError):
+        normalise_key(42)  # type: ignore[arg-type]
+
+
+@given(st.text(max_size=40))
+def test_normalising_twice_changes_nothing(text):
+    try:
+        once = normalise_key(text)
+    except InputError:
+        return
+    assert normalise_key(once) == once

@@ -1,0 +1,143 @@
+"""PreferenceStore behaviour, run on every backend: persistence, scoping, normalised keys, forget, checks."""
+
+from __future__ import annotations
+
+import threading
+from datetime import timezone
+
+import pytest
+
+from clarinav.errors import InputError
+from clarinav.memory import Preference, StoreError, open_store
+
+
+def test_preference_survives_reopening(location):
+    with open_store(location) as store:
+        written = store.set("alice", "favourite room", ["red_room"], "paper", "I love the red room")
+    with open_store(location) as store:
+        found = store.get("alice", "favourite room", "paper")
+    assert found == written
+    assert found.regions == ("red_room",) and found.utterance == "I love the red room"
+
+
+def test_users_never_see_each_others_preferences(location):
+    with open_store(location) as store:
+        store.set("alice", "favourite room", ["red_room"], "paper")
+        assert store.get("bob", "favourite room", "paper") is None
+        assert store.list("bob") == []
+        assert store.forget("bob") == 0
+        store.set("bob", "favourite room", ["blue_room"], "paper")
+        assert store.get("alice", "favourite room", "paper").regions == ("red_room",)
+        assert store.get("bob", "favourite room", "paper").regions == ("blue_room",)
+        assert {p.user for p in store.list("alice")} == {"alice"}
+
+
+def test_lookup_in_another_world_finds_nothing(location):
+    with open_store(location) as store:
+        store.set("alice", "favourite room", ["red_room"], "paper")
+        assert store.get("alice", "favourite room", "office") is None
+        assert store.list("alice", world="office") == []
+
+
+@pytest.mark.parametrize("spoken", ["Favorite room", "favourite  room", "my favourite room", "The FAVORITE room"])
+def test_keys_are_normalised_on_write_and_read(location, spoken):
+    with open_store(location) as store:
+        store.set("alice", spoken, ["red_room"], "paper")
+        assert store.get("alice", "favourite room", "paper").key == "favourite room"
+        assert store.get("alice", "my favorite Room", "paper") is not None
+        assert [p.key for p in store.list("alice")] == ["favourite room"]
+
+
+def test_setting_again_replaces_the_preference(location):
+    with open_store(location) as store:
+        first = store.set("alice", "favourite room", ["red_room"], "paper", "red")
+        second = store.set("alice", "favorite room", ["green_room", "blue_room"], "paper", "green or blue")
+        assert store.list("alice") == [second]
+    assert second.regions == ("green_room", "blue_room") and second.updated_at >= first.updated_at
+
+
+def test_regions_keep_order_and_drop_duplicates(location):
+    with open_store(location) as store:
+        stored = store.set("alice", "quiet rooms", ["blue_room", "red_room", "blue_room"], "paper")
+        assert stored.regions == ("blue_room", "red_room")
+        assert store.get("alice", "quiet rooms", "paper").regions == ("blue_room", "red_room")
+
+
+def test_forget_by_key_by_world_and_everything(location):
+    with open_store(location) as store:
+        store.set("alice", "favourite room", ["red_room"], "paper")
+        store.set("alice", "quiet room", ["blue_room"], "paper")
+        store.set("alice", "favourite room", ["kitchen"], "house")
+        store.set("alice", "quiet room", ["bedroom_1"], "house")
+        store.set("bob", "favourite room", ["red_room"], "paper")
+        assert store.forget("alice", key="Favorite Room", world="paper") == 1
+        assert store.get("alice", "favourite room", "paper") is None
+        assert store.forget("alice", key="nothing like this") == 0
+        assert store.forget("alice", key="favourite room") == 1
+        assert store.forget("alice", world="house") == 1
+        assert [(p.world, p.key) for p in store.list("alice")] == [("paper", "quiet room")]
+        assert store.forget("alice") == 1
+        assert store.list("alice") == []
+        assert store.get("bob", "favourite room", "paper") is not None
+
+
+def test_list_is_ordered_by_world_then_key_and_filters_by_world(location):
+    with open_store(location) as store:
+        for world, key in [("paper", "quiet room"), ("house", "favourite room"), ("paper", "favourite room")]:
+            store.set("alice", key, ["hall"], world)
+        assert [(p.world, p.key) for p in store.list("alice")] == [
+            ("house", "favourite room"), ("paper", "favourite room"), ("paper", "quiet room")]
+        assert [p.key for p in store.list("alice", world="paper")] == ["favourite room", "quiet room"]
+
+
+def test_values_round_trip_exactly(location):
+    with open_store(location) as store:
+        written = store.set("zoë@example.org", "lieblingsraum", ["red_room"], "paper",
+                            "Das rote Zimmer, bitte!\n'quotes' and \"double\"; DROP TABLE preferences")
+        found = store.get("zoë@example.org", "Lieblingsraum", "paper")
+    assert isinstance(found, Preference) and found == written
+    assert found.updated_at.tzinfo is not None and found.updated_at.utcoffset() == timezone.utc.utcoffset(None)
+
+
+@pytest.mark.parametrize("call", [
+    lambda s: s.set("", "favourite room", ["red_room"], "paper"),
+    lambda s: s.set(" alice", "favourite room", ["red_room"], "paper"),
+    lambda s: s.set("alice\n", "favourite room", ["red_room"], "paper"),
+    lambda s: s.set("alice", "the", ["red_room"], "paper"),
+    lambda s: s.set("alice", "favourite room", "red_room", "paper"),
+    lambda s: s.set("alice", "favourite room", [], "paper"),
+    lambda s: s.set("alice", "favourite room", ["Red Room"], "paper"),
+    lambda s: s.set("alice", "favourite room", ["red_room"], ""),
+    lambda s: s.set("alice", "favourite room", ["red_room"], "paper", None),
+    lambda s: s.get(None, "favourite room", "paper"),
+    lambda s: s.forget("alice", key=""),
+    lambda s: s.list("alice", world=" paper "),
+])
+def test_bad_arguments_raise_input_error_and_write_nothing(location, call):
+    with open_store(location) as store:
+        with pytest.raises(InputError):
+            call(store)
+        assert store.list("alice") == []
+
+
+def test_closed_store_refuses_calls(location):
+    store = open_store(location)
+    with store:
+        store.set("alice", "favourite room", ["red_room"], "paper")
+    store.close()
+    with pytest.raises(StoreError, match="closed"):
+        store.get("alice", "favourite room", "paper")
+
+
+def test_one_store_can_be_shared_by_threads(location):
+    with open_store(location) as store:
+        def write(thread: int) -> None:
+            for index in range(50):
+                store.set("alice", f"t{thread} {index}", ["hall"], "paper")
+
+        threads = [threading.Thread(target=write, args=(n,)) for n in range(4)]
+        for thread in threads:
+            thread.start()
+        for thread in threads:
+            thread.join()
+        assert len(store.list("alice")) == 200
