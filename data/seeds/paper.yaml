@@ -1,0 +1,83 @@
+# The paper's map: red, green and blue rooms around a free hall; the robot starts in the start area.
+world: paper
+ambiguous:
+  - {text: "Go to [the room] and then pass by the red room.", spans: [rooms -red_room], ltl: "F({0} & F(red_room))"}
+  - {text: "Make your way to [the room that feels less crowded].", spans: [rooms], ltl: "F({0})"}
+  - {text: "Go to [the room where we had the meeting].", spans: [rooms], ltl: "F({0})", replies: ["{the}", "we met in {the}", "it was {the}", "{name}"]}
+  - {text: "Head to [the room], and then go past [the crimson chamber].", spans: [rooms, rooms], ltl: "F({0} & F({1}))"}
+  - {text: "Once you've passed the red room, go through the blue room to find your way to [the illuminated space].", spans: [rooms], ltl: "F(red_room & F(blue_room & F({0})))", question: 'What do you mean by "{span}": {options}?'}
+  - {text: "Go to [the coloured room].", spans: [rooms], ltl: "F({0})"}
+  - {text: "Go to [the room where I left my keys].", spans: [rooms], ltl: "F({0})", question: "Which room did you leave your keys in: {options}?", replies: ["I left them in {the}", "{the}", "they're in {the}", "I think {the}"]}
+  - {text: "Visit the green room and then [the other room].", spans: [rooms -green_room], ltl: "F(green_room & F({0}))"}
+  - {text: "Go to [the warm room] and wait there.", spans: [rooms], ltl: "F(G({0}))"}
+  - {text: "Take me to [the room with the plants].", spans: [rooms], ltl: "F({0})", replies: ["the plants are in {the}", "{the}", "{name}"]}
+  - {text: "Go to [the azure chamber].", spans: [rooms], ltl: "F({0})", question: 'What do you mean by "{span}": {options}?'}
+  - {text: "Go to [the room next to the hall].", spans: [rooms], ltl: "F({0})"}
+  - {text: "Check [the room where the noise came from].", spans: [rooms], ltl: "F({0})", replies: ["it came from {the}", "{the}", "I heard it in {the}"]}
+  - {text: "Head to [the scarlet chamber], but avoid the blue room.", spans: [rooms -blue_room], ltl: "F({0}) & G(!blue_room)", question: 'What do you mean by "{span}": {options}?'}
+  - {text: "Go to [the room] first and then the blue room.", spans: [rooms -blue_room], ltl: "F({0} & F(blue_room))"}
+  - {text: "Go to [the room we cleaned yesterday] and then return to the start area.", spans: [rooms], ltl: "F({0} & F(start_area))", replies: ["we cleaned {the}", "{the}", "{name}, I think"]}
+  - {text: "Bring this to [the room where Sam is working].", spans: [rooms], ltl: "F({0})", replies: ["Sam is in {the}", "{the}", "he works in {the}"]}
+  - {text: "Go to [the brightest room].", spans: [rooms], ltl: "F({0})"}
+  - {text: "Avoid [the room with the wet floor] and go to the green room.", spans: [rooms -green_room], ltl: "G(!{0}) & F(green_room)", replies: ["the floor is wet in {the}", "{the}", "{name}"]}
+  - {text: "Never go into [the dangerous room].", spans: [rooms], ltl: "G(!{0})"}
+  - {text: "Go to [the emerald space] after visiting the red room.", spans: [rooms -red_room], ltl: "F(red_room & F({0}))", question: 'What do you mean by "{span}": {options}?'}
+  - {text: "Stop by [the quiet room] on your way to the blue room.", spans: [rooms -blue_room], ltl: "F({0} & F(blue_room))"}
+  - {text: "Visit [the small room].", spans: [[red_room, green_room]], ltl: "F({0})"}
+  - {text: "Go to [the room] and stay there.", spans: [rooms], ltl: "F(G({0}))"}
+  - {text: "Go to [the room on the left].", spans: [rooms], ltl: "F({0})"}
+  - {text: "Go to [the room I told you about this morning].", spans: [rooms], ltl: "F({0})"}
+  - {text: "Proceed to [the chamber], then the hall.", spans: [rooms], ltl: "F({0} & F(hall))"}
+  - {text: "Visit [the room with the broken light] before going home.", spans: [rooms], ltl: "F({0} & F(start_area))"}
+  - {text: "Go to the red room and then to [the big space].", spans: [[blue_room, hall]], ltl: "F(red_room & F({0}))"}
+  - {text: "Pass by [the room] before heading to the green room.", spans: [rooms -green_room], ltl: "F({0} & F(green_room))"}
+  - {text: "Go to [the room that smells of paint] but never enter the red room.", spans: [rooms -red_room], ltl: "F({0}) & G(!red_room)"}
+  - {text: "First the green room, then [the room], and then back home.", spans: [rooms -green_room], ltl: "F(green_room & F({0} & F(start_area)))"}
+  - {text: "Go to [the golden room].", spans: [rooms], ltl: "F({0})", question: 'There is no golden room on the map. Which room do you mean: {options}?'}
+  - {text: "Go to [the room where the kids were playing].", spans: [rooms], ltl: "F({0})"}
+  - {text: "Visit [the two rooms], then come back.", spans: [[red_room, green_room, blue_room]], ltl: null}
+clear:
+  - ["Go to the red room.", "F(red_room)"]
+  - ["Visit the green room and then the blue room.", "F(green_room & F(blue_room))"]
+  - ["Go to the blue room but never enter the red room.", "F(blue_room) & G(!red_room)"]
+  - ["Visit the red, green and blue rooms in any order.", "F(red_room) & F(green_room) & F(blue_room)"]
+  - ["First go to the green room, then the red room, and finally the blue room.", "F(green_room & F(red_room & F(blue_room)))"]
+  - ["Go to either the red room or the green room.", "F(red_room | green_room)"]
+  - ["Don't enter the blue room until you have visited the green room.", "!blue_room U green_room"]
+  - ["Stay within the hall and the start area, never entering a room.", "G(hall | start_area)"]
+  - ["Go to the red room and come back to the start.", "F(red_room & F(start_area))"]
+  - ["Pass through the hall to reach the green room.", "F(hall & F(green_room))"]
+  - ["Go to the blue room, avoiding the green room and the red room.", "F(blue_room) & G(!green_room & !red_room)"]
+  - ["Before going to the blue room, stop by the red room.", "F(red_room & F(blue_room))"]
+  - ["After visiting the green room, go to the red room.", "F(green_room & F(red_room))"]
+  - ["Return to the charging station after you have been to the blue room.", "F(blue_room & F(start_area))"]
+  - ["Go to the large room.", "F(blue_room)"]
+  - ["Go to the biggest room and then the red room.", "F(blue_room & F(red_room))"]
+  - ["Go to the green room and stay there.", "F(G(green_room))"]
+  - ["Never go into the green room.", "G(!green_room)"]
+  - ["Visit both small rooms.", "F(red_room) & F(green_room)"]
+  - ["Go to any of the small rooms.", "F(red_room | green_room)"]
+  - ["Visit every room.", "F(red_room) & F(green_room) & F(blue_room)"]
+  - ["Go to the green room, then back home.", "F(green_room & F(start_area))"]
+  - ["Make sure you visit the blue room at some point, and never go into the red one.", "F(blue_room) & G(!red_room)"]
+  - ["Keep out of the red room until you have been to both the green room and the blue room.", "(!red_room U green_room) & (!red_room U blue_room)"]
+  - ["Head over to the green room without passing through the blue room.", "F(green_room) & G(!blue_room)"]
+  - ["Go to the red room, the green room and the blue room in that order.", "F(red_room & F(green_room & F(blue_room)))"]
+  - ["Visit the blue room last, after the red and green rooms.", "(!blue_room U red_room) & (!blue_room U green_room) & F(blue_room)"]
+  - ["Go to the red room or the blue room, whichever you like, and then return to the start area.", "F((red_room | blue_room) & F(start_area))"]
+  - ["Drive to the green room.", "F(green_room)"]
+  - ["Only move through the hall to get to the blue room.", "G(hall | start_area | blue_room) & F(blue_room)"]
+  - ["Go to the red room and then the green room, but do not enter the blue room at any time.", "F(red_room & F(green_room)) & G(!blue_room)"]
+  - ["Wait in the hall after visiting the blue room.", "F(blue_room & F(G(hall)))"]
+  - ["Go to the green room; on the way there, keep out of the red room.", "!red_room U green_room"]
+  - ["Enter the blue room only after you have seen the green room.", "(!blue_room U green_room) & F(blue_room)"]
+  - ["Visit the red room, come back to the start area, then visit the green room.", "F(red_room & F(start_area & F(green_room)))"]
+  - ["Go to the crimson room.", "F(red_room)"]
+  - ["Go to one of the rooms, any of them is fine.", "F(red_room | green_room | blue_room)"]
+  - ["Go to the room that is not red, not blue.", "F(green_room)"]
+  - ["Patrol the red room and the green room, then park in the hall.", "F(red_room) & F(green_room) & F(G(hall))"]
+  - ["Go to the blue room twice: once now, and once after the red room.", "F(blue_room & F(red_room & F(blue_room)))"]
+preference:
+  - {text: "Take me to [the room in my favourite colour].", spans: [rooms], key: favourite colour, ltl: "F({0})"}
+  - {text: "Go to [the room I like the least] and then to the blue room.", spans: [rooms -blue_room], key: least liked room, ltl: "F({0} & F(blue_room))"}
+  - {text: "Visit the red room, then [my favourite room].", spans: [rooms -red_room], key: favourite room, ltl: "F(red_room & F({0}))"}

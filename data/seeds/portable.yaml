@@ -1,0 +1,74 @@
+# Seeds that run on EVERY world. A reference like [the meeting room] is clear on a map with one meeting room,
+# ambiguous on a map with several, and the seed is skipped on maps with none. "any"/"either" references are
+# free choices and "all"/"both"/"every" references are collective; both are clear.
+world: "*"
+items:
+  - {text: "Go to [the meeting room].", spans: [the meeting room], ltl: "F({0})"}
+  - {text: "Please take me to [the bathroom].", spans: [the bathroom], ltl: "F({0})"}
+  - {text: "Go to [the bedroom] and wait there.", spans: [the bedroom], ltl: "F(G({0}))"}
+  - {text: "Head to [the kitchen], then come back.", spans: [the kitchen], ltl: "F({0} & F({start}))"}
+  - {text: "Visit [the office] and then [the kitchen].", spans: [the office, the kitchen], ltl: "F({0} & F({1}))"}
+  - {text: "Go to [the lab].", spans: [the lab], ltl: "F({0})"}
+  - {text: "Never enter [the lab].", spans: [the lab], ltl: "G(!{0})"}
+  - {text: "Don't go into [the bedroom] until you've been to [the bathroom].", spans: [the bedroom, the bathroom], ltl: "!{0} U {1}"}
+  - {text: "Visit [both meeting rooms].", spans: [all meeting room], ltl: "{0&:F(%)}"}
+  - {text: "Go to [either bathroom].", spans: [any bathroom], ltl: "F({0})"}
+  - {text: "Go to [any bathroom] and then to [the kitchen].", spans: [any bathroom, the kitchen], ltl: "F({0} & F({1}))"}
+  - {text: "Check [every bedroom] and then come back.", spans: [all bedroom], ltl: "{0&:F(% & F({start}))}"}
+  - {text: "Avoid [the bathroom] and go to [the living room].", spans: [the bathroom, the living room], ltl: "G(!{0}) & F({1})"}
+  - {text: "Go to [the room].", spans: [the room], ltl: "F({0})"}
+  - {text: "Go to [a meeting room] and then to [the kitchen].", spans: [any meeting room, the kitchen], ltl: "F({0} & F({1}))"}
+  - {text: "Go to [the meeting room] and then to [the kitchen].", spans: [the meeting room, the kitchen], ltl: "F({0} & F({1}))"}
+  - {text: "Go to [the corridor] and wait.", spans: [the corridor], ltl: "F(G({0}))"}
+  - {text: "Find [the staff room].", spans: [the staff room], ltl: "F({0})"}
+  - {text: "Go to [the cafeteria] and then [the library].", spans: [the cafeteria, the library], ltl: "F({0} & F({1}))"}
+  - {text: "Deliver this package to [the office].", spans: [the office], ltl: "F({0})"}
+  - {text: "Go to [the bedroom], then [the bathroom], then [the kitchen].", spans: [the bedroom, the bathroom, the kitchen], ltl: "F({0} & F({1} & F({2})))"}
+  - {text: "Visit [all the classrooms] in any order.", spans: [all classroom], ltl: "{0&:F(%)}"}
+  - {text: "Visit [each bathroom], in whatever order you like.", spans: [all bathroom], ltl: "{0&:F(%)}"}
+  - {text: "Go to [any meeting room], but stay away from [the lab].", spans: [any meeting room, the lab], ltl: "F({0}) & G(!{1})"}
+  - {text: "I'd like you to head to [the bathroom] before [the bedroom].", spans: [the bathroom, the bedroom], ltl: "F({0} & F({1}))"}
+  - {text: "Go to [the living room] and then [the bedroom].", spans: [the living room, the bedroom], ltl: "F({0} & F({1}))"}
+  - {text: "Pick up the mail in [the kitchen] and drop it in [the office].", spans: [the kitchen, the office], ltl: "F({0} & F({1}))"}
+  - {text: "Stay out of [the bathroom] until you reach [the kitchen].", spans: [the bathroom, the kitchen], ltl: "!{0} U {1}"}
+  - {text: "Go to [the library].", spans: [the library], ltl: "F({0})"}
+  - {text: "Go to [the patient room].", spans: [the patient room], ltl: "F({0})"}
+  - {text: "Never enter [the bedroom].", spans: [the bedroom], ltl: "G(!{0})"}
+  - {text: "Visit [the meeting room], then [the office], and finally come back.", spans: [the meeting room, the office], ltl: "F({0} & F({1} & F({start})))"}
+  - {text: "Go to [the nurse station] and then come back.", spans: [the nurse station], ltl: "F({0} & F({start}))"}
+  - {text: "Stop by [the classroom] before going to [the library].", spans: [the classroom, the library], ltl: "F({0} & F({1}))"}
+  - {text: "Head over to [the restroom].", spans: [the bathroom], ltl: "F({0})"}
+  - {text: "Make your way to [the conference room] and stay there.", spans: [the meeting room], ltl: "F(G({0}))"}
+  - {text: "Go to [the lab], then to [the library].", spans: [the lab, the library], ltl: "F({0} & F({1}))"}
+  - {text: "Go to [the kitchen] without entering [the living room].", spans: [the kitchen, the living room], ltl: "F({0}) & G(!{1})"}
+  - {text: "Visit [either meeting room] and come back.", spans: [any meeting room], ltl: "F({0} & F({start}))"}
+  - {text: "Go through [the corridor] to [the lab].", spans: [the corridor, the lab], ltl: "F({0} & F({1}))"}
+  - {text: "Wait in [the bedroom] until I call you.", spans: [the bedroom], ltl: "F(G({0}))"}
+  - {text: "Go to [the bathroom] first and [the meeting room] after that.", spans: [the bathroom, the meeting room], ltl: "F({0} & F({1}))"}
+  - {text: "Could you check [the gym]?", spans: [the gym], ltl: "F({0})"}
+  - {text: "Go to [the office] but never go into [the meeting room].", spans: [the office, the meeting room], ltl: "F({0}) & G(!{1})"}
+  - {text: "Clean up [the bathroom] and then [the bedroom].", spans: [the bathroom, the bedroom], ltl: "F({0} & F({1}))"}
+  - {text: "Go to [the classroom] and wait.", spans: [the classroom], ltl: "F(G({0}))"}
+  - {text: "Go to [the laboratory] and then come back.", spans: [the lab], ltl: "F({0} & F({start}))"}
+  - {text: "Visit [every office] once.", spans: [all office], ltl: "{0&:F(%)}"}
+  - {text: "Go to [the cafeteria].", spans: [the cafeteria], ltl: "F({0})"}
+  # preferences
+  - {text: "Go to [my favourite room].", spans: [rooms], key: favourite room, ltl: "F({0})"}
+  - {text: "Take me to [the room I like the most].", spans: [rooms], key: favourite room, ltl: "F({0})"}
+  - {text: "Go to [the room I like the least] and then come back.", spans: [rooms], key: least liked room, ltl: "F({0} & F({start}))"}
+  - {text: "Head to [where I usually read].", spans: [rooms], key: reading room, ltl: "F({0})"}
+  - {text: "Go to [my usual spot].", spans: [rooms], key: usual spot, ltl: "F({0})"}
+  - {text: "Take this to [my office].", spans: [the office], key: my office, ltl: "F({0})"}
+  - {text: "Go to [my bedroom] and wait there.", spans: [the bedroom], key: my bedroom, ltl: "F(G({0}))"}
+  - {text: "Go to [my favourite meeting room].", spans: [the meeting room], key: favourite meeting room, ltl: "F({0})"}
+  - {text: "Go to [the place where I like to have my coffee].", spans: [rooms], key: coffee spot, ltl: "F({0})"}
+  - {text: "Go to [where I usually have lunch] and wait.", spans: [rooms], key: lunch spot, ltl: "F(G({0}))"}
+  - {text: "Never enter [the room I like the least].", spans: [rooms], key: least liked room, ltl: "G(!{0})"}
+  - {text: "Go to [the bathroom I prefer].", spans: [the bathroom], key: preferred bathroom, ltl: "F({0})"}
+  - {text: "Go to [my classroom].", spans: [the classroom], key: my classroom, ltl: "F({0})"}
+  - {text: "Wait for me in [my usual spot].", spans: [rooms], key: usual spot, ltl: "F(G({0}))"}
+  - {text: "Go to [the place where I like to relax].", spans: [rooms], key: relaxing spot, ltl: "F({0})"}
+  - {text: "Bring my laptop to [where I usually work].", spans: [rooms], key: workspace, ltl: "F({0})"}
+  - {text: "Visit [my favourite room] and then come back.", spans: [rooms], key: favourite room, ltl: "F({0} & F({start}))"}
+  - {text: "Before you come back, stop by [the room I love the most].", spans: [rooms], key: favourite room, ltl: "F({0} & F({start}))"}
+  - {text: "Avoid [my least favourite room] on your way to [the kitchen].", spans: [rooms, the kitchen], key: least liked room, ltl: "!{0} U {1}"}
