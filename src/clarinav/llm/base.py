@@ -1,0 +1,47 @@
+"""The one interface every language-model backend implements, and the message type it takes."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any, Literal, Protocol, runtime_checkable
+
+Role = Literal["system", "user", "assistant"]
+ROLES: tuple[str, ...] = ("system", "user", "assistant")
+
+
+@dataclass(frozen=True)
+class Message:
+    """One turn of a chat conversation."""
+
+    role: Role
+    content: str
+
+    def __post_init__(self) -> None:
+        if self.role not in ROLES:
+            raise ValueError(f"message role must be one of {', '.join(ROLES)}, not {self.role!r}")
+        if not isinstance(self.content, str):
+            raise TypeError(f"message content must be a string, not {type(self.content).__name__}")
+
+
+@runtime_checkable
+class ChatModel(Protocol):
+    """A chat model: messages in, text out.
+
+    `grammar` (GBNF) and `json_schema` constrain decoding where the backend can; every backend also checks
+    the answer against them afterwards and raises `LLMOutputError` when it does not conform, because
+    servers are free to ignore constraints. Transport failures raise `LLMError`.
+    """
+
+    name: str
+
+    def complete(self, messages: Sequence[Message], *, grammar: str | None = None,
+                 json_schema: dict | None = None, temperature: float = 0.0, max_tokens: int = 512,
+                 stop: Sequence[str] | None = None) -> str: ...
+
+
+def message_dicts(messages: Sequence[Message]) -> list[dict[str, Any]]:
+    """Messages in the OpenAI wire format; refuses an empty conversation, which no server accepts."""
+    if not messages:
+        raise ValueError("a chat completion needs at least one message")
+    return [{"role": message.role, "content": message.content} for message in messages]
