@@ -1,0 +1,133 @@
+"""Training and evaluation sentences: the public CleanUp and Drone sets, and the project's own instructions.
+
+The public sets are read from the shared data directory (``CLARINAV_DATASETS``, default
+``../shared/datasets`` next to the repository), never from the repository itself. Each dataset's atoms are
+the region ids of its map in worlds/, so its sentences are grounded and lifted like any other instruction.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+
+from clarinav.errors import ClarinavError
+from clarinav.language.translate.lifting import LiftedInstruction, Slot, lift_instruction
+from clarinav.ltl.formula import Always, And, Atom, Eventually, Formula, Not, rename_atoms, to_spot
+from clarinav.ltl.parse import parse
+from clarinav.world import World, load_world
+
+REPOSITORY = Path(__file__).resolve().parents[4]
+WORLDS = REPOSITORY / "worlds"
+CLEANUP_ATOMS = {"B": "blue_room", "C": "green_room", "R": "red_room", "Y": "yellow_room",
+                 "X": "blue_room_chair", "Z": "green_room_chair"}
+PUBLIC_SETS = ("cleanup", "drone")
+
+
+@dataclass(frozen=True)
+class Example:
+    """One labelled sentence on one map; `group` ties together copies of one command (for grouped folds)."""
+
+    text: str
+    gold: Formula
+    world: str
+    group: str
+
+
+@dataclass(frozen=True)
+class LiftedExample:
+    example: Example
+    lifted: LiftedInstruction
+    template: str
+
+
+def datasets_dir() -> Path:
+    return Path(os.environ.get("CLARINAV_DATASETS", REPOSITORY.parent / "shared" / "datasets"))
+
+
+def public_available(name: str) -> bool:
+    return (datasets_dir() / _FOLDERS[name] / "eng.txt").is_file()
+
+
+_FOLDERS = {"cleanup": "cleanup_gopalan2018", "drone": "drone_oh2019"}
+
+
+@lru_cache(maxsize=4)
+def world_named(name: str) -> World:
+    return load_world(WORLDS / f"{name}.yaml")
+
+
+def public_examples(name: str) -> list[Example]:
+    """The public set `name` ('cleanup' or 'drone') as examples on worlds/<name>.yaml."""
+    folder = datasets_dir() / _FOLDERS[name]
+    english = (folder / "eng.txt").read_text(encoding="latin-1").splitlines()
+    formulas = (folder / "ltl.txt").read_text(encoding="latin-1").splitlines()
+    examples = []
+    for index, (text, formula) in enumerate(zip(english, formulas)):
+        if name == "cleanup":
+            gold = parse(formula, syntax="cleanup", atoms=CLEANUP_ATOMS)
+        else:
+            gold = parse(formula, syntax="drone")
+        examples.append(Example(text=text.strip(), gold=gold, world=name, group=f"{name}:{index}"))
+    return examples
+
+
+def project_examples(path: Path | None = None) -> list[Example]:
+    """Labelled records of data/instructions.jsonl (those with an `ltl` field on a map in worlds/)."""
+    path = path or REPOSITORY / "data" / "instructions.jsonl"
+    if not path.is_file():
+        return []
+    examples = []
+    for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+        if not line.strip():
+            continue
+        record = json.loads(line)
+        ltl, world = record.get("ltl"), record.get("world")
+        if not ltl or not world or not (WORLDS / f"{world}.yaml").is_file():
+            continue
+        examples.append(Example(text=record["text"], gold=parse(ltl), world=world,
+                                group=f"project:{record.get('group', number)}"))
+    return examples
+
+
+def lift_example(example: Example) -> LiftedExample | None:
+    """The example with its gold formula over placeholders, or None when its places do not ground
+    or its formula names a region the sentence does not mention."""
+    world = world_named(example.world)
+    try:
+        lifted = lift_instruction(example.text, world)
+    except ClarinavError:
+        return None
+    mapping = _lifting_map(example.gold.atoms(), lifted.slots, world)
+    if mapping is None:
+        return None
+    return LiftedExample(example=example, lifted=lifted, template=to_spot(rename_atoms(example.gold, mapping)))
+
+
+def _lifting_map(atoms: frozenset[str], slots: tuple[Slot, ...], world: World) -> dict[str, str] | None:
+    mapping: dict[str, str] = {}
+    for atom in atoms:
+        lifted = next((f"p{i}" for i, s in enumerate(slots) if s.mode == "one" and s.ids[0] == atom), None)
+        if lifted is None:
+            base = world.region(atom).attributes.get("base") if world.has(atom) else None
+            lifted = next((f"w{i}" for i, s in enumerate(slots) if s.mode == "one" and s.ids[0] == base), None)
+        if lifted is None and atom == world.start_region:
+            lifted = "home"
+        if lifted is None:
+            return None
+        mapping[atom] = lifted
+    return mapping
+
+
+def corrected_template(template: str) -> str:
+    """The documented label-noise fix: Drone labels "go to a while avoiding b" as F(a & !b), which under
+    one-region-at-a-time semantics only says F a; the sentence means F a & G !b."""
+    formula = parse(template)
+    if (isinstance(formula, Eventually) and isinstance(formula.arg, And) and len(formula.arg.args) == 2
+            and isinstance(formula.arg.args[0], Atom) and isinstance(formula.arg.args[1], Not)
+            and isinstance(formula.arg.args[1].arg, Atom)):
+        visit, avoided = formula.arg.args[0], formula.arg.args[1].arg
+        return to_spot(And(Eventually(visit), Always(Not(avoided))))
+    return template

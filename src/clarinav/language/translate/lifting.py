@@ -1,0 +1,158 @@
+"""Lifting: an instruction with its places replaced by placeholders, and filling a lifted formula back in.
+
+Translating the lifted sentence ("go to ph0 then ph1") instead of the raw one is what lets one parser and
+one model serve every map (Lang2LTL's design): the map only matters when placeholders are resolved to
+region ids, which is the grounding engine's job. A lifted formula uses the atoms ``p<i>`` (the region of
+placeholder i), ``w<i>`` (the region that stands for placeholder i's room with the movable object in it,
+as CleanUp's "push the chair into the blue room") and ``home`` (the robot's start region, for "come back").
+"""
+
+from __future__ import annotations
+
+import itertools
+import re
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Literal
+
+from clarinav.language.translate.types import TranslationError
+
+if TYPE_CHECKING:
+    from clarinav.world import World
+
+SlotMode = Literal["one", "all", "any"]
+TEMPLATE_ATOM = re.compile(r"\b(?:([pw])(\d+)|home)\b")
+MAX_COLLECTIVE_EXPANSIONS = 256
+
+
+@dataclass(frozen=True)
+class Slot:
+    """One placeholder: the words it replaced and the regions they denote (all of them, or any one)."""
+
+    token: str
+    text: str
+    ids: tuple[str, ...]
+    mode: SlotMode
+
+
+@dataclass(frozen=True)
+class LiftedInstruction:
+    text: str
+    lifted: str
+    slots: tuple[Slot, ...]
+
+
+def placeholder(index: int) -> str:
+    return f"ph{index}"
+
+
+def lift_instruction(text: str, world: World) -> LiftedInstruction:
+    """Ground the instruction's referring expressions; raise `TranslationError` naming any that fail."""
+    from clarinav.language import ground
+
+    grounding = ground(text, world)
+    problems: list[str] = []
+    slots: list[Slot] = []
+    pieces: list[str] = []
+    cursor = 0
+    for mention in sorted(grounding.mentions, key=lambda m: m.start):
+        ids = tuple(dict.fromkeys(mention.candidates))
+        if _names_movable_object(mention.text, ids, world):
+            continue
+        mode = _slot_mode(mention.status, ids)
+        if mode is None:
+            problems.append(_failure(mention.text, mention.status, ids))
+            continue
+        token = placeholder(len(slots))
+        slots.append(Slot(token=token, text=mention.text, ids=ids, mode=mode))
+        pieces.append(text[cursor:mention.start])
+        pieces.append(f" {token} ")
+        cursor = mention.end
+    if problems:
+        raise TranslationError("; ".join(problems))
+    pieces.append(text[cursor:])
+    return LiftedInstruction(text=text, lifted=" ".join("".join(pieces).split()), slots=tuple(slots))
+
+
+def _names_movable_object(words: str, ids: tuple[str, ...], world: World) -> bool:
+    """"the chair" in "push the chair into the blue room" is the object, not a place: every candidate is a
+    room-with-object region (attribute `with`) and the words name that object."""
+    objects = {str(world.region(i).attributes.get("with", "")).lower() for i in ids}
+    return bool(ids) and "" not in objects and any(o in words.lower() for o in objects)
+
+
+def _slot_mode(status: str, ids: tuple[str, ...]) -> SlotMode | None:
+    if status == "collective" and ids:
+        return "all"
+    if status == "any" and ids:
+        return "any"
+    if len(ids) == 1 and status in ("resolved", "preference", "ambiguous"):
+        return "one"
+    return None
+
+
+def _failure(words: str, status: str, ids: tuple[str, ...]) -> str:
+    if status == "unknown" or not ids:
+        return f"no region called '{words}'"
+    if status == "preference":
+        return f"'{words}' depends on a preference that is not known yet (it could be {_or_list(ids)})"
+    return f"'{words}' could be {_or_list(ids)}"
+
+
+def _or_list(ids: tuple[str, ...]) -> str:
+    return ids[0] if len(ids) == 1 else ", ".join(ids[:-1]) + " or " + ids[-1]
+
+
+def template_atoms(template: str) -> set[str]:
+    return {match.group(0) for match in TEMPLATE_ATOM.finditer(template)}
+
+
+def fits(template: str, slot_count: int) -> bool:
+    """True when every placeholder the lifted formula uses exists in the sentence."""
+    return all(int(m.group(2)) < slot_count for m in TEMPLATE_ATOM.finditer(template) if m.group(2))
+
+
+def fill(template: str, slots: tuple[Slot, ...], world: World) -> tuple[str, tuple[str, ...]]:
+    """Replace the lifted atoms by region ids: 'any' slots become a disjunction, and the whole formula is
+    required for each region of an 'all' slot ("avoid all the bathrooms" = avoid each one)."""
+    warnings: list[str] = []
+    used = {int(m.group(2)) for m in TEMPLATE_ATOM.finditer(template) if m.group(2)}
+    if any(index >= len(slots) for index in used):
+        raise TranslationError(f"the lifted formula '{template}' names a place the sentence does not mention")
+    collective = [i for i in sorted(used) if slots[i].mode == "all"]
+    choices = [slots[i].ids for i in collective]
+    if _product_size(choices) > MAX_COLLECTIVE_EXPANSIONS:
+        raise TranslationError("the instruction names too many regions at once to expand")
+    instances = []
+    for picked in itertools.product(*choices):
+        chosen = dict(zip(collective, picked))
+        instances.append(TEMPLATE_ATOM.sub(lambda m: _atom(m, slots, chosen, world, warnings), template))
+    formula = instances[0] if len(instances) == 1 else " & ".join(f"({f})" for f in instances)
+    return formula, tuple(dict.fromkeys(warnings))
+
+
+def _product_size(choices: list[tuple[str, ...]]) -> int:
+    size = 1
+    for ids in choices:
+        size *= len(ids)
+    return size
+
+
+def _atom(match: re.Match[str], slots: tuple[Slot, ...], chosen: dict[int, str], world: World,
+          warnings: list[str]) -> str:
+    if match.group(0) == "home":
+        return world.start_region
+    index = int(match.group(2))
+    ids = (chosen[index],) if index in chosen else slots[index].ids
+    if match.group(1) == "w":
+        ids = tuple(_with_object(region_id, world, warnings) for region_id in ids)
+    return ids[0] if len(ids) == 1 else "(" + " | ".join(ids) + ")"
+
+
+def _with_object(region_id: str, world: World, warnings: list[str]) -> str:
+    """The region modelling `region_id` with the movable object in it (attribute base: <id>), if the map has one."""
+    variants = [r.id for r in world.regions if r.attributes.get("base") == region_id and "with" in r.attributes]
+    if len(variants) == 1:
+        return variants[0]
+    warnings.append(f"the map has no region for '{world.region(region_id).name}' with an object in it; "
+                    f"reading it as '{world.region(region_id).name}'")
+    return region_id
