@@ -1,0 +1,26 @@
+"""`ground`: find the place mentions of an instruction and what each denotes on a given map."""
+
+from __future__ import annotations
+
+from clarinav.language.grounding.index import index_of
+from clarinav.language.grounding.matching import read
+from clarinav.language.grounding.model import Grounding, Mention
+from clarinav.language.grounding.negation import negated_flags
+from clarinav.language.grounding.phrases import find_phrases
+from clarinav.language.grounding.tokens import tokenize
+from clarinav.world import World
+
+
+def ground(text: str, world: World) -> Grounding:
+    """Ground every referring expression of `text` against `world` (see docs/grounding.md)."""
+    index = index_of(world)
+    tokens = index.canonical(tokenize(text))
+    phrases = find_phrases(index, tokens)
+    mentions = []
+    for phrase, negated in zip(phrases, negated_flags(tokens, phrases)):
+        reading = read(index, phrase)
+        start, end = tokens[phrase.first].start, tokens[phrase.stop - 1].end
+        mentions.append(Mention(text=text[start:end], start=start, end=end, candidates=reading.candidates,
+                                status=reading.status, preference_key=reading.preference_key,
+                                negated=negated))
+    return Grounding(text=text, mentions=tuple(mentions))

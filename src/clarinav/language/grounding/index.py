@@ -1,0 +1,170 @@
+"""The words of one map, indexed once per `World`: labels, category phrases and descriptive words per region.
+
+Every region contributes its name, aliases and id (as words) as exact labels, every contiguous part of those
+labels and of its `type` attribute as a category phrase ("meeting room" names both meeting rooms), and the
+words of all labels and attribute values as descriptors a modifier can test ("big", "blue", "ana", "a").
+The index is cached per World object (a WeakKeyDictionary: worlds are immutable and compared by identity), so
+grounding a sentence costs only dictionary look-ups.
+"""
+
+from __future__ import annotations
+
+import weakref
+from collections import defaultdict
+from collections.abc import Iterable
+from dataclasses import dataclass, replace
+
+from clarinav.language.grounding.spelling import TypoCorrector
+from clarinav.language.grounding.tokens import Token, phrase_words
+from clarinav.language.grounding.vocabulary import (
+    COLOURS,
+    GENERIC_PLACE_NOUNS,
+    PLACE_NOUNS,
+    SIZE_SYNONYMS,
+    SIZE_WORD,
+    STOP_WORDS,
+)
+from clarinav.world import Region, World
+
+COLOUR_KEYS = ("color", "colour")
+SIZE_KEYS = ("size",)
+TYPE_KEYS = ("type", "category", "kind", "function", "use")
+
+
+def is_designator(word: str) -> bool:
+    """Numbers and single letters that tell apart places with one name: "room 101", "meeting room A"."""
+    return word.isdigit() or (len(word) == 1 and word.isalpha())
+
+
+def _attribute_words(value: object) -> Iterable[str]:
+    values = value if isinstance(value, tuple | list) else (value,)
+    for item in values:
+        if isinstance(item, bool):
+            continue
+        yield from phrase_words(str(item))
+
+
+@dataclass(frozen=True)
+class RegionWords:
+    """What one region is called and how it can be described."""
+
+    id: str
+    kind: str
+    labels: tuple[tuple[str, ...], ...]
+    categories: tuple[tuple[str, ...], ...]
+    descriptors: frozenset[str]
+    colours: frozenset[str]
+    size: str | None
+
+
+def _region_words(region: Region) -> RegionWords:
+    labels = tuple(dict.fromkeys(
+        words for words in (phrase_words(label) for label in (*region.labels, region.id)) if words))
+    categories = tuple(phrase_words(str(v)) for key in TYPE_KEYS
+                       for v in _listify(region.attributes.get(key)) if phrase_words(str(v)))
+    descriptors: set[str] = {word for label in labels for word in label}
+    descriptors.update(word for category in categories for word in category)
+    for key, value in region.attributes.items():
+        if value is True:
+            descriptors.update(phrase_words(key))
+        descriptors.update(_attribute_words(value))
+    colours = frozenset(w for key in COLOUR_KEYS for w in _attribute_words(region.attributes.get(key, ())))
+    colours |= frozenset(w for w in descriptors if w in COLOURS)
+    size = next((SIZE_WORD[w] for key in SIZE_KEYS for w in _attribute_words(region.attributes.get(key, ()))
+                 if w in SIZE_WORD), None)
+    if size is not None:
+        descriptors.update(SIZE_SYNONYMS[size])
+    return RegionWords(id=region.id, kind=region.kind, labels=labels, categories=categories,
+                       descriptors=frozenset(descriptors), colours=colours, size=size)
+
+
+def _listify(value: object) -> tuple[object, ...]:
+    if value is None:
+        return ()
+    return tuple(value) if isinstance(value, tuple | list) else (value,)
+
+
+class WorldIndex:
+    """Look-up tables for grounding phrases against one world."""
+
+    def __init__(self, world: World) -> None:
+        self.world = world
+        self.entries = tuple(_region_words(region) for region in world.regions)
+        self.by_id = {entry.id: entry for entry in self.entries}
+        self.order = {entry.id: i for i, entry in enumerate(self.entries)}
+        self.rooms = frozenset(entry.id for entry in self.entries if entry.kind == "room")
+        labels: dict[tuple[str, ...], list[str]] = defaultdict(list)
+        parts: dict[tuple[str, ...], set[str]] = defaultdict(set)
+        descriptors: dict[str, set[str]] = defaultdict(set)
+        for entry in self.entries:
+            for label in entry.labels:
+                labels[label].append(entry.id)
+            for phrase in (*entry.labels, *entry.categories):
+                for i in range(len(phrase)):
+                    for j in range(i + 1, len(phrase) + 1):
+                        parts[phrase[i:j]].add(entry.id)
+            for word in entry.descriptors:
+                descriptors[word].add(entry.id)
+        self.labels = {key: tuple(dict.fromkeys(ids)) for key, ids in labels.items()}
+        self.longest_label = max((len(label) for label in self.labels), default=0)
+        self.parts = {key: frozenset(ids) for key, ids in parts.items()}
+        self.descriptors = {key: frozenset(ids) for key, ids in descriptors.items()}
+        self.head_words = frozenset(
+            {label[-1] for label in (*self.labels, *(c for e in self.entries for c in e.categories))
+             if not is_designator(label[-1])}
+            | {label[-2] for label in self.labels if len(label) > 1 and is_designator(label[-1])}
+            | PLACE_NOUNS)
+        self.vocabulary = frozenset(self.descriptors) | PLACE_NOUNS | COLOURS | frozenset(SIZE_WORD)
+        self.compounds = {a + b: (a, b) for label in self.labels for a, b in zip(label, label[1:])
+                          if a.isalpha() and b.isalpha()}
+        self._typos = TypoCorrector(self.vocabulary - STOP_WORDS)
+
+    def sort(self, ids: Iterable[str]) -> tuple[str, ...]:
+        """Region ids in map order, without repeats."""
+        return tuple(sorted(set(ids), key=self.order.__getitem__))
+
+    def category(self, head: tuple[str, ...]) -> frozenset[str]:
+        """Regions a head noun phrase can denote: those it is part of, plus every room for a generic noun."""
+        found = self.parts.get(head, frozenset())
+        if len(head) == 1 and head[0] in GENERIC_PLACE_NOUNS | {"one"}:
+            found |= self.rooms
+        return found
+
+    def is_head(self, word: str) -> bool:
+        return word in self.head_words
+
+    def canonical(self, tokens: list[Token]) -> list[Token]:
+        """Tokens with typos corrected and open/closed compounds ("bed room", "livingroom") made to match."""
+        out: list[Token] = []
+        i = 0
+        while i < len(tokens):
+            token = tokens[i]
+            if i + 1 < len(tokens) and not tokens[i + 1].boundary_before:
+                nxt = tokens[i + 1]
+                joined = token.norm + nxt.norm
+                if joined in self.vocabulary and joined not in STOP_WORDS and token.norm not in self.descriptors:
+                    out.append(replace(token, raw=token.raw + " " + nxt.raw, norm=joined, end=nxt.end,
+                                       plural=nxt.plural, possessive=nxt.possessive))
+                    i += 2
+                    continue
+            if token.norm in self.compounds and token.norm not in self.vocabulary:
+                first, second = self.compounds[token.norm]
+                out.extend((replace(token, norm=first, plural=False, possessive=False), replace(token, norm=second)))
+            elif token.lower not in STOP_WORDS and token.norm not in self.vocabulary:
+                fixed = self._typos.correct(token.norm)
+                out.append(replace(token, norm=fixed) if fixed else token)
+            else:
+                out.append(token)
+            i += 1
+        return out
+
+
+_CACHE: weakref.WeakKeyDictionary[World, WorldIndex] = weakref.WeakKeyDictionary()
+
+
+def index_of(world: World) -> WorldIndex:
+    """The (cached) index of `world`."""
+    found = _CACHE.get(world)
+    if found is None:
+        found = _CACHE[world] = WorldIndex(world)
+    return found

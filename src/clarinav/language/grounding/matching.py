@@ -1,0 +1,157 @@
+"""Decide what one place phrase denotes on a map: its candidate regions, its status and preference key.
+
+A phrase is split into a head (the longest final part that is a category on this map, or a place noun) and
+modifiers. The head gives the category (every region whose labels or `type` contain it; every room for a
+generic noun such as "room" or "area"); each modifier must then hold for a candidate: a word of its labels or
+attribute values, with size synonyms ("big" = large). A modifier that describes nothing in the category makes
+the reference unknown, except words no attribute of the category covers when the head alone is unique
+("the rectangular kitchen"). Quantifiers and plurals choose between collective, any and a singular reference.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from clarinav.language.grounding.index import WorldIndex, is_designator
+from clarinav.language.grounding.phrases import Phrase
+from clarinav.language.grounding.preferences import clause_preference, modifier_preference
+from clarinav.language.grounding.vocabulary import COLOURS, GENERIC_PLACE_NOUNS, SIZE_WORD, VAGUE_MODIFIERS
+
+_COPULAS = frozenset({"is", "are", "was", "were", "looks", "seems"})
+
+
+@dataclass(frozen=True)
+class Reading:
+    """What a phrase denotes: candidate region ids (best first), status and preference key."""
+
+    candidates: tuple[str, ...]
+    status: str
+    preference_key: str | None = None
+
+
+@dataclass(frozen=True)
+class Selection:
+    """The result of filtering a category by modifiers."""
+
+    category: frozenset[str]
+    candidates: frozenset[str]
+    failed: bool
+    vague: bool
+
+
+def split_head(index: WorldIndex, words: Sequence[str]) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """(head, modifiers): the head is the longest final part of `words` that names a category."""
+    body = list(words)
+    trailing: list[str] = []
+    while len(body) > 1 and is_designator(body[-1]):
+        trailing.insert(0, body.pop())
+    for k in range(len(body)):
+        head = tuple(body[k:])
+        if head in index.parts or (len(head) == 1 and (index.is_head(head[0]) or head[0] == "one")):
+            return head, (*body[:k], *trailing)
+    return (body[-1],), (*body[:-1], *trailing)
+
+
+def _holders(index: WorldIndex, word: str, among: frozenset[str]) -> frozenset[str] | None:
+    """Regions of `among` that a modifier holds for; None when no attribute of `among` speaks about it."""
+    if word in SIZE_WORD:
+        sized = {r for r in among if index.by_id[r].size is not None}
+        fits = frozenset(r for r in among if index.by_id[r].size == SIZE_WORD[word]
+                         or word in index.by_id[r].descriptors)
+        return fits if sized or fits else None
+    if word in COLOURS:
+        coloured = {r for r in among if index.by_id[r].colours}
+        fits = frozenset(r for r in among if word in index.by_id[r].colours)
+        return fits if coloured or fits else None
+    if word in index.descriptors:
+        return index.descriptors[word] & among
+    return None
+
+
+def select(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str]) -> Selection:
+    """Filter the category of `head` by `modifiers`."""
+    category = index.category(head)
+    candidates, failed, vague, ignored = category, False, False, 0
+    for word in modifiers:
+        if word in VAGUE_MODIFIERS:
+            vague = True
+            continue
+        fits = _holders(index, word, category)
+        if fits is None:
+            ignored += 1
+            continue
+        candidates = candidates & fits
+        failed = failed or not fits
+    matched = len(modifiers) - ignored
+    specific = not (len(head) == 1 and head[0] in GENERIC_PLACE_NOUNS | {"one"})
+    if ignored and matched == 0 and not vague and not (specific and len(category) == 1):
+        failed = True
+    return Selection(category=category, candidates=frozenset() if failed else candidates, failed=failed,
+                     vague=vague)
+
+
+def _clause_filter(index: WorldIndex, phrase: Phrase, among: frozenset[str]) -> frozenset[str] | None:
+    """ "that is (not) red": a copular clause with describing words filters like a modifier; else None."""
+    words = [t.norm for t in phrase.clause]
+    if len(words) < 3 or words[0] not in ("that", "which") or phrase.clause[1].lower not in _COPULAS:
+        return None
+    negated = words[2] == "not"
+    rest = words[3:] if negated else words[2:]
+    if not rest:
+        return None
+    kept = among
+    for word in rest:
+        fits = _holders(index, word, among)
+        if fits is None:
+            return None
+        kept = kept - fits if negated else kept & fits
+    return kept
+
+
+def _by_quantifier(phrase: Phrase, candidates: tuple[str, ...]) -> str:
+    if not candidates:
+        return "unknown"
+    if len(candidates) == 1:
+        return "resolved"
+    if phrase.quantifier in ("universal", "collective") or (phrase.plural and phrase.quantifier
+                                                             in ("definite", "bare", "self")):
+        return "collective"
+    if phrase.quantifier in ("indefinite", "any"):
+        return "any"
+    return "ambiguous"
+
+
+def read(index: WorldIndex, phrase: Phrase) -> Reading:
+    """Ground one phrase."""
+    if phrase.colour_only:
+        found = index.sort(index.descriptors.get(phrase.words[0], ()))
+        return Reading(found, _by_quantifier(phrase, found))
+    preference, words = modifier_preference(phrase.words)
+    exact = index.labels.get(tuple(words))
+    if exact and preference is None:
+        return Reading(exact, _by_quantifier(phrase, exact))
+    head, modifiers = split_head(index, words)
+    selection = select(index, head, modifiers)
+    category = index.sort(selection.category)
+    candidates = index.sort(selection.candidates)
+    head_text = " ".join(head) if head != ("one",) else "place"
+    if preference is not None:
+        return Reading(candidates or category, "preference", f"{preference} {head_text}")
+    if selection.failed:
+        return Reading(category, "unknown")
+    if phrase.clause:
+        kept = _clause_filter(index, phrase, selection.candidates)
+        if kept is not None:
+            found = index.sort(kept)
+            return Reading(found, _by_quantifier(phrase, found))
+        key = clause_preference(phrase.clause, "room" if phrase.headless else head_text)
+        if key is not None and (len(candidates) != 1 or phrase.headless):
+            return Reading(candidates, "preference", key)
+        if len(candidates) > 1:
+            return Reading(candidates, "ambiguous")
+    if phrase.quantifier == "self" and not exact:
+        return Reading(candidates, "preference", f"my {head_text}") if candidates else Reading((), "unknown")
+    if selection.vague and len(candidates) > 1:
+        return Reading(candidates, "ambiguous")
+    return Reading(candidates, _by_quantifier(phrase, candidates))

@@ -1,0 +1,231 @@
+"""Find the place phrases of a sentence with a deterministic chunker over canonical tokens.
+
+No parser is needed (spaCy is not installed and would need a model download, and a statistical parser
+would still not know this map's names): at each word the chunker tries, in order,
+1. an optional quantifier or determiner ("the", "a", "both", "one of the", "my", "all the"...),
+2. the longest exact map label ("meeting room A", "office of Ana", "front door"), or else a run of words
+   ending in a place noun ("the big meeting room", "the illuminated space"), with a trailing number or
+   capital letter ("room 101") and a possessor after "of" ("the office of Ben"),
+3. a relative clause after the head ("the room where I forgot my keys", "the room I like the most"),
+4. otherwise a bare colour word used as a place ("go through blue to reach green", "the red or ..."),
+   or a headless "where I usually read" after a motion verb.
+Unknown words are admitted only after a determiner, so sentences without places yield no phrases.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from clarinav.language.grounding.index import WorldIndex, is_designator
+from clarinav.language.grounding.tokens import Token
+from clarinav.language.grounding.vocabulary import (
+    COLOURS,
+    DEFINITE,
+    INDEFINITE,
+    PARTITIVE,
+    RELATIVE_WORDS,
+    SELF_POSSESSIVE,
+    STOP_WORDS,
+    SUBJECT_PRONOUNS,
+    UNIVERSAL,
+)
+
+MAX_UNKNOWN_WORDS = 3
+_COORDINATING = frozenset({"either", "neither", "both"})
+_COPULAS = frozenset({"is", "are", "was", "were", "looks", "seems"})
+CLAUSE_ENDS = frozenset({"then", "and", "or", "but", "before", "after", "while", "until", "unless", "once",
+                         "afterwards", "finally", "also"})
+MOTION_CUES = frozenset({"go", "come", "head", "move", "walk", "drive", "navigate", "return", "back", "travel",
+                         "proceed", "run", "to", "get", "take", "bring", "me"})
+BARE_PLACE_CUES = frozenset({"to", "into", "through", "thru", "via", "past", "from", "toward", "towards", "reach",
+                             "visit", "enter", "avoid", "avoiding", "and", "or", "then", "the", "either",
+                             "neither", "nor", "in", "at", "by", "leave", "pass", "than"})
+
+
+@dataclass(frozen=True)
+class Phrase:
+    """A chunk that may refer to places: token range [first, stop) and its parts."""
+
+    first: int
+    stop: int
+    quantifier: str
+    words: tuple[str, ...]
+    plural: bool
+    is_label: bool
+    clause: tuple[Token, ...] = ()
+    headless: bool = False
+    colour_only: bool = False
+
+
+def _prefix(tokens: list[Token], i: int) -> tuple[str, int]:
+    """(quantifier kind, index after it): 'definite', 'indefinite', 'universal', 'self', 'any', 'collective'
+    (partitives "one of the", "all of the") or 'bare'."""
+    n = len(tokens)
+    word = tokens[i].lower
+    if word in PARTITIVE and i + 1 < n and tokens[i + 1].lower == "of":
+        j = i + 2
+        if j < n and tokens[j].lower in DEFINITE | SELF_POSSESSIVE:
+            return PARTITIVE[word], j + 1
+        return PARTITIVE[word], j
+    if word in UNIVERSAL or word in INDEFINITE:
+        kind = "universal" if word in UNIVERSAL else "indefinite"
+        j = i + 1
+        if j < n and tokens[j].lower in DEFINITE | SELF_POSSESSIVE:
+            j += 1
+        return kind, j
+    if word in SELF_POSSESSIVE:
+        return "self", i + 1
+    if word in DEFINITE:
+        return "definite", i + 1
+    return "bare", i
+
+
+def _label_end(index: WorldIndex, tokens: list[Token], j: int) -> int:
+    """End of the longest exact map label starting at token j (j itself when none)."""
+    for length in range(min(index.longest_label, len(tokens) - j), 0, -1):
+        span = tokens[j:j + length]
+        if any(t.boundary_before for t in span[1:]):
+            continue
+        if tuple(t.norm for t in span) in index.labels:
+            return j + length
+    return j
+
+
+def _head_word(token: Token) -> str:
+    return "one" if token.lower in ("one", "ones") else token.norm
+
+
+def _content_end(index: WorldIndex, tokens: list[Token], j: int, determined: bool) -> int:
+    """End of the longest run of words from j that ends in a place noun (j when none)."""
+    head_end, unknown = j, 0
+    for m in range(j, len(tokens)):
+        token = tokens[m]
+        if m > j and token.boundary_before:
+            break
+        if token.lower in STOP_WORDS:
+            break
+        known = token.norm in index.vocabulary or token.possessive
+        if token.lower in ("one", "ones") and m > j and tokens[m - 1].lower not in STOP_WORDS:
+            head_end = m + 1
+            break
+        if not known:
+            unknown += 1
+            if not determined or unknown > MAX_UNKNOWN_WORDS or not token.raw.isalpha():
+                break
+        if index.is_head(token.norm) and not token.possessive:
+            head_end = m + 1
+    return head_end
+
+
+def _designator_end(tokens: list[Token], end: int) -> int:
+    if end < len(tokens) and not tokens[end].boundary_before:
+        token = tokens[end]
+        if token.norm.isdigit() or (token.is_upper_letter and token.raw not in ("I", "A")):
+            return end + 1
+    return end
+
+
+def _possessor_end(index: WorldIndex, tokens: list[Token], end: int) -> tuple[int, tuple[str, ...]]:
+    """ "the office of Ben": the words after "of" that describe a region become modifiers."""
+    j = end
+    if j < len(tokens) and tokens[j].lower == "of":
+        k = j + 1
+        if k < len(tokens) and tokens[k].lower in DEFINITE:
+            k += 1
+        if k < len(tokens) and not tokens[k].boundary_before and tokens[k].norm in index.descriptors \
+                and tokens[k].lower not in STOP_WORDS and not index.is_head(tokens[k].norm):
+            return k + 1, (tokens[k].norm,)
+    return end, ()
+
+
+def _clause_end(index: WorldIndex, tokens: list[Token], start: int) -> int:
+    """End of a relative clause: a copular one ("that is not red") stops after its describing words."""
+    if tokens[start].lower in ("that", "which") and start + 2 < len(tokens) \
+            and tokens[start + 1].lower in _COPULAS:
+        m = start + 2 + (tokens[start + 2].norm == "not")
+        begin = m
+        while m < len(tokens) and not tokens[m].boundary_before and (tokens[m].norm in index.descriptors or tokens[m].norm in COLOURS) \
+                and tokens[m].lower not in STOP_WORDS:
+            m += 1
+        if m > begin:
+            return m
+    m = start + 1
+    while m < len(tokens) and not tokens[m].boundary_before and tokens[m].lower not in CLAUSE_ENDS:
+        m += 1
+    return m
+
+
+def _clause_starts(tokens: list[Token], end: int) -> bool:
+    if end >= len(tokens) or tokens[end].boundary_before:
+        return False
+    word = tokens[end].lower
+    if word in SUBJECT_PRONOUNS:
+        return True
+    return word in RELATIVE_WORDS and end + 1 < len(tokens) and not tokens[end + 1].boundary_before
+
+
+def _parse_at(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
+    if tokens[i].lower in _COORDINATING and i + 1 < len(tokens) \
+            and tokens[i + 1].lower in DEFINITE | SELF_POSSESSIVE:
+        return None
+    kind, j = _prefix(tokens, i)
+    if j >= len(tokens) or tokens[j].boundary_before and j > i:
+        return None
+    determined = kind != "bare"
+    label_end = _label_end(index, tokens, j)
+    end = max(label_end, _content_end(index, tokens, j, determined))
+    if end == j:
+        return _colour_phrase(index, tokens, i, j, kind) or _headless(index, tokens, i)
+    is_label = end == label_end
+    end = _designator_end(tokens, end)
+    is_label = is_label and end == label_end
+    words = [_head_word(t) if m == end - 1 else t.norm for m, t in enumerate(tokens[j:end], start=j)]
+    if kind == "bare" and not any(w in index.descriptors for w in words) \
+            and (i == 0 or tokens[i - 1].lower not in BARE_PLACE_CUES):
+        return None
+    plural = tokens[end - 1].plural
+    end, owner = _possessor_end(index, tokens, end)
+    clause: tuple[Token, ...] = ()
+    if _clause_starts(tokens, end):
+        stop = _clause_end(index, tokens, end)
+        clause, end = tuple(tokens[end:stop]), stop
+    return Phrase(first=i, stop=end, quantifier=kind, words=(*owner, *words), plural=plural,
+                  is_label=is_label and not owner, clause=clause)
+
+
+def _colour_phrase(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str) -> Phrase | None:
+    """A colour word standing for the region of that colour: "through blue", "the red or the yellow room"."""
+    token = tokens[j]
+    if token.norm not in COLOURS or token.norm not in index.descriptors:
+        return None
+    if kind == "bare" and (i == 0 or tokens[i - 1].lower not in BARE_PLACE_CUES):
+        return None
+    if j + 1 < len(tokens) and not tokens[j + 1].boundary_before and tokens[j + 1].lower not in STOP_WORDS:
+        return None
+    return Phrase(first=i, stop=j + 1, quantifier=kind, words=(token.norm,), plural=False, is_label=False,
+                  colour_only=True)
+
+
+def _headless(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
+    """ "go where I usually read": a relative clause standing for a place, after a motion word."""
+    if tokens[i].lower != "where" or i == 0 or tokens[i - 1].lower not in MOTION_CUES:
+        return None
+    if i + 1 >= len(tokens) or tokens[i + 1].lower not in SUBJECT_PRONOUNS:
+        return None
+    stop = _clause_end(index, tokens, i)
+    return Phrase(first=i, stop=stop, quantifier="definite", words=("room",), plural=False, is_label=False,
+                  clause=tuple(tokens[i:stop]), headless=True)
+
+
+def find_phrases(index: WorldIndex, tokens: list[Token]) -> list[Phrase]:
+    """Non-overlapping place phrases in text order."""
+    phrases: list[Phrase] = []
+    i = 0
+    while i < len(tokens):
+        phrase = _parse_at(index, tokens, i)
+        if phrase is None:
+            i += 1
+        else:
+            phrases.append(phrase)
+            i = phrase.stop
+    return phrases

@@ -1,0 +1,112 @@
+"""Closed-class English words the grounder needs, independent of any map.
+
+Maps supply the open-class words (names, aliases, attribute values); these lists supply the grammar around
+them: determiners and quantifiers, generic place nouns, colour and size words, negation and preference cues.
+They are small, fixed and easy to audit, which is why they are data here rather than a statistical model.
+"""
+
+from __future__ import annotations
+
+DEFINITE = frozenset({"the", "this", "that", "these", "those", "your", "his", "her", "their", "its"})
+INDEFINITE = frozenset({"a", "an", "any", "some", "another", "either", "whichever"})
+UNIVERSAL = frozenset({"every", "each", "all", "both"})
+SELF_POSSESSIVE = frozenset({"my", "our"})
+# "<word> of the bedrooms": indefinite or universal choice among a plural set.
+PARTITIVE = {"one": "any", "any": "any", "either": "any", "some": "any",
+             "all": "collective", "both": "collective", "each": "collective", "every": "collective"}
+
+# Nouns that name a place without naming which one: they match every room of the map.
+GENERIC_PLACE_NOUNS = frozenset({
+    "room", "place", "area", "space", "spot", "location", "chamber", "zone", "region", "section", "site",
+    "destination", "corner",
+})
+
+# Nouns that clearly denote a place in buildings and grounds; one that the map lacks makes a mention unknown.
+PLACE_NOUNS = GENERIC_PLACE_NOUNS | frozenset({
+    "office", "bedroom", "bathroom", "kitchen", "kitchenette", "lab", "laboratory", "library", "lobby", "hall",
+    "hallway", "corridor", "passage", "garage", "garden", "yard", "backyard", "pool", "gym", "gymnasium",
+    "cafeteria", "canteen", "store", "shop", "classroom", "ward", "floor", "landmark", "entrance", "exit",
+    "staircase", "stairwell", "stairs", "elevator", "basement", "attic", "balcony", "terrace", "patio", "porch",
+    "closet", "pantry", "storage", "storeroom", "warehouse", "dock", "parking", "station", "workshop", "studio",
+    "lounge", "toilet", "restroom", "washroom", "lavatory", "shower", "laundry", "nursery", "den", "cellar",
+    "loft", "foyer", "reception", "auditorium", "theater", "cinema", "chapel", "clinic", "pharmacy", "bay",
+    "wing", "building", "suite", "cubicle", "plaza", "courtyard", "deck", "cabin", "booth", "hangar", "barn",
+    "shed", "greenhouse", "sauna", "spa", "bar", "pub", "restaurant", "cafe", "diner", "lounge", "study",
+    "boardroom", "dormitory", "dorm", "kitchen", "dining", "playroom", "utility", "mailroom", "darkroom",
+    "stockroom", "showroom", "vestibule", "atrium", "gallery", "museum", "courtyard",
+    "walkway", "entryway", "doorway", "annex", "tower", "ballroom",
+    "conservatory", "observatory", "infirmary", "surgery", "theatre", "classroom", "lecture", "hallway",
+})
+
+COLOURS = frozenset({
+    "red", "green", "blue", "yellow", "orange", "purple", "pink", "white", "black", "gray", "brown", "beige",
+    "violet", "crimson", "scarlet", "cyan", "magenta", "turquoise", "teal", "navy", "maroon", "gold", "golden",
+    "silver", "indigo", "lime", "olive", "tan", "cream", "ivory", "lavender", "lilac", "amber", "azure",
+    "emerald", "burgundy", "khaki", "peach", "coral", "mauve", "ochre", "aqua", "fuchsia", "rose",
+})
+
+# Size words grouped by the attribute value they mean; comparatives and superlatives included.
+SIZE_SYNONYMS = {
+    "large": frozenset({"large", "big", "huge", "bigger", "larger", "biggest", "largest", "great", "spacious",
+                        "vast", "giant", "enormous"}),
+    "small": frozenset({"small", "little", "tiny", "smaller", "smallest", "compact", "mini", "cramped"}),
+    "medium": frozenset({"medium", "mid", "middle", "average"}),
+}
+SIZE_WORD = {word: canon for canon, words in SIZE_SYNONYMS.items() for word in words}
+
+# Modifiers that hinge on what the robot cannot judge: they keep a reference open instead of narrowing it.
+VAGUE_MODIFIERS = frozenset({
+    "other", "next", "nearest", "closest", "same", "last", "previous", "right", "correct", "proper", "usual",
+    "first", "second", "third", "former", "latter", "certain", "particular", "specific", "less", "more",
+    "most", "least", "new", "old", "nice", "good", "best", "worst",
+})
+
+FAVOURITE_WORDS = frozenset({"favorite", "preferred", "beloved", "fave", "fav"})
+HABIT_WORDS = frozenset({"usual", "regular", "normal", "habitual", "customary", "typical", "everyday"})
+HABIT_ADVERBS = frozenset({"usually", "always", "often", "normally", "typically", "generally", "regularly",
+                           "mostly", "sometimes", "frequently"})
+LIKE_VERBS = frozenset({"like", "love", "prefer", "enjoy", "adore", "fancy"})
+DISLIKE_VERBS = frozenset({"dislike", "hate", "detest", "loathe"})
+SUBJECT_PRONOUNS = frozenset({"i", "we", "you", "he", "she", "they"})
+RELATIVE_WORDS = frozenset({"where", "that", "which", "who", "whose"})
+
+NEGATION_TRIGGERS = frozenset({"avoid", "never", "not", "no", "without", "except", "excluding", "nor",
+                               "neither", "bypass", "skip", "dont", "cannot"})
+NEGATION_PHRASES = (("out", "of"), ("away", "from"), ("other", "than"), ("apart", "from"))
+
+# Words that end a noun phrase: prepositions, conjunctions, pronouns, auxiliaries and common verbs.
+STOP_WORDS = frozenset({
+    "to", "into", "onto", "through", "thru", "from", "in", "inside", "on", "at", "by", "of", "with", "without",
+    "via", "past", "toward", "towards", "near", "beside", "behind", "between", "across", "around", "along",
+    "after", "before", "until", "till", "while", "when", "once", "then", "and", "or", "but", "nor", "so", "if",
+    "unless", "because", "as", "than", "where", "which", "who", "whom", "whose", "what", "how", "why",
+    "i", "me", "you", "we", "us", "he", "him", "she", "it", "they", "them", "there", "here", "is", "are", "was",
+    "were", "be", "been", "being", "am", "do", "does", "did", "done", "have", "has", "had", "will", "would",
+    "should", "could", "can", "may", "might", "must", "shall", "not", "never", "no", "go", "goes", "going",
+    "went", "move", "moving", "head", "walk", "drive", "navigate", "visit", "visiting", "enter", "entering",
+    "leave", "leaving", "reach", "reaching", "pass", "passing", "avoid", "avoiding", "stay", "staying", "come",
+    "return", "proceed", "travel", "get", "take", "bring", "stop", "wait", "turn", "please", "also", "just",
+    "only", "always", "eventually", "finally", "afterwards", "again", "up", "down", "out",
+    "away", "over", "under", "let", "make", "find", "check", "look", "see", "keep", "follow", "make", "way",
+    "too", "very", "really", "either", "neither", "any", "all", "both", "every", "each", "a", "an", "the",
+    "my", "our", "your", "his", "her", "their", "its", "this", "these", "those", "dont", "cannot", "like",
+})
+
+BRITISH_TO_AMERICAN = {
+    "colour": "color", "colours": "colors", "coloured": "colored", "favourite": "favorite",
+    "favourites": "favorites", "grey": "gray", "centre": "center", "theatre": "theater", "metre": "meter",
+    "neighbour": "neighbor", "neighbouring": "neighboring", "labour": "labor", "storey": "story",
+    "harbour": "harbor", "parlour": "parlor", "arbour": "arbor", "organise": "organize", "programme": "program",
+}
+
+NUMBER_WORDS = {
+    "zero": "0", "one": "1", "two": "2", "three": "3", "four": "4", "five": "5", "six": "6", "seven": "7",
+    "eight": "8", "nine": "9", "ten": "10", "eleven": "11", "twelve": "12", "thirteen": "13", "fourteen": "14",
+    "fifteen": "15", "sixteen": "16", "seventeen": "17", "eighteen": "18", "nineteen": "19", "twenty": "20",
+}
+ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7,
+            "eighth": 8, "ninth": 9, "tenth": 10, "1st": 1, "2nd": 2, "3rd": 3, "4th": 4, "5th": 5}
+
+IRREGULAR_SINGULARS = {"children": "child", "people": "person", "men": "man", "women": "woman",
+                       "feet": "foot", "geese": "goose", "mice": "mouse", "teeth": "tooth", "stairs": "stairs",
+                       "premises": "premises", "quarters": "quarters", "kids": "kid", "series": "series"}
