@@ -1,7 +1,7 @@
-# Seeds that run on EVERY world. A reference like [the meeting room] is clear on a map with one meeting room,
+# Seeds that run on every world listed below. A reference like [the meeting room] is clear on a map with one meeting room,
 # ambiguous on a map with several, and the seed is skipped on maps with none. "any"/"either" references are
 # free choices and "all"/"both"/"every" references are collective; both are clear.
-world: "*"
+world: [paper, office, house, hospital, studio, school]
 items:
   - {text: "Go to [the meeting room].", spans: [the meeting room], ltl: "F({0})"}
   - {text: "Please take me to [the bathroom].", spans: [the bathroom], ltl: "F({0})"}

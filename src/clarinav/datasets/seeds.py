@@ -10,8 +10,8 @@ saying which regions it may mean on the map:
 - ``rooms`` / ``places`` (optionally ``-id`` exclusions) or a list of ids: an open reference the robot
   cannot settle alone ("the room where I left my keys").
 
-Seeds in a world's file run on that world; seeds in ``portable.yaml`` run on every world and take their
-label from the map, which gives the map-dependent pairs ("go to the meeting room" is clear in the studio and
+Seeds in a world's file run on that world; seeds in ``portable.yaml`` run on each world it lists and take
+their label from the map, which gives the map-dependent pairs ("go to the meeting room" is clear in the studio and
 ambiguous in the office). LTL templates name spans as ``{0}``, ``{1}``; ``{i&:F(%)}`` / ``{i|:EXPR}`` join
 EXPR over a span's regions. Answers, questions and rewrites are derived from the map (names, sizes, colours)
 with a generator seeded by the record id, so a rebuild is byte-identical.
@@ -93,7 +93,8 @@ def expand_seed_file(data: Any, stem: str, worlds: Mapping[str, World], variants
     """All records of one seed file: each seed on its world(s), with `variants[label]` paraphrases each."""
     if not isinstance(data, Mapping):
         raise InputError("a seed file must be a mapping", _where(file))
-    names = list(worlds) if data.get("world") == "*" else [data.get("world")]
+    portable = isinstance(data.get("world"), list)
+    names = data["world"] if portable else [data.get("world")]
     for name in names:
         if name not in worlds:
             raise InputError(f"unknown world {name!r} (known: {', '.join(worlds)})", _where(file, "world"))
@@ -105,7 +106,7 @@ def expand_seed_file(data: Any, stem: str, worlds: Mapping[str, World], variants
             group = f"{stem}-{hashlib.sha1(seed['text'].encode()).hexdigest()[:8]}"
             for name in names:
                 records.extend(_expand(seed, section, group, worlds[name], variants, file, field,
-                                       skip_unresolved=data.get("world") == "*"))
+                                       skip_unresolved=portable))
     return records
 
 

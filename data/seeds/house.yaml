@@ -1,0 +1,83 @@
+# The house: two bedrooms (master: large, purple; kids': small, yellow), two bathrooms (main: large; guest:
+# small), a forbidden garage; the robot starts at the entrance.
+world: house
+ambiguous:
+  - {text: "Go to [the bedroom] and then the kitchen.", spans: [the bedroom], ltl: "F({0} & F(kitchen))"}
+  - {text: "Bring the towels to [the bathroom].", spans: [the bathroom], ltl: "F({0})"}
+  - {text: "Go to [the room where I left my glasses].", spans: [rooms], ltl: "F({0})", question: "Where did you leave your glasses: {options}?", replies: ["I left them in {the}", "{the}", "in {the}, I think", "probably {the}"]}
+  - {text: "Check [the room where the baby is sleeping].", spans: [[master_bedroom, kids_bedroom, living_room]], ltl: "F({0})", replies: ["she's in {the}", "{the}", "{name}"]}
+  - {text: "Go to [the room where we had dinner last night].", spans: [[kitchen, living_room, garden]], ltl: "F({0})", replies: ["we ate in {the}", "{the}", "{name}"]}
+  - {text: "Go to [the cosy room].", spans: [rooms], ltl: "F({0})"}
+  - {text: "Take the laundry to [the bathroom], then go to [the bedroom].", spans: [the bathroom, the bedroom], ltl: "F({0} & F({1}))"}
+  - {text: "Go to [the room with the big window].", spans: [rooms], ltl: "F({0})"}
+  - {text: "Go to [the blue room].", spans: [rooms], ltl: "F({0})", question: "There is no blue room in the house. Which room do you mean: {options}?"}
+  - {text: "Visit the garden and then [the room upstairs].", spans: [rooms -garden], ltl: "F(garden & F({0}))", question: "There is no upstairs on this map. Which room do you mean: {options}?"}
+  - {text: "Go to [the room next to the hallway].", spans: [[living_room, kitchen, master_bedroom, kids_bedroom, guest_bathroom]], ltl: "F({0})"}
+  - {text: "Never enter [the bedroom] while the kids are asleep.", spans: [the bedroom], ltl: "G(!{0})"}
+  - {text: "Go to [the bathroom] before you go to the garden.", spans: [the bathroom], ltl: "F({0} & F(garden))"}
+  - {text: "Close the window in [the room where it's cold].", spans: [rooms], ltl: "F({0})"}
+  - {text: "Go to [the room where the cat is hiding].", spans: [rooms], ltl: "F({0})", replies: ["the cat is in {the}", "{the}", "I saw it in {the}"]}
+  - {text: "Go to [the other bedroom].", spans: [the bedroom], ltl: "F({0})"}
+  - {text: "Go to the yellow room and then to [the bathroom].", spans: [the bathroom], ltl: "F(kids_bedroom & F({0}))"}
+  - {text: "Go to [the room I was cleaning earlier].", spans: [rooms], ltl: "F({0})"}
+  - {text: "Take this cup to [the room where grandma is].", spans: [rooms], ltl: "F({0})", replies: ["grandma is in {the}", "{the}", "she's in {the}"]}
+  - {text: "Check [the bathroom] and [the bedroom] for the dog.", spans: [the bathroom, the bedroom], ltl: "F({0}) & F({1})"}
+  - {text: "Go to [the room that gets the most sun].", spans: [rooms], ltl: "F({0})"}
+  - {text: "Go to the kitchen and then [the room with the plants].", spans: [rooms -kitchen], ltl: "F(kitchen & F({0}))"}
+  - {text: "Head to [the peach-coloured room].", spans: [rooms], ltl: "F({0})", question: "Nothing here is peach-coloured. Which room do you mean: {options}?"}
+  - {text: "Go to [the bathroom] but don't go through the kids' bedroom.", spans: [the bathroom], ltl: "F({0}) & G(!kids_bedroom)"}
+  - {text: "Go to [the bedroom with the blue curtains].", spans: [the bedroom], ltl: "F({0})"}
+  - {text: "Go to [the room] and then the garden.", spans: [rooms -garden], ltl: "F({0} & F(garden))"}
+  - {text: "Go to [the place where we keep the bikes].", spans: [[garden, hallway, entrance]], ltl: "F({0})"}
+  - {text: "Once you've checked the garden, go to [the bathroom].", spans: [the bathroom], ltl: "F(garden & F({0}))"}
+  - {text: "Go to [the room where the party was].", spans: [rooms], ltl: "F({0})"}
+  - {text: "Go to [the bedroom], then [the other bedroom].", spans: [the bedroom, the bedroom], ltl: "F({0} & F({1}))"}
+  - {text: "Put the clean sheets in [the bedroom] and the towels in [the bathroom].", spans: [the bedroom, the bathroom], ltl: "F({0}) & F({1})"}
+  - {text: "Go to [the room where the noise is coming from] and then come back.", spans: [rooms], ltl: "F({0} & F(entrance))"}
+  - {text: "Avoid [the room with the wet paint] on the way to the kitchen.", spans: [rooms -kitchen], ltl: "!{0} U kitchen"}
+  - {text: "Go to [the silver room].", spans: [rooms], ltl: "F({0})", question: "No room here is silver. Which room do you mean: {options}?"}
+  - {text: "Bring the first-aid kit to [the bathroom upstairs].", spans: [the bathroom], ltl: "F({0})"}
+clear:
+  - ["Go to the master bedroom.", "F(master_bedroom)"]
+  - ["Go to the kids' bedroom and then the main bathroom.", "F(kids_bedroom & F(main_bathroom))"]
+  - ["Visit the kitchen, then the garden, and come back to the entrance.", "F(kitchen & F(garden & F(entrance)))"]
+  - ["Never enter the garage.", "G(!garage)"]
+  - ["Go to the guest bathroom but don't enter the living room.", "F(guest_bathroom) & G(!living_room)"]
+  - ["Go to the big bedroom.", "F(master_bedroom)"]
+  - ["Go to the small bathroom and then the small bedroom.", "F(guest_bathroom & F(kids_bedroom))"]
+  - ["Check both bedrooms.", "F(master_bedroom) & F(kids_bedroom)"]
+  - ["Go to either bathroom, then the kitchen.", "F((main_bathroom | guest_bathroom) & F(kitchen))"]
+  - ["Don't go into the living room until you have been to the kitchen.", "!living_room U kitchen"]
+  - ["Go to the lounge and wait there.", "F(G(living_room))"]
+  - ["Go to the nursery.", "F(kids_bedroom)"]
+  - ["Visit the powder room.", "F(guest_bathroom)"]
+  - ["Go to the hallway and stay there.", "F(G(hallway))"]
+  - ["Go to the parents' bedroom, then the family bathroom.", "F(master_bedroom & F(main_bathroom))"]
+  - ["Go to the backyard through the kitchen.", "F(kitchen & F(garden))"]
+  - ["Visit every bathroom in the house.", "F(main_bathroom) & F(guest_bathroom)"]
+  - ["Go to the purple bedroom and avoid the hallway.", "F(master_bedroom) & G(!hallway)"]
+  - ["Before going to the garden, stop by the living room.", "F(living_room & F(garden))"]
+  - ["Go to the kitchen, the living room and the kids' bedroom in any order.", "F(kitchen) & F(living_room) & F(kids_bedroom)"]
+  - ["Go to the guest bathroom but stay out of both bedrooms.", "F(guest_bathroom) & G(!master_bedroom & !kids_bedroom)"]
+  - ["Go to the yellow room.", "F(kids_bedroom)"]
+  - ["Take the trash out to the garden and come back to the kitchen.", "F(garden & F(kitchen))"]
+  - ["Go to the living room or the kitchen.", "F(living_room | kitchen)"]
+  - ["Go to the sitting room, then the cooking area, then the yard.", "F(living_room & F(kitchen & F(garden)))"]
+  - ["Keep out of the garage and go to the guest toilet.", "F(guest_bathroom) & G(!garage)"]
+  - ["Go to the children's room after the main bedroom.", "F(master_bedroom & F(kids_bedroom))"]
+  - ["Wait at the front door.", "F(G(entrance))"]
+  - ["Go to the bedroom that belongs to the kids.", "F(kids_bedroom)"]
+  - ["Go to the larger bathroom.", "F(main_bathroom)"]
+  - ["Check every room except the garage.", "F(living_room) & F(kitchen) & F(master_bedroom) & F(kids_bedroom) & F(main_bathroom) & F(guest_bathroom) & F(garden) & G(!garage)"]
+  - ["Go through the hall to the kitchen.", "F(hallway & F(kitchen))"]
+  - ["Avoid the kitchen on your way to the living room.", "!kitchen U living_room"]
+  - ["Go to the TV room and then the big bathroom.", "F(living_room & F(main_bathroom))"]
+  - ["Go to any bedroom.", "F(master_bedroom | kids_bedroom)"]
+  - ["Go to the main bathroom via the master bedroom, never the kids' room.", "F(master_bedroom & F(main_bathroom)) & G(!kids_bedroom)"]
+preference:
+  - {text: "Put my pyjamas in [my bedroom].", spans: [the bedroom], key: my bedroom, ltl: "F({0})"}
+  - {text: "Go to [the bathroom I prefer] and then come back.", spans: [the bathroom], key: preferred bathroom, ltl: "F({0} & F(entrance))"}
+  - {text: "Go to [my favourite spot in the house].", spans: [rooms], key: favourite room, ltl: "F({0})"}
+  - {text: "Go to [where I usually read] and then to the kitchen.", spans: [rooms -kitchen], key: reading room, ltl: "F({0} & F(kitchen))"}
+  - {text: "Take the book to [my reading corner].", spans: [rooms], key: reading room, ltl: "F({0})"}
+  - {text: "Wake me up in [my room].", spans: [the bedroom], key: my bedroom, ltl: "F({0})"}

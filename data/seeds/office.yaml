@@ -1,0 +1,89 @@
+# The office floor: two meeting rooms (A big and blue, B small and orange), Ana's and Ben's offices, a lab,
+# a forbidden server room; the robot starts in the lobby.
+world: office
+ambiguous:
+  - {text: "Go to [the meeting room] and then to Ana's office.", spans: [the meeting room], ltl: "F({0} & F(ana_office))"}
+  - {text: "Bring the documents to [the office next to the corridor].", spans: [[ana_office, ben_office]], ltl: "F({0})"}
+  - {text: "Go to [the room where I forgot my laptop].", spans: [rooms], ltl: "F({0})", question: "Where did you leave your laptop: {options}?", replies: ["I left it in {the}", "{the}", "it should be in {the}", "{name}, I think"]}
+  - {text: "Go to [the room where we had the meeting yesterday].", spans: [[meeting_room_a, meeting_room_b]], ltl: "F({0})", replies: ["we met in {the}", "{the}", "{name}"]}
+  - {text: "Take the package to [my colleague's office].", spans: [[ana_office, ben_office]], ltl: "F({0})", replies: ["{name}", "it's for Ben, so {the}", "{the}, please"]}
+  - {text: "Go to [the conference room], then come back to the lobby.", spans: [the meeting room], ltl: "F({0} & F(lobby))"}
+  - {text: "Head to [the room with the whiteboard].", spans: [[meeting_room_a, meeting_room_b, lab]], ltl: "F({0})"}
+  - {text: "Visit the kitchen and then [the meeting room].", spans: [the meeting room], ltl: "F(kitchen & F({0}))"}
+  - {text: "Go to [the calm room] and wait for me.", spans: [rooms], ltl: "F(G({0}))"}
+  - {text: "Go to [the room where the printer is].", spans: [rooms], ltl: "F({0})", replies: ["the printer is in {the}", "{the}", "{name}"]}
+  - {text: "Drop this at [the office] on your way to the kitchen.", spans: [[ana_office, ben_office]], ltl: "F({0} & F(kitchen))"}
+  - {text: "Don't go into [the meeting room] before you reach the lab.", spans: [the meeting room], ltl: "!{0} U lab"}
+  - {text: "Go to [the room where the team is waiting].", spans: [rooms], ltl: "F({0})", replies: ["they're in {the}", "{the}", "{name}"]}
+  - {text: "Go to [the smaller office].", spans: [[ana_office, ben_office]], ltl: "F({0})"}
+  - {text: "Pick up the coffee in the kitchen and bring it to [the boss's office].", spans: [[ana_office, ben_office]], ltl: "F(kitchen & F({0}))"}
+  - {text: "Go to [the room where the robot charged last night].", spans: [places], ltl: "F({0})"}
+  - {text: "Go to [the green room].", spans: [rooms], ltl: "F({0})", question: "There is no green room here. Which room do you mean: {options}?"}
+  - {text: "Head to [the room] and then to the library.", spans: [rooms -library], ltl: "F({0} & F(library))"}
+  - {text: "Go to [the teal office].", spans: [[ana_office, ben_office]], ltl: "F({0})", question: 'No office is teal. Which one do you mean by "{span}": {options}?'}
+  - {text: "Avoid [the room they are cleaning] and go to the library.", spans: [rooms -library], ltl: "G(!{0}) & F(library)"}
+  - {text: "Go to [the room where the interview is].", spans: [[meeting_room_a, meeting_room_b, ana_office, ben_office]], ltl: "F({0})"}
+  - {text: "First visit the lab, then [the meeting room], and finally return to the lobby.", spans: [the meeting room], ltl: "F(lab & F({0} & F(lobby)))"}
+  - {text: "Check on [the room with the leak].", spans: [rooms], ltl: "F({0})"}
+  - {text: "Go to [the room at the end of the corridor].", spans: [[lobby, lab, ana_office, library]], ltl: "F({0})"}
+  - {text: "Take the visitor to [the meeting room] but never through the server room.", spans: [the meeting room], ltl: "F({0}) & G(!server_room)"}
+  - {text: "Go to [the room where Ben left his charger].", spans: [rooms], ltl: "F({0})", replies: ["he left it in {the}", "{the}", "{name}"]}
+  - {text: "Meet me in [the room we booked].", spans: [[meeting_room_a, meeting_room_b]], ltl: "F({0})"}
+  - {text: "Go to [the meeting room] and stay there until I come.", spans: [the meeting room], ltl: "F(G({0}))"}
+  - {text: "Before lunch, bring this to [the manager's office].", spans: [[ana_office, ben_office]], ltl: "F({0})"}
+  - {text: "Go to [the room with the big screen] and then to [the office].", spans: [[meeting_room_a, meeting_room_b, lab], [ana_office, ben_office]], ltl: "F({0} & F({1}))"}
+  - {text: "Go to [the place where we usually have the stand-up].", spans: [[meeting_room_a, meeting_room_b, kitchen, corridor]], ltl: "F({0})"}
+  - {text: "Take the mail to [the office], then to [the meeting room].", spans: [the office, the meeting room], ltl: "F({0} & F({1}))"}
+  - {text: "Go to [the purple room].", spans: [rooms], ltl: "F({0})", question: "Nothing here is purple. Which room do you mean: {options}?"}
+  - {text: "Return the key to [the room I borrowed it from].", spans: [rooms], ltl: "F({0})"}
+  - {text: "Go to the library and afterwards [the other meeting room].", spans: [the meeting room], ltl: "F(library & F({0}))"}
+clear:
+  - ["Go to meeting room A.", "F(meeting_room_a)"]
+  - ["Go to the big meeting room and then to the kitchen.", "F(meeting_room_a & F(kitchen))"]
+  - ["Visit the small meeting room, then come back to the lobby.", "F(meeting_room_b & F(lobby))"]
+  - ["Go to Ben's office but never enter the server room.", "F(ben_office) & G(!server_room)"]
+  - ["Go to the lab and then to Ben's office, avoiding the server room.", "F(lab & F(ben_office)) & G(!server_room)"]
+  - ["Visit both meeting rooms and then go to the kitchen.", "F(meeting_room_a & F(kitchen)) & F(meeting_room_b & F(kitchen))"]
+  - ["Take this to Ana's office.", "F(ana_office)"]
+  - ["Don't enter the kitchen until you've been to the library.", "!kitchen U library"]
+  - ["Go to the restroom, then the library, then the lab.", "F(restroom & F(library & F(lab)))"]
+  - ["Go to the boardroom.", "F(meeting_room_a)"]
+  - ["Go to the huddle room and wait there.", "F(G(meeting_room_b))"]
+  - ["Visit the library and the lab in any order, then return to reception.", "F(library & F(lobby)) & F(lab & F(lobby))"]
+  - ["Never go into the server room.", "G(!server_room)"]
+  - ["Go to the kitchen or the library, whichever is closer.", "F(kitchen | library)"]
+  - ["Before you go to Ana's office, stop by the kitchen.", "F(kitchen & F(ana_office))"]
+  - ["After the lab, go to the restroom.", "F(lab & F(restroom))"]
+  - ["Bring coffee from the kitchenette to conference room B.", "F(kitchen & F(meeting_room_b))"]
+  - ["Go to the orange meeting room.", "F(meeting_room_b)"]
+  - ["Go to the blue meeting room, then Ben's office.", "F(meeting_room_a & F(ben_office))"]
+  - ["Visit every office on this floor.", "F(ana_office) & F(ben_office)"]
+  - ["Go to Ana's office and then Ben's office, without entering any meeting room.", "F(ana_office & F(ben_office)) & G(!meeting_room_a & !meeting_room_b)"]
+  - ["Go to the robotics lab and stay out of the data room.", "F(lab) & G(!server_room)"]
+  - ["First the reading room, then the washroom, and finally the lobby.", "F(library & F(restroom & F(lobby)))"]
+  - ["Go to the larger of the two meeting rooms.", "F(meeting_room_a)"]
+  - ["Keep away from the kitchen and go to the library.", "F(library) & G(!kitchen)"]
+  - ["Do not enter the lab until you have visited Ana's office.", "!lab U ana_office"]
+  - ["Go down the corridor to the library.", "F(corridor & F(library))"]
+  - ["Head to meeting room B, then meeting room A, then back to the lobby.", "F(meeting_room_b & F(meeting_room_a & F(lobby)))"]
+  - ["Go to the lab, but only via the corridor, never the server room.", "F(lab) & G(!server_room)"]
+  - ["Deliver the mail to both offices.", "F(ana_office) & F(ben_office)"]
+  - ["Go to a meeting room, any one will do.", "F(meeting_room_a | meeting_room_b)"]
+  - ["Check the restroom and come back.", "F(restroom & F(lobby))"]
+  - ["Wait in the lobby.", "F(G(lobby))"]
+  - ["Go to the kitchen and then to meeting room A, but don't go into the library.", "F(kitchen & F(meeting_room_a)) & G(!library)"]
+  - ["Visit the library before the lab and the lab before the kitchen.", "F(library & F(lab & F(kitchen)))"]
+  - ["Go to the office of Ben.", "F(ben_office)"]
+  - ["Go to meeting room A or meeting room B and then Ana's office.", "F((meeting_room_a | meeting_room_b) & F(ana_office))"]
+  - ["Do a round: lab, kitchen, library, and back to the lobby.", "F(lab & F(kitchen & F(library & F(lobby))))"]
+  - ["Go to the coffee corner and then the quiet room.", "F(kitchen & F(library))"]
+  - ["Stay in the corridor while you go from the lobby to the lab; do not enter any other room.", "G(lobby | corridor | lab) & F(lab)"]
+  - ["Could you bring the parcel from reception to Ben's room?", "F(lobby & F(ben_office))"]
+  - ["Go to the lab twice, with a stop at the kitchen in between.", "F(lab & F(kitchen & F(lab)))"]
+preference:
+  - {text: "Go to [my favourite meeting room] and then to the kitchen.", spans: [the meeting room], key: favourite meeting room, ltl: "F({0} & F(kitchen))"}
+  - {text: "Bring my coffee to [my office].", spans: [the office], key: my office, ltl: "F({0})"}
+  - {text: "Go to [my usual spot] after the kitchen.", spans: [rooms -kitchen], key: usual spot, ltl: "F(kitchen & F({0}))"}
+  - {text: "Go to [the room I like the most], avoiding the server room.", spans: [rooms], key: favourite room, ltl: "F({0}) & G(!server_room)"}
+  - {text: "Take the visitor to [my office] and then to the lobby.", spans: [the office], key: my office, ltl: "F({0} & F(lobby))"}
+  - {text: "Set up the projector in [the meeting room I always use].", spans: [the meeting room], key: favourite meeting room, ltl: "F({0})"}
