@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import sys
 from collections import Counter
 from pathlib import Path
@@ -59,6 +60,9 @@ def validate(records: list[Instruction], worlds: dict[str, World]) -> None:
                 unknown = parse(formula) - set(world.ids)
                 if unknown:
                     raise InputError(f"formula {formula!r} uses unknown atoms {sorted(unknown)}", where)
+        for phrase in [record.question or ""] + [f"{a.answer} {a.rewrite}" for a in record.answers]:
+            if re.search(r"[{}\[\]]", phrase):
+                raise InputError(f"unfilled placeholder or bracket in {phrase!r}", where)
         key = (record.world, " ".join(record.text.lower().split()))
         if labels.setdefault(key, record.label) != record.label:
             raise InputError(f"text {record.text!r} is both {labels[key]} and {record.label}", where)

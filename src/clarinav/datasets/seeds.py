@@ -313,7 +313,8 @@ def _rewrite(text: str, offsets: Sequence[tuple[int, int]], chosen: Mapping[int,
 
 def _reply(region: Region, candidates: Sequence[Region], seed: Mapping[str, Any], rng: random.Random) -> str:
     """A natural reply picking `region` among `candidates`: 'the big one', 'B', 'meeting room A'..."""
-    values = {"the": phrase(region), "name": region.name, "color": str(region.attributes.get("color", ""))}
+    values = {key: str(value) for key, value in region.attributes.items()}
+    values.update({"the": phrase(region), "name": region.name, "color": str(region.attributes.get("color", ""))})
     if seed.get("replies"):
         return _format(rng.choice(seed["replies"]), values)
     if seed.get("key"):
