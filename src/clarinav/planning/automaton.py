@@ -16,9 +16,12 @@ def world_automaton(formula: Formula, world: World) -> tuple[DFA, LetterAutomato
 
 
 def tabulate(dfa: DFA, letters: tuple[str, ...]) -> LetterAutomaton:
-    """`table[q, r] = dfa.step(q, letters[r])`, evaluated once per state and letter."""
-    table = np.array([[dfa.step(q, letter) for letter in letters] for q in range(dfa.num_states)],
-                     dtype=np.int64).reshape(dfa.num_states, len(letters))
+    """`table[q, r] = dfa.step(q, letters[r])`, from the DFA's few letter classes (one row per state)."""
+    by_class = np.array([[target for _, target in sorted(dfa.transitions_from(q).items())]
+                         for q in range(dfa.num_states)], dtype=np.int64)
+    class_of_letter = np.fromiter((dfa.class_of(letter) for letter in letters), dtype=np.int64,
+                                  count=len(letters))
+    table = by_class[:, class_of_letter]
     accepting = np.zeros(dfa.num_states, dtype=bool)
     accepting[list(dfa.accepting)] = True
     live = np.zeros(dfa.num_states, dtype=bool)

@@ -1,9 +1,12 @@
-"""Bezier pieces and the length proxy shared by the convex restriction and the full GCS solve.
+"""Bezier pieces and the costs shared by the convex restriction and the full GCS solve.
 
 Each region visit is one Bezier curve whose control points lie in the region's polytope, so by the convex
-hull property the whole curve does. The cost of a piece is its control polygon's length (a convex upper
-bound on the curve's length, the proxy of Kurtz & Lin 2023) plus `energy_weight` times the sum of squared
-control-point differences, which spreads the control points so the curve does not stop at every door.
+hull property the whole curve does. Its length is measured by the polyline through `LENGTH_SAMPLES` + 1
+evenly spaced points of the curve: convex in the control points (like the control-polygon proxy of Kurtz
+& Lin 2023) but a lower bound on the curve's length rather than an upper one, and tight for smooth
+pieces. That is what makes the GCS relaxation's optimum a true lower bound on the length of any plan.
+The restriction adds `energy_weight` times the squared control-point differences, which spreads the
+control points so the curve does not stop at every door.
 Every visit after the first also brings the middle of its piece `visit_depth` into the region, so a plan
 that must visit a room goes into it instead of grazing the corner of its doorway, and crossings keep
 `DOOR_CLEARANCE` from the ends of each door.
@@ -14,32 +17,24 @@ from __future__ import annotations
 from collections.abc import Sequence
 from math import comb
 
-import weakref
-
 import numpy as np
-from scipy.optimize import linprog
 
 from clarinav.world import Region, World
 
 DEGREE = 3
-SAMPLES_PER_PIECE = 16
+SAMPLES_PER_PIECE = 16          # a multiple of LENGTH_SAMPLES: the waypoints' length bounds the proxy
+LENGTH_SAMPLES = 8
 ENERGY_SCALE = 0.05
 VISIT_DEPTH = 0.5
 DOOR_CLEARANCE = 0.3
 
-_DEPTHS: weakref.WeakKeyDictionary[Region, float] = weakref.WeakKeyDictionary()
-
 
 def visit_depth(region: Region) -> float:
-    """How far inside `region` a visit reaches: `VISIT_DEPTH` metres, at most half its inscribed radius."""
-    if region not in _DEPTHS:
-        a, b = region.halfspaces
-        # Chebyshev centre: maximise r subject to A x + r <= b (rows of A are unit normals).
-        solution = linprog(c=[0.0, 0.0, -1.0], A_ub=np.column_stack([a, np.ones(len(b))]), b_ub=b,
-                           bounds=[(None, None), (None, None), (0.0, None)], method="highs")
-        radius = float(solution.x[2]) if solution.success else 0.0
-        _DEPTHS[region] = min(VISIT_DEPTH, 0.5 * radius)
-    return _DEPTHS[region]
+    """How far inside `region` a visit reaches: `VISIT_DEPTH` metres, at most half the radius of the
+    circle around the centroid that fits in the region (the centroid of a convex region is inside it)."""
+    a, b = region.halfspaces
+    radius = float(np.min(b - a @ np.asarray(region.center)))
+    return min(VISIT_DEPTH, 0.5 * max(radius, 0.0))
 
 
 def door_clearance(width: float) -> float:
@@ -53,10 +48,17 @@ def energy_weight(world: World) -> float:
     return ENERGY_SCALE / max(size, 1e-9)
 
 
+def chord_weights(degree: int = DEGREE, samples: int = LENGTH_SAMPLES) -> np.ndarray:
+    """(samples, degree + 1): row k maps control points to the curve's step from sample k to k + 1."""
+    basis = bernstein(degree, np.linspace(0.0, 1.0, samples + 1))
+    return np.diff(basis, axis=0)
+
+
 def piece_cost(points: np.ndarray, weight: float) -> float:
-    """The objective of one piece with control points `points` (shape (degree + 1, 2))."""
+    """The restriction's objective for one piece with control points `points` (shape (degree + 1, 2))."""
     steps = np.diff(points, axis=0)
-    return float(np.linalg.norm(steps, axis=1).sum() + weight * np.sum(steps * steps))
+    chords = chord_weights(len(points) - 1) @ points
+    return float(np.linalg.norm(chords, axis=1).sum() + weight * np.sum(steps * steps))
 
 
 def bernstein(degree: int, ts: np.ndarray) -> np.ndarray:

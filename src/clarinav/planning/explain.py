@@ -1,9 +1,11 @@
 """Why no plan exists, in one sentence a person can act on.
 
 Checked in order, each a cause the user can fix: the formula is unsatisfiable on every trace; it is
-already violated in the start region; it could be satisfied if forbidden regions were allowed (then:
-which region cannot be reached without entering which forbidden region); it forbids regions that are the
-only way to something it needs; otherwise, the map's connections cannot produce the order it demands.
+already violated in the start region; it needs a forbidden region itself; it could be satisfied if
+forbidden regions could be crossed (then: which region cannot be reached without entering which
+forbidden region); it forbids regions that are the
+only way to something it needs; otherwise, where the robot can go without breaking it, and which moves
+would break it.
 """
 
 from __future__ import annotations
@@ -29,6 +31,9 @@ def explain_infeasible(world: World, atoms: Iterable[str], automaton: LetterAuto
         return (f"the formula is violated from the start: the robot starts in '{start}' "
                 f"({world.region(start).name}) and no continuation can satisfy it")
 
+    allowed = np.array([r not in world.forbidden for r in ids])
+    if world.forbidden and not _satisfiable_with(automaton, allowed):
+        return _requires_forbidden(world, atoms)
     unrestricted = shortest_accepted_path(entry_graph(world, frozenset()), automaton)
     if unrestricted is not None:
         graph = entry_graph(world, frozenset())
@@ -48,8 +53,58 @@ def explain_infeasible(world: World, atoms: Iterable[str], automaton: LetterAuto
             if culprits:
                 return (f"'{atom}' ({world.region(atom).name}) cannot be reached without entering "
                         f"{_names(world, culprits)}, which the formula forbids")
-    return (f"no route through the map's connections from the start region '{start}' satisfies the formula "
-            "(the regions it needs cannot be visited in the order it demands)")
+    return _frontier(world, automaton)
+
+
+def _frontier(world: World, automaton: LetterAutomaton) -> str:
+    """Where the robot can go while the formula can still be satisfied, and which moves would break it."""
+    ids = world.ids
+    start = world.start_region
+    first = (start, int(automaton.table[automaton.initial, ids.index(start)]))
+    seen = {first}
+    queue = deque([first])
+    breaking: set[str] = set()
+    while queue:
+        region, state = queue.popleft()
+        for other in world.neighbours(region):
+            if other in world.forbidden:
+                continue
+            following = (other, int(automaton.table[state, ids.index(other)]))
+            if not automaton.live[following[1]]:
+                breaking.add(other)
+            elif following not in seen:
+                seen.add(following)
+                queue.append(following)
+    visited = sorted({region for region, _ in seen})
+    breaking -= set(visited)
+    shown = ", ".join(f"'{r}'" for r in visited[:8]) + (" ..." if len(visited) > 8 else "")
+    text = (f"no route from the start region '{start}' satisfies the formula: while it can still be "
+            f"satisfied the robot can only move among {shown}")
+    if breaking:
+        text += f", and entering {_names(world, sorted(breaking))} would violate it"
+    return text
+
+
+def _satisfiable_with(automaton: LetterAutomaton, allowed: np.ndarray) -> bool:
+    """Whether some trace of `allowed` regions (connected or not) is accepted."""
+    columns = automaton.table[:, allowed]
+    seen = {automaton.initial}
+    queue = deque([automaton.initial])
+    while queue:
+        for following in {int(q) for q in columns[queue.popleft()]}:
+            if automaton.accepting[following]:
+                return True
+            if following not in seen:
+                seen.add(following)
+                queue.append(following)
+    return False
+
+
+def _requires_forbidden(world: World, atoms: Iterable[str]) -> str:
+    named = sorted(set(atoms) & world.forbidden)
+    if named:
+        return f"the formula requires entering the forbidden {_names(world, named)}"
+    return "the formula can only be satisfied by entering a forbidden region"
 
 
 def _through_forbidden(world: World, trace: list[str]) -> str:
@@ -57,8 +112,7 @@ def _through_forbidden(world: World, trace: list[str]) -> str:
     first = next(i for i, r in enumerate(trace) if r in world.forbidden)
     after = next((i for i in range(first, len(trace)) if trace[i] not in world.forbidden), None)
     if after is None:
-        return (f"the formula can only be satisfied by entering the forbidden region '{trace[-1]}' "
-                f"({world.region(trace[-1]).name})")
+        return f"the formula can only be satisfied by ending in the forbidden {_names(world, [trace[-1]])}"
     target = trace[after]
     if target not in world.reachable():
         route = _route(world, world.start_region, target, blocked=frozenset()) or trace[:after + 1]
@@ -66,8 +120,8 @@ def _through_forbidden(world: World, trace: list[str]) -> str:
         return (f"'{target}' ({world.region(target).name}) cannot be reached from the start "
                 f"'{world.start_region}' without entering the forbidden {_names(world, culprits)}")
     culprits = list(dict.fromkeys(r for r in trace if r in world.forbidden))
-    return (f"every path that satisfies the formula enters a forbidden region: the shortest goes through "
-            f"{_names(world, culprits)} between '{trace[first - 1]}' and '{target}'")
+    return (f"every path that satisfies the formula enters a forbidden region: the shortest enters "
+            f"{_names(world, culprits)} from '{trace[first - 1]}'")
 
 
 def _never_allowed(automaton: LetterAutomaton, ids: tuple[str, ...]) -> frozenset[str]:

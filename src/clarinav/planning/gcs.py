@@ -5,9 +5,10 @@ copy of the start visit (its curve begins at the start point) and a target reach
 vertices (the curve ends at the region centre). A vertex's variable is its Bezier piece's control
 points, its convex set the region polytope for every control point with the piece's middle kept
 `visit_depth` inside; edges impose position and velocity continuity and door clearance, exactly the
-constraints of `clarinav.planning.restriction`, and vertex costs are the same length proxy. So the convex
-relaxation's optimum is a lower bound for every plan either method can return, which makes the
-optimality gap of a plan measurable. Rounding samples paths from the relaxation's flows; the best one,
+constraints of `clarinav.planning.restriction`, and vertex costs are the sampled-length lower bound of
+`clarinav.planning.bezier` (without the restriction's smoothing term). So the convex relaxation's optimum
+is a lower bound on the length of every plan either method can return, which makes a plan's optimality
+gap measurable. Rounding samples paths from the relaxation's flows; the best one,
 re-solved by the convex restriction, is the plan.
 """
 
@@ -19,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from clarinav.planning.bezier import DEGREE, bernstein, door_clearance, energy_weight, visit_depth
+from clarinav.planning.bezier import DEGREE, bernstein, chord_weights, door_clearance, visit_depth
 from clarinav.planning.product_search import LetterAutomaton
 from clarinav.world import World
 
@@ -81,7 +82,6 @@ def solve_gcs(world: World, automaton: LetterAutomaton, *, max_rounded_paths: in
         L2NormCost,
         LinearConstraint,
         LinearEqualityConstraint,
-        QuadraticCost,
     )
 
     ids = world.ids
@@ -89,7 +89,6 @@ def solve_gcs(world: World, automaton: LetterAutomaton, *, max_rounded_paths: in
     q_start = int(automaton.table[automaton.initial, ids.index(start)])
     if not automaton.live[q_start]:
         return None
-    weight = energy_weight(world)
     gcs = GraphOfConvexSets()
     allowed = [r for r in ids if r not in world.forbidden]
     live_states = [int(q) for q in np.flatnonzero(automaton.live)]
@@ -108,12 +107,10 @@ def solve_gcs(world: World, automaton: LetterAutomaton, *, max_rounded_paths: in
     start_point = np.asarray(world.start_point, dtype=float)
     source.AddConstraint(Binding[Constraint](LinearEqualityConstraint(_select(0), start_point), source.x()))
 
-    steps = np.hstack([np.zeros((2 * DEGREE, 2)), np.eye(2 * DEGREE)]) - np.hstack(
-        [np.eye(2 * DEGREE), np.zeros((2 * DEGREE, 2))])
+    chords = [np.kron(row[None, :], np.eye(2)) for row in chord_weights()]
     for v in [*vertex.values(), source]:
-        for k in range(DEGREE):
-            v.AddCost(Binding[Cost](L2NormCost(steps[2 * k:2 * k + 2], np.zeros(2)), v.x()))
-        v.AddCost(Binding[Cost](QuadraticCost(2.0 * weight * steps.T @ steps, np.zeros(2 * POINTS), 0.0), v.x()))
+        for chord in chords:
+            v.AddCost(Binding[Cost](L2NormCost(chord, np.zeros(2)), v.x()))
 
     last, before_last = _select(DEGREE), _select(DEGREE - 1)
     first, second = _select(0), _select(1)

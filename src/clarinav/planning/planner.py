@@ -11,6 +11,7 @@ from __future__ import annotations
 import time
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
+from itertools import pairwise
 
 import numpy as np
 
@@ -85,7 +86,7 @@ def plan(world: World, formula: Formula | str, *, method: str = "discrete", smoo
 def polyline_waypoints(world: World, regions: Sequence[str]) -> Waypoints:
     """Start point, the midpoint of each door crossed, the centre of the final region."""
     points = [tuple(map(float, world.start_point))]
-    points += [world.door(a, b).midpoint for a, b in zip(regions, regions[1:])]
+    points += [world.door(a, b).midpoint for a, b in pairwise(regions)]
     points.append(world.region(regions[-1]).center)
     visits = (0, *range(len(regions) - 1), len(regions) - 1)
     return tuple((float(x), float(y)) for x, y in points), visits

@@ -1,6 +1,7 @@
 """Smooth trajectory through a fixed region sequence: the convex restriction of Kurtz & Lin (2023).
 
-One cubic Bezier piece per region visit, control points inside the region (shrunk by `MARGIN` so solver
+One cubic Bezier piece per region visit, minimising the sampled length of `clarinav.planning.bezier`
+plus its smoothing term, control points inside the region (shrunk by `MARGIN` so solver
 round-off cannot push the curve out), position and velocity continuous where pieces meet. Each meeting
 point is parametrised on its door segment (x = a + s (b - a), s in [0, 1] less a clearance at each end), so after solving it is put back
 on the door exactly and lies in both closed regions. The problem is a second-order cone program over only
@@ -13,10 +14,19 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from itertools import pairwise
 
 import numpy as np
 
-from clarinav.planning.bezier import DEGREE, bernstein, door_clearance, energy_weight, piece_cost, visit_depth
+from clarinav.planning.bezier import (
+    DEGREE,
+    bernstein,
+    chord_weights,
+    door_clearance,
+    energy_weight,
+    piece_cost,
+    visit_depth,
+)
 from clarinav.world import World
 
 MARGIN = 1e-6
@@ -45,6 +55,12 @@ class _Affine:
 
     def value(self, z: np.ndarray) -> np.ndarray:
         return self.matrix @ z + self.offset
+
+
+def _combine(weights: np.ndarray, points: Sequence[_Affine]) -> _Affine:
+    """The affine point sum_k weights[k] * points[k]."""
+    return _Affine(0, sum(w * p.matrix for w, p in zip(weights, points, strict=True)),
+                   sum(w * p.offset for w, p in zip(weights, points, strict=True)))
 
 
 def convex_restriction(world: World, regions: Sequence[str], start: Sequence[float],
@@ -98,23 +114,24 @@ def convex_restriction(world: World, regions: Sequence[str], start: Sequence[flo
             rows.append(a @ point.matrix)
             bounds.append(b - MARGIN - a @ point.offset)
         if visit > 0:
-            middle = _Affine(size, sum(w * p.matrix for w, p in zip(middle_weights, piece, strict=True)),
-                             sum(w * p.offset for w, p in zip(middle_weights, piece, strict=True)))
+            middle = _combine(middle_weights, piece)
             rows.append(a @ middle.matrix)
             bounds.append(b - visit_depth(region) - a @ middle.offset)
     program.AddLinearConstraint(np.vstack(rows), np.full(sum(len(b) for b in bounds), -np.inf),
                                 np.concatenate(bounds), z)
     weight = energy_weight(world)
-    steps = [later - earlier for piece in pieces for earlier, later in zip(piece, piece[1:])]
-    slack = program.NewContinuousVariables(len(steps), "t")
-    program.AddLinearCost(np.ones(len(steps)), 0.0, slack)
+    chords = [_combine(row, piece) for piece in pieces for row in chord_weights()]
+    slack = program.NewContinuousVariables(len(chords), "t")
+    program.AddLinearCost(np.ones(len(chords)), 0.0, slack)
+    for k, chord in enumerate(chords):
+        used = np.flatnonzero(np.any(chord.matrix != 0.0, axis=0))
+        cone = np.zeros((3, len(used) + 1))
+        cone[0, -1] = 1.0
+        cone[1:, :-1] = chord.matrix[:, used]
+        program.AddLorentzConeConstraint(cone, np.concatenate([[0.0], chord.offset]), [*z[used], slack[k]])
     quadratic = np.zeros((size, size))
     linear = np.zeros(size)
-    for k, step in enumerate(steps):
-        cone = np.zeros((3, size + 1))
-        cone[0, size] = 1.0
-        cone[1:, :size] = step.matrix
-        program.AddLorentzConeConstraint(cone, np.concatenate([[0.0], step.offset]), [*z, slack[k]])
+    for step in (later - earlier for piece in pieces for earlier, later in pairwise(piece)):
         quadratic += 2.0 * weight * step.matrix.T @ step.matrix
         linear += 2.0 * weight * step.matrix.T @ step.offset
     program.AddQuadraticCost(quadratic, linear, z, is_convex=True)
