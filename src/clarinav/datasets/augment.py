@@ -37,7 +37,7 @@ STARTERS = IMPERATIVES | {"before", "after", "once", "when", "then", "without", 
 SYNONYMS: tuple[tuple[str, ...], ...] = (
     ("go to", "head to", "make your way to", "proceed to", "navigate to", "move to", "get to"),
     ("visit", "stop by", "swing by", "drop by", "pop into"),
-    ("and then", ", then", "and after that", "and afterwards", ", and next"),
+    ("and then", ", then", "and after that", "and afterwards", ", and after that"),
     ("come back to", "return to", "head back to", "go back to"),
     ("come back", "return", "head back", "go back"),
     ("never enter", "never go into", "do not enter", "don't go into", "stay out of"),

@@ -333,7 +333,8 @@ def _reply(region: Region, candidates: Sequence[Region], seed: Mapping[str, Any]
     unique_aliases = [a for a in region.aliases
                       if all(a.lower() not in (label.lower() for label in c.labels) for c in others)]
     if unique_aliases:
-        styles.append(f"the {rng.choice(unique_aliases)}" if "'s" not in unique_aliases[0] else unique_aliases[0])
+        alias = rng.choice(unique_aliases)
+        styles.append(alias if "'s" in alias or re.fullmatch(r"[A-Z0-9&]+", alias) else f"the {alias}")
     return rng.choice(styles)
 
 
