@@ -192,13 +192,19 @@ def _resolve(spec: Any, world: World, file: str, field: str) -> _Reference:
 
 
 def matches_category(region: Region, category: str) -> bool:
-    """Whether a region is a `category` ("room", "bathroom", "meeting room"...) by kind, type, name or alias."""
+    """Whether a region is a `category` ("room", "bathroom", "meeting room"...).
+
+    By kind for "room"; otherwise by its type attribute, its name (or the name's last words: "west
+    restroom") or an alias equal to the category or one of its synonyms. Aliases do not match by suffix:
+    "sports hall" is a gym, not a corridor.
+    """
     if category == "room":
         return region.kind == "room"
     words = CATEGORY_SYNONYMS.get(category, (category,))
     kind = str(region.attributes.get("type", "")).lower()
-    labels = [label.lower() for label in region.labels]
-    return any(kind == w or any(label == w or label.endswith(" " + w) for label in labels) for w in words)
+    name = region.name.lower()
+    aliases = [alias.lower() for alias in region.aliases]
+    return any(kind == w or name == w or name.endswith(" " + w) or w in aliases for w in words)
 
 
 def phrase(region: Region) -> str:
