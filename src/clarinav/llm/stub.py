@@ -71,6 +71,8 @@ class Failure:
 
 @dataclass(frozen=True)
 class RecordedRequest:
+    """One request the stub received; header names are lower-cased."""
+
     method: str
     path: str
     headers: dict[str, str]
@@ -168,7 +170,8 @@ class StubLLMServer:
 
     def _record(self, handler: BaseHTTPRequestHandler, body: Any) -> int:
         with self._lock:
-            self.requests.append(RecordedRequest(handler.command, handler.path, dict(handler.headers.items()),
+            self.requests.append(RecordedRequest(handler.command, handler.path,
+                                                 {k.lower(): v for k, v in handler.headers.items()},
                                                  body, time.monotonic()))
             return len(self.requests)
 

@@ -86,7 +86,7 @@ def complete_validated(model: ChatModel, messages: Sequence[Message], parse: Cal
             answer = model.complete(conversation, **options)
         except LLMOutputError as error:
             answer = error.answers[-1] if error.answers else ""
-            reason = error.message
+            reason = error.errors[-1] if error.errors else error.message
         else:
             try:
                 return parse(answer)
