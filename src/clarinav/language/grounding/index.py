@@ -20,6 +20,7 @@ from clarinav.language.grounding.vocabulary import (
     COLOURS,
     GENERIC_PLACE_NOUNS,
     PLACE_NOUNS,
+    SHAPE_NOUNS,
     SIZE_SYNONYMS,
     SIZE_WORD,
     STOP_WORDS,
@@ -34,6 +35,11 @@ TYPE_KEYS = ("type", "category", "kind", "function", "use")
 def is_designator(word: str) -> bool:
     """Numbers and single letters that tell apart places with one name: "room 101", "meeting room A"."""
     return word.isdigit() or (len(word) == 1 and word.isalpha())
+
+
+def is_generic(word: str) -> bool:
+    """Nouns that name a place without saying which: "room", "area", "one", a coloured "box"."""
+    return word in GENERIC_PLACE_NOUNS or word in SHAPE_NOUNS or word == "one"
 
 
 def _attribute_words(value: object) -> Iterable[str]:
@@ -114,7 +120,7 @@ class WorldIndex:
              if not is_designator(label[-1])}
             | {label[-2] for label in self.labels if len(label) > 1 and is_designator(label[-1])}
             | PLACE_NOUNS)
-        self.vocabulary = frozenset(self.descriptors) | PLACE_NOUNS | COLOURS | frozenset(SIZE_WORD)
+        self.vocabulary = frozenset(self.descriptors) | PLACE_NOUNS | COLOURS | frozenset(SIZE_WORD) | SHAPE_NOUNS
         self.compounds = {a + b: (a, b) for label in self.labels for a, b in zip(label, label[1:])
                           if a.isalpha() and b.isalpha()}
         self._typos = TypoCorrector(self.vocabulary - STOP_WORDS)
@@ -126,7 +132,7 @@ class WorldIndex:
     def category(self, head: tuple[str, ...]) -> frozenset[str]:
         """Regions a head noun phrase can denote: those it is part of, plus every room for a generic noun."""
         found = self.parts.get(head, frozenset())
-        if len(head) == 1 and head[0] in GENERIC_PLACE_NOUNS | {"one"}:
+        if len(head) == 1 and is_generic(head[0]):
             found |= self.rooms
         return found
 

@@ -11,14 +11,13 @@ the reference unknown, except words no attribute of the category covers when the
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
-from clarinav.language.grounding.index import WorldIndex, is_designator
-from clarinav.language.grounding.phrases import Phrase
+from clarinav.language.grounding.index import WorldIndex, is_designator, is_generic
+from clarinav.language.grounding.phrases import Phrase, copula_at
 from clarinav.language.grounding.preferences import clause_preference, modifier_preference
-from clarinav.language.grounding.vocabulary import COLOURS, GENERIC_PLACE_NOUNS, SIZE_WORD, VAGUE_MODIFIERS
+from clarinav.language.grounding.vocabulary import COLOURS, SIZE_WORD, VAGUE_MODIFIERS
 
-_COPULAS = frozenset({"is", "are", "was", "were", "looks", "seems"})
 
 
 @dataclass(frozen=True)
@@ -48,7 +47,7 @@ def split_head(index: WorldIndex, words: Sequence[str]) -> tuple[tuple[str, ...]
         trailing.insert(0, body.pop())
     for k in range(len(body)):
         head = tuple(body[k:])
-        if head in index.parts or (len(head) == 1 and (index.is_head(head[0]) or head[0] == "one")):
+        if head in index.parts or (len(head) == 1 and (index.is_head(head[0]) or is_generic(head[0]))):
             return head, (*body[:k], *trailing)
     return (body[-1],), (*body[:-1], *trailing)
 
@@ -84,7 +83,7 @@ def select(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str]) -
         candidates = candidates & fits
         failed = failed or not fits
     matched = len(modifiers) - ignored
-    specific = not (len(head) == 1 and head[0] in GENERIC_PLACE_NOUNS | {"one"})
+    specific = not (len(head) == 1 and is_generic(head[0]))
     if ignored and matched == 0 and not vague and not (specific and len(category) == 1):
         failed = True
     return Selection(category=category, candidates=frozenset() if failed else candidates, failed=failed,
@@ -93,13 +92,10 @@ def select(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str]) -
 
 def _clause_filter(index: WorldIndex, phrase: Phrase, among: frozenset[str]) -> frozenset[str] | None:
     """ "that is (not) red": a copular clause with describing words filters like a modifier; else None."""
-    words = [t.norm for t in phrase.clause]
-    if len(words) < 3 or words[0] not in ("that", "which") or phrase.clause[1].lower not in _COPULAS:
+    copula = copula_at(phrase.clause, 1) if phrase.clause[0].lower in ("that", "which") else None
+    if copula is None or copula[0] >= len(phrase.clause):
         return None
-    negated = words[2] == "not"
-    rest = words[3:] if negated else words[2:]
-    if not rest:
-        return None
+    rest, negated = [t.norm for t in phrase.clause[copula[0]:]], copula[1]
     kept = among
     for word in rest:
         fits = _holders(index, word, among)
@@ -122,8 +118,22 @@ def _by_quantifier(phrase: Phrase, candidates: tuple[str, ...]) -> str:
     return "ambiguous"
 
 
+def _read_coordination(index: WorldIndex, phrase: Phrase) -> Reading:
+    """Union of the readings of "red and blue rooms": collective for "and", a free choice for "or"."""
+    parts = [read(index, replace(phrase, words=words, alternatives=(), plural=False))
+             for words in (*phrase.alternatives, phrase.words)]
+    if any(part.status == "unknown" for part in parts):
+        return Reading(index.sort(r for part in parts for r in part.candidates), "unknown")
+    found = index.sort(r for part in parts for r in part.candidates)
+    if len(found) == 1:
+        return Reading(found, "resolved")
+    return Reading(found, "collective" if phrase.conjunction == "and" else "any")
+
+
 def read(index: WorldIndex, phrase: Phrase) -> Reading:
     """Ground one phrase."""
+    if phrase.alternatives:
+        return _read_coordination(index, phrase)
     if phrase.colour_only:
         found = index.sort(index.descriptors.get(phrase.words[0], ()))
         return Reading(found, _by_quantifier(phrase, found))

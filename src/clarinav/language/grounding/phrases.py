@@ -14,6 +14,7 @@ Unknown words are admitted only after a determiner, so sentences without places 
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from clarinav.language.grounding.index import WorldIndex, is_designator
@@ -21,25 +22,33 @@ from clarinav.language.grounding.tokens import Token
 from clarinav.language.grounding.vocabulary import (
     COLOURS,
     DEFINITE,
+    GENERIC_PLACE_NOUNS,
     INDEFINITE,
+    ORDINALS,
     PARTITIVE,
     RELATIVE_WORDS,
     SELF_POSSESSIVE,
+    SHAPE_NOUNS,
+    SIZE_WORD,
     STOP_WORDS,
     SUBJECT_PRONOUNS,
     UNIVERSAL,
 )
 
 MAX_UNKNOWN_WORDS = 3
+_CONTAINERS = frozenset({"in", "inside", "within", "of", "on"})
 _COORDINATING = frozenset({"either", "neither", "both"})
-_COPULAS = frozenset({"is", "are", "was", "were", "looks", "seems"})
+_COPULAS = frozenset({"is", "are", "was", "were", "look", "looks", "seem", "seems"})
+_NEGATED_COPULAS = frozenset({"isn't", "aren't", "wasn't", "weren't", "isn’t", "aren’t", "wasn’t", "weren’t"})
 CLAUSE_ENDS = frozenset({"then", "and", "or", "but", "before", "after", "while", "until", "unless", "once",
                          "afterwards", "finally", "also"})
 MOTION_CUES = frozenset({"go", "come", "head", "move", "walk", "drive", "navigate", "return", "back", "travel",
                          "proceed", "run", "to", "get", "take", "bring", "me"})
 BARE_PLACE_CUES = frozenset({"to", "into", "through", "thru", "via", "past", "from", "toward", "towards", "reach",
-                             "visit", "enter", "avoid", "avoiding", "and", "or", "then", "the", "either",
-                             "neither", "nor", "in", "at", "by", "leave", "pass", "than"})
+                             "visit", "enter", "avoid", "avoiding", "in", "at", "leave", "pass", "than",
+                             "inside", "reaching", "entering", "visiting", "leaving"})
+BARE_COLOUR_CUES = BARE_PLACE_CUES | {"and", "or", "then", "either", "neither", "nor", "by", "the", "go", "move",
+                                      "head", "walk", "drive", "travel", "proceed", "navigate", "return", "come"}
 
 
 @dataclass(frozen=True)
@@ -55,6 +64,8 @@ class Phrase:
     clause: tuple[Token, ...] = ()
     headless: bool = False
     colour_only: bool = False
+    alternatives: tuple[tuple[str, ...], ...] = ()
+    conjunction: str = ""
 
 
 def _prefix(tokens: list[Token], i: int) -> tuple[str, int]:
@@ -91,8 +102,12 @@ def _label_end(index: WorldIndex, tokens: list[Token], j: int) -> int:
     return j
 
 
-def _head_word(token: Token) -> str:
-    return "one" if token.lower in ("one", "ones") else token.norm
+def _anaphoric_one(index: WorldIndex, tokens: list[Token], m: int) -> bool:
+    """ "one" standing for a place ("the big one"), not a number after a noun ("landmark one")."""
+    if tokens[m].lower not in ("one", "ones") or m == 0:
+        return False
+    before = tokens[m - 1]
+    return before.lower not in STOP_WORDS and not index.is_head(before.norm)
 
 
 def _content_end(index: WorldIndex, tokens: list[Token], j: int, determined: bool) -> int:
@@ -105,7 +120,7 @@ def _content_end(index: WorldIndex, tokens: list[Token], j: int, determined: boo
         if token.lower in STOP_WORDS:
             break
         known = token.norm in index.vocabulary or token.possessive
-        if token.lower in ("one", "ones") and m > j and tokens[m - 1].lower not in STOP_WORDS:
+        if _anaphoric_one(index, tokens, m) and m > j:
             head_end = m + 1
             break
         if not known:
@@ -113,6 +128,8 @@ def _content_end(index: WorldIndex, tokens: list[Token], j: int, determined: boo
             if not determined or unknown > MAX_UNKNOWN_WORDS or not token.raw.isalpha():
                 break
         if index.is_head(token.norm) and not token.possessive:
+            head_end = m + 1
+        elif token.norm in SHAPE_NOUNS and m > j and tokens[m - 1].norm in COLOURS:
             head_end = m + 1
     return head_end
 
@@ -138,12 +155,23 @@ def _possessor_end(index: WorldIndex, tokens: list[Token], end: int) -> tuple[in
     return end, ()
 
 
+def copula_at(tokens: Sequence[Token], k: int) -> tuple[int, bool] | None:
+    """(index after "is", "are not", "isn't"..., whether negated) when a copula starts at k, else None."""
+    if k >= len(tokens):
+        return None
+    if tokens[k].lower in _NEGATED_COPULAS:
+        return k + 1, True
+    if tokens[k].norm in _COPULAS or tokens[k].lower in _COPULAS:
+        negated = k + 1 < len(tokens) and tokens[k + 1].norm == "not"
+        return k + 1 + negated, negated
+    return None
+
+
 def _clause_end(index: WorldIndex, tokens: list[Token], start: int) -> int:
     """End of a relative clause: a copular one ("that is not red") stops after its describing words."""
-    if tokens[start].lower in ("that", "which") and start + 2 < len(tokens) \
-            and tokens[start + 1].lower in _COPULAS:
-        m = start + 2 + (tokens[start + 2].norm == "not")
-        begin = m
+    copula = copula_at(tokens, start + 1) if tokens[start].lower in ("that", "which") else None
+    if copula is not None:
+        m = begin = copula[0]
         while m < len(tokens) and not tokens[m].boundary_before and (tokens[m].norm in index.descriptors or tokens[m].norm in COLOURS) \
                 and tokens[m].lower not in STOP_WORDS:
             m += 1
@@ -172,6 +200,9 @@ def _parse_at(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
     if j >= len(tokens) or tokens[j].boundary_before and j > i:
         return None
     determined = kind != "bare"
+    coordinated = _coordination(index, tokens, i, j, kind)
+    if coordinated is not None:
+        return coordinated
     label_end = _label_end(index, tokens, j)
     end = max(label_end, _content_end(index, tokens, j, determined))
     if end == j:
@@ -179,18 +210,53 @@ def _parse_at(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
     is_label = end == label_end
     end = _designator_end(tokens, end)
     is_label = is_label and end == label_end
-    words = [_head_word(t) if m == end - 1 else t.norm for m, t in enumerate(tokens[j:end], start=j)]
+    words = [t.norm for t in tokens[j:end]]
+    if _anaphoric_one(index, tokens, end - 1):
+        words[-1] = "one"
     if kind == "bare" and not any(w in index.descriptors for w in words) \
             and (i == 0 or tokens[i - 1].lower not in BARE_PLACE_CUES):
+        return None
+    if len(words) == 1 and words[0] in GENERIC_PLACE_NOUNS and end < len(tokens) \
+            and tokens[end].lower in _CONTAINERS and not tokens[end].boundary_before:
         return None
     plural = tokens[end - 1].plural
     end, owner = _possessor_end(index, tokens, end)
     clause: tuple[Token, ...] = ()
-    if _clause_starts(tokens, end):
+    one_region = is_label and not owner and len(index.labels[tuple(words)]) == 1
+    if not one_region and _clause_starts(tokens, end):
         stop = _clause_end(index, tokens, end)
         clause, end = tuple(tokens[end:stop]), stop
     return Phrase(first=i, stop=end, quantifier=kind, words=(*owner, *words), plural=plural,
                   is_label=is_label and not owner, clause=clause)
+
+
+def _is_modifier(index: WorldIndex, token: Token) -> bool:
+    if token.lower in STOP_WORDS:
+        return False
+    word = token.norm
+    return word in COLOURS or word in SIZE_WORD or token.lower in ORDINALS \
+        or (word in index.descriptors and not index.is_head(word) and not is_designator(word))
+
+
+def _coordination(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str) -> Phrase | None:
+    """ "the red and blue rooms", "the first or third floor": modifiers sharing one head."""
+    extra: list[str] = []
+    conjunction = ""
+    m = j
+    while m + 2 < len(tokens) and _is_modifier(index, tokens[m]) and tokens[m + 1].lower in ("and", "or") \
+            and not tokens[m + 1].boundary_before and not tokens[m + 2].boundary_before:
+        extra.append(tokens[m].norm)
+        conjunction = conjunction or tokens[m + 1].lower
+        m += 2
+    if not extra or not _is_modifier(index, tokens[m]):
+        return None
+    end = _content_end(index, tokens, m, determined=True)
+    if end <= m + 1:
+        return None
+    words = tuple(t.norm for t in tokens[m:end])
+    return Phrase(first=i, stop=end, quantifier=kind, words=words, plural=tokens[end - 1].plural,
+                  is_label=False, alternatives=tuple((word, *words[1:]) for word in extra),
+                  conjunction=conjunction)
 
 
 def _colour_phrase(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str) -> Phrase | None:
@@ -198,7 +264,7 @@ def _colour_phrase(index: WorldIndex, tokens: list[Token], i: int, j: int, kind:
     token = tokens[j]
     if token.norm not in COLOURS or token.norm not in index.descriptors:
         return None
-    if kind == "bare" and (i == 0 or tokens[i - 1].lower not in BARE_PLACE_CUES):
+    if kind == "bare" and i > 0 and tokens[i - 1].lower not in BARE_COLOUR_CUES:
         return None
     if j + 1 < len(tokens) and not tokens[j + 1].boundary_before and tokens[j + 1].lower not in STOP_WORDS:
         return None

@@ -9,7 +9,7 @@ boundaries, spans and whether punctuation separates two words.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from clarinav.language.grounding.vocabulary import BRITISH_TO_AMERICAN, IRREGULAR_SINGULARS, NUMBER_WORDS
 
@@ -67,13 +67,23 @@ def normalise_word(word: str) -> tuple[str, bool, bool]:
     return single, single != lower, possessive
 
 
+_SPLIT_NEGATIONS = {"isn": "is", "aren": "are", "wasn": "was", "weren": "were", "don": "do", "doesn": "does",
+                    "didn": "did", "can": "can", "won": "will", "shouldn": "should", "mustn": "must"}
+
+
 def tokenize(text: str) -> list[Token]:
-    """Word tokens of `text` in order, each with its span and whether punctuation precedes it."""
+    """Word tokens of `text` in order, each with its span and whether punctuation precedes it.
+
+    A contraction whose apostrophe was lost ("isn t", "don t") becomes the verb and "not".
+    """
     tokens: list[Token] = []
     previous_end = 0
     for match in _WORD.finditer(text):
         raw = match.group()
         norm, plural, possessive = normalise_word(raw)
+        if raw.lower() == "t" and tokens and tokens[-1].lower in _SPLIT_NEGATIONS:
+            tokens[-1] = replace(tokens[-1], norm=_SPLIT_NEGATIONS[tokens[-1].lower])
+            norm = "not"
         gap = text[previous_end:match.start()]
         tokens.append(Token(raw=raw, lower=raw.lower(), norm=norm, start=match.start(), end=match.end(),
                             plural=plural, possessive=possessive,

@@ -21,6 +21,9 @@ GENERIC_PLACE_NOUNS = frozenset({
     "destination", "corner",
 })
 
+# Shape nouns stand for a region only after a colour ("the green box", "blue square", "red rectangle").
+SHAPE_NOUNS = frozenset({"box", "square", "rectangle", "block", "circle", "tile", "rectangular"})
+
 # Nouns that clearly denote a place in buildings and grounds; one that the map lacks makes a mention unknown.
 PLACE_NOUNS = GENERIC_PLACE_NOUNS | frozenset({
     "office", "bedroom", "bathroom", "kitchen", "kitchenette", "lab", "laboratory", "library", "lobby", "hall",

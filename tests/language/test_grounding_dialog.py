@@ -1,0 +1,96 @@
+"""What the dialog and the translator use: lift(), match_answer() and describe()."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from clarinav.language import describe, ground, match_answer
+from clarinav.world import load_world
+
+WORLDS = Path(__file__).resolve().parents[2] / "worlds"
+PAPER, OFFICE, HOUSE = (load_world(WORLDS / f"{name}.yaml") for name in ("paper", "office", "house"))
+MEETING = ("meeting_room_a", "meeting_room_b")
+BEDROOMS = ("master_bedroom", "kids_bedroom")
+
+
+def test_lift_replaces_mentions_in_order_and_reuses_placeholders_for_the_same_region():
+    text = "go to the red room, then the green room, and then back to the red room"
+    lifted, mapping = ground(text, PAPER).lift()
+    assert lifted == "go to A, then B, and then back to A"
+    assert mapping == {"A": ("red_room",), "B": ("green_room",)}
+
+
+def test_lift_keeps_unresolved_mentions_apart_with_their_candidates():
+    lifted, mapping = ground("go to the meeting room and then to Ana's office", OFFICE).lift()
+    assert lifted == "go to A and then to B"
+    assert mapping == {"A": MEETING, "B": ("ana_office",)}
+    lifted, mapping = ground("go to the room, then the room", PAPER).lift()
+    assert lifted == "go to A, then B" and mapping["A"] == mapping["B"]
+
+
+def test_lift_of_a_sentence_without_places_is_the_sentence():
+    assert ground("wait here", PAPER).lift() == ("wait here", {})
+
+
+def test_resolved_maps_mention_text_to_region():
+    grounding = ground("go to the kitchen but never enter the lab", OFFICE)
+    assert grounding.resolved == {"the kitchen": "kitchen", "the lab": "lab"}
+    assert not grounding.is_ambiguous and not grounding.needs_preference
+
+
+@pytest.mark.parametrize(("answer", "picked"), [
+    ("the big one", ("meeting_room_a",)),
+    ("The larger one, please", ("meeting_room_a",)),
+    ("the small one", ("meeting_room_b",)),
+    ("B", ("meeting_room_b",)),
+    ("A", ("meeting_room_a",)),
+    ("meeting room A", ("meeting_room_a",)),
+    ("the second one", ("meeting_room_b",)),
+    ("the first", ("meeting_room_a",)),
+    ("the last one", ("meeting_room_b",)),
+    ("the blue one", ("meeting_room_a",)),
+    ("the orange one", ("meeting_room_b",)),
+    ("the huddle room", ("meeting_room_b",)),
+    ("the one near the kitchen", ("meeting_room_b",)),
+    ("the one next to the lobby", ("meeting_room_a",)),
+    ("both", MEETING),
+    ("both of them", MEETING),
+    ("neither", ()),
+    ("no idea", ()),
+    ("the meeting room", ()),
+    ("I left it in the lab", ("lab",)),
+    ("actually, go to the library instead", ("library",)),
+])
+def test_match_answer_on_the_office_meeting_rooms(answer, picked):
+    assert match_answer(answer, MEETING, OFFICE) == picked
+
+
+@pytest.mark.parametrize(("answer", "picked"), [
+    ("the kids' one", ("kids_bedroom",)),
+    ("the purple one", ("master_bedroom",)),
+    ("the main bedroom", ("master_bedroom",)),
+    ("the smaller", ("kids_bedroom",)),
+    ("either", BEDROOMS),
+])
+def test_match_answer_on_the_house_bedrooms(answer, picked):
+    assert match_answer(answer, BEDROOMS, HOUSE) == picked
+
+
+def test_match_answer_on_paper_colours_and_yes():
+    rooms = ("red_room", "green_room", "blue_room")
+    assert match_answer("the green room", rooms, PAPER) == ("green_room",)
+    assert match_answer("green", rooms, PAPER) == ("green_room",)
+    assert match_answer("red and blue", rooms, PAPER) == ("red_room", "blue_room")
+    assert match_answer("yes", ("red_room",), PAPER) == ("red_room",)
+    assert match_answer("yes", rooms, PAPER) == ()
+
+
+def test_describe_names_regions_for_a_question():
+    assert describe(MEETING, OFFICE) == "meeting room A or meeting room B"
+    assert describe(("red_room", "green_room", "blue_room"), PAPER) == \
+        "the red room, the green room or the blue room"
+    assert describe(("ana_office", "kitchen"), OFFICE) == "Ana's office or the kitchen"
+    assert describe(("lab",), OFFICE) == "the lab"
+    assert describe((), OFFICE) == ""
