@@ -30,5 +30,6 @@ def sleeps() -> RecordingSleep:
 def no_llm_environment(monkeypatch):
     """Tests must not pick up a developer's real LLM configuration."""
     for variable in ("CLARINAV_LLM", "CLARINAV_LLM_TIMEOUT", "CLARINAV_LLM_MAX_RETRIES", "CLARINAV_LLM_RPM",
-                     "OPENAI_API_KEY", "OPENAI_BASE_URL"):
+                     "CLARINAV_LLM_STRUCTURED_OUTPUT", "CLARINAV_LLM_GRAMMAR_FIELD", "OPENAI_API_KEY",
+                     "OPENAI_BASE_URL"):
         monkeypatch.delenv(variable, raising=False)

@@ -158,6 +158,18 @@ def test_grammar_field_name_is_configurable_for_vllm(stub):
     assert "guided_grammar" in request and "grammar" not in request
 
 
+def test_dotted_grammar_field_nests_for_new_vllm(stub):
+    stub.enqueue("F kitchen")
+    grammar = ltl_gbnf(["kitchen"])
+    stub.chat_model(grammar_field="structured_outputs.grammar").complete(ASK, grammar=grammar)
+    assert stub.chat_requests[0]["structured_outputs"] == {"grammar": grammar}
+
+
+def test_fenced_grammar_answer_is_unwrapped(stub):
+    stub.enqueue("```\nF kitchen\n```")
+    assert stub.chat_model().complete(ASK, grammar=ltl_gbnf(["kitchen"])) == "F kitchen"
+
+
 def test_auto_mode_moves_rejected_constraints_into_the_prompt(stub):
     grammar = ltl_gbnf(["kitchen"])
     stub.enqueue(Failure.server_error(400), "F kitchen", "G kitchen")

@@ -7,7 +7,7 @@ import argparse
 import pytest
 
 from clarinav.errors import InputError
-from clarinav.llm import add_llm_option, chat_model_from_args, get_chat_model
+from clarinav.llm import ChatModel, add_llm_option, chat_model_from_args, get_chat_model
 from clarinav.llm.openai_backend import OpenAIChatModel
 
 
@@ -36,8 +36,11 @@ def test_environment_tuning_and_explicit_options(monkeypatch):
     monkeypatch.setenv("OPENAI_API_KEY", "sk-test")
     monkeypatch.setenv("CLARINAV_LLM_TIMEOUT", "7.5")
     monkeypatch.setenv("CLARINAV_LLM_MAX_RETRIES", "2")
+    monkeypatch.setenv("CLARINAV_LLM_GRAMMAR_FIELD", "guided_grammar")
     model = get_chat_model("openai:m", max_retries=9)
     assert model.timeout == 7.5 and model.retry_policy.max_retries == 9
+    assert model.grammar_field == "guided_grammar"
+    assert isinstance(model, ChatModel)
     monkeypatch.setenv("CLARINAV_LLM_RPM", "lots")
     with pytest.raises(InputError, match="CLARINAV_LLM_RPM must be a float"):
         get_chat_model("openai:m")

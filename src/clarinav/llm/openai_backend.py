@@ -73,8 +73,19 @@ def build_chat_request(model: str, messages: Sequence[Message], *, grammar: str 
         request["response_format"] = {"type": "json_schema",
                                       "json_schema": {"name": "answer", "schema": json_schema, "strict": True}}
     if send_grammar:
-        request["extra_body"] = {grammar_field: grammar}
+        request["extra_body"] = nested_field(grammar_field, grammar)
     return request
+
+
+def nested_field(dotted_name: str, value: Any) -> dict[str, Any]:
+    """{"a": {"b": value}} for "a.b": vLLM >= 0.12 reads the grammar from structured_outputs.grammar."""
+    parts = [part for part in dotted_name.split(".") if part]
+    if not parts:
+        raise ValueError("the grammar field name is empty")
+    body: dict[str, Any] = {parts[-1]: value}
+    for part in reversed(parts[:-1]):
+        body = {part: body}
+    return body
 
 
 def response_text(response: Any) -> str:

@@ -2,8 +2,9 @@
 
 A spec is `openai:MODEL` (any OpenAI-compatible server, configured by OPENAI_API_KEY / OPENAI_BASE_URL),
 `gguf:PATH` (a local GGUF file run in-process), or `none` / empty for the embedded default. Tuning for the
-OpenAI backend can also come from CLARINAV_LLM_TIMEOUT (seconds), CLARINAV_LLM_MAX_RETRIES and
-CLARINAV_LLM_RPM (requests per minute); keyword options passed in code win over them.
+OpenAI backend can also come from CLARINAV_LLM_TIMEOUT (seconds), CLARINAV_LLM_MAX_RETRIES,
+CLARINAV_LLM_RPM (requests per minute), CLARINAV_LLM_STRUCTURED_OUTPUT (auto, native, prompt) and
+CLARINAV_LLM_GRAMMAR_FIELD (request field for the grammar); keyword options passed in code win over them.
 """
 
 from __future__ import annotations
@@ -23,6 +24,8 @@ ENV_OPTIONS: dict[str, tuple[str, Callable[[str], Any]]] = {
     "CLARINAV_LLM_TIMEOUT": ("timeout", float),
     "CLARINAV_LLM_MAX_RETRIES": ("max_retries", int),
     "CLARINAV_LLM_RPM": ("requests_per_minute", float),
+    "CLARINAV_LLM_STRUCTURED_OUTPUT": ("structured_output", str),
+    "CLARINAV_LLM_GRAMMAR_FIELD": ("grammar_field", str),
 }
 SPEC_HELP = "openai:MODEL (OpenAI-compatible server) or gguf:PATH (local model file), or none"
 

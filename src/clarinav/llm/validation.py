@@ -49,8 +49,9 @@ def parse_json_answer(text: str, schema: dict | None = None) -> Any:
 
 def check_constrained_output(text: str, grammar: str | None, json_schema: dict | None) -> str:
     """Return the answer if it honours the requested grammar and schema; raise LLMOutputError if not."""
-    if json_schema is not None:
+    if json_schema is not None or grammar is not None:
         text = strip_code_fence(text)
+    if json_schema is not None:
         try:
             parse_json_answer(text, json_schema)
         except ValueError as error:
