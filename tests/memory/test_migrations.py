@@ -4,8 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from clarinav.memory import SchemaError, StoreError, open_store
-from clarinav.memory import migrations
+from clarinav.memory import SchemaError, StoreError, migrations, open_store
 from clarinav.memory.migrations import Migration
 
 SESSIONS = Migration(

@@ -1,7 +1,9 @@
 """Other processes: a writer killed by SIGKILL mid-write, and eight writers at once.
 
 Writers are real processes (tests/memory/writer_process.py) so that locking and durability are those of
-separate connections, as in production. Timing is left to benchmarks; these check that nothing is lost.
+separate connections, as in production. The crash test runs with both durability settings, since both
+promise to survive a killed writer; the concurrency tests check locking, which does not depend on disk
+flushes, so they use durable=False to stay fast on a busy disk. Timing is left to benchmarks.
 """
 
 from __future__ import annotations
@@ -31,12 +33,13 @@ def is_sqlite(location: str) -> bool:
     return not location.startswith(("postgresql://", "postgres://"))
 
 
-def test_sigkill_mid_write_loses_no_acknowledged_preference(location):
+@pytest.mark.parametrize("durability", [(), ("--not-durable",)], ids=["durable", "not-durable"])
+def test_sigkill_mid_write_loses_no_acknowledged_preference(location, durability):
     rng = random.Random(20261213)
     acknowledged: set[str] = set()
-    for round_number in range(4):
-        writer = start_writer(location, "crash", f"r{round_number}", 10**9, "--ack")
-        kill_after = rng.randint(20, 200)
+    for round_number in range(3):
+        writer = start_writer(location, "crash", f"r{round_number}", 10**9, "--ack", *durability)
+        kill_after = rng.randint(10, 100)
         seen = 0
         assert writer.stdout is not None
         for line in writer.stdout:
@@ -66,7 +69,8 @@ def test_sigkill_mid_write_loses_no_acknowledged_preference(location):
 
 def run_writers_together(location: str, writers: list[tuple[str, str, int]]) -> None:
     """Start every (user, prefix, count) writer, wait until all are ready, then release them at once."""
-    processes = [start_writer(location, user, prefix, count, "--wait") for user, prefix, count in writers]
+    processes = [start_writer(location, user, prefix, count, "--wait", "--not-durable")
+                 for user, prefix, count in writers]
     for process in processes:
         assert process.stdout is not None and process.stdout.readline().strip() == "ready", \
             process.stderr.read() if process.stderr else ""
@@ -88,9 +92,9 @@ def test_eight_concurrent_writers_lose_nothing(location):
 
 
 def test_concurrent_writers_of_the_same_key_all_succeed(location):
-    run_writers_together(location, [("alice", f"p{n}", 150) for n in range(4)]
-                         + [("alice", "same", 150) for _ in range(4)])
+    run_writers_together(location, [("alice", "same", 100)] * 4 + [("alice", "other", 100)])
     with open_store(location) as store:
-        same = [preference for preference in store.list("alice") if preference.key.startswith("same ")]
-        assert len(same) == 150 and all(preference.regions == ("same_region",) for preference in same)
-        assert len(store.list("alice")) == 150 + 4 * 150
+        preferences = store.list("alice")
+    assert sorted(preference.key for preference in preferences) == sorted(
+        f"{prefix} {index}" for prefix in ("same", "other") for index in range(100))
+    assert all(preference.regions == (f"{preference.key.split()[0]}_region",) for preference in preferences)

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import threading
-from datetime import timezone
+from datetime import timedelta
 
 import pytest
 
@@ -96,7 +96,7 @@ def test_values_round_trip_exactly(location):
                             "Das rote Zimmer, bitte!\n'quotes' and \"double\"; DROP TABLE preferences")
         found = store.get("zoë@example.org", "Lieblingsraum", "paper")
     assert isinstance(found, Preference) and found == written
-    assert found.updated_at.tzinfo is not None and found.updated_at.utcoffset() == timezone.utc.utcoffset(None)
+    assert found.updated_at.utcoffset() == timedelta(0)
 
 
 @pytest.mark.parametrize("call", [
@@ -141,3 +141,10 @@ def test_one_store_can_be_shared_by_threads(location):
         for thread in threads:
             thread.join()
         assert len(store.list("alice")) == 200
+
+
+def test_region_id_rule_is_the_world_loaders():
+    from clarinav.memory.store import REGION_ID as memory_rule
+    from clarinav.world.loader import REGION_ID as world_rule
+
+    assert memory_rule.pattern == world_rule.pattern

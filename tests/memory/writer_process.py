@@ -1,9 +1,10 @@
 """A separate process that writes preferences in a loop, for the crash and concurrency tests.
 
-Usage: writer_process.py LOCATION USER PREFIX COUNT [--ack] [--wait]
+Usage: writer_process.py LOCATION USER PREFIX COUNT [--ack] [--wait] [--not-durable]
 Writes keys "PREFIX 0" .. "PREFIX COUNT-1" with regions [PREFIX_region]. With --ack it prints the index
 of each preference as soon as `set` has returned (committed); with --wait it prints "ready" after opening
-the store and starts writing only when a line arrives on stdin, so several writers start together.
+the store and starts writing only when a line arrives on stdin, so several writers start together;
+--not-durable opens the store with durable=False.
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ from clarinav.memory import open_store
 def main(argv: list[str]) -> int:
     location, user, prefix, count = argv[:4]
     flags = set(argv[4:])
-    with open_store(location) as store:
+    with open_store(location, durable="--not-durable" not in flags) as store:
         if "--wait" in flags:
             print("ready", flush=True)
             sys.stdin.readline()

@@ -37,16 +37,22 @@ def is_postgres_url(location: str) -> bool:
     return location.lower().startswith(POSTGRES_SCHEMES)
 
 
-def open_store(location: str | Path | None = None) -> PreferenceStore:
-    """Open (creating and migrating as needed) the preference store at `location` (see module docstring)."""
+def open_store(location: str | Path | None = None, *, durable: bool = True) -> PreferenceStore:
+    """Open (creating and migrating as needed) the preference store at `location` (see module docstring).
+
+    Every acknowledged write survives the writing process being killed, either way. `durable=True` also
+    makes it survive power loss and operating-system or database-server crashes, at the price of one
+    disk flush per write (about 1 ms on an idle disk, 8 ms on a busy one); `durable=False` may lose the
+    last writes in such a crash, never corrupting the store, and suits bulk imports and tests.
+    """
     target = resolve_location(location)
     if is_postgres_url(target):
         from clarinav.memory.postgres_store import PostgresPreferenceStore
 
-        return PostgresPreferenceStore(target)
+        return PostgresPreferenceStore(target, durable=durable)
     if _URL_SCHEME.match(target):
         raise InputError(f"unsupported memory location {target.split('://')[0]}://...: use a file path or a "
                          "postgresql:// URL")
     from clarinav.memory.sqlite_store import IN_MEMORY, SQLitePreferenceStore
 
-    return SQLitePreferenceStore(target if target == IN_MEMORY else Path(target).expanduser())
+    return SQLitePreferenceStore(target if target == IN_MEMORY else Path(target).expanduser(), durable=durable)

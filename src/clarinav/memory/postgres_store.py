@@ -3,14 +3,15 @@
 One connection per store in autocommit mode, so each write is one statement and one transaction; the
 upsert is `INSERT ... ON CONFLICT DO UPDATE`, which is atomic under concurrent writers without retries.
 Migrations run in one transaction holding a transaction-scoped advisory lock, so servers that start at
-the same time migrate once. Tables go in the connection's `search_path` (a URL may choose a schema with
+the same time migrate once. Not durable means `synchronous_commit = off` for this connection: a
+commit is acknowledged before the server flushes it, so only a server crash can lose it. Tables go in the connection's `search_path` (a URL may choose a schema with
 `?options=-csearch_path%3Dmyschema`).
 """
 
 from __future__ import annotations
 
 import builtins
-from datetime import timezone
+from datetime import UTC
 from typing import Any
 from urllib.parse import parse_qsl, urlencode, urlsplit, urlunsplit
 
@@ -29,7 +30,7 @@ class PostgresPreferenceStore(PreferenceStore):
 
     backend = "postgresql"
 
-    def __init__(self, url: str, connect_timeout: float = 10.0) -> None:
+    def __init__(self, url: str, durable: bool = True, connect_timeout: float = 10.0) -> None:
         try:
             import psycopg
         except ImportError:
@@ -41,6 +42,8 @@ class PostgresPreferenceStore(PreferenceStore):
             raise StoreError(f"cannot connect to memory store {self.location}: {' '.join(str(exc).split())}") \
                 from None
         try:
+            if not durable:
+                self._connection.execute("SET synchronous_commit = off")
             self._migrate()
         except psycopg.Error as exc:
             self._connection.close()
@@ -118,4 +121,4 @@ def redact_password(url: str) -> str:
 def _preference(row: tuple[Any, ...]) -> Preference:
     user, key, regions, world, utterance, updated_at = row
     return Preference(user=user, key=key, regions=tuple(regions), world=world, utterance=utterance,
-                      updated_at=updated_at.astimezone(timezone.utc))
+                      updated_at=updated_at.astimezone(UTC))

@@ -1,7 +1,8 @@
 """SQLite backend: one file shared safely by every process on one machine.
 
-WAL journal (readers never block the writer), `synchronous=FULL` (a commit is on disk when `set`
-returns, so neither SIGKILL nor power loss loses it), a busy timeout instead of failing when another
+WAL journal (readers never block the writer; a commit is in the WAL before `set` returns, so killing
+the process cannot lose it), `synchronous=FULL` when durable (the WAL is flushed to disk at every commit,
+so power loss cannot lose it either) or `NORMAL` when not (flushed at checkpoints), a busy timeout instead of failing when another
 process holds the write lock, and every write is one `BEGIN IMMEDIATE` transaction, which takes the write
 lock up front so two writers never deadlock upgrading read locks.
 """
@@ -13,7 +14,7 @@ import json
 import sqlite3
 from collections.abc import Iterator
 from contextlib import contextmanager
-from datetime import datetime, timezone
+from datetime import UTC, datetime
 from pathlib import Path
 
 from clarinav.errors import InputError
@@ -31,7 +32,7 @@ class SQLitePreferenceStore(PreferenceStore):
 
     backend = "sqlite"
 
-    def __init__(self, path: str | Path, busy_timeout: float = 30.0) -> None:
+    def __init__(self, path: str | Path, durable: bool = True, busy_timeout: float = 30.0) -> None:
         location = str(path)
         super().__init__(location, (sqlite3.Error,))
         if location != IN_MEMORY:
@@ -42,7 +43,7 @@ class SQLitePreferenceStore(PreferenceStore):
         except sqlite3.Error as exc:
             raise InputError(f"cannot open memory store {location}: {exc}") from None
         try:
-            self._configure()
+            self._configure(durable)
             self._migrate()
         except sqlite3.DatabaseError as exc:
             self._connection.close()
@@ -58,9 +59,9 @@ class SQLitePreferenceStore(PreferenceStore):
         """"wal" for files on local disks; "memory" for ":memory:"."""
         return str(self._connection.execute("PRAGMA journal_mode").fetchone()[0])
 
-    def _configure(self) -> None:
+    def _configure(self, durable: bool) -> None:
         self._connection.execute("PRAGMA journal_mode = WAL")
-        self._connection.execute("PRAGMA synchronous = FULL")
+        self._connection.execute(f"PRAGMA synchronous = {'FULL' if durable else 'NORMAL'}")
         self._connection.execute("PRAGMA foreign_keys = ON")
 
     def _migrate(self) -> None:
@@ -100,7 +101,7 @@ class SQLitePreferenceStore(PreferenceStore):
         return None if row is None else _preference(row)
 
     def _upsert(self, user: str, world: str, key: str, regions: tuple[str, ...], utterance: str) -> Preference:
-        updated_at = datetime.now(timezone.utc)
+        updated_at = datetime.now(UTC)
         with self._write() as connection:
             connection.execute(
                 "INSERT INTO preferences (user_id, world, key, regions, utterance, updated_at) "

@@ -9,21 +9,24 @@ shared by the threads of one process; processes share the database, never a stor
 from __future__ import annotations
 
 import builtins
+import re
 import threading
 import unicodedata
 from abc import ABC, abstractmethod
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from types import TracebackType
+from typing import Self
 
 from clarinav.errors import InputError
 from clarinav.memory.errors import StoreError
 from clarinav.memory.keys import normalise_key
 from clarinav.memory.model import Preference
-from clarinav.world.loader import REGION_ID
 
 MAX_NAME_LENGTH = 256
 MAX_UTTERANCE_LENGTH = 10_000
+REGION_ID = re.compile(r"^[a-z][a-z0-9_]*$")
+"""The world loader's rule for region ids, repeated so that importing the memory does not import shapely."""
 
 
 class PreferenceStore(ABC):
@@ -75,7 +78,7 @@ class PreferenceStore(ABC):
                 self._closed = True
                 self._disconnect()
 
-    def __enter__(self) -> PreferenceStore:
+    def __enter__(self) -> Self:
         return self
 
     def __exit__(self, exc_type: type[BaseException] | None, exc: BaseException | None,
