@@ -2,6 +2,8 @@
 # forbidden operating theatre and MRI room; the robot starts at the main entrance.
 world: hospital
 ambiguous:
+  - {text: "Go to [the room] and then pass by the pharmacy.", spans: [rooms -pharmacy], ltl: "F({0} & F(pharmacy))"}
+  - {text: "Take the chart to [room 4], then to [the nurse station].", spans: [[ward_a_room_4, ward_b_room_4], the nurse station], ltl: "F({0} & F({1}))"}
   - {text: "Go to [room 3].", spans: [[ward_a_room_3, ward_b_room_3]], ltl: "F({0})", question: "Which room 3 do you mean: ward A room 3 or ward B room 3?", replies: ["the one in ward {ward}", "{name}", "ward {ward}"]}
   - {text: "Go to [the nurse station] and then to the pharmacy.", spans: [the nurse station], ltl: "F({0} & F(pharmacy))"}
   - {text: "Bring the medication to [the patient's room].", spans: [the patient room], ltl: "F({0})"}
@@ -23,6 +25,9 @@ ambiguous:
   - {text: "Avoid [the busy corridor] and go to the chapel.", spans: [[corridor_west, corridor_central, corridor_east]], ltl: "G(!{0}) & F(chapel)"}
   - {text: "Take the tray to [room 8], avoiding the MRI room.", spans: [[ward_a_room_8, ward_b_room_8]], ltl: "F({0}) & G(!mri_room)"}
 clear:
+  - ["Go to the nurse station of ward A.", "F(ward_a_nurse_station)"]
+  - ["Go to room 3 in ward B.", "F(ward_b_room_3)"]
+  - ["Collect the samples from room A2 and room A6, then take them to the laboratory, never passing through the MRI room.", "F(ward_a_room_2 & F(laboratory)) & F(ward_a_room_6 & F(laboratory)) & G(!mri_room)"]
   - ["Go to the pharmacy.", "F(pharmacy)"]
   - ["Go to ward A room 3 and then ward B room 5.", "F(ward_a_room_3 & F(ward_b_room_5))"]
   - ["Take the samples to the laboratory, avoiding the MRI room.", "F(laboratory) & G(!mri_room)"]

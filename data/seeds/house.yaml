@@ -2,6 +2,9 @@
 # small), a forbidden garage; the robot starts at the entrance.
 world: house
 ambiguous:
+  - {text: "Go to [the room] and then pass by the kitchen.", spans: [rooms -kitchen], ltl: "F({0} & F(kitchen))"}
+  - {text: "Go to [the room where the kids do their homework].", spans: [[kids_bedroom, kitchen, living_room]], ltl: "F({0})"}
+  - {text: "Open the curtains in [the bedroom], then [the living area].", spans: [the bedroom, [living_room, kitchen]], ltl: "F({0} & F({1}))"}
   - {text: "Go to [the bedroom] and then the kitchen.", spans: [the bedroom], ltl: "F({0} & F(kitchen))"}
   - {text: "Bring the towels to [the bathroom].", spans: [the bathroom], ltl: "F({0})"}
   - {text: "Go to [the room where I left my glasses].", spans: [rooms], ltl: "F({0})", question: "Where did you leave your glasses: {options}?", replies: ["I left them in {the}", "{the}", "in {the}, I think", "probably {the}"]}
@@ -38,6 +41,14 @@ ambiguous:
   - {text: "Go to [the silver room].", spans: [rooms], ltl: "F({0})", question: "No room here is silver. Which room do you mean: {options}?"}
   - {text: "Bring the first-aid kit to [the bathroom upstairs].", spans: [the bathroom], ltl: "F({0})"}
 clear:
+  - ["Go to the bedroom that isn't the master bedroom.", "F(kids_bedroom)"]
+  - ["Go to the bathroom next to the garage.", "F(guest_bathroom)"]
+  - ["Put the groceries in the kitchen, then take the bins out to the garden, and come back to the front door.", "F(kitchen & F(garden & F(entrance)))"]
+  - ["Don't enter either bedroom until you've checked the living room.", "(!master_bedroom & !kids_bedroom) U living_room"]
+  - ["Go to the main bathroom, but go through the master bedroom, not the kids' bedroom.", "F(master_bedroom & F(main_bathroom)) & G(!kids_bedroom)"]
+  - ["Go to the garden and stay there; never go near the garage.", "F(G(garden)) & G(!garage)"]
+  - ["Check the kitchen, the living room and both bathrooms, in any order.", "F(kitchen) & F(living_room) & F(main_bathroom) & F(guest_bathroom)"]
+  - ["Go to the parents' room only after the kids' room.", "(!master_bedroom U kids_bedroom) & F(master_bedroom)"]
   - ["Go to the master bedroom.", "F(master_bedroom)"]
   - ["Go to the kids' bedroom and then the main bathroom.", "F(kids_bedroom & F(main_bathroom))"]
   - ["Visit the kitchen, then the garden, and come back to the entrance.", "F(kitchen & F(garden & F(entrance)))"]

@@ -2,6 +2,10 @@
 # a forbidden server room; the robot starts in the lobby.
 world: office
 ambiguous:
+  - {text: "Go to [the room] and then pass by the kitchen.", spans: [rooms -kitchen], ltl: "F({0} & F(kitchen))"}
+  - {text: "Go to [the room], then [the other room].", spans: [rooms, rooms], ltl: "F({0} & F({1}))"}
+  - {text: "Could you take these chairs to [the room we use for workshops]?", spans: [[meeting_room_a, meeting_room_b, library, lab]], ltl: "F({0})"}
+  - {text: "Go to [the office with the plant] and then to the lab.", spans: [the office], ltl: "F({0} & F(lab))"}
   - {text: "Go to [the meeting room] and then to Ana's office.", spans: [the meeting room], ltl: "F({0} & F(ana_office))"}
   - {text: "Bring the documents to [the office next to the corridor].", spans: [[ana_office, ben_office]], ltl: "F({0})"}
   - {text: "Go to [the room where I forgot my laptop].", spans: [rooms], ltl: "F({0})", question: "Where did you leave your laptop: {options}?", replies: ["I left it in {the}", "{the}", "it should be in {the}", "{name}, I think"]}
@@ -38,6 +42,16 @@ ambiguous:
   - {text: "Return the key to [the room I borrowed it from].", spans: [rooms], ltl: "F({0})"}
   - {text: "Go to the library and afterwards [the other meeting room].", spans: [the meeting room], ltl: "F(library & F({0}))"}
 clear:
+  - ["Go to the office that isn't Ben's.", "F(ana_office)"]
+  - ["Go to the meeting room that is not the boardroom.", "F(meeting_room_b)"]
+  - ["Go to the lab, then meeting room B, and finally come back to the lobby, never entering the server room.", "F(lab & F(meeting_room_b & F(lobby))) & G(!server_room)"]
+  - ["Do not go into either meeting room until you have been to the library.", "(!meeting_room_a & !meeting_room_b) U library"]
+  - ["Go to the kitchen only after visiting both the lab and the library.", "(!kitchen U lab) & (!kitchen U library) & F(kitchen)"]
+  - ["Pick up the prints in the lab, drop them in Ana's office, and then grab a coffee in the kitchen.", "F(lab & F(ana_office & F(kitchen)))"]
+  - ["Whatever you do, stay out of the server room; just go to Ben's office.", "F(ben_office) & G(!server_room)"]
+  - ["Go to the restroom or the kitchen, then to the huddle room.", "F((restroom | kitchen) & F(meeting_room_b))"]
+  - ["Tour the floor: every room except the server room, in any order.", "F(lobby) & F(meeting_room_a) & F(meeting_room_b) & F(kitchen) & F(ana_office) & F(lab) & F(ben_office) & F(restroom) & F(library) & G(!server_room)"]
+  - ["Go to the big conference room and wait there until the meeting is over.", "F(G(meeting_room_a))"]
   - ["Go to meeting room A.", "F(meeting_room_a)"]
   - ["Go to the big meeting room and then to the kitchen.", "F(meeting_room_a & F(kitchen))"]
   - ["Visit the small meeting room, then come back to the lobby.", "F(meeting_room_b & F(lobby))"]

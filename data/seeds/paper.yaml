@@ -35,8 +35,12 @@ ambiguous:
   - {text: "First the green room, then [the room], and then back home.", spans: [rooms -green_room], ltl: "F(green_room & F({0} & F(start_area)))"}
   - {text: "Go to [the golden room].", spans: [rooms], ltl: "F({0})", question: 'There is no golden room on the map. Which room do you mean: {options}?'}
   - {text: "Go to [the room where the kids were playing].", spans: [rooms], ltl: "F({0})"}
-  - {text: "Visit [the two rooms], then come back.", spans: [[red_room, green_room, blue_room]], ltl: null}
 clear:
+  - ["Go to the room that isn't red or green.", "F(blue_room)"]
+  - ["Go through the hall to the red room, then to the green room, and never step into the blue room.", "F(hall & F(red_room & F(green_room))) & G(!blue_room)"]
+  - ["Go to the green room only after the red room and the blue room.", "(!green_room U red_room) & (!green_room U blue_room) & F(green_room)"]
+  - ["Visit the blue room, then come back to the charging station and stay there.", "F(blue_room & F(G(start_area)))"]
+  - ["Go to either the green room or the blue room, but not the red room.", "F(green_room | blue_room) & G(!red_room)"]
   - ["Go to the red room.", "F(red_room)"]
   - ["Visit the green room and then the blue room.", "F(green_room & F(blue_room))"]
   - ["Go to the blue room but never enter the red room.", "F(blue_room) & G(!red_room)"]

@@ -72,3 +72,51 @@ items:
   - {text: "Visit [my favourite room] and then come back.", spans: [rooms], key: favourite room, ltl: "F({0} & F({start}))"}
   - {text: "Before you come back, stop by [the room I love the most].", spans: [rooms], key: favourite room, ltl: "F({0} & F({start}))"}
   - {text: "Avoid [my least favourite room] on your way to [the kitchen].", spans: [rooms, the kitchen], key: least liked room, ltl: "!{0} U {1}"}
+  # longer and mixed temporal structure
+  - {text: "Go to [the bathroom], wait a minute, and then come back.", spans: [the bathroom], ltl: "F({0} & F({start}))"}
+  - {text: "Whenever you're done in [the kitchen], go to [the bedroom].", spans: [the kitchen, the bedroom], ltl: "F({0} & F({1}))"}
+  - {text: "Stay out of [the office] and never enter [the meeting room].", spans: [the office, the meeting room], ltl: "G(!{0}) & G(!{1})"}
+  - {text: "Go to [the meeting room], but only after you have visited [the kitchen].", spans: [the meeting room, the kitchen], ltl: "(!{0} U {1}) & F({0})"}
+  - {text: "Before you go to [the bedroom], stop by [the kitchen] and [the bathroom] in any order.", spans: [the bedroom, the kitchen, the bathroom], ltl: "F({1} & F({0})) & F({2} & F({0}))"}
+  - {text: "Could you first check [the lab], then head over to [the library], and finally come back here?", spans: [the lab, the library], ltl: "F({0} & F({1} & F({start})))"}
+  - {text: "Bring a towel to [the bathroom] and leave it there.", spans: [the bathroom], ltl: "F({0})"}
+  - {text: "I left my bag in [the meeting room]; please go and get it.", spans: [the meeting room], ltl: "F({0})"}
+  - {text: "Go to [the office] and then to [the lab], avoiding [the kitchen].", spans: [the office, the lab, the kitchen], ltl: "F({0} & F({1})) & G(!{2})"}
+  - {text: "Head to [the living room] and stay there until I arrive.", spans: [the living room], ltl: "F(G({0}))"}
+  - {text: "Visit [every bathroom] and then go to [the kitchen].", spans: [all bathroom, the kitchen], ltl: "{0&:F(% & F({1}))}"}
+  - {text: "Go to [either bedroom] and wait there.", spans: [any bedroom], ltl: "F(G({0}))"}
+  - {text: "Go to [the bedroom] or [the living room], whichever is closer.", spans: [the bedroom, the living room], ltl: "F({0} | {1})"}
+  - {text: "Never go into [the lab] or [the office].", spans: [the lab, the office], ltl: "G(!{0} & !{1})"}
+  - {text: "Go to [the meeting room] on the way to [the kitchen].", spans: [the meeting room, the kitchen], ltl: "F({0} & F({1}))"}
+  - {text: "Take the keys from [the office] to [the bedroom].", spans: [the office, the bedroom], ltl: "F({0} & F({1}))"}
+  - {text: "Check whether [the bathroom] is free, then come back and tell me.", spans: [the bathroom], ltl: "F({0} & F({start}))"}
+  - {text: "Go to [the library] and stay out of [the lab] on the way.", spans: [the library, the lab], ltl: "!{1} U {0}"}
+  - {text: "Drop off clean laundry in [each bedroom].", spans: [all bedroom], ltl: "{0&:F(%)}"}
+  - {text: "Hurry to [the kitchen]!", spans: [the kitchen], ltl: "F({0})"}
+  - {text: "When you get a chance, swing by [the office].", spans: [the office], ltl: "F({0})"}
+  - {text: "Go to [the gym] and then [the cafeteria], and don't enter [the lab] at any point.", spans: [the gym, the cafeteria, the lab], ltl: "F({0} & F({1})) & G(!{2})"}
+  - {text: "Go to [the nurse station] and then [the pharmacy].", spans: [the nurse station, the pharmacy], ltl: "F({0} & F({1}))"}
+  - {text: "Wait in [the corridor] until [the meeting room] is free, then go in.", spans: [the corridor, the meeting room], ltl: "F({0} & F({1}))"}
+  - {text: "Don't enter [any bathroom] until you have been to [the kitchen].", spans: [any bathroom, the kitchen], ltl: "!{0} U {1}"}
+  - {text: "Go straight to [the bedroom] without stopping anywhere else.", spans: [the bedroom], ltl: "F({0})"}
+  - {text: "Show the guests to [the living room], then wait in [the kitchen].", spans: [the living room, the kitchen], ltl: "F({0} & F(G({1})))"}
+  - {text: "Go to [the classroom], then [the staff room], then back to the start.", spans: [the classroom, the staff room], ltl: "F({0} & F({1} & F({start})))"}
+  - {text: "Go to [the patient room] via [the nurse station].", spans: [the patient room, the nurse station], ltl: "F({1} & F({0}))"}
+  - {text: "Go to [both bedrooms], then to [the kitchen].", spans: [all bedroom, the kitchen], ltl: "{0&:F(% & F({1}))}"}
+  # more preference phrasings
+  - {text: "Go to [my least favourite room].", spans: [rooms], key: least liked room, ltl: "F({0})"}
+  - {text: "Take me to [the room I hate].", spans: [rooms], key: least liked room, ltl: "F({0})"}
+  - {text: "Go to [the spot where I always sit].", spans: [rooms], key: usual spot, ltl: "F({0})"}
+  - {text: "Go to [my reading nook].", spans: [rooms], key: reading room, ltl: "F({0})"}
+  - {text: "Go to [the room where I like to read in the evening].", spans: [rooms], key: reading room, ltl: "F({0})"}
+  - {text: "Avoid [the room I dislike] and go to [the kitchen].", spans: [rooms, the kitchen], key: least liked room, ltl: "G(!{0}) & F({1})"}
+  - {text: "Go to [the room I enjoy most] and then come back.", spans: [rooms], key: favourite room, ltl: "F({0} & F({start}))"}
+  - {text: "Put my coffee in [my usual spot].", spans: [rooms], key: usual spot, ltl: "F({0})"}
+  - {text: "Go to [my office] and then [the kitchen].", spans: [the office, the kitchen], key: my office, ltl: "F({0} & F({1}))"}
+  - {text: "Clean [my bedroom] first, then the rest.", spans: [the bedroom], key: my bedroom, ltl: "F({0})"}
+  - {text: "Go to [my preferred meeting room] and set up the call.", spans: [the meeting room], key: favourite meeting room, ltl: "F({0})"}
+  - {text: "Go to [the place I usually work from].", spans: [rooms], key: workspace, ltl: "F({0})"}
+  - {text: "Go to [where I normally eat].", spans: [rooms], key: lunch spot, ltl: "F({0})"}
+  - {text: "Go to [the room I find most relaxing] and wait for me.", spans: [rooms], key: relaxing spot, ltl: "F(G({0}))"}
+  - {text: "Grab my book from [my reading spot] and bring it to [the bedroom].", spans: [rooms, the bedroom], key: reading room, ltl: "F({0} & F({1}))"}
+  - {text: "Stay out of [my favourite room] while it's being painted.", spans: [rooms], key: favourite room, ltl: "G(!{0})"}

@@ -2,6 +2,8 @@
 # restrooms, a forbidden boiler room; the robot starts at the main entrance.
 world: school
 ambiguous:
+  - {text: "Go to [the room] and then pass by the library.", spans: [rooms -library], ltl: "F({0} & F(library))"}
+  - {text: "Take the register to [the classroom] and then [the other classroom].", spans: [the classroom, the classroom], ltl: "F({0} & F({1}))"}
   - {text: "Go to [the classroom] and then to the gym.", spans: [the classroom], ltl: "F({0} & F(gym))"}
   - {text: "Take the microscope to [the lab].", spans: [the lab], ltl: "F({0})"}
   - {text: "Go to [the restroom] after the cafeteria.", spans: [the bathroom], ltl: "F(cafeteria & F({0}))"}
@@ -24,6 +26,10 @@ ambiguous:
   - {text: "Pick up the worksheets in [the classroom] and bring them to the staff room.", spans: [the classroom], ltl: "F({0} & F(staff_room))"}
   - {text: "Go to [the room where the science fair is].", spans: [[gym, cafeteria, library, chemistry_lab, biology_lab]], ltl: "F({0})"}
 clear:
+  - ["Go to the classroom next to the library.", "F(classroom_3)"]
+  - ["Go to the lab that is not the chemistry lab.", "F(biology_lab)"]
+  - ["Go to classroom 1, then classroom 2, then classroom 3, and finally the staff room.", "F(classroom_1 & F(classroom_2 & F(classroom_3 & F(staff_room))))"]
+  - ["Never enter the boiler room, and don't go into the gym until you've visited the cafeteria.", "G(!boiler_room) & (!gym U cafeteria)"]
   - ["Go to classroom 2.", "F(classroom_2)"]
   - ["Go to the chemistry lab and then the biology lab.", "F(chemistry_lab & F(biology_lab))"]
   - ["Go to the gym but never enter the boiler room.", "F(gym) & G(!boiler_room)"]

@@ -20,6 +20,9 @@ ambiguous:
   - {text: "Go to [the room with the good wifi] and wait there.", spans: [rooms], ltl: "F(G({0}))"}
   - {text: "After the kitchen, go to [the room I mentioned].", spans: [rooms -kitchen], ltl: "F(kitchen & F({0}))"}
 clear:
+  - ["Go to the room that is not the bedroom and not the bathroom, the one where we meet clients.", "F(meeting_room)"]
+  - ["Water the plants on the balcony, then go to the kitchen, and finally wait in the living room.", "F(balcony & F(kitchen & F(G(living_room))))"]
+  - ["Don't go into the bedroom until you've been to the bathroom.", "!bedroom U bathroom"]
   - ["Go to the meeting room and then the balcony.", "F(meeting_room & F(balcony))"]
   - ["Go to the bathroom, but never enter the bedroom.", "F(bathroom) & G(!bedroom)"]
   - ["Go to the study.", "F(office)"]

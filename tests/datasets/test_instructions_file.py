@@ -92,7 +92,9 @@ def test_every_formula_parses_over_the_world_ids():
     for record in records():
         formulas = [record.ltl] + [a.ltl for a in record.answers]
         if record.label == "clear":
-            assert record.ltl is not None or record.id.startswith("paper-"), record.id
+            assert record.ltl is not None, record.id
+        else:
+            assert record.ltl is None and all(a.ltl for a in record.answers), record.id
         for formula in formulas:
             if formula is not None:
                 assert parse(formula).atoms() <= set(world(record.world).ids), (record.id, formula)

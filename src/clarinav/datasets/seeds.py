@@ -134,7 +134,8 @@ def _expand(seed: dict[str, Any], section: str, group: str, world: World, varian
     if label is None or any(not r.regions or not _fits(r, seed["text"], i) for i, r in enumerate(references)):
         if skip_unresolved:
             return []
-        raise InputError(f"a span resolves to no usable region on world '{world.name}'", _where(file, field))
+        raise InputError(f"no usable record on world '{world.name}': a span matches no region, 'both'/"
+                         "'either' does not match two, or a preference span is not open", _where(file, field))
     base = seed["text"]
     texts = [(base, ())] + paraphrases(base, variants[label], group)
     records = []
@@ -158,7 +159,10 @@ def _label(seed: Mapping[str, Any], section: str, references: Sequence[_Referenc
     if section == "preference" or seed.get("key"):
         if seed.get("key") not in PREFERENCE_KEYS:
             raise InputError(f"unknown preference key {seed.get('key')!r}", _where(file, f"{field}.key"))
-        return "preference" if undecided else None
+        # The first span is the preference; a map where another span is ambiguous too is left out, since
+        # such a command would need disambiguation before the preference question.
+        settled = all(not r.undecided for r in references[1:])
+        return "preference" if references[0].undecided and settled else None
     if section == "ambiguous":
         if not undecided:
             raise InputError("an ambiguous seed needs a span with several candidates", _where(file, field))
@@ -248,7 +252,9 @@ def _fill(template: str, references: Sequence[_Reference], chosen: Mapping[int, 
                              _where(file, f"{field}.ltl"))
         return regions[0] if len(regions) == 1 else "(" + " | ".join(regions) + ")"
 
-    return PLACEHOLDER.sub(one, template.replace("{start}", world.start_region))
+    simple = PLACEHOLDER.sub(lambda m: one(m) if m.group(2) is None else m.group(0),
+                             template.replace("{start}", world.start_region))
+    return PLACEHOLDER.sub(one, simple)
 
 
 def _options(regions: Iterable[Region]) -> str | None:
