@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import json
 import time
 
@@ -213,7 +214,7 @@ def test_client_side_rate_limit_spaces_requests(stub):
         model.complete(ASK)
     assert time.monotonic() - started >= 0.3  # the first request is free, then one every 0.1 s
     times = [r.received_at for r in stub.requests]
-    gaps = [later - earlier for earlier, later in zip(times, times[1:])]
+    gaps = [later - earlier for earlier, later in itertools.pairwise(times)]
     assert min(gaps) >= 0.05, gaps  # arrival gaps also carry network jitter
 
 

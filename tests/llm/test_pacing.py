@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import random
-from datetime import datetime, timedelta, timezone
+from datetime import UTC, datetime, timedelta
 from email.utils import format_datetime
 
 import pytest
@@ -32,7 +32,7 @@ def test_negative_settings_are_refused():
 
 
 def test_retry_after_forms():
-    now = datetime(2026, 1, 1, 12, 0, 0, tzinfo=timezone.utc)
+    now = datetime(2026, 1, 1, 12, 0, 0, tzinfo=UTC)
     assert retry_after_seconds({"Retry-After": "7"}) == 7.0
     assert retry_after_seconds({"retry-after": "0.5"}) == 0.5
     assert retry_after_seconds({"retry-after-ms": "250", "retry-after": "9"}) == 0.25

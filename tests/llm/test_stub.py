@@ -57,4 +57,4 @@ def test_exhausted_script_fails_loudly(stub):
 
 def test_base_url_needs_a_running_server():
     with pytest.raises(RuntimeError, match="context manager"):
-        StubLLMServer().base_url
+        _ = StubLLMServer().base_url

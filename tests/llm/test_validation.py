@@ -7,8 +7,15 @@ import json
 import pytest
 
 from clarinav.errors import InputError
-from clarinav.llm import (LLMError, LLMOutputError, Message, complete_validated, ltl_answer_schema, ltl_gbnf,
-                          parse_json_answer)
+from clarinav.llm import (
+    LLMError,
+    LLMOutputError,
+    Message,
+    complete_validated,
+    ltl_answer_schema,
+    ltl_gbnf,
+    parse_json_answer,
+)
 from clarinav.llm.stub import Failure
 from clarinav.llm.validation import check_constrained_output, strip_code_fence
 

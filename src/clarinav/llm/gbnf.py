@@ -198,8 +198,7 @@ def gbnf_to_lark(grammar: str) -> str:
         end = starts[number + 1] if number + 1 < len(starts) else len(tokens)
         translator = _Translator(tokens[begin + 2:end], rule_names)
         body = translator.alternatives()
-        if translator.peek() is not None:
-            stray = translator.peek()
+        if (stray := translator.peek()) is not None:
             raise GbnfSyntaxError(f"unexpected {stray.text!r} at offset {stray.position} of the grammar")
         lines.append(f"{rule_names[names[number]]}: {body}")
     return "\n".join(lines) + "\n"

@@ -43,12 +43,12 @@ def ltl_formula_rules(atoms: Sequence[str], prefix: str = "ltl") -> list[str]:
     names = {part: f"{prefix}-{part}" for part in ("formula", "unary", "primary", "binop", "atom", "ws")}
     return [
         f'{names["formula"]} ::= {names["unary"]} ({names["binop"]} {names["unary"]})*',
-        f'{names["binop"]} ::= {names["ws"]} ({_alternatives(SYMBOL_OPERATORS)}) {names["ws"]}'
-        f' | " " ({_alternatives(LETTER_OPERATORS)}) " "',
-        f'{names["unary"]} ::= ({_alternatives(UNARY_OPERATORS)}) {names["ws"]} {names["unary"]}'
-        f' | {names["primary"]}',
-        f'{names["primary"]} ::= {names["atom"]} | "true" | "false"'
-        f' | "(" {names["ws"]} {names["formula"]} {names["ws"]} ")"',
+        (f'{names["binop"]} ::= {names["ws"]} ({_alternatives(SYMBOL_OPERATORS)}) {names["ws"]}'
+         f' | " " ({_alternatives(LETTER_OPERATORS)}) " "'),
+        (f'{names["unary"]} ::= ({_alternatives(UNARY_OPERATORS)}) {names["ws"]} {names["unary"]}'
+         f' | {names["primary"]}'),
+        (f'{names["primary"]} ::= {names["atom"]} | "true" | "false"'
+         f' | "(" {names["ws"]} {names["formula"]} {names["ws"]} ")"'),
         f'{names["atom"]} ::= {_alternatives(_checked_atoms(atoms))}',
         f'{names["ws"]} ::= " "?',
     ]
@@ -82,8 +82,8 @@ def ltl_answer_gbnf(atoms: Sequence[str]) -> str:
     Formulas over lower-case atoms contain no quote or backslash, so they sit in a JSON string unescaped.
     """
     return "\n".join([
-        r'root ::= "{" ws "\"ltl\"" ws ":" ws "\"" ltl-formula "\"" ws "," ws "\"english\"" ws ":" ws'
-        r' json-string ws "}"',
+        (r'root ::= "{" ws "\"ltl\"" ws ":" ws "\"" ltl-formula "\"" ws "," ws "\"english\"" ws ":" ws'
+         r' json-string ws "}"'),
         r'json-string ::= "\"" ([^"\\\x00-\x1f] | "\\" (["\\/bfnrt] | "u" [0-9a-fA-F]{4}))* "\""',
         r'ws ::= [ \t\n]{0,4}',
         *ltl_formula_rules(atoms),

@@ -25,7 +25,7 @@ from collections import deque
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
-from typing import Any
+from typing import Any, Self
 
 Responder = Callable[[list[dict[str, Any]]], "str | Failure"]
 
@@ -142,7 +142,7 @@ class StubLLMServer:
         options.setdefault("timeout", 5.0)
         return OpenAIChatModel(model or self.model, base_url=self.base_url, **options)
 
-    def __enter__(self) -> StubLLMServer:
+    def __enter__(self) -> Self:
         server = ThreadingHTTPServer(("127.0.0.1", 0), self._handler_class())
         server.daemon_threads = True
         server.block_on_close = False
