@@ -123,8 +123,10 @@ def main() -> int:
         print(f"{OUTPUT} is up to date ({summary})")
         return 0
     OUTPUT.write_text(text, encoding="utf-8")
-    print(f"wrote {len(records)} records to {OUTPUT} ({summary}; "
-          f"{len({r.group for r in records})} groups, {len({r.world for r in records})} worlds)")
+    print(
+        f"wrote {len(records)} records to {OUTPUT} ({summary}; "
+        f"{len({r.group for r in records})} groups, {len({r.world for r in records})} worlds)"
+    )
     return 0
 
 

@@ -38,8 +38,9 @@ def test_reorder_keeps_the_order_of_events():
     rng = random.Random(0)
     results = {reorder("Go to the kitchen and then visit [the lab].", rng) for _ in range(20)}
     assert results == {"After going to the kitchen, visit [the lab].", "Before visiting [the lab], go to the kitchen."}
-    assert reorder("Before going to the kitchen, stop by the lab.", rng) == \
-        "Stop by the lab, and then go to the kitchen."
+    assert (
+        reorder("Before going to the kitchen, stop by the lab.", rng) == "Stop by the lab, and then go to the kitchen."
+    )
     assert reorder("Go to the lab, the kitchen, then the lobby.", rng) is None
 
 

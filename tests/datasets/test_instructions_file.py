@@ -46,7 +46,7 @@ def test_spans_index_the_text_and_groups_are_set():
     for record in records():
         assert record.group.strip()
         for span in record.spans:
-            assert record.text[span.start:span.end] == span.text
+            assert record.text[span.start : span.end] == span.text
 
 
 def test_unclear_records_have_question_answers_and_rewrites():
@@ -59,7 +59,7 @@ def test_unclear_records_have_question_answers_and_rewrites():
         for answer in record.answers:
             assert answer.rewrite.strip() and answer.rewrite != record.text
             assert len(answer.regions) == len(record.spans)
-            for region, span in zip(answer.regions, record.spans):
+            for region, span in zip(answer.regions, record.spans, strict=True):
                 assert region in span.candidates
         if record.label == "preference":
             assert record.preference_key
@@ -72,8 +72,9 @@ def test_map_dependent_pairs_exist():
     labels = defaultdict(dict)
     for record in records():
         labels[" ".join(record.text.lower().split())][record.world] = record.label
-    pairs = [text for text, by_world in labels.items()
-             if "clear" in by_world.values() and "ambiguous" in by_world.values()]
+    pairs = [
+        text for text, by_world in labels.items() if "clear" in by_world.values() and "ambiguous" in by_world.values()
+    ]
     assert len(pairs) >= 20
     assert labels["go to the meeting room."] == {"office": "ambiguous", "studio": "clear"}
 

@@ -12,12 +12,19 @@ from clarinav.datasets.public import ENV_VAR
 from clarinav.errors import InputError
 
 GOOD = {
-    "id": "x.office.0", "group": "x", "world": "office", "label": "ambiguous", "text": "Go to the meeting room.",
+    "id": "x.office.0",
+    "group": "x",
+    "world": "office",
+    "label": "ambiguous",
+    "text": "Go to the meeting room.",
     "spans": [{"text": "the meeting room", "start": 6, "end": 22, "candidates": ["meeting_room_a", "meeting_room_b"]}],
     "question": "Which meeting room do you mean: meeting room A or meeting room B?",
-    "answers": [{"answer": "B", "regions": ["meeting_room_b"], "rewrite": "Go to meeting room B.",
-                 "ltl": "F(meeting_room_b)"}],
-    "ltl": None, "preference_key": None, "source": "ours",
+    "answers": [
+        {"answer": "B", "regions": ["meeting_room_b"], "rewrite": "Go to meeting room B.", "ltl": "F(meeting_room_b)"}
+    ],
+    "ltl": None,
+    "preference_key": None,
+    "source": "ours",
 }
 
 
@@ -43,19 +50,22 @@ def test_a_good_record_round_trips(tmp_path):
     assert record.to_dict() == GOOD
 
 
-@pytest.mark.parametrize(("change", "field"), [
-    ({"label": "vague"}, "label"),
-    ({"text": ""}, "text"),
-    ({"question": None}, "question"),
-    ({"answers": []}, "answers"),
-    ({"preference_key": "favourite room"}, "preference_key"),
-    ({"colour": "red"}, "colour"),
-    ({"spans": [dict(GOOD["spans"][0], end=40)]}, "spans[0].start"),
-    ({"spans": [dict(GOOD["spans"][0], start=5, end=21)]}, "spans[0].text"),
-    ({"spans": [dict(GOOD["spans"][0], candidates=[])]}, "spans[0].candidates"),
-    ({"answers": [dict(GOOD["answers"][0], rewrite=" ")]}, "answers[0].rewrite"),
-    ({"answers": [dict(GOOD["answers"][0], regions="meeting_room_b")]}, "answers[0].regions"),
-])
+@pytest.mark.parametrize(
+    ("change", "field"),
+    [
+        ({"label": "vague"}, "label"),
+        ({"text": ""}, "text"),
+        ({"question": None}, "question"),
+        ({"answers": []}, "answers"),
+        ({"preference_key": "favourite room"}, "preference_key"),
+        ({"colour": "red"}, "colour"),
+        ({"spans": [dict(GOOD["spans"][0], end=40)]}, "spans[0].start"),
+        ({"spans": [dict(GOOD["spans"][0], start=5, end=21)]}, "spans[0].text"),
+        ({"spans": [dict(GOOD["spans"][0], candidates=[])]}, "spans[0].candidates"),
+        ({"answers": [dict(GOOD["answers"][0], rewrite=" ")]}, "answers[0].rewrite"),
+        ({"answers": [dict(GOOD["answers"][0], regions="meeting_room_b")]}, "answers[0].regions"),
+    ],
+)
 def test_bad_fields_are_named(tmp_path, change, field):
     error = error_for(tmp_path, dict(GOOD, id="y", **change))
     assert error.location.field == field
@@ -95,8 +105,10 @@ def test_datasets_root_honours_the_environment(monkeypatch, tmp_path):
 
 
 PUBLIC = datasets_root()
-needs_public = pytest.mark.skipif(not (PUBLIC / "cleanup_gopalan2018").is_dir() or not (PUBLIC / "drone_oh2019").is_dir(),
-                                  reason=f"public data sets not present under {PUBLIC}")
+needs_public = pytest.mark.skipif(
+    not (PUBLIC / "cleanup_gopalan2018").is_dir() or not (PUBLIC / "drone_oh2019").is_dir(),
+    reason=f"public data sets not present under {PUBLIC}",
+)
 
 
 @needs_public

@@ -21,22 +21,33 @@ def worlds():
 
 
 def expand(items, world=("office", "studio"), variants=NO_PARAPHRASES):
-    data = {"world": list(world) if isinstance(world, tuple) else world, "items" if isinstance(world, tuple)
-            else "ambiguous": items}
+    data = {
+        "world": list(world) if isinstance(world, tuple) else world,
+        "items" if isinstance(world, tuple) else "ambiguous": items,
+    }
     return expand_seed_file(data, "t", worlds(), variants, "seeds.yaml")
 
 
 def test_the_same_words_are_clear_on_one_map_and_ambiguous_on_another():
-    office, studio = expand([{"text": "Go to [the meeting room], then come back.", "spans": ["the meeting room"],
-                              "ltl": "F({0} & F({start}))"}])
+    office, studio = expand(
+        [
+            {
+                "text": "Go to [the meeting room], then come back.",
+                "spans": ["the meeting room"],
+                "ltl": "F({0} & F({start}))",
+            }
+        ]
+    )
     assert (office.world, office.label, studio.world, studio.label) == ("office", "ambiguous", "studio", "clear")
     assert studio.ltl == "F(meeting_room & F(entrance))" and not studio.spans
     assert office.ltl is None and office.spans[0].text == "the meeting room"
     assert office.spans[0].candidates == ("meeting_room_a", "meeting_room_b")
     assert office.question == "Which meeting room do you mean: meeting room A or meeting room B?"
     assert {a.ltl for a in office.answers} == {"F(meeting_room_a & F(lobby))", "F(meeting_room_b & F(lobby))"}
-    assert {a.rewrite for a in office.answers} == {"Go to meeting room A, then come back.",
-                                                    "Go to meeting room B, then come back."}
+    assert {a.rewrite for a in office.answers} == {
+        "Go to meeting room A, then come back.",
+        "Go to meeting room B, then come back.",
+    }
 
 
 def test_collective_and_free_choice_references_are_clear():
@@ -47,27 +58,39 @@ def test_collective_and_free_choice_references_are_clear():
 
 
 def test_paraphrases_share_the_group_and_label():
-    records = expand([{"text": "Go to [the meeting room] and then to the kitchen.", "spans": ["the meeting room"],
-                       "ltl": "F({0} & F(kitchen))"}], variants={"ambiguous": 3, "clear": 3, "preference": 0})
+    records = expand(
+        [
+            {
+                "text": "Go to [the meeting room] and then to the kitchen.",
+                "spans": ["the meeting room"],
+                "ltl": "F({0} & F(kitchen))",
+            }
+        ],
+        variants={"ambiguous": 3, "clear": 3, "preference": 0},
+    )
     assert len(records) == 8
     assert len({r.group for r in records}) == 1
     assert {(r.world, r.label) for r in records} == {("office", "ambiguous"), ("studio", "clear")}
 
 
 def test_preference_needs_several_candidates():
-    records = expand([{"text": "Take this to [my office].", "spans": ["the office"], "key": "my office",
-                       "ltl": "F({0})"}])
+    records = expand(
+        [{"text": "Take this to [my office].", "spans": ["the office"], "key": "my office", "ltl": "F({0})"}]
+    )
     assert [(r.world, r.label, r.preference_key) for r in records] == [("office", "preference", "my office")]
     assert records[0].question == "Which office is yours: Ana's office or Ben's office?"
 
 
-@pytest.mark.parametrize(("item", "message"), [
-    ({"text": "Go to [the room].", "spans": []}, "1 bracketed spans but 0 specs"),
-    ({"text": "Go to [the room].", "spans": [["nowhere"]]}, "unknown region 'nowhere'"),
-    ({"text": "Go to [the lab].", "spans": ["the lab"]}, "needs a span with several candidates"),
-    ({"text": "Go to [the room].", "spans": ["rooms"], "key": "best room"}, "unknown preference key"),
-    ({"text": "Go to [the room].", "spans": ["rooms"], "ltl": "F({3})"}, "placeholder {3} has no span"),
-])
+@pytest.mark.parametrize(
+    ("item", "message"),
+    [
+        ({"text": "Go to [the room].", "spans": []}, "1 bracketed spans but 0 specs"),
+        ({"text": "Go to [the room].", "spans": [["nowhere"]]}, "unknown region 'nowhere'"),
+        ({"text": "Go to [the lab].", "spans": ["the lab"]}, "needs a span with several candidates"),
+        ({"text": "Go to [the room].", "spans": ["rooms"], "key": "best room"}, "unknown preference key"),
+        ({"text": "Go to [the room].", "spans": ["rooms"], "ltl": "F({3})"}, "placeholder {3} has no span"),
+    ],
+)
 def test_bad_seeds_name_file_and_field(item, message):
     with pytest.raises(InputError, match=message.replace("{", r"\{").replace("}", r"\}")) as caught:
         expand([item], world="office")

@@ -5,6 +5,18 @@ from clarinav.datasets.public import Pair, cache_root, datasets_root, load_clean
 from clarinav.datasets.schema import LABELS, Answer, Instruction, Label, Span, instruction_from_dict
 
 __all__ = [
-    "DEFAULT_INSTRUCTIONS", "LABELS", "Answer", "Instruction", "Label", "Pair", "Span", "cache_root",
-    "datasets_root", "instruction_from_dict", "load_cleanup", "load_drone", "load_instructions", "read_pairs",
+    "DEFAULT_INSTRUCTIONS",
+    "LABELS",
+    "Answer",
+    "Instruction",
+    "Label",
+    "Pair",
+    "Span",
+    "cache_root",
+    "datasets_root",
+    "instruction_from_dict",
+    "load_cleanup",
+    "load_drone",
+    "load_instructions",
+    "read_pairs",
 ]

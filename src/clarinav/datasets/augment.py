@@ -17,21 +17,115 @@ from collections.abc import Callable
 MARK = re.compile(r"\[([^\[\]]+)\]")
 
 GERUNDS = {
-    "go": "going", "head": "heading", "visit": "visiting", "stop": "stopping", "swing": "swinging",
-    "pass": "passing", "make": "making", "come": "coming", "return": "returning", "check": "checking",
-    "drop": "dropping", "move": "moving", "navigate": "navigating", "proceed": "proceeding", "drive": "driving",
-    "run": "running", "get": "getting", "take": "taking", "wait": "waiting", "pop": "popping", "cross": "crossing",
-    "enter": "entering", "leave": "leaving", "look": "looking", "inspect": "inspecting", "patrol": "patrolling",
-    "roll": "rolling", "travel": "travelling", "walk": "walking", "bring": "bringing", "deliver": "delivering",
-    "pick": "picking", "grab": "grabbing", "tour": "touring", "explore": "exploring", "find": "finding",
+    "go": "going",
+    "head": "heading",
+    "visit": "visiting",
+    "stop": "stopping",
+    "swing": "swinging",
+    "pass": "passing",
+    "make": "making",
+    "come": "coming",
+    "return": "returning",
+    "check": "checking",
+    "drop": "dropping",
+    "move": "moving",
+    "navigate": "navigating",
+    "proceed": "proceeding",
+    "drive": "driving",
+    "run": "running",
+    "get": "getting",
+    "take": "taking",
+    "wait": "waiting",
+    "pop": "popping",
+    "cross": "crossing",
+    "enter": "entering",
+    "leave": "leaving",
+    "look": "looking",
+    "inspect": "inspecting",
+    "patrol": "patrolling",
+    "roll": "rolling",
+    "travel": "travelling",
+    "walk": "walking",
+    "bring": "bringing",
+    "deliver": "delivering",
+    "pick": "picking",
+    "grab": "grabbing",
+    "tour": "touring",
+    "explore": "exploring",
+    "find": "finding",
 }
-IMPERATIVES = frozenset(GERUNDS) | {"avoid", "stay", "keep", "never", "don't", "do", "first", "start", "begin",
-                                    "please", "be", "remain", "circle", "end", "finish", "steer"}
-STARTERS = IMPERATIVES | {"before", "after", "once", "when", "then", "without", "while", "if", "on", "whatever",
-                          "whichever", "either", "both", "all", "every", "until", "from", "in", "at", "to", "i",
-                          "i'm", "i'd", "i've", "we", "let's", "it", "there", "my", "your", "the", "a", "an",
-                          "could", "can", "would", "will", "hey", "ok", "okay", "robot", "right", "now", "next",
-                          "quickly", "also", "time", "just", "kindly", "so", "as", "only"}
+IMPERATIVES = frozenset(GERUNDS) | {
+    "avoid",
+    "stay",
+    "keep",
+    "never",
+    "don't",
+    "do",
+    "first",
+    "start",
+    "begin",
+    "please",
+    "be",
+    "remain",
+    "circle",
+    "end",
+    "finish",
+    "steer",
+}
+STARTERS = IMPERATIVES | {
+    "before",
+    "after",
+    "once",
+    "when",
+    "then",
+    "without",
+    "while",
+    "if",
+    "on",
+    "whatever",
+    "whichever",
+    "either",
+    "both",
+    "all",
+    "every",
+    "until",
+    "from",
+    "in",
+    "at",
+    "to",
+    "i",
+    "i'm",
+    "i'd",
+    "i've",
+    "we",
+    "let's",
+    "it",
+    "there",
+    "my",
+    "your",
+    "the",
+    "a",
+    "an",
+    "could",
+    "can",
+    "would",
+    "will",
+    "hey",
+    "ok",
+    "okay",
+    "robot",
+    "right",
+    "now",
+    "next",
+    "quickly",
+    "also",
+    "time",
+    "just",
+    "kindly",
+    "so",
+    "as",
+    "only",
+}
 
 # Interchangeable phrasings that keep the temporal meaning; each class is matched as whole words.
 SYNONYMS: tuple[tuple[str, ...], ...] = (
@@ -46,17 +140,59 @@ SYNONYMS: tuple[tuple[str, ...], ...] = (
     ("first,", "to begin with,", "first of all,", "before anything else,"),
 )
 
-POLITE_ANY = ("Please, {s}.", "{S}, please.", "Hey robot, {s}.", "Robot, {s}.", "{S}, thanks!", "{S}. Thank you.",
-              "When you have a moment, {s}.", "Okay, {s}.", "Right, {s}.", "{S}, if you don't mind.")
-POLITE_IMPERATIVE = ("Could you please {s}?", "Can you {s}?", "Please {s}.", "I'd like you to {s}.",
-                     "Would you {s}?", "Kindly {s}.", "I need you to {s}.", "Could you {s} for me?",
-                     "Can you please {s}?", "I want you to {s}.",
-                     "Hey, could you {s}?")
+POLITE_ANY = (
+    "Please, {s}.",
+    "{S}, please.",
+    "Hey robot, {s}.",
+    "Robot, {s}.",
+    "{S}, thanks!",
+    "{S}. Thank you.",
+    "When you have a moment, {s}.",
+    "Okay, {s}.",
+    "Right, {s}.",
+    "{S}, if you don't mind.",
+)
+POLITE_IMPERATIVE = (
+    "Could you please {s}?",
+    "Can you {s}?",
+    "Please {s}.",
+    "I'd like you to {s}.",
+    "Would you {s}?",
+    "Kindly {s}.",
+    "I need you to {s}.",
+    "Could you {s} for me?",
+    "Can you please {s}?",
+    "I want you to {s}.",
+    "Hey, could you {s}?",
+)
 CONNECTIVES = re.compile(r"(?:,\s*and then|\s+and then|,\s*then|\s+then|,\s*and after that|\s+and after that)\s+")
 NEARBY_KEYS = {
-    "a": "sq", "b": "vn", "c": "xv", "d": "sf", "e": "wr", "f": "dg", "g": "fh", "h": "gj", "i": "uo", "j": "hk",
-    "k": "jl", "l": "k", "m": "n", "n": "bm", "o": "ip", "p": "o", "q": "w", "r": "et", "s": "ad", "t": "ry",
-    "u": "yi", "v": "cb", "w": "qe", "x": "zc", "y": "tu", "z": "x",
+    "a": "sq",
+    "b": "vn",
+    "c": "xv",
+    "d": "sf",
+    "e": "wr",
+    "f": "dg",
+    "g": "fh",
+    "h": "gj",
+    "i": "uo",
+    "j": "hk",
+    "k": "jl",
+    "l": "k",
+    "m": "n",
+    "n": "bm",
+    "o": "ip",
+    "p": "o",
+    "q": "w",
+    "r": "et",
+    "s": "ad",
+    "t": "ry",
+    "u": "yi",
+    "v": "cb",
+    "w": "qe",
+    "x": "zc",
+    "y": "tu",
+    "z": "x",
 }
 
 
@@ -67,7 +203,7 @@ def strip_marks(marked: str) -> tuple[str, list[tuple[int, int]]]:
     cursor = 0
     length = 0
     for match in MARK.finditer(marked):
-        before = marked[cursor:match.start()]
+        before = marked[cursor : match.start()]
         pieces.append(before)
         length += len(before)
         spans.append((length, length + len(match.group(1))))
@@ -83,7 +219,7 @@ def _free_segments(marked: str) -> list[tuple[str, bool]]:
     segments: list[tuple[str, bool]] = []
     cursor = 0
     for match in MARK.finditer(marked):
-        segments.append((marked[cursor:match.start()], False))
+        segments.append((marked[cursor : match.start()], False))
         segments.append((match.group(0), True))
         cursor = match.end()
     segments.append((marked[cursor:], False))
@@ -106,13 +242,13 @@ def _core(marked: str) -> str:
 def _lower_first(text: str) -> str:
     index = 1 if text.startswith("[") else 0
     if _first_word(text) in STARTERS and _first_word(text) != "i":
-        return text[:index] + text[index:index + 1].lower() + text[index + 1:]
+        return text[:index] + text[index : index + 1].lower() + text[index + 1 :]
     return text
 
 
 def _upper_first(text: str) -> str:
     index = 1 if text.startswith("[") else 0
-    return text[:index] + text[index:index + 1].upper() + text[index + 1:]
+    return text[:index] + text[index : index + 1].upper() + text[index + 1 :]
 
 
 def is_imperative(marked: str) -> bool:
@@ -137,14 +273,14 @@ def reorder(marked: str, rng: random.Random) -> str | None:
     if after:
         return _undo_reorder(after)
     matches = list(CONNECTIVES.finditer(core))
-    if len(matches) != 1 or MARK.search(core[matches[0].start():matches[0].end()]):
+    if len(matches) != 1 or MARK.search(core[matches[0].start() : matches[0].end()]):
         return None
-    first, second = core[:matches[0].start()], core[matches[0].end():]
+    first, second = core[: matches[0].start()], core[matches[0].end() :]
     verb_a, verb_b = _first_word(first), _first_word(second)
     if verb_a not in GERUNDS or verb_b not in GERUNDS or "," in first or re.search(r"\b(it|there|them)\b", second):
         return None
-    rest_a = first.strip()[len(verb_a):]
-    rest_b = second.strip()[len(verb_b):]
+    rest_a = first.strip()[len(verb_a) :]
+    rest_b = second.strip()[len(verb_b) :]
     if rng.random() < 0.5:
         return f"After {GERUNDS[verb_a]}{rest_a}, {_lower_first(second.strip())}."
     return f"Before {GERUNDS[verb_b]}{rest_b}, {_lower_first(first.strip())}."
@@ -184,7 +320,7 @@ def synonym(marked: str, rng: random.Random) -> str | None:
             new = new[:1].upper() + new[1:]
         if not new.startswith(",") and (match.start() > 0 or found[:1].isspace()):
             new = " " + new
-        return text[:match.start()] + new + text[match.end():]
+        return text[: match.start()] + new + text[match.end() :]
 
     result = _edit_free(marked, swap)
     return result if result != marked else None
@@ -200,8 +336,12 @@ def _phrase_pattern(phrase: str) -> re.Pattern[str]:
 
 def typo(marked: str, rng: random.Random) -> str | None:
     """Inject one or two human typos (swapped, dropped, doubled or mistyped letters) outside the spans."""
-    words = [(i, m) for i, (text, is_span) in enumerate(_free_segments(marked)) if not is_span
-             for m in re.finditer(r"[A-Za-z]{4,}", text)]
+    words = [
+        (i, m)
+        for i, (text, is_span) in enumerate(_free_segments(marked))
+        if not is_span
+        for m in re.finditer(r"[A-Za-z]{4,}", text)
+    ]
     if not words:
         return None
     segments = _free_segments(marked)
@@ -210,9 +350,9 @@ def typo(marked: str, rng: random.Random) -> str | None:
     for index, match in picks:
         edits.setdefault(index, []).append(match)
     pieces = []
-    for index, (text, is_span) in enumerate(segments):
+    for index, (text, _) in enumerate(segments):
         for match in sorted(edits.get(index, []), key=lambda m: -m.start()):
-            text = text[:match.start()] + _misspell(match.group(0), rng) + text[match.end():]
+            text = text[: match.start()] + _misspell(match.group(0), rng) + text[match.end() :]
         pieces.append(text)
     result = "".join(pieces)
     return result if result != marked else None
@@ -222,13 +362,13 @@ def _misspell(word: str, rng: random.Random) -> str:
     i = rng.randrange(1, len(word) - 1)
     kind = rng.choice(("swap", "drop", "double", "key"))
     if kind == "swap":
-        return word[:i] + word[i + 1] + word[i] + word[i + 2:]
+        return word[:i] + word[i + 1] + word[i] + word[i + 2 :]
     if kind == "drop":
-        return word[:i] + word[i + 1:]
+        return word[:i] + word[i + 1 :]
     if kind == "double":
         return word[:i] + word[i] + word[i:]
     near = NEARBY_KEYS.get(word[i].lower())
-    return word[:i] + (rng.choice(near) if near else word[i]) + word[i + 1:]
+    return word[:i] + (rng.choice(near) if near else word[i]) + word[i + 1 :]
 
 
 def casual(marked: str, rng: random.Random) -> str | None:
@@ -243,11 +383,23 @@ def casual(marked: str, rng: random.Random) -> str | None:
 
 
 TRANSFORMS: dict[str, Callable[[str, random.Random], str | None]] = {
-    "polite": politeness, "reorder": reorder, "synonym": synonym, "typo": typo, "casual": casual,
+    "polite": politeness,
+    "reorder": reorder,
+    "synonym": synonym,
+    "typo": typo,
+    "casual": casual,
 }
 RECIPES: tuple[tuple[str, ...], ...] = (
-    ("polite",), ("synonym",), ("reorder",), ("synonym", "polite"), ("reorder", "polite"), ("casual",),
-    ("reorder", "synonym"), ("synonym", "casual"), ("synonym", "synonym"), ("reorder", "casual"),
+    ("polite",),
+    ("synonym",),
+    ("reorder",),
+    ("synonym", "polite"),
+    ("reorder", "polite"),
+    ("casual",),
+    ("reorder", "synonym"),
+    ("synonym", "casual"),
+    ("synonym", "synonym"),
+    ("reorder", "casual"),
 )
 TYPO_RATE = 0.15
 

@@ -33,25 +33,43 @@ class RemoteFile:
 
 
 SOURCES: tuple[RemoteFile, ...] = (
-    RemoteFile(f"{CLEANUP_DIR}/eng.txt", (f"{UM_ARM_LAB}/datasets/clean-up/raw/eng.txt",
-                                          f"{LANGUAGE_DATASETS}/RSS_2018_Gopalan_et_al/hard_pc_src_syn.txt")),
-    RemoteFile(f"{CLEANUP_DIR}/ltl.txt", (f"{UM_ARM_LAB}/datasets/clean-up/raw/ltl.txt",
-                                          f"{LANGUAGE_DATASETS}/RSS_2018_Gopalan_et_al/hard_pc_tar_syn.txt")),
-    RemoteFile(f"{DRONE_DIR}/eng.txt", (f"{LTL_AMDP}/language/data_files/lang_dup.tsv",
-                                        f"{UM_ARM_LAB}/datasets/drone-planning/raw/eng.txt")),
-    RemoteFile(f"{DRONE_DIR}/ltl.txt", (f"{LTL_AMDP}/language/data_files/ltl_dup.tsv",
-                                        f"{UM_ARM_LAB}/datasets/drone-planning/raw/ltl.txt")),
+    RemoteFile(
+        f"{CLEANUP_DIR}/eng.txt",
+        (
+            f"{UM_ARM_LAB}/datasets/clean-up/raw/eng.txt",
+            f"{LANGUAGE_DATASETS}/RSS_2018_Gopalan_et_al/hard_pc_src_syn.txt",
+        ),
+    ),
+    RemoteFile(
+        f"{CLEANUP_DIR}/ltl.txt",
+        (
+            f"{UM_ARM_LAB}/datasets/clean-up/raw/ltl.txt",
+            f"{LANGUAGE_DATASETS}/RSS_2018_Gopalan_et_al/hard_pc_tar_syn.txt",
+        ),
+    ),
+    RemoteFile(
+        f"{DRONE_DIR}/eng.txt",
+        (f"{LTL_AMDP}/language/data_files/lang_dup.tsv", f"{UM_ARM_LAB}/datasets/drone-planning/raw/eng.txt"),
+    ),
+    RemoteFile(
+        f"{DRONE_DIR}/ltl.txt",
+        (f"{LTL_AMDP}/language/data_files/ltl_dup.tsv", f"{UM_ARM_LAB}/datasets/drone-planning/raw/ltl.txt"),
+    ),
     RemoteFile(f"{DRONE_DIR}/original_lang.tsv", (f"{LTL_AMDP}/language/data_files/lang.tsv",)),
     RemoteFile(f"{DRONE_DIR}/original_ltl.tsv", (f"{LTL_AMDP}/language/data_files/ltl.tsv",)),
 )
-ALIGNED = ((f"{CLEANUP_DIR}/eng.txt", f"{CLEANUP_DIR}/ltl.txt"), (f"{DRONE_DIR}/eng.txt", f"{DRONE_DIR}/ltl.txt"),
-           (f"{DRONE_DIR}/original_lang.tsv", f"{DRONE_DIR}/original_ltl.tsv"))
+ALIGNED = (
+    (f"{CLEANUP_DIR}/eng.txt", f"{CLEANUP_DIR}/ltl.txt"),
+    (f"{DRONE_DIR}/eng.txt", f"{DRONE_DIR}/ltl.txt"),
+    (f"{DRONE_DIR}/original_lang.tsv", f"{DRONE_DIR}/original_ltl.tsv"),
+)
 
 Progress = Callable[[str], None]
 
 
-def fetch_datasets(dest: Path, base_url: str = GITHUB_RAW, progress: Progress | None = None,
-                   show_bar: bool | None = None) -> list[Path]:
+def fetch_datasets(
+    dest: Path, base_url: str = GITHUB_RAW, progress: Progress | None = None, show_bar: bool | None = None
+) -> list[Path]:
     """Download every file of `SOURCES` below `dest`; returns the written paths.
 
     `base_url` replaces https://raw.githubusercontent.com (a local mirror, or a test server). Raises
@@ -92,9 +110,12 @@ def _fetch_one(client, remote: RemoteFile, dest: Path, base_url: str, say: Progr
                 target.parent.mkdir(parents=True, exist_ok=True)
                 handle, temporary = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.")
                 try:
-                    with os.fdopen(handle, "wb") as out, tqdm(total=size, unit="B", unit_scale=True,
-                                                              desc=remote.target, disable=not bar,
-                                                              file=sys.stderr) as meter:
+                    with (
+                        os.fdopen(handle, "wb") as out,
+                        tqdm(
+                            total=size, unit="B", unit_scale=True, desc=remote.target, disable=not bar, file=sys.stderr
+                        ) as meter,
+                    ):
                         for chunk in response.iter_bytes():
                             out.write(chunk)
                             meter.update(len(chunk))

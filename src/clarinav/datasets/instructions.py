@@ -33,8 +33,9 @@ def load_instructions(path: str | Path | None = None) -> list[Instruction]:
         try:
             data = json.loads(line)
         except json.JSONDecodeError as exc:
-            raise InputError(f"invalid JSON: {exc.msg}", Location(file=str(file), line=number,
-                                                                   column=exc.colno)) from None
+            raise InputError(
+                f"invalid JSON: {exc.msg}", Location(file=str(file), line=number, column=exc.colno)
+            ) from None
         record = instruction_from_dict(data, file=str(file), line=number)
         if record.id in seen:
             raise InputError(f"duplicate id {record.id!r}", Location(file=str(file), line=number, field="id"))

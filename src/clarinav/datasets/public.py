@@ -68,17 +68,18 @@ def read_pairs(english_file: Path, formula_file: Path) -> list[Pair]:
     english = _lines(english_file, "latin-1")
     formulas = _lines(formula_file, "utf-8")
     if len(english) != len(formulas):
-        raise InputError(f"{len(english)} commands but {len(formulas)} formulas in {formula_file}; the files "
-                         "must be line-aligned", Location(file=str(english_file)))
-    return [Pair(e.strip(), f.strip()) for e, f in zip(english, formulas)]
+        raise InputError(
+            f"{len(english)} commands but {len(formulas)} formulas in {formula_file}; the files must be line-aligned",
+            Location(file=str(english_file)),
+        )
+    return [Pair(e.strip(), f.strip()) for e, f in zip(english, formulas, strict=True)]
 
 
 def _lines(file: Path, encoding: str) -> list[str]:
     try:
         text = file.read_text(encoding=encoding)
     except FileNotFoundError:
-        raise InputError(f"data set file not found: {file} (run `clarinav data fetch` or set {ENV_VAR})") \
-            from None
+        raise InputError(f"data set file not found: {file} (run `clarinav data fetch` or set {ENV_VAR})") from None
     except (OSError, UnicodeDecodeError) as exc:
         raise InputError(f"cannot read {file}: {exc}") from None
     lines = text.replace("\r\n", "\n").split("\n")

@@ -15,8 +15,7 @@ from clarinav.errors import InputError, Location
 
 Label = Literal["ambiguous", "clear", "preference"]
 LABELS: tuple[str, ...] = ("ambiguous", "clear", "preference")
-FIELDS = ("id", "group", "world", "label", "text", "spans", "question", "answers", "ltl", "preference_key",
-          "source")
+FIELDS = ("id", "group", "world", "label", "text", "spans", "question", "answers", "ltl", "preference_key", "source")
 
 
 @dataclass(frozen=True)
@@ -58,18 +57,28 @@ class Instruction:
     def to_dict(self) -> dict[str, Any]:
         """The JSONL shape (field order fixed, `answers[i].ltl` always present)."""
         return {
-            "id": self.id, "group": self.group, "world": self.world, "label": self.label, "text": self.text,
-            "spans": [{"text": s.text, "start": s.start, "end": s.end, "candidates": list(s.candidates)}
-                      for s in self.spans],
+            "id": self.id,
+            "group": self.group,
+            "world": self.world,
+            "label": self.label,
+            "text": self.text,
+            "spans": [
+                {"text": s.text, "start": s.start, "end": s.end, "candidates": list(s.candidates)} for s in self.spans
+            ],
             "question": self.question,
-            "answers": [{"answer": a.answer, "regions": list(a.regions), "rewrite": a.rewrite, "ltl": a.ltl}
-                        for a in self.answers],
-            "ltl": self.ltl, "preference_key": self.preference_key, "source": self.source,
+            "answers": [
+                {"answer": a.answer, "regions": list(a.regions), "rewrite": a.rewrite, "ltl": a.ltl}
+                for a in self.answers
+            ],
+            "ltl": self.ltl,
+            "preference_key": self.preference_key,
+            "source": self.source,
         }
 
 
 def instruction_from_dict(data: Any, file: str | None = None, line: int | None = None) -> Instruction:
     """Validate one decoded JSON object; InputError names file, line and field of the first problem."""
+
     def fail(message: str, field: str | None = None) -> InputError:
         return InputError(message, Location(file=file, line=line, field=field))
 
@@ -108,9 +117,16 @@ def instruction_from_dict(data: Any, file: str | None = None, line: int | None =
     if (label == "preference") != (key is not None):
         raise fail("set exactly when label is 'preference'", "preference_key")
     return Instruction(
-        id=text("id", data["id"]) or "", group=text("group", data["group"]) or "",
-        world=text("world", data["world"]) or "", label=label, text=body, spans=spans, question=question,
-        answers=answers, ltl=text("ltl", data["ltl"], optional=True), preference_key=key,
+        id=text("id", data["id"]) or "",
+        group=text("group", data["group"]) or "",
+        world=text("world", data["world"]) or "",
+        label=label,
+        text=body,
+        spans=spans,
+        question=question,
+        answers=answers,
+        ltl=text("ltl", data["ltl"], optional=True),
+        preference_key=key,
         source=text("source", data["source"]) or "",
     )
 
@@ -141,8 +157,11 @@ def _answers(value: Any, fail: Any) -> tuple[Answer, ...]:
     answers = []
     for index, item in enumerate(value):
         field = f"answers[{index}]"
-        if not isinstance(item, Mapping) or not {"answer", "regions", "rewrite"} <= set(item) \
-                or not set(item) <= {"answer", "regions", "rewrite", "ltl"}:
+        if (
+            not isinstance(item, Mapping)
+            or not {"answer", "regions", "rewrite"} <= set(item)
+            or not set(item) <= {"answer", "regions", "rewrite", "ltl"}
+        ):
             raise fail("must be an object with answer, regions, rewrite and optional ltl", field)
         for name in ("answer", "rewrite"):
             if not isinstance(item[name], str) or not item[name].strip():

@@ -44,34 +44,56 @@ PLACEHOLDER = re.compile(r"\{(\d+)(?:([&|]):([^{}]*))?\}")
 MAX_LISTED_OPTIONS = 6
 MAX_ANSWERS = 4
 PREFERENCE_KEYS: dict[str, tuple[str, tuple[str, ...]]] = {
-    "favourite room": ("Which room is your favourite: {options}?",
-                       ("{the}, I love it there", "my favourite is {the}", "{name}", "definitely {the}")),
-    "least liked room": ("Which room do you like the least: {options}?",
-                         ("{the}, I can't stand it", "I like {the} the least", "{name}", "probably {the}")),
-    "reading room": ("Where do you usually read: {options}?",
-                     ("I usually read in {the}", "{the}", "mostly in {the}", "{name}, it's quiet")),
-    "usual spot": ("Where is your usual spot: {options}?",
-                   ("my usual spot is {the}", "{the}", "I'm always in {the}", "{name}")),
-    "my office": ("Which office is yours: {options}?",
-                  ("mine is {the}", "{name}", "I work in {the}", "{the}, that's mine")),
-    "my bedroom": ("Which bedroom is yours: {options}?",
-                   ("{the} is mine", "I sleep in {the}", "{name}", "mine is {the}")),
-    "favourite meeting room": ("Which meeting room do you prefer: {options}?",
-                               ("I prefer {the}", "{name}", "{the}, always", "I like {the} better")),
-    "coffee spot": ("Where do you like to have your coffee: {options}?",
-                    ("{the}", "I have my coffee in {the}", "usually {the}", "{name}")),
-    "lunch spot": ("Where do you usually have lunch: {options}?",
-                   ("I eat in {the}", "{the}", "usually {the}", "{name}")),
-    "relaxing spot": ("Where do you like to relax: {options}?",
-                      ("I relax in {the}", "{the}", "{name}, it's calm", "mostly {the}")),
-    "preferred bathroom": ("Which bathroom do you prefer: {options}?",
-                           ("{the}", "I prefer {the}", "{name}, please", "always {the}")),
-    "my classroom": ("Which classroom is yours: {options}?",
-                     ("mine is {the}", "I teach in {the}", "{name}", "{the}")),
-    "favourite colour": ("Which colour do you like best: {options}?",
-                         ("{the}", "I love {color}", "{color}, of course", "{the}, I like {color}")),
-    "workspace": ("Where do you usually work: {options}?",
-                  ("I work in {the}", "{the}", "mostly {the}", "{name}")),
+    "favourite room": (
+        "Which room is your favourite: {options}?",
+        ("{the}, I love it there", "my favourite is {the}", "{name}", "definitely {the}"),
+    ),
+    "least liked room": (
+        "Which room do you like the least: {options}?",
+        ("{the}, I can't stand it", "I like {the} the least", "{name}", "probably {the}"),
+    ),
+    "reading room": (
+        "Where do you usually read: {options}?",
+        ("I usually read in {the}", "{the}", "mostly in {the}", "{name}, it's quiet"),
+    ),
+    "usual spot": (
+        "Where is your usual spot: {options}?",
+        ("my usual spot is {the}", "{the}", "I'm always in {the}", "{name}"),
+    ),
+    "my office": (
+        "Which office is yours: {options}?",
+        ("mine is {the}", "{name}", "I work in {the}", "{the}, that's mine"),
+    ),
+    "my bedroom": (
+        "Which bedroom is yours: {options}?",
+        ("{the} is mine", "I sleep in {the}", "{name}", "mine is {the}"),
+    ),
+    "favourite meeting room": (
+        "Which meeting room do you prefer: {options}?",
+        ("I prefer {the}", "{name}", "{the}, always", "I like {the} better"),
+    ),
+    "coffee spot": (
+        "Where do you like to have your coffee: {options}?",
+        ("{the}", "I have my coffee in {the}", "usually {the}", "{name}"),
+    ),
+    "lunch spot": (
+        "Where do you usually have lunch: {options}?",
+        ("I eat in {the}", "{the}", "usually {the}", "{name}"),
+    ),
+    "relaxing spot": (
+        "Where do you like to relax: {options}?",
+        ("I relax in {the}", "{the}", "{name}, it's calm", "mostly {the}"),
+    ),
+    "preferred bathroom": (
+        "Which bathroom do you prefer: {options}?",
+        ("{the}", "I prefer {the}", "{name}, please", "always {the}"),
+    ),
+    "my classroom": ("Which classroom is yours: {options}?", ("mine is {the}", "I teach in {the}", "{name}", "{the}")),
+    "favourite colour": (
+        "Which colour do you like best: {options}?",
+        ("{the}", "I love {color}", "{color}, of course", "{the}, I like {color}"),
+    ),
+    "workspace": ("Where do you usually work: {options}?", ("I work in {the}", "{the}", "mostly {the}", "{name}")),
 }
 
 
@@ -79,7 +101,7 @@ PREFERENCE_KEYS: dict[str, tuple[str, tuple[str, ...]]] = {
 class _Reference:
     """One bracketed span resolved on one map."""
 
-    mode: str                  # "the", "any", "all", "open"
+    mode: str  # "the", "any", "all", "open"
     category: str | None
     regions: tuple[str, ...]
 
@@ -88,8 +110,9 @@ class _Reference:
         return self.mode in ("the", "open") and len(self.regions) > 1
 
 
-def expand_seed_file(data: Any, stem: str, worlds: Mapping[str, World], variants: Mapping[str, int],
-                     file: str) -> list[Instruction]:
+def expand_seed_file(
+    data: Any, stem: str, worlds: Mapping[str, World], variants: Mapping[str, int], file: str
+) -> list[Instruction]:
     """All records of one seed file: each seed on its world(s), with `variants[label]` paraphrases each."""
     if not isinstance(data, Mapping):
         raise InputError("a seed file must be a mapping", _where(file))
@@ -105,8 +128,9 @@ def expand_seed_file(data: Any, stem: str, worlds: Mapping[str, World], variants
             seed = _normalise_item(item, section, file, field)
             group = f"{stem}-{hashlib.sha1(seed['text'].encode()).hexdigest()[:8]}"
             for name in names:
-                records.extend(_expand(seed, section, group, worlds[name], variants, file, field,
-                                       skip_unresolved=portable))
+                records.extend(
+                    _expand(seed, section, group, worlds[name], variants, file, field, skip_unresolved=portable)
+                )
     return records
 
 
@@ -122,20 +146,33 @@ def _normalise_item(item: Any, section: str, file: str, field: str) -> dict[str,
     seed = dict(item)
     seed.setdefault("spans", [])
     if len(MARK.findall(seed["text"])) != len(seed["spans"]):
-        raise InputError(f"{len(MARK.findall(seed['text']))} bracketed spans but {len(seed['spans'])} specs",
-                         _where(file, f"{field}.spans"))
+        raise InputError(
+            f"{len(MARK.findall(seed['text']))} bracketed spans but {len(seed['spans'])} specs",
+            _where(file, f"{field}.spans"),
+        )
     return seed
 
 
-def _expand(seed: dict[str, Any], section: str, group: str, world: World, variants: Mapping[str, int],
-            file: str, field: str, skip_unresolved: bool) -> list[Instruction]:
+def _expand(
+    seed: dict[str, Any],
+    section: str,
+    group: str,
+    world: World,
+    variants: Mapping[str, int],
+    file: str,
+    field: str,
+    skip_unresolved: bool,
+) -> list[Instruction]:
     references = [_resolve(spec, world, file, f"{field}.spans[{i}]") for i, spec in enumerate(seed["spans"])]
     label = _label(seed, section, references, file, field)
     if label is None or any(not r.regions or not _fits(r, seed["text"], i) for i, r in enumerate(references)):
         if skip_unresolved:
             return []
-        raise InputError(f"no usable record on world '{world.name}': a span matches no region, 'both'/"
-                         "'either' does not match two, or a preference span is not open", _where(file, field))
+        raise InputError(
+            f"no usable record on world '{world.name}': a span matches no region, 'both'/"
+            "'either' does not match two, or a preference span is not open",
+            _where(file, field),
+        )
     base = seed["text"]
     texts = [(base, ())] + paraphrases(base, variants[label], group)
     records = []
@@ -153,8 +190,9 @@ def _fits(reference: _Reference, marked: str, index: int) -> bool:
     return reference.mode != "all" or len(reference.regions) >= 2
 
 
-def _label(seed: Mapping[str, Any], section: str, references: Sequence[_Reference], file: str,
-           field: str) -> str | None:
+def _label(
+    seed: Mapping[str, Any], section: str, references: Sequence[_Reference], file: str, field: str
+) -> str | None:
     undecided = any(r.undecided for r in references)
     if section == "preference" or seed.get("key"):
         if seed.get("key") not in PREFERENCE_KEYS:
@@ -218,26 +256,39 @@ def phrase(region: Region) -> str:
     return f"the {region.name}"
 
 
-def _record(seed: Mapping[str, Any], marked: str, label: str, references: Sequence[_Reference], world: World,
-            group: str, record_id: str, file: str, field: str) -> Instruction:
+def _record(
+    seed: Mapping[str, Any],
+    marked: str,
+    label: str,
+    references: Sequence[_Reference],
+    world: World,
+    group: str,
+    record_id: str,
+    file: str,
+    field: str,
+) -> Instruction:
     text, offsets = strip_marks(marked)
     text = text[:1].upper() + text[1:] if marked[:1] != "[" else text
     rng = random.Random(record_id)
     open_spans = [i for i, r in enumerate(references) if r.undecided]
-    spans = tuple(Span(text[offsets[i][0]:offsets[i][1]], offsets[i][0], offsets[i][1], references[i].regions)
-                  for i in open_spans)
+    spans = tuple(
+        Span(text[offsets[i][0] : offsets[i][1]], offsets[i][0], offsets[i][1], references[i].regions)
+        for i in open_spans
+    )
     template = seed.get("ltl")
     if label == "clear":
         formula = _fill(template, references, {}, world, file, field) if template else None
         return Instruction(record_id, group, world.name, "clear", text, (), None, (), formula, None, "ours")
     question = _question(seed, spans, references, open_spans, world)
     answers = _answers(seed, text, offsets, references, open_spans, world, rng, template, file, field)
-    return Instruction(record_id, group, world.name, label, text, spans, question, tuple(answers), None,
-                       seed.get("key"), "ours")
+    return Instruction(
+        record_id, group, world.name, label, text, spans, question, tuple(answers), None, seed.get("key"), "ours"
+    )
 
 
-def _fill(template: str, references: Sequence[_Reference], chosen: Mapping[int, str], world: World, file: str,
-          field: str) -> str:
+def _fill(
+    template: str, references: Sequence[_Reference], chosen: Mapping[int, str], world: World, file: str, field: str
+) -> str:
     def one(match: re.Match[str]) -> str:
         index = int(match.group(1))
         if index >= len(references):
@@ -248,12 +299,14 @@ def _fill(template: str, references: Sequence[_Reference], chosen: Mapping[int, 
             joiner = " & " if match.group(2) == "&" else " | "
             return "(" + joiner.join(match.group(3).replace("%", r) for r in regions) + ")"
         if len(regions) > 1 and reference.mode != "any":
-            raise InputError(f"placeholder {{{index}}} of a collective span needs {{{index}&:EXPR}}",
-                             _where(file, f"{field}.ltl"))
+            raise InputError(
+                f"placeholder {{{index}}} of a collective span needs {{{index}&:EXPR}}", _where(file, f"{field}.ltl")
+            )
         return regions[0] if len(regions) == 1 else "(" + " | ".join(regions) + ")"
 
-    simple = PLACEHOLDER.sub(lambda m: one(m) if m.group(2) is None else m.group(0),
-                             template.replace("{start}", world.start_region))
+    simple = PLACEHOLDER.sub(
+        lambda m: one(m) if m.group(2) is None else m.group(0), template.replace("{start}", world.start_region)
+    )
     return PLACEHOLDER.sub(one, simple)
 
 
@@ -264,10 +317,15 @@ def _options(regions: Iterable[Region]) -> str | None:
     return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " or " + names[-1]
 
 
-def _question(seed: Mapping[str, Any], spans: Sequence[Span], references: Sequence[_Reference],
-              open_spans: Sequence[int], world: World) -> str:
+def _question(
+    seed: Mapping[str, Any],
+    spans: Sequence[Span],
+    references: Sequence[_Reference],
+    open_spans: Sequence[int],
+    world: World,
+) -> str:
     parts = []
-    for span, index in zip(spans, open_spans):
+    for span, index in zip(spans, open_spans, strict=True):
         reference = references[index]
         regions = [world.region(r) for r in reference.regions]
         options = _options(regions)
@@ -287,9 +345,18 @@ def _question(seed: Mapping[str, Any], spans: Sequence[Span], references: Sequen
     return " Also, ".join([parts[0]] + [p[:1].lower() + p[1:] for p in parts[1:]])
 
 
-def _answers(seed: Mapping[str, Any], text: str, offsets: Sequence[tuple[int, int]],
-             references: Sequence[_Reference], open_spans: Sequence[int], world: World, rng: random.Random,
-             template: str | None, file: str, field: str) -> list[Answer]:
+def _answers(
+    seed: Mapping[str, Any],
+    text: str,
+    offsets: Sequence[tuple[int, int]],
+    references: Sequence[_Reference],
+    open_spans: Sequence[int],
+    world: World,
+    rng: random.Random,
+    template: str | None,
+    file: str,
+    field: str,
+) -> list[Answer]:
     pools = [list(references[i].regions) for i in open_spans]
     picks: list[tuple[str, ...]] = []
     first = pools[0][:]
@@ -302,9 +369,11 @@ def _answers(seed: Mapping[str, Any], text: str, offsets: Sequence[tuple[int, in
         picks.append(tuple(combo))
     answers = []
     for combo in picks:
-        chosen = dict(zip(open_spans, combo))
-        replies = [_reply(world.region(r), [world.region(c) for c in references[i].regions], seed, rng)
-                   for i, r in zip(open_spans, combo)]
+        chosen = dict(zip(open_spans, combo, strict=True))
+        replies = [
+            _reply(world.region(r), [world.region(c) for c in references[i].regions], seed, rng)
+            for i, r in zip(open_spans, combo, strict=True)
+        ]
         reply = replies[0] if len(replies) == 1 else ", and ".join(replies)
         rewrite = _rewrite(text, offsets, chosen, world)
         formula = _fill(template, references, chosen, world, file, field) if template else None
@@ -342,8 +411,9 @@ def _reply(region: Region, candidates: Sequence[Region], seed: Mapping[str, Any]
     suffix = re.search(r" ([A-Z0-9]+)$", region.name)
     if suffix and all(not c.name.endswith(" " + suffix.group(1)) for c in others):
         styles += [suffix.group(1), f"{suffix.group(1)}, please"]
-    unique_aliases = [a for a in region.aliases
-                      if all(a.lower() not in (label.lower() for label in c.labels) for c in others)]
+    unique_aliases = [
+        a for a in region.aliases if all(a.lower() not in (label.lower() for label in c.labels) for c in others)
+    ]
     if unique_aliases:
         alias = rng.choice(unique_aliases)
         styles.append(alias if "'s" in alias or re.fullmatch(r"[A-Z0-9&]+", alias) else f"the {alias}")
