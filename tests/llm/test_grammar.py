@@ -64,11 +64,13 @@ def test_generated_formulas_are_accepted_and_parse_in_spot(text):
     assert atoms <= set(ATOMS)
 
 
-TOKENS = [*ATOMS, "garage", "true", "false", "!", "F", "G", "X", "U", "R", "&", "|", "->", "<->", "(", ")", " "]
+TOKENS = [*ATOMS, "garage", "true", "false", "!", "F", "G", "X", "U", "R", "&", "|", "->", "<->", "(", ")"]
+TOKEN_SOUP = st.lists(st.tuples(st.sampled_from(TOKENS), st.sampled_from(["", " ", " ", "  "])), min_size=1,
+                      max_size=9).map(lambda parts: "".join(token + gap for token, gap in parts).rstrip())
 
 
 @settings(max_examples=300, deadline=None, derandomize=True)
-@given(st.lists(st.sampled_from(TOKENS), min_size=1, max_size=9).map("".join))
+@given(TOKEN_SOUP)
 def test_every_accepted_string_is_a_spot_formula_over_the_atoms(text):
     """Soundness: random token soup the grammar lets through is always valid Spot LTL over ATOMS."""
     spot = pytest.importorskip("spot")
