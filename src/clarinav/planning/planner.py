@@ -29,7 +29,7 @@ from clarinav.world import World
 METHODS = ("discrete", "gcs")
 POLYLINE = "discrete search (door-midpoint polyline)"
 RESTRICTION = "discrete search + convex restriction (Bezier, Clarabel)"
-GCS = "full GCS over the product graph (Clarabel relaxation + rounding)"
+GCS = "GCS over the product graph (Clarabel relaxation + rounding)"
 
 Waypoints = tuple[tuple[tuple[float, float], ...], tuple[int, ...]]
 
@@ -63,19 +63,24 @@ def plan(world: World, formula: Formula | str, *, method: str = "discrete", smoo
                         "trajectory" + (" or a GCS solve" if method == "gcs" else ""))
     elif method == "gcs":
         with timer("gcs"):
-            outcome = _gcs(world, automaton, smooth)
+            outcome = _gcs(world, automaton, smooth, [regions, *_accepted_prefix(world, automaton, regions)])
         if outcome is None:
             warnings.append("the GCS solve failed; returning the discrete search's polyline")
-        else:
+        elif smooth:
             regions, waypoints, lower_bound = outcome
-            planner = GCS if smooth else GCS + ", door-midpoint polyline"
+            planner = GCS
+        else:
+            regions, waypoints, _ = outcome
+            planner = GCS + ", door-midpoint polyline"
+            warnings.append("no lower bound with --no-smooth: the GCS bound holds for smooth trajectories only")
     elif smooth:
         with timer("smooth"):
-            curve = smooth_waypoints(world, regions)
+            curve = _smoothest(world, [regions, *_accepted_prefix(world, automaton, regions)])
         if curve is None:
             warnings.append("the convex restriction failed; returning the door-midpoint polyline")
         else:
-            waypoints, planner = curve, RESTRICTION
+            regions, waypoints = curve
+            planner = RESTRICTION
     points, _ = waypoints
     return Plan(satisfiable=True, ltl=text, regions=regions, waypoints=points,
                 cost=polyline_length(np.asarray(points)), lower_bound=lower_bound, planner=planner,
@@ -105,24 +110,49 @@ def smooth_waypoints(world: World, regions: Sequence[str]) -> Waypoints | None:
     return tuple((float(x), float(y)) for x, y in points), tuple(visits)
 
 
-def _gcs(world: World, automaton: LetterAutomaton,
-         smooth: bool) -> tuple[tuple[str, ...], Waypoints, float] | None:
-    """Relax, round, and keep the rounded region sequence whose convex restriction is cheapest."""
+def _accepted_prefix(world: World, automaton: LetterAutomaton, regions: tuple[str, ...]) -> list[tuple[str, ...]]:
+    """The shortest prefix of `regions` the DFA already accepts, if shorter than the whole trace.
+
+    The polyline cost lets a trace step back out through the door it came in at no cost, so the
+    cheapest polyline sometimes ends one region past the goal, which a curve that must go into each
+    region it visits pays for; the curve through the prefix is then the better plan.
+    """
+    state = automaton.initial
+    for length, region in enumerate(regions[:-1], start=1):
+        state = int(automaton.table[state, world.ids.index(region)])
+        if automaton.accepting[state]:
+            return [regions[:length]]
+    return []
+
+
+def _smoothest(world: World, candidates: list[tuple[str, ...]]) -> tuple[tuple[str, ...], Waypoints] | None:
+    """The candidate region sequence whose convex restriction gives the shortest curve."""
+    best: tuple[float, tuple[str, ...], Waypoints] | None = None
+    for regions in candidates:
+        waypoints = smooth_waypoints(world, regions)
+        if waypoints is not None:
+            cost = polyline_length(np.asarray(waypoints[0]))
+            if best is None or cost < best[0]:
+                best = (cost, regions, waypoints)
+    return None if best is None else (best[1], best[2])
+
+
+def _gcs(world: World, automaton: LetterAutomaton, smooth: bool,
+         discrete: list[tuple[str, ...]]) -> tuple[tuple[str, ...], Waypoints, float] | None:
+    """Relax, round, and keep the cheapest region sequence among the rounded ones and the discrete
+    search's candidates (rounding samples paths at random and can miss them)."""
     from clarinav.planning.gcs import solve_gcs
 
     solution = solve_gcs(world, automaton)
     if solution is None:
         return None
-    best: tuple[float, tuple[str, ...], Waypoints] | None = None
-    for regions in solution.candidates:
-        waypoints = smooth_waypoints(world, regions) if smooth else polyline_waypoints(world, regions)
-        if waypoints is not None:
-            cost = polyline_length(np.asarray(waypoints[0]))
-            if best is None or cost < best[0]:
-                best = (cost, regions, waypoints)
-    if best is None:
-        return None
-    return best[1], best[2], solution.lower_bound
+    candidates = list(dict.fromkeys([*solution.candidates, *discrete]))
+    if smooth:
+        best = _smoothest(world, candidates)
+    else:
+        best = min(((r, polyline_waypoints(world, r)) for r in candidates),
+                   key=lambda pair: polyline_length(np.asarray(pair[1][0])))
+    return None if best is None else (*best, solution.lower_bound)
 
 
 def _drake_available() -> bool:
