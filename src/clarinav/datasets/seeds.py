@@ -27,7 +27,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from clarinav.datasets.augment import MARK, paraphrases, strip_marks
-from clarinav.datasets.schema import Answer, Instruction, Span
+from clarinav.datasets.schema import Answer, Instruction, Label, Span
 from clarinav.errors import InputError, Location
 from clarinav.world import Region, World
 
@@ -117,9 +117,9 @@ def expand_seed_file(
     if not isinstance(data, Mapping):
         raise InputError("a seed file must be a mapping", _where(file))
     portable = isinstance(data.get("world"), list)
-    names = data["world"] if portable else [data.get("world")]
+    names: list[Any] = list(data["world"]) if portable else [data.get("world")]
     for name in names:
-        if name not in worlds:
+        if not isinstance(name, str) or name not in worlds:
             raise InputError(f"unknown world {name!r} (known: {', '.join(worlds)})", _where(file, "world"))
     records: list[Instruction] = []
     for section in ("ambiguous", "clear", "preference", "items"):
@@ -281,8 +281,9 @@ def _record(
         return Instruction(record_id, group, world.name, "clear", text, (), None, (), formula, None, "ours")
     question = _question(seed, spans, references, open_spans, world)
     answers = _answers(seed, text, offsets, references, open_spans, world, rng, template, file, field)
+    unclear: Label = "preference" if label == "preference" else "ambiguous"
     return Instruction(
-        record_id, group, world.name, label, text, spans, question, tuple(answers), None, seed.get("key"), "ours"
+        record_id, group, world.name, unclear, text, spans, question, tuple(answers), None, seed.get("key"), "ours"
     )
 
 
@@ -362,11 +363,11 @@ def _answers(
     first = pools[0][:]
     rng.shuffle(first)
     for region_id in first[:MAX_ANSWERS]:
-        combo = [region_id]
+        combo_list = [region_id]
         for pool in pools[1:]:
-            choices = [r for r in pool if r not in combo] or pool
-            combo.append(rng.choice(choices))
-        picks.append(tuple(combo))
+            choices = [r for r in pool if r not in combo_list] or pool
+            combo_list.append(rng.choice(choices))
+        picks.append(tuple(combo_list))
     answers = []
     for combo in picks:
         chosen = dict(zip(open_spans, combo, strict=True))
