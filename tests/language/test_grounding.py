@@ -193,3 +193,45 @@ def test_free_regions_match_only_by_name():
 def test_numbers_and_letters_in_names():
     assert summary("go to meeting room A and then meeting room b", OFFICE) == [
         ("meeting room A", "resolved", ("meeting_room_a",)), ("meeting room b", "resolved", ("meeting_room_b",))]
+
+
+@pytest.mark.parametrize(("world", "text", "phrase", "status", "candidates"), [
+    (HOUSE, "go to the bathroom near the kids' bedroom", "the bathroom near the kids' bedroom", "resolved",
+     ("main_bathroom",)),
+    (OFFICE, "go to the office near the lab", "the office near the lab", "resolved", ("ben_office",)),
+    (OFFICE, "go to the meeting room next to the kitchen", "the meeting room next to the kitchen", "resolved",
+     ("meeting_room_b",)),
+    (HOUSE, "go to the room next to the kitchen", "the room next to the kitchen", "ambiguous",
+     ("living_room", "garden")),
+])
+def test_places_next_to_another_place(world, text, phrase, status, candidates):
+    assert summary(text, world) == [(phrase, status, candidates)]
+
+
+def test_a_single_named_place_keeps_its_neighbour_as_a_separate_mention():
+    assert summary("go to the kitchen near the lab", OFFICE) == [
+        ("the kitchen", "resolved", ("kitchen",)), ("the lab", "resolved", ("lab",))]
+
+
+def test_where_you_started_is_the_start_region():
+    assert summary("then go back to where you started", OFFICE) == [("where you started", "resolved", ("lobby",))]
+
+
+def test_coordinated_modifiers_share_the_head():
+    assert summary("avoid the red and blue rooms", PAPER) == [
+        ("the red and blue rooms", "collective", ("red_room", "blue_room"))]
+    assert summary("go to the red or green room", PAPER) == [
+        ("the red or green room", "any", ("red_room", "green_room"))]
+    assert summary("go to the red or pink room", PAPER)[0][1] == "unknown"
+
+
+def test_english_words_are_not_mistaken_for_typos():
+    assert summary("go to the closest meeting room", OFFICE) == [
+        ("the closest meeting room", "ambiguous", ("meeting_room_a", "meeting_room_b"))]
+
+
+def test_noun_modifiers_and_letters_after_a_generic_head():
+    assert summary("go to the office kitchen", OFFICE) == [("the office kitchen", "resolved", ("kitchen",))]
+    assert summary("go to room A", PAPER)[0][:2] == ("room A", "unknown")
+    assert summary("go to a spot in the green room", PAPER) == [("the green room", "resolved", ("green_room",))]
+    assert summary("bring it to Ana's", OFFICE) == [("Ana's", "resolved", ("ana_office",))]

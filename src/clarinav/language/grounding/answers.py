@@ -15,7 +15,7 @@ from collections.abc import Sequence
 
 from clarinav.language.grounding.ground import ground
 from clarinav.language.grounding.index import WorldIndex, index_of
-from clarinav.language.grounding.matching import _holders
+from clarinav.language.grounding.matching import holders, nearest
 from clarinav.language.grounding.tokens import Token, tokenize
 from clarinav.language.grounding.vocabulary import ORDINALS, STOP_WORDS
 from clarinav.world import World
@@ -24,7 +24,6 @@ _ALL = frozenset({"both", "all", "either", "any", "whichever", "each", "every", 
 _YES = frozenset({"yes", "yeah", "yep", "yup", "correct", "right", "sure", "exactly", "indeed", "ok", "okay"})
 _NEAR = frozenset({"near", "next", "beside", "by", "adjacent", "close", "closest", "nearest", "nearby",
                    "neighbouring", "neighboring", "opposite", "beyond", "after"})
-_TOUCHING = 1e-6
 _LAST = frozenset({"last", "latter", "final"})
 
 
@@ -33,11 +32,8 @@ def _spatial(world: World, answer: str, candidates: Sequence[str], tokens: list[
     for mention in ground(answer, world).mentions:
         before = [t for t in tokens if t.end <= mention.start][-3:]
         if mention.status == "resolved" and any(t.lower in _NEAR for t in before):
-            anchor = world.region(mention.candidates[0]).polygon
-            others = [c for c in candidates if c != mention.candidates[0]]
-            distance = {c: world.region(c).polygon.distance(anchor) for c in others}
-            nearest = min(distance.values(), default=0.0)
-            return tuple(c for c in others if distance[c] <= nearest + _TOUCHING)
+            near = set(nearest(index_of(world), candidates, mention.candidates))
+            return tuple(c for c in candidates if c in near)
     return None
 
 
@@ -64,7 +60,7 @@ def _described(index: WorldIndex, tokens: list[Token], candidates: Sequence[str]
         word = token.norm
         if (token.lower in STOP_WORDS and not token.is_upper_letter) or token.lower in ("one", "ones"):
             continue
-        fits = _holders(index, word, pool)
+        fits = holders(index, word, pool)
         if fits is None or fits == pool:
             continue
         kept, used = kept & fits, True

@@ -17,6 +17,7 @@ from dataclasses import dataclass, replace
 from clarinav.language.grounding.spelling import TypoCorrector
 from clarinav.language.grounding.tokens import Token, phrase_words
 from clarinav.language.grounding.vocabulary import (
+    CLOSED_CLASS,
     COLOURS,
     GENERIC_PLACE_NOUNS,
     PLACE_NOUNS,
@@ -123,7 +124,7 @@ class WorldIndex:
         self.vocabulary = frozenset(self.descriptors) | PLACE_NOUNS | COLOURS | frozenset(SIZE_WORD) | SHAPE_NOUNS
         self.compounds = {a + b: (a, b) for label in self.labels for a, b in zip(label, label[1:])
                           if a.isalpha() and b.isalpha()}
-        self._typos = TypoCorrector(self.vocabulary - STOP_WORDS)
+        self._typos = TypoCorrector(frozenset(self.descriptors) - STOP_WORDS)
 
     def sort(self, ids: Iterable[str]) -> tuple[str, ...]:
         """Region ids in map order, without repeats."""
@@ -156,7 +157,7 @@ class WorldIndex:
             if token.norm in self.compounds and token.norm not in self.vocabulary:
                 first, second = self.compounds[token.norm]
                 out.extend((replace(token, norm=first, plural=False, possessive=False), replace(token, norm=second)))
-            elif token.lower not in STOP_WORDS and token.norm not in self.vocabulary:
+            elif token.lower not in CLOSED_CLASS and token.norm not in self.vocabulary:
                 fixed = self._typos.correct(token.norm)
                 out.append(replace(token, norm=fixed) if fixed else token)
             else:

@@ -20,6 +20,9 @@ from clarinav.language.grounding.vocabulary import COLOURS, SIZE_WORD, VAGUE_MOD
 
 
 
+_TOUCHING = 1e-6
+
+
 @dataclass(frozen=True)
 class Reading:
     """What a phrase denotes: candidate region ids (best first), status and preference key."""
@@ -52,7 +55,7 @@ def split_head(index: WorldIndex, words: Sequence[str]) -> tuple[tuple[str, ...]
     return (body[-1],), (*body[:-1], *trailing)
 
 
-def _holders(index: WorldIndex, word: str, among: frozenset[str]) -> frozenset[str] | None:
+def holders(index: WorldIndex, word: str, among: frozenset[str]) -> frozenset[str] | None:
     """Regions of `among` that a modifier holds for; None when no attribute of `among` speaks about it."""
     if word in SIZE_WORD:
         sized = {r for r in among if index.by_id[r].size is not None}
@@ -76,8 +79,8 @@ def select(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str]) -
         if word in VAGUE_MODIFIERS:
             vague = True
             continue
-        fits = _holders(index, word, category)
-        if fits is None:
+        fits = holders(index, word, category)
+        if fits is None or (not fits and index.is_head(word)):
             ignored += 1
             continue
         candidates = candidates & fits
@@ -98,11 +101,17 @@ def _clause_filter(index: WorldIndex, phrase: Phrase, among: frozenset[str]) -> 
     rest, negated = [t.norm for t in phrase.clause[copula[0]:]], copula[1]
     kept = among
     for word in rest:
-        fits = _holders(index, word, among)
+        fits = holders(index, word, among)
         if fits is None:
             return None
         kept = kept - fits if negated else kept & fits
     return kept
+
+
+def _names_the_start(phrase: Phrase) -> bool:
+    """ "where you started", "where you began": the robot's start region."""
+    words = [t.lower for t in phrase.clause]
+    return "you" in words and any(w.startswith(("start", "began", "begin", "begun")) for w in words)
 
 
 def _by_quantifier(phrase: Phrase, candidates: tuple[str, ...]) -> str:
@@ -130,11 +139,44 @@ def _read_coordination(index: WorldIndex, phrase: Phrase) -> Reading:
     return Reading(found, "collective" if phrase.conjunction == "and" else "any")
 
 
+def _separation(index: WorldIndex, region: str, anchor: str) -> float:
+    """0 for regions with a door or a shared wall, else the gap between them plus one (a corner is no wall)."""
+    world = index.world
+    if world.connected(region, anchor):
+        return 0.0
+    a, b = world.region(region).polygon, world.region(anchor).polygon
+    if a.intersection(b).length > _TOUCHING:
+        return 0.0
+    return 1.0 + a.distance(b)
+
+
+def nearest(index: WorldIndex, among: Sequence[str], anchors: Sequence[str]) -> tuple[str, ...]:
+    """The regions of `among` next to (else nearest to) any anchor, anchors themselves excluded."""
+    separation = {r: min(_separation(index, r, a) for a in anchors) for r in among if r not in anchors}
+    if not separation:
+        return ()
+    closest = min(separation.values())
+    return index.sort(r for r, d in separation.items() if d <= closest + _TOUCHING)
+
+
+def _read_anchored(index: WorldIndex, phrase: Phrase, anchor: Phrase) -> Reading:
+    """ "the room next to the kitchen": the category's regions nearest to the anchor place."""
+    base = read(index, replace(phrase, anchor=None))
+    near = read(index, anchor)
+    if base.status in ("resolved", "unknown", "preference") or near.status in ("unknown", "preference") \
+            or not near.candidates:
+        return base
+    found = nearest(index, base.candidates, near.candidates)
+    return Reading(found, _by_quantifier(phrase, found))
+
+
 def read(index: WorldIndex, phrase: Phrase) -> Reading:
     """Ground one phrase."""
     if phrase.alternatives:
         return _read_coordination(index, phrase)
-    if phrase.colour_only:
+    if phrase.anchor is not None:
+        return _read_anchored(index, phrase, phrase.anchor)
+    if phrase.modifier_only:
         found = index.sort(index.descriptors.get(phrase.words[0], ()))
         return Reading(found, _by_quantifier(phrase, found))
     preference, words = modifier_preference(phrase.words)
@@ -150,6 +192,8 @@ def read(index: WorldIndex, phrase: Phrase) -> Reading:
         return Reading(candidates or category, "preference", f"{preference} {head_text}")
     if selection.failed:
         return Reading(category, "unknown")
+    if phrase.headless and _names_the_start(phrase):
+        return Reading((index.world.start_region,), "resolved")
     if phrase.clause:
         kept = _clause_filter(index, phrase, selection.candidates)
         if kept is not None:

@@ -36,6 +36,10 @@ from clarinav.language.grounding.vocabulary import (
 )
 
 MAX_UNKNOWN_WORDS = 3
+_NEAR_WORDS = frozenset({"next", "to", "near", "nearest", "closest", "close", "beside", "adjacent", "right",
+                         "just", "neighbouring", "neighboring"})
+_NEAR_HEADS = frozenset({"next", "near", "nearest", "closest", "close", "beside", "adjacent", "neighbouring",
+                         "neighboring"})
 _CONTAINERS = frozenset({"in", "inside", "within", "of", "on"})
 _COORDINATING = frozenset({"either", "neither", "both"})
 _COPULAS = frozenset({"is", "are", "was", "were", "look", "looks", "seem", "seems"})
@@ -63,9 +67,10 @@ class Phrase:
     is_label: bool
     clause: tuple[Token, ...] = ()
     headless: bool = False
-    colour_only: bool = False
+    modifier_only: bool = False
     alternatives: tuple[tuple[str, ...], ...] = ()
     conjunction: str = ""
+    anchor: Phrase | None = None
 
 
 def _prefix(tokens: list[Token], i: int) -> tuple[str, int]:
@@ -135,11 +140,17 @@ def _content_end(index: WorldIndex, tokens: list[Token], j: int, determined: boo
 
 
 def _designator_end(tokens: list[Token], end: int) -> int:
+    """After a head noun, a number or capital letter completes a name: "room 101", "room C", "room A"."""
     if end < len(tokens) and not tokens[end].boundary_before:
         token = tokens[end]
-        if token.norm.isdigit() or (token.is_upper_letter and token.raw not in ("I", "A")):
+        if token.norm.isdigit() or (token.is_upper_letter and token.raw != "I" and _ends_phrase(tokens, end + 1)):
             return end + 1
     return end
+
+
+def _ends_phrase(tokens: list[Token], k: int) -> bool:
+    """True when no noun phrase continues at k (so a capital "A" before it is a name, not an article)."""
+    return k >= len(tokens) or tokens[k].boundary_before or tokens[k].lower in STOP_WORDS
 
 
 def _possessor_end(index: WorldIndex, tokens: list[Token], end: int) -> tuple[int, tuple[str, ...]]:
@@ -206,7 +217,7 @@ def _parse_at(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
     label_end = _label_end(index, tokens, j)
     end = max(label_end, _content_end(index, tokens, j, determined))
     if end == j:
-        return _colour_phrase(index, tokens, i, j, kind) or _headless(index, tokens, i)
+        return _modifier_phrase(index, tokens, i, j, kind) or _headless(index, tokens, i)
     is_label = end == label_end
     end = _designator_end(tokens, end)
     is_label = is_label and end == label_end
@@ -223,11 +234,26 @@ def _parse_at(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
     end, owner = _possessor_end(index, tokens, end)
     clause: tuple[Token, ...] = ()
     one_region = is_label and not owner and len(index.labels[tuple(words)]) == 1
-    if not one_region and _clause_starts(tokens, end):
+    anchor = None if one_region else _anchor(index, tokens, end)
+    if anchor is not None:
+        end = anchor.stop
+    elif not one_region and _clause_starts(tokens, end):
         stop = _clause_end(index, tokens, end)
         clause, end = tuple(tokens[end:stop]), stop
     return Phrase(first=i, stop=end, quantifier=kind, words=(*owner, *words), plural=plural,
-                  is_label=is_label and not owner, clause=clause)
+                  is_label=is_label and not owner, clause=clause, anchor=anchor)
+
+
+def _anchor(index: WorldIndex, tokens: list[Token], end: int) -> Phrase | None:
+    """The place after "next to", "near", "beside"...: "the bathroom near the kids' bedroom"."""
+    k = end
+    while k < len(tokens) and not tokens[k].boundary_before and tokens[k].lower in _NEAR_WORDS:
+        k += 1
+    if k == end or k >= len(tokens) or tokens[k].boundary_before or tokens[k - 1].lower in ("right", "close"):
+        return None
+    if not any(tokens[m].lower in _NEAR_HEADS for m in range(end, k)):
+        return None
+    return _parse_at(index, tokens, k)
 
 
 def _is_modifier(index: WorldIndex, token: Token) -> bool:
@@ -259,17 +285,17 @@ def _coordination(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: 
                   conjunction=conjunction)
 
 
-def _colour_phrase(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str) -> Phrase | None:
-    """A colour word standing for the region of that colour: "through blue", "the red or the yellow room"."""
+def _modifier_phrase(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str) -> Phrase | None:
+    """A colour or possessor standing for its region: "through blue", "the red or the yellow room", "Ana's"."""
     token = tokens[j]
-    if token.norm not in COLOURS or token.norm not in index.descriptors:
+    if token.norm not in index.descriptors or not (token.norm in COLOURS or token.possessive):
         return None
     if kind == "bare" and i > 0 and tokens[i - 1].lower not in BARE_COLOUR_CUES:
         return None
     if j + 1 < len(tokens) and not tokens[j + 1].boundary_before and tokens[j + 1].lower not in STOP_WORDS:
         return None
     return Phrase(first=i, stop=j + 1, quantifier=kind, words=(token.norm,), plural=False, is_label=False,
-                  colour_only=True)
+                  modifier_only=True)
 
 
 def _headless(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:

@@ -113,3 +113,10 @@ ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth
 IRREGULAR_SINGULARS = {"children": "child", "people": "person", "men": "man", "women": "woman",
                        "feet": "foot", "geese": "goose", "mice": "mouse", "teeth": "tooth", "stairs": "stairs",
                        "premises": "premises", "quarters": "quarters", "kids": "kid", "series": "series"}
+
+# Words the typo corrector must leave alone: they are English words the grounder already understands.
+CLOSED_CLASS = (STOP_WORDS | VAGUE_MODIFIERS | FAVOURITE_WORDS | HABIT_WORDS | HABIT_ADVERBS | LIKE_VERBS
+                | DISLIKE_VERBS | NEGATION_TRIGGERS | frozenset(SIZE_WORD) | frozenset(ORDINALS)
+                | frozenset(NUMBER_WORDS) | DEFINITE | INDEFINITE | UNIVERSAL | RELATIVE_WORDS
+                | frozenset({"liked", "loved", "least", "most", "started", "start", "began", "closer", "nearer",
+                             "further", "farther", "upstairs", "downstairs", "inside", "outside", "left", "right"}))
