@@ -28,6 +28,13 @@ def test_success_returns_the_reply_and_sends_the_conversation(stub):
     assert "response_format" not in request and "grammar" not in request
 
 
+@pytest.mark.parametrize("bad", [{"role": "robot", "content": "x"}, {"role": "user"}, "go"])
+def test_malformed_messages_are_refused_before_sending(stub, bad):
+    with pytest.raises((ValueError, TypeError)):
+        stub.chat_model().complete([bad])
+    assert stub.requests == []
+
+
 def test_server_errors_are_retried_with_growing_jittered_backoff(stub, sleeps):
     stub.enqueue(Failure.server_error(500), Failure.server_error(503), Failure.server_error(502), "F kitchen")
     model = stub.chat_model(backoff_base=0.1, backoff_max=10.0, sleep=sleeps, jitter_seed=7)

@@ -46,6 +46,8 @@ def test_responder_answers_when_the_script_is_empty():
         model = stub.chat_model()
         assert model.complete([Message("user", "one")]) == "scripted"
         assert model.complete([Message("user", "two")]) == "TWO"
+    with StubLLMServer(echo) as stub:
+        assert stub.chat_model().complete([{"role": "user", "content": "dict"}]) == "DICT"
 
 
 def test_exhausted_script_fails_loudly(stub):

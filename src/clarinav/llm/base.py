@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, Literal, Protocol, runtime_checkable
 
@@ -40,8 +40,17 @@ class ChatModel(Protocol):
                  stop: Sequence[str] | None = None) -> str: ...
 
 
-def message_dicts(messages: Sequence[Message]) -> list[dict[str, Any]]:
+def as_message(message: Message | Mapping[str, Any]) -> Message:
+    """A Message, also from an OpenAI-style {"role": ..., "content": ...} dict (checked the same way)."""
+    if isinstance(message, Message):
+        return message
+    if isinstance(message, Mapping) and set(message) == {"role", "content"}:
+        return Message(message["role"], message["content"])
+    raise TypeError(f"expected a Message or a {{'role', 'content'}} dict, not {message!r}")
+
+
+def message_dicts(messages: Sequence[Message | Mapping[str, Any]]) -> list[dict[str, Any]]:
     """Messages in the OpenAI wire format; refuses an empty conversation, which no server accepts."""
     if not messages:
         raise ValueError("a chat completion needs at least one message")
-    return [{"role": message.role, "content": message.content} for message in messages]
+    return [{"role": m.role, "content": m.content} for m in map(as_message, messages)]

@@ -7,7 +7,7 @@
 
 Each chat request consumes the next scripted step: a reply string, or a `Failure` (HTTP error with optional
 Retry-After, slow answer, malformed JSON, no choices, empty content). When the script is empty the
-`responder(messages)` callable answers, if given; otherwise the stub answers 400 so a test that asks more
+`responder(messages)` callable answers, if given (it may also be passed in place of the script); otherwise the stub answers 400 so a test that asks more
 than it scripted fails loudly instead of being retried. /v1/embeddings returns deterministic unit vectors
 derived from a hash of each input (`stub_embedding`). Built on the standard library's http.server so it
 starts in milliseconds and needs no event loop.
@@ -104,14 +104,19 @@ def _completion_body(model: str, number: int, content: str | None) -> dict[str, 
 class StubLLMServer:
     """Context manager running the stub on a random free port of 127.0.0.1."""
 
-    def __init__(self, replies: Iterable[str | Failure] = (), responder: Responder | None = None,
+    def __init__(self, replies: Iterable[str | Failure] | Responder = (), responder: Responder | None = None,
                  model: str = "stub-model", embedding_dimensions: int = 16, api_key: str | None = None) -> None:
+        script: Iterable[str | Failure] = ()
+        if callable(replies):
+            responder = replies
+        else:
+            script = replies
         self.model = model
         self.responder = responder
         self.embedding_dimensions = embedding_dimensions
         self.api_key = api_key
         self.requests: list[RecordedRequest] = []
-        self._script: deque[str | Failure] = deque(replies)
+        self._script: deque[str | Failure] = deque(script)
         self._lock = threading.Lock()
         self._server: ThreadingHTTPServer | None = None
         self._thread: threading.Thread | None = None
