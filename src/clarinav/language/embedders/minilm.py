@@ -13,6 +13,9 @@ LayerNorm, 12-head self-attention with the padding mask, exact-erf GELU feed-for
 residuals) and sentence-transformers' pooling (mean over real tokens, then L2 normalisation);
 tests/language compare it against reference vectors computed once with sentence-transformers.
 
+The matrices are small (a sentence is ~20 tokens), so BLAS runs single-threaded here (threadpoolctl):
+with multi-threaded OpenBLAS a loaded 2-core machine was 10x slower, the threads spinning on each other.
+
 The package comes from a small uploader, so every file read is checked against a pinned sha256 first.
 """
 
@@ -126,6 +129,9 @@ class MiniLMEmbedder:
         self.tokenizer = Tokenizer.from_file(str(directory / "tokenizer.json"))
         self.tokenizer.enable_truncation(MAX_TOKENS)
         self.tokenizer.no_padding()
+        from threadpoolctl import ThreadpoolController
+
+        self._threads = ThreadpoolController()
 
     def embed(self, texts: Sequence[str]) -> np.ndarray:
         texts = list(texts)
@@ -143,7 +149,8 @@ class MiniLMEmbedder:
                 tokens = encodings[index].ids
                 ids[row, :len(tokens)] = tokens
                 mask[row, :len(tokens)] = 1.0
-            result[batch] = self._encode(ids, mask)
+            with self._threads.limit(limits=1, user_api="blas"):
+                result[batch] = self._encode(ids, mask)
         return result
 
     def _encode(self, ids: np.ndarray, mask: np.ndarray) -> np.ndarray:
