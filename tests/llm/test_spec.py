@@ -71,6 +71,10 @@ def test_unknown_options_are_bad_input(monkeypatch):
         get_chat_model("openai:m", temprature=0.3)
     with pytest.raises(InputError, match="structured_output"):
         get_chat_model("openai:m", structured_output="sometimes")
+    with pytest.raises(InputError, match="grammar field name"):
+        get_chat_model("openai:m", grammar_field=".")
+    with pytest.raises(InputError, match="retry settings"):
+        get_chat_model("openai:m", max_retries=-1)
 
 
 def test_cli_flag_helpers(monkeypatch):

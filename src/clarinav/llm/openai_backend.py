@@ -117,6 +117,8 @@ class OpenAIChatModel:
         if structured_output not in STRUCTURED_OUTPUT_MODES:
             raise InputError(f"structured_output must be one of {', '.join(STRUCTURED_OUTPUT_MODES)}, "
                              f"not {structured_output!r}")
+        if grammar_field is not None and not any(grammar_field.split(".")):
+            raise InputError(f"the grammar field name {grammar_field!r} is empty")
         if timeout <= 0 or output_retries < 0:
             raise InputError("the LLM timeout must be > 0 and output_retries >= 0")
         try:
