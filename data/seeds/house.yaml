@@ -2,6 +2,16 @@
 # small), a forbidden garage; the robot starts at the entrance.
 world: house
 ambiguous:
+  - {text: "Go [there] and turn off the lights.", spans: [rooms], as: "to {the}", ltl: "F({0})", question: 'Where do you mean by "there": {options}?'}
+  - {text: "Your next stop is [the room with the piano].", spans: [rooms], ltl: "F({0})"}
+  - {text: "Make a stop at [the bathroom] on your way to the garden.", spans: [the bathroom], ltl: "F({0} & F(garden))"}
+  - {text: "End up in [the bedroom].", spans: [the bedroom], ltl: "F(G({0}))"}
+  - {text: "Swing by [the room where the laundry basket is].", spans: [rooms], ltl: "F({0})"}
+  - {text: "Go to [the same bedroom as last night].", spans: [the bedroom], ltl: "F({0})"}
+  - {text: "Start by vacuuming [the room the dog was in], then go to the kitchen.", spans: [rooms -kitchen], ltl: "F({0} & F(kitchen))"}
+  - {text: "Take the baby monitor to [the bedroom] and then go to [the bathroom].", spans: [the bedroom, the bathroom], ltl: "F({0} & F({1}))"}
+  - {text: "Go to [the turquoise room].", spans: [rooms], ltl: "F({0})", question: "No room in the house is turquoise. Which room do you mean: {options}?"}
+  - {text: "Bring grandpa's slippers to [his room].", spans: [the bedroom], ltl: "F({0})"}
   - {text: "Go to [the room] and then pass by the kitchen.", spans: [rooms -kitchen], ltl: "F({0} & F(kitchen))"}
   - {text: "Go to [the room where the kids do their homework].", spans: [[kids_bedroom, kitchen, living_room]], ltl: "F({0})"}
   - {text: "Open the curtains in [the bedroom], then [the living area].", spans: [the bedroom, [living_room, kitchen]], ltl: "F({0} & F({1}))"}
@@ -41,6 +51,15 @@ ambiguous:
   - {text: "Go to [the silver room].", spans: [rooms], ltl: "F({0})", question: "No room here is silver. Which room do you mean: {options}?"}
   - {text: "Bring the first-aid kit to [the bathroom upstairs].", spans: [the bathroom], ltl: "F({0})"}
 clear:
+  - ["Your next stop is the kids' bedroom.", "F(kids_bedroom)"]
+  - ["Make a stop at the guest toilet on your way to the living room.", "F(guest_bathroom & F(living_room))"]
+  - ["End up in the master bedroom.", "F(G(master_bedroom))"]
+  - ["Swing by the kitchen, then the yard, and finish in the lounge.", "F(kitchen & F(garden & F(G(living_room))))"]
+  - ["Start by vacuuming the living room, then go to the kitchen.", "F(living_room & F(kitchen))"]
+  - ["Go anywhere except the garage and the kids' bedroom.", "G(!garage & !kids_bedroom)"]
+  - ["Bring the baby monitor to the nursery and then come back to the hallway.", "F(kids_bedroom & F(hallway))"]
+  - ["Check the main bathroom first and the guest bathroom second.", "F(main_bathroom & F(guest_bathroom))"]
+  - ["Go to the kitchen, but do not enter the master bedroom until you have been to the living room.", "F(kitchen) & (!master_bedroom U living_room)"]
   - ["Go to the bedroom that isn't the master bedroom.", "F(kids_bedroom)"]
   - ["Go to the bathroom next to the garage.", "F(guest_bathroom)"]
   - ["Put the groceries in the kitchen, then take the bins out to the garden, and come back to the front door.", "F(kitchen & F(garden & F(entrance)))"]

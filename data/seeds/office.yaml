@@ -2,6 +2,18 @@
 # a forbidden server room; the robot starts in the lobby.
 world: office
 ambiguous:
+  - {text: "Go [there] and bring me the file.", spans: [rooms], as: "to {the}", ltl: "F({0})", question: 'Where do you mean by "there": {options}?'}
+  - {text: "Your next stop is [the office of my manager].", spans: [[ana_office, ben_office]], ltl: "F({0})"}
+  - {text: "Make a stop at [the meeting room] on your way to the library.", spans: [the meeting room], ltl: "F({0} & F(library))"}
+  - {text: "End up in [the room where the party is].", spans: [rooms], ltl: "F(G({0}))"}
+  - {text: "Swing by [the room the new intern uses].", spans: [rooms], ltl: "F({0})"}
+  - {text: "Go to [the same meeting room as last week].", spans: [the meeting room], ltl: "F({0})", replies: ["same as last week, {the}", "{name}", "{the}"]}
+  - {text: "Start by checking [the room with the broken chair], then return to reception.", spans: [rooms], ltl: "F({0} & F(lobby))"}
+  - {text: "Deliver these to [the office down the hall].", spans: [[ana_office, ben_office]], ltl: "F({0})"}
+  - {text: "Go to [the room with the projector] before the meeting.", spans: [[meeting_room_a, meeting_room_b, library]], ltl: "F({0})"}
+  - {text: "Avoid [the room they are renovating] and go to Ana's office.", spans: [rooms -ana_office], ltl: "G(!{0}) & F(ana_office)"}
+  - {text: "Take the cake to [the kitchen] and then to [the room where we celebrate].", spans: [[kitchen], [meeting_room_a, meeting_room_b, kitchen, lobby]], ltl: "F({0} & F({1}))"}
+  - {text: "Go to [the crimson office].", spans: [[ana_office, ben_office]], ltl: "F({0})", question: 'No office is crimson. Which one do you mean by "{span}": {options}?'}
   - {text: "Go to [the room] and then pass by the kitchen.", spans: [rooms -kitchen], ltl: "F({0} & F(kitchen))"}
   - {text: "Go to [the room], then [the other room].", spans: [rooms, rooms], ltl: "F({0} & F({1}))"}
   - {text: "Could you take these chairs to [the room we use for workshops]?", spans: [[meeting_room_a, meeting_room_b, library, lab]], ltl: "F({0})"}
@@ -42,6 +54,18 @@ ambiguous:
   - {text: "Return the key to [the room I borrowed it from].", spans: [rooms], ltl: "F({0})"}
   - {text: "Go to the library and afterwards [the other meeting room].", spans: [the meeting room], ltl: "F(library & F({0}))"}
 clear:
+  - ["Your next stop is Ben's office.", "F(ben_office)"]
+  - ["Make a stop at meeting room A on your way to the library.", "F(meeting_room_a & F(library))"]
+  - ["End up in the reading room.", "F(G(library))"]
+  - ["Swing by the kitchenette, then the robotics lab, and end at reception.", "F(kitchen & F(lab & F(G(lobby))))"]
+  - ["Start by checking the restroom, then return to reception.", "F(restroom & F(lobby))"]
+  - ["Deliver these to Ana's office and Ben's office, Ana first.", "F(ana_office & F(ben_office))"]
+  - ["Go anywhere you want except the server room and the lab.", "G(!server_room & !lab)"]
+  - ["Visit the huddle room or the boardroom, then the library, then the lobby.", "F((meeting_room_b | meeting_room_a) & F(library & F(lobby)))"]
+  - ["Stay in the corridor until you reach the library.", "corridor U library"]
+  - ["Don't use the server room as a shortcut on your way from the lab to Ben's office.", "F(lab & F(ben_office)) & G(!server_room)"]
+  - ["Go to the kitchen after the restroom and before the library.", "F(restroom & F(kitchen & F(library)))"]
+  - ["I need the robot in meeting room B in five minutes.", "F(meeting_room_b)"]
   - ["Go to the office that isn't Ben's.", "F(ana_office)"]
   - ["Go to the meeting room that is not the boardroom.", "F(meeting_room_b)"]
   - ["Go to the lab, then meeting room B, and finally come back to the lobby, never entering the server room.", "F(lab & F(meeting_room_b & F(lobby))) & G(!server_room)"]

@@ -1,6 +1,21 @@
 # The paper's map: red, green and blue rooms around a free hall; the robot starts in the start area.
 world: paper
 ambiguous:
+  - {text: "Go [there] and come back.", spans: [rooms], as: "to {the}", ltl: "F({0} & F(start_area))", question: 'Where do you mean by "there": {options}?'}
+  - {text: "Go to [the same room as yesterday].", spans: [rooms], ltl: "F({0})", replies: ["{the}, like yesterday", "{the}", "yesterday it was {the}"]}
+  - {text: "Your next stop is [the room I pointed at].", spans: [rooms], ltl: "F({0})"}
+  - {text: "Start by visiting [that room], then head to the hall.", spans: [rooms], ltl: "F({0} & F(hall))", question: 'Which room do you mean by "that room": {options}?'}
+  - {text: "Swing past [the cold room] on your way back to the charging station.", spans: [rooms], ltl: "F({0} & F(start_area))"}
+  - {text: "Roll into [the room with the boxes] and wait.", spans: [rooms], ltl: "F(G({0}))", replies: ["the boxes are in {the}", "{the}", "{name}"]}
+  - {text: "Don't forget to visit [the room] before the green room.", spans: [rooms -green_room], ltl: "F({0} & F(green_room))"}
+  - {text: "Avoid [the room with the spill] while you go to the blue room.", spans: [rooms -blue_room], ltl: "!{0} U blue_room"}
+  - {text: "Go to the blue room, then [one of the other rooms that I mentioned].", spans: [rooms -blue_room], ltl: "F(blue_room & F({0}))"}
+  - {text: "End up in [the sapphire room].", spans: [rooms], ltl: "F(G({0}))", question: 'What do you mean by "{span}": {options}?'}
+  - {text: "Make a stop at [the room] and then the red one.", spans: [rooms -red_room], ltl: "F({0} & F(red_room))"}
+  - {text: "Bring the ball back to [the room where the kids left it].", spans: [rooms], ltl: "F({0})"}
+  - {text: "Please go check [the noisy room] first and then the green room.", spans: [rooms -green_room], ltl: "F({0} & F(green_room))"}
+  - {text: "Visit [the lime room] and then go home.", spans: [rooms], ltl: "F({0} & F(start_area))", question: 'What do you mean by "{span}": {options}?'}
+  - {text: "Go to [the room on the right], then the hall.", spans: [rooms], ltl: "F({0} & F(hall))"}
   - {text: "Go to [the room] and then pass by the red room.", spans: [rooms -red_room], ltl: "F({0} & F(red_room))"}
   - {text: "Make your way to [the room that feels less crowded].", spans: [rooms], ltl: "F({0})"}
   - {text: "Go to [the room where we had the meeting].", spans: [rooms], ltl: "F({0})", replies: ["{the}", "we met in {the}", "it was {the}", "{name}"]}
@@ -36,6 +51,18 @@ ambiguous:
   - {text: "Go to [the golden room].", spans: [rooms], ltl: "F({0})", question: 'There is no golden room on the map. Which room do you mean: {options}?'}
   - {text: "Go to [the room where the kids were playing].", spans: [rooms], ltl: "F({0})"}
 clear:
+  - ["Start by visiting the blue room, then head to the hall and end up in the green room.", "F(blue_room & F(hall & F(G(green_room))))"]
+  - ["Your next stop is the red room.", "F(red_room)"]
+  - ["Swing past the blue room on your way to the green room.", "F(blue_room & F(green_room))"]
+  - ["Make a stop at the green room and then the red one.", "F(green_room & F(red_room))"]
+  - ["Don't forget to visit the red room before the blue room.", "F(red_room & F(blue_room))"]
+  - ["Time to go home: head back to the start area, skipping every room.", "F(start_area) & G(!red_room & !green_room & !blue_room)"]
+  - ["Go wherever you like, except the green room.", "G(!green_room)"]
+  - ["Visit the red room and the green room, but only after the blue room.", "(!red_room U blue_room) & (!green_room U blue_room) & F(red_room) & F(green_room)"]
+  - ["Roll into the green room and wait.", "F(G(green_room))"]
+  - ["Circle through the hall, then finish in the blue room.", "F(hall & F(G(blue_room)))"]
+  - ["Go to the red room, then the green room, then the red room again.", "F(red_room & F(green_room & F(red_room)))"]
+  - ["Enter the green room, but never before you've passed through the hall.", "(!green_room U hall) & F(green_room)"]
   - ["Go to the room that isn't red or green.", "F(blue_room)"]
   - ["Go through the hall to the red room, then to the green room, and never step into the blue room.", "F(hall & F(red_room & F(green_room))) & G(!blue_room)"]
   - ["Go to the green room only after the red room and the blue room.", "(!green_room U red_room) & (!green_room U blue_room) & F(green_room)"]
@@ -76,7 +103,6 @@ clear:
   - ["Go to the green room; on the way there, keep out of the red room.", "!red_room U green_room"]
   - ["Enter the blue room only after you have seen the green room.", "(!blue_room U green_room) & F(blue_room)"]
   - ["Visit the red room, come back to the start area, then visit the green room.", "F(red_room & F(start_area & F(green_room)))"]
-  - ["Go to the crimson room.", "F(red_room)"]
   - ["Go to one of the rooms, any of them is fine.", "F(red_room | green_room | blue_room)"]
   - ["Go to the room that is not red, not blue.", "F(green_room)"]
   - ["Patrol the red room and the green room, then park in the hall.", "F(red_room) & F(green_room) & F(G(hall))"]

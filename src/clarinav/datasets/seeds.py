@@ -14,7 +14,8 @@ Seeds in a world's file run on that world; seeds in ``portable.yaml`` run on eac
 their label from the map, which gives the map-dependent pairs ("go to the meeting room" is clear in the studio and
 ambiguous in the office). LTL templates name spans as ``{0}``, ``{1}``; ``{i&:F(%)}`` / ``{i|:EXPR}`` join
 EXPR over a span's regions. Answers, questions and rewrites are derived from the map (names, sizes, colours)
-with a generator seeded by the record id, so a rebuild is byte-identical.
+with a generator seeded by the record id, so a rebuild is byte-identical. A seed may give ``as`` to say how a
+rewrite names the chosen region ("to {the}" for "go [there]").
 """
 
 from __future__ import annotations
@@ -376,17 +377,21 @@ def _answers(
             for i, r in zip(open_spans, combo, strict=True)
         ]
         reply = replies[0] if len(replies) == 1 else ", and ".join(replies)
-        rewrite = _rewrite(text, offsets, chosen, world)
+        rewrite = _rewrite(text, offsets, chosen, world, seed.get("as", "{the}"))
         formula = _fill(template, references, chosen, world, file, field) if template else None
         answers.append(Answer(reply, combo, rewrite, formula))
     return answers
 
 
-def _rewrite(text: str, offsets: Sequence[tuple[int, int]], chosen: Mapping[int, str], world: World) -> str:
+def _rewrite(
+    text: str, offsets: Sequence[tuple[int, int]], chosen: Mapping[int, str], world: World, pattern: str
+) -> str:
+    """The command with each open span replaced by `pattern` ("{the}", or "to {the}" for "there")."""
     result = text
     for index in sorted(chosen, key=lambda i: -offsets[i][0]):
         start, end = offsets[index]
-        name = phrase(world.region(chosen[index]))
+        region = world.region(chosen[index])
+        name = _format(pattern, {"the": phrase(region), "name": region.name})
         if start == 0 or re.search(r"[.!?]\s*$", result[:start]):
             name = name[:1].upper() + name[1:]
         result = result[:start] + name + result[end:]
