@@ -10,14 +10,14 @@ from hypothesis import strategies as st
 
 from clarinav.llm import gbnf_checker, ltl_answer_gbnf, ltl_answer_schema, ltl_gbnf, parse_json_answer
 
-ATOMS = ["kitchen", "bath", "hall_2", "f"]
+ATOMS = ["kitchen", "bath", "hall_2", "f", "true_room", "xor_a"]  # keyword prefixes must stay atoms
 CHECK = gbnf_checker(ltl_gbnf(ATOMS))
 
 ACCEPTED = [
     "F kitchen", "Fkitchen", "G !bath", "F kitchen & G !bath", "(kitchen U bath) -> X hall_2",
     "!(kitchen | bath)", "kitchen R bath", "kitchen W bath", "kitchen M bath", "kitchen <-> bath",
     "true", "false", "G(F kitchen)", "F (kitchen & F (bath & F hall_2))", "GF kitchen", "F f", "X X f",
-    "( kitchen )", "!true -> false",
+    "( kitchen )", "!true -> false", "Ftrue_room", "G xor_a U true",
 ]
 REJECTED = [
     "", "F garage", "F Kitchen", "kitchenUbath", "kitchen  & bath", "F  kitchen", "(kitchen", "kitchen)",
