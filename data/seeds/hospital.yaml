@@ -2,6 +2,14 @@
 # forbidden operating theatre and MRI room; the robot starts at the main entrance.
 world: hospital
 ambiguous:
+  - {text: "Go [there] and pick up the tray.", spans: [rooms], as: "to {the}", ltl: "F({0})", question: 'Where do you mean by "there"?'}
+  - {text: "Your next stop is [the nurse station].", spans: [the nurse station], ltl: "F({0})"}
+  - {text: "Take the blood sample from [room 7] to the laboratory.", spans: [[ward_a_room_7, ward_b_room_7]], ltl: "F({0} & F(laboratory))"}
+  - {text: "Go to [the same patient room as yesterday].", spans: [the patient room], ltl: "F({0})"}
+  - {text: "Swing by [the station] and then the chapel.", spans: [the nurse station], ltl: "F({0} & F(chapel))"}
+  - {text: "Deliver meals to [room 2] first and then [room 5].", spans: [[ward_a_room_2, ward_b_room_2], [ward_a_room_5, ward_b_room_5]], ltl: "F({0} & F({1}))"}
+  - {text: "Bring the wheelchair to [the room where the patient is waiting].", spans: [rooms], ltl: "F({0})"}
+  - {text: "Go to [the scanning room].", spans: [[radiology, mri_room]], ltl: "F({0})"}
   - {text: "Go to [the room] and then pass by the pharmacy.", spans: [rooms -pharmacy], ltl: "F({0} & F(pharmacy))"}
   - {text: "Take the chart to [room 4], then to [the nurse station].", spans: [[ward_a_room_4, ward_b_room_4], the nurse station], ltl: "F({0} & F({1}))"}
   - {text: "Go to [room 3].", spans: [[ward_a_room_3, ward_b_room_3]], ltl: "F({0})", question: "Which room 3 do you mean: ward A room 3 or ward B room 3?", replies: ["the one in ward {ward}", "{name}", "ward {ward}"]}
@@ -25,6 +33,14 @@ ambiguous:
   - {text: "Avoid [the busy corridor] and go to the chapel.", spans: [[corridor_west, corridor_central, corridor_east]], ltl: "G(!{0}) & F(chapel)"}
   - {text: "Take the tray to [room 8], avoiding the MRI room.", spans: [[ward_a_room_8, ward_b_room_8]], ltl: "F({0}) & G(!mri_room)"}
 clear:
+  - ["Your next stop is the ward B nurse station.", "F(ward_b_nurse_station)"]
+  - ["Take the blood sample from room B7 to the laboratory.", "F(ward_b_room_7 & F(laboratory))"]
+  - ["Swing by the pharmacy and then the chapel.", "F(pharmacy & F(chapel))"]
+  - ["Deliver meals to room A2 first and then room A5.", "F(ward_a_room_2 & F(ward_a_room_5))"]
+  - ["Go anywhere except the operating theatre.", "G(!operating_theatre)"]
+  - ["Go to the recovery room, but don't go into the pre-op room until you have visited it.", "F(recovery) & (!pre_op U recovery)"]
+  - ["End up in the staff room.", "F(G(staff_room))"]
+  - ["Go to the cafeteria or the chapel and then come back to the lobby.", "F((cafeteria | chapel) & F(lobby))"]
   - ["Go to the nurse station of ward A.", "F(ward_a_nurse_station)"]
   - ["Go to room 3 in ward B.", "F(ward_b_room_3)"]
   - ["Collect the samples from room A2 and room A6, then take them to the laboratory, never passing through the MRI room.", "F(ward_a_room_2 & F(laboratory)) & F(ward_a_room_6 & F(laboratory)) & G(!mri_room)"]

@@ -2,6 +2,17 @@
 # restrooms, a forbidden boiler room; the robot starts at the main entrance.
 world: school
 ambiguous:
+  - {text: "Go [there] and bring back the ball.", spans: [rooms], as: "to {the}", ltl: "F({0})", question: 'Where do you mean by "there": {options}?'}
+  - {text: "Your next stop is [the classroom with the broken window].", spans: [the classroom], ltl: "F({0})"}
+  - {text: "End up in [the lab] at the end of the day.", spans: [the lab], ltl: "F(G({0}))"}
+  - {text: "Swing by [the restroom] and then go to the gym.", spans: [the bathroom], ltl: "F({0} & F(gym))"}
+  - {text: "Take the attendance sheet to [the room where the substitute teacher is].", spans: [the classroom], ltl: "F({0})"}
+  - {text: "Go to [the same classroom as this morning].", spans: [the classroom], ltl: "F({0})"}
+  - {text: "Go to [the orange classroom].", spans: [the classroom], ltl: "F({0})", question: "No classroom is orange. Which classroom do you mean: {options}?"}
+  - {text: "Deliver the test tubes to [the lab] and then return to the staff room.", spans: [the lab], ltl: "F({0} & F(staff_room))"}
+  - {text: "Avoid [the classroom that is having an exam] and go to the library.", spans: [the classroom], ltl: "G(!{0}) & F(library)"}
+  - {text: "Start by checking [the restroom], then the cafeteria.", spans: [the bathroom], ltl: "F({0} & F(cafeteria))"}
+  - {text: "Go to [the room where the assembly is held].", spans: [[gym, cafeteria, library]], ltl: "F({0})"}
   - {text: "Go to [the room] and then pass by the library.", spans: [rooms -library], ltl: "F({0} & F(library))"}
   - {text: "Take the register to [the classroom] and then [the other classroom].", spans: [the classroom, the classroom], ltl: "F({0} & F({1}))"}
   - {text: "Go to [the classroom] and then to the gym.", spans: [the classroom], ltl: "F({0} & F(gym))"}
@@ -26,6 +37,16 @@ ambiguous:
   - {text: "Pick up the worksheets in [the classroom] and bring them to the staff room.", spans: [the classroom], ltl: "F({0} & F(staff_room))"}
   - {text: "Go to [the room where the science fair is].", spans: [[gym, cafeteria, library, chemistry_lab, biology_lab]], ltl: "F({0})"}
 clear:
+  - ["Your next stop is the biology lab.", "F(biology_lab)"]
+  - ["End up in the staff room at the end of the day.", "F(G(staff_room))"]
+  - ["Swing by the west restroom and then go to the gym.", "F(west_restroom & F(gym))"]
+  - ["Go anywhere except the boiler room and the labs.", "G(!boiler_room & !chemistry_lab & !biology_lab)"]
+  - ["Deliver the test tubes to the chem lab and then return to the staff room.", "F(chemistry_lab & F(staff_room))"]
+  - ["Go to the library, then the yellow classroom, then the gym, and never enter the boiler room.", "F(library & F(classroom_1 & F(gym))) & G(!boiler_room)"]
+  - ["Avoid the cafeteria until lunch is over; first go to classroom 3.", "!cafeteria U classroom_3"]
+  - ["Go to one of the restrooms, either is fine.", "F(west_restroom | east_restroom)"]
+  - ["Start by checking the east toilets, then the canteen.", "F(east_restroom & F(cafeteria))"]
+  - ["Visit each lab and then the library.", "F(chemistry_lab & F(library)) & F(biology_lab & F(library))"]
   - ["Go to the classroom next to the library.", "F(classroom_3)"]
   - ["Go to the lab that is not the chemistry lab.", "F(biology_lab)"]
   - ["Go to classroom 1, then classroom 2, then classroom 3, and finally the staff room.", "F(classroom_1 & F(classroom_2 & F(classroom_3 & F(staff_room))))"]

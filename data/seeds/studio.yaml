@@ -2,6 +2,20 @@
 # clear here; "the room" and references to facts the robot cannot know are still ambiguous.
 world: studio
 ambiguous:
+  - {text: "Go [there] and close the window.", spans: [rooms], as: "to {the}", ltl: "F({0})", question: 'Where do you mean by "there": {options}?'}
+  - {text: "Your next stop is [the room with the big plant].", spans: [rooms], ltl: "F({0})"}
+  - {text: "End up in [the room where the music is playing].", spans: [rooms], ltl: "F(G({0}))"}
+  - {text: "Swing by [the room I was just in].", spans: [rooms], ltl: "F({0})"}
+  - {text: "Bring my glasses from [the room where I took them off] to the bedroom.", spans: [rooms -bedroom], ltl: "F({0} & F(bedroom))"}
+  - {text: "Go to [the orange room].", spans: [rooms], ltl: "F({0})", question: "There is no orange room here. Which room do you mean: {options}?"}
+  - {text: "Start in [the room that needs cleaning most], then go to the kitchen.", spans: [rooms -kitchen], ltl: "F({0} & F(kitchen))"}
+  - {text: "Make a stop at [the other room] before the meeting room.", spans: [rooms -meeting_room], ltl: "F({0} & F(meeting_room))"}
+  - {text: "Avoid [the room where the cat is sleeping] and go to the balcony.", spans: [rooms -balcony], ltl: "G(!{0}) & F(balcony)"}
+  - {text: "Take the chairs to [the room where we'll eat tonight].", spans: [[kitchen, living_room, balcony, meeting_room]], ltl: "F({0})"}
+  - {text: "Go to [the quiet space] and wait for the call.", spans: [[bedroom, office, meeting_room]], ltl: "F(G({0}))"}
+  - {text: "Deliver the parcel to [the room we talked about this morning].", spans: [rooms], ltl: "F({0})"}
+  - {text: "Go to [the indigo space], then back to the entrance.", spans: [rooms], ltl: "F({0} & F(entrance))", question: 'What do you mean by "{span}": {options}?'}
+  - {text: "Head to [the room where the delivery was left].", spans: [places], ltl: "F({0})"}
   - {text: "Go to [the room where I left my phone].", spans: [rooms], ltl: "F({0})", question: "Where did you leave your phone: {options}?", replies: ["I left it in {the}", "{the}", "in {the}, I think"]}
   - {text: "Go to [the room with the sofa].", spans: [[living_room, office, meeting_room]], ltl: "F({0})"}
   - {text: "Go to [the bright room] and then to the kitchen.", spans: [rooms -kitchen], ltl: "F({0} & F(kitchen))"}
@@ -20,6 +34,19 @@ ambiguous:
   - {text: "Go to [the room with the good wifi] and wait there.", spans: [rooms], ltl: "F(G({0}))"}
   - {text: "After the kitchen, go to [the room I mentioned].", spans: [rooms -kitchen], ltl: "F(kitchen & F({0}))"}
 clear:
+  - ["Your next stop is the balcony.", "F(balcony)"]
+  - ["End up in the living room.", "F(G(living_room))"]
+  - ["Swing by the bathroom, then the bedroom, and finish at the entrance.", "F(bathroom & F(bedroom & F(G(entrance))))"]
+  - ["Go anywhere except the bedroom.", "G(!bedroom)"]
+  - ["Make a stop at the kitchen before the meeting room.", "F(kitchen & F(meeting_room))"]
+  - ["Start in the study, then the conference room, then the deck.", "F(office & F(meeting_room & F(balcony)))"]
+  - ["Don't enter the meeting room until you've passed through the kitchen or the office.", "!meeting_room U (kitchen | office)"]
+  - ["Go to the kitchen or the balcony, whichever is free.", "F(kitchen | balcony)"]
+  - ["Visit every room except the bathroom, in any order.", "F(living_room) & F(kitchen) & F(balcony) & F(bedroom) & F(office) & F(meeting_room) & G(!bathroom)"]
+  - ["Bring my glasses from the living room to the bedroom.", "F(living_room & F(bedroom))"]
+  - ["Take the chairs to the balcony and then wait in the kitchen.", "F(balcony & F(G(kitchen)))"]
+  - ["Please go to the meeting room, the only one we have, and stay there.", "F(G(meeting_room))"]
+  - ["Go to the bathroom; the bedroom is off limits.", "F(bathroom) & G(!bedroom)"]
   - ["Go to the room that is not the bedroom and not the bathroom, the one where we meet clients.", "F(meeting_room)"]
   - ["Water the plants on the balcony, then go to the kitchen, and finally wait in the living room.", "F(balcony & F(kitchen & F(G(living_room))))"]
   - ["Don't go into the bedroom until you've been to the bathroom.", "!bedroom U bathroom"]
