@@ -106,3 +106,41 @@ def test_a_free_region_is_not_a_room():
     world = row_world([{"id": "den", "name": "den"}])
     assert statuses("go to the room", world) == [("resolved", ("den",))]
     assert statuses("go along the corridor", world) == [("resolved", ("corridor",))]
+
+
+def hospital():
+    return row_world([
+        {"id": "ward_1", "name": "Ward 1", "attributes": {"type": "ward", "floor": 1}},
+        {"id": "ward_2", "name": "Ward 2", "attributes": {"type": "ward", "floor": 2}},
+        {"id": "icu", "name": "ICU", "aliases": ["intensive care unit"]},
+        {"id": "nurse_station", "name": "nurses' station"},
+        {"id": "smith_office", "name": "Dr. Smith's office", "attributes": {"type": "office", "owner": "Dr. Smith"}},
+        {"id": "jones_office", "name": "Dr Jones's office", "attributes": {"type": "office"}},
+    ])
+
+
+def test_hospital_names_titles_and_floors():
+    world = hospital()
+    assert statuses("take the meds to the ICU then to ward two", world) == [("resolved", ("icu",)),
+                                                                            ("resolved", ("ward_2",))]
+    assert statuses("go to the nurse station", world) == [("resolved", ("nurse_station",))]
+    assert statuses("go to the office of Dr. Jones", world) == [("resolved", ("jones_office",))]
+    assert statuses("go to Dr. Smith's office.", world) == [("resolved", ("smith_office",))]
+    assert statuses("go to the ward on floor 2", world) == [("resolved", ("ward_2",))]
+    assert statuses("go to the ward on the first floor", world) == [("resolved", ("ward_1",))]
+    assert statuses("go to the ward on floor 3", world)[0][0] == "unknown"
+    assert [m.text for m in ground("go to the ward on the first floor", world).mentions] == [
+        "the ward on the first floor"]
+
+
+def test_a_generic_noun_the_map_uses_names_only_those_regions():
+    world = row_world([
+        {"id": "zone_a", "name": "zone A", "attributes": {"type": "storage zone"}},
+        {"id": "zone_b", "name": "zone B", "attributes": {"type": "storage zone"}},
+        {"id": "dock", "name": "loading dock"},
+    ])
+    assert statuses("go to the zone", world) == [("ambiguous", ("zone_a", "zone_b"))]
+    assert statuses("go to the area", world) == [("ambiguous", ("zone_a", "zone_b", "dock"))]
+    assert statuses("go to the room", world) == [("ambiguous", ("zone_a", "zone_b", "dock"))]
+    assert statuses("go to zone b and then the loading dock", world) == [("resolved", ("zone_b",)),
+                                                                         ("resolved", ("dock",))]

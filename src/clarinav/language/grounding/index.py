@@ -62,6 +62,7 @@ class RegionWords:
     descriptors: frozenset[str]
     colours: frozenset[str]
     size: str | None
+    keyed: frozenset[str] = frozenset()
 
 
 def _region_words(region: Region) -> RegionWords:
@@ -81,8 +82,15 @@ def _region_words(region: Region) -> RegionWords:
                  if w in SIZE_WORD), None)
     if size is not None:
         descriptors.update(SIZE_SYNONYMS[size])
+    keyed = frozenset(keyed_value(key, word) for key, value in region.attributes.items()
+                      for word in _attribute_words(value))
     return RegionWords(id=region.id, kind=region.kind, labels=labels, categories=categories,
-                       descriptors=frozenset(descriptors), colours=colours, size=size)
+                       descriptors=frozenset(descriptors), colours=colours, size=size, keyed=keyed)
+
+
+def keyed_value(key: str, value: str) -> str:
+    """One attribute as a single descriptor, "floor=2", for phrases that name the key ("on floor 2")."""
+    return f"{' '.join(phrase_words(key))}={value}"
 
 
 def _listify(value: object) -> tuple[object, ...]:
@@ -115,7 +123,11 @@ class WorldIndex:
         self.labels = {key: tuple(dict.fromkeys(ids)) for key, ids in labels.items()}
         self.longest_label = max((len(label) for label in self.labels), default=0)
         self.parts = {key: frozenset(ids) for key, ids in parts.items()}
+        for entry in self.entries:
+            for word in entry.keyed:
+                descriptors[word].add(entry.id)
         self.descriptors = {key: frozenset(ids) for key, ids in descriptors.items()}
+        self.attribute_keys = frozenset(word.split("=")[0] for e in self.entries for word in e.keyed)
         self.head_words = frozenset(
             {label[-1] for label in (*self.labels, *(c for e in self.entries for c in e.categories))
              if not is_designator(label[-1])}
@@ -131,9 +143,10 @@ class WorldIndex:
         return tuple(sorted(set(ids), key=self.order.__getitem__))
 
     def category(self, head: tuple[str, ...]) -> frozenset[str]:
-        """Regions a head noun phrase can denote: those it is part of, plus every room for a generic noun."""
+        """Regions a head noun phrase can denote: those whose labels or type contain it; for "room", and for a
+        generic noun ("area", "spot") that names no room of this map, every room as well."""
         found = self.parts.get(head, frozenset())
-        if len(head) == 1 and is_generic(head[0]):
+        if len(head) == 1 and is_generic(head[0]) and (head[0] == "room" or not found & self.rooms):
             found |= self.rooms
         return found
 

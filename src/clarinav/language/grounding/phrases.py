@@ -17,7 +17,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from clarinav.language.grounding.index import WorldIndex, is_designator
+from clarinav.language.grounding.index import WorldIndex, is_designator, keyed_value
 from clarinav.language.grounding.tokens import Token
 from clarinav.language.grounding.vocabulary import (
     COLOURS,
@@ -154,15 +154,31 @@ def _ends_phrase(tokens: list[Token], k: int) -> bool:
 
 
 def _possessor_end(index: WorldIndex, tokens: list[Token], end: int) -> tuple[int, tuple[str, ...]]:
-    """ "the office of Ben": the words after "of" that describe a region become modifiers."""
-    j = end
-    if j < len(tokens) and tokens[j].lower == "of":
-        k = j + 1
-        if k < len(tokens) and tokens[k].lower in DEFINITE:
-            k += 1
-        if k < len(tokens) and not tokens[k].boundary_before and tokens[k].norm in index.descriptors \
-                and tokens[k].lower not in STOP_WORDS and not index.is_head(tokens[k].norm):
-            return k + 1, (tokens[k].norm,)
+    """ "the office of Dr. Ben Ng": the describing words after "of" become modifiers."""
+    if end >= len(tokens) or tokens[end].lower != "of":
+        return end, ()
+    k = end + 1 + (end + 1 < len(tokens) and tokens[end + 1].lower in DEFINITE)
+    owner: list[str] = []
+    while k < len(tokens) and len(owner) < MAX_UNKNOWN_WORDS and not tokens[k].boundary_before \
+            and tokens[k].norm in index.descriptors and tokens[k].lower not in STOP_WORDS \
+            and not index.is_head(tokens[k].norm):
+        owner.append(tokens[k].norm)
+        k += 1
+    return (k, tuple(owner)) if owner else (end, ())
+
+
+def _attribute_end(index: WorldIndex, tokens: list[Token], end: int) -> tuple[int, tuple[str, ...]]:
+    """ "on floor 2", "on the second floor", "at level three": an attribute of the map named with its value."""
+    if end >= len(tokens) or tokens[end].lower not in ("on", "at", "in") or not index.attribute_keys:
+        return end, ()
+    k = end + 1 + (end + 1 < len(tokens) and tokens[end + 1].lower in DEFINITE)
+    pair = tokens[k:k + 2]
+    if len(pair) < 2 or pair[1].boundary_before:
+        return end, ()
+    for key, value in ((pair[0], pair[1]), (pair[1], pair[0])):
+        number = str(ORDINALS[value.lower]) if value.lower in ORDINALS else value.norm
+        if key.norm in index.attribute_keys and number.isdigit():
+            return k + 2, (keyed_value(key.norm, number),)
     return end, ()
 
 
@@ -232,6 +248,8 @@ def _parse_at(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
         return None
     plural = tokens[end - 1].plural
     end, owner = _possessor_end(index, tokens, end)
+    end, located = _attribute_end(index, tokens, end)
+    owner = (*owner, *located)
     clause: tuple[Token, ...] = ()
     one_region = is_label and not owner and len(index.labels[tuple(words)]) == 1
     anchor = None if one_region else _anchor(index, tokens, end)
