@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-import pytest
-
 from pathlib import Path
+
+import pytest
 
 from clarinav.language import Grounding, Mention, ground
 from clarinav.world import load_world

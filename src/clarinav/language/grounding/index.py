@@ -13,6 +13,7 @@ import weakref
 from collections import defaultdict
 from collections.abc import Iterable
 from dataclasses import dataclass, replace
+from itertools import pairwise
 
 from clarinav.language.grounding.spelling import TypoCorrector
 from clarinav.language.grounding.tokens import Token, phrase_words
@@ -134,7 +135,7 @@ class WorldIndex:
             | {label[-2] for label in self.labels if len(label) > 1 and is_designator(label[-1])}
             | PLACE_NOUNS)
         self.vocabulary = frozenset(self.descriptors) | PLACE_NOUNS | COLOURS | frozenset(SIZE_WORD) | SHAPE_NOUNS
-        self.compounds = {a + b: (a, b) for label in self.labels for a, b in zip(label, label[1:])
+        self.compounds = {a + b: (a, b) for label in self.labels for a, b in pairwise(label)
                           if a.isalpha() and b.isalpha()}
         self._typos = TypoCorrector(frozenset(self.descriptors) - STOP_WORDS)
 

@@ -14,11 +14,10 @@ from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
 from clarinav.language.grounding.index import WorldIndex, is_designator, is_generic
+from clarinav.language.grounding.model import Status
 from clarinav.language.grounding.phrases import Phrase, copula_at
 from clarinav.language.grounding.preferences import clause_preference, modifier_preference
 from clarinav.language.grounding.vocabulary import COLOURS, SIZE_WORD, VAGUE_MODIFIERS
-
-
 
 _TOUCHING = 1e-6
 
@@ -28,7 +27,7 @@ class Reading:
     """What a phrase denotes: candidate region ids (best first), status and preference key."""
 
     candidates: tuple[str, ...]
-    status: str
+    status: Status
     preference_key: str | None = None
 
 
@@ -114,7 +113,7 @@ def _names_the_start(phrase: Phrase) -> bool:
     return "you" in words and any(w.startswith(("start", "began", "begin", "begun")) for w in words)
 
 
-def _by_quantifier(phrase: Phrase, candidates: tuple[str, ...]) -> str:
+def _by_quantifier(phrase: Phrase, candidates: tuple[str, ...]) -> Status:
     if not candidates:
         return "unknown"
     if len(candidates) == 1:

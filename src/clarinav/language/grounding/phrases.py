@@ -132,9 +132,7 @@ def _content_end(index: WorldIndex, tokens: list[Token], j: int, determined: boo
             unknown += 1
             if not determined or unknown > MAX_UNKNOWN_WORDS or not token.raw.isalpha():
                 break
-        if index.is_head(token.norm) and not token.possessive:
-            head_end = m + 1
-        elif token.norm in SHAPE_NOUNS and m > j and tokens[m - 1].norm in COLOURS:
+        if index.is_head(token.norm) and not token.possessive or token.norm in SHAPE_NOUNS and m > j and tokens[m - 1].norm in COLOURS:
             head_end = m + 1
     return head_end
 

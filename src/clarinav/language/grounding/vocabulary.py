@@ -34,11 +34,10 @@ PLACE_NOUNS = GENERIC_PLACE_NOUNS | frozenset({
     "lounge", "toilet", "restroom", "washroom", "lavatory", "shower", "laundry", "nursery", "den", "cellar",
     "loft", "foyer", "reception", "auditorium", "theater", "cinema", "chapel", "clinic", "pharmacy", "bay",
     "wing", "building", "suite", "cubicle", "plaza", "courtyard", "deck", "cabin", "booth", "hangar", "barn",
-    "shed", "greenhouse", "sauna", "spa", "bar", "pub", "restaurant", "cafe", "diner", "lounge", "study",
-    "boardroom", "dormitory", "dorm", "kitchen", "dining", "playroom", "utility", "mailroom", "darkroom",
-    "stockroom", "showroom", "vestibule", "atrium", "gallery", "museum", "courtyard",
-    "walkway", "entryway", "doorway", "annex", "tower", "ballroom",
-    "conservatory", "observatory", "infirmary", "surgery", "theatre", "classroom", "lecture", "hallway",
+    "shed", "greenhouse", "sauna", "spa", "bar", "pub", "restaurant", "cafe", "diner", "study",
+    "boardroom", "dormitory", "dorm", "dining", "playroom", "utility", "mailroom", "darkroom",
+    "stockroom", "showroom", "vestibule", "atrium", "gallery", "museum", "walkway", "entryway", "doorway", "annex", "tower", "ballroom",
+    "conservatory", "observatory", "infirmary", "surgery", "theatre", "lecture",
 })
 
 COLOURS = frozenset({
@@ -90,7 +89,7 @@ STOP_WORDS = frozenset({
     "leave", "leaving", "reach", "reaching", "pass", "passing", "avoid", "avoiding", "stay", "staying", "come",
     "return", "proceed", "travel", "get", "take", "bring", "stop", "wait", "turn", "please", "also", "just",
     "only", "always", "eventually", "finally", "afterwards", "again", "up", "down", "out",
-    "away", "over", "under", "let", "make", "find", "check", "look", "see", "keep", "follow", "make", "way",
+    "away", "over", "under", "let", "make", "find", "check", "look", "see", "keep", "follow", "way",
     "too", "very", "really", "either", "neither", "any", "all", "both", "every", "each", "a", "an", "the",
     "my", "our", "your", "his", "her", "their", "its", "this", "these", "those", "dont", "cannot", "like",
 })
