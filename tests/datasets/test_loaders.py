@@ -117,6 +117,7 @@ def test_cleanup_set():
     assert len(pairs) == 3382
     assert len({p.formula for p in pairs}) == 39
     assert pairs[0] == ("go to the blue room keep going and stop when you reach the green room", "F & B F C")
+    assert load_cleanup(PUBLIC / "cleanup_gopalan2018") == pairs
 
 
 @needs_public

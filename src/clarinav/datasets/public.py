@@ -45,17 +45,28 @@ def datasets_root() -> Path:
 
 
 def load_cleanup(root: str | Path | None = None) -> list[Pair]:
-    """The 3382 CleanUp pairs; formulas are in prefix notation (``F & B F C``; ``X`` is an atom)."""
-    folder = Path(root) if root is not None else datasets_root()
-    return read_pairs(folder / CLEANUP_DIR / "eng.txt", folder / CLEANUP_DIR / "ltl.txt")
+    """The 3382 CleanUp pairs; formulas are in prefix notation (``F & B F C``; ``X`` is an atom).
+
+    `root` is the folder holding cleanup_gopalan2018/ (default `datasets_root()`), or that folder itself.
+    """
+    folder = _set_folder(root, CLEANUP_DIR)
+    return read_pairs(folder / "eng.txt", folder / "ltl.txt")
 
 
 def load_drone(root: str | Path | None = None, original: bool = False) -> list[Pair]:
     """The 6185 augmented Drone pairs, or with `original` the 809 commands collected on Mechanical Turk."""
-    folder = (Path(root) if root is not None else datasets_root()) / DRONE_DIR
+    folder = _set_folder(root, DRONE_DIR)
     if original:
         return read_pairs(folder / "original_lang.tsv", folder / "original_ltl.tsv")
     return read_pairs(folder / "eng.txt", folder / "ltl.txt")
+
+
+def _set_folder(root: str | Path | None, name: str) -> Path:
+    """`root`/`name`, or `root` itself when it is already the set's own folder (it holds eng.txt)."""
+    base = Path(root) if root is not None else datasets_root()
+    if not (base / name).is_dir() and (base / "eng.txt").is_file():
+        return base
+    return base / name
 
 
 def read_pairs(english_file: Path, formula_file: Path) -> list[Pair]:

@@ -251,8 +251,8 @@ def matches_category(region: Region, category: str) -> bool:
 
 
 def phrase(region: Region) -> str:
-    """How a rewrite names a region: 'the red room', but 'meeting room A' and "Ana's office"."""
-    if "'s " in region.name or re.search(r" [A-Z0-9]+$", region.name):
+    """How a rewrite names a region: 'the red room', "the principal's office", 'meeting room A', "Ana's office"."""
+    if re.match(r"[A-Z][\w-]*'s ", region.name) or re.search(r" [A-Z0-9]+$", region.name):
         return region.name
     return f"the {region.name}"
 
