@@ -1,6 +1,7 @@
 # The drone world of Oh et al. (RSS 2019) as a map, so the public Drone commands ground like any other
 # instruction. Its twelve atoms are twelve regions: six coloured rooms, three floors and three landmarks
 # (the dataset's abstraction treats a floor as a place the drone can be in, exclusive of the rooms).
+# The augmented set writes "onest", "twond" and "threerd" for first, second and third; they are aliases here.
 name: drone
 description: Six coloured rooms, three floors and three landmarks of the drone planning domain.
 bounds: [[0, 0], [16, 12]]
@@ -8,17 +9,17 @@ start: first_floor
 regions:
   - id: first_floor
     name: first floor
-    aliases: [1st floor, floor one, floor 1, ground floor, bottom floor, floor number one]
+    aliases: [1st floor, onest floor, floor one, floor 1, ground floor, bottom floor, floor number one]
     shape: {box: [[0, 0], [4, 4]]}
     attributes: {type: floor, level: 1}
   - id: second_floor
     name: second floor
-    aliases: [2nd floor, floor two, floor 2, middle floor, floor number two]
+    aliases: [2nd floor, twond floor, floor two, floor 2, middle floor, floor number two]
     shape: {box: [[0, 4], [4, 8]]}
     attributes: {type: floor, level: 2}
   - id: third_floor
     name: third floor
-    aliases: [3rd floor, floor three, floor 3, top floor, floor number three]
+    aliases: [3rd floor, threerd floor, floor three, floor 3, top floor, floor number three]
     shape: {box: [[0, 8], [4, 12]]}
     attributes: {type: floor, level: 3}
   - id: landmark_1

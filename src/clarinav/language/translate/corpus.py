@@ -14,7 +14,7 @@ from functools import lru_cache
 from pathlib import Path
 
 from clarinav.errors import ClarinavError
-from clarinav.language.translate.lifting import LiftedInstruction, Slot, lift_instruction
+from clarinav.language.translate.lifting import LiftedInstruction, Slot, lift_instruction, object_variants
 from clarinav.ltl.formula import Always, And, Atom, Eventually, Formula, Not, rename_atoms, to_spot
 from clarinav.ltl.parse import parse
 from clarinav.world import World, load_world
@@ -22,7 +22,7 @@ from clarinav.world import World, load_world
 REPOSITORY = Path(__file__).resolve().parents[4]
 WORLDS = REPOSITORY / "worlds"
 CLEANUP_ATOMS = {"B": "blue_room", "C": "green_room", "R": "red_room", "Y": "yellow_room",
-                 "X": "blue_room_chair", "Z": "green_room_chair"}
+                 "X": "chair_alcove_east", "Z": "chair_alcove_north"}
 PUBLIC_SETS = ("cleanup", "drone")
 
 
@@ -111,8 +111,8 @@ def _lifting_map(atoms: frozenset[str], slots: tuple[Slot, ...], world: World) -
     for atom in atoms:
         lifted = next((f"p{i}" for i, s in enumerate(slots) if s.mode == "one" and s.ids[0] == atom), None)
         if lifted is None:
-            base = world.region(atom).attributes.get("base") if world.has(atom) else None
-            lifted = next((f"w{i}" for i, s in enumerate(slots) if s.mode == "one" and s.ids[0] == base), None)
+            lifted = next((f"w{i}" for i, s in enumerate(slots)
+                           if s.mode == "one" and object_variants(s.ids[0], world) == [atom]), None)
         if lifted is None and atom == world.start_region:
             lifted = "home"
         if lifted is None:

@@ -80,6 +80,10 @@ def _names_movable_object(words: str, ids: tuple[str, ...], world: World) -> boo
     return bool(ids) and "" not in objects and any(o in words.lower() for o in objects)
 
 
+def object_variants(region_id: str, world: World) -> list[str]:
+    return [r.id for r in world.regions if "with" in r.attributes and world.neighbours(r.id) == (region_id,)]
+
+
 def _slot_mode(status: str, ids: tuple[str, ...]) -> SlotMode | None:
     if status == "collective" and ids:
         return "all"
@@ -149,8 +153,9 @@ def _atom(match: re.Match[str], slots: tuple[Slot, ...], chosen: dict[int, str],
 
 
 def _with_object(region_id: str, world: World, warnings: list[str]) -> str:
-    """The region modelling `region_id` with the movable object in it (attribute base: <id>), if the map has one."""
-    variants = [r.id for r in world.regions if r.attributes.get("base") == region_id and "with" in r.attributes]
+    """The region modelling `region_id` with the movable object in it, if the map has one: a region with a
+    `with` attribute (the object) whose only neighbour is `region_id`."""
+    variants = object_variants(region_id, world)
     if len(variants) == 1:
         return variants[0]
     warnings.append(f"the map has no region for '{world.region(region_id).name}' with an object in it; "

@@ -1,0 +1,29 @@
+"""Instructions -> LTL over a map's region ids: `translate(text, world)` with the embedded translator
+(grounding + lifted-English grammar + learned template model) unless another `Translator` is given."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from clarinav.language.translate.embedded import EmbeddedTranslator
+from clarinav.language.translate.types import Translation, TranslationError, Translator
+
+if TYPE_CHECKING:
+    from clarinav.world import World
+
+__all__ = ["EmbeddedTranslator", "Translation", "TranslationError", "Translator", "default_translator",
+           "translate"]
+
+_DEFAULT: list[Translator] = []
+
+
+def default_translator() -> Translator:
+    """The embedded translator, shared so its model is trained or loaded once per process."""
+    if not _DEFAULT:
+        _DEFAULT.append(EmbeddedTranslator())
+    return _DEFAULT[0]
+
+
+def translate(text: str, world: World, *, translator: Translator | None = None) -> Translation:
+    """Translate one settled instruction; raises `TranslationError` naming words that do not ground."""
+    return (translator or default_translator()).translate(text, world)

@@ -1,0 +1,109 @@
+"""Semantic accuracy of translators on the public sets: 5-fold CV and train-on-one, test-on-the-other.
+
+A prediction is correct when it is LTL-equivalent to the gold label over the dataset world's region
+alphabet (one region at a time), scored against the gold labels as published, noise included. Drone folds
+are grouped: the augmented set repeats each command with other places substituted, so sentences whose
+lifted wording and lifted formula coincide form one group and never straddle folds.
+"""
+
+from __future__ import annotations
+
+import statistics
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+from clarinav.errors import ClarinavError
+from clarinav.language.translate.corpus import Example, LiftedExample, lift_example, world_named
+from clarinav.language.translate.embedded import EmbeddedTranslator
+from clarinav.language.translate.training import lifted_examples, train
+from clarinav.language.translate.types import Translator
+from clarinav.ltl.automaton import equivalent
+
+FOLDS = 5
+
+
+@dataclass(frozen=True)
+class Score:
+    setting: str
+    translator: str
+    correct: int
+    total: int
+    median_ms: float
+
+    @property
+    def accuracy(self) -> float:
+        return self.correct / self.total if self.total else 0.0
+
+
+class _Equivalence:
+    """Memoised equivalence: the sets have few distinct formulas, so most checks repeat."""
+
+    def __init__(self) -> None:
+        self.memo: dict[tuple, bool] = {}
+
+    def __call__(self, predicted, gold, alphabet: tuple[str, ...]) -> bool:
+        key = (predicted, gold, alphabet)
+        if key not in self.memo:
+            self.memo[key] = equivalent(predicted, gold, alphabet).equivalent
+        return self.memo[key]
+
+
+def score(translator: Translator, examples: Sequence[Example], setting: str,
+          same: _Equivalence | None = None) -> Score:
+    same = same or _Equivalence()
+    correct, times = 0, []
+    for example in examples:
+        world = world_named(example.world)
+        started = time.perf_counter()
+        try:
+            predicted = translator.translate(example.text, world).formula
+        except ClarinavError:
+            predicted = None
+        times.append((time.perf_counter() - started) * 1000.0)
+        correct += predicted is not None and same(predicted, example.gold, world.ids)
+    return Score(setting, translator.name, correct, len(examples), statistics.median(times) if times else 0.0)
+
+
+def group_keys(examples: Sequence[Example]) -> list[str]:
+    """Lifted wording + lifted formula: copies of one command made by substituting places share it."""
+    keys = []
+    for example in examples:
+        lifted = lift_example(example)
+        keys.append(f"{lifted.lifted.lifted.lower()}\t{lifted.template}" if lifted else example.group)
+    return keys
+
+
+def folds(examples: Sequence[Example], grouped: bool, seed: int = 0) -> list[tuple[list[int], list[int]]]:
+    from sklearn.model_selection import GroupKFold, KFold
+
+    indices = list(range(len(examples)))
+    if not grouped:
+        return [(list(a), list(b)) for a, b in KFold(FOLDS, shuffle=True, random_state=seed).split(indices)]
+    splitter = GroupKFold(FOLDS, shuffle=True, random_state=seed)
+    return [(list(a), list(b)) for a, b in splitter.split(indices, groups=group_keys(examples))]
+
+
+def cross_validate(examples: Sequence[Example], setting: str, grouped: bool, corrected: bool = False,
+                   seed: int = 0, extra_training: Sequence[LiftedExample] = (),
+                   make: Callable[[object], Translator] | None = None) -> Score:
+    """Train the embedded translator's model on four folds, score on the fifth, sum over the folds."""
+    make = make or (lambda model: EmbeddedTranslator(model=model))
+    lifted = {i: lift_example(e) for i, e in enumerate(examples)}
+    same = _Equivalence()
+    correct = total = 0
+    times: list[float] = []
+    for train_rows, test_rows in folds(examples, grouped, seed):
+        training = [lifted[i] for i in train_rows if lifted[i] is not None] + list(extra_training)
+        translator = make(train(training, corrected=corrected, seed=seed))
+        part = score(translator, [examples[i] for i in test_rows], setting, same)
+        correct, total = correct + part.correct, total + part.total
+        times.append(part.median_ms)
+        name = part.translator
+    return Score(setting, name, correct, total, statistics.median(times))
+
+
+def across(train_on: Sequence[Example], test_on: Sequence[Example], setting: str, corrected: bool = False,
+           seed: int = 0) -> Score:
+    translator = EmbeddedTranslator(model=train(lifted_examples(train_on), corrected=corrected, seed=seed))
+    return score(translator, test_on, setting)

@@ -1,0 +1,57 @@
+"""A learned classifier from lifted sentences to lifted formula templates, for wording the grammar misses.
+
+Public NL-to-LTL sets use few formula shapes once places are lifted (Drone: five), so classifying into
+templates with a linear model over word and character n-grams (scikit-learn) is accurate, fast (well under
+a millisecond per sentence) and needs no GPU; character n-grams absorb the typos crowd workers make.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from clarinav.language.translate.lexicon import normalise
+from clarinav.language.translate.lifting import fits
+
+
+@dataclass(frozen=True)
+class Prediction:
+    template: str
+    margin: float  # decision-score gap to the next template that fits; large means sure
+
+
+class TemplateModel:
+    """Linear SVM over TF-IDF word 1-3-grams and character 2-5-grams of the normalised lifted sentence."""
+
+    def __init__(self, seed: int = 0) -> None:
+        from sklearn.feature_extraction.text import TfidfVectorizer
+        from sklearn.pipeline import FeatureUnion, make_pipeline
+        from sklearn.svm import LinearSVC
+
+        features = FeatureUnion([
+            ("words", TfidfVectorizer(ngram_range=(1, 3), token_pattern=r"[a-z0-9]+|[,.]", sublinear_tf=True)),
+            ("chars", TfidfVectorizer(analyzer="char_wb", ngram_range=(2, 5), sublinear_tf=True, min_df=2)),
+        ])
+        self.pipeline = make_pipeline(features, LinearSVC(C=0.5, random_state=seed))
+        self.templates: tuple[str, ...] = ()
+
+    def fit(self, lifted: Sequence[str], templates: Sequence[str]) -> TemplateModel:
+        if len(set(templates)) < 2:
+            raise ValueError("the template model needs examples of at least two formula shapes")
+        self.pipeline.fit([normalise(t) for t in lifted], list(templates))
+        self.templates = tuple(self.pipeline.classes_)
+        return self
+
+    def predict(self, lifted: str, slot_count: int) -> Prediction | None:
+        """The best template whose placeholders all occur in the sentence (None if none does)."""
+        scores = np.ravel(self.pipeline.decision_function([normalise(lifted)]))
+        if len(self.templates) == 2:
+            scores = np.array([-scores[0], scores[0]])
+        order = [i for i in np.argsort(-scores) if fits(self.templates[i], slot_count)]
+        if not order:
+            return None
+        best = order[0]
+        runner_up = scores[order[1]] if len(order) > 1 else scores[best] - 1.0
+        return Prediction(self.templates[best], float(scores[best] - runner_up))

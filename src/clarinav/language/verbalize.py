@@ -1,0 +1,128 @@
+"""Formula -> English, using the map's region names, so the user can check what the robot understood.
+
+Common shapes get natural wording: a chain of F(a & F(b & ...)) becomes "Go to a, then b"; G !a "never
+enter a"; !a U b "do not enter a until you reach b"; G a "stay in a". The top-level conjunction is said
+clause by clause, visits first. Anything else is read literally, operator by operator, so every formula
+gets a faithful reading.
+"""
+
+from __future__ import annotations
+
+from clarinav.ltl.formula import (
+    Always,
+    And,
+    Atom,
+    Constant,
+    Eventually,
+    Formula,
+    Next,
+    Not,
+    Or,
+    Release,
+    Until,
+    WeakNext,
+    WeakUntil,
+)
+from clarinav.world import World
+
+
+def verbalize(formula: Formula, world: World) -> str:
+    """One or more English sentences saying what `formula` asks of the robot on `world`."""
+    parts = list(formula.args) if isinstance(formula, And) else [formula]
+    visits = [p for p in parts if _is_visit(p)]
+    others = [p for p in parts if not _is_visit(p)]
+    clauses = []
+    if visits:
+        clauses.append(_visits(visits, world))
+    clauses.extend(_constraint(p, world) for p in others)
+    text = ", and ".join(clauses) if len(clauses) <= 2 else "; ".join(clauses[:-1]) + "; and " + clauses[-1]
+    return text[0].upper() + text[1:] + "."
+
+
+def _name(f: Formula, world: World) -> str | None:
+    """'the red room', 'the red room or the blue room' for atoms and disjunctions of atoms."""
+    if isinstance(f, Atom):
+        return f"the {world.region(f.name).name}" if world.has(f.name) else f"'{f.name}'"
+    if isinstance(f, Or) and all(isinstance(a, Atom) for a in f.args):
+        names = [_name(a, world) for a in f.args]
+        return "either " + ", ".join(names[:-1]) + " or " + names[-1]
+    return None
+
+
+def _chain(f: Formula, world: World) -> list[str] | None:
+    """F(a & F(b & F c)) -> [a, b, c] (names), or None when `f` is not such a chain."""
+    if not isinstance(f, Eventually):
+        return None
+    inner = f.arg
+    here = _name(inner, world)
+    if here is not None:
+        return [here]
+    if isinstance(inner, And) and len(inner.args) == 2:
+        place, rest = inner.args
+        if _name(place, world) is None:
+            place, rest = rest, place
+        name, tail = _name(place, world), _chain(rest, world)
+        if name is not None and tail is not None:
+            return [name, *tail]
+    return None
+
+
+def _is_visit(f: Formula) -> bool:
+    return isinstance(f, Eventually)
+
+
+def _visits(visits: list[Formula], world: World) -> str:
+    chains = [_chain(v, world) for v in visits]
+    if all(c is not None and len(c) == 1 for c in chains) and len(chains) > 1:
+        names = [c[0] for c in chains]
+        return "visit " + ", ".join(names[:-1]) + " and " + names[-1] + " in any order"
+    said = []
+    for visit, chain in zip(visits, chains):
+        if chain is None:
+            said.append(_literal(visit, world))
+        elif len(chain) == 1:
+            said.append(f"go to {chain[0]}")
+        else:
+            said.append(f"go to {chain[0]}, " + ", ".join(f"then {c}" for c in chain[1:]))
+    return ", and ".join(said)
+
+
+def _constraint(f: Formula, world: World) -> str:
+    if isinstance(f, Always) and isinstance(f.arg, Not) and _name(f.arg.arg, world):
+        return f"never enter {_name(f.arg.arg, world).removeprefix('either ')}".replace(" or ", " or ")
+    if isinstance(f, Always) and _name(f.arg, world):
+        return f"stay in {_name(f.arg, world).removeprefix('either ')}"
+    if isinstance(f, Until) and isinstance(f.left, Not) and _name(f.left.arg, world) and _name(f.right, world):
+        return f"do not enter {_name(f.left.arg, world)} until you reach {_name(f.right, world)}"
+    return _literal(f, world)
+
+
+def _literal(f: Formula, world: World) -> str:
+    """Operator-by-operator reading for shapes without a natural phrasing."""
+    name = _name(f, world)
+    if name is not None:
+        return f"being in {name}"
+    if isinstance(f, Constant):
+        return "anything" if f.value else "nothing (impossible)"
+    if isinstance(f, Not):
+        return f"not {_literal(f.arg, world)}"
+    if isinstance(f, And):
+        return "(" + " and ".join(_literal(a, world) for a in f.args) + ")"
+    if isinstance(f, Or):
+        return "(" + " or ".join(_literal(a, world) for a in f.args) + ")"
+    if isinstance(f, Eventually):
+        return f"eventually {_literal(f.arg, world)}"
+    if isinstance(f, Always):
+        return f"always {_literal(f.arg, world)}"
+    if isinstance(f, Next):
+        return f"at the next step {_literal(f.arg, world)}"
+    if isinstance(f, WeakNext):
+        return f"at the next step, if there is one, {_literal(f.arg, world)}"
+    if isinstance(f, Until):
+        return f"{_literal(f.left, world)} until {_literal(f.right, world)}"
+    if isinstance(f, WeakUntil):
+        return f"{_literal(f.left, world)} until {_literal(f.right, world)}, or forever"
+    if isinstance(f, Release):
+        return f"{_literal(f.right, world)} until and including when {_literal(f.left, world)}"
+    children = ", ".join(_literal(c, world) for c in f.children)
+    return f"{type(f).__name__.lower()}({children})"
