@@ -89,6 +89,10 @@ def test_eight_concurrent_writers_lose_nothing(location):
     with open_store(location) as store:
         keys = {preference.key for preference in store.list("shared")}
     assert keys == {f"w{n} {index}" for n in range(8) for index in range(1000)}
+    if is_sqlite(location):
+        connection = sqlite3.connect(location)
+        assert connection.execute("PRAGMA integrity_check").fetchall() == [("ok",)]
+        connection.close()
 
 
 def test_concurrent_writers_of_the_same_key_all_succeed(location):

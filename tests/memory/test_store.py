@@ -100,18 +100,18 @@ def test_values_round_trip_exactly(location):
 
 
 @pytest.mark.parametrize("call", [
-    lambda s: s.set("", "favourite room", ["red_room"], "paper"),
-    lambda s: s.set(" alice", "favourite room", ["red_room"], "paper"),
-    lambda s: s.set("alice\n", "favourite room", ["red_room"], "paper"),
-    lambda s: s.set("alice", "the", ["red_room"], "paper"),
-    lambda s: s.set("alice", "favourite room", "red_room", "paper"),
-    lambda s: s.set("alice", "favourite room", [], "paper"),
-    lambda s: s.set("alice", "favourite room", ["Red Room"], "paper"),
-    lambda s: s.set("alice", "favourite room", ["red_room"], ""),
-    lambda s: s.set("alice", "favourite room", ["red_room"], "paper", None),
-    lambda s: s.get(None, "favourite room", "paper"),
-    lambda s: s.forget("alice", key=""),
-    lambda s: s.list("alice", world=" paper "),
+    pytest.param(lambda s: s.set("", "favourite room", ["red_room"], "paper"), id="empty user"),
+    pytest.param(lambda s: s.set(" alice", "favourite room", ["red_room"], "paper"), id="padded user"),
+    pytest.param(lambda s: s.set("alice\n", "favourite room", ["red_room"], "paper"), id="control in user"),
+    pytest.param(lambda s: s.set("alice", "the", ["red_room"], "paper"), id="empty key"),
+    pytest.param(lambda s: s.set("alice", "favourite room", "red_room", "paper"), id="regions as string"),
+    pytest.param(lambda s: s.set("alice", "favourite room", [], "paper"), id="no regions"),
+    pytest.param(lambda s: s.set("alice", "favourite room", ["Red Room"], "paper"), id="bad region id"),
+    pytest.param(lambda s: s.set("alice", "favourite room", ["red_room"], ""), id="empty world"),
+    pytest.param(lambda s: s.set("alice", "favourite room", ["red_room"], "paper", None), id="no utterance"),
+    pytest.param(lambda s: s.get(None, "favourite room", "paper"), id="get without user"),
+    pytest.param(lambda s: s.forget("alice", key=""), id="forget empty key"),
+    pytest.param(lambda s: s.list("alice", world=" paper "), id="padded world"),
 ])
 def test_bad_arguments_raise_input_error_and_write_nothing(location, call):
     with open_store(location) as store:
