@@ -11,8 +11,9 @@ from clarinav.world import World
 
 def world_automaton(formula: Formula, world: World) -> tuple[DFA, LetterAutomaton]:
     """Build the DFA over the world's regions (one region true at a time) and tabulate it."""
-    dfa = to_dfa(formula, world.ids)
-    return dfa, tabulate(dfa, world.ids)
+    ids = world.ids
+    dfa = to_dfa(formula, ids)
+    return dfa, tabulate(dfa, ids)
 
 
 def tabulate(dfa: DFA, letters: tuple[str, ...]) -> LetterAutomaton:
@@ -26,4 +27,5 @@ def tabulate(dfa: DFA, letters: tuple[str, ...]) -> LetterAutomaton:
     accepting[list(dfa.accepting)] = True
     live = np.zeros(dfa.num_states, dtype=bool)
     live[list(dfa.live)] = True
-    return LetterAutomaton(table=table, initial=int(dfa.initial), accepting=accepting, live=live)
+    return LetterAutomaton(table=table, initial=int(dfa.initial), accepting=accepting, live=live,
+                           column={letter: r for r, letter in enumerate(letters)})

@@ -27,7 +27,7 @@ def explain_infeasible(world: World, atoms: Iterable[str], automaton: LetterAuto
         return ("the formula is unsatisfiable on any trace: no sequence of regions satisfies it "
                 "(the robot is in exactly one region at a time)")
     start = world.start_region
-    if not automaton.live[automaton.table[automaton.initial, ids.index(start)]]:
+    if not automaton.live[automaton.after(automaton.initial, start)]:
         return (f"the formula is violated from the start: the robot starts in '{start}' "
                 f"({world.region(start).name}) and no continuation can satisfy it")
 
@@ -58,9 +58,8 @@ def explain_infeasible(world: World, atoms: Iterable[str], automaton: LetterAuto
 
 def _frontier(world: World, automaton: LetterAutomaton) -> str:
     """Where the robot can go while the formula can still be satisfied, and which moves would break it."""
-    ids = world.ids
     start = world.start_region
-    first = (start, int(automaton.table[automaton.initial, ids.index(start)]))
+    first = (start, automaton.after(automaton.initial, start))
     seen = {first}
     queue = deque([first])
     breaking: set[str] = set()
@@ -69,7 +68,7 @@ def _frontier(world: World, automaton: LetterAutomaton) -> str:
         for other in world.neighbours(region):
             if other in world.forbidden:
                 continue
-            following = (other, int(automaton.table[state, ids.index(other)]))
+            following = (other, automaton.after(state, other))
             if not automaton.live[following[1]]:
                 breaking.add(other)
             elif following not in seen:

@@ -86,7 +86,7 @@ def solve_gcs(world: World, automaton: LetterAutomaton, *, max_rounded_paths: in
 
     ids = world.ids
     start = world.start_region
-    q_start = int(automaton.table[automaton.initial, ids.index(start)])
+    q_start = automaton.after(automaton.initial, start)
     if not automaton.live[q_start]:
         return None
     gcs = GraphOfConvexSets()
@@ -119,7 +119,7 @@ def solve_gcs(world: World, automaton: LetterAutomaton, *, max_rounded_paths: in
 
     def connect(tail, tail_region: str, q: int) -> None:
         for other in world.neighbours(tail_region):
-            q_next = int(automaton.table[q, ids.index(other)])
+            q_next = automaton.after(q, other)
             if other in world.forbidden or not automaton.live[q_next]:
                 continue
             edge = gcs.AddEdge(tail, vertex[(other, q_next)])
@@ -144,7 +144,7 @@ def solve_gcs(world: World, automaton: LetterAutomaton, *, max_rounded_paths: in
 
     options = GraphOfConvexSetsOptions()
     options.convex_relaxation = True
-    options.preprocessing = True
+    options.preprocessing = False
     options.max_rounded_paths = 0
     options.solver = ClarabelSolver()
     with _quiet_drake():

@@ -52,7 +52,8 @@ def plan(world: World, formula: Formula | str, *, method: str = "discrete", smoo
             reason = explain_infeasible(world, normalised.atoms(), automaton)
         return Plan(satisfiable=False, ltl=text, reason=reason, dfa_states=dfa.num_states,
                     time_ms=timer.finish())
-    regions = tuple(world.ids[graph.node_region[n]] for n in found.nodes)
+    ids = world.ids
+    regions = tuple(ids[graph.node_region[n]] for n in found.nodes)
 
     warnings: list[str] = []
     lower_bound = None
@@ -63,7 +64,7 @@ def plan(world: World, formula: Formula | str, *, method: str = "discrete", smoo
                         "trajectory" + (" or a GCS solve" if method == "gcs" else ""))
     elif method == "gcs":
         with timer("gcs"):
-            outcome = _gcs(world, automaton, smooth, [regions, *_accepted_prefix(world, automaton, regions)])
+            outcome = _gcs(world, automaton, smooth, [regions, *_accepted_prefix(automaton, regions)])
         if outcome is None:
             warnings.append("the GCS solve failed; returning the discrete search's polyline")
         elif smooth:
@@ -75,7 +76,7 @@ def plan(world: World, formula: Formula | str, *, method: str = "discrete", smoo
             warnings.append("no lower bound with --no-smooth: the GCS bound holds for smooth trajectories only")
     elif smooth:
         with timer("smooth"):
-            curve = _smoothest(world, [regions, *_accepted_prefix(world, automaton, regions)])
+            curve = _smoothest(world, [regions, *_accepted_prefix(automaton, regions)])
         if curve is None:
             warnings.append("the convex restriction failed; returning the door-midpoint polyline")
         else:
@@ -110,7 +111,7 @@ def smooth_waypoints(world: World, regions: Sequence[str]) -> Waypoints | None:
     return tuple((float(x), float(y)) for x, y in points), tuple(visits)
 
 
-def _accepted_prefix(world: World, automaton: LetterAutomaton, regions: tuple[str, ...]) -> list[tuple[str, ...]]:
+def _accepted_prefix(automaton: LetterAutomaton, regions: tuple[str, ...]) -> list[tuple[str, ...]]:
     """The shortest prefix of `regions` the DFA already accepts, if shorter than the whole trace.
 
     The polyline cost lets a trace step back out through the door it came in at no cost, so the
@@ -119,7 +120,7 @@ def _accepted_prefix(world: World, automaton: LetterAutomaton, regions: tuple[st
     """
     state = automaton.initial
     for length, region in enumerate(regions[:-1], start=1):
-        state = int(automaton.table[state, world.ids.index(region)])
+        state = automaton.after(state, region)
         if automaton.accepting[state]:
             return [regions[:length]]
     return []

@@ -25,6 +25,11 @@ class LetterAutomaton:
     initial: int
     accepting: np.ndarray   # (Q,) bool
     live: np.ndarray        # (Q,) bool
+    column: dict[str, int]  # region id -> r
+
+    def after(self, state: int, region: str) -> int:
+        """The state after reading `region` in `state`."""
+        return int(self.table[state, self.column[region]])
 
     @property
     def num_states(self) -> int:

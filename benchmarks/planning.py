@@ -1,0 +1,140 @@
+"""Planning time and path cost against map size and formula size.
+
+Grids of 10 to 10,000 square rooms; formulas "visit k cells in order while avoiding one", k = 1..4:
+F(g1 & F(g2 & ...)) & G !d. Methods: the discrete product search alone (door-midpoint polyline), the
+discrete search + convex restriction (the default plan), and the full GCS solve (relaxation + rounding),
+which also gives a lower bound on the length of any plan. Times are medians over repeats in this process,
+with the ratio to the discrete search; GCS runs once per case and only on small maps (it takes minutes on
+100 rooms with two goals and grows with rooms x DFA states).
+
+    .venv/bin/python benchmarks/planning.py [--quick] [--plot benchmarks/results/planning.png]
+"""
+
+from __future__ import annotations
+
+import argparse
+import random
+import statistics
+import time
+from pathlib import Path
+
+from clarinav.planning import plan
+from clarinav.world import World, grid_world
+
+GRIDS = [(2, 5), (5, 5), (10, 10), (25, 40), (100, 100)]
+GOALS = [1, 2, 3, 4]
+GCS_MAX_PRODUCT = 200            # rooms x (goals + 1): larger product graphs take minutes per solve
+
+
+def formula_for(world: World, goals: int, seed: int) -> str:
+    """k distinct goal cells (not the start) in order, avoiding one other cell; seeded."""
+    rng = random.Random(seed)
+    cells = [r for r in world.ids if r != world.start_region]
+    chosen = rng.sample(cells, goals + 1)
+    avoid, targets = chosen[0], chosen[1:]
+    body = targets[-1]
+    for target in reversed(targets[:-1]):
+        body = f"{target} & F({body})" if " " in body else f"{target} & F {body}"
+    return f"F({body}) & G !{avoid}" if goals > 1 else f"F {body} & G !{avoid}"
+
+
+def timed(world: World, formula: str, repeats: int, **options) -> tuple[float, object]:
+    times, result = [], None
+    for _ in range(repeats):
+        began = time.perf_counter()
+        result = plan(world, formula, **options)
+        times.append((time.perf_counter() - began) * 1000.0)
+    return statistics.median(times), result
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="fewer repeats, no 10,000-room grid, no GCS")
+    parser.add_argument("--plot", default="benchmarks/results/planning.png", help="where to write the chart")
+    args = parser.parse_args()
+    grids = GRIDS[:-1] if args.quick else GRIDS
+    repeats = 3 if args.quick else 7
+    rows = []
+    print(f"{'rooms':>6} {'k':>2} {'DFA':>4} {'discrete ms':>11} {'cold ms':>8} {'+restr ms':>10} {'ratio':>6} "
+          f"{'GCS ms':>9} {'ratio':>6} {'polyline m':>10} {'smooth m':>9} {'GCS m':>8} {'bound m':>8} {'gap':>6}")
+    for r, c in grids:
+        world = grid_world(r, c)
+        for goals in GOALS:
+            formula = formula_for(world, goals, seed=r * 1000 + c * 10 + goals)
+            cold_began = time.perf_counter()
+            plan(world, formula, smooth=False)
+            cold = (time.perf_counter() - cold_began) * 1000.0
+            discrete_ms, discrete = timed(world, formula, repeats, smooth=False)
+            smooth_ms, smooth = timed(world, formula, max(1, repeats // 2))
+            row = {"rooms": r * c, "goals": goals, "dfa": discrete.dfa_states, "discrete_ms": discrete_ms,
+                   "cold_ms": cold, "smooth_ms": smooth_ms, "polyline_m": discrete.cost, "smooth_m": smooth.cost,
+                   "gcs_ms": None, "gcs_m": None, "bound_m": None}
+            if not args.quick and r * c * (goals + 1) <= GCS_MAX_PRODUCT:
+                row["gcs_ms"], full = timed(world, formula, 1, method="gcs")
+                row["gcs_m"], row["bound_m"] = full.cost, full.lower_bound
+            rows.append(row)
+            print(_line(row), flush=True)
+    if any(row["gcs_ms"] is None for row in rows):
+        print(f"GCS skipped where rooms x (goals + 1) > {GCS_MAX_PRODUCT} (a single solve takes minutes there)"
+              if not args.quick else "GCS skipped (--quick)")
+    _plot(rows, Path(args.plot))
+    print(f"wrote {args.plot}")
+
+
+def _line(row: dict) -> str:
+    def cell(value, width: int, digits: int = 1) -> str:
+        return f"{'-':>{width}}" if value is None else f"{value:>{width}.{digits}f}"
+
+    gcs_ratio = None if row["gcs_ms"] is None else row["gcs_ms"] / row["discrete_ms"]
+    gap = None if row["bound_m"] is None else 100.0 * (row["smooth_m"] / row["bound_m"] - 1.0)
+    return (f"{row['rooms']:>6} {row['goals']:>2} {row['dfa']:>4} {cell(row['discrete_ms'], 11)} "
+            f"{cell(row['cold_ms'], 8)} {cell(row['smooth_ms'], 10)} {cell(row['smooth_ms'] / row['discrete_ms'], 6)} "
+            f"{cell(row['gcs_ms'], 9, 0)} {cell(gcs_ratio, 6, 0)} {cell(row['polyline_m'], 10, 2)} "
+            f"{cell(row['smooth_m'], 9, 2)} {cell(row['gcs_m'], 8, 2)} {cell(row['bound_m'], 8, 2)} "
+            + (f"{gap:>5.1f}%" if gap is not None else f"{'-':>6}"))
+
+
+def _plot(rows: list[dict], output: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (left, right) = plt.subplots(1, 2, figsize=(12, 4.5))
+    for goals, marker in zip(GOALS, "osD^", strict=True):
+        mine = [row for row in rows if row["goals"] == goals]
+        rooms = [row["rooms"] for row in mine]
+        left.plot(rooms, [row["discrete_ms"] for row in mine], marker=marker, color="#1f3b99",
+                  label=f"discrete, k={goals}")
+        left.plot(rooms, [row["smooth_ms"] for row in mine], marker=marker, color="#2a9d8f", linestyle="--",
+                  label=f"+ convex restriction, k={goals}")
+        solved = [row for row in mine if row["gcs_ms"] is not None]
+        if solved:
+            left.plot([row["rooms"] for row in solved], [row["gcs_ms"] for row in solved], marker=marker,
+                      color="#b00020", linestyle=":", label=f"full GCS, k={goals}")
+    left.axhline(100.0, color="grey", linewidth=0.8)
+    left.set(xscale="log", yscale="log", xlabel="regions (grid cells)", ylabel="planning time, ms (median)",
+             title="Planning time")
+    left.legend(fontsize=6, ncol=2)
+    labels, polyline, smooth, bound = [], [], [], []
+    for row in rows:
+        if row["bound_m"] is not None:
+            labels.append(f"{row['rooms']}/k{row['goals']}")
+            polyline.append(row["polyline_m"])
+            smooth.append(row["smooth_m"])
+            bound.append(row["bound_m"])
+    xs = range(len(labels))
+    right.bar([x - 0.27 for x in xs], polyline, width=0.27, label="door-midpoint polyline", color="#999999")
+    right.bar(list(xs), smooth, width=0.27, label="convex restriction (ours)", color="#2a9d8f")
+    right.bar([x + 0.27 for x in xs], bound, width=0.27, label="GCS lower bound", color="#b00020")
+    right.set_xticks(list(xs), labels, rotation=45, fontsize=7)
+    right.set(ylabel="path length, m", title="Path cost where GCS runs (rooms/goals)")
+    right.legend(fontsize=7)
+    fig.tight_layout()
+    output.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(output, dpi=120)
+    plt.close(fig)
+
+
+if __name__ == "__main__":
+    main()
