@@ -31,7 +31,7 @@ from clarinav.language.ambiguity.features import (
     preference_key,
     uncertain_spans,
 )
-from clarinav.language.ambiguity.inputs import clean_instruction, looks_english
+from clarinav.language.ambiguity.inputs import clean_instruction, looks_english, map_words
 from clarinav.language.embedders import Embedder, cache_dir, get_embedder
 from clarinav.world import World
 
@@ -227,7 +227,7 @@ class AmbiguityDetector:
         for i, (text, grounding) in enumerate(zip(cleaned, groundings)):
             ambiguous = bool(ambiguity[i] >= 0.5)
             needs_preference = bool(preference[i] >= 0.5)
-            warnings = () if looks_english(text) else ("this does not look like English; clarinav understands "
+            warnings = () if looks_english(text, map_words(worlds[i])) else ("this does not look like English; clarinav understands "
                                                        "English instructions only",)
             results.append(Analysis(
                 text=text, ambiguous=ambiguous, ambiguity=float(ambiguity[i]),

@@ -6,12 +6,18 @@ import re
 import unicodedata
 
 from clarinav.errors import InputError
+from clarinav.world import World
 
 MAX_CHARACTERS = 2000
 ENGLISH_HINTS = frozenset(
     "a an the to go head visit room rooms and then avoid never always first after before via through by pass "
     "into in of at from back return enter stay keep please until while without but or with one any every all "
-    "reach come move get make way walk drive find stop office kitchen hall corridor bedroom bathroom lab".split())
+    "reach come move get make way walk drive find stop office kitchen hall corridor bedroom bathroom lab me my you "
+    "your it is on for up past around next last once wait leave take bring place area space where when there "
+    "that this which like want need can could would should i we our both either each check swing drop pop pls "
+    "navigate avoiding heading going visiting red blue green yellow orange purple white black big small large "
+    "left right inside outside pick deliver don't do not no stations station rooms floor".split())
+ENGLISH_SHARE = 0.25
 
 
 def clean_instruction(text: str) -> str:
@@ -34,7 +40,14 @@ def clean_instruction(text: str) -> str:
     return cleaned
 
 
-def looks_english(text: str) -> bool:
-    """False for Latin-script text with none of the common words of English navigation instructions."""
-    words = re.findall(r"[a-z]+", text.lower())
-    return len(words) < 3 or any(word in ENGLISH_HINTS for word in words)
+def looks_english(text: str, map_words: frozenset[str] = frozenset()) -> bool:
+    """False when under a quarter of the words are common English instruction words or words of the map."""
+    words = re.findall(r"[^\W\d_]+", text.lower())
+    known = sum(word in ENGLISH_HINTS or word in map_words for word in words)
+    return len(words) < 3 or known >= ENGLISH_SHARE * len(words)
+
+
+def map_words(world: World) -> frozenset[str]:
+    """Lower-case words of the map's region ids, names and aliases."""
+    labels = [part for region in world.regions for part in (region.id, region.name, *region.aliases)]
+    return frozenset(re.findall(r"[^\W\d_]+", " ".join(labels).lower().replace("_", " ")))
