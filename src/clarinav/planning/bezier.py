@@ -54,13 +54,6 @@ def chord_weights(degree: int = DEGREE, samples: int = LENGTH_SAMPLES) -> np.nda
     return np.diff(basis, axis=0)
 
 
-def piece_cost(points: np.ndarray, weight: float) -> float:
-    """The restriction's objective for one piece with control points `points` (shape (degree + 1, 2))."""
-    steps = np.diff(points, axis=0)
-    chords = chord_weights(len(points) - 1) @ points
-    return float(np.linalg.norm(chords, axis=1).sum() + weight * np.sum(steps * steps))
-
-
 def bernstein(degree: int, ts: np.ndarray) -> np.ndarray:
     """Bernstein basis, shape (len(ts), degree + 1): rows are convex weights of the control points."""
     ts = ts[:, None]

@@ -26,7 +26,6 @@ START_NODE = 0
 class EntryGraph:
     """Nodes 0 (start) and 1.. (directed doors); edges `tail -> head` with their polyline costs."""
 
-    region_index: dict[str, int]
     node_region: np.ndarray      # (N,) region index the robot is in at each node
     node_position: np.ndarray    # (N, 2) where it stands on arrival
     stop_cost: np.ndarray        # (N,) distance from the arrival point to the region centre
@@ -84,5 +83,5 @@ def _build(world: World, blocked: frozenset[str]) -> EntryGraph:
     within = np.arange(counts.sum()) - np.repeat(np.cumsum(counts) - counts, counts)
     edge_head = 1 + order[leaving_offset[node_region[edge_tail]] + within]
     edge_cost = np.linalg.norm(node_position[edge_head] - node_position[edge_tail], axis=1)
-    return EntryGraph(region_index=index, node_region=node_region, node_position=node_position,
+    return EntryGraph(node_region=node_region, node_position=node_position,
                       stop_cost=stop_cost, edge_tail=edge_tail, edge_head=edge_head, edge_cost=edge_cost)

@@ -102,10 +102,10 @@ def smooth_waypoints(world: World, regions: Sequence[str]) -> Waypoints | None:
     """Dense samples of the convex restriction's curve, or None if the solver fails or drifts outside."""
     from clarinav.planning.restriction import convex_restriction
 
-    trajectory = convex_restriction(world, regions, world.start_point, world.region(regions[-1]).center)
-    if trajectory is None:
+    pieces = convex_restriction(world, regions, world.start_point, world.region(regions[-1]).center)
+    if pieces is None:
         return None
-    points, visits = sample_pieces(trajectory.pieces)
+    points, visits = sample_pieces(pieces)
     if not all(world.region(regions[v]).contains(p) for p, v in zip(points, visits, strict=True)):
         return None
     return tuple((float(x), float(y)) for x, y in points), tuple(visits)

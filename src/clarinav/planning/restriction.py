@@ -13,7 +13,6 @@ first keeps `visit_depth` from the region's walls (see `clarinav.planning.bezier
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
 from itertools import pairwise
 
 import numpy as np
@@ -24,7 +23,6 @@ from clarinav.planning.bezier import (
     chord_weights,
     door_clearance,
     energy_weight,
-    piece_cost,
     visit_depth,
 )
 from clarinav.world import World
@@ -32,26 +30,22 @@ from clarinav.world import World
 MARGIN = 1e-6
 
 
-@dataclass(frozen=True)
-class Trajectory:
-    """Control points of each visit's piece (each (DEGREE + 1, 2)) and the optimised objective."""
-
-    pieces: tuple[np.ndarray, ...]
-    objective: float
-
-
 class _Affine:
     """A 2-D point as M z + c over the decision vector z."""
 
-    def __init__(self, size: int, matrix: np.ndarray | None = None, offset: np.ndarray | None = None) -> None:
-        self.matrix = np.zeros((2, size)) if matrix is None else matrix
-        self.offset = np.zeros(2) if offset is None else offset
+    def __init__(self, matrix: np.ndarray, offset: np.ndarray) -> None:
+        self.matrix = matrix
+        self.offset = offset
+
+    @classmethod
+    def constant(cls, size: int, point: Sequence[float]) -> _Affine:
+        return cls(np.zeros((2, size)), np.asarray(point, dtype=float))
 
     def __sub__(self, other: _Affine) -> _Affine:
-        return _Affine(0, self.matrix - other.matrix, self.offset - other.offset)
+        return _Affine(self.matrix - other.matrix, self.offset - other.offset)
 
     def __add__(self, other: _Affine) -> _Affine:
-        return _Affine(0, self.matrix + other.matrix, self.offset + other.offset)
+        return _Affine(self.matrix + other.matrix, self.offset + other.offset)
 
     def value(self, z: np.ndarray) -> np.ndarray:
         return self.matrix @ z + self.offset
@@ -59,13 +53,14 @@ class _Affine:
 
 def _combine(weights: np.ndarray, points: Sequence[_Affine]) -> _Affine:
     """The affine point sum_k weights[k] * points[k]."""
-    return _Affine(0, sum(w * p.matrix for w, p in zip(weights, points, strict=True)),
+    return _Affine(sum(w * p.matrix for w, p in zip(weights, points, strict=True)),
                    sum(w * p.offset for w, p in zip(weights, points, strict=True)))
 
 
 def convex_restriction(world: World, regions: Sequence[str], start: Sequence[float],
-                       goal: Sequence[float]) -> Trajectory | None:
-    """The best smooth curve from `start` to `goal` visiting `regions` in order, or None if Clarabel fails."""
+                       goal: Sequence[float]) -> tuple[np.ndarray, ...] | None:
+    """Control points (each (DEGREE + 1, 2)) of the best smooth curve from `start` to `goal` visiting
+    `regions` in order, one piece per visit; None if Clarabel fails."""
     from pydrake.solvers import ClarabelSolver, MathematicalProgram
 
     visits = len(regions)
@@ -76,7 +71,7 @@ def convex_restriction(world: World, regions: Sequence[str], start: Sequence[flo
 
     def fresh_point() -> _Affine:
         nonlocal next_column
-        point = _Affine(size)
+        point = _Affine.constant(size, (0.0, 0.0))
         point.matrix[0, next_column] = 1.0
         point.matrix[1, next_column + 1] = 1.0
         next_column += 2
@@ -84,14 +79,14 @@ def convex_restriction(world: World, regions: Sequence[str], start: Sequence[flo
 
     def junction(j: int) -> _Affine:
         (ax, ay), (bx, by) = doors[j].segment
-        point = _Affine(size, offset=np.array([ax, ay]))
+        point = _Affine.constant(size, (ax, ay))
         point.matrix[:, j] = [bx - ax, by - ay]
         return point
 
     pieces: list[list[_Affine]] = []
     for i in range(visits):
-        first = _Affine(size, offset=np.asarray(start, dtype=float)) if i == 0 else junction(i - 1)
-        last = _Affine(size, offset=np.asarray(goal, dtype=float)) if i == visits - 1 else junction(i)
+        first = _Affine.constant(size, start) if i == 0 else junction(i - 1)
+        last = _Affine.constant(size, goal) if i == visits - 1 else junction(i)
         if i == 0:
             second = fresh_point()
         else:
@@ -141,6 +136,4 @@ def convex_restriction(world: World, regions: Sequence[str], start: Sequence[flo
         return None
     solution = np.asarray(result.GetSolution(z), dtype=float)
     solution[:visits - 1] = np.clip(solution[:visits - 1], 0.0, 1.0)
-    control = tuple(np.array([point.value(solution) for point in piece]) for piece in pieces)
-    objective = sum(piece_cost(points, weight) for points in control)
-    return Trajectory(pieces=control, objective=objective)
+    return tuple(np.array([point.value(solution) for point in piece]) for piece in pieces)
