@@ -201,8 +201,11 @@ def test_numbers_and_letters_in_names():
     (OFFICE, "go to the office near the lab", "the office near the lab", "resolved", ("ben_office",)),
     (OFFICE, "go to the meeting room next to the kitchen", "the meeting room next to the kitchen", "resolved",
      ("meeting_room_b",)),
-    (HOUSE, "go to the room next to the kitchen", "the room next to the kitchen", "ambiguous",
-     ("living_room", "garden")),
+    (HOUSE, "go to the room next to the kitchen", "the room next to the kitchen", "resolved", ("garden",)),
+    (HOUSE, "go to the bathroom next to the garage", "the bathroom next to the garage", "resolved",
+     ("guest_bathroom",)),
+    (HOUSE, "go to the room next to the hallway", "the room next to the hallway", "ambiguous",
+     ("living_room", "kitchen", "master_bedroom", "kids_bedroom", "guest_bathroom")),
 ])
 def test_places_next_to_another_place(world, text, phrase, status, candidates):
     assert summary(text, world) == [(phrase, status, candidates)]

@@ -3,10 +3,10 @@
 from __future__ import annotations
 
 from clarinav.language.grounding.index import index_of
-from clarinav.language.grounding.matching import read
+from clarinav.language.grounding.matching import Reading, settle
 from clarinav.language.grounding.model import Grounding, Mention
 from clarinav.language.grounding.negation import negated_flags
-from clarinav.language.grounding.phrases import find_phrases
+from clarinav.language.grounding.phrases import Phrase, find_phrases
 from clarinav.language.grounding.tokens import tokenize
 from clarinav.world import World
 
@@ -15,10 +15,14 @@ def ground(text: str, world: World) -> Grounding:
     """Ground every referring expression of `text` against `world` (see docs/grounding.md)."""
     index = index_of(world)
     tokens = index.canonical(tokenize(text))
-    phrases = find_phrases(index, tokens)
+    settled: list[tuple[Phrase, Reading]] = []
+    for phrase in find_phrases(index, tokens):
+        if settled and phrase.first < settled[-1][0].stop:
+            continue
+        settled.append(settle(index, phrase))
+    phrases = [phrase for phrase, _ in settled]
     mentions = []
-    for phrase, negated in zip(phrases, negated_flags(tokens, phrases)):
-        reading = read(index, phrase)
+    for (phrase, reading), negated in zip(settled, negated_flags(tokens, phrases)):
         start, end = tokens[phrase.first].start, tokens[phrase.stop - 1].end
         mentions.append(Mention(text=text[start:end], start=start, end=end, candidates=reading.candidates,
                                 status=reading.status, preference_key=reading.preference_key,

@@ -15,7 +15,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass, replace
 from itertools import pairwise
 
-from clarinav.language.grounding.spelling import TypoCorrector
+from clarinav.language.grounding.spelling import MIN_TYPO_LENGTH, TypoCorrector
 from clarinav.language.grounding.tokens import Token, phrase_words
 from clarinav.language.grounding.vocabulary import (
     CLOSED_CLASS,
@@ -31,6 +31,7 @@ from clarinav.world import Region, World
 
 COLOUR_KEYS = ("color", "colour")
 SIZE_KEYS = ("size",)
+_GLUED = ("and", "then")
 TYPE_KEYS = ("type", "category", "kind", "function", "use")
 
 
@@ -137,17 +138,18 @@ class WorldIndex:
         self.vocabulary = frozenset(self.descriptors) | PLACE_NOUNS | COLOURS | frozenset(SIZE_WORD) | SHAPE_NOUNS
         self.compounds = {a + b: (a, b) for label in self.labels for a, b in pairwise(label)
                           if a.isalpha() and b.isalpha()}
-        self._typos = TypoCorrector(frozenset(self.descriptors) - STOP_WORDS)
+        self._typos = TypoCorrector(frozenset(self.descriptors) | CLOSED_CLASS)
 
     def sort(self, ids: Iterable[str]) -> tuple[str, ...]:
         """Region ids in map order, without repeats."""
         return tuple(sorted(set(ids), key=self.order.__getitem__))
 
-    def category(self, head: tuple[str, ...]) -> frozenset[str]:
-        """Regions a head noun phrase can denote: those whose labels or type contain it; for "room", and for a
-        generic noun ("area", "spot") that names no room of this map, every room as well."""
+    def category(self, head: tuple[str, ...], alone: bool = False) -> frozenset[str]:
+        """Regions a head noun phrase can denote: those whose labels or type contain it, and for a generic noun
+        every room as well, except a bare generic noun other than "room" that names rooms of this map
+        ("the zone" with zones A and B)."""
         found = self.parts.get(head, frozenset())
-        if len(head) == 1 and is_generic(head[0]) and (head[0] == "room" or not found & self.rooms):
+        if len(head) == 1 and is_generic(head[0]) and not (alone and head[0] != "room" and found & self.rooms):
             found |= self.rooms
         return found
 
@@ -155,9 +157,11 @@ class WorldIndex:
         return word in self.head_words
 
     def canonical(self, tokens: list[Token]) -> list[Token]:
-        """Tokens with typos corrected and open/closed compounds ("bed room", "livingroom") made to match."""
+        """Tokens with glued conjunctions split ("roomand"), open/closed compounds matched ("bed room",
+        "livingroom") and typos corrected ("kitchn"; four-letter words only before a place noun: "bule room")."""
         out: list[Token] = []
         i = 0
+        tokens = [part for token in tokens for part in self._unglue(token)]
         while i < len(tokens):
             token = tokens[i]
             if i + 1 < len(tokens) and not tokens[i + 1].boundary_before:
@@ -171,13 +175,31 @@ class WorldIndex:
             if token.norm in self.compounds and token.norm not in self.vocabulary:
                 first, second = self.compounds[token.norm]
                 out.extend((replace(token, norm=first, plural=False, possessive=False), replace(token, norm=second)))
-            elif token.lower not in CLOSED_CLASS and token.norm not in self.vocabulary:
-                fixed = self._typos.correct(token.norm)
-                out.append(replace(token, norm=fixed) if fixed else token)
             else:
-                out.append(token)
+                before_head = i + 1 < len(tokens) and self.is_head(tokens[i + 1].norm)
+                out.append(self._corrected(token, MIN_TYPO_LENGTH - 1 if before_head else MIN_TYPO_LENGTH))
             i += 1
         return out
+
+    def _unglue(self, token: Token) -> list[Token]:
+        """ "roomand" -> "room", "and" when the first part is a word of this map."""
+        for conjunction in _GLUED:
+            stem = token.lower[:-len(conjunction)]
+            if token.lower.endswith(conjunction) and len(stem) >= 3 and token.norm not in self.vocabulary \
+                    and stem in self.descriptors:
+                cut = token.start + len(stem)
+                return [replace(token, raw=token.raw[:len(stem)], lower=stem, norm=stem, end=cut, plural=False,
+                                possessive=False),
+                        replace(token, raw=token.raw[len(stem):], lower=conjunction, norm=conjunction, start=cut)]
+        return [token]
+
+    def _corrected(self, token: Token, min_length: int) -> Token:
+        if token.lower in CLOSED_CLASS or token.norm in self.vocabulary:
+            return token
+        fixed = self._typos.correct(token.norm, min_length)
+        if fixed is None:
+            return token
+        return replace(token, norm=fixed, lower=fixed) if fixed in CLOSED_CLASS else replace(token, norm=fixed)
 
 
 _CACHE: weakref.WeakKeyDictionary[World, WorldIndex] = weakref.WeakKeyDictionary()

@@ -13,13 +13,22 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
-from clarinav.language.grounding.index import WorldIndex, is_designator, is_generic
+from clarinav.language.grounding.index import COLOUR_KEYS, WorldIndex, is_designator, is_generic
 from clarinav.language.grounding.model import Status
 from clarinav.language.grounding.phrases import Phrase, copula_at
 from clarinav.language.grounding.preferences import clause_preference, modifier_preference
-from clarinav.language.grounding.vocabulary import COLOURS, SIZE_WORD, VAGUE_MODIFIERS
+from clarinav.language.grounding.vocabulary import (
+    AMERICAN_TO_BRITISH,
+    COLOURS,
+    DEFINITE,
+    SELF_POSSESSIVE,
+    SIZE_WORD,
+    STOP_WORDS,
+    VAGUE_MODIFIERS,
+)
 
 _TOUCHING = 1e-6
+_OWNERSHIP = ("belong", "owned", "used", "assigned", "reserved")
 
 
 @dataclass(frozen=True)
@@ -72,7 +81,7 @@ def holders(index: WorldIndex, word: str, among: frozenset[str]) -> frozenset[st
 
 def select(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str]) -> Selection:
     """Filter the category of `head` by `modifiers`."""
-    category = index.category(head)
+    category = index.category(head, alone=not modifiers)
     candidates, failed, vague, ignored = category, False, False, 0
     for word in modifiers:
         if word in VAGUE_MODIFIERS:
@@ -94,10 +103,19 @@ def select(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str]) -
 
 def _clause_filter(index: WorldIndex, phrase: Phrase, among: frozenset[str]) -> frozenset[str] | None:
     """ "that is (not) red": a copular clause with describing words filters like a modifier; else None."""
+    if any(t.lower.startswith(_OWNERSHIP) for t in phrase.clause):
+        owners = [t.norm for t in phrase.clause if t.lower not in STOP_WORDS and t.norm in index.descriptors]
+        kept = frozenset(r for r in among if all(w in index.by_id[r].descriptors for w in owners))
+        return kept if owners and kept else None
     copula = copula_at(phrase.clause, 1) if phrase.clause[0].lower in ("that", "which") else None
     if copula is None or copula[0] >= len(phrase.clause):
         return None
     rest, negated = [t.norm for t in phrase.clause[copula[0]:]], copula[1]
+    if rest and rest[0] in DEFINITE | SELF_POSSESSIVE:
+        rest = rest[1:]
+    named = index.labels.get(tuple(rest))
+    if named:
+        return among - set(named) if negated else among & set(named)
     kept = among
     for word in rest:
         fits = holders(index, word, among)
@@ -139,13 +157,13 @@ def _read_coordination(index: WorldIndex, phrase: Phrase) -> Reading:
 
 
 def _separation(index: WorldIndex, region: str, anchor: str) -> float:
-    """0 for regions with a door or a shared wall, else the gap between them plus one (a corner is no wall)."""
+    """0 for regions with a door between them, 0.5 for a shared wall (a corner is none), else 1 + the gap."""
     world = index.world
     if world.connected(region, anchor):
         return 0.0
     a, b = world.region(region).polygon, world.region(anchor).polygon
     if a.intersection(b).length > _TOUCHING:
-        return 0.0
+        return 0.5
     return 1.0 + a.distance(b)
 
 
@@ -169,8 +187,35 @@ def _read_anchored(index: WorldIndex, phrase: Phrase, anchor: Phrase) -> Reading
     return Reading(found, _by_quantifier(phrase, found))
 
 
+def settle(index: WorldIndex, phrase: Phrase) -> tuple[Phrase, Reading]:
+    """The phrase as finally read: "the nurse station of ward A" is one mention when "ward A" narrows the
+    nurse stations, else "the nurse station" and "ward A" are two."""
+    base = replace(phrase, part_of=None)
+    reading = read(index, base)
+    inner = phrase.part_of
+    if inner is None or reading.status in ("resolved", "unknown") or len(reading.candidates) < 2:
+        return base, reading
+    whole = replace(base, stop=inner.stop, words=(*inner.words, *base.words), is_label=False)
+    narrowed = read(index, whole)
+    if narrowed.status != "unknown" and set(narrowed.candidates) < set(reading.candidates):
+        return whole, narrowed
+    return base, reading
+
+
+def _read_favourite_attribute(index: WorldIndex, phrase: Phrase, attribute: str) -> Reading:
+    """ "the room in my favourite colour": a preference among the regions that have that attribute."""
+    base = read(index, replace(phrase, favourite_attribute=None))
+    pool = base.candidates
+    if attribute in COLOUR_KEYS:
+        pool = tuple(r for r in pool if index.by_id[r].colours) or pool
+    spelled = AMERICAN_TO_BRITISH.get(attribute, attribute)
+    return Reading(pool, "preference", f"favourite {spelled}")
+
+
 def read(index: WorldIndex, phrase: Phrase) -> Reading:
     """Ground one phrase."""
+    if phrase.favourite_attribute is not None:
+        return _read_favourite_attribute(index, phrase, phrase.favourite_attribute)
     if phrase.alternatives:
         return _read_coordination(index, phrase)
     if phrase.anchor is not None:
@@ -189,6 +234,8 @@ def read(index: WorldIndex, phrase: Phrase) -> Reading:
     head_text = " ".join(head) if head != ("one",) else "place"
     if preference is not None:
         return Reading(candidates or category, "preference", f"{preference} {head_text}")
+    if selection.failed and phrase.quantifier == "self":
+        return Reading(category or index.sort(index.rooms), "preference", "my " + " ".join(words))
     if selection.failed:
         return Reading(category, "unknown")
     if phrase.headless and _names_the_start(phrase):

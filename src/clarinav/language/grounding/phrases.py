@@ -22,6 +22,7 @@ from clarinav.language.grounding.tokens import Token
 from clarinav.language.grounding.vocabulary import (
     COLOURS,
     DEFINITE,
+    FAVOURITE_WORDS,
     GENERIC_PLACE_NOUNS,
     INDEFINITE,
     ORDINALS,
@@ -40,6 +41,7 @@ _NEAR_WORDS = frozenset({"next", "to", "near", "nearest", "closest", "close", "b
                          "just", "neighbouring", "neighboring"})
 _NEAR_HEADS = frozenset({"next", "near", "nearest", "closest", "close", "beside", "adjacent", "neighbouring",
                          "neighboring"})
+_SIDES = frozenset({"left", "right", "end", "far", "other", "back", "front", "top", "bottom"})
 _CONTAINERS = frozenset({"in", "inside", "within", "of", "on"})
 _COORDINATING = frozenset({"either", "neither", "both"})
 _COPULAS = frozenset({"is", "are", "was", "were", "look", "looks", "seem", "seems"})
@@ -71,6 +73,8 @@ class Phrase:
     alternatives: tuple[tuple[str, ...], ...] = ()
     conjunction: str = ""
     anchor: Phrase | None = None
+    part_of: Phrase | None = None
+    favourite_attribute: str | None = None
 
 
 def _prefix(tokens: list[Token], i: int) -> tuple[str, int]:
@@ -241,13 +245,19 @@ def _parse_at(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
     if kind == "bare" and not any(w in index.descriptors for w in words) \
             and (i == 0 or tokens[i - 1].lower not in BARE_PLACE_CUES):
         return None
-    if len(words) == 1 and words[0] in GENERIC_PLACE_NOUNS and end < len(tokens) \
-            and tokens[end].lower in _CONTAINERS and not tokens[end].boundary_before:
+    if len(words) == 1 and words[0] in GENERIC_PLACE_NOUNS and end + 1 < len(tokens) \
+            and tokens[end].lower in _CONTAINERS and not tokens[end].boundary_before \
+            and _parse_at(index, tokens, end + 1) is not None:
         return None
+    count = _count(tokens, j, end)
+    if count:
+        words = words[count:]
     plural = tokens[end - 1].plural
     end, owner = _possessor_end(index, tokens, end)
     end, located = _attribute_end(index, tokens, end)
-    owner = (*owner, *located)
+    end, side = _side_end(tokens, end)
+    end, favourite = _favourite_attribute_end(tokens, end)
+    owner = (*owner, *located, *side)
     clause: tuple[Token, ...] = ()
     one_region = is_label and not owner and len(index.labels[tuple(words)]) == 1
     anchor = None if one_region else _anchor(index, tokens, end)
@@ -256,8 +266,47 @@ def _parse_at(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
     elif not one_region and _clause_starts(tokens, end):
         stop = _clause_end(index, tokens, end)
         clause, end = tuple(tokens[end:stop]), stop
-    return Phrase(first=i, stop=end, quantifier=kind, words=(*owner, *words), plural=plural,
-                  is_label=is_label and not owner, clause=clause, anchor=anchor)
+    if not favourite and anchor is None and not clause:
+        part_of = _part_of(index, tokens, end)
+    else:
+        part_of = None
+    return Phrase(first=i, stop=end, quantifier=kind, words=(*owner, *words), plural=plural or count > 0,
+                  is_label=is_label and not owner, clause=clause, anchor=anchor, part_of=part_of,
+                  favourite_attribute=favourite)
+
+
+def _count(tokens: list[Token], j: int, end: int) -> int:
+    """1 when the phrase starts with a cardinal before a plural head ("the two meeting rooms"), else 0."""
+    return int(end - j > 1 and tokens[j].norm.isdigit() and tokens[end - 1].plural)
+
+
+def _side_end(tokens: list[Token], end: int) -> tuple[int, tuple[str, ...]]:
+    """ "on the left", "at the end", "on the right side": a position the map does not record (vague)."""
+    if end + 2 < len(tokens) + 1 and end < len(tokens) and tokens[end].lower in ("on", "at", "to") \
+            and not tokens[end].boundary_before:
+        k = end + 1 + (end + 1 < len(tokens) and tokens[end + 1].lower in DEFINITE | SELF_POSSESSIVE)
+        if k < len(tokens) and tokens[k].lower in _SIDES and not tokens[k].boundary_before:
+            stop = k + 1 + (k + 1 < len(tokens) and tokens[k + 1].lower in ("side", "hand"))
+            return stop, (tokens[k].lower,)
+    return end, ()
+
+
+def _favourite_attribute_end(tokens: list[Token], end: int) -> tuple[int, str | None]:
+    """ "the room in my favourite colour": (end, the attribute word) when the phrase names a favourite value."""
+    k = end
+    if k + 3 <= len(tokens) and tokens[k].lower in ("in", "with", "of") and tokens[k + 1].lower in SELF_POSSESSIVE \
+            and tokens[k + 2].norm in FAVOURITE_WORDS and k + 3 < len(tokens) \
+            and not any(t.boundary_before for t in tokens[k:k + 4]):
+        return k + 4, tokens[k + 3].norm
+    return end, None
+
+
+def _part_of(index: WorldIndex, tokens: list[Token], end: int) -> Phrase | None:
+    """ "the nurse station of ward A", "room 3 in ward B": a place named as part of another name."""
+    if end + 1 >= len(tokens) or tokens[end].lower not in ("of", "in", "on", "at") or tokens[end].boundary_before:
+        return None
+    inner = _parse_at(index, tokens, end + 1)
+    return inner if inner is not None and not inner.modifier_only else None
 
 
 def _anchor(index: WorldIndex, tokens: list[Token], end: int) -> Phrase | None:
@@ -325,12 +374,19 @@ def _headless(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
                   clause=tuple(tokens[i:stop]), headless=True)
 
 
+def _deictic(tokens: list[Token], i: int) -> Phrase | None:
+    """ "go there" with no place named before it: some room the robot cannot tell."""
+    if tokens[i].lower != "there" or i == 0 or tokens[i - 1].lower not in MOTION_CUES | {"it"}:
+        return None
+    return Phrase(first=i, stop=i + 1, quantifier="definite", words=("room",), plural=False, is_label=False)
+
+
 def find_phrases(index: WorldIndex, tokens: list[Token]) -> list[Phrase]:
-    """Non-overlapping place phrases in text order."""
+    """Place phrases in text order; a phrase's `part_of` alternative may overlap the phrases after it."""
     phrases: list[Phrase] = []
     i = 0
     while i < len(tokens):
-        phrase = _parse_at(index, tokens, i)
+        phrase = _parse_at(index, tokens, i) or (None if phrases else _deictic(tokens, i))
         if phrase is None:
             i += 1
         else:

@@ -23,6 +23,7 @@ from clarinav.language.grounding.vocabulary import (
 _LEAST = frozenset({"least", "not", "never"})
 _LIKED = frozenset({"liked", "loved", "preferred", "enjoyed"})
 _VOWELS = "aeiou"
+_JUDGE_VERBS = frozenset({"find", "finds", "consider", "considers", "think", "thinks", "feel", "feels"})
 
 
 def gerund(verb: str) -> str:
@@ -69,8 +70,14 @@ def clause_preference(clause: Sequence[Token], head: str) -> str | None:
         return f"least liked {head}"
     if any(w in LIKE_VERBS or w in _LIKED or w.rstrip("s") in LIKE_VERBS for w in words):
         return f"{'least liked' if negative else 'favourite'} {head}"
+    for i, word in enumerate(words[:-2]):
+        if word in _JUDGE_VERBS and words[i + 1] in ("most", "least", "the"):
+            rest = [w for w in words[i + 1:] if w != "the"]
+            if len(rest) >= 2 and rest[0] in ("most", "least"):
+                return f"{rest[0]} {rest[1]} {head}"
+    personal = any(w in ("i", "my", "me") for w in words)
     for i, word in enumerate(words):
-        if word in HABIT_ADVERBS:
+        if word in HABIT_ADVERBS and personal:
             verbs = [w for w in words[i + 1:] if w not in STOP_WORDS or w in ("go", "come", "work", "stay")]
             verbs = [w for w in verbs if w not in ("go", "come", "to")] or verbs
             if verbs:

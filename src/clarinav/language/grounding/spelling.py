@@ -40,16 +40,16 @@ class TypoCorrector:
     """Corrects words of at least MIN_TYPO_LENGTH letters to a unique vocabulary word one edit away."""
 
     def __init__(self, vocabulary: Iterable[str]) -> None:
-        self._vocabulary = frozenset(w for w in vocabulary if len(w) >= MIN_TYPO_LENGTH - 1 and w.isalpha())
+        self._vocabulary = frozenset(w for w in vocabulary if len(w) >= MIN_TYPO_LENGTH - 2 and w.isalpha())
         self._by_deletion: dict[str, set[str]] = defaultdict(set)
         for word in self._vocabulary:
             for key in _deletions(word):
                 self._by_deletion[key].add(word)
 
-    def correct(self, word: str) -> str | None:
+    def correct(self, word: str, min_length: int = MIN_TYPO_LENGTH) -> str | None:
         """The vocabulary word `word` is a typo of, or None when there is none or several."""
-        if len(word) < MIN_TYPO_LENGTH or not word.isalpha() or word in self._vocabulary:
+        if len(word) < min_length or not word.isalpha() or word in self._vocabulary:
             return None
         targets = {t for key in _deletions(word) for t in self._by_deletion.get(key, ())}
-        matches = sorted(t for t in targets if len(t) >= MIN_TYPO_LENGTH - 1 and within_one_edit(word, t))
+        matches = sorted(t for t in targets if len(t) >= min_length - 1 and within_one_edit(word, t))
         return matches[0] if len(matches) == 1 else None

@@ -18,7 +18,7 @@ PARTITIVE = {"one": "any", "any": "any", "either": "any", "some": "any",
 # Nouns that name a place without naming which one: they match every room of the map.
 GENERIC_PLACE_NOUNS = frozenset({
     "room", "place", "area", "space", "spot", "location", "chamber", "zone", "region", "section", "site",
-    "destination", "corner",
+    "destination", "corner", "nook",
 })
 
 # Shape nouns stand for a region only after a colour ("the green box", "blue square", "red rectangle").
@@ -28,12 +28,12 @@ SHAPE_NOUNS = frozenset({"box", "square", "rectangle", "block", "circle", "tile"
 PLACE_NOUNS = GENERIC_PLACE_NOUNS | frozenset({
     "office", "bedroom", "bathroom", "kitchen", "kitchenette", "lab", "laboratory", "library", "lobby", "hall",
     "hallway", "corridor", "passage", "garage", "garden", "yard", "backyard", "pool", "gym", "gymnasium",
-    "cafeteria", "canteen", "store", "shop", "classroom", "ward", "floor", "landmark", "entrance", "exit",
+    "cafeteria", "canteen", "store", "shop", "classroom", "ward", "landmark", "entrance", "exit",
     "staircase", "stairwell", "stairs", "elevator", "basement", "attic", "balcony", "terrace", "patio", "porch",
     "closet", "pantry", "storage", "storeroom", "warehouse", "dock", "parking", "station", "workshop", "studio",
     "lounge", "toilet", "restroom", "washroom", "lavatory", "shower", "laundry", "nursery", "den", "cellar",
     "loft", "foyer", "reception", "auditorium", "theater", "cinema", "chapel", "clinic", "pharmacy", "bay",
-    "wing", "building", "suite", "cubicle", "plaza", "courtyard", "deck", "cabin", "booth", "hangar", "barn",
+    "wing", "suite", "cubicle", "plaza", "courtyard", "deck", "cabin", "booth", "hangar", "barn",
     "shed", "greenhouse", "sauna", "spa", "bar", "pub", "restaurant", "cafe", "diner", "study",
     "boardroom", "dormitory", "dorm", "dining", "playroom", "utility", "mailroom", "darkroom",
     "stockroom", "showroom", "vestibule", "atrium", "gallery", "museum", "walkway", "entryway", "doorway", "annex", "tower", "ballroom",
@@ -60,7 +60,7 @@ SIZE_WORD = {word: canon for canon, words in SIZE_SYNONYMS.items() for word in w
 VAGUE_MODIFIERS = frozenset({
     "other", "next", "nearest", "closest", "same", "last", "previous", "right", "correct", "proper", "usual",
     "first", "second", "third", "former", "latter", "certain", "particular", "specific", "less", "more",
-    "most", "least", "new", "old", "nice", "good", "best", "worst",
+    "most", "least", "new", "old", "nice", "good", "best", "worst", "left", "far", "end", "middle",
 })
 
 FAVOURITE_WORDS = frozenset({"favorite", "preferred", "beloved", "fave", "fav"})
@@ -100,6 +100,8 @@ BRITISH_TO_AMERICAN = {
     "neighbour": "neighbor", "neighbouring": "neighboring", "labour": "labor", "storey": "story",
     "harbour": "harbor", "parlour": "parlor", "arbour": "arbor", "organise": "organize", "programme": "program",
 }
+
+AMERICAN_TO_BRITISH = {american: british for british, american in BRITISH_TO_AMERICAN.items()}
 
 NUMBER_WORDS = {
     "zero": "0", "one": "1", "two": "2", "three": "3", "four": "4", "five": "5", "six": "6", "seven": "7",
