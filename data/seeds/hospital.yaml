@@ -9,7 +9,6 @@ ambiguous:
   - {text: "Swing by [the station] and then the chapel.", spans: [the nurse station], ltl: "F({0} & F(chapel))"}
   - {text: "Deliver meals to [room 2] first and then [room 5].", spans: [[ward_a_room_2, ward_b_room_2], [ward_a_room_5, ward_b_room_5]], ltl: "F({0} & F({1}))"}
   - {text: "Bring the wheelchair to [the room where the patient is waiting].", spans: [rooms], ltl: "F({0})"}
-  - {text: "Go to [the scanning room].", spans: [[radiology, mri_room]], ltl: "F({0})"}
   - {text: "Go to [the room] and then pass by the pharmacy.", spans: [rooms -pharmacy], ltl: "F({0} & F(pharmacy))"}
   - {text: "Take the chart to [room 4], then to [the nurse station].", spans: [[ward_a_room_4, ward_b_room_4], the nurse station], ltl: "F({0} & F({1}))"}
   - {text: "Go to [room 3].", spans: [[ward_a_room_3, ward_b_room_3]], ltl: "F({0})", question: "Which room 3 do you mean: ward A room 3 or ward B room 3?", replies: ["the one in ward {ward}", "{name}", "ward {ward}"]}
@@ -17,7 +16,6 @@ ambiguous:
   - {text: "Bring the medication to [the patient's room].", spans: [the patient room], ltl: "F({0})"}
   - {text: "Go to [the room where the doctor is].", spans: [rooms], ltl: "F({0})", replies: ["she's in {the}", "{the}", "{name}"]}
   - {text: "Take the samples from [the ward] to the laboratory.", spans: [[ward_a_hall, ward_b_hall]], ltl: "F({0} & F(laboratory))"}
-  - {text: "Go to [the imaging room].", spans: [[radiology, mri_room]], ltl: "F({0})"}
   - {text: "Go to [room 1] and then [room 2].", spans: [[ward_a_room_1, ward_b_room_1], [ward_a_room_2, ward_b_room_2]], ltl: "F({0} & F({1}))"}
   - {text: "Go to [the room with four beds].", spans: [[ward_a_room_8, ward_b_room_8]], ltl: "F({0})"}
   - {text: "Go to [the single room] in ward A.", spans: [[ward_a_room_2, ward_a_room_3, ward_a_room_7]], ltl: "F({0})"}

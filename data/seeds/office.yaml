@@ -62,7 +62,7 @@ clear:
   - ["Deliver these to Ana's office and Ben's office, Ana first.", "F(ana_office & F(ben_office))"]
   - ["Go anywhere you want except the server room and the lab.", "G(!server_room & !lab)"]
   - ["Visit the huddle room or the boardroom, then the library, then the lobby.", "F((meeting_room_b | meeting_room_a) & F(library & F(lobby)))"]
-  - ["Stay in the corridor until you reach the library.", "corridor U library"]
+  - ["Leave the lobby and stay in the corridor until you reach the library.", "(lobby | corridor) U library"]
   - ["Don't use the server room as a shortcut on your way from the lab to Ben's office.", "F(lab & F(ben_office)) & G(!server_room)"]
   - ["Go to the kitchen after the restroom and before the library.", "F(restroom & F(kitchen & F(library)))"]
   - ["I need the robot in meeting room B in five minutes.", "F(meeting_room_b)"]

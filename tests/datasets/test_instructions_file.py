@@ -42,6 +42,13 @@ def test_every_region_id_exists_in_its_world():
         assert used <= ids, (record.id, used - ids)
 
 
+def test_candidates_are_places_the_robot_can_reach():
+    for record in records():
+        reachable = world(record.world).reachable()
+        for span in record.spans:
+            assert set(span.candidates) <= reachable, (record.id, set(span.candidates) - reachable)
+
+
 def test_spans_index_the_text_and_groups_are_set():
     for record in records():
         assert record.group.strip()

@@ -164,7 +164,8 @@ def _expand(
     field: str,
     skip_unresolved: bool,
 ) -> list[Instruction]:
-    references = [_resolve(spec, world, file, f"{field}.spans[{i}]") for i, spec in enumerate(seed["spans"])]
+    resolved = [_resolve(spec, world, file, f"{field}.spans[{i}]") for i, spec in enumerate(seed["spans"])]
+    references = _plausible(resolved, world, seed.get("ltl") or "")
     label = _label(seed, section, references, file, field)
     if label is None or any(not r.regions or not _fits(r, seed["text"], i) for i, r in enumerate(references)):
         if skip_unresolved:
@@ -181,6 +182,24 @@ def _expand(
         record_id = f"{group}.{world.name}.{number}"
         records.append(_record(seed, marked, label, references, world, group, record_id, file, field))
     return records
+
+
+def _plausible(references: Sequence[_Reference], world: World, template: str) -> list[_Reference]:
+    """Drop readings no user means: regions the robot cannot reach (forbidden, or only through forbidden
+    ones), a region another span of the command names on its own ("avoid [the room I dislike] and go to
+    [the kitchen]"), and the start region for a span the command avoids (false from the first step)."""
+    reachable = world.reachable()
+    named = {r.regions[0] for r in references if len(r.regions) == 1 and r.mode in ("the", "open")}
+    avoided = {int(i) for i in re.findall(r"!\s*\(?\{(\d+)\}", template)}
+    result = []
+    for index, reference in enumerate(references):
+        keep = [r for r in reference.regions if r in reachable]
+        if len(keep) > 1:
+            keep = [r for r in keep if r not in named] or keep
+        if index in avoided:
+            keep = [r for r in keep if r != world.start_region]
+        result.append(_Reference(reference.mode, reference.category, tuple(keep)))
+    return result
 
 
 def _fits(reference: _Reference, marked: str, index: int) -> bool:
