@@ -1,0 +1,86 @@
+"""The LLM translator: the map's regions and the sentence in, a formula over those region ids out.
+
+The answer is untrusted: decoding is constrained by a GBNF grammar over the world's ids where the backend
+supports it (a JSON schema otherwise), then the formula is parsed and checked to name only regions of the
+map. A bad answer gets one retry with the error; after that, or on a transport failure, the embedded
+translator answers instead and the translation carries a warning saying so.
+"""
+
+from __future__ import annotations
+
+import json
+from typing import TYPE_CHECKING
+
+from clarinav.language.translate.types import Translation, Translator
+
+if TYPE_CHECKING:
+    from clarinav.llm import ChatModel
+    from clarinav.ltl.formula import Formula
+    from clarinav.world import World
+
+SYSTEM_PROMPT = (
+    "You translate a robot navigation instruction into Linear Temporal Logic over finite traces, in Spot "
+    "syntax (F eventually, G always, U until, X next, ! not, & and, | or). The atoms are region ids; the "
+    "robot is in exactly one region at a time. Use only the region ids listed. Typical shapes: visit a: F a; "
+    "a then b: F(a & F b); never enter c: G !c; do not enter c until b: !c U b; stay in d: G d. "
+    'Answer with JSON {"ltl": "...", "english": "..."}.'
+)
+
+
+def regions_prompt(world: World) -> str:
+    lines = [f"- {r.id}: {r.name}" + (f" (also: {', '.join(r.aliases)})" if r.aliases else "")
+             for r in world.regions]
+    return "Regions of the map:\n" + "\n".join(lines)
+
+
+def parse_answer(text: str, world: World) -> Formula:
+    """The formula of a JSON answer; ValueError (fed back to the model) when it is not valid on this map."""
+    from clarinav.ltl.parse import parse
+    from clarinav.llm import parse_json_answer
+
+    answer = parse_json_answer(text)
+    if not isinstance(answer, dict) or not isinstance(answer.get("ltl"), str):
+        raise ValueError('the answer must be a JSON object with a string field "ltl"')
+    try:
+        formula = parse(answer["ltl"])
+    except Exception as error:  # the LTL parser's message is what the model needs to fix its answer
+        raise ValueError(f"the formula does not parse: {error}") from error
+    invented = sorted(formula.atoms() - set(world.ids))
+    if invented:
+        raise ValueError(f"the formula names regions that are not on the map: {', '.join(invented)}; "
+                         f"use only {', '.join(world.ids)}")
+    return formula
+
+
+class LLMTranslator:
+    def __init__(self, model: ChatModel, fallback: Translator | None = None) -> None:
+        self.model = model
+        self.name = f"llm:{model.name}"
+        self._fallback = fallback
+
+    @property
+    def fallback(self) -> Translator:
+        if self._fallback is None:
+            from clarinav.language.translate import default_translator
+
+            self._fallback = default_translator()
+        return self._fallback
+
+    def translate(self, text: str, world: World) -> Translation:
+        from clarinav.language.verbalize import verbalize
+        from clarinav.llm import LLMError, Message, complete_validated, ltl_answer_gbnf, ltl_answer_schema
+        from clarinav.ltl.formula import to_spot
+
+        messages = [Message("system", SYSTEM_PROMPT),
+                    Message("user", f"{regions_prompt(world)}\n\nInstruction: {json.dumps(text)}")]
+        try:
+            formula = complete_validated(self.model, messages, lambda answer: parse_answer(answer, world),
+                                         retries=1, grammar=ltl_answer_gbnf(world.ids),
+                                         json_schema=ltl_answer_schema())
+        except LLMError as error:
+            fallback = self.fallback.translate(text, world)
+            warning = f"{self.name} gave no usable answer ({error}); using the {fallback.translator} translator"
+            return Translation(ltl=fallback.ltl, formula=fallback.formula, english=fallback.english,
+                               translator=fallback.translator, warnings=(warning, *fallback.warnings))
+        return Translation(ltl=to_spot(formula), formula=formula, english=verbalize(formula, world),
+                           translator=self.name)

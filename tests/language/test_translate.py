@@ -1,0 +1,102 @@
+"""The embedded translator on the paper and office maps: constructions, grounding failures, equivalence."""
+
+from __future__ import annotations
+
+import pytest
+
+from clarinav.language.translate import EmbeddedTranslator, TranslationError, translate
+from clarinav.language.translate.lifting import Slot, fill
+from clarinav.language.translate.model import TemplateModel
+from clarinav.language.translate.parser import parse_lifted
+from clarinav.ltl.automaton import equivalent
+from clarinav.ltl.parse import parse
+from clarinav.world import load_world
+
+LIFTED = [
+    ("go to ph0", "F p0"),
+    ("go to ph0, then ph1", "F(p0 & F p1)"),
+    ("visit ph0 before ph1", "F(p0 & F p1)"),
+    ("go to ph0 after visiting ph1", "F(p1 & F p0)"),
+    ("first go to ph0, then ph1 and finally ph2", "F(p0 & F(p1 & F p2))"),
+    ("go to ph0 and come back to ph1", "F(p0 & F p1)"),
+    ("visit ph0, ph1 and ph2 in any order", "F p0 & F p1 & F p2"),
+    ("go to either ph0 or ph1", "F(p0 | p1)"),
+    ("never enter ph0", "G !p0"),
+    ("stay out of ph0 and go to ph1", "F p1 & G !p0"),
+    ("go to ph0 while avoiding ph1", "F p0 & G !p1"),
+    ("do not enter ph0 until you reach ph1", "!p0 U p1"),
+    ("reach ph0 without passing through ph1", "!p1 U p0"),
+    ("stay within ph0", "G p0"),
+    ("go to ph0 through ph1", "F(p1 & F p0)"),
+]
+
+
+@pytest.mark.parametrize("lifted, expected", LIFTED)
+def test_grammar_reads_each_construction(lifted: str, expected: str) -> None:
+    result = parse_lifted(lifted)
+    assert result.confident, result.readings
+    atoms = ["p0", "p1", "p2"]
+    assert equivalent(parse(result.formula), parse(expected), atoms).equivalent
+
+
+def test_grammar_declines_words_it_does_not_know() -> None:
+    assert not parse_lifted("go to ph0 and push the chair into ph1").confident
+
+
+@pytest.fixture(scope="module")
+def paper():
+    return load_world("worlds/paper.yaml")
+
+
+@pytest.fixture(scope="module")
+def grammar_only() -> EmbeddedTranslator:
+    return EmbeddedTranslator(use_model=False)
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Go to the green room, then the red room, and never enter the blue room.",
+     "F(green_room & F red_room) & G !blue_room"),
+    ("Visit the red room and the green room in any order.", "F red_room & F green_room"),
+    ("Don't enter the blue room until you reach the green room.", "!blue_room U green_room"),
+    ("Go to the red room and come back.", "F(red_room & F start_area)"),
+    ("Go to either the red room or the green room.", "F(red_room | green_room)"),
+])
+def test_sentences_on_the_paper_map(paper, grammar_only, text: str, expected: str) -> None:
+    result = translate(text, paper, translator=grammar_only)
+    assert equivalent(result.formula, parse(expected), paper.ids).equivalent
+    assert parse(result.ltl) == result.formula
+    assert result.english.endswith(".")
+
+
+def test_verbalizer_says_the_paper_example(paper, grammar_only) -> None:
+    result = translate("go to the green room, then the red room, and never enter the blue room", paper,
+                       translator=grammar_only)
+    assert result.english == "Go to the green room, then the red room, and never enter the blue room."
+
+
+def test_ambiguous_and_unknown_places_name_the_words(grammar_only) -> None:
+    office = load_world("worlds/office.yaml")
+    with pytest.raises(TranslationError, match="'the meeting room' could be meeting_room_a or meeting_room_b"):
+        translate("go to the meeting room", office, translator=grammar_only)
+    with pytest.raises(TranslationError, match="no region called 'the swimming pool'"):
+        translate("go to the swimming pool", office, translator=grammar_only)
+    assert TranslationError("x").exit_code == 3
+
+
+def test_collective_and_any_slots_fill_as_conjunction_and_disjunction(paper) -> None:
+    both = Slot("ph0", "the rooms", ("red_room", "green_room"), "all")
+    either = Slot("ph1", "any room", ("red_room", "blue_room"), "any")
+    ltl, _ = fill("F p0 & G !p1", (both, either), paper)
+    expected = "F red_room & F green_room & G !(red_room | blue_room)"
+    assert equivalent(parse(ltl), parse(expected), paper.ids).equivalent
+
+
+def test_model_answers_what_the_grammar_cannot(paper) -> None:
+    lifted = ["go to ph0 and drag the box into ph1", "move to ph0 and shove the box to ph1",
+              "go to ph0", "walk to ph0", "enter ph0 then enter ph1", "go to ph0 then go to ph1"]
+    templates = ["F(p0 & F w1)", "F(p0 & F w1)", "F p0", "F p0", "F(p0 & F p1)", "F(p0 & F p1)"]
+    translator = EmbeddedTranslator(model=TemplateModel().fit(lifted, templates))
+    result = translator.translate("go to the red room and drag the box into the green room", paper)
+    assert result.translator == "embedded:model"
+    assert equivalent(result.formula, parse("F(red_room & F green_room)"), paper.ids).equivalent
+    assert any("no region for 'green room' with an object" in w for w in result.warnings)

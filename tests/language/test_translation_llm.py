@@ -1,0 +1,82 @@
+"""The LLM translator against the stub server, and the no-invented-regions property for every translator."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from clarinav.language.translate import EmbeddedTranslator
+from clarinav.language.translate.llm import LLMTranslator, parse_answer
+from clarinav.llm.stub import StubLLMServer
+from clarinav.ltl.parse import parse
+from clarinav.world import load_world
+
+PAPER = load_world("worlds/paper.yaml")
+GRAMMAR_ONLY = EmbeddedTranslator(use_model=False)
+SENTENCE = "go to the green room, then the red room"
+
+
+def answer(ltl: str) -> str:
+    return json.dumps({"ltl": ltl, "english": "whatever"})
+
+
+def test_good_answer_is_used() -> None:
+    with StubLLMServer([answer("F(green_room & F red_room)")]) as server:
+        result = LLMTranslator(server.chat_model(), fallback=GRAMMAR_ONLY).translate(SENTENCE, PAPER)
+    assert result.formula == parse("F(green_room & F red_room)")
+    assert result.translator.startswith("llm:") and not result.warnings
+
+
+def test_invented_room_is_retried_with_the_error() -> None:
+    with StubLLMServer([answer("F kitchen"), answer("F green_room")]) as server:
+        model = server.chat_model(output_retries=0)
+        result = LLMTranslator(model, fallback=GRAMMAR_ONLY).translate("go to the green room", PAPER)
+        retry = server.chat_requests[1]["messages"]
+    assert result.formula == parse("F green_room")
+    assert any(m["role"] == "assistant" and "kitchen" in m["content"] for m in retry)
+    assert "invalid" in retry[-1]["content"] or any("invalid" in m["content"] for m in retry)
+
+
+def test_answers_naming_other_regions_are_rejected_even_without_a_grammar() -> None:
+    with pytest.raises(ValueError, match="not on the map: kitchen"):
+        parse_answer(answer("F(kitchen & F red_room)"), PAPER)
+    with pytest.raises(ValueError, match="does not parse"):
+        parse_answer(answer("F (red_room"), PAPER)
+    assert parse_answer(answer("F red_room"), PAPER) == parse("F red_room")
+
+
+def test_two_bad_answers_fall_back_to_the_embedded_translator() -> None:
+    with StubLLMServer([answer("F kitchen"), "not json at all"]) as server:
+        result = LLMTranslator(server.chat_model(), fallback=GRAMMAR_ONLY).translate(SENTENCE, PAPER)
+    assert result.translator.startswith("embedded")
+    assert result.formula == parse("F(green_room & F red_room)")
+    assert result.warnings and "no usable answer" in result.warnings[0]
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.lists(st.text(max_size=40) | st.sampled_from([answer("F kitchen"), answer("G !blue_room"),
+                                                         answer("F(x & F y)"), "{}", answer("F red_room")]),
+                min_size=2, max_size=2))
+def test_no_translator_names_a_region_outside_the_world(replies: list[str]) -> None:
+    with StubLLMServer(list(replies)) as server:
+        result = LLMTranslator(server.chat_model(), fallback=GRAMMAR_ONLY).translate(SENTENCE, PAPER)
+    assert result.formula.atoms() <= set(PAPER.ids)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.sampled_from(["go to", "then", "and", "never enter", "avoid", "the red room", "the hall",
+                                 "the green room", "the blue room", "until", "stay in", "or", "either", ",",
+                                 "kitchen", "come back", "before"]), min_size=1, max_size=9))
+def test_embedded_output_names_only_world_regions(words: list[str]) -> None:
+    from clarinav.errors import ClarinavError
+
+    try:
+        result = GRAMMAR_ONLY.translate(" ".join(words), PAPER)
+    except ClarinavError:
+        return
+    assert result.formula.atoms() <= set(PAPER.ids)
+
+
