@@ -16,8 +16,8 @@ import itertools
 
 import pytest
 from hypothesis import HealthCheck, event, given, settings
-from hypothesis.control import currently_in_test_context
 from hypothesis import strategies as st
+from hypothesis.control import currently_in_test_context
 
 from clarinav.ltl import (
     Eventually,
@@ -38,11 +38,11 @@ from clarinav.ltl.strategies import formulas, traces
 
 spot = pytest.importorskip("spot")
 
-SETTINGS = dict(
-    derandomize=True,
-    deadline=None,
-    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large, HealthCheck.filter_too_much],
-)
+SETTINGS = {
+    "derandomize": True,
+    "deadline": None,
+    "suppress_health_check": [HealthCheck.too_slow, HealthCheck.data_too_large, HealthCheck.filter_too_much],
+}
 
 GENERAL_AP = ("a", "b", "c")
 REGION_POOL = ("a", "b", "c", "d", "e")
@@ -103,9 +103,7 @@ def statistic(text: str) -> None:
 # --- strategies ---------------------------------------------------------------------------------------
 general_alphabets = st.one_of(
     st.just(tuple(frozenset(c) for r in range(4) for c in itertools.combinations(GENERAL_AP, r))),
-    st.lists(
-        st.frozensets(st.sampled_from(GENERAL_AP)), min_size=1, max_size=5, unique=True
-    ).map(tuple),
+    st.lists(st.frozensets(st.sampled_from(GENERAL_AP)), min_size=1, max_size=5, unique=True).map(tuple),
 )
 region_alphabets = st.lists(st.sampled_from(REGION_POOL), min_size=1, max_size=5, unique=True).map(tuple)
 

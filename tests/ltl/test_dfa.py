@@ -4,7 +4,6 @@ with the trace evaluator on every short trace."""
 from __future__ import annotations
 
 import itertools
-import time
 from collections import deque
 
 import pytest
@@ -14,7 +13,7 @@ from hypothesis import strategies as st
 from clarinav.ltl import DFA, Formula, equivalent, evaluate, parse, to_dfa
 from clarinav.ltl.strategies import formulas
 
-SETTINGS = dict(derandomize=True, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+SETTINGS = {"derandomize": True, "deadline": None, "suppress_health_check": [HealthCheck.too_slow]}
 SETS = tuple(frozenset(s) for r in range(3) for s in itertools.combinations("ab", r))
 
 
@@ -151,19 +150,18 @@ def test_degenerate_alphabets():
     assert dup.alphabet == ("a", "b")
 
 
-def test_ten_thousand_regions_is_fast_and_steps_are_constant_time():
+def test_ten_thousand_regions_collapse_to_one_class_per_named_region():
+    """The automaton's size depends on the formula, not the world (timings: benchmarks/ltl_to_dfa.py)."""
     regions = [f"room_{i}" for i in range(10_000)]
     f = parse("F(room_1 & F(room_2 & F room_3)) & G !room_4 & (!room_5 U room_6)")
-    assert len(f.atoms()) == 6
-    best = float("inf")
-    for _ in range(5):
-        start = time.perf_counter()
-        dfa = to_dfa(f, regions)
-        best = min(best, time.perf_counter() - start)
-    assert len(dfa.letter_classes) == 7
-    assert best < 0.2, f"to_dfa over 10,000 regions took {best * 1000:.1f} ms"  # ~3 ms measured; loose for CI
+    dfa = to_dfa(f, regions)
+    small = to_dfa(f, [f"room_{i}" for i in range(8)])
+    assert len(dfa.letter_classes) == len(small.letter_classes) == 7
+    assert dfa.num_states == small.num_states
+    assert len(dfa.letter_classes[0].letters) == 10_000 - 6
     assert dfa.accepts(["room_6", "room_1", "room_9999", "room_2", "room_3"])
     assert not dfa.accepts(["room_5", "room_6", "room_1", "room_2", "room_3"])
+    assert not dfa.accepts(["room_6", "room_4", "room_1", "room_2", "room_3"])
 
 
 def test_equivalent_gives_shortest_counterexamples():

@@ -37,7 +37,7 @@ from clarinav.ltl import (
 from clarinav.ltl.strategies import formulas
 
 a, b, c, d = (Atom(n) for n in "abcd")
-SETTINGS = dict(derandomize=True, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+SETTINGS = {"derandomize": True, "deadline": None, "suppress_health_check": [HealthCheck.too_slow]}
 DATASETS = Path(__file__).resolve().parents[2].parent / "shared" / "datasets"
 
 
@@ -114,8 +114,15 @@ def _fully_parenthesised_for_spot(f: Formula) -> str:
         symbol = {Not: "!", Next: "X[!]", WeakNext: "X", Eventually: "F", Always: "G"}[kind]
         return f"{symbol}({_fully_parenthesised_for_spot(f.children[0])})"
     symbol = {
-        And: "&", Or: "|", Until: "U", Release: "R", WeakUntil: "W", StrongRelease: "M",
-        Implies: "->", Equiv: "<->", Xor: "xor",
+        And: "&",
+        Or: "|",
+        Until: "U",
+        Release: "R",
+        WeakUntil: "W",
+        StrongRelease: "M",
+        Implies: "->",
+        Equiv: "<->",
+        Xor: "xor",
     }[kind]
     return f" {symbol} ".join(f"({_fully_parenthesised_for_spot(x)})" for x in f.children)
 

@@ -56,7 +56,7 @@ def test_region_traces(text, trace, expected):
 
 
 def test_set_letters():
-    s = lambda *atoms: frozenset(atoms)  # noqa: E731
+    s = lambda *atoms: frozenset(atoms)
     assert evaluate(parse("F(a & b)"), [s("a"), s("a", "b")]) is True
     assert evaluate(parse("G(a | b)"), [s("a"), s("b"), s()]) is False
     assert evaluate(parse("a U b"), [s("a", "c"), s("b")]) is True

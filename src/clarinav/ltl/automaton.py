@@ -32,8 +32,8 @@ formula's atoms. `DFA.step` maps a letter to its class with one dict look-up and
 from __future__ import annotations
 
 from collections import deque
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import Iterable, Mapping, Sequence
 
 from .formula import (
     Always,
@@ -56,7 +56,7 @@ from .formula import (
 )
 from .semantics import Letter
 
-__all__ = ["DFA", "LetterClass", "Equivalence", "to_dfa", "equivalent", "nnf"]
+__all__ = ["DFA", "Equivalence", "LetterClass", "equivalent", "nnf", "to_dfa"]
 
 _Cube = frozenset  # frozenset[Formula]: a conjunction of obligations
 _DNF = frozenset  # frozenset[_Cube]: a disjunction of cubes
@@ -265,7 +265,7 @@ class DFA:
     ``step_class`` and ``transitions_from`` on class indices.
     """
 
-    __slots__ = ("alphabet", "atoms", "letter_classes", "initial", "accepting", "live", "_class_of", "_table")
+    __slots__ = ("_class_of", "_table", "accepting", "alphabet", "atoms", "initial", "letter_classes", "live")
 
     def __init__(
         self,
@@ -546,4 +546,3 @@ def equivalent(f: Formula, g: Formula, alphabet: Iterable[Letter]) -> Equivalenc
     counterexample (a trace one of them accepts and the other rejects) when they do not."""
     witness = to_dfa(Xor(f, g), alphabet).witness()
     return Equivalence(witness is None, witness)
-

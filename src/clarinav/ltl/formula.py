@@ -13,28 +13,28 @@ the precedence rules allow.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
-from typing import Iterator, Mapping
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass
 
 __all__ = [
-    "Formula",
+    "FALSE",
+    "TRUE",
+    "Always",
+    "And",
     "Atom",
     "Constant",
-    "TRUE",
-    "FALSE",
-    "Not",
-    "And",
-    "Or",
-    "Next",
-    "WeakNext",
-    "Until",
-    "Release",
-    "WeakUntil",
-    "StrongRelease",
-    "Eventually",
-    "Always",
-    "Implies",
     "Equiv",
+    "Eventually",
+    "Formula",
+    "Implies",
+    "Next",
+    "Not",
+    "Or",
+    "Release",
+    "StrongRelease",
+    "Until",
+    "WeakNext",
+    "WeakUntil",
     "Xor",
     "conj",
     "disj",
@@ -88,10 +88,6 @@ class Formula:
         if self._hash != other._hash:  # type: ignore[attr-defined]
             return False
         return self._key() == other._key()  # type: ignore[attr-defined]
-
-    def __ne__(self, other: object) -> bool:
-        result = self.__eq__(other)
-        return result if result is NotImplemented else not result
 
     def __reduce__(self):  # pickling re-runs the constructor, which recomputes the (salted) hash
         return (type(self), self._key())
@@ -265,8 +261,7 @@ class _NAry(Formula):
                 flat.append(_check(arg))
         if len(flat) < 2:
             raise ValueError(
-                f"{type(self).__name__} needs at least two operands (got {len(flat)}); "
-                "use conj()/disj() for any number"
+                f"{type(self).__name__} needs at least two operands (got {len(flat)}); use conj()/disj() for any number"
             )
         self._set(args=tuple(flat))
 
@@ -277,13 +272,16 @@ class _NAry(Formula):
     def _key(self) -> tuple:
         return self.args
 
+    def __repr__(self) -> str:  # matches the constructor: And(a, b, c)
+        return f"{type(self).__name__}({', '.join(map(repr, self.args))})"
 
-@dataclass(frozen=True, eq=False, slots=True, init=False)
+
+@dataclass(frozen=True, eq=False, slots=True, init=False, repr=False)
 class And(_NAry):
     """Conjunction of two or more operands: ``And(a, b, c)`` or ``And((a, b, c))``; nested `And`s flatten."""
 
 
-@dataclass(frozen=True, eq=False, slots=True, init=False)
+@dataclass(frozen=True, eq=False, slots=True, init=False, repr=False)
 class Or(_NAry):
     """Disjunction of two or more operands; nested `Or`s flatten."""
 

@@ -7,9 +7,10 @@ Polish notation needs no grammar machinery. Every error is an `LTLSyntaxError` w
 
 from __future__ import annotations
 
+from collections.abc import Callable, Mapping
 from functools import cache
 from pathlib import Path
-from typing import Callable, Literal, Mapping
+from typing import Literal
 
 from lark import Lark, Token, Transformer
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
@@ -38,7 +39,7 @@ from .formula import (
     rename_atoms,
 )
 
-__all__ = ["LTLSyntaxError", "parse", "Syntax", "CLEANUP_ATOMS"]
+__all__ = ["CLEANUP_ATOMS", "LTLSyntaxError", "Syntax", "parse"]
 
 Syntax = Literal["spot", "cleanup", "drone"]
 

@@ -11,7 +11,7 @@ that are true (general LTLf).
 
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 from .formula import (
     Always,

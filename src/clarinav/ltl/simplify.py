@@ -152,11 +152,7 @@ def _junction(f: Formula) -> Formula:
         if _complement(arg) in seen:
             return zero
     # Absorption: x & (x | y) = x. Drop a dual operand one of whose operands is also an operand here.
-    kept = [
-        arg
-        for arg in operands
-        if not (type(arg) is dual and any(inner in seen for inner in arg.children))
-    ]
+    kept = [arg for arg in operands if not (type(arg) is dual and any(inner in seen for inner in arg.children))]
     if len(kept) == len(f.children) and all(a is b for a, b in zip(kept, f.children)):
         return f
     return conj(*kept) if is_and else disj(*kept)

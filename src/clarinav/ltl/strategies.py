@@ -6,8 +6,8 @@ Other modules' tests can use them too, e.g. a planner test that draws formulas o
 
 from __future__ import annotations
 
-from functools import lru_cache
-from typing import Sequence
+from collections.abc import Sequence
+from functools import cache
 
 from hypothesis import strategies as st
 
@@ -33,7 +33,7 @@ from .formula import (
 )
 from .semantics import Letter
 
-__all__ = ["formulas", "traces", "UNARY", "BINARY", "NAVIGATION_UNARY", "NAVIGATION_BINARY"]
+__all__ = ["BINARY", "NAVIGATION_BINARY", "NAVIGATION_UNARY", "UNARY", "formulas", "traces"]
 
 UNARY = (Not, Next, WeakNext, Eventually, Always)
 BINARY = (Until, Release, WeakUntil, StrongRelease, Implies, Equiv, Xor)
@@ -55,7 +55,7 @@ def formulas(
     return _formulas(tuple(atoms), max_size, tuple(unary), tuple(binary), constants)
 
 
-@lru_cache(maxsize=None)
+@cache
 def _formulas(
     atoms: tuple[str, ...], max_size: int, unary: tuple[type, ...], binary: tuple[type, ...], constants: bool
 ) -> st.SearchStrategy[Formula]:
@@ -91,4 +91,3 @@ def _formulas(
 def traces(alphabet: Sequence[Letter], *, min_size: int = 1, max_size: int = 6) -> st.SearchStrategy[tuple]:
     """Random non-empty traces over `alphabet`."""
     return st.lists(st.sampled_from(list(alphabet)), min_size=min_size, max_size=max_size).map(tuple)
-
