@@ -2,6 +2,7 @@
 # small), a forbidden garage; the robot starts at the entrance.
 world: house
 ambiguous:
+  - {text: "Bring the blanket to [grandma's favourite room].", spans: [rooms], ltl: "F({0})", question: "Which room does grandma like best: {options}?", replies: ["she loves {the}", "{the}", "{name}"]}
   - {text: "Go [there] and turn off the lights.", spans: [rooms], as: "to {the}", ltl: "F({0})", question: 'Where do you mean by "there": {options}?'}
   - {text: "Your next stop is [the room with the piano].", spans: [rooms], ltl: "F({0})"}
   - {text: "Make a stop at [the bathroom] on your way to the garden.", spans: [the bathroom], ltl: "F({0} & F(garden))"}
@@ -51,6 +52,8 @@ ambiguous:
   - {text: "Go to [the silver room].", spans: [rooms], ltl: "F({0})", question: "No room here is silver. Which room do you mean: {options}?"}
   - {text: "Bring the first-aid kit to [the bathroom upstairs].", spans: [the bathroom], ltl: "F({0})"}
 clear:
+  - ["Go to my bedroom, the big one.", "F(master_bedroom)"]
+  - ["My favourite bathroom is the guest bathroom; go there and then to the kitchen.", "F(guest_bathroom & F(kitchen))"]
   - ["Your next stop is the kids' bedroom.", "F(kids_bedroom)"]
   - ["Make a stop at the guest toilet on your way to the living room.", "F(guest_bathroom & F(living_room))"]
   - ["End up in the master bedroom.", "F(G(master_bedroom))"]

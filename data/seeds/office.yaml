@@ -2,6 +2,7 @@
 # a forbidden server room; the robot starts in the lobby.
 world: office
 ambiguous:
+  - {text: "Go to [Ben's favourite room].", spans: [rooms], ltl: "F({0})", question: "Which room does Ben like best: {options}?", replies: ["Ben loves {the}", "{the}", "{name}, I think"]}
   - {text: "Go [there] and bring me the file.", spans: [rooms], as: "to {the}", ltl: "F({0})", question: 'Where do you mean by "there": {options}?'}
   - {text: "Your next stop is [the office of my manager].", spans: [[ana_office, ben_office]], ltl: "F({0})"}
   - {text: "Make a stop at [the meeting room] on your way to the library.", spans: [the meeting room], ltl: "F({0} & F(library))"}
@@ -54,6 +55,9 @@ ambiguous:
   - {text: "Return the key to [the room I borrowed it from].", spans: [rooms], ltl: "F({0})"}
   - {text: "Go to the library and afterwards [the other meeting room].", spans: [the meeting room], ltl: "F(library & F({0}))"}
 clear:
+  - ["I'm Ben; please take this to my office.", "F(ben_office)"]
+  - ["This is Ana speaking: bring the charger to my office, then go back to the lobby.", "F(ana_office & F(lobby))"]
+  - ["My favourite meeting room is the huddle room, so book it and go there.", "F(meeting_room_b)"]
   - ["Your next stop is Ben's office.", "F(ben_office)"]
   - ["Make a stop at meeting room A on your way to the library.", "F(meeting_room_a & F(library))"]
   - ["End up in the reading room.", "F(G(library))"]

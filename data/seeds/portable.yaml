@@ -120,3 +120,16 @@ items:
   - {text: "Go to [the room I find most relaxing] and wait for me.", spans: [rooms], key: relaxing spot, ltl: "F(G({0}))"}
   - {text: "Grab my book from [my reading spot] and bring it to [the bedroom].", spans: [rooms, the bedroom], key: reading room, ltl: "F({0} & F({1}))"}
   - {text: "Stay out of [my favourite room] while it's being painted.", spans: [rooms], key: favourite room, ltl: "G(!{0})"}
+  # free choice and collectives that only look vague (clear), and preferences stated inline (clear)
+  - {text: "Go to [any room] you like.", spans: [any room], ltl: "F({0})"}
+  - {text: "Go to [whichever bathroom] is free.", spans: [any bathroom], ltl: "F({0})"}
+  - {text: "Never enter [any bedroom].", spans: [any bedroom], ltl: "G(!{0})"}
+  - {text: "Go to [one of the meeting rooms], I don't mind which.", spans: [any meeting room], ltl: "F({0})"}
+  - {text: "Go to [either office], it doesn't matter which.", spans: [any office], ltl: "F({0})"}
+  - {text: "Check [every classroom] before the bell rings.", spans: [all classroom], ltl: "{0&:F(%)}"}
+  - {text: "Go to my favourite room, [the kitchen].", spans: [the kitchen], ltl: "F({0})"}
+  - {text: "I usually read in [the library], so go there.", spans: [the library], ltl: "F({0})"}
+  - {text: "My usual spot is [the living room]; wait for me there.", spans: [the living room], ltl: "F(G({0}))"}
+  - {text: "Go to [the room my colleague likes best].", spans: [rooms], ltl: "F({0})", question: "Which room does your colleague like best: {options}?", replies: ["she likes {the}", "{the}", "{name}, I think"]}
+  - {text: "Take the guest to [the room she prefers].", spans: [rooms], ltl: "F({0})", question: "Which room does she prefer: {options}?", replies: ["she prefers {the}", "{the}", "{name}"]}
+  - {text: "Go to [the room where my sister usually reads].", spans: [rooms], ltl: "F({0})", question: "Where does your sister usually read: {options}?", replies: ["she reads in {the}", "{the}", "{name}"]}

@@ -37,6 +37,7 @@ ambiguous:
   - {text: "Pick up the worksheets in [the classroom] and bring them to the staff room.", spans: [the classroom], ltl: "F({0} & F(staff_room))"}
   - {text: "Go to [the room where the science fair is].", spans: [[gym, cafeteria, library, chemistry_lab, biology_lab]], ltl: "F({0})"}
 clear:
+  - ["I teach in classroom 2, so please bring the books to my classroom.", "F(classroom_2)"]
   - ["Your next stop is the biology lab.", "F(biology_lab)"]
   - ["End up in the staff room at the end of the day.", "F(G(staff_room))"]
   - ["Swing by the west restroom and then go to the gym.", "F(west_restroom & F(gym))"]
