@@ -10,7 +10,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from clarinav.ltl import DFA, Formula, equivalent, evaluate, parse, to_dfa
+from clarinav.ltl import DFA, Formula, FormulaTooComplexError, equivalent, evaluate, parse, to_dfa
 from clarinav.ltl.strategies import formulas
 
 SETTINGS = {"derandomize": True, "deadline": None, "suppress_health_check": [HealthCheck.too_slow]}
@@ -141,6 +141,13 @@ def test_letters_outside_the_alphabet_are_errors():
         dfa.accepts([["a"]])  # unhashable
     with pytest.raises(TypeError):
         to_dfa(parse("F a"), [["a"]])
+
+
+def test_state_budget_for_untrusted_formulas():
+    visits = parse("F a & F b & F c & F d & F e")
+    assert to_dfa(visits, list("abcdef")).num_states == 32
+    with pytest.raises(FormulaTooComplexError, match="more than 20 states"):
+        to_dfa(visits, list("abcdef"), max_states=20)
 
 
 def test_degenerate_alphabets():

@@ -29,7 +29,7 @@ writes text in that convention for Spot.
 
 from __future__ import annotations
 
-from .automaton import DFA, Equivalence, LetterClass, equivalent, nnf, to_dfa
+from .automaton import DFA, Equivalence, FormulaTooComplexError, LetterClass, equivalent, nnf, to_dfa
 from .formula import (
     FALSE,
     TRUE,
@@ -75,6 +75,7 @@ __all__ = [
     "Eventually",
     # the syntax tree
     "Formula",
+    "FormulaTooComplexError",
     "Implies",
     "LTLSyntaxError",
     "Letter",

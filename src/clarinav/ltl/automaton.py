@@ -35,6 +35,8 @@ from collections import deque
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
+from clarinav.errors import InputError
+
 from .formula import (
     Always,
     And,
@@ -56,7 +58,7 @@ from .formula import (
 )
 from .semantics import Letter
 
-__all__ = ["DFA", "Equivalence", "LetterClass", "equivalent", "nnf", "to_dfa"]
+__all__ = ["DFA", "Equivalence", "FormulaTooComplexError", "LetterClass", "equivalent", "nnf", "to_dfa"]
 
 _Cube = frozenset  # frozenset[Formula]: a conjunction of obligations
 _DNF = frozenset  # frozenset[_Cube]: a disjunction of cubes
@@ -440,11 +442,17 @@ def _classify(
     return tuple(class_of), class_of, keys, members
 
 
-def to_dfa(f: Formula, alphabet: Iterable[Letter]) -> DFA:
+class FormulaTooComplexError(InputError):
+    """The formula's automaton would exceed the state budget (formulas can come from an LLM)."""
+
+
+def to_dfa(f: Formula, alphabet: Iterable[Letter], *, max_states: int = 10_000) -> DFA:
     """The minimal complete DFA accepting exactly the non-empty traces over `alphabet` that satisfy `f`.
 
     `alphabet` is a sequence of letters (``str`` region ids and/or ``frozenset`` of true atoms); its
     order fixes the numbering of letter classes and so of states. Duplicates are ignored.
+    `FormulaTooComplexError` if the construction passes `max_states` states before minimisation (ten
+    unordered visits, ``F a & F b & ...``, need about 2,000 and take about a second).
     """
     if not isinstance(f, Formula):
         raise TypeError(f"to_dfa() needs a Formula, got {type(f).__name__}")
@@ -471,6 +479,10 @@ def to_dfa(f: Formula, alphabet: Iterable[Letter]) -> DFA:
         for target in successors:
             tid = ids.get(target)
             if tid is None:
+                if len(order) >= max_states:
+                    raise FormulaTooComplexError(
+                        f"the automaton for {f} needs more than {max_states} states; simplify the request"
+                    )
                 tid = ids[target] = len(order)
                 order.append(target)
             row.append(tid)
