@@ -127,6 +127,8 @@ STARTERS = IMPERATIVES | {
     "only",
 }
 
+NEGATIVE = frozenset({"never", "don't", "do"})
+
 # Interchangeable phrasings that keep the temporal meaning; each class is matched as whole words.
 SYNONYMS: tuple[tuple[str, ...], ...] = (
     ("go to", "head to", "make your way to", "proceed to", "navigate to", "move to", "get to"),
@@ -253,7 +255,7 @@ def _upper_first(text: str) -> str:
 
 def is_imperative(marked: str) -> bool:
     """Whether the command starts with a verb, so "could you ..." can wrap it."""
-    return _first_word(marked) in IMPERATIVES and _first_word(marked) not in {"please", "first"}
+    return _first_word(marked) in IMPERATIVES and _first_word(marked) not in {"please", "first", *NEGATIVE}
 
 
 def politeness(marked: str, rng: random.Random) -> str | None:
@@ -261,7 +263,12 @@ def politeness(marked: str, rng: random.Random) -> str | None:
     core = _core(marked)
     if _first_word(core) in {"please", "could", "can", "would", "hey", "kindly"}:
         return None
-    frames = POLITE_ANY + (POLITE_IMPERATIVE if is_imperative(core) else ())
+    if is_imperative(core):
+        frames = POLITE_ANY + POLITE_IMPERATIVE
+    elif _first_word(core) in NEGATIVE:
+        frames = (*POLITE_ANY, "Please {s}.")  # "could you never ...?" reads as a question about ability
+    else:
+        frames = POLITE_ANY
     frame = rng.choice(frames)
     return frame.format(s=_lower_first(core), S=_upper_first(core))
 
