@@ -58,6 +58,7 @@ def test_postgres_schemes_select_the_postgres_backend(postgres_url):
 
 
 def test_unreachable_postgres_is_a_store_error_without_the_password():
+    pytest.importorskip("psycopg", reason="psycopg 3 is not installed: pip install 'psycopg[binary]'")
     with pytest.raises(StoreError) as raised:
         open_store("postgresql://someone:hunter2@127.0.0.1:9/nowhere?connect_timeout=1")
     assert "hunter2" not in str(raised.value) and "127.0.0.1" in str(raised.value)
