@@ -133,3 +133,28 @@ items:
   - {text: "Go to [the room my colleague likes best].", spans: [rooms], ltl: "F({0})", question: "Which room does your colleague like best: {options}?", replies: ["she likes {the}", "{the}", "{name}, I think"]}
   - {text: "Take the guest to [the room she prefers].", spans: [rooms], ltl: "F({0})", question: "Which room does she prefer: {options}?", replies: ["she prefers {the}", "{the}", "{name}"]}
   - {text: "Go to [the room where my sister usually reads].", spans: [rooms], ltl: "F({0})", question: "Where does your sister usually read: {options}?", replies: ["she reads in {the}", "{the}", "{name}"]}
+  # more references whose clarity depends on the map (meeting room, bathroom, bedroom, office, lab, corridor)
+  - {text: "Could you bring some water to [the meeting room]?", spans: [the meeting room], ltl: "F({0})"}
+  - {text: "The guests are waiting in [the meeting room]; go and greet them.", spans: [the meeting room], ltl: "F({0})"}
+  - {text: "Clean [the bathroom] and then come back to me.", spans: [the bathroom], ltl: "F({0} & F({start}))"}
+  - {text: "Is [the bathroom] free? Go and check.", spans: [the bathroom], ltl: "F({0})"}
+  - {text: "Make the bed in [the bedroom].", spans: [the bedroom], ltl: "F({0})"}
+  - {text: "Go into [the bedroom] and close the curtains, then leave.", spans: [the bedroom], ltl: "F({0})"}
+  - {text: "Drop the letters at [the office] before noon.", spans: [the office], ltl: "F({0})"}
+  - {text: "Head to [the office] and wait outside the door.", spans: [the office], ltl: "F({0})"}
+  - {text: "Run this sample over to [the lab], quickly.", spans: [the lab], ltl: "F({0})"}
+  - {text: "Stay away from [the lab] today.", spans: [the lab], ltl: "G(!{0})"}
+  - {text: "Patrol [the corridor] and then come back.", spans: [the corridor], ltl: "F({0} & F({start}))"}
+  - {text: "Wait for me in [the hallway].", spans: [the corridor], ltl: "F(G({0}))"}
+  - {text: "After lunch, go to [the meeting room] and set up the screen.", spans: [the meeting room], ltl: "F({0})"}
+  - {text: "First [the bathroom], then [the bedroom], and that's it.", spans: [the bathroom, the bedroom], ltl: "F({0} & F({1}))"}
+  - {text: "Don't go into [the office] until you've cleaned [the bathroom].", spans: [the office, the bathroom], ltl: "!{0} U {1}"}
+  - {text: "Go to [the lab] and then [the meeting room], never the other way round.", spans: [the lab, the meeting room], ltl: "F({0} & F({1})) & (!{1} U {0})"}
+  - {text: "Take the towels from [the bathroom] to [the bedroom].", spans: [the bathroom, the bedroom], ltl: "F({0} & F({1}))"}
+  - {text: "Check on [the meeting room] and report back.", spans: [the meeting room], ltl: "F({0} & F({start}))"}
+  - {text: "Can you find my keys in [the office]?", spans: [the office], ltl: "F({0})"}
+  - {text: "Go down [the corridor] to [the bathroom].", spans: [the corridor, the bathroom], ltl: "F({0} & F({1}))"}
+  - {text: "Go to [the bedroom], but stay out of [the bathroom].", spans: [the bedroom, the bathroom], ltl: "F({0}) & G(!{1})"}
+  - {text: "Wait in [the meeting room] until the call ends.", spans: [the meeting room], ltl: "F(G({0}))"}
+  - {text: "Air out [the bathroom] and [the bedroom], in any order.", spans: [the bathroom, the bedroom], ltl: "F({0}) & F({1})"}
+  - {text: "Open the window in [the office] and come straight back.", spans: [the office], ltl: "F({0} & F({start}))"}

@@ -65,6 +65,9 @@ def _stats(args: argparse.Namespace) -> int:
 
     records = load_instructions(args.instructions)
     labels = Counter(r.label for r in records)
+    by_text: dict[str, set[str]] = {}
+    for record in records:
+        by_text.setdefault(" ".join(record.text.lower().split()), set()).add(record.label)
     worlds: dict[str, Counter[str]] = {}
     for record in records:
         worlds.setdefault(record.world, Counter())[record.label] += 1
@@ -73,6 +76,8 @@ def _stats(args: argparse.Namespace) -> int:
             "dataset": "instructions",
             "records": len(records),
             "groups": len({r.group for r in records}),
+            "distinct_texts": len(by_text),
+            "map_dependent_texts": sum(1 for labels in by_text.values() if {"ambiguous", "clear"} <= labels),
             "labels": dict(sorted(labels.items())),
             "worlds": {w: dict(sorted(c.items())) for w, c in sorted(worlds.items())},
         }
@@ -108,7 +113,10 @@ def _stats(args: argparse.Namespace) -> int:
 def _print_table(summaries: list[dict]) -> None:
     ours = summaries[0]
     columns = ["ambiguous", "clear", "preference"]
-    print(f"instructions: {ours['records']} records in {ours['groups']} groups")
+    print(
+        f"instructions: {ours['records']} records in {ours['groups']} groups, {ours['distinct_texts']} distinct "
+        f"texts, {ours['map_dependent_texts']} clear on one map and ambiguous on another"
+    )
     print(f"  {'world':<12}" + "".join(f"{c:>12}" for c in columns) + f"{'total':>8}")
     for world, counts in ours["worlds"].items():
         print(f"  {world:<12}" + "".join(f"{counts.get(c, 0):>12}" for c in columns) + f"{sum(counts.values()):>8}")
