@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from clarinav.errors import InputError
@@ -47,6 +47,7 @@ def test_non_text_key_is_an_input_error():
         normalise_key(42)  # type: ignore[arg-type]
 
 
+@settings(derandomize=True, max_examples=300)
 @given(st.text(max_size=40))
 def test_normalising_twice_changes_nothing(text):
     try:

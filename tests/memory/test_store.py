@@ -148,3 +148,20 @@ def test_region_id_rule_is_the_world_loaders():
     from clarinav.world.loader import REGION_ID as world_rule
 
     assert memory_rule.pattern == world_rule.pattern
+
+
+def test_a_failed_write_changes_nothing_and_leaves_the_store_usable(location, raw_query):
+    with open_store(location) as store:
+        store.set("alice", "favourite room", ["red_room"], "paper")
+        if location.startswith(("postgresql://", "postgres://")):
+            raw_query(location, "CREATE FUNCTION refuse() RETURNS trigger LANGUAGE plpgsql AS $$ BEGIN "
+                      "IF NEW.key = 'refused' THEN RAISE EXCEPTION 'refused by test'; END IF; RETURN NEW; END $$")
+            raw_query(location, "CREATE TRIGGER refuse BEFORE INSERT ON preferences FOR EACH ROW "
+                      "EXECUTE FUNCTION refuse()")
+        else:
+            raw_query(location, "CREATE TRIGGER refuse BEFORE INSERT ON preferences WHEN NEW.key = 'refused' "
+                      "BEGIN SELECT RAISE(ABORT, 'refused by test'); END")
+        with pytest.raises(StoreError, match="refused by test"):
+            store.set("alice", "refused", ["hall"], "paper")
+        store.set("alice", "quiet room", ["blue_room"], "paper")
+        assert [p.key for p in store.list("alice")] == ["favourite room", "quiet room"]

@@ -88,11 +88,11 @@ class SQLitePreferenceStore(PreferenceStore):
         connection.execute("BEGIN IMMEDIATE")
         try:
             yield connection
+            connection.execute("COMMIT")
         except BaseException:
             if connection.in_transaction:
                 connection.execute("ROLLBACK")
             raise
-        connection.execute("COMMIT")
 
     def _fetch(self, user: str, world: str, key: str) -> Preference | None:
         row = self._connection.execute(
