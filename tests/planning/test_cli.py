@@ -62,6 +62,9 @@ def test_infeasible_exit_3(capsys) -> None:
     code, out, err = _run(capsys, "plan", "-w", PAPER, "--ltl", "F red_room & G !red_room")
     assert code == 3 and out == ""
     assert len(err.strip().splitlines()) == 1 and "unsatisfiable" in err
+    code, out, err = _run(capsys, "plan", "-w", HOSPITAL, "--ltl", "F sterile_supply")
+    assert code == 3 and out == ""
+    assert len(err.strip().splitlines()) == 1 and "operating_theatre" in err
 
 
 @pytest.mark.parametrize("argv", [

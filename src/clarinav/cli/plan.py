@@ -42,7 +42,7 @@ def _plan(args: argparse.Namespace) -> int:
 
     if args.plot and not args.plot.lower().endswith((".png", ".svg")):
         raise InputError(f"--plot must end in .png or .svg, got '{args.plot}'")
-    world = load_world_arg(args.world, warn=not args.json)
+    world = load_world_arg(args.world, warn=False)   # map warnings are `clarinav world show`'s business
     result = plan(world, args.ltl, method=args.method, smooth=not args.no_smooth)
     for message in result.warnings:
         report_warning(message)

@@ -124,12 +124,11 @@ def convex_restriction(world: World, regions: Sequence[str], start: Sequence[flo
         cone[0, -1] = 1.0
         cone[1:, :-1] = chord.matrix[:, used]
         program.AddLorentzConeConstraint(cone, np.concatenate([[0.0], chord.offset]), [*z[used], slack[k]])
-    quadratic = np.zeros((size, size))
-    linear = np.zeros(size)
-    for step in (later - earlier for piece in pieces for earlier, later in pairwise(piece)):
-        quadratic += 2.0 * weight * step.matrix.T @ step.matrix
-        linear += 2.0 * weight * step.matrix.T @ step.offset
-    program.AddQuadraticCost(quadratic, linear, z, is_convex=True)
+    steps = [later - earlier for piece in pieces for earlier, later in pairwise(piece)]
+    step_matrix = np.vstack([step.matrix for step in steps])
+    step_offset = np.concatenate([step.offset for step in steps])
+    program.AddQuadraticCost(2.0 * weight * step_matrix.T @ step_matrix, 2.0 * weight * step_matrix.T @ step_offset,
+                             z, is_convex=True)
 
     result = ClarabelSolver().Solve(program)
     if not result.is_success():
