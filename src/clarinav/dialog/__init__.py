@@ -1,0 +1,15 @@
+"""The dialog: clarifying questions, preference memory in use, and the end-to-end pipeline (docs/dialog.md).
+
+    from clarinav.dialog import DialogSession
+    session = DialogSession(world, "alice", store=open_store(), confirm=False)
+    session.start("Go to the room, then my favourite room, and avoid the blue room")  # -> [Question(...)]
+    session.reply("the green one")                                                   # -> [Question(...)]
+    session.reply("the red room")                                                    # -> [Spec, PlanEvent]
+"""
+
+from clarinav.dialog.clarifier import Clarifier, EmbeddedClarifier, LLMClarifier
+from clarinav.dialog.events import Error, Event, Infeasible, PlanEvent, Question, Spec
+from clarinav.dialog.session import TRANSITIONS, DialogSession, State
+
+__all__ = ["TRANSITIONS", "Clarifier", "DialogSession", "EmbeddedClarifier", "Error", "Event", "Infeasible",
+           "LLMClarifier", "PlanEvent", "Question", "Spec", "State"]
