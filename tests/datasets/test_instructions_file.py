@@ -113,3 +113,10 @@ def test_file_is_what_the_seeds_build():
 
     builder = runpy.run_path(str(REPO / "data" / "build_instructions.py"))
     assert builder["render"](builder["build"]()) == DEFAULT_INSTRUCTIONS.read_text(encoding="utf-8")
+
+
+def test_rewrites_are_never_texts_labelled_unclear_on_the_same_map():
+    labels = {(r.world, " ".join(r.text.lower().split())): r.label for r in records()}
+    for record in records():
+        for answer in record.answers:
+            assert labels.get((record.world, " ".join(answer.rewrite.lower().split())), "clear") == "clear"
