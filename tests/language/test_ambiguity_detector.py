@@ -111,3 +111,23 @@ def test_control_characters_become_spaces_and_offsets_stay_valid(detector, world
 def test_non_english_latin_text_gets_a_warning(detector, worlds):
     assert detector.analyze("Geh bitte schnell zum Konferenzraum", worlds["office"]).warnings
     assert not detector.analyze("Go to the kitchen", worlds["office"]).warnings
+
+
+def test_default_model_is_trained_once_then_loaded_from_the_cache(monkeypatch, tmp_path, worlds):
+    from clarinav.language.ambiguity import data
+    from clarinav.language.ambiguity.data import Example
+    from clarinav.language.embedders.cache import CACHE_ENV
+
+    monkeypatch.setenv(CACHE_ENV, str(tmp_path))
+    examples = ([Example(t, "office", "ambiguous", f"a{i}") for i, t in enumerate(OFFICE_AMBIGUOUS)]
+                + [Example(t, "office", "clear", f"c{i}") for i, t in enumerate(OFFICE_CLEAR)])
+    calls = []
+    monkeypatch.setattr(data, "load_examples", lambda: calls.append(1) or examples)
+    monkeypatch.setattr(data, "public_clear_texts", lambda: ["go to the blue room"])
+    monkeypatch.setattr(data, "_code_digest", lambda: "fixed")  # others may edit the code meanwhile
+    first = AmbiguityDetector.load_default(embedder="tfidf", progress=False)
+    second = AmbiguityDetector.load_default(embedder="tfidf", progress=False)
+    assert len(calls) == 1
+    assert len(list((tmp_path / "models").glob("ambiguity-tfidf-*.pkl"))) == 1
+    probe = "Head over to the meeting room"
+    assert first.analyze(probe, worlds["office"]) == second.analyze(probe, worlds["office"])

@@ -8,7 +8,7 @@ gets a faithful reading.
 
 from __future__ import annotations
 
-from clarinav.ltl.formula import (
+from clarinav.ltl import (
     Always,
     And,
     Atom,
@@ -34,7 +34,8 @@ def verbalize(formula: Formula, world: World) -> str:
     clauses = []
     if visits:
         clauses.append(_visits(visits, world))
-    clauses.extend(_constraint(p, world) for p in others)
+    clauses.extend(_constraint(p, world) if _temporal(p) else f"at the start, {_literal(p, world)}"
+                   for p in others)
     text = ", and ".join(clauses) if len(clauses) <= 2 else "; ".join(clauses[:-1]) + "; and " + clauses[-1]
     return text[0].upper() + text[1:] + "."
 
@@ -65,6 +66,11 @@ def _chain(f: Formula, world: World) -> list[str] | None:
         if name is not None and tail is not None:
             return [name, *tail]
     return None
+
+
+def _temporal(f: Formula) -> bool:
+    return isinstance(f, (Eventually, Always, Until, WeakUntil, Release, Next, WeakNext)) or any(
+        _temporal(c) for c in f.children)
 
 
 def _is_visit(f: Formula) -> bool:
@@ -107,9 +113,9 @@ def _literal(f: Formula, world: World) -> str:
     if isinstance(f, Not):
         return f"not {_literal(f.arg, world)}"
     if isinstance(f, And):
-        return "(" + " and ".join(_literal(a, world) for a in f.args) + ")"
+        return "both " + " and ".join(_literal(a, world) for a in f.args)
     if isinstance(f, Or):
-        return "(" + " or ".join(_literal(a, world) for a in f.args) + ")"
+        return "either " + " or ".join(_literal(a, world) for a in f.args)
     if isinstance(f, Eventually):
         return f"eventually {_literal(f.arg, world)}"
     if isinstance(f, Always):

@@ -16,6 +16,7 @@ from sklearn.calibration import CalibratedClassifierCV
 from sklearn.ensemble import RandomForestClassifier
 from sklearn.model_selection import StratifiedGroupKFold, StratifiedKFold
 from sklearn.svm import SVC
+from sklearn.utils import check_array
 from sklearn.utils.metaestimators import available_if
 
 from clarinav.language.ambiguity.compiled import CompiledForest, SigmoidCalibratedForest
@@ -47,7 +48,8 @@ class UpsampledClassifier(ClassifierMixin, BaseEstimator):
 
     def fit(self, X: np.ndarray, y: np.ndarray) -> UpsampledClassifier:
         index = upsample_indices(y, np.random.default_rng(self.random_state))
-        self.estimator_ = clone(self.estimator).fit(np.asarray(X)[index], np.asarray(y)[index])
+        X = check_array(X, accept_sparse="csr")
+        self.estimator_ = clone(self.estimator).fit(X[index], np.asarray(y)[index])
         self.classes_ = self.estimator_.classes_
         return self
 
@@ -87,7 +89,7 @@ class EmbeddingClassifier(ClassifierMixin, BaseEstimator):
         raise ValueError(f"unknown classifier kind '{self.kind}' (forest or svm)")
 
     def fit(self, X: np.ndarray, y: np.ndarray, groups: np.ndarray | None = None) -> EmbeddingClassifier:
-        X, y = np.asarray(X, dtype=np.float32), np.asarray(y)
+        X, y = check_array(X, accept_sparse="csr", dtype=np.float32), np.asarray(y)
         folds = min(self.calibration_folds, int(np.bincount(np.unique(y, return_inverse=True)[1]).min()))
         if folds < 2:
             raise ValueError("each class needs at least two examples to calibrate probabilities")
@@ -101,7 +103,7 @@ class EmbeddingClassifier(ClassifierMixin, BaseEstimator):
         return self
 
     def predict_proba(self, X: np.ndarray) -> np.ndarray:
-        return self.model_.predict_proba(np.asarray(X, dtype=np.float32))
+        return self.model_.predict_proba(check_array(X, accept_sparse="csr", dtype=np.float32))
 
     def predict(self, X: np.ndarray) -> np.ndarray:
         return self.classes_[np.argmax(self.predict_proba(X), axis=1)]

@@ -36,6 +36,9 @@ from clarinav.language.embedders import Embedder, cache_dir, get_embedder
 from clarinav.world import World
 
 Grounder = Callable[[str, World], Any]
+TextModel = CompiledForest | CompiledLogistic
+TEXT_MODELS = ("logistic", "forest")
+TEXT_LOGISTIC_C = 4.0
 FORMAT_VERSION = 1
 MIN_PREFERENCE_EXAMPLES = 6
 
@@ -75,7 +78,7 @@ class Analysis:
 class _Stack:
     """Text model + logistic stacker for one yes/no question (ambiguous? needs a preference?)."""
 
-    text_model: CompiledForest
+    text_model: TextModel
     stacker: CompiledLogistic
 
     def predict(self, embeddings: np.ndarray, features: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -98,12 +101,15 @@ class AmbiguityDetector:
     """Decides whether an instruction is ambiguous on a map, and whether it hinges on a personal preference."""
 
     def __init__(self, embedder: Embedder | str = "minilm", grounder: Grounder | None = None,
-                 n_estimators: int = 100, inner_folds: int = 3, random_state: int = 0,
-                 learn_preference: bool = True) -> None:
+                 text_model: str = "logistic", n_estimators: int = 100, inner_folds: int = 3,
+                 random_state: int = 0, learn_preference: bool = True) -> None:
+        if text_model not in TEXT_MODELS:
+            raise ValueError(f"text_model must be one of {', '.join(TEXT_MODELS)}, not {text_model!r}")
         self.embedder_spec = embedder if isinstance(embedder, str) else embedder.name
         self._embedder = None if isinstance(embedder, str) else embedder
         self._named_embedder = isinstance(embedder, str)
         self._grounder = grounder
+        self.text_model = text_model
         self.n_estimators = n_estimators
         self.inner_folds = inner_folds
         self.random_state = random_state
@@ -124,7 +130,7 @@ class AmbiguityDetector:
         return self._grounder
 
     def settings(self) -> dict[str, Any]:
-        return {"n_estimators": self.n_estimators, "inner_folds": self.inner_folds,
+        return {"text_model": self.text_model, "n_estimators": self.n_estimators, "inner_folds": self.inner_folds,
                 "random_state": self.random_state, "learn_preference": self.learn_preference,
                 "format": FORMAT_VERSION}
 
@@ -171,31 +177,24 @@ class AmbiguityDetector:
 
     def _fit_stack(self, embeddings: np.ndarray, features: np.ndarray, target: np.ndarray, groups: np.ndarray,
                    n_extra: int) -> _Stack:
-        """Out-of-fold forest votes (grouped folds) train the stacker; the forest is then refit on everything.
+        """Out-of-fold text scores (grouped folds) train the stacker; the text model is then refit on everything.
 
-        The forest's raw vote share is used, not a calibrated probability: the stacker is the calibration,
-        and it sees votes of forests trained on most of the data both in training and in use.
+        The text model's raw score is used, not a calibrated probability: the stacker is the calibration,
+        and it sees scores of models trained on most of the data both in training and in use.
         """
-        from sklearn.ensemble import RandomForestClassifier
         from sklearn.linear_model import LogisticRegression
         from sklearn.model_selection import StratifiedGroupKFold
-
-        from clarinav.language.ambiguity.classifiers import UpsampledClassifier
 
         n = len(target)
         y_all = np.concatenate([target, np.zeros(n_extra, dtype=bool)]).astype(int)
         extra_rows = np.arange(n, n + n_extra)
 
-        def forest(rows: np.ndarray) -> CompiledForest:
-            base = RandomForestClassifier(n_estimators=self.n_estimators, random_state=self.random_state)
-            fitted = UpsampledClassifier(base, self.random_state).fit(embeddings[rows], y_all[rows])
-            return CompiledForest.from_sklearn(fitted.estimator_, int(np.flatnonzero(fitted.classes_ == 1)[0]))
-
         out_of_fold = np.zeros(n)
         splitter = StratifiedGroupKFold(self.inner_folds, shuffle=True, random_state=self.random_state)
         for train, test in splitter.split(np.zeros(n), target, groups):
-            out_of_fold[test] = forest(np.concatenate([train, extra_rows])).predict_positive(embeddings[test])
-        final = forest(np.arange(n + n_extra))
+            model = self._fit_text_model(embeddings, y_all, np.concatenate([train, extra_rows]))
+            out_of_fold[test] = model.predict_positive(embeddings[test])
+        final = self._fit_text_model(embeddings, y_all, np.arange(n + n_extra))
         inputs = stack_inputs(out_of_fold, features)
         mean = inputs.mean(axis=0)
         scale = inputs.std(axis=0)
@@ -203,6 +202,26 @@ class AmbiguityDetector:
         logistic = LogisticRegression(C=1.0, max_iter=1000).fit((inputs - mean) / scale, target.astype(int))
         stacker = CompiledLogistic(mean, scale, logistic.coef_[0].astype(np.float64), float(logistic.intercept_[0]))
         return _Stack(final, stacker)
+
+    def _fit_text_model(self, embeddings: np.ndarray, y: np.ndarray, rows: np.ndarray) -> TextModel:
+        """The text model on balanced (upsampled) rows, copied out to NumPy."""
+        from sklearn.ensemble import RandomForestClassifier
+        from sklearn.linear_model import LogisticRegression
+
+        from clarinav.language.ambiguity.classifiers import UpsampledClassifier
+
+        if self.text_model == "forest":
+            base = RandomForestClassifier(n_estimators=self.n_estimators, random_state=self.random_state)
+        else:
+            base = LogisticRegression(C=TEXT_LOGISTIC_C, max_iter=2000)
+        fitted = UpsampledClassifier(base, self.random_state).fit(embeddings[rows], y[rows])
+        positive = int(np.flatnonzero(fitted.classes_ == 1)[0])
+        if self.text_model == "forest":
+            return CompiledForest.from_sklearn(fitted.estimator_, positive)
+        sign = 1.0 if positive == 1 else -1.0
+        dim = embeddings.shape[1]
+        return CompiledLogistic(np.zeros(dim), np.ones(dim), sign * fitted.estimator_.coef_[0].astype(np.float64),
+                                sign * float(fitted.estimator_.intercept_[0]))
 
     # ---- answering ------------------------------------------------------------------------------------
     def analyze(self, text: str, world: World) -> Analysis:
@@ -245,7 +264,7 @@ class AmbiguityDetector:
                              "or a fitted TF-IDF embedder")
         state = {"format": FORMAT_VERSION, "embedder_spec": self.embedder_spec, "settings": self.settings(),
                  "ambiguity": self.ambiguity_stack, "preference": self.preference_stack,
-                 "fitted_embedder": None if self._named_embedder else self._embedder}
+                 "fitted_embedder": self._embedder if hasattr(self._embedder, "fit") else None}
         path.parent.mkdir(parents=True, exist_ok=True)
         handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=".tmp")
         try:

@@ -19,6 +19,7 @@ from clarinav.language.ambiguity.data import Example, world_named
 
 PAPER_TABLE_I = {"ADA + Random Forest": 0.85, "Few-shot GPT-4": 0.79, "BERT": 0.71, "Zero-shot GPT-4": 0.69,
                  "Few-shot GPT-3": 0.61, "CLARA": 0.53, "ADA + SVM": 0.51, "Zero-shot GPT-3": 0.48}
+FOREST_JOBS = 2  # the forests dominate the evaluation's run time
 EMBEDDER_LABELS = {"minilm": "MiniLM", "tfidf": "TF-IDF", "openai": "OpenAI"}
 
 
@@ -121,7 +122,7 @@ class Evaluation:
     @property
     def method_names(self) -> list[str]:
         label = EMBEDDER_LABELS.get(self.embedder.partition(":")[0], self.embedder)
-        names = [f"Map-aware detector ({label} + RF + map)", "Grounding only (map rules)",
+        names = [f"Map-aware detector ({label} + LR, stacked with map)", "Grounding only (map rules)",
                  f"{label} + Random Forest (text only)", f"{label} + SVM (text only)"]
         if self.embedder != "tfidf":
             names.append("TF-IDF + Random Forest (text only)")
@@ -171,17 +172,18 @@ class Evaluation:
         groups = np.array([e.group for e in train_ex] + [f"extra-{i}" for i in range(len(self.extra))], dtype=object)
         train_texts = [e.text for e in train_ex] + self.extra
         train_embeddings, embeddings = detector.embedder.embed(train_texts), detector.embedder.embed(test_texts)
-        forest = EmbeddingClassifier("forest", random_state=self.seed).fit(train_embeddings, y_train, groups=groups)
+        forest = EmbeddingClassifier("forest", random_state=self.seed, n_jobs=FOREST_JOBS).fit(
+            train_embeddings, y_train, groups=groups)
         table[names[2]].add(truth, forest.predict_proba(embeddings)[:, 1] >= 0.5)
         svm = EmbeddingClassifier("svm", random_state=self.seed).fit(train_embeddings, y_train, groups=groups)
         table[names[3]].add(truth, svm.predict_proba(embeddings)[:, 1] >= 0.5)
         tfidf_model = None
         if self.embedder != "tfidf":
             tfidf = get_embedder("tfidf").fit(train_texts)
-            tfidf_forest = EmbeddingClassifier("forest", random_state=self.seed).fit(tfidf.embed(train_texts),
-                                                                                      y_train, groups=groups)
+            tfidf_forest = EmbeddingClassifier("forest", random_state=self.seed, n_jobs=FOREST_JOBS).fit(
+                tfidf.embed_sparse(train_texts), y_train, groups=groups)
             table["TF-IDF + Random Forest (text only)"].add(
-                truth, tfidf_forest.predict_proba(tfidf.embed(test_texts))[:, 1] >= 0.5)
+                truth, tfidf_forest.predict_proba(tfidf.embed_sparse(test_texts))[:, 1] >= 0.5)
             tfidf_model = (tfidf, tfidf_forest)
         llms = self._llm_classifiers(train_ex) if protocol == "holdout" else {}
         for name, classifier in llms.items():
@@ -230,7 +232,7 @@ class Evaluation:
         if tfidf_model is not None:
             tfidf, tfidf_forest = tfidf_model
             table["TF-IDF + Random Forest (text only)"].latency_ms = _median_ms(
-                lambda e: tfidf_forest.predict_proba(tfidf.embed([e.text])), test_ex)
+                lambda e: tfidf_forest.predict_proba(tfidf.embed_sparse([e.text])), test_ex)
 
     def summary(self) -> dict[str, Any]:
         return {"protocols": {protocol: {name: p.summary() for name, p in methods.items()}

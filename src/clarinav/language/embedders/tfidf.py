@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import hashlib
 from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
@@ -43,9 +44,15 @@ class TfidfEmbedder:
         return self
 
     def embed(self, texts: Sequence[str]) -> np.ndarray:
-        if self._union is None:
-            raise RuntimeError("TfidfEmbedder.embed called before fit")
         texts = list(texts)
         if not texts:
             return np.zeros((0, self.dim), dtype=np.float32)
-        return l2_normalise(self._union.transform(texts).toarray())
+        return l2_normalise(self.embed_sparse(texts).toarray())
+
+    def embed_sparse(self, texts: Sequence[str]) -> Any:
+        """The same vectors as a SciPy CSR matrix: much faster for forests on thousands of n-grams."""
+        from sklearn.preprocessing import normalize
+
+        if self._union is None:
+            raise RuntimeError("TfidfEmbedder.embed called before fit")
+        return normalize(self._union.transform(list(texts)).astype(np.float32))

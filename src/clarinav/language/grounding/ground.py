@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from clarinav.language.grounding.discourse import link, speaker, with_context
 from clarinav.language.grounding.index import index_of
 from clarinav.language.grounding.matching import Reading, settle
 from clarinav.language.grounding.model import Grounding, Mention
@@ -15,11 +16,13 @@ def ground(text: str, world: World) -> Grounding:
     """Ground every referring expression of `text` against `world` (see docs/grounding.md)."""
     index = index_of(world)
     tokens = index.canonical(tokenize(text))
+    who = speaker(index, tokens)
     settled: list[tuple[Phrase, Reading]] = []
     for phrase in find_phrases(index, tokens):
         if settled and phrase.first < settled[-1][0].stop:
             continue
-        settled.append(settle(index, phrase))
+        settled.append(settle(index, with_context(index, phrase, settled, who)))
+    settled = link(tokens, settled)
     phrases = [phrase for phrase, _ in settled]
     mentions = []
     for (phrase, reading), negated in zip(settled, negated_flags(tokens, phrases)):

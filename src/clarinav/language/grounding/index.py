@@ -26,6 +26,7 @@ from clarinav.language.grounding.vocabulary import (
     SIZE_SYNONYMS,
     SIZE_WORD,
     STOP_WORDS,
+    SYNONYMS,
 )
 from clarinav.world import Region, World
 
@@ -33,6 +34,21 @@ COLOUR_KEYS = ("color", "colour")
 SIZE_KEYS = ("size",)
 _GLUED = ("and", "then")
 TYPE_KEYS = ("type", "category", "kind", "function", "use")
+
+
+def _core(label: tuple[str, ...]) -> tuple[str, ...]:
+    """A label without what follows its head noun: numbers, letters and "of ..." ("meeting room A" ->
+    meeting room, "office of Ana" -> office)."""
+    words = list(label[:label.index("of")] if "of" in label[1:] else label)
+    while len(words) > 1 and is_designator(words[-1]):
+        words.pop()
+    return tuple(words)
+
+
+def _head_of(label: tuple[str, ...]) -> str:
+    """The noun a label is about ("" for a bare number or letter)."""
+    core = _core(label)
+    return "" if is_designator(core[-1]) else core[-1]
 
 
 def is_designator(word: str) -> bool:
@@ -112,6 +128,7 @@ class WorldIndex:
         self.rooms = frozenset(entry.id for entry in self.entries if entry.kind == "room")
         labels: dict[tuple[str, ...], list[str]] = defaultdict(list)
         parts: dict[tuple[str, ...], set[str]] = defaultdict(set)
+        endings: dict[tuple[str, ...], set[str]] = defaultdict(set)
         descriptors: dict[str, set[str]] = defaultdict(set)
         for entry in self.entries:
             for label in entry.labels:
@@ -120,21 +137,24 @@ class WorldIndex:
                 for i in range(len(phrase)):
                     for j in range(i + 1, len(phrase) + 1):
                         parts[phrase[i:j]].add(entry.id)
+                core = _core(phrase)
+                for i in range(len(core)):
+                    endings[core[i:]].add(entry.id)
             for word in entry.descriptors:
                 descriptors[word].add(entry.id)
         self.labels = {key: tuple(dict.fromkeys(ids)) for key, ids in labels.items()}
         self.longest_label = max((len(label) for label in self.labels), default=0)
         self.parts = {key: frozenset(ids) for key, ids in parts.items()}
+        self.endings = {key: frozenset(ids) for key, ids in endings.items()}
         for entry in self.entries:
             for word in entry.keyed:
                 descriptors[word].add(entry.id)
         self.descriptors = {key: frozenset(ids) for key, ids in descriptors.items()}
+        self.world_words = phrase_words(world.name)
         self.attribute_keys = frozenset(word.split("=")[0] for e in self.entries for word in e.keyed)
         self.head_words = frozenset(
-            {label[-1] for label in (*self.labels, *(c for e in self.entries for c in e.categories))
-             if not is_designator(label[-1])}
-            | {label[-2] for label in self.labels if len(label) > 1 and is_designator(label[-1])}
-            | PLACE_NOUNS)
+            {_head_of(label) for label in (*self.labels, *(c for e in self.entries for c in e.categories))}
+            | PLACE_NOUNS) - {""}
         self.vocabulary = frozenset(self.descriptors) | PLACE_NOUNS | COLOURS | frozenset(SIZE_WORD) | SHAPE_NOUNS
         self.compounds = {a + b: (a, b) for label in self.labels for a, b in pairwise(label)
                           if a.isalpha() and b.isalpha()}
@@ -145,10 +165,16 @@ class WorldIndex:
         return tuple(sorted(set(ids), key=self.order.__getitem__))
 
     def category(self, head: tuple[str, ...], alone: bool = False) -> frozenset[str]:
-        """Regions a head noun phrase can denote: those whose labels or type contain it, and for a generic noun
-        every room as well, except a bare generic noun other than "room" that names rooms of this map
-        ("the zone" with zones A and B)."""
-        found = self.parts.get(head, frozenset())
+        """Regions a head noun phrase can denote.
+
+        Those whose labels or type end with it ("ward" names "ward A", not "ward A room 1"), else those that
+        contain it, else those of a synonym ("corridor" for a map's "hall"); for a generic noun every room
+        as well, except a bare generic noun other than "room" that names rooms of this map ("the zone" with
+        zones A and B).
+        """
+        found = self.endings.get(head) or self.parts.get(head, frozenset())
+        if not found and len(head) == 1:
+            found = frozenset().union(*(self.category((other,)) for other in SYNONYMS.get(head[0], ())))
         if len(head) == 1 and is_generic(head[0]) and not (alone and head[0] != "room" and found & self.rooms):
             found |= self.rooms
         return found

@@ -16,7 +16,7 @@ from dataclasses import dataclass, replace
 from clarinav.language.grounding.index import COLOUR_KEYS, WorldIndex, is_designator, is_generic
 from clarinav.language.grounding.model import Status
 from clarinav.language.grounding.phrases import Phrase, copula_at
-from clarinav.language.grounding.preferences import clause_preference, modifier_preference
+from clarinav.language.grounding.preferences import clause_preference, leaves_the_choice, modifier_preference
 from clarinav.language.grounding.vocabulary import (
     AMERICAN_TO_BRITISH,
     COLOURS,
@@ -28,6 +28,7 @@ from clarinav.language.grounding.vocabulary import (
 )
 
 _TOUCHING = 1e-6
+_CHOICE = frozenset({"indefinite", "any", "universal", "collective"})
 _OWNERSHIP = ("belong", "owned", "used", "assigned", "reserved")
 
 
@@ -38,6 +39,7 @@ class Reading:
     candidates: tuple[str, ...]
     status: Status
     preference_key: str | None = None
+    excludes_others: bool = False
 
 
 @dataclass(frozen=True)
@@ -58,7 +60,8 @@ def split_head(index: WorldIndex, words: Sequence[str]) -> tuple[tuple[str, ...]
         trailing.insert(0, body.pop())
     for k in range(len(body)):
         head = tuple(body[k:])
-        if head in index.parts or (len(head) == 1 and (index.is_head(head[0]) or is_generic(head[0]))):
+        if head in index.endings or head in index.parts \
+                or (len(head) == 1 and (index.is_head(head[0]) or is_generic(head[0]))):
             return head, (*body[:k], *trailing)
     return (body[-1],), (*body[:-1], *trailing)
 
@@ -116,13 +119,15 @@ def _clause_filter(index: WorldIndex, phrase: Phrase, among: frozenset[str]) -> 
     named = index.labels.get(tuple(rest))
     if named:
         return among - set(named) if negated else among & set(named)
-    kept = among
-    for word in rest:
-        fits = holders(index, word, among)
-        if fits is None:
-            return None
-        kept = kept - fits if negated else kept & fits
-    return kept
+    either = "or" in rest or "nor" in rest
+    described = [w for w in rest if w not in ("or", "and", "nor", "not")]
+    fitting = [holders(index, word, among) for word in described]
+    if not described or any(fits is None for fits in fitting):
+        return None
+    checked = [fits for fits in fitting if fits is not None]
+    if negated:
+        return among.difference(*checked)
+    return frozenset().union(*checked) if either else among.intersection(*checked)
 
 
 def _names_the_start(phrase: Phrase) -> bool:
@@ -245,13 +250,17 @@ def read(index: WorldIndex, phrase: Phrase) -> Reading:
         if kept is not None:
             found = index.sort(kept)
             return Reading(found, _by_quantifier(phrase, found))
+        if phrase.quantifier in _CHOICE and leaves_the_choice(phrase.clause):
+            return Reading(candidates, _by_quantifier(phrase, candidates))
         key = clause_preference(phrase.clause, "room" if phrase.headless else head_text)
         if key is not None and (len(candidates) != 1 or phrase.headless):
             return Reading(candidates, "preference", key)
         if len(candidates) > 1:
             return Reading(candidates, "ambiguous")
-    if phrase.quantifier == "self" and not exact:
+    if phrase.quantifier == "self" and not exact and not selection.vague:
         return Reading(candidates, "preference", f"my {head_text}") if candidates else Reading((), "unknown")
+    if "other" in modifiers and phrase.quantifier in _CHOICE:
+        return Reading(candidates, _by_quantifier(phrase, candidates), excludes_others=True)
     if selection.vague and len(candidates) > 1:
         return Reading(candidates, "ambiguous")
     return Reading(candidates, _by_quantifier(phrase, candidates))

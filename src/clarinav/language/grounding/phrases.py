@@ -41,6 +41,8 @@ _NEAR_WORDS = frozenset({"next", "to", "near", "nearest", "closest", "close", "b
                          "just", "neighbouring", "neighboring"})
 _NEAR_HEADS = frozenset({"next", "near", "nearest", "closest", "close", "beside", "adjacent", "neighbouring",
                          "neighboring"})
+_UNKNOWN_PERSON = "other"  # "my colleague's office": someone the map does not name, so one of several
+_CLAUSE_JOINERS = frozenset({"or", "and", "nor", "not"})
 _SIDES = frozenset({"left", "right", "end", "far", "other", "back", "front", "top", "bottom"})
 _CONTAINERS = frozenset({"in", "inside", "within", "of", "on"})
 _COORDINATING = frozenset({"either", "neither", "both"})
@@ -200,12 +202,17 @@ def _clause_end(index: WorldIndex, tokens: list[Token], start: int) -> int:
     """End of a relative clause: a copular one ("that is not red") stops after its describing words."""
     copula = copula_at(tokens, start + 1) if tokens[start].lower in ("that", "which") else None
     if copula is not None:
-        m = begin = copula[0]
-        while m < len(tokens) and not tokens[m].boundary_before and (tokens[m].norm in index.descriptors or tokens[m].norm in COLOURS) \
-                and tokens[m].lower not in STOP_WORDS:
-            m += 1
-        if m > begin:
-            return m
+        m = begin = stop = copula[0]
+        while m < len(tokens) and (m == begin or not tokens[m].boundary_before or tokens[m].lower == "not"):
+            word = tokens[m]
+            if word.lower in _CLAUSE_JOINERS and m > begin:
+                m += 1
+            elif (word.norm in index.descriptors or word.norm in COLOURS) and word.lower not in STOP_WORDS:
+                m = stop = m + 1
+            else:
+                break
+        if stop > begin:
+            return stop
     m = start + 1
     while m < len(tokens) and not tokens[m].boundary_before and tokens[m].lower not in CLAUSE_ENDS:
         m += 1
@@ -239,9 +246,12 @@ def _parse_at(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
     is_label = end == label_end
     end = _designator_end(tokens, end)
     is_label = is_label and end == label_end
-    words = [t.norm for t in tokens[j:end]]
+    words = [_UNKNOWN_PERSON if t.possessive and t.raw.islower() and t.norm not in index.descriptors else t.norm
+             for t in tokens[j:end]]
     if _anaphoric_one(index, tokens, end - 1):
         words[-1] = "one"
+    if tuple(words) == index.world_words and not index.parts.get(tuple(words)):
+        return None
     if kind == "bare" and not any(w in index.descriptors for w in words) \
             and (i == 0 or tokens[i - 1].lower not in BARE_PLACE_CUES):
         return None

@@ -18,11 +18,13 @@ from clarinav.language.grounding.vocabulary import (
     HABIT_WORDS,
     LIKE_VERBS,
     STOP_WORDS,
+    SUBJECT_PRONOUNS,
 )
 
 _LEAST = frozenset({"least", "not", "never"})
 _LIKED = frozenset({"liked", "loved", "preferred", "enjoyed"})
 _VOWELS = "aeiou"
+_CHOOSE_VERBS = frozenset({"like", "want", "prefer", "choose", "pick", "wish", "fancy"})
 _JUDGE_VERBS = frozenset({"find", "finds", "consider", "considers", "think", "thinks", "feel", "feels"})
 
 
@@ -60,10 +62,18 @@ def modifier_preference(words: Sequence[str]) -> tuple[str | None, list[str]]:
     return key, rest
 
 
-def clause_preference(clause: Sequence[Token], head: str) -> str | None:
-    """The preference key of a relative clause ("I like the most", "where I usually read"), or None."""
+def leaves_the_choice(clause: Sequence[Token]) -> bool:
+    """ "any room you like", "whichever room you want": the speaker lets the robot choose."""
     words = [t.lower for t in clause]
-    if not any(w in ("i", "we", "my", "our", "me", "us") for w in words):
+    return "you" in words and any(w.rstrip("s") in _CHOOSE_VERBS for w in words)
+
+
+def clause_preference(clause: Sequence[Token], head: str) -> str | None:
+    """The preference key of a relative clause ("I like the most", "where I usually read"), or None when
+    it is not about the speaker ("where my sister usually reads")."""
+    words = [t.lower for t in clause]
+    subject = next((w for w in words if w in SUBJECT_PRONOUNS or w in ("my", "our")), None)
+    if subject not in ("i", "we"):
         return None
     negative = any(w in _LEAST or w.endswith("n't") for w in words)
     if any(w in DISLIKE_VERBS or w.rstrip("sd") in DISLIKE_VERBS for w in words):
@@ -75,7 +85,7 @@ def clause_preference(clause: Sequence[Token], head: str) -> str | None:
             rest = [w for w in words[i + 1:] if w != "the"]
             if len(rest) >= 2 and rest[0] in ("most", "least"):
                 return f"{rest[0]} {rest[1]} {head}"
-    personal = any(w in ("i", "my", "me") for w in words)
+    personal = subject == "i"
     for i, word in enumerate(words):
         if word in HABIT_ADVERBS and personal:
             verbs = [w for w in words[i + 1:] if w not in STOP_WORDS or w in ("go", "come", "work", "stay")]

@@ -30,14 +30,14 @@ PLACE_NOUNS = GENERIC_PLACE_NOUNS | frozenset({
     "hallway", "corridor", "passage", "garage", "garden", "yard", "backyard", "pool", "gym", "gymnasium",
     "cafeteria", "canteen", "store", "shop", "classroom", "ward", "landmark", "entrance", "exit",
     "staircase", "stairwell", "stairs", "elevator", "basement", "attic", "balcony", "terrace", "patio", "porch",
-    "closet", "pantry", "storage", "storeroom", "warehouse", "dock", "parking", "station", "workshop", "studio",
-    "lounge", "toilet", "restroom", "washroom", "lavatory", "shower", "laundry", "nursery", "den", "cellar",
+    "closet", "pantry", "storeroom", "warehouse", "dock", "station", "workshop", "studio",
+    "lounge", "toilet", "restroom", "washroom", "lavatory", "shower", "nursery", "den", "cellar",
     "loft", "foyer", "reception", "auditorium", "theater", "cinema", "chapel", "clinic", "pharmacy", "bay",
     "wing", "suite", "cubicle", "plaza", "courtyard", "deck", "cabin", "booth", "hangar", "barn",
-    "shed", "greenhouse", "sauna", "spa", "bar", "pub", "restaurant", "cafe", "diner", "study",
-    "boardroom", "dormitory", "dorm", "dining", "playroom", "utility", "mailroom", "darkroom",
+    "shed", "greenhouse", "sauna", "spa", "bar", "pub", "restaurant", "cafe", "diner",
+    "boardroom", "dormitory", "dorm", "playroom", "mailroom", "darkroom",
     "stockroom", "showroom", "vestibule", "atrium", "gallery", "museum", "walkway", "entryway", "doorway", "annex", "tower", "ballroom",
-    "conservatory", "observatory", "infirmary", "surgery", "theatre", "lecture",
+    "workspace", "workstation", "conservatory", "observatory", "infirmary", "surgery", "theatre",
 })
 
 COLOURS = frozenset({
@@ -121,3 +121,12 @@ CLOSED_CLASS = (STOP_WORDS | VAGUE_MODIFIERS | FAVOURITE_WORDS | HABIT_WORDS | H
                 | frozenset(NUMBER_WORDS) | DEFINITE | INDEFINITE | UNIVERSAL | RELATIVE_WORDS
                 | frozenset({"liked", "loved", "least", "most", "started", "start", "began", "closer", "nearer",
                              "further", "farther", "upstairs", "downstairs", "inside", "outside", "left", "right"}))
+
+# Nouns people use for one another's places; a head the map lacks falls back to the others of its group.
+SYNONYM_GROUPS = (
+    frozenset({"corridor", "hallway", "hall", "passage", "passageway", "walkway"}),
+    frozenset({"bathroom", "restroom", "toilet", "washroom", "lavatory", "wc", "loo"}),
+    frozenset({"kitchen", "kitchenette"}),
+    frozenset({"lab", "laboratory"}),
+)
+SYNONYMS = {word: group - {word} for group in SYNONYM_GROUPS for word in group}

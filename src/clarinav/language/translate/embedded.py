@@ -61,8 +61,8 @@ class EmbeddedTranslator:
 
     def translate(self, text: str, world: World) -> Translation:
         from clarinav.language.verbalize import verbalize
-        from clarinav.ltl.formula import to_spot
-        from clarinav.ltl.parse import parse
+        from clarinav.ltl import to_spot
+        from clarinav.ltl import parse
 
         lifted = lift_instruction(text, world)
         if not lifted.slots:

@@ -18,7 +18,7 @@ from clarinav.language.translate.corpus import Example, LiftedExample, lift_exam
 from clarinav.language.translate.embedded import EmbeddedTranslator
 from clarinav.language.translate.training import lifted_examples, train
 from clarinav.language.translate.types import Translator
-from clarinav.ltl.automaton import equivalent
+from clarinav.ltl import equivalent
 
 FOLDS = 5
 

@@ -19,6 +19,7 @@ _NEG = r"(?:do not|does not|dont|never|not|must not|should not|cannot|can not|ma
 
 # (pattern, token); earlier patterns win, so longer phrases come first.
 LEXICON: tuple[tuple[str, str], ...] = (
+    (rf"(?:(?:{_GO}|pass(?:ing)?|cross(?:ing)?) )?(?:only )?(?:{_THROUGH}|using|use) (?:the |a |any )?room that is not", "AVOID"),
     (r"in (?:any|whatever|no particular|an arbitrary|either) order|(?:the )?order (?:does not|doesn t) matter", "ANYORDER"),
     (r"(?:come|coming|go|going|get|head|move|fly|drive) back(?: (?:to|into|in))?|return(?:s|ing)?(?: (?:to|into))?", "RETURN"),
     (rf"(?:stay(?:s|ing)?|remain(?:s|ing)?|keep(?:ing)?|be|stick(?:ing)?) (?:away from|out of|clear of|outside(?: of)?)"
@@ -94,4 +95,35 @@ def tokens(lifted: str) -> list[str] | None:
             return None
     while out and out[-1] == "PERIOD":
         out.pop()
+    return out
+
+
+_FOLDS: tuple[tuple[tuple[str, ...], tuple[str, ...]], ...] = (
+    (("COMMA", "AND", "THEN"), ("THEN",)), (("PERIOD", "THEN"), ("THEN",)), (("COMMA", "THEN"), ("THEN",)),
+    (("AND", "THEN"), ("THEN",)), (("THEN", "FINALLY"), ("THEN",)), (("COMMA", "AND", "FINALLY"), ("THEN",)),
+    (("AND", "FINALLY"), ("THEN",)), (("COMMA", "FINALLY"), ("THEN",)), (("FINALLY",), ("THEN",)),
+    (("COMMA", "BEFORE"), ("BEFORE",)), (("PERIOD", "BEFORE"), ("BEFORE",)),
+    (("COMMA", "AND", "WHILE"), ("WHILE",)), (("COMMA", "WHILE"), ("WHILE",)), (("AND", "WHILE"), ("WHILE",)),
+    (("COMMA", "BUT"), ("WHILE",)), (("BUT",), ("WHILE",)), (("COMMA", "AND"), ("AND",)),
+    (("COMMA", "OR"), ("OR",)),
+)
+_STEP_STARTS = frozenset({"VISIT", "THROUGH", "RETURN"})
+
+
+def simplify(sequence: list[str]) -> list[str]:
+    """Fold tokens that do not change the meaning: "always" (every constraint here is global), "first" at
+    the start of a step, and the many spellings of "then" and of "and". A trailing "first" ("go to a
+    but through b first") is kept, so the grammar fails on it and the model answers."""
+    out: list[str] = []
+    for index, token in enumerate(sequence):
+        following = sequence[index + 1] if index + 1 < len(sequence) else None
+        if token == "ALWAYS":
+            continue
+        if token == "FIRST" and (following in _STEP_STARTS or (following or "").startswith("ph")):
+            continue
+        out.append(token)
+        for pattern, replacement in _FOLDS:
+            if tuple(out[-len(pattern):]) == pattern:
+                out[-len(pattern):] = replacement
+                break
     return out

@@ -22,6 +22,7 @@ if TYPE_CHECKING:
 SlotMode = Literal["one", "all", "any"]
 TEMPLATE_ATOM = re.compile(r"\b(?:([pw])(\d+)|home)\b")
 MAX_COLLECTIVE_EXPANSIONS = 256
+NEGATED_DESCRIPTION = re.compile(r"\b(?:not|isn ?t|isnt|aren ?t|arent|non|other than|except)\b")
 
 
 @dataclass(frozen=True)
@@ -59,18 +60,35 @@ def lift_instruction(text: str, world: World) -> LiftedInstruction:
         if _names_movable_object(mention.text, ids, world):
             continue
         mode = _slot_mode(mention.status, ids)
+        words = None
+        excluded = _excluded_by_negation(mention.text, mention.status, ids, world)
+        if excluded:
+            ids, mode, words = excluded, ("one" if len(excluded) == 1 else "all"), "the room that is not {}"
         if mode is None:
             problems.append(_failure(mention.text, mention.status, ids))
             continue
         token = placeholder(len(slots))
         slots.append(Slot(token=token, text=mention.text, ids=ids, mode=mode))
         pieces.append(text[cursor:mention.start])
-        pieces.append(f" {token} ")
+        pieces.append(f" {words.format(token) if words else token} ")
         cursor = mention.end
     if problems:
         raise TranslationError("; ".join(problems))
     pieces.append(text[cursor:])
     return LiftedInstruction(text=text, lifted=" ".join("".join(pieces).split()), slots=tuple(slots))
+
+
+def _excluded_by_negation(words: str, status: str, ids: tuple[str, ...], world: World) -> tuple[str, ...]:
+    """"the room that isn't red" is defined by the room it excludes: lift it as "the room that is not ph0"
+    with ph0 the excluded red room, so the translator can say G !red_room. The grounder gives either the
+    complement (the rooms it could be) or, when it reads the colour alone, the excluded room itself."""
+    if not NEGATED_DESCRIPTION.search(words.lower()) or not ids:
+        return ()
+    if status == "resolved":
+        return ids
+    rooms = [r.id for r in world.regions if r.kind == "room" and "with" not in r.attributes]
+    excluded = tuple(r for r in rooms if r not in ids)
+    return excluded if 0 < len(excluded) < len(rooms) else ()
 
 
 def _names_movable_object(words: str, ids: tuple[str, ...], world: World) -> bool:

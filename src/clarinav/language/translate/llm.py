@@ -15,7 +15,7 @@ from clarinav.language.translate.types import Translation, Translator
 
 if TYPE_CHECKING:
     from clarinav.llm import ChatModel
-    from clarinav.ltl.formula import Formula
+    from clarinav.ltl import Formula
     from clarinav.world import World
 
 SYSTEM_PROMPT = (
@@ -35,7 +35,7 @@ def regions_prompt(world: World) -> str:
 
 def parse_answer(text: str, world: World) -> Formula:
     """The formula of a JSON answer; ValueError (fed back to the model) when it is not valid on this map."""
-    from clarinav.ltl.parse import parse
+    from clarinav.ltl import parse
     from clarinav.llm import parse_json_answer
 
     answer = parse_json_answer(text)
@@ -69,7 +69,7 @@ class LLMTranslator:
     def translate(self, text: str, world: World) -> Translation:
         from clarinav.language.verbalize import verbalize
         from clarinav.llm import LLMError, Message, complete_validated, ltl_answer_gbnf, ltl_answer_schema
-        from clarinav.ltl.formula import to_spot
+        from clarinav.ltl import to_spot
 
         messages = [Message("system", SYSTEM_PROMPT),
                     Message("user", f"{regions_prompt(world)}\n\nInstruction: {json.dumps(text)}")]

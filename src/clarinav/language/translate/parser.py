@@ -15,7 +15,7 @@ from lark import Lark, Token, Transformer
 from lark.exceptions import LarkError
 from lark.visitors import CollapseAmbiguities
 
-from clarinav.language.translate.lexicon import tokens
+from clarinav.language.translate.lexicon import simplify, tokens
 
 MAX_READINGS = 64
 
@@ -40,16 +40,22 @@ class ParseResult:
 @lru_cache(maxsize=1)
 def _grammar() -> Lark:
     text = resources.files("clarinav.language.translate").joinpath("lifted.lark").read_text(encoding="utf-8")
-    return Lark(text, parser="earley", ambiguity="explicit", lexer="dynamic")
+    return Lark(text, parser="earley", ambiguity="explicit", lexer="basic")
 
 
 def parse_lifted(lifted: str) -> ParseResult:
     """All distinct formulas the grammar reads into a lifted sentence (none if it does not parse)."""
     sequence = tokens(lifted)
+    return _parse_tokens(" ".join(simplify(sequence))) if sequence else ParseResult(())
+
+
+@lru_cache(maxsize=4096)
+def _parse_tokens(sequence: str) -> ParseResult:
+    """Sentences share token sequences ("go to ph0 then ph1"), so parses are cached by them."""
     if not sequence:
         return ParseResult(())
     try:
-        tree = _grammar().parse(" ".join(sequence))
+        tree = _grammar().parse(sequence)
     except LarkError:
         return ParseResult(())
     readings: dict[str, None] = {}
