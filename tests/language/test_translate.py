@@ -8,8 +8,8 @@ from clarinav.language.translate import EmbeddedTranslator, TranslationError, tr
 from clarinav.language.translate.lifting import Slot, fill
 from clarinav.language.translate.model import TemplateModel
 from clarinav.language.translate.parser import parse_lifted
-from clarinav.ltl.automaton import equivalent
-from clarinav.ltl.parse import parse
+from clarinav.ltl import equivalent
+from clarinav.ltl import parse
 from clarinav.world import load_world
 
 LIFTED = [

@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 from clarinav.language.translate import EmbeddedTranslator
 from clarinav.language.translate.llm import LLMTranslator, parse_answer
 from clarinav.llm.stub import StubLLMServer
-from clarinav.ltl.parse import parse
+from clarinav.ltl import parse
 from clarinav.world import load_world
 
 PAPER = load_world("worlds/paper.yaml")
