@@ -50,3 +50,10 @@ def test_tampered_model_file_is_rejected(tmp_path):
     fake.write_bytes(b"not the model")
     with pytest.raises(minilm.ModelUnavailableError, match="sha256"):
         minilm.verify_file(fake)
+
+
+def test_erf_approximation_is_within_float32_noise():
+    from scipy.special import erf
+
+    x = np.linspace(-6, 6, 20001, dtype=np.float32)
+    assert np.max(np.abs(minilm._erf(x) - erf(x))) < 1e-6

@@ -9,7 +9,7 @@ Why a hand-written forward pass: torch is a multi-GB dependency and takes second
 6-layer, 384-wide BERT encoder; its inference is a few dozen matrix products, which NumPy runs in a few
 milliseconds per sentence. No maintained library runs BERT on NumPy alone (onnxruntime would need an
 exported graph the package does not ship). The pass follows HF `BertModel` exactly (embeddings +
-LayerNorm, 12-head self-attention with the padding mask, exact-erf GELU feed-forward, post-LayerNorm
+LayerNorm, 12-head self-attention with the padding mask, erf GELU feed-forward, post-LayerNorm
 residuals) and sentence-transformers' pooling (mean over real tokens, then L2 normalisation);
 tests/language compare it against reference vectors computed once with sentence-transformers.
 
@@ -77,10 +77,21 @@ def _layer_norm(x: np.ndarray, weight: np.ndarray, bias: np.ndarray, eps: float)
     return centred / np.sqrt(variance + eps) * weight + bias
 
 
-def _gelu(x: np.ndarray) -> np.ndarray:
-    from scipy.special import erf
+def _erf(x: np.ndarray) -> np.ndarray:
+    """Abramowitz & Stegun 7.1.26 (absolute error < 1.5e-7, below float32 resolution near 1).
 
-    return 0.5 * x * (1.0 + erf(x / np.float32(np.sqrt(2.0))))
+    Written out because scipy.special alone takes ~0.3 s to import, a sixth of the cold-start budget.
+    """
+    sign = np.sign(x)
+    a = np.abs(x)
+    t = 1.0 / (1.0 + 0.3275911 * a)
+    poly = t * (0.254829592 + t * (-0.284496736 + t * (1.421413741 + t * (-1.453152027 + t * 1.061405429))))
+    return sign * (1.0 - poly * np.exp(-a * a))
+
+
+def _gelu(x: np.ndarray) -> np.ndarray:
+    """BERT's exact (erf) GELU."""
+    return 0.5 * x * (1.0 + _erf(x * np.float32(1.0 / np.sqrt(2.0))))
 
 
 class _Layer:
