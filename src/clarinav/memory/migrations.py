@@ -58,6 +58,96 @@ MIGRATIONS: tuple[Migration, ...] = (
             """,
         ),
     ),
+    Migration(
+        version=2,
+        description="server: users with token hashes, uploaded worlds, dialog sessions, plans",
+        sqlite=(
+            """
+            CREATE TABLE users (
+                id         TEXT PRIMARY KEY,
+                name       TEXT NOT NULL UNIQUE,
+                token_hash TEXT NOT NULL UNIQUE,
+                created_at TEXT NOT NULL
+            )
+            """,
+            """
+            CREATE TABLE worlds (
+                name        TEXT PRIMARY KEY,
+                yaml        TEXT NOT NULL,
+                uploaded_by TEXT REFERENCES users (id) ON DELETE SET NULL,
+                created_at  TEXT NOT NULL
+            )
+            """,
+            """
+            CREATE TABLE dialog_sessions (
+                id         TEXT PRIMARY KEY,
+                user_id    TEXT NOT NULL REFERENCES users (id) ON DELETE CASCADE,
+                world      TEXT NOT NULL,
+                state      TEXT NOT NULL CHECK (json_valid(state)),
+                transcript TEXT NOT NULL CHECK (json_valid(transcript) AND json_type(transcript) = 'array'),
+                finished   INTEGER NOT NULL DEFAULT 0,
+                revision   INTEGER NOT NULL DEFAULT 0,
+                created_at TEXT NOT NULL,
+                updated_at TEXT NOT NULL
+            )
+            """,
+            "CREATE INDEX dialog_sessions_by_user ON dialog_sessions (user_id, created_at)",
+            """
+            CREATE TABLE plans (
+                id         TEXT PRIMARY KEY,
+                user_id    TEXT NOT NULL REFERENCES users (id) ON DELETE CASCADE,
+                session_id TEXT NOT NULL REFERENCES dialog_sessions (id) ON DELETE CASCADE,
+                world      TEXT NOT NULL,
+                plan       TEXT NOT NULL CHECK (json_valid(plan)),
+                created_at TEXT NOT NULL
+            )
+            """,
+            "CREATE INDEX plans_by_session ON plans (session_id)",
+        ),
+        postgresql=(
+            """
+            CREATE TABLE users (
+                id         text        PRIMARY KEY,
+                name       text        NOT NULL UNIQUE,
+                token_hash text        NOT NULL UNIQUE,
+                created_at timestamptz NOT NULL
+            )
+            """,
+            """
+            CREATE TABLE worlds (
+                name        text        PRIMARY KEY,
+                yaml        text        NOT NULL,
+                uploaded_by text        REFERENCES users (id) ON DELETE SET NULL,
+                created_at  timestamptz NOT NULL
+            )
+            """,
+            """
+            CREATE TABLE dialog_sessions (
+                id         text        PRIMARY KEY,
+                user_id    text        NOT NULL REFERENCES users (id) ON DELETE CASCADE,
+                world      text        NOT NULL,
+                state      jsonb       NOT NULL,
+                transcript jsonb       NOT NULL CHECK (jsonb_typeof(transcript) = 'array'),
+                finished   boolean     NOT NULL DEFAULT false,
+                revision   integer     NOT NULL DEFAULT 0,
+                created_at timestamptz NOT NULL,
+                updated_at timestamptz NOT NULL
+            )
+            """,
+            "CREATE INDEX dialog_sessions_by_user ON dialog_sessions (user_id, created_at)",
+            """
+            CREATE TABLE plans (
+                id         text        PRIMARY KEY,
+                user_id    text        NOT NULL REFERENCES users (id) ON DELETE CASCADE,
+                session_id text        NOT NULL REFERENCES dialog_sessions (id) ON DELETE CASCADE,
+                world      text        NOT NULL,
+                plan       jsonb       NOT NULL,
+                created_at timestamptz NOT NULL
+            )
+            """,
+            "CREATE INDEX plans_by_session ON plans (session_id)",
+        ),
+    ),
 )
 
 SCHEMA_VERSION_TABLE = {
