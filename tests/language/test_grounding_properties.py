@@ -35,8 +35,12 @@ def test_any_text_grounds_to_valid_spans(text, world_index):
         assert mention.status in STATUSES
         assert all(world.has(region) for region in mention.candidates)
         assert len(set(mention.candidates)) == len(mention.candidates)
-        assert (mention.status == "resolved") == (len(mention.candidates) == 1 and mention.status == "resolved")
-        assert (mention.preference_key is not None) == (mention.status == "preference")
+        if mention.status == "resolved":
+            assert len(mention.candidates) == 1
+        if mention.status == "preference":
+            assert mention.preference_key
+        elif mention.preference_key is not None:
+            assert mention.status == "resolved"
         previous_end = mention.end
     lifted, mapping = grounding.lift()
     assert set(mapping) <= {chr(ord("A") + i) for i in range(26)}

@@ -167,17 +167,23 @@ class WorldIndex:
     def category(self, head: tuple[str, ...], alone: bool = False) -> frozenset[str]:
         """Regions a head noun phrase can denote.
 
-        Those whose labels or type end with it ("ward" names "ward A", not "ward A room 1"), else those that
-        contain it, else those of a synonym ("corridor" for a map's "hall"); for a generic noun every room
+        Those whose labels or type end with it ("room" names "meeting room A"), or contain it (see `_named`),
+        else those of a synonym ("corridor" for a map's "hall"); for a generic noun every room
         as well, except a bare generic noun other than "room" that names rooms of this map ("the zone" with
         zones A and B).
         """
-        found = self.endings.get(head) or self.parts.get(head, frozenset())
+        found = self._named(head)
         if not found and len(head) == 1:
-            found = frozenset().union(*(self.category((other,)) for other in SYNONYMS.get(head[0], ())))
+            found = frozenset().union(*(self._named((other,)) for other in SYNONYMS.get(head[0], ())))
         if len(head) == 1 and is_generic(head[0]) and not (alone and head[0] != "room" and found & self.rooms):
             found |= self.rooms
         return found
+
+    def _named(self, head: tuple[str, ...]) -> frozenset[str]:
+        """Regions whose labels end with `head`, unless most regions use it only as a modifier ("ward" in
+        "ward A room 1"): then all that contain it, so the reference stays open."""
+        ending, containing = self.endings.get(head, frozenset()), self.parts.get(head, frozenset())
+        return ending if 2 * len(ending) >= len(containing) else containing
 
     def is_head(self, word: str) -> bool:
         return word in self.head_words
