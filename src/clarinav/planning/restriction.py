@@ -1,21 +1,21 @@
 """Smooth trajectory through a fixed region sequence: the convex restriction of Kurtz & Lin (2023).
 
-One cubic Bezier piece per region visit, minimising the sampled length of `clarinav.planning.bezier`
-plus its smoothing term, control points inside the region (shrunk by `MARGIN` so solver
-round-off cannot push the curve out), position and velocity continuous where pieces meet. Each meeting
-point is parametrised on its door segment (x = a + s (b - a), s in [0, 1] less a clearance at each end), so after solving it is put back
-on the door exactly and lies in both closed regions. The problem is a second-order cone program over only
-the free variables (the velocity-continuity equalities are eliminated by writing control points as affine
-maps of them), built with matrices and solved by Clarabel through Drake. The middle of every piece after the
-first keeps `visit_depth` from the region's walls (see `clarinav.planning.bezier`).
+One cubic Bezier piece per region visit, minimising the sampled length of `clarinav.planning.bezier` plus
+its smoothing term. Control points stay inside their region (shrunk by `MARGIN`, so solver round-off
+cannot push the curve out), the middle of every piece after the first keeps `visit_depth` from the walls,
+and position and velocity are continuous where pieces meet. Each meeting point is parametrised on its door
+(x = a + s (b - a), s in [0, 1] less a clearance at each end), so after solving it is exactly on the door
+and in both closed regions. Writing every control point as an affine map of the free variables removes
+the continuity equalities; the second-order cone program is assembled from sparse matrices and solved by
+Clarabel through Drake.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
-from itertools import pairwise
 
 import numpy as np
+from scipy import sparse
 
 from clarinav.planning.bezier import (
     DEGREE,
@@ -25,36 +25,9 @@ from clarinav.planning.bezier import (
     energy_weight,
     visit_depth,
 )
-from clarinav.world import World
+from clarinav.world import Door, World
 
 MARGIN = 1e-6
-
-
-class _Affine:
-    """A 2-D point as M z + c over the decision vector z."""
-
-    def __init__(self, matrix: np.ndarray, offset: np.ndarray) -> None:
-        self.matrix = matrix
-        self.offset = offset
-
-    @classmethod
-    def constant(cls, size: int, point: Sequence[float]) -> _Affine:
-        return cls(np.zeros((2, size)), np.asarray(point, dtype=float))
-
-    def __sub__(self, other: _Affine) -> _Affine:
-        return _Affine(self.matrix - other.matrix, self.offset - other.offset)
-
-    def __add__(self, other: _Affine) -> _Affine:
-        return _Affine(self.matrix + other.matrix, self.offset + other.offset)
-
-    def value(self, z: np.ndarray) -> np.ndarray:
-        return self.matrix @ z + self.offset
-
-
-def _combine(weights: np.ndarray, points: Sequence[_Affine]) -> _Affine:
-    """The affine point sum_k weights[k] * points[k]."""
-    return _Affine(sum(w * p.matrix for w, p in zip(weights, points, strict=True)),
-                   sum(w * p.offset for w, p in zip(weights, points, strict=True)))
 
 
 def convex_restriction(world: World, regions: Sequence[str], start: Sequence[float],
@@ -65,69 +38,38 @@ def convex_restriction(world: World, regions: Sequence[str], start: Sequence[flo
 
     visits = len(regions)
     doors = [world.door(regions[i], regions[i + 1]) for i in range(visits - 1)]
-    free_per_visit = DEGREE - 2
-    size = (visits - 1) + 2 * (1 + free_per_visit * visits)   # door parameters, P_0[1], inner points
-    next_column = visits - 1
-
-    def fresh_point() -> _Affine:
-        nonlocal next_column
-        point = _Affine.constant(size, (0.0, 0.0))
-        point.matrix[0, next_column] = 1.0
-        point.matrix[1, next_column + 1] = 1.0
-        next_column += 2
-        return point
-
-    def junction(j: int) -> _Affine:
-        (ax, ay), (bx, by) = doors[j].segment
-        point = _Affine.constant(size, (ax, ay))
-        point.matrix[:, j] = [bx - ax, by - ay]
-        return point
-
-    pieces: list[list[_Affine]] = []
-    for i in range(visits):
-        first = _Affine.constant(size, start) if i == 0 else junction(i - 1)
-        last = _Affine.constant(size, goal) if i == visits - 1 else junction(i)
-        if i == 0:
-            second = fresh_point()
-        else:
-            previous = pieces[-1]
-            second = first + (previous[-1] - previous[-2])
-        inner = [fresh_point() for _ in range(free_per_visit)]
-        pieces.append([first, second, *inner, last])
+    control, offset = _control_points(visits, doors, start, goal)
+    size = control.shape[1]
 
     program = MathematicalProgram()
     z = program.NewContinuousVariables(size, "z")
     if visits > 1:
         clearance = np.array([door_clearance(door.width) for door in doors])
         program.AddBoundingBoxConstraint(clearance, 1.0 - clearance, z[:visits - 1])
-    rows, bounds = [], []
-    middle_weights = bernstein(DEGREE, np.array([0.5]))[0]
-    for visit, (region_id, piece) in enumerate(zip(regions, pieces, strict=True)):
-        region = world.region(region_id)
-        a, b = region.halfspaces
-        for point in piece[1:-1]:
-            rows.append(a @ point.matrix)
-            bounds.append(b - MARGIN - a @ point.offset)
-        if visit > 0:
-            middle = _combine(middle_weights, piece)
-            rows.append(a @ middle.matrix)
-            bounds.append(b - visit_depth(region) - a @ middle.offset)
-    program.AddLinearConstraint(np.vstack(rows), np.full(sum(len(b) for b in bounds), -np.inf),
-                                np.concatenate(bounds), z)
-    weight = energy_weight(world)
-    chords = [_combine(row, piece) for piece in pieces for row in chord_weights()]
-    slack = program.NewContinuousVariables(len(chords), "t")
-    program.AddLinearCost(np.ones(len(chords)), 0.0, slack)
-    for k, chord in enumerate(chords):
-        used = np.flatnonzero(np.any(chord.matrix != 0.0, axis=0))
+    inside, limit = _containment(world, regions)
+    program.AddLinearConstraint(sparse.csc_matrix(inside @ control), np.full(len(limit), -np.inf),
+                                limit - inside @ offset, z)
+
+    chords = _per_piece(chord_weights(), visits)
+    chord_matrix = (chords @ control).tocsr()
+    chord_matrix.sum_duplicates()
+    chord_offset = chords @ offset
+    slack = program.NewContinuousVariables(len(chord_offset) // 2, "t")
+    program.AddLinearCost(np.ones(len(slack)), 0.0, slack)
+    pointer, columns, values = chord_matrix.indptr, chord_matrix.indices, chord_matrix.data
+    for k in range(len(slack)):
+        begin, middle, end = pointer[2 * k], pointer[2 * k + 1], pointer[2 * k + 2]
+        used, position = np.unique(columns[begin:end], return_inverse=True)
         cone = np.zeros((3, len(used) + 1))
         cone[0, -1] = 1.0
-        cone[1:, :-1] = chord.matrix[:, used]
-        program.AddLorentzConeConstraint(cone, np.concatenate([[0.0], chord.offset]), [*z[used], slack[k]])
-    steps = [later - earlier for piece in pieces for earlier, later in pairwise(piece)]
-    step_matrix = np.vstack([step.matrix for step in steps])
-    step_offset = np.concatenate([step.offset for step in steps])
-    program.AddQuadraticCost(2.0 * weight * step_matrix.T @ step_matrix, 2.0 * weight * step_matrix.T @ step_offset,
+        cone[1, position[:middle - begin]] = values[begin:middle]
+        cone[2, position[middle - begin:]] = values[middle:end]
+        program.AddLorentzConeConstraint(cone, np.concatenate([[0.0], chord_offset[2 * k:2 * k + 2]]),
+                                         np.append(z[used], slack[k]))
+    steps = _per_piece(np.diff(np.eye(DEGREE + 1), axis=0), visits)
+    step_matrix = (steps @ control).toarray()
+    weight = 2.0 * energy_weight(world)
+    program.AddQuadraticCost(weight * step_matrix.T @ step_matrix, weight * step_matrix.T @ (steps @ offset),
                              z, is_convex=True)
 
     result = ClarabelSolver().Solve(program)
@@ -135,4 +77,80 @@ def convex_restriction(world: World, regions: Sequence[str], start: Sequence[flo
         return None
     solution = np.asarray(result.GetSolution(z), dtype=float)
     solution[:visits - 1] = np.clip(solution[:visits - 1], 0.0, 1.0)
-    return tuple(np.array([point.value(solution) for point in piece]) for piece in pieces)
+    points = (control @ solution + offset).reshape(visits, DEGREE + 1, 2)
+    return tuple(points)
+
+
+def _control_points(visits: int, doors: Sequence[Door], start: Sequence[float],
+                    goal: Sequence[float]) -> tuple[sparse.csr_matrix, np.ndarray]:
+    """(M, c) with the stacked control points [x, y of piece 0 point 0, ...] = M z + c.
+
+    z holds the door parameters s_0 .. s_{n-2}, then two coordinates per free control point: P_0[1] and
+    P_i[2 .. DEGREE-1]. P_i[0] and P_i[DEGREE] are door points (or the start and goal), and velocity
+    continuity fixes P_i[1] = 2 P_i[0] - P_{i-1}[DEGREE-1] for i > 0.
+    """
+    points_per_piece = DEGREE + 1
+    offset = np.zeros(2 * visits * points_per_piece)
+    rows: list[int] = []
+    cols: list[int] = []
+    values: list[float] = []
+    free: dict[tuple[int, int], int] = {}
+    column = visits - 1
+
+    def row(i: int, k: int) -> int:
+        return 2 * (i * points_per_piece + k)
+
+    def put(r: int, c: int, value: tuple[float, float], scale: float = 1.0) -> None:
+        rows.extend((r, r + 1))
+        cols.extend((c, c))
+        values.extend((scale * value[0], scale * value[1]))
+
+    def door_point(i: int, k: int, j: int, scale: float = 1.0) -> None:
+        (ax, ay), (bx, by) = doors[j].segment
+        offset[row(i, k):row(i, k) + 2] += scale * np.array([ax, ay])
+        put(row(i, k), j, (bx - ax, by - ay), scale)
+
+    for i in range(visits):
+        for k in range(1 if i == 0 else 2, DEGREE):
+            free[(i, k)] = column
+            put(row(i, k), column, (1.0, 0.0))
+            put(row(i, k), column + 1, (0.0, 1.0))
+            column += 2
+    for i in range(visits):
+        if i == 0:
+            offset[row(0, 0):row(0, 0) + 2] = start
+        else:
+            door_point(i, 0, i - 1)
+            door_point(i, 1, i - 1, scale=2.0)
+            previous = free[(i - 1, DEGREE - 1)]
+            put(row(i, 1), previous, (-1.0, 0.0))
+            put(row(i, 1), previous + 1, (0.0, -1.0))
+        if i == visits - 1:
+            offset[row(i, DEGREE):row(i, DEGREE) + 2] = goal
+        else:
+            door_point(i, DEGREE, i)
+    matrix = sparse.csr_matrix((values, (rows, cols)), shape=(len(offset), column))
+    return matrix, offset
+
+
+def _per_piece(weights: np.ndarray, visits: int) -> sparse.csr_matrix:
+    """Apply `weights` (m, DEGREE + 1) to every piece's control points: block diagonal over pieces and x/y."""
+    return sparse.kron(sparse.eye(visits), sparse.kron(weights, np.eye(2))).tocsr()
+
+
+def _containment(world: World, regions: Sequence[str]) -> tuple[sparse.csr_matrix, np.ndarray]:
+    """(H, h) with H C <= h saying: inner control points in their region (less MARGIN), and the middle of
+    every piece after the first `visit_depth` inside it."""
+    middle = bernstein(DEGREE, np.array([0.5]))[0]
+    blocks, limits = [], []
+    for visit, region_id in enumerate(regions):
+        region = world.region(region_id)
+        a, b = region.halfspaces
+        weights = [np.eye(DEGREE + 1)[k] for k in range(1, DEGREE)]
+        bounds = [b - MARGIN] * len(weights)
+        if visit > 0:
+            weights.append(middle)
+            bounds.append(b - visit_depth(region))
+        blocks.append(np.vstack([np.kron(w[None, :], a) for w in weights]))
+        limits.extend(bounds)
+    return sparse.block_diag(blocks, format="csr"), np.concatenate(limits)
