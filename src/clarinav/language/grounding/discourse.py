@@ -86,9 +86,9 @@ def link(tokens: list[Token], settled: list[Settled]) -> list[Settled]:
             if copula is not None and copula[0] == len(gap) and not copula[1]:
                 reading = _settle_to(reading, nxt[1].candidates[0])
         if reading.status == "preference" and phrase.quantifier == "self":
-            named = _first_person_before(tokens, settled, k, set(reading.candidates))
-            if named is not None:
-                reading = _settle_to(reading, named)
+            mine = _first_person_before(tokens, settled, k, set(reading.candidates))
+            if mine is not None:
+                reading = _settle_to(reading, mine)
         out.append((phrase, reading))
         k += 1
     named = {r.candidates[0] for _, r in out if r.status == "resolved"}
@@ -97,4 +97,6 @@ def link(tokens: list[Token], settled: list[Settled]) -> list[Settled]:
 
 def _without(reading: Reading, named: set[str]) -> Reading:
     rest = tuple(r for r in reading.candidates if r not in named)
-    return Reading(rest, reading.status if len(rest) > 1 else ("resolved" if rest else "unknown"))
+    if len(rest) > 1:
+        return Reading(rest, reading.status)
+    return Reading(rest, "resolved" if rest else "unknown")
