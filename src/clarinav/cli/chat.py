@@ -1,0 +1,107 @@
+"""`clarinav chat`: talk to the robot; it asks what is unclear, remembers your preferences, and plans."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from clarinav.cli.common import (
+    EXIT_BAD_INPUT,
+    EXIT_INFEASIBLE,
+    EXIT_OK,
+    add_json_flag,
+    add_world_option,
+    load_world_arg,
+    print_json,
+    report_error,
+    report_warning,
+)
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    from clarinav.llm import add_llm_option
+
+    parser = subparsers.add_parser(
+        "chat", help="talk to the robot: clarifying questions, preferences, spec, plan",
+        description="An interactive dialog: give an instruction; the robot asks about what the map does not "
+                    "settle and about personal preferences (remembered per user), says the LTL formula back, "
+                    "and plans. With stdin not a terminal, each line is one user turn. Exit 0 after a plan, 3 "
+                    "when it cannot be done, 2 on bad input (also when the input ends mid-dialog).")
+    add_world_option(parser)
+    parser.add_argument("--user", "-u", required=True, help="who is speaking (preferences are kept per user)")
+    parser.add_argument("--memory", metavar="PATH", default=None,
+                        help="preference store: SQLite file or postgresql:// URL (default $CLARINAV_MEMORY, "
+                             "else the user data directory)")
+    parser.add_argument("--yes", "-y", action="store_true", help="do not ask to confirm the formula")
+    parser.add_argument("--plot", metavar="out.png", help="draw the map and the planned path (.png or .svg)")
+    parser.add_argument("--max-questions", type=int, default=3, metavar="N",
+                        help="questions per kind before giving up (default: 3)")
+    add_llm_option(parser)
+    add_json_flag(parser)
+    parser.set_defaults(handler=run)
+
+
+def _translator(spec: str | None):
+    """The LLM translator when one is configured and available, else None (the embedded translator)."""
+    from clarinav.language.translate.choice import translator_for
+
+    try:
+        return translator_for(spec)
+    except ImportError as error:
+        report_warning(f"the LLM translator is not available ({error}); using the embedded translator")
+        return None
+
+
+def _turns(interactive: bool):
+    from clarinav.dialog.transcript import USER
+
+    while True:
+        try:
+            line = input(USER) if interactive else sys.stdin.readline()
+        except EOFError:
+            return
+        if not interactive and line == "":
+            return
+        if line.strip():
+            yield line.strip()
+
+
+def run(args: argparse.Namespace) -> int:
+    from clarinav.dialog import DialogSession, PlanEvent
+    from clarinav.dialog.transcript import render
+    from clarinav.errors import InputError
+    from clarinav.llm import chat_model_from_args
+    from clarinav.memory import open_store
+
+    if args.plot and not args.plot.lower().endswith((".png", ".svg")):
+        raise InputError(f"--plot must end in .png or .svg, got '{args.plot}'")
+    world = load_world_arg(args.world, warn=not args.json)
+    llm = chat_model_from_args(args)
+    interactive = sys.stdin.isatty() and not args.json
+    with open_store(args.memory) as store:
+        session = DialogSession(world, args.user, store=store, translator=_translator(args.llm), llm=llm,
+                                max_questions=args.max_questions, confirm=not args.yes)
+        if interactive:
+            print(f"Talking about the map '{world.name}' as {session.user}. Tell me where to go (Ctrl-D ends).")
+        shown_warnings = 0
+        for turn in _turns(interactive):
+            events = session.reply(turn)
+            for message in session.warnings[shown_warnings:]:
+                report_warning(message)
+            shown_warnings = len(session.warnings)
+            for event in events:
+                print_json(event.to_json()) if args.json else print(render(event), flush=True)
+            if session.finished:
+                break
+    if not session.finished:
+        report_error("the input ended before the dialog finished")
+        return EXIT_BAD_INPUT
+    if any(isinstance(event, PlanEvent) for event in events):
+        if args.plot:
+            from clarinav.planning import plot_plan
+
+            plot_plan(world, session.plan, args.plot)
+            if not args.json:
+                print(f"wrote {args.plot}")
+        return EXIT_OK
+    return EXIT_INFEASIBLE

@@ -1,0 +1,51 @@
+"""`clarinav eval dialogs`: run the scripted multi-session dialogs of data/dialogs.jsonl and report the pass rate."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from clarinav.cli.common import add_json_flag, print_json
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "dialogs", help="scripted dialog scenarios: expected formula, outcome and question budget",
+        description="Run every scenario of the scenario file, each with a fresh temporary preference memory "
+                    "shared by its sessions; a session passes when its outcome is the expected one, its formula "
+                    "is LTL-equivalent to the expected one over the world's ids, and it asked no more questions "
+                    "than allowed. Prints the table and writes it as Markdown and JSON.")
+    parser.add_argument("--scenarios", default=None, metavar="FILE", help="scenario file (default: data/dialogs.jsonl)")
+    parser.add_argument("--out", default="out/eval/dialogs", metavar="DIR",
+                        help="output directory (default: out/eval/dialogs)")
+    add_json_flag(parser)
+    parser.set_defaults(handler=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    import json
+
+    from clarinav.dialog import DialogSession
+    from clarinav.dialog.scenarios import DEFAULT_SCENARIOS, load_scenarios, markdown, run_scenario, summary
+    from clarinav.dialog.session import default_detector
+    from clarinav.language.ambiguity.data import world_named
+
+    scenarios = load_scenarios(args.scenarios or DEFAULT_SCENARIOS)
+    detector = default_detector()
+
+    def make_session(world, user, **options):
+        return DialogSession(world, user, detector=detector, **options)
+
+    results = [run_scenario(s, world_named, make_session) for s in scenarios]
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    table = markdown(results)
+    stats = summary(results)
+    (out / "table.md").write_text("# Scripted dialogs\n\n" + table + "\n", encoding="utf-8")
+    (out / "results.json").write_text(json.dumps(stats, indent=2), encoding="utf-8")
+    if args.json:
+        print_json(stats)
+    else:
+        print(table)
+        print(f"wrote {out / 'table.md'} and {out / 'results.json'}")
+    return 0

@@ -1,0 +1,170 @@
+"""Scripted multi-session dialogs (data/dialogs.jsonl) and whether the dialog does what each expects.
+
+Each scenario runs with a fresh temporary preference memory shared by its sessions, so a preference
+answered in one session must be reused in the next and never leak to another user or world. A session
+passes when it ends with the expected outcome, its final formula is LTL-equivalent to the expected one over
+the world's region ids, and it asked no more clarifying or preference questions than allowed.
+"""
+
+from __future__ import annotations
+
+import json
+import tempfile
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import clarinav
+from clarinav.errors import InputError, Location
+from clarinav.world import World
+
+DEFAULT_SCENARIOS = Path(clarinav.__file__).resolve().parents[2] / "data" / "dialogs.jsonl"
+OUTCOMES = ("plan", "infeasible")
+
+
+@dataclass(frozen=True)
+class ScriptedSession:
+    user: str
+    world: str
+    turns: tuple[str, ...]
+    expected_ltl: str | None
+    max_questions: int
+    outcome: str
+    confirm: bool = False
+
+
+@dataclass(frozen=True)
+class Scenario:
+    id: str
+    world: str
+    description: str
+    sessions: tuple[ScriptedSession, ...]
+
+
+@dataclass
+class SessionResult:
+    passed: bool
+    ltl: str | None
+    questions: int
+    outcome: str
+    problems: list[str] = field(default_factory=list)
+
+
+@dataclass
+class ScenarioResult:
+    scenario: Scenario
+    sessions: list[SessionResult]
+
+    @property
+    def passed(self) -> bool:
+        return all(s.passed for s in self.sessions)
+
+
+def _session(data: Any, world: str, where: Location) -> ScriptedSession:
+    if not isinstance(data, dict):
+        raise InputError("a session must be an object", where)
+    try:
+        turns = tuple(str(t) for t in data["turns"])
+        outcome = str(data["outcome"])
+        session = ScriptedSession(str(data["user"]), str(data.get("world", world)), turns, data["expected_ltl"],
+                                  int(data["max_questions"]), outcome, bool(data.get("confirm", False)))
+    except KeyError as error:
+        raise InputError(f"a session needs the field {error}", where) from error
+    if outcome not in OUTCOMES:
+        raise InputError(f"outcome must be one of {', '.join(OUTCOMES)}, not '{outcome}'", where)
+    if not turns:
+        raise InputError("a session needs at least one turn", where)
+    if outcome == "plan" and not session.expected_ltl:
+        raise InputError("a session that ends in a plan needs expected_ltl", where)
+    return session
+
+
+def load_scenarios(path: Path | str = DEFAULT_SCENARIOS) -> list[Scenario]:
+    """Read and check the scenario file; InputError names the file, line and field of a bad record."""
+    scenarios = []
+    with open(path, encoding="utf-8") as stream:
+        for number, line in enumerate(stream, start=1):
+            if not line.strip():
+                continue
+            where = Location(file=str(path), line=number)
+            try:
+                data = json.loads(line)
+                sessions = tuple(_session(s, data["world"], Location(str(path), number, field=f"sessions[{i}]"))
+                                 for i, s in enumerate(data["sessions"]))
+                scenarios.append(Scenario(str(data["id"]), str(data["world"]), str(data.get("description", "")),
+                                          sessions))
+            except json.JSONDecodeError as error:
+                raise InputError(f"not JSON: {error.msg}", where) from error
+            except (KeyError, TypeError) as error:
+                raise InputError(f"a scenario needs id, world and sessions ({error})", where) from error
+    ids = [s.id for s in scenarios]
+    if len(set(ids)) != len(ids):
+        raise InputError(f"duplicate scenario ids in {path}")
+    return scenarios
+
+
+def _equivalent(ltl: str, expected: str, world: World) -> bool:
+    from clarinav.ltl import equivalent, parse
+
+    return bool(equivalent(parse(ltl), parse(expected), world.ids))
+
+
+def run_session(script: ScriptedSession, world: World, store: Any, make_session: Callable[..., Any]
+                ) -> SessionResult:
+    from clarinav.dialog.events import Infeasible, PlanEvent, Question
+
+    session = make_session(world, script.user, store=store, max_questions=3, confirm=script.confirm)
+    events: list[Any] = []
+    for turn in script.turns:
+        if session.finished:
+            break
+        events += session.reply(turn)
+    questions = sum(1 for e in events if isinstance(e, Question) and e.kind in ("clarify", "preference")
+                    and e.options)
+    outcome = ("plan" if any(isinstance(e, PlanEvent) for e in events)
+               else "infeasible" if any(isinstance(e, Infeasible) for e in events) else "unfinished")
+    ltl = session.spec["ltl"] if session.spec else None
+    problems = []
+    if outcome != script.outcome:
+        problems.append(f"ended with {outcome}, expected {script.outcome}")
+    if script.expected_ltl is not None and (ltl is None or not _equivalent(ltl, script.expected_ltl, world)):
+        problems.append(f"formula {ltl} is not equivalent to {script.expected_ltl}")
+    if script.expected_ltl is None and ltl is not None:
+        problems.append(f"expected no formula, got {ltl}")
+    if questions > script.max_questions:
+        problems.append(f"asked {questions} questions, at most {script.max_questions} allowed")
+    return SessionResult(not problems, ltl, questions, outcome, problems)
+
+
+def run_scenario(scenario: Scenario, world_named: Callable[[str], World], make_session: Callable[..., Any]
+                 ) -> ScenarioResult:
+    """Run every session of a scenario against one fresh temporary memory."""
+    from clarinav.memory import open_store
+
+    with tempfile.TemporaryDirectory() as folder, open_store(Path(folder) / "memory.sqlite3") as store:
+        results = [run_session(s, world_named(s.world), store, make_session) for s in scenario.sessions]
+    return ScenarioResult(scenario, results)
+
+
+def summary(results: list[ScenarioResult]) -> dict[str, Any]:
+    sessions = [s for r in results for s in r.sessions]
+    return {"scenarios": len(results), "scenarios_passed": sum(r.passed for r in results),
+            "pass_rate": sum(r.passed for r in results) / len(results) if results else 0.0,
+            "sessions": len(sessions), "sessions_passed": sum(s.passed for s in sessions),
+            "failures": [{"id": r.scenario.id, "session": i, "problems": s.problems}
+                         for r in results for i, s in enumerate(r.sessions) if not s.passed]}
+
+
+def markdown(results: list[ScenarioResult]) -> str:
+    lines = ["| scenario | world | sessions | questions | outcome | result |", "|---|---|---:|---:|---|---|"]
+    for r in results:
+        questions = sum(s.questions for s in r.sessions)
+        outcomes = ", ".join(s.outcome for s in r.sessions)
+        lines.append(f"| {r.scenario.id} | {r.scenario.world} | {len(r.sessions)} | {questions} | {outcomes} | "
+                     f"{'pass' if r.passed else 'FAIL: ' + '; '.join(p for s in r.sessions for p in s.problems)} |")
+    stats = summary(results)
+    lines.append("")
+    lines.append(f"**{stats['scenarios_passed']} / {stats['scenarios']} scenarios pass "
+                 f"({100 * stats['pass_rate']:.1f} %)**, {stats['sessions_passed']} / {stats['sessions']} sessions.")
+    return "\n".join(lines)
