@@ -49,7 +49,7 @@ def test_tampered_model_file_is_rejected(tmp_path):
     fake = tmp_path / "model.safetensors"
     fake.write_bytes(b"not the model")
     with pytest.raises(minilm.ModelUnavailableError, match="sha256"):
-        minilm.verify_file(fake)
+        minilm.read_verified(fake)
 
 
 def test_erf_approximation_is_within_float32_noise():

@@ -60,14 +60,18 @@ def model_dir() -> Path:
         "or use --embedder tfidf")
 
 
-def verify_file(path: Path) -> None:
-    """Raise ModelUnavailableError unless the file's sha256 equals the pinned value."""
+def read_verified(path: Path) -> bytes:
+    """The file's bytes, read once; ModelUnavailableError unless their sha256 equals the pinned value."""
     expected = PINNED_SHA256[path.name]
-    with path.open("rb") as handle:
-        actual = hashlib.file_digest(handle, "sha256").hexdigest()
+    try:
+        data = path.read_bytes()
+    except OSError as error:
+        raise ModelUnavailableError(f"cannot read {path}: {error.strerror}") from error
+    actual = hashlib.sha256(data).hexdigest()
     if actual != expected:
         raise ModelUnavailableError(f"{path}: sha256 {actual} does not match the pinned {expected}; "
                                     "the model package was modified, reinstall it")
+    return data
 
 
 def _layer_norm(x: np.ndarray, weight: np.ndarray, bias: np.ndarray, eps: float) -> np.ndarray:
@@ -95,16 +99,15 @@ def _gelu(x: np.ndarray) -> np.ndarray:
 
 
 class _Layer:
-    """One encoder layer's weights, transposed once so that every product is `x @ W`."""
+    """One encoder layer's weights as transposed views (BLAS multiplies them without copying)."""
 
     def __init__(self, weights: dict[str, np.ndarray], prefix: str) -> None:
         def dense(name: str) -> tuple[np.ndarray, np.ndarray]:
-            return (np.ascontiguousarray(weights[f"{prefix}.{name}.weight"].T),
-                    weights[f"{prefix}.{name}.bias"])
+            return weights[f"{prefix}.{name}.weight"].T, weights[f"{prefix}.{name}.bias"]
 
-        query, key, value = dense("attention.self.query"), dense("attention.self.key"), dense("attention.self.value")
-        self.qkv_weight = np.concatenate([query[0], key[0], value[0]], axis=1)
-        self.qkv_bias = np.concatenate([query[1], key[1], value[1]])
+        self.query = dense("attention.self.query")
+        self.key = dense("attention.self.key")
+        self.value = dense("attention.self.value")
         self.attention_out = dense("attention.output.dense")
         self.attention_norm = (weights[f"{prefix}.attention.output.LayerNorm.weight"],
                                weights[f"{prefix}.attention.output.LayerNorm.bias"])
@@ -120,16 +123,14 @@ class MiniLMEmbedder:
     dim = 384
 
     def __init__(self, directory: Path | None = None) -> None:
-        from safetensors.numpy import load_file
+        from safetensors.numpy import load
         from tokenizers import Tokenizer
 
         directory = directory or model_dir()
-        for filename in PINNED_SHA256:
-            verify_file(directory / filename)
-        config = json.loads((directory / "config.json").read_text(encoding="utf-8"))
+        config = json.loads(read_verified(directory / "config.json"))
         self.heads = int(config["num_attention_heads"])
         self.eps = float(config["layer_norm_eps"])
-        weights = load_file(str(directory / "model.safetensors"))
+        weights = load(read_verified(directory / "model.safetensors"))
         prefix = "bert." if "bert.embeddings.word_embeddings.weight" in weights else ""
         self.word_embeddings = weights[f"{prefix}embeddings.word_embeddings.weight"]
         self.position_embeddings = weights[f"{prefix}embeddings.position_embeddings.weight"]
@@ -137,7 +138,7 @@ class MiniLMEmbedder:
         self.embedding_norm = (weights[f"{prefix}embeddings.LayerNorm.weight"],
                                weights[f"{prefix}embeddings.LayerNorm.bias"])
         self.layers = [_Layer(weights, f"{prefix}encoder.layer.{i}") for i in range(int(config["num_hidden_layers"]))]
-        self.tokenizer = Tokenizer.from_file(str(directory / "tokenizer.json"))
+        self.tokenizer = Tokenizer.from_str(read_verified(directory / "tokenizer.json").decode("utf-8"))
         self.tokenizer.enable_truncation(MAX_TOKENS)
         self.tokenizer.no_padding()
         from threadpoolctl import ThreadpoolController
@@ -173,10 +174,11 @@ class MiniLMEmbedder:
         # Padding keys get a large negative score, as HF does with the extended attention mask.
         key_bias = ((1.0 - mask) * np.float32(-1e9))[:, None, None, :]
         scale = np.float32(1.0 / np.sqrt(head_dim))
+        def split_heads(projection: tuple[np.ndarray, np.ndarray]) -> np.ndarray:
+            return (x @ projection[0] + projection[1]).reshape(batch, length, self.heads, head_dim).transpose(0, 2, 1, 3)
+
         for layer in self.layers:
-            qkv = x @ layer.qkv_weight + layer.qkv_bias
-            qkv = qkv.reshape(batch, length, 3, self.heads, head_dim).transpose(2, 0, 3, 1, 4)
-            query, key, value = qkv[0], qkv[1], qkv[2]
+            query, key, value = split_heads(layer.query), split_heads(layer.key), split_heads(layer.value)
             scores = (query @ key.transpose(0, 1, 3, 2)) * scale + key_bias
             scores -= scores.max(axis=-1, keepdims=True)
             probabilities = np.exp(scores)
