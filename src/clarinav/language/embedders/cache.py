@@ -49,6 +49,8 @@ class EmbeddingCache:
         if self._connection is None:
             connection = sqlite3.connect(self.path, timeout=30.0)
             connection.execute("PRAGMA journal_mode=WAL")
+            # A cache may lose its last writes on power loss, never its consistency: no fsync per commit.
+            connection.execute("PRAGMA synchronous=NORMAL")
             connection.execute("CREATE TABLE IF NOT EXISTS vectors (embedder TEXT NOT NULL, key TEXT NOT NULL, "
                                "vector BLOB NOT NULL, PRIMARY KEY (embedder, key))")
             connection.commit()
