@@ -220,8 +220,8 @@ class ServerDatabase:
 
     # ---- sessions and plans ----------------------------------------------------------------------------
     def create_session(self, user_id: str, world: str, state: dict[str, Any], transcript: list[dict[str, Any]],
-                       finished: bool, plan: dict[str, Any] | None = None) -> tuple[SessionRecord, str | None]:
-        """Store a new session (and the plan its first turn produced); returns it and the plan id."""
+                       finished: bool, plan: tuple[str, dict[str, Any]] | None = None) -> SessionRecord:
+        """Store a new session, and the (id, plan) its first turn produced if any."""
         now = _now()
         record = SessionRecord(id=uuid.uuid4().hex, user_id=user_id, world=world, state=state,
                                transcript=transcript, finished=finished, revision=0, created_at=now, updated_at=now)
@@ -230,8 +230,8 @@ class ServerDatabase:
                        "created_at, updated_at) VALUES (?, ?, ?, ?, ?, ?, 0, ?, ?)",
                        (record.id, user_id, world, cursor.json(state), cursor.json(transcript),
                         cursor.flag(finished), _timestamp(now, self.backend), _timestamp(now, self.backend)))
-            plan_id = self._insert_plan(cursor, record, plan)
-        return record, plan_id
+            self._insert_plan(cursor, record, plan)
+        return record
 
     def session(self, user_id: str, session_id: str) -> SessionRecord | None:
         """The session if it exists and belongs to `user_id`; None otherwise (never another user's)."""
@@ -247,7 +247,7 @@ class ServerDatabase:
         return [_session(row) for row in rows]
 
     def save_turn(self, record: SessionRecord, state: dict[str, Any], transcript: list[dict[str, Any]],
-                  finished: bool, plan: dict[str, Any] | None = None) -> tuple[SessionRecord, str | None]:
+                  finished: bool, plan: tuple[str, dict[str, Any]] | None = None) -> SessionRecord:
         """Write a turn if nobody else wrote this session since `record` was read; else ConflictError."""
         now = _now()
         with self._transaction() as cursor:
@@ -261,17 +261,14 @@ class ServerDatabase:
             updated = SessionRecord(id=record.id, user_id=record.user_id, world=record.world, state=state,
                                     transcript=transcript, finished=finished, revision=record.revision + 1,
                                     created_at=record.created_at, updated_at=now)
-            plan_id = self._insert_plan(cursor, updated, plan)
-        return updated, plan_id
+            self._insert_plan(cursor, updated, plan)
+        return updated
 
-    def _insert_plan(self, cursor: _Cursor, record: SessionRecord, plan: dict[str, Any] | None) -> str | None:
-        if plan is None:
-            return None
-        plan_id = uuid.uuid4().hex
-        cursor.run("INSERT INTO plans (id, user_id, session_id, world, plan, created_at) VALUES (?, ?, ?, ?, ?, ?)",
-                   (plan_id, record.user_id, record.id, record.world, cursor.json(plan),
-                    _timestamp(_now(), self.backend)))
-        return plan_id
+    def _insert_plan(self, cursor: _Cursor, record: SessionRecord, plan: tuple[str, dict[str, Any]] | None) -> None:
+        if plan is not None:
+            cursor.run("INSERT INTO plans (id, user_id, session_id, world, plan, created_at) "
+                       "VALUES (?, ?, ?, ?, ?, ?)", (plan[0], record.user_id, record.id, record.world,
+                                                     cursor.json(plan[1]), _timestamp(_now(), self.backend)))
 
     def plan(self, user_id: str, plan_id: str) -> PlanRecord | None:
         """The plan if it belongs to `user_id`; None otherwise."""

@@ -1,0 +1,30 @@
+"""Bearer-token authentication: every API route depends on `current_user`; a missing or wrong token is 401."""
+
+from __future__ import annotations
+
+from fastapi import Depends, HTTPException, Request
+from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
+
+from clarinav.server.database import User
+from clarinav.server.services import Services
+from clarinav.server.tokens import MAX_TOKEN_LENGTH
+
+bearer = HTTPBearer(auto_error=False, description="A token printed by `clarinav users add NAME`.")
+CHALLENGE = {"WWW-Authenticate": "Bearer"}
+
+
+def services(request: Request) -> Services:
+    """The app's database, world catalogue and dialog service (made at start-up)."""
+    return request.app.state.services
+
+
+def current_user(credentials: HTTPAuthorizationCredentials | None = Depends(bearer),
+                 found: Services = Depends(services)) -> User:
+    """The user whose token is in the Authorization header, else 401."""
+    if credentials is None:
+        raise HTTPException(401, "missing bearer token: send 'Authorization: Bearer <token>'", headers=CHALLENGE)
+    token = credentials.credentials
+    user = found.database.user_for_token(token) if len(token) <= MAX_TOKEN_LENGTH else None
+    if user is None:
+        raise HTTPException(401, "invalid bearer token", headers=CHALLENGE)
+    return user
