@@ -20,7 +20,9 @@ from clarinav.language.grounding.tokens import Token, phrase_words
 from clarinav.language.grounding.vocabulary import (
     CLOSED_CLASS,
     COLOURS,
+    FAVOURITE_WORDS,
     GENERIC_PLACE_NOUNS,
+    HABIT_WORDS,
     PLACE_NOUNS,
     SHAPE_NOUNS,
     SIZE_SYNONYMS,
@@ -155,7 +157,8 @@ class WorldIndex:
         self.head_words = frozenset(
             {_head_of(label) for label in (*self.labels, *(c for e in self.entries for c in e.categories))}
             | PLACE_NOUNS) - {""}
-        self.vocabulary = frozenset(self.descriptors) | PLACE_NOUNS | COLOURS | frozenset(SIZE_WORD) | SHAPE_NOUNS
+        self.vocabulary = (frozenset(self.descriptors) | PLACE_NOUNS | COLOURS | frozenset(SIZE_WORD) | SHAPE_NOUNS
+                           | FAVOURITE_WORDS | HABIT_WORDS)
         self.compounds = {a + b: (a, b) for label in self.labels for a, b in pairwise(label)
                           if a.isalpha() and b.isalpha()}
         self._typos = TypoCorrector(frozenset(self.descriptors) | CLOSED_CLASS)
@@ -218,7 +221,7 @@ class WorldIndex:
         for conjunction in _GLUED:
             stem = token.lower[:-len(conjunction)]
             if token.lower.endswith(conjunction) and len(stem) >= 3 and token.norm not in self.vocabulary \
-                    and stem in self.descriptors:
+                    and (stem in self.descriptors or stem in CLOSED_CLASS):
                 cut = token.start + len(stem)
                 return [replace(token, raw=token.raw[:len(stem)], lower=stem, norm=stem, end=cut, plural=False,
                                 possessive=False),

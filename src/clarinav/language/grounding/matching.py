@@ -237,6 +237,8 @@ def read(index: WorldIndex, phrase: Phrase) -> Reading:
     category = index.sort(selection.category)
     candidates = index.sort(selection.candidates)
     head_text = " ".join(head) if head != ("one",) else "place"
+    if preference is not None and phrase.possessor:
+        return Reading(candidates or category, "ambiguous")
     if preference is not None:
         return Reading(candidates or category, "preference", f"{preference} {head_text}")
     if selection.failed and phrase.quantifier == "self":

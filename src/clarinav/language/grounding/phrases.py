@@ -43,13 +43,20 @@ _NEAR_HEADS = frozenset({"next", "near", "nearest", "closest", "close", "beside"
                          "neighboring"})
 _UNKNOWN_PERSON = "other"  # "my colleague's office": someone the map does not name, so one of several
 _CLAUSE_JOINERS = frozenset({"or", "and", "nor", "not"})
-_SIDES = frozenset({"left", "right", "end", "far", "other", "back", "front", "top", "bottom"})
+_SIDES = frozenset({"left", "right", "end", "far", "other", "back", "front", "top", "bottom", "corner"})
+_LEVELS = frozenset({"upstairs", "downstairs", "overhead", "below", "above"})
+_TIMES = frozenset({"yesterday", "today", "before", "last", "this", "usual", "earlier", "always"})
 _CONTAINERS = frozenset({"in", "inside", "within", "of", "on"})
 _COORDINATING = frozenset({"either", "neither", "both"})
 _COPULAS = frozenset({"is", "are", "was", "were", "look", "looks", "seem", "seems"})
 _NEGATED_COPULAS = frozenset({"isn't", "aren't", "wasn't", "weren't", "isn’t", "aren’t", "wasn’t", "weren’t"})
 CLAUSE_ENDS = frozenset({"then", "and", "or", "but", "before", "after", "while", "until", "unless", "once",
-                         "afterwards", "finally", "also"})
+                         "afterwards", "finally", "also", "please", "pls", "plz", "thanks", "thank", "thx", "if",
+                         "so", "because"})
+_CLAUSE_EXITS = frozenset({"to", "into", "through", "towards", "toward", "via", "for"})
+_PERSONAL_DETERMINERS = frozenset({"my", "our", "his", "her", "their", "your"})
+_TASTE_VERBS = frozenset({"like", "likes", "liked", "love", "loves", "loved", "prefer", "prefers", "preferred",
+                          "enjoy", "enjoys", "hate", "hates", "use", "uses", "used"})
 MOTION_CUES = frozenset({"go", "come", "head", "move", "walk", "drive", "navigate", "return", "back", "travel",
                          "proceed", "run", "to", "get", "take", "bring", "me"})
 BARE_PLACE_CUES = frozenset({"to", "into", "through", "thru", "via", "past", "from", "toward", "towards", "reach",
@@ -77,6 +84,7 @@ class Phrase:
     anchor: Phrase | None = None
     part_of: Phrase | None = None
     favourite_attribute: str | None = None
+    possessor: bool = False
 
 
 def _prefix(tokens: list[Token], i: int) -> tuple[str, int]:
@@ -214,9 +222,18 @@ def _clause_end(index: WorldIndex, tokens: list[Token], start: int) -> int:
         if stop > begin:
             return stop
     m = start + 1
-    while m < len(tokens) and not tokens[m].boundary_before and tokens[m].lower not in CLAUSE_ENDS:
+    while m < len(tokens) and not tokens[m].boundary_before and tokens[m].lower not in CLAUSE_ENDS \
+            and not _leaves_clause(tokens, m):
         m += 1
     return m
+
+
+def _leaves_clause(tokens: list[Token], m: int) -> bool:
+    """ "... where I took them off to the bedroom", "... for me": a preposition that starts the next part."""
+    if tokens[m].lower not in _CLAUSE_EXITS or m + 1 >= len(tokens) or tokens[m - 1].lower.startswith("belong"):
+        return False
+    following = tokens[m + 1].lower
+    return following in DEFINITE or following in SELF_POSSESSIVE or following in ("me", "us", "a", "an")
 
 
 def _clause_starts(tokens: list[Token], end: int) -> bool:
@@ -224,6 +241,10 @@ def _clause_starts(tokens: list[Token], end: int) -> bool:
         return False
     word = tokens[end].lower
     if word in SUBJECT_PRONOUNS:
+        return True
+    if word in _PERSONAL_DETERMINERS:
+        return any(t.lower in _TASTE_VERBS for t in tokens[end + 1:end + 4])
+    if word == "with" and end + 1 < len(tokens) and tokens[end + 1].lower in DEFINITE | SELF_POSSESSIVE | {"a", "an"}:
         return True
     return word in RELATIVE_WORDS and end + 1 < len(tokens) and not tokens[end + 1].boundary_before
 
@@ -282,7 +303,7 @@ def _parse_at(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
         part_of = None
     return Phrase(first=i, stop=end, quantifier=kind, words=(*owner, *words), plural=plural or count > 0,
                   is_label=is_label and not owner, clause=clause, anchor=anchor, part_of=part_of,
-                  favourite_attribute=favourite)
+                  favourite_attribute=favourite, possessor=any(t.possessive for t in tokens[j:end]))
 
 
 def _count(tokens: list[Token], j: int, end: int) -> int:
@@ -291,8 +312,14 @@ def _count(tokens: list[Token], j: int, end: int) -> int:
 
 
 def _side_end(tokens: list[Token], end: int) -> tuple[int, tuple[str, ...]]:
-    """ "on the left", "at the end", "on the right side": a position the map does not record (vague)."""
-    if end + 2 < len(tokens) + 1 and end < len(tokens) and tokens[end].lower in ("on", "at", "to") \
+    """ "on the left", "at the end", "upstairs", "as yesterday": a position or history the map does not
+    record, so the phrase stays vague."""
+    if end < len(tokens) and not tokens[end].boundary_before and tokens[end].lower in _LEVELS:
+        return end + 1, ("other",)
+    if end + 1 < len(tokens) and tokens[end].lower == "as" and not tokens[end + 1].boundary_before \
+            and tokens[end + 1].lower in _TIMES:
+        return _side_end(tokens, end + 2 + (tokens[end + 1].lower == "this"))[0], ("same",)
+    if end < len(tokens) and tokens[end].lower in ("on", "at", "to") \
             and not tokens[end].boundary_before:
         k = end + 1 + (end + 1 < len(tokens) and tokens[end + 1].lower in DEFINITE | SELF_POSSESSIVE)
         if k < len(tokens) and tokens[k].lower in _SIDES and not tokens[k].boundary_before:
