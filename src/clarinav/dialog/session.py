@@ -300,7 +300,7 @@ class DialogSession:
         self.spec = {"ltl": translation.ltl, "english": translation.english}
         self._say(Spec(translation.ltl, translation.english))
         if self.confirm:
-            self._ask(Question(f"{translation.english} Shall I do this? (yes/no)", "confirm"),
+            self._ask(Question("Shall I do that? (yes/no)", "confirm"),
                       State.AWAIT_CONFIRMATION)
         else:
             self._go(State.PLAN)
