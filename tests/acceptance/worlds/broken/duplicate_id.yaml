@@ -1,0 +1,8 @@
+name: duplicate_id
+regions:
+  - id: dock
+    shape: {box: [[0, 0], [10, 10]]}
+  - id: yard
+    shape: {box: [[10, 0], [20, 10]]}
+  - id: dock
+    shape: {box: [[20, 0], [30, 10]]}
