@@ -14,9 +14,10 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+from clarinav.language.grounding.attachments import copula_at
 from clarinav.language.grounding.index import WorldIndex
 from clarinav.language.grounding.matching import Reading, split_head
-from clarinav.language.grounding.phrases import Phrase, copula_at
+from clarinav.language.grounding.phrases import Phrase
 from clarinav.language.grounding.tokens import Token
 
 Settled = tuple[Phrase, Reading]

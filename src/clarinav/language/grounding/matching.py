@@ -13,9 +13,10 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
+from clarinav.language.grounding.attachments import copula_at
 from clarinav.language.grounding.index import COLOUR_KEYS, WorldIndex, is_designator, is_generic
 from clarinav.language.grounding.model import Status
-from clarinav.language.grounding.phrases import Phrase, copula_at
+from clarinav.language.grounding.phrases import Phrase
 from clarinav.language.grounding.preferences import clause_preference, leaves_the_choice, modifier_preference
 from clarinav.language.grounding.vocabulary import (
     AMERICAN_TO_BRITISH,

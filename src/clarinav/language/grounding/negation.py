@@ -7,7 +7,8 @@ mention denotes, only this flag.
 
 from __future__ import annotations
 
-from clarinav.language.grounding.phrases import CLAUSE_ENDS, Phrase
+from clarinav.language.grounding.attachments import CLAUSE_ENDS
+from clarinav.language.grounding.phrases import Phrase
 from clarinav.language.grounding.tokens import Token
 from clarinav.language.grounding.vocabulary import DEFINITE, NEGATION_PHRASES, NEGATION_TRIGGERS
 

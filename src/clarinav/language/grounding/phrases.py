@@ -3,31 +3,38 @@
 No parser is needed (spaCy is not installed and would need a model download, and a statistical parser
 would still not know this map's names): at each word the chunker tries, in order,
 1. an optional quantifier or determiner ("the", "a", "both", "one of the", "my", "all the"...),
-2. the longest exact map label ("meeting room A", "office of Ana", "front door"), or else a run of words
+2. modifiers sharing one head ("the red and blue rooms"),
+3. the longest exact map label ("meeting room A", "office of Ana", "front door"), or else a run of words
    ending in a place noun ("the big meeting room", "the illuminated space"), with a trailing number or
-   capital letter ("room 101") and a possessor after "of" ("the office of Ben"),
-3. a relative clause after the head ("the room where I forgot my keys", "the room I like the most"),
-4. otherwise a bare colour word used as a place ("go through blue to reach green", "the red or ..."),
-   or a headless "where I usually read" after a motion verb.
+   capital letter ("room 101"), then what may follow the head (see `attachments`): "of Ben", "on floor 2",
+   "on the left", a relative clause, "next to <place>", or "of/in <place>" as an alternative reading,
+4. otherwise a bare colour or possessor used as a place ("go through blue to reach green", "Ana's"),
+   a headless "where I usually read" after a motion verb, or "there" with no place before it.
 Unknown words are admitted only after a determiner, so sentences without places yield no phrases.
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from dataclasses import dataclass
 
-from clarinav.language.grounding.index import WorldIndex, is_designator, keyed_value
+from clarinav.language.grounding.attachments import (
+    attribute_end,
+    clause_end,
+    clause_starts,
+    count_words,
+    favourite_attribute_end,
+    possessor_end,
+    side_end,
+)
+from clarinav.language.grounding.index import WorldIndex, is_designator
 from clarinav.language.grounding.tokens import Token
 from clarinav.language.grounding.vocabulary import (
     COLOURS,
     DEFINITE,
-    FAVOURITE_WORDS,
     GENERIC_PLACE_NOUNS,
     INDEFINITE,
     ORDINALS,
     PARTITIVE,
-    RELATIVE_WORDS,
     SELF_POSSESSIVE,
     SHAPE_NOUNS,
     SIZE_WORD,
@@ -37,26 +44,13 @@ from clarinav.language.grounding.vocabulary import (
 )
 
 MAX_UNKNOWN_WORDS = 3
+_UNKNOWN_PERSON = "other"  # "my colleague's office": someone the map does not name, so one of several
 _NEAR_WORDS = frozenset({"next", "to", "near", "nearest", "closest", "close", "beside", "adjacent", "right",
                          "just", "neighbouring", "neighboring"})
 _NEAR_HEADS = frozenset({"next", "near", "nearest", "closest", "close", "beside", "adjacent", "neighbouring",
                          "neighboring"})
-_UNKNOWN_PERSON = "other"  # "my colleague's office": someone the map does not name, so one of several
-_CLAUSE_JOINERS = frozenset({"or", "and", "nor", "not"})
-_SIDES = frozenset({"left", "right", "end", "far", "other", "back", "front", "top", "bottom", "corner"})
-_LEVELS = frozenset({"upstairs", "downstairs", "overhead", "below", "above"})
-_TIMES = frozenset({"yesterday", "today", "before", "last", "this", "usual", "earlier", "always"})
 _CONTAINERS = frozenset({"in", "inside", "within", "of", "on"})
 _COORDINATING = frozenset({"either", "neither", "both"})
-_COPULAS = frozenset({"is", "are", "was", "were", "look", "looks", "seem", "seems"})
-_NEGATED_COPULAS = frozenset({"isn't", "aren't", "wasn't", "weren't", "isn’t", "aren’t", "wasn’t", "weren’t"})
-CLAUSE_ENDS = frozenset({"then", "and", "or", "but", "before", "after", "while", "until", "unless", "once",
-                         "afterwards", "finally", "also", "please", "pls", "plz", "thanks", "thank", "thx", "if",
-                         "so", "because"})
-_CLAUSE_EXITS = frozenset({"to", "into", "through", "towards", "toward", "via", "for"})
-_PERSONAL_DETERMINERS = frozenset({"my", "our", "his", "her", "their", "your"})
-_TASTE_VERBS = frozenset({"like", "likes", "liked", "love", "loves", "loved", "prefer", "prefers", "preferred",
-                          "enjoy", "enjoys", "hate", "hates", "use", "uses", "used"})
 MOTION_CUES = frozenset({"go", "come", "head", "move", "walk", "drive", "navigate", "return", "back", "travel",
                          "proceed", "run", "to", "get", "take", "bring", "me"})
 BARE_PLACE_CUES = frozenset({"to", "into", "through", "thru", "via", "past", "from", "toward", "towards", "reach",
@@ -165,90 +159,6 @@ def _ends_phrase(tokens: list[Token], k: int) -> bool:
     return k >= len(tokens) or tokens[k].boundary_before or tokens[k].lower in STOP_WORDS
 
 
-def _possessor_end(index: WorldIndex, tokens: list[Token], end: int) -> tuple[int, tuple[str, ...]]:
-    """ "the office of Dr. Ben Ng": the describing words after "of" become modifiers."""
-    if end >= len(tokens) or tokens[end].lower != "of":
-        return end, ()
-    k = end + 1 + (end + 1 < len(tokens) and tokens[end + 1].lower in DEFINITE)
-    owner: list[str] = []
-    while k < len(tokens) and len(owner) < MAX_UNKNOWN_WORDS and not tokens[k].boundary_before \
-            and tokens[k].norm in index.descriptors and tokens[k].lower not in STOP_WORDS \
-            and not index.is_head(tokens[k].norm):
-        owner.append(tokens[k].norm)
-        k += 1
-    return (k, tuple(owner)) if owner else (end, ())
-
-
-def _attribute_end(index: WorldIndex, tokens: list[Token], end: int) -> tuple[int, tuple[str, ...]]:
-    """ "on floor 2", "on the second floor", "at level three": an attribute of the map named with its value."""
-    if end >= len(tokens) or tokens[end].lower not in ("on", "at", "in") or not index.attribute_keys:
-        return end, ()
-    k = end + 1 + (end + 1 < len(tokens) and tokens[end + 1].lower in DEFINITE)
-    pair = tokens[k:k + 2]
-    if len(pair) < 2 or pair[1].boundary_before:
-        return end, ()
-    for key, value in ((pair[0], pair[1]), (pair[1], pair[0])):
-        number = str(ORDINALS[value.lower]) if value.lower in ORDINALS else value.norm
-        if key.norm in index.attribute_keys and number.isdigit():
-            return k + 2, (keyed_value(key.norm, number),)
-    return end, ()
-
-
-def copula_at(tokens: Sequence[Token], k: int) -> tuple[int, bool] | None:
-    """(index after "is", "are not", "isn't"..., whether negated) when a copula starts at k, else None."""
-    if k >= len(tokens):
-        return None
-    if tokens[k].lower in _NEGATED_COPULAS:
-        return k + 1, True
-    if tokens[k].norm in _COPULAS or tokens[k].lower in _COPULAS:
-        negated = k + 1 < len(tokens) and tokens[k + 1].norm == "not"
-        return k + 1 + negated, negated
-    return None
-
-
-def _clause_end(index: WorldIndex, tokens: list[Token], start: int) -> int:
-    """End of a relative clause: a copular one ("that is not red") stops after its describing words."""
-    copula = copula_at(tokens, start + 1) if tokens[start].lower in ("that", "which") else None
-    if copula is not None:
-        m = begin = stop = copula[0]
-        while m < len(tokens) and (m == begin or not tokens[m].boundary_before or tokens[m].lower == "not"):
-            word = tokens[m]
-            if word.lower in _CLAUSE_JOINERS and m > begin:
-                m += 1
-            elif (word.norm in index.descriptors or word.norm in COLOURS) and word.lower not in STOP_WORDS:
-                m = stop = m + 1
-            else:
-                break
-        if stop > begin:
-            return stop
-    m = start + 1
-    while m < len(tokens) and not tokens[m].boundary_before and tokens[m].lower not in CLAUSE_ENDS \
-            and not _leaves_clause(tokens, m):
-        m += 1
-    return m
-
-
-def _leaves_clause(tokens: list[Token], m: int) -> bool:
-    """ "... where I took them off to the bedroom", "... for me": a preposition that starts the next part."""
-    if tokens[m].lower not in _CLAUSE_EXITS or m + 1 >= len(tokens) or tokens[m - 1].lower.startswith("belong"):
-        return False
-    following = tokens[m + 1].lower
-    return following in DEFINITE or following in SELF_POSSESSIVE or following in ("me", "us", "a", "an")
-
-
-def _clause_starts(tokens: list[Token], end: int) -> bool:
-    if end >= len(tokens) or tokens[end].boundary_before:
-        return False
-    word = tokens[end].lower
-    if word in SUBJECT_PRONOUNS:
-        return True
-    if word in _PERSONAL_DETERMINERS:
-        return any(t.lower in _TASTE_VERBS for t in tokens[end + 1:end + 4])
-    if word == "with" and end + 1 < len(tokens) and tokens[end + 1].lower in DEFINITE | SELF_POSSESSIVE | {"a", "an"}:
-        return True
-    return word in RELATIVE_WORDS and end + 1 < len(tokens) and not tokens[end + 1].boundary_before
-
-
 def _parse_at(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
     if tokens[i].lower in _COORDINATING and i + 1 < len(tokens) \
             and tokens[i + 1].lower in DEFINITE | SELF_POSSESSIVE:
@@ -280,22 +190,22 @@ def _parse_at(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
             and tokens[end].lower in _CONTAINERS and not tokens[end].boundary_before \
             and _parse_at(index, tokens, end + 1) is not None:
         return None
-    count = _count(tokens, j, end)
+    count = count_words(tokens, j, end)
     if count:
         words = words[count:]
     plural = tokens[end - 1].plural
-    end, owner = _possessor_end(index, tokens, end)
-    end, located = _attribute_end(index, tokens, end)
-    end, side = _side_end(tokens, end)
-    end, favourite = _favourite_attribute_end(tokens, end)
+    end, owner = possessor_end(index, tokens, end)
+    end, located = attribute_end(index, tokens, end)
+    end, side = side_end(tokens, end)
+    end, favourite = favourite_attribute_end(tokens, end)
     owner = (*owner, *located, *side)
     clause: tuple[Token, ...] = ()
     one_region = is_label and not owner and len(index.labels[tuple(words)]) == 1
     anchor = None if one_region else _anchor(index, tokens, end)
     if anchor is not None:
         end = anchor.stop
-    elif not one_region and _clause_starts(tokens, end):
-        stop = _clause_end(index, tokens, end)
+    elif not one_region and clause_starts(tokens, end):
+        stop = clause_end(index, tokens, end)
         clause, end = tuple(tokens[end:stop]), stop
     if not favourite and anchor is None and not clause:
         part_of = _part_of(index, tokens, end)
@@ -304,38 +214,6 @@ def _parse_at(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
     return Phrase(first=i, stop=end, quantifier=kind, words=(*owner, *words), plural=plural or count > 0,
                   is_label=is_label and not owner, clause=clause, anchor=anchor, part_of=part_of,
                   favourite_attribute=favourite, possessor=any(t.possessive for t in tokens[j:end]))
-
-
-def _count(tokens: list[Token], j: int, end: int) -> int:
-    """1 when the phrase starts with a cardinal before a plural head ("the two meeting rooms"), else 0."""
-    return int(end - j > 1 and tokens[j].norm.isdigit() and tokens[end - 1].plural)
-
-
-def _side_end(tokens: list[Token], end: int) -> tuple[int, tuple[str, ...]]:
-    """ "on the left", "at the end", "upstairs", "as yesterday": a position or history the map does not
-    record, so the phrase stays vague."""
-    if end < len(tokens) and not tokens[end].boundary_before and tokens[end].lower in _LEVELS:
-        return end + 1, ("other",)
-    if end + 1 < len(tokens) and tokens[end].lower == "as" and not tokens[end + 1].boundary_before \
-            and tokens[end + 1].lower in _TIMES:
-        return _side_end(tokens, end + 2 + (tokens[end + 1].lower == "this"))[0], ("same",)
-    if end < len(tokens) and tokens[end].lower in ("on", "at", "to") \
-            and not tokens[end].boundary_before:
-        k = end + 1 + (end + 1 < len(tokens) and tokens[end + 1].lower in DEFINITE | SELF_POSSESSIVE)
-        if k < len(tokens) and tokens[k].lower in _SIDES and not tokens[k].boundary_before:
-            stop = k + 1 + (k + 1 < len(tokens) and tokens[k + 1].lower in ("side", "hand"))
-            return stop, (tokens[k].lower,)
-    return end, ()
-
-
-def _favourite_attribute_end(tokens: list[Token], end: int) -> tuple[int, str | None]:
-    """ "the room in my favourite colour": (end, the attribute word) when the phrase names a favourite value."""
-    k = end
-    if k + 3 <= len(tokens) and tokens[k].lower in ("in", "with", "of") and tokens[k + 1].lower in SELF_POSSESSIVE \
-            and tokens[k + 2].norm in FAVOURITE_WORDS and k + 3 < len(tokens) \
-            and not any(t.boundary_before for t in tokens[k:k + 4]):
-        return k + 4, tokens[k + 3].norm
-    return end, None
 
 
 def _part_of(index: WorldIndex, tokens: list[Token], end: int) -> Phrase | None:
@@ -406,7 +284,7 @@ def _headless(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
         return None
     if i + 1 >= len(tokens) or tokens[i + 1].lower not in SUBJECT_PRONOUNS:
         return None
-    stop = _clause_end(index, tokens, i)
+    stop = clause_end(index, tokens, i)
     return Phrase(first=i, stop=stop, quantifier="definite", words=("room",), plural=False, is_label=False,
                   clause=tuple(tokens[i:stop]), headless=True)
 
