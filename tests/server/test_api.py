@@ -1,0 +1,168 @@
+"""The HTTP API on both stores: worlds, a dialog with a clarification, plans, preferences."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from clarinav.dialog import DialogSession
+from clarinav.memory import open_store
+from clarinav.world import load_world
+
+WORLDS = Path(__file__).resolve().parents[2] / "worlds"
+
+INSTRUCTION = "Go to the room and then pass by the red room"
+
+
+def test_health_needs_no_token_and_reports_the_backend(api, database):
+    answer = api.get("/health")
+    assert answer.status_code == 200
+    assert answer.json() == {"status": "ok", "database": "postgresql" if "://" in database else "sqlite"}
+
+
+def test_openapi_describes_the_routes_and_the_bearer_scheme(api):
+    schema = api.get("/openapi.json").json()
+    assert {"/api/worlds", "/api/sessions", "/api/sessions/{session_id}/messages", "/api/plans/{plan_id}",
+            "/api/preferences", "/health"} <= set(schema["paths"])
+    assert any(s.get("scheme") == "bearer" for s in schema["components"]["securitySchemes"].values())
+
+
+def test_worlds_are_listed_and_served_as_the_yaml_contract(api):
+    headers = api.user("alice")
+    names = {w["name"] for w in api.get("/api/worlds", headers=headers).json()["worlds"]}
+    assert {"paper", "office", "house"} <= names
+    world = api.get("/api/worlds/paper", headers=headers).json()
+    assert world == load_world(WORLDS / "paper.yaml").to_dict()
+    assert api.get("/api/worlds/atlantis", headers=headers).status_code == 404
+
+
+def test_an_uploaded_world_is_validated_stored_and_offered(api):
+    headers = {**api.user("alice"), "Content-Type": "application/yaml"}
+    text = (WORLDS / "paper.yaml").read_text().replace("name: paper", "name: paper-copy")
+    created = api.post("/api/worlds", headers=headers, content=text)
+    assert created.status_code == 201 and created.json()["name"] == "paper-copy"
+    assert "paper-copy" in {w["name"] for w in api.get("/api/worlds", headers=headers).json()["worlds"]}
+    assert api.get("/api/worlds/paper-copy", headers=headers).json()["regions"][0]["id"] == "hall"
+    again = api.post("/api/worlds", headers=headers, content=text)
+    assert again.status_code == 409 and "already exists" in again.json()["message"]
+    clash = api.post("/api/worlds", headers=headers, content=(WORLDS / "paper.yaml").read_text())
+    assert clash.status_code == 409
+
+
+@pytest.mark.parametrize(("text", "expected"), [
+    ("name: bad\nregions:\n  - id: Hall\n    shape: {box: [[0, 0], [1, 1]]}\n", "line 3"),
+    ("name: bad\nregions: 3\n", "field 'regions'"),
+    ("regions:\n  - id: hall\n    shape: {box: [[0, 0], [1, 1]]}\n", "needs a 'name'"),
+    ("name: [unclosed\n", "upload.yaml"),
+])
+def test_an_invalid_world_upload_is_422_with_the_loaders_message(api, text, expected):
+    answer = api.post("/api/worlds", headers={**api.user("alice"), "Content-Type": "application/yaml"}, content=text)
+    assert answer.status_code == 422
+    assert expected in answer.json()["message"]
+
+
+def test_a_world_upload_must_be_yaml(api):
+    answer = api.post("/api/worlds", headers=api.user("alice"), json={"name": "x"})
+    assert answer.status_code == 415
+
+
+def test_a_dialog_asks_then_plans_with_the_same_events_as_the_dialog_itself(api, tmp_path, detector, translator):
+    headers = api.user("alice")
+    created = api.post("/api/sessions", headers=headers,
+                       json={"world": "paper", "instruction": INSTRUCTION, "confirm": False})
+    assert created.status_code == 201
+    first = created.json()
+    question = first["events"][-1]
+    assert question["type"] == "question" and question["kind"] == "clarify"
+    assert {"green_room", "blue_room"} <= set(question["options"])
+    session_id = first["session"]["id"]
+    second = api.post(f"/api/sessions/{session_id}/messages", headers=headers, json={"text": "the green room"})
+    assert second.status_code == 200
+    body = second.json()
+    assert [e["type"] for e in body["events"]] == ["spec", "plan"]
+    assert body["events"][0]["ltl"] == "F(green_room & F red_room)"
+    assert body["session"]["finished"] is True and body["plan_id"]
+
+    with open_store(tmp_path / "direct.sqlite3") as store:
+        direct = DialogSession(load_world(WORLDS / "paper.yaml"), "someone", store=store, detector=detector,
+                               translator=translator, confirm=False)
+        expected = [[e.to_json() for e in direct.reply(turn)] for turn in (INSTRUCTION, "the green room")]
+    strip = [{k: v for k, v in e.items() if k != "time_ms"} for e in first["events"] + body["events"]]
+    assert strip == [{k: v for k, v in e.items() if k != "time_ms"} for e in expected[0] + expected[1]]
+
+    stored = api.get(f"/api/sessions/{session_id}", headers=headers).json()
+    assert [entry["role"] for entry in stored["transcript"]] == ["user", "robot", "user", "robot", "robot"]
+    assert stored["transcript"][-1]["plan_id"] == body["plan_id"]
+    assert session_id in {s["id"] for s in api.get("/api/sessions", headers=headers).json()["sessions"]}
+
+    plan = api.get(f"/api/plans/{body['plan_id']}", headers=headers).json()
+    assert plan["plan"]["regions"] == body["events"][1]["regions"] and plan["session_id"] == session_id
+    png = api.get(f"/api/plans/{body['plan_id']}/image.png", headers=headers)
+    assert png.headers["content-type"] == "image/png" and png.content.startswith(b"\x89PNG")
+    svg = api.get(f"/api/plans/{body['plan_id']}/image.svg", headers=headers)
+    assert svg.headers["content-type"].startswith("image/svg+xml") and b"<svg" in svg.content
+    assert api.get(f"/api/plans/{body['plan_id']}/image.gif", headers=headers).status_code == 422
+
+    finished = api.post(f"/api/sessions/{session_id}/messages", headers=headers, json={"text": "again"})
+    assert finished.status_code == 409 and "finished" in finished.json()["message"]
+
+
+def test_messages_stream_as_server_sent_events(api):
+    headers = api.user("alice")
+    session_id = api.post("/api/sessions", headers=headers, json={"world": "paper", "confirm": False}).json()
+    answer = api.post(f"/api/sessions/{session_id['session']['id']}/messages",
+                      headers={**headers, "Accept": "text/event-stream"}, json={"text": INSTRUCTION})
+    assert answer.status_code == 200 and answer.headers["content-type"].startswith("text/event-stream")
+    blocks = [block for block in answer.text.split("\n\n") if block.strip()]
+    names = [block.split("\n")[0].removeprefix("event: ") for block in blocks]
+    assert names == ["question", "done"]
+    question = json.loads(blocks[0].split("\n")[1].removeprefix("data: "))
+    assert question["type"] == "question" and question["kind"] == "clarify"
+
+
+def test_a_session_goes_on_in_another_server_process(make_app):
+    """Two apps on one database stand for two processes (or machines): either can answer any turn."""
+    from fastapi.testclient import TestClient
+
+    with TestClient(make_app()) as first, TestClient(make_app()) as second:
+        _, token = first.app.state.services.database.add_user("alice")
+        headers = {"Authorization": f"Bearer {token}"}
+        created = first.post("/api/sessions", headers=headers,
+                             json={"world": "paper", "instruction": INSTRUCTION, "confirm": False}).json()
+        answer = second.post(f"/api/sessions/{created['session']['id']}/messages", headers=headers,
+                             json={"text": "the blue room"})
+        assert answer.status_code == 200
+        assert answer.json()["events"][0]["ltl"] == "F(blue_room & F red_room)"
+        assert first.get(f"/api/plans/{answer.json()['plan_id']}", headers=headers).status_code == 200
+
+
+def test_a_preference_learnt_in_a_dialog_is_listed_and_reused(api):
+    headers = api.user("alice")
+    first = api.post("/api/sessions", headers=headers,
+                     json={"world": "paper", "instruction": "Go to my favourite room", "confirm": False}).json()
+    assert first["events"][-1]["kind"] == "preference"
+    api.post(f"/api/sessions/{first['session']['id']}/messages", headers=headers, json={"text": "the red room"})
+    preferences = api.get("/api/preferences", headers=headers).json()["preferences"]
+    assert [(p["key"], p["regions"], p["world"]) for p in preferences] == [("favourite room", ["red_room"], "paper")]
+    assert "user" not in preferences[0]
+    again = api.post("/api/sessions", headers=headers,
+                     json={"world": "paper", "instruction": "Go to my favourite room", "confirm": False}).json()
+    assert [e["type"] for e in again["events"]] == ["spec", "plan"]
+
+
+def test_preferences_are_set_listed_and_forgotten(api):
+    headers = api.user("alice")
+    answer = api.put("/api/preferences", headers=headers,
+                     json={"world": "paper", "key": "My favorite room", "regions": ["green_room"]})
+    assert answer.status_code == 200 and answer.json()["key"] == "favourite room"
+    api.put("/api/preferences", headers=headers, json={"world": "house", "key": "quiet room", "regions": ["garden"]})
+    assert len(api.get("/api/preferences", headers=headers).json()["preferences"]) == 2
+    assert len(api.get("/api/preferences?world=house", headers=headers).json()["preferences"]) == 1
+    removed = api.delete("/api/preferences", headers=headers, params={"world": "paper", "key": "favourite room"})
+    assert removed.json() == {"removed": 1}
+    assert [p["world"] for p in api.get("/api/preferences", headers=headers).json()["preferences"]] == ["house"]
+    unknown = api.put("/api/preferences", headers=headers,
+                      json={"world": "paper", "key": "favourite room", "regions": ["kitchen"]})
+    assert unknown.status_code == 422 and "unknown region(s) 'kitchen'" in unknown.json()["message"]
