@@ -41,15 +41,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.set_defaults(handler=run)
 
 
-def _translator(spec: str | None):
-    """The LLM translator when one is configured and available, else None (the embedded translator)."""
-    from clarinav.language.translate.choice import translator_for
-
-    try:
-        return translator_for(spec)
-    except ImportError as error:
-        report_warning(f"the LLM translator is not available ({error}); using the embedded translator")
+def _translator(llm):
+    """The LLM translator when an LLM is configured, else None (the embedded translator)."""
+    if llm is None:
         return None
+    from clarinav.language.translate.llm import LLMTranslator
+
+    return LLMTranslator(llm)
 
 
 def _turns(interactive: bool):
@@ -79,7 +77,7 @@ def run(args: argparse.Namespace) -> int:
     llm = chat_model_from_args(args)
     interactive = sys.stdin.isatty() and not args.json
     with open_store(args.memory) as store:
-        session = DialogSession(world, args.user, store=store, translator=_translator(args.llm), llm=llm,
+        session = DialogSession(world, args.user, store=store, translator=_translator(llm), llm=llm,
                                 max_questions=args.max_questions, confirm=not args.yes)
         if interactive:
             print(f"Talking about the map '{world.name}' as {session.user}. Tell me where to go (Ctrl-D ends).")

@@ -11,7 +11,7 @@ WORLD = "paper.yaml"
 SESSIONS = (
     ("Go to the room, then my favourite room, and avoid the blue room",
      ("the green one", "I like the red room best", "yes")),
-    ("Take me to my favourite room", ("yes",)),
+    ("Go to my favourite room and then the green room", ("yes",)),
 )
 
 
