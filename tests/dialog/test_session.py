@@ -38,9 +38,7 @@ def test_ambiguous_reference_is_asked_with_the_map_options(make_session):
 def test_unknown_place_question_names_the_rooms(make_session):
     session = make_session()
     [question] = session.start("Navigate through the blue room to find your way to the illuminated space")
-    assert question.text == ("I don't know a place called 'the illuminated space' here. Do you mean the red room, "
-                             "the green room or the blue room?") or question.text.startswith(
-        "I don't know a place called 'the illuminated space' here. Do you mean ")
+    assert question.text.startswith("I don't know a place called 'the illuminated space' here. Do you mean ")
     assert {"red_room", "green_room", "blue_room"} <= set(question.options)
 
 
@@ -100,8 +98,6 @@ def test_preference_is_asked_once_then_remembered(make_session, store):
 
 
 def test_preferences_are_not_shared_between_users_or_worlds(make_session, store):
-    make_session(user="alice").start("Go to my favourite room")
-    make_session(user="alice").reply  # a new session per user
     alice = make_session(user="alice")
     alice.start("Go to my favourite room")
     alice.reply("the red room")

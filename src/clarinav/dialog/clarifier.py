@@ -145,8 +145,8 @@ class LLMClarifier:
             text = self._ask(system, user, _QUESTION_SCHEMA, "question",
                              lambda value: question_problem(value, issue, world))
         except (LLMOutputError, LLMError) as error:
-            return Drafted(question=fallback, warnings=(f"LLM question rejected ({error}); asked the embedded "
-                                                        "question instead",))
+            return Drafted(question=fallback, warnings=((f"LLM question rejected ({error}); asked the embedded "
+                                                        "question instead"),))
         return Drafted(question=Question(text, fallback.kind, fallback.options))
 
     def rewrite(self, instruction: str, issue: Issue, region: str, answer: str, world: World) -> Drafted:

@@ -121,19 +121,19 @@ def markdown(summary: dict[str, Any]) -> str:
     lines = [
         "# Ambiguity likelihood before and after disambiguation",
         "",
-        f"{s['pairs']} (ambiguous sentence, answer) pairs from {s['groups']} paraphrase groups; grouped "
+        (f"{s['pairs']} (ambiguous sentence, answer) pairs from {s['groups']} paraphrase groups; grouped "
         f"{s['settings']['folds']}-fold cross-validation (the detector scoring a sentence never saw it or its "
         f"paraphrases); embedder {s['settings']['embedder']}, seed {s['settings']['seed']}. 'Session' rewrites "
-        "are produced by `DialogSession` from the recorded answer; 'dataset' rewrites are the records' own.",
+        "are produced by `DialogSession` from the recorded answer; 'dataset' rewrites are the records' own."),
         "",
-        "| | mean likelihood before | mean after | mean relative reduction | reduction of the means | "
-        "rewrites classified clear | sessions settled |",
+        ("| | mean likelihood before | mean after | mean relative reduction | reduction of the means | "
+        "rewrites classified clear | sessions settled |"),
         "|---|---:|---:|---:|---:|---:|---:|",
-        f"| session rewrites | {s['mean_before']:.3f} | {s['mean_after']:.3f} | "
+        (f"| session rewrites | {s['mean_before']:.3f} | {s['mean_after']:.3f} | "
         f"{100 * s['mean_relative_reduction']:.1f} % | {100 * s['reduction_of_means']:.1f} % | "
-        f"{100 * s['rewrites_clear']:.1f} % | {100 * s['sessions_settled']:.1f} % |",
-        f"| dataset rewrites | {s['mean_before']:.3f} | {d['mean_after']:.3f} | "
-        f"{100 * d['mean_relative_reduction']:.1f} % | — | {100 * d['rewrites_clear']:.1f} % | — |",
+        f"{100 * s['rewrites_clear']:.1f} % | {100 * s['sessions_settled']:.1f} % |"),
+        (f"| dataset rewrites | {s['mean_before']:.3f} | {d['mean_after']:.3f} | "
+        f"{100 * d['mean_relative_reduction']:.1f} % | — | {100 * d['rewrites_clear']:.1f} % | — |"),
         "| paper (GPT-4 rewrites) | | | 36.8 % | | | |",
         "",
         "| world | pairs | before | after (session) | after (dataset) |",

@@ -16,8 +16,8 @@ def robot_lines(event: Event) -> list[str]:
         return [f"I understood: {event.english}", f"  LTL: {event.ltl}"]
     if isinstance(event, PlanEvent):
         regions = " -> ".join(event.plan.get("regions", []))
-        return [f"Here is my plan: {regions}", f"  length {event.plan.get('cost', 0.0):.2f} m, "
-                                                f"{len(event.plan.get('waypoints', []))} waypoints"]
+        length = f"  length {event.plan.get('cost', 0.0):.2f} m, {len(event.plan.get('waypoints', []))} waypoints"
+        return [f"Here is my plan: {regions}", length]
     if isinstance(event, Infeasible):
         return [f"I cannot do this: {event.reason}"]
     if isinstance(event, Error):
