@@ -159,7 +159,15 @@ def _ends_phrase(tokens: list[Token], k: int) -> bool:
     return k >= len(tokens) or tokens[k].boundary_before or tokens[k].lower in STOP_WORDS
 
 
-def _parse_at(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
+def _parse_at(index: WorldIndex, tokens: list[Token], i: int, memo: dict[int, Phrase | None]) -> Phrase | None:
+    """The phrase starting at token i, parsed once: nested phrases ("the room in the room in ...") are
+    looked at again from several places."""
+    if i not in memo:
+        memo[i] = _parse_uncached(index, tokens, i, memo)
+    return memo[i]
+
+
+def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[int, Phrase | None]) -> Phrase | None:
     if tokens[i].lower in _COORDINATING and i + 1 < len(tokens) \
             and tokens[i + 1].lower in DEFINITE | SELF_POSSESSIVE:
         return None
@@ -188,7 +196,7 @@ def _parse_at(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
         return None
     if len(words) == 1 and words[0] in GENERIC_PLACE_NOUNS and end + 1 < len(tokens) \
             and tokens[end].lower in _CONTAINERS and not tokens[end].boundary_before \
-            and _parse_at(index, tokens, end + 1) is not None:
+            and _parse_at(index, tokens, end + 1, memo) is not None:
         return None
     count = count_words(tokens, j, end)
     if count:
@@ -201,14 +209,14 @@ def _parse_at(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
     owner = (*owner, *located, *side)
     clause: tuple[Token, ...] = ()
     one_region = is_label and not owner and len(index.labels[tuple(words)]) == 1
-    anchor = None if one_region else _anchor(index, tokens, end)
+    anchor = None if one_region else _anchor(index, tokens, end, memo)
     if anchor is not None:
         end = anchor.stop
     elif not one_region and clause_starts(tokens, end):
         stop = clause_end(index, tokens, end)
         clause, end = tuple(tokens[end:stop]), stop
     if not favourite and anchor is None and not clause:
-        part_of = _part_of(index, tokens, end)
+        part_of = _part_of(index, tokens, end, memo)
     else:
         part_of = None
     return Phrase(first=i, stop=end, quantifier=kind, words=(*owner, *words), plural=plural or count > 0,
@@ -216,15 +224,15 @@ def _parse_at(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
                   favourite_attribute=favourite, possessor=any(t.possessive for t in tokens[j:end]))
 
 
-def _part_of(index: WorldIndex, tokens: list[Token], end: int) -> Phrase | None:
+def _part_of(index: WorldIndex, tokens: list[Token], end: int, memo: dict[int, Phrase | None]) -> Phrase | None:
     """ "the nurse station of ward A", "room 3 in ward B": a place named as part of another name."""
     if end + 1 >= len(tokens) or tokens[end].lower not in ("of", "in", "on", "at") or tokens[end].boundary_before:
         return None
-    inner = _parse_at(index, tokens, end + 1)
+    inner = _parse_at(index, tokens, end + 1, memo)
     return inner if inner is not None and not inner.modifier_only else None
 
 
-def _anchor(index: WorldIndex, tokens: list[Token], end: int) -> Phrase | None:
+def _anchor(index: WorldIndex, tokens: list[Token], end: int, memo: dict[int, Phrase | None]) -> Phrase | None:
     """The place after "next to", "near", "beside"...: "the bathroom near the kids' bedroom"."""
     k = end
     while k < len(tokens) and not tokens[k].boundary_before and tokens[k].lower in _NEAR_WORDS:
@@ -233,7 +241,7 @@ def _anchor(index: WorldIndex, tokens: list[Token], end: int) -> Phrase | None:
         return None
     if not any(tokens[m].lower in _NEAR_HEADS for m in range(end, k)):
         return None
-    return _parse_at(index, tokens, k)
+    return _parse_at(index, tokens, k, memo)
 
 
 def _is_modifier(index: WorldIndex, token: Token) -> bool:
@@ -299,9 +307,10 @@ def _deictic(tokens: list[Token], i: int) -> Phrase | None:
 def find_phrases(index: WorldIndex, tokens: list[Token]) -> list[Phrase]:
     """Place phrases in text order; a phrase's `part_of` alternative may overlap the phrases after it."""
     phrases: list[Phrase] = []
+    memo: dict[int, Phrase | None] = {}
     i = 0
     while i < len(tokens):
-        phrase = _parse_at(index, tokens, i) or (None if phrases else _deictic(tokens, i))
+        phrase = _parse_at(index, tokens, i, memo) or (None if phrases else _deictic(tokens, i))
         if phrase is None:
             i += 1
         else:
