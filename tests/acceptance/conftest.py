@@ -55,7 +55,7 @@ def cli(*args: str, stdin: str | None = None) -> Run:
     """Run `clarinav ARGS` in-process; a Python exception escaping main() is a test failure (a traceback)."""
     out, err = io.StringIO(), io.StringIO()
     old_stdin = sys.stdin
-    sys.stdin = io.StringIO(stdin if stdin is not None else "")
+    sys.stdin = io.TextIOWrapper(io.BytesIO((stdin or "").encode("utf-8", "surrogatepass")), encoding="utf-8")
     try:
         with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
             try:
