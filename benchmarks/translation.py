@@ -13,6 +13,7 @@ import statistics
 import time
 from pathlib import Path
 
+from clarinav.errors import ClarinavError
 from clarinav.language import ground
 from clarinav.language.translate import EmbeddedTranslator, default_translator
 from clarinav.language.translate.corpus import public_available, public_examples
@@ -58,8 +59,8 @@ def main() -> None:
         def run(text, world):
             try:
                 translator.translate(text, world)
-            except Exception:  # unresolvable sentences still cost time; the benchmark only times them
-                pass
+            except ClarinavError:
+                return  # unresolvable sentences still cost time; the benchmark only times them
         return run
 
     rows = [("grounding only (baseline)", timed(ground, items, args.repeat)),

@@ -8,8 +8,7 @@ from clarinav.language.translate import EmbeddedTranslator, TranslationError, tr
 from clarinav.language.translate.lifting import Slot, fill
 from clarinav.language.translate.model import TemplateModel
 from clarinav.language.translate.parser import parse_lifted
-from clarinav.ltl import equivalent
-from clarinav.ltl import parse
+from clarinav.ltl import equivalent, parse
 from clarinav.world import load_world
 
 LIFTED = [
@@ -40,7 +39,8 @@ def test_grammar_reads_each_construction(lifted: str, expected: str) -> None:
 
 
 def test_grammar_declines_words_it_does_not_know() -> None:
-    assert not parse_lifted("go to ph0 and push the chair into ph1").confident
+    assert not parse_lifted("go to ph0 and juggle three balls near ph1").confident
+    assert parse_lifted("go to ph0 and push the chair into ph1").formula == "F(p0 & F(w1))"
 
 
 @pytest.fixture(scope="module")

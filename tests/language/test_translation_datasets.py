@@ -14,8 +14,8 @@ from clarinav.language.translate.corpus import (
     public_examples,
     world_named,
 )
-from clarinav.language.translate.evaluation import group_keys, score
 from clarinav.language.translate.embedded import EmbeddedTranslator
+from clarinav.language.translate.evaluation import group_keys, score
 from clarinav.language.translate.lifting import lift_instruction
 from clarinav.language.translate.training import lifted_examples, train
 from clarinav.ltl import equivalent, parse

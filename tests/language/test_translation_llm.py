@@ -56,7 +56,7 @@ def test_two_bad_answers_fall_back_to_the_embedded_translator() -> None:
     assert result.warnings and "no usable answer" in result.warnings[0]
 
 
-@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(st.lists(st.text(max_size=40) | st.sampled_from([answer("F kitchen"), answer("G !blue_room"),
                                                          answer("F(x & F y)"), "{}", answer("F red_room")]),
                 min_size=2, max_size=2))

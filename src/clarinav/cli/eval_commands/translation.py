@@ -35,8 +35,12 @@ def run(args: argparse.Namespace) -> int:
         rows.append(cross_validate(examples, f"{name} 5-fold CV", grouped, seed=args.seed))
         rows.append(cross_validate(examples, f"{name} 5-fold CV, noise-corrected training", grouped,
                                    corrected=True, seed=args.seed))
-    rows.append(across(sets["drone"], sets["cleanup"], "train Drone, test CleanUp", seed=args.seed))
-    rows.append(across(sets["cleanup"], sets["drone"], "train CleanUp, test Drone", seed=args.seed))
+    for corrected in (True, False):
+        label = "noise-corrected training" if corrected else "raw training"
+        rows.append(across(sets["drone"], sets["cleanup"], f"train Drone, test CleanUp, {label}",
+                           corrected=corrected, seed=args.seed))
+        rows.append(across(sets["cleanup"], sets["drone"], f"train CleanUp, test Drone, {label}",
+                           corrected=corrected, seed=args.seed))
     if args.llm:
         from clarinav.language.translate.choice import translator_for
 

@@ -15,8 +15,7 @@ from pathlib import Path
 
 from clarinav.errors import ClarinavError
 from clarinav.language.translate.lifting import LiftedInstruction, Slot, lift_instruction, object_variants
-from clarinav.ltl import Always, And, Atom, Eventually, Formula, Not, rename_atoms, to_spot
-from clarinav.ltl import parse
+from clarinav.ltl import Always, And, Atom, Eventually, Formula, Not, parse, rename_atoms, to_spot
 from clarinav.world import World, load_world
 
 REPOSITORY = Path(__file__).resolve().parents[4]

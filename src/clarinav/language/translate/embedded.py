@@ -1,8 +1,9 @@
 """The embedded translator: grounding, the lifted-English grammar, a learned template model, no network.
 
 The grammar answers when it parses the lifted sentence with one meaning; the model answers otherwise, and
-also overrides the grammar when it is very sure of a different reading it learned from data (the public
-sets' own conventions). Either way the lifted formula is filled with the grounded region ids.
+also overrides the grammar when it is very sure (SVM margin) of a different reading over the same places,
+learned from data (the public sets' own conventions); a model answer that drops or adds a place never
+overrides the grammar. Either way the lifted formula is filled with the grounded region ids.
 """
 
 from __future__ import annotations
@@ -10,7 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
-from clarinav.language.translate.lifting import LiftedInstruction, fill, lift_instruction
+from clarinav.language.translate.lifting import LiftedInstruction, fill, lift_instruction, template_atoms
 from clarinav.language.translate.parser import parse_lifted
 from clarinav.language.translate.types import Translation, TranslationError
 
@@ -51,7 +52,7 @@ class EmbeddedTranslator:
         parsed = parse_lifted(lifted.lifted)
         prediction = self.model.predict(lifted.lifted, len(lifted.slots)) if self.use_model else None
         if parsed.confident and (prediction is None or prediction.margin < self.override_margin
-                                 or prediction.template == parsed.formula):
+                                 or template_atoms(prediction.template) != template_atoms(parsed.formula)):
             return LiftedAnswer(parsed.formula, "grammar")
         if prediction is not None:
             return LiftedAnswer(prediction.template, "model")
@@ -61,8 +62,7 @@ class EmbeddedTranslator:
 
     def translate(self, text: str, world: World) -> Translation:
         from clarinav.language.verbalize import verbalize
-        from clarinav.ltl import to_spot
-        from clarinav.ltl import parse
+        from clarinav.ltl import parse, to_spot
 
         lifted = lift_instruction(text, world)
         if not lifted.slots:

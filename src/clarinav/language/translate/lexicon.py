@@ -20,10 +20,12 @@ _NEG = r"(?:do not|does not|dont|never|not|must not|should not|cannot|can not|ma
 # (pattern, token); earlier patterns win, so longer phrases come first.
 LEXICON: tuple[tuple[str, str], ...] = (
     (rf"(?:(?:{_GO}|pass(?:ing)?|cross(?:ing)?) )?(?:only )?(?:{_THROUGH}|using|use) (?:the |a |any )?room that is not", "AVOID"),
+    ((r"(?:push|move|bring|take|carry|drag|get|put|shove)(?:s|ed|ing)? (?:the |a |an |that |this )?(?:[a-z]+ ){0,2}?"
+      r"(?:chair|object|item|thing|box|block|it)(?: (?:back|over|up|out))*(?: (?:in)?to| towards?| in)"), "DELIVER"),
     (r"in (?:any|whatever|no particular|an arbitrary|either) order|(?:the )?order (?:does not|doesn t) matter", "ANYORDER"),
     (r"(?:come|coming|go|going|get|head|move|fly|drive) back(?: (?:to|into|in))?|return(?:s|ing)?(?: (?:to|into))?", "RETURN"),
-    (rf"(?:stay(?:s|ing)?|remain(?:s|ing)?|keep(?:ing)?|be|stick(?:ing)?) (?:away from|out of|clear of|outside(?: of)?)"
-     rf"|steer(?:ing)? clear of|avoid(?:s|ed|ing)?(?: (?:{_ENTER}|{_GO} {_INTO}|{_TRAVERSE}))?|keep(?:ing)? off", "AVOID"),
+    ((rf"(?:stay(?:s|ing)?|remain(?:s|ing)?|keep(?:ing)?|be|stick(?:ing)?) (?:away from|out of|clear of|outside(?: of)?)"
+      rf"|steer(?:ing)? clear of|avoid(?:s|ed|ing)?(?: (?:{_ENTER}|{_GO} {_INTO}|{_TRAVERSE}))?|keep(?:ing)? off"), "AVOID"),
     (rf"{_NEG} (?:leave|leaving|exit|exiting|go(?:ing)? out of|get(?:ting)? out of|step(?:ping)? out of)", "STAY"),
     (rf"{_NEG} (?:{_GO} {_INTO}|{_TRAVERSE}|{_ENTER}|{_GO})", "NOTGO"),
     (rf"without (?:ever )?(?:{_TRAVERSE}|{_ENTER}|{_GO} {_INTO}|{_GO})", "WITHOUT"),
@@ -44,10 +46,10 @@ LEXICON: tuple[tuple[str, str], ...] = (
     (r"and|as well as|plus|also", "AND"),
     (r"or", "OR"),
     (r"to|into|in|towards?|toward|at|on", "TO"),
-    (r"please|robot|can you|could you|would you|i want you to|i would like you to|i need you to|you should|you must"
-     r"|you need to|you have to|should|must|need to|have to|make sure (?:to|that you|you)|be sure to|try to|kindly"
-     r"|the|a|an|you|now|just|directly|straight|quickly|eventually|will|can|could|go ahead and"
-     r"|you have (?:been|gone)|have been|been|has been|have|are|is|there|it|way|your|ll|ve|s|t", "FILLER"),
+    ((r"please|robot|can you|could you|would you|i want you to|i would like you to|i need you to|you should|you must"
+      r"|you need to|you have to|should|must|need to|have to|make sure (?:to|that you|you)|be sure to|try to|kindly"
+      r"|the|a|an|you|now|just|directly|straight|quickly|eventually|will|can|could|go ahead and"
+      r"|you have (?:been|gone)|have been|been|has been|have|are|is|there|it|way|your|ll|ve|s|t"), "FILLER"),
 )
 
 _COMPILED = tuple((re.compile(rf"\b(?:{pattern})\b"), token) for pattern, token in LEXICON)

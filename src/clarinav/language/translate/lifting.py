@@ -147,7 +147,7 @@ def fill(template: str, slots: tuple[Slot, ...], world: World) -> tuple[str, tup
     instances = []
     for picked in itertools.product(*choices):
         chosen = dict(zip(collective, picked))
-        instances.append(TEMPLATE_ATOM.sub(lambda m: _atom(m, slots, chosen, world, warnings), template))
+        instances.append(TEMPLATE_ATOM.sub(lambda m, c=chosen: _atom(m, slots, c, world, warnings), template))
     formula = instances[0] if len(instances) == 1 else " & ".join(f"({f})" for f in instances)
     return formula, tuple(dict.fromkeys(warnings))
 

@@ -35,12 +35,12 @@ def regions_prompt(world: World) -> str:
 
 def parse_answer(text: str, world: World) -> Formula:
     """The formula of a JSON answer; ValueError (fed back to the model) when it is not valid on this map."""
-    from clarinav.ltl import parse
     from clarinav.llm import parse_json_answer
+    from clarinav.ltl import parse
 
     answer = parse_json_answer(text)
     if not isinstance(answer, dict) or not isinstance(answer.get("ltl"), str):
-        raise ValueError('the answer must be a JSON object with a string field "ltl"')
+        raise TypeError('the answer must be a JSON object with a string field "ltl"')
     try:
         formula = parse(answer["ltl"])
     except Exception as error:  # the LTL parser's message is what the model needs to fix its answer

@@ -125,6 +125,9 @@ class _Semantics(Transformer):
     def visit(self, children: list) -> list[Goal]:
         return self._goals(children)
 
+    def deliver(self, children: list) -> list[Goal]:
+        return [(mode, tuple("w" + atom[1:] for atom in atoms)) for mode, atoms in self._goals(children)]
+
     def via(self, children: list) -> list[Goal]:
         target, through = self._goals(children)
         return [through, target]
