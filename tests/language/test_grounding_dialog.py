@@ -78,6 +78,20 @@ def test_match_answer_on_the_house_bedrooms(answer, picked):
     assert match_answer(answer, BEDROOMS, HOUSE) == picked
 
 
+@pytest.mark.parametrize(("answer", "picked"), [
+    ("not the big one", ("meeting_room_b",)),
+    ("no, not B", ("meeting_room_a",)),
+    ("anything but meeting room A", ("meeting_room_b",)),
+    ("it doesn't matter", MEETING),
+    ("whichever you prefer", MEETING),
+    ("you choose", MEETING),
+    ("I don't know", ()),
+    ("none of them", ()),
+])
+def test_match_answer_rejections_and_free_choice(answer, picked):
+    assert match_answer(answer, MEETING, OFFICE) == picked
+
+
 def test_match_answer_on_paper_colours_and_yes():
     rooms = ("red_room", "green_room", "blue_room")
     assert match_answer("the green room", rooms, PAPER) == ("green_room",)

@@ -6,12 +6,15 @@ An answer is read in this order, the first rule that picks something wins:
    "the one near the kitchen" picks the candidates nearest to the kitchen;
 2. describing words that tell the candidates apart ("the big one", "B", "the kids' one");
 3. ordinals ("the second one", "the last");
-4. "both"/"either"/"any" (all candidates), "yes" for a single candidate, else nothing ("neither", "no").
+then "not ..." / "anything but ..." takes the complement of what was picked;
+4. "both", "either", "whichever", "doesn't matter", "you choose" (all candidates), "yes" for a single
+   candidate, else nothing ("neither", "no", "I don't know").
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from itertools import pairwise
 
 from clarinav.language.grounding.ground import ground
 from clarinav.language.grounding.index import WorldIndex, index_of
@@ -20,7 +23,10 @@ from clarinav.language.grounding.tokens import Token, tokenize
 from clarinav.language.grounding.vocabulary import ORDINALS, STOP_WORDS
 from clarinav.world import World
 
-_ALL = frozenset({"both", "all", "either", "any", "whichever", "each", "every", "anywhere"})
+_ALL = frozenset({"both", "all", "either", "any", "whichever", "each", "every", "anywhere", "whatever",
+                  "whatsoever"})
+_FREE = ("matter", "care", "mind", "indifferent")
+_DECIDE = ("choose", "decide", "pick", "like", "want", "prefer")
 _YES = frozenset({"yes", "yeah", "yep", "yup", "correct", "right", "sure", "exactly", "indeed", "ok", "okay"})
 _NEAR = frozenset({"near", "next", "beside", "by", "adjacent", "close", "closest", "nearest", "nearby",
                    "neighbouring", "neighboring", "opposite", "beyond", "after"})
@@ -40,7 +46,7 @@ def _spatial(world: World, answer: str, candidates: Sequence[str], tokens: list[
 def _named(world: World, answer: str, candidates: Sequence[str]) -> tuple[str, ...]:
     chosen: list[str] = []
     for mention in ground(answer, world).mentions:
-        if mention.status == "unknown" or mention.negated:
+        if mention.status == "unknown":
             continue
         inside = [c for c in mention.candidates if c in candidates]
         if len(inside) == len(candidates) > 1 and mention.status != "collective":
@@ -79,25 +85,43 @@ def _ordinal(tokens: list[Token], candidates: Sequence[str]) -> tuple[str, ...] 
     return None
 
 
-def match_answer(answer: str, candidates: Sequence[str], world: World) -> tuple[str, ...]:
-    """Which candidates the answer picks (possibly regions outside them that it names explicitly)."""
-    candidates = tuple(dict.fromkeys(c for c in candidates if world.has(c)))
-    index = index_of(world)
-    tokens = index.canonical(tokenize(answer))
-    words = {t.lower for t in tokens}
+def _rejects(tokens: list[Token]) -> bool:
+    """ "not the big one", "no, not B", "anything but the lab": the answer names what it does not want."""
+    lowered = [t.lower for t in tokens]
+    if any(t.norm == "not" for t in tokens[:3]):
+        return True
+    return any(pair in pairwise(lowered) for pair in (("anything", "but"), ("other", "than"))) \
+        or "except" in lowered
+
+
+def _leaves_it_open(tokens: list[Token]) -> bool:
+    """ "either", "whichever", "doesn't matter", "you choose": any of the candidates will do."""
+    lowered = [t.lower for t in tokens]
+    return bool(set(lowered) & _ALL) or any(word in lowered for word in _FREE) \
+        or ("you" in lowered and any(w in lowered for w in _DECIDE))
+
+
+def _pick(world: World, index: WorldIndex, answer: str, candidates: tuple[str, ...],
+          tokens: list[Token]) -> tuple[str, ...] | None:
     spatial = _spatial(world, answer, candidates, tokens)
     if spatial is not None:
         return spatial
-    for rule in (lambda: _named(world, answer, candidates) or None,
-                 lambda: _described(index, tokens, candidates),
-                 lambda: _ordinal(tokens, candidates)):
-        picked = rule()
-        if picked is not None:
-            return picked
-    if words & _ALL:
-        return candidates
-    if len(candidates) == 1 and words & _YES:
-        return candidates
+    return _named(world, answer, candidates) or _described(index, tokens, candidates) \
+        or _ordinal(tokens, candidates)
+
+
+def match_answer(answer: str, candidates: Sequence[str], world: World) -> tuple[str, ...]:
+    """Which candidates the answer picks (possibly regions outside them that it names explicitly)."""
+    options = tuple(dict.fromkeys(c for c in candidates if world.has(c)))
+    index = index_of(world)
+    tokens = index.canonical(tokenize(answer))
+    picked = _pick(world, index, answer, options, tokens)
+    if picked:
+        return tuple(c for c in options if c not in picked) if _rejects(tokens) else picked
+    if _leaves_it_open(tokens):
+        return options
+    if len(options) == 1 and {t.lower for t in tokens} & _YES:
+        return options
     return ()
 
 

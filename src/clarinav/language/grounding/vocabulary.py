@@ -115,12 +115,29 @@ IRREGULAR_SINGULARS = {"children": "child", "people": "person", "men": "man", "w
                        "feet": "foot", "geese": "goose", "mice": "mouse", "teeth": "tooth", "stairs": "stairs",
                        "premises": "premises", "quarters": "quarters", "kids": "kid", "series": "series"}
 
+# Frequent English words that are one edit away from grammar or map words ("matter" / "latter", "hobby" /
+# "lobby"): never typos.
+COMMON_WORDS = frozenset({
+    "matter", "mind", "care", "know", "think", "sure", "maybe", "later", "letter", "better", "water", "after",
+    "never", "ever", "other", "others", "mother", "father", "brother", "sister", "thing", "things", "stuff",
+    "time", "times", "today", "tonight", "morning", "evening", "night", "hobby", "money", "paper", "power",
+    "table", "chair", "light", "lights", "phone", "charger", "package", "parcel", "coffee", "lunch", "dinner",
+    "meeting", "meetings", "people", "person", "friend", "friends", "guest", "guests", "child", "children",
+    "right", "wrong", "fine", "great", "thanks", "thank", "sorry", "hello", "there", "where", "these", "those",
+    "which", "while", "whole", "world", "would", "could", "should", "about", "above", "again", "along", "among",
+    "because", "being", "below", "between", "bring", "carry", "clean", "close", "doing", "every", "first",
+    "found", "given", "going", "house", "large", "little", "might", "often", "place", "point", "quite",
+    "really", "since", "small", "start", "still", "taken", "their", "third", "three", "under", "until",
+    "using", "wants", "watch", "whose", "without", "write", "years", "young", "choose", "decide",
+})
+
 # Words the typo corrector must leave alone: they are English words the grounder already understands.
 CLOSED_CLASS = (STOP_WORDS | VAGUE_MODIFIERS | FAVOURITE_WORDS | HABIT_WORDS | HABIT_ADVERBS | LIKE_VERBS
                 | DISLIKE_VERBS | NEGATION_TRIGGERS | frozenset(SIZE_WORD) | frozenset(ORDINALS)
                 | frozenset(NUMBER_WORDS) | DEFINITE | INDEFINITE | UNIVERSAL | RELATIVE_WORDS
                 | frozenset({"liked", "loved", "least", "most", "started", "start", "began", "closer", "nearer",
-                             "further", "farther", "upstairs", "downstairs", "inside", "outside", "left", "right"}))
+                             "further", "farther", "upstairs", "downstairs", "inside", "outside", "left", "right"})
+                | COMMON_WORDS)
 
 # Nouns people use for one another's places; a head the map lacks falls back to the others of its group.
 SYNONYM_GROUPS = (
