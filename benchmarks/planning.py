@@ -8,6 +8,7 @@ with the ratio to the discrete search; GCS runs once per case and only on small 
 100 rooms with two goals and grows with rooms x DFA states).
 
     .venv/bin/python benchmarks/planning.py [--quick] [--plot benchmarks/results/planning.png]
+    .venv/bin/python benchmarks/planning.py --gaps     # optimality gaps on every map in worlds/
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ import time
 from pathlib import Path
 
 from clarinav.planning import plan
-from clarinav.world import World, grid_world
+from clarinav.world import World, grid_world, load_world
 
 GRIDS = [(2, 5), (5, 5), (10, 10), (25, 40), (100, 100)]
 GOALS = [1, 2, 3, 4]
@@ -51,7 +52,12 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="fewer repeats, no 10,000-room grid, no GCS")
     parser.add_argument("--plot", default="benchmarks/results/planning.png", help="where to write the chart")
+    parser.add_argument("--gaps", action="store_true",
+                        help="instead: discrete + restriction vs the GCS lower bound on every map in worlds/")
     args = parser.parse_args()
+    if args.gaps:
+        gaps()
+        return
     grids = GRIDS[:-1] if args.quick else GRIDS
     repeats = 3 if args.quick else 7
     rows = []
@@ -79,6 +85,23 @@ def main() -> None:
               if not args.quick else "GCS skipped (--quick)")
     _plot(rows, Path(args.plot))
     print(f"wrote {args.plot}")
+
+
+def gaps(worlds: Path = Path("worlds")) -> None:
+    """Per map: three seeded goals visited (1) alone, (2) in order, (3) in any order; cost against the bound."""
+    print(f"{'world':<10} {'formula':<58} {'ours m':>8} {'GCS m':>8} {'bound m':>8} {'gap':>7} {'GCS s':>7}")
+    for path in sorted(worlds.glob("*.yaml")):
+        world = load_world(path)
+        allowed = sorted(r for r in world.reachable() if r not in world.forbidden and r != world.start_region)
+        a, b, c = random.Random(world.name).sample(allowed, 3)
+        for formula in (f"F {a}", f"F({a} & F {b})", f"F {a} & F {b} & F {c}"):
+            ours = plan(world, formula)
+            began = time.perf_counter()
+            full = plan(world, formula, method="gcs")
+            seconds = time.perf_counter() - began
+            gap = 100.0 * (ours.cost / full.lower_bound - 1.0)
+            print(f"{world.name:<10} {formula:<58} {ours.cost:>8.3f} {full.cost:>8.3f} {full.lower_bound:>8.3f} "
+                  f"{gap:>6.2f}% {seconds:>7.2f}", flush=True)
 
 
 def _line(row: dict) -> str:

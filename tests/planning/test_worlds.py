@@ -77,4 +77,4 @@ def test_polyline_plans_cost_exactly_the_door_midpoint_polyline(path: Path, asse
                 world.region(rough.regions[-1]).center]
     assert np.allclose(rough.waypoints, expected)
     smooth = plan(world, formula)
-    assert smooth.regions in (rough.regions, rough.regions[:len(smooth.regions)])
+    assert_valid_plan(world, formula, smooth)
