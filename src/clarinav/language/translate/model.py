@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from clarinav.language.translate.lexicon import normalise
-from clarinav.language.translate.lifting import fits
+from clarinav.language.translate.lifting import TEMPLATE_ATOM
 
 
 @dataclass(frozen=True)
@@ -41,17 +41,25 @@ class TemplateModel:
         if len(set(templates)) < 2:
             raise ValueError("the template model needs examples of at least two formula shapes")
         self.pipeline.fit([normalise(t) for t in lifted], list(templates))
-        self.templates = tuple(self.pipeline.classes_)
+        self.templates = tuple(str(c) for c in self.pipeline.classes_)
+        self._needs = np.array([_placeholders_needed(t) for t in self.templates])
         return self
 
     def predict(self, lifted: str, slot_count: int) -> Prediction | None:
         """The best template whose placeholders all occur in the sentence (None if none does)."""
-        scores = np.ravel(self.pipeline.decision_function([normalise(lifted)]))
+        features, svm = self.pipeline[0], self.pipeline[-1]
+        scores = np.ravel(features.transform([normalise(lifted)]) @ svm.coef_.T + svm.intercept_)
         if len(self.templates) == 2:
             scores = np.array([-scores[0], scores[0]])
-        order = [i for i in np.argsort(-scores) if fits(self.templates[i], slot_count)]
-        if not order:
+        scores = np.where(self._needs <= slot_count, scores, -np.inf)
+        order = np.argsort(-scores)[:2]
+        best = int(order[0])
+        if not np.isfinite(scores[best]):
             return None
-        best = order[0]
-        runner_up = scores[order[1]] if len(order) > 1 else scores[best] - 1.0
+        runner_up = scores[order[1]] if len(order) > 1 and np.isfinite(scores[order[1]]) else scores[best] - 1.0
         return Prediction(self.templates[best], float(scores[best] - runner_up))
+
+
+def _placeholders_needed(template: str) -> int:
+    """How many placeholders a sentence needs for this template to fit (highest index + 1)."""
+    return max((int(m.group(2)) + 1 for m in TEMPLATE_ATOM.finditer(template) if m.group(2)), default=0)

@@ -25,7 +25,7 @@ from clarinav.language.translate.corpus import (
 )
 from clarinav.language.translate.model import TemplateModel
 
-MODEL_VERSION = "templates-1"
+MODEL_VERSION = "templates-2"
 
 
 def lifted_examples(examples: Iterable[Example]) -> list[LiftedExample]:
