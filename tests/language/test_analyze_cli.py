@@ -62,7 +62,7 @@ def test_bad_text_is_one_line_error_with_exit_2(capsys, text, message):
 def test_control_characters_and_foreign_latin_text_still_get_an_answer(capsys):
     assert main(["analyze", "--world", OFFICE, "--json", "Go to the\x00 kitchen\x1b", "Geh bitte in die Küche"]) == 0
     captured = capsys.readouterr()
-    assert [json.loads(line)["text"] for line in captured.out.splitlines()][0] == "Go to the  kitchen "
+    assert json.loads(captured.out.splitlines()[0])["text"] == "Go to the  kitchen "
     assert "English" in captured.err
 
 

@@ -41,6 +41,7 @@ TEXT_MODELS = ("logistic", "forest")
 TEXT_LOGISTIC_C = 4.0
 FORMAT_VERSION = 1
 MIN_PREFERENCE_EXAMPLES = 6
+NOT_ENGLISH = "this does not look like English; clarinav understands English instructions only"
 
 
 def default_grounder() -> Grounder:
@@ -246,8 +247,7 @@ class AmbiguityDetector:
         for i, (text, grounding) in enumerate(zip(cleaned, groundings)):
             ambiguous = bool(ambiguity[i] >= 0.5)
             needs_preference = bool(preference[i] >= 0.5)
-            warnings = () if looks_english(text, map_words(worlds[i])) else ("this does not look like English; clarinav understands "
-                                                       "English instructions only",)
+            warnings = () if looks_english(text, map_words(worlds[i])) else (NOT_ENGLISH,)
             results.append(Analysis(
                 text=text, ambiguous=ambiguous, ambiguity=float(ambiguity[i]),
                 spans=uncertain_spans(grounding) if ambiguous else (),

@@ -31,7 +31,7 @@ def binary_scores(truth: Sequence[bool], predicted: Sequence[bool]) -> dict[str,
     recall = true_positive / max(int(truth.sum()), 1)
     f1 = 2 * precision * recall / (precision + recall) if precision + recall else 0.0
     return {"accuracy": float(np.mean(truth == predicted)) if len(truth) else float("nan"),
-            "precision": precision, "recall": recall, "f1": f1, "n": int(len(truth))}
+            "precision": precision, "recall": recall, "f1": f1, "n": len(truth)}
 
 
 def holdout_split(examples: Sequence[Example], per_class: int = 20, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
@@ -227,8 +227,8 @@ class Evaluation:
         table[names[2]].latency_ms = _median_ms(lambda e: forest.predict_proba(raw.embed([e.text])), test_ex)
         table[names[3]].latency_ms = _median_ms(lambda e: svm.predict_proba(raw.embed([e.text])), test_ex)
         for name, classifier in llms.items():
-            table[name].latency_ms = _median_ms(lambda e: classifier.classify(e.text, world_named(e.world)),
-                                                test_ex, limit=5)
+            table[name].latency_ms = _median_ms(
+                lambda e, model=classifier: model.classify(e.text, world_named(e.world)), test_ex, limit=5)
         if tfidf_model is not None:
             tfidf, tfidf_forest = tfidf_model
             table["TF-IDF + Random Forest (text only)"].latency_ms = _median_ms(

@@ -9,14 +9,19 @@ from clarinav.errors import InputError
 from clarinav.world import World
 
 MAX_CHARACTERS = 2000
-ENGLISH_HINTS = frozenset(
-    "a an the to go head visit room rooms and then avoid never always first after before via through by pass "
-    "into in of at from back return enter stay keep please until while without but or with one any every all "
-    "reach come move get make way walk drive find stop office kitchen hall corridor bedroom bathroom lab me my you "
-    "your it is on for up past around next last once wait leave take bring place area space where when there "
-    "that this which like want need can could would should i we our both either each check swing drop pop pls "
-    "navigate avoiding heading going visiting red blue green yellow orange purple white black big small large "
-    "left right inside outside pick deliver don't do not no stations station rooms floor".split())
+ENGLISH_HINTS = frozenset({
+    "a", "an", "the", "to", "go", "head", "visit", "room", "rooms", "and", "then", "avoid", "never", "always",
+    "first", "after", "before", "via", "through", "by", "pass", "into", "in", "of", "at", "from", "back",
+    "return", "enter", "stay", "keep", "please", "until", "while", "without", "but", "or", "with", "one",
+    "any", "every", "all", "reach", "come", "move", "get", "make", "way", "walk", "drive", "find", "stop",
+    "office", "kitchen", "hall", "corridor", "bedroom", "bathroom", "lab", "me", "my", "you", "your", "it",
+    "is", "on", "for", "up", "past", "around", "next", "last", "once", "wait", "leave", "take", "bring",
+    "place", "area", "space", "where", "when", "there", "that", "this", "which", "like", "want", "need", "can",
+    "could", "would", "should", "i", "we", "our", "both", "either", "each", "check", "swing", "drop", "pop",
+    "pls", "navigate", "avoiding", "heading", "going", "visiting", "red", "blue", "green", "yellow", "orange",
+    "purple", "white", "black", "big", "small", "large", "left", "right", "inside", "outside", "pick",
+    "deliver", "don", "do", "not", "no", "stations", "station", "floor",
+})
 ENGLISH_SHARE = 0.25
 
 

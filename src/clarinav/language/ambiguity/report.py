@@ -19,8 +19,9 @@ def markdown_table(summary: dict[str, Any]) -> str:
     cv = summary["protocols"].get("cv", {})
     holdout = summary["protocols"].get("holdout", {})
     folds = summary["settings"]["folds"]
-    lines = [f"| Method | Accuracy ({folds}-fold grouped CV) | Precision | Recall | F1 | "
-             f"Accuracy (20 + 20 hold-out) | Latency (ms / instruction) |",
+    header = (f"| Method | Accuracy ({folds}-fold grouped CV) | Precision | Recall | F1 | "
+              f"Accuracy (20 + 20 hold-out) | Latency (ms / instruction) |")
+    lines = [header,
              "|---|---|---|---|---|---|---|"]
     names = list(dict.fromkeys([*cv, *holdout]))
     for name in sorted(names, key=lambda n: -(cv.get(n) or holdout.get(n, {})).get("accuracy", 0)):
