@@ -96,3 +96,10 @@ def test_parts_of_named_groups_and_synonyms():
     assert summary("go to room 3 in ward B", hospital) == [
         ("room 3 in ward B", "resolved", ("ward_b_room_3",), None)]
     assert summary("wait for me in the corridor", PAPER) == [("the corridor", "resolved", ("hall",), None)]
+
+
+def test_with_clauses_filter_by_what_the_map_records():
+    cleanup = load_world(WORLDS / "cleanup.yaml")
+    mention = ground("go to the room with the chair", cleanup).mentions[0]
+    assert (mention.status, mention.candidates) == ("ambiguous", ("chair_alcove_east", "chair_alcove_north"))
+    assert [m.status for m in ground("go to the room with the broken light", PAPER).mentions] == ["ambiguous"]

@@ -20,6 +20,7 @@ from clarinav.language.grounding.tokens import Token, phrase_words
 from clarinav.language.grounding.vocabulary import (
     CLOSED_CLASS,
     COLOURS,
+    COMMON_WORDS,
     FAVOURITE_WORDS,
     GENERIC_PLACE_NOUNS,
     HABIT_WORDS,
@@ -161,7 +162,7 @@ class WorldIndex:
                            | FAVOURITE_WORDS | HABIT_WORDS)
         self.compounds = {a + b: (a, b) for label in self.labels for a, b in pairwise(label)
                           if a.isalpha() and b.isalpha()}
-        self._typos = TypoCorrector(frozenset(self.descriptors) | CLOSED_CLASS)
+        self._typos = TypoCorrector(frozenset(self.descriptors) | (CLOSED_CLASS - COMMON_WORDS))
 
     def sort(self, ids: Iterable[str]) -> tuple[str, ...]:
         """Region ids in map order, without repeats."""

@@ -106,9 +106,11 @@ def select(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str]) -
 
 
 def _clause_filter(index: WorldIndex, phrase: Phrase, among: frozenset[str]) -> frozenset[str] | None:
-    """ "that is (not) red": a copular clause with describing words filters like a modifier; else None."""
-    if any(t.lower.startswith(_OWNERSHIP) for t in phrase.clause):
-        owners = [t.norm for t in phrase.clause if t.lower not in STOP_WORDS and t.norm in index.descriptors]
+    """The candidates a clause keeps: "that is (not) red", "that isn't the master bedroom", "with the chair",
+    "that belongs to the kids"; None when the clause says nothing the map records."""
+    if phrase.clause[0].lower == "with" or any(t.lower.startswith(_OWNERSHIP) for t in phrase.clause):
+        owners = [t.norm for t in phrase.clause if t.lower not in STOP_WORDS and t.norm in index.descriptors
+                  and t.norm not in COLOURS and t.norm not in SIZE_WORD]
         kept = frozenset(r for r in among if all(w in index.by_id[r].descriptors for w in owners))
         return kept if owners and kept else None
     copula = copula_at(phrase.clause, 1) if phrase.clause[0].lower in ("that", "which") else None
