@@ -144,3 +144,10 @@ def test_a_generic_noun_the_map_uses_names_only_those_regions():
     assert statuses("go to the room", world) == [("ambiguous", ("zone_a", "zone_b", "dock"))]
     assert statuses("go to zone b and then the loading dock", world) == [("resolved", ("zone_b",)),
                                                                          ("resolved", ("dock",))]
+
+
+def test_accents_and_curly_apostrophes():
+    world = row_world([{"id": "cafe", "name": "Café Olé"}, {"id": "jose", "name": "José's office"}])
+    assert statuses("go to the cafe ole", world) == [("resolved", ("cafe",))]
+    mentions = ground("visit José’s office, then the Café Olé", world).mentions
+    assert [(m.text, m.candidates) for m in mentions] == [("José’s office", ("jose",)), ("the Café Olé", ("cafe",))]

@@ -1,7 +1,7 @@
 """Tokens with character spans, and the word normalisation shared by the map index and the text.
 
 Both sides go through `normalise_word`, so a map label and a sentence meet in one canonical form: lower case,
-American spelling, possessive stripped, plural made singular, number words as digits. A regex tokenizer is
+no accents, American spelling, possessive stripped, plural made singular, number words as digits. A regex tokenizer is
 enough here (spaCy is not installed and would need a model download); the chunker only needs word
 boundaries, spans and whether punctuation separates two words.
 """
@@ -9,11 +9,12 @@ boundaries, spans and whether punctuation separates two words.
 from __future__ import annotations
 
 import re
+import unicodedata
 from dataclasses import dataclass, replace
 
 from clarinav.language.grounding.vocabulary import BRITISH_TO_AMERICAN, IRREGULAR_SINGULARS, NUMBER_WORDS
 
-_WORD = re.compile(r"[A-Za-z0-9]+(?:['’][A-Za-z]+|(?<=[sS])['’](?![A-Za-z]))?")
+_WORD = re.compile(r"[^\W_]+(?:['’][^\W\d_]+|(?<=[sS])['’](?![^\W_]))?")
 _BREAK = re.compile(r"[.,;:!?()\[\]{}\"“”]")
 
 
@@ -48,9 +49,16 @@ def singular(word: str) -> str:
     return word[:-1]
 
 
+def _without_accents(word: str) -> str:
+    """ "café" -> "cafe", so a name typed without its accents still matches."""
+    if word.isascii():
+        return word
+    return "".join(c for c in unicodedata.normalize("NFKD", word) if not unicodedata.combining(c))
+
+
 def normalise_word(word: str) -> tuple[str, bool, bool]:
     """(canonical form, was plural, was possessive) of one word."""
-    lower = word.lower().replace("’", "'")
+    lower = _without_accents(word.lower().replace("’", "'"))
     possessive = False
     if lower.endswith("'s"):
         lower, possessive = lower[:-2], True
