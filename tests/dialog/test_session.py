@@ -255,3 +255,11 @@ def test_constructor_checks(store, worlds):
         DialogSession(worlds["paper"], " ", store=store)
     with pytest.raises(InputError):
         DialogSession(worlds["paper"], "alice", store=store, max_questions=0)
+
+
+def test_two_part_answer_settles_both_phrases(make_session):
+    session = make_session("house")
+    [question] = session.start("Go to the bedroom, then the other bedroom")
+    events = session.reply("the purple one, and the kids' bedroom")
+    assert kinds(events) == ["spec", "plan"], session.text
+    assert events[0].ltl == "F(master_bedroom & F kids_bedroom)"

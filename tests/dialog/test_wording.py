@@ -56,3 +56,15 @@ def test_region_answers(worlds, reply, chosen):
                                             ("nope, wrong", False), ("maybe", None), ("yes and no", None)])
 def test_yes_no(reply, verdict):
     assert read_yes_no(reply) is verdict
+
+
+def test_answer_in_parts_keeps_the_rest_for_the_next_phrase(worlds):
+    bedrooms = ("master_bedroom", "kids_bedroom")
+    reading = read_region_answer("the purple one, and the kids' bedroom", bedrooms, worlds["house"])
+    assert reading.chosen == "master_bedroom" and reading.rest == "the kids' bedroom"
+    assert read_region_answer(reading.rest, bedrooms, worlds["house"]).chosen == "kids_bedroom"
+
+
+def test_a_short_answer_completes_the_phrase(worlds):
+    rooms = ("classroom_1", "classroom_2", "classroom_3")
+    assert read_region_answer("2", rooms, worlds["school"], head="classroom").chosen == "classroom_2"

@@ -2,8 +2,10 @@
 
 Region answers go through `clarinav.language.match_answer` (names, aliases, attributes, "B", "the big one",
 "I left it in the lab", ordinals). An answer is usable only when it picks exactly one region; several
-picks narrow the next question, none gets the same question again. Regions the answer names beyond the
-asked phrase's options are carried to the next phrase ("ward B room 2, and ward B room 5").
+picks narrow the next question, none gets the same question again. A short answer that completes the
+phrase ("7" for "the single room in ward A") is also read with the phrase's head noun ("room 7"). An
+answer in several parts ("the purple one, and the kids' bedroom") settles the asked phrase with its first
+part and keeps the rest for the next unclear phrase.
 """
 
 from __future__ import annotations
@@ -15,6 +17,8 @@ from dataclasses import dataclass
 from clarinav.language import match_answer
 from clarinav.world import World
 
+MAX_COMPLETING_WORDS = 3
+_PARTS = re.compile(r"\s*(?:[,;]\s*(?:and\s+)?(?:then\s+)?|\s+and\s+(?:then\s+)?|\s+then\s+)", re.IGNORECASE)
 _YES = frozenset({"yes", "y", "yeah", "yep", "yup", "sure", "ok", "okay", "correct", "right", "go", "confirm",
                   "confirmed", "affirmative", "exactly", "please", "fine", "absolutely"})
 _NO = frozenset({"no", "n", "nope", "nah", "wrong", "incorrect", "not", "cancel", "stop", "don't", "dont"})
@@ -23,24 +27,38 @@ _NO = frozenset({"no", "n", "nope", "nah", "wrong", "incorrect", "not", "cancel"
 @dataclass(frozen=True)
 class Reading:
     """`chosen`: the one region picked, or None; `narrowed`: the options still open when several were picked;
-    `carried`: regions named outside the options, kept for the next phrase."""
+    `rest`: the answer's later parts, for the next unclear phrase."""
 
     chosen: str | None
     narrowed: tuple[str, ...] = ()
-    carried: tuple[str, ...] = ()
+    rest: str = ""
 
 
-def read_region_answer(answer: str, options: Sequence[str], world: World) -> Reading:
+def _pick(answer: str, options: Sequence[str], world: World, head: str) -> tuple[str | None, tuple[str, ...]]:
     picked = match_answer(answer, tuple(options), world)
+    if not picked and head and len(answer.split()) <= MAX_COMPLETING_WORDS:
+        picked = match_answer(f"{head} {answer}", tuple(options), world)
     inside = tuple(r for r in picked if r in options)
     outside = tuple(r for r in picked if r not in options)
     if len(inside) == 1:
-        return Reading(inside[0], carried=outside)
+        return inside[0], ()
     if len(inside) > 1:
-        return Reading(None, narrowed=inside, carried=outside)
+        return None, inside
     if len(outside) == 1:
-        return Reading(outside[0])
-    return Reading(None)
+        return outside[0], ()
+    return None, ()
+
+
+def read_region_answer(answer: str, options: Sequence[str], world: World, head: str = "") -> Reading:
+    """Which one of `options` (or one region named explicitly outside them) the answer picks."""
+    parts = [p for p in _PARTS.split(answer.strip()) if p]
+    chosen, narrowed = _pick(answer, options, world, head)
+    if len(parts) < 2:
+        return Reading(chosen, narrowed)
+    first, _ = _pick(parts[0], options, world, head)
+    if chosen is None and first is not None:
+        chosen, narrowed = first, ()
+    return Reading(chosen, narrowed, ", ".join(parts[1:]) if chosen is not None else "")
 
 
 def read_yes_no(answer: str) -> bool | None:

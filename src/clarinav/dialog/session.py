@@ -17,7 +17,7 @@ from clarinav.dialog.answers import read_region_answer, read_yes_no
 from clarinav.dialog.clarifier import Clarifier, EmbeddedClarifier, LLMClarifier
 from clarinav.dialog.events import Error, Event, Infeasible, PlanEvent, Question, Spec
 from clarinav.dialog.issues import Issue, clarification_issues, preference_issues
-from clarinav.dialog.wording import clarify_question, embedded_rewrite, preference_question
+from clarinav.dialog.wording import clarify_question, embedded_rewrite, head_phrase, preference_question
 from clarinav.errors import InputError
 from clarinav.memory import PreferenceStore
 from clarinav.world import World
@@ -91,7 +91,7 @@ class DialogSession:
         self.pending: Issue | None = None
         self.options: tuple[str, ...] = ()
         self.asked = {"clarify": 0, "preference": 0, "confirm": 0}
-        self.carried: tuple[str, ...] = ()
+        self.carried = ""            # later parts of the last answer, for the next unclear phrase
         self.spec: dict[str, str] | None = None
         self.ambiguity: list[float] = []   # detector likelihood of each version of the instruction
         self.rewrites: list[str] = []
@@ -171,13 +171,13 @@ class DialogSession:
             return
         self.instruction = self.text = cleaned
         self.asked = {"clarify": 0, "preference": 0, "confirm": 0}
-        self.carried, self.spec, self.pending, self.options = (), None, None, ()
+        self.carried, self.spec, self.pending, self.options = "", None, None, ()
         self._go(State.CHECK_AMBIGUITY)
 
     def _on_clarification(self, answer: str) -> None:
         issue = self.pending
         assert issue is not None
-        reading = read_region_answer(answer, self.options, self.world)
+        reading = read_region_answer(answer, self.options, self.world, head_phrase(issue.text))
         if reading.chosen is None:
             if self._out_of_questions("clarify"):
                 self._fail(f"I still do not know what '{issue.text}' means after {self.asked['clarify']} "
@@ -187,13 +187,13 @@ class DialogSession:
             self._ask(question, State.AWAIT_CLARIFICATION, issue)
             return
         self._rewrite(issue, reading.chosen, answer)
-        self.carried = reading.carried
+        self.carried = reading.rest
         self._go(State.CHECK_AMBIGUITY)
 
     def _on_preference(self, answer: str) -> None:
         issue = self.pending
         assert issue is not None and issue.key is not None
-        reading = read_region_answer(answer, self.options, self.world)
+        reading = read_region_answer(answer, self.options, self.world, head_phrase(issue.text))
         if reading.chosen is None:
             if self._out_of_questions("preference"):
                 self._fail(f"I still do not know {issue.text} after {self.asked['preference']} questions")
@@ -226,17 +226,18 @@ class DialogSession:
         self.ambiguity.append(self.detector.analyze(self.text, self.world).ambiguity)
         issues = clarification_issues(ground(self.text, self.world), self.world)
         if not issues:
-            self.carried = ()
+            self.carried = ""
             self._go(State.CHECK_PREFERENCE)
             return
         issue = issues[0]
-        carried = [r for r in self.carried if r in issue.candidates]
-        if len(carried) == 1:
-            self.carried = tuple(r for r in self.carried if r != carried[0])
-            self._rewrite(issue, carried[0], "")
+        carried = read_region_answer(self.carried, issue.candidates, self.world, head_phrase(issue.text)) \
+            if self.carried else None
+        if carried is not None and carried.chosen is not None:
+            self._rewrite(issue, carried.chosen, self.carried)
+            self.carried = carried.rest
             self._go(State.CHECK_AMBIGUITY)
             return
-        self.carried = ()
+        self.carried = ""
         if self._out_of_questions("clarify"):
             self._fail(f"'{issue.text}' is still unclear after {self.asked['clarify']} questions")
             return
@@ -275,12 +276,9 @@ class DialogSession:
         return stored.regions[0]
 
     def _rewrite(self, issue: Issue, region: str, answer: str) -> None:
-        if answer:
-            drafted = self.clarifier.rewrite(self.text, issue, region, answer, self.world)
-            self.warnings.extend(drafted.warnings)
-            self.text = drafted.rewrite
-        else:
-            self.text = embedded_rewrite(self.text, issue, (region,), self.world)
+        drafted = self.clarifier.rewrite(self.text, issue, region, answer, self.world)
+        self.warnings.extend(drafted.warnings)
+        self.text = drafted.rewrite
         self.rewrites.append(self.text)
 
     def _translate(self) -> None:
@@ -323,7 +321,7 @@ class DialogSession:
         return {"version": STATE_VERSION, "world": self.world.name, "user": self.user, "state": self.state.value,
                 "instruction": self.instruction, "text": self.text,
                 "pending": None if self.pending is None else self.pending.to_json(), "options": list(self.options),
-                "asked": dict(self.asked), "carried": list(self.carried), "spec": self.spec,
+                "asked": dict(self.asked), "carried": self.carried, "spec": self.spec,
                 "max_questions": self.max_questions, "confirm": self.confirm, "ambiguity": list(self.ambiguity),
                 "rewrites": list(self.rewrites), "remembered": list(self.remembered),
                 "warnings": list(self.warnings)}
@@ -344,7 +342,7 @@ class DialogSession:
             session.pending = None if state["pending"] is None else Issue.from_json(state["pending"])
             session.options = tuple(state["options"])
             session.asked = {kind: int(state["asked"][kind]) for kind in ("clarify", "preference", "confirm")}
-            session.carried = tuple(state["carried"])
+            session.carried = str(state["carried"])
             session.spec = None if state["spec"] is None else {"ltl": state["spec"]["ltl"],
                                                                "english": state["spec"]["english"]}
             session.ambiguity = [float(x) for x in state["ambiguity"]]
@@ -353,7 +351,7 @@ class DialogSession:
             session.warnings = [str(x) for x in state["warnings"]]
         except (KeyError, TypeError, ValueError) as error:
             raise InputError(f"not a dialog state: {error}") from error
-        unknown = [r for r in (*session.options, *session.carried) if not world.has(r)]
+        unknown = [r for r in session.options if not world.has(r)]
         if unknown:
             raise InputError(f"dialog state names regions not in '{world.name}': {', '.join(unknown)}")
         return session
