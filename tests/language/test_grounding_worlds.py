@@ -151,3 +151,9 @@ def test_accents_and_curly_apostrophes():
     assert statuses("go to the cafe ole", world) == [("resolved", ("cafe",))]
     mentions = ground("visit José’s office, then the Café Olé", world).mentions
     assert [(m.text, m.candidates) for m in mentions] == [("José’s office", ("jose",)), ("the Café Olé", ("cafe",))]
+
+
+def test_abbreviated_ordinals():
+    world = row_world([{"id": "first_floor", "name": "first floor"}, {"id": "second_floor", "name": "2nd floor"}])
+    assert statuses("go to the 1st floor, then the second floor", world) == [
+        ("resolved", ("first_floor",)), ("resolved", ("second_floor",))]

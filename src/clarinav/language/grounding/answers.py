@@ -79,7 +79,7 @@ def _ordinal(tokens: list[Token], candidates: Sequence[str]) -> tuple[str, ...] 
             return (candidates[-1],)
         if token.lower == "former":
             return (candidates[0],)
-        position = ORDINALS.get(token.lower)
+        position = ORDINALS.get(token.norm)
         if position is not None and position <= len(candidates):
             return (candidates[position - 1],)
     return None

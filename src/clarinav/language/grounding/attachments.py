@@ -117,7 +117,7 @@ def attribute_end(index: WorldIndex, tokens: list[Token], end: int) -> tuple[int
     if len(pair) < 2 or pair[1].boundary_before:
         return end, ()
     for key, value in ((pair[0], pair[1]), (pair[1], pair[0])):
-        number = str(ORDINALS[value.lower]) if value.lower in ORDINALS else value.norm
+        number = str(ORDINALS[value.norm]) if value.norm in ORDINALS else value.norm
         if key.norm in index.attribute_keys and number.isdigit():
             return k + 2, (keyed_value(key.norm, number),)
     return end, ()

@@ -248,7 +248,7 @@ def _is_modifier(index: WorldIndex, token: Token) -> bool:
     if token.lower in STOP_WORDS:
         return False
     word = token.norm
-    return word in COLOURS or word in SIZE_WORD or token.lower in ORDINALS \
+    return word in COLOURS or word in SIZE_WORD or word in ORDINALS \
         or (word in index.descriptors and not index.is_head(word) and not is_designator(word))
 
 

@@ -12,7 +12,12 @@ import re
 import unicodedata
 from dataclasses import dataclass, replace
 
-from clarinav.language.grounding.vocabulary import BRITISH_TO_AMERICAN, IRREGULAR_SINGULARS, NUMBER_WORDS
+from clarinav.language.grounding.vocabulary import (
+    BRITISH_TO_AMERICAN,
+    IRREGULAR_SINGULARS,
+    NUMBER_WORDS,
+    ORDINAL_ABBREVIATIONS,
+)
 
 _WORD = re.compile(r"[^\W_]+(?:['’][^\W\d_]+|(?<=[sS])['’](?![^\W_]))?")
 _BREAK = re.compile(r"[.,;:!?()\[\]{}\"“”]")
@@ -68,7 +73,7 @@ def normalise_word(word: str) -> tuple[str, bool, bool]:
         return "not", False, False
     elif "'" in lower:
         lower = lower.split("'")[0]
-    lower = BRITISH_TO_AMERICAN.get(lower, lower)
+    lower = BRITISH_TO_AMERICAN.get(lower, ORDINAL_ABBREVIATIONS.get(lower, lower))
     if lower in NUMBER_WORDS:
         return NUMBER_WORDS[lower], False, possessive
     single = singular(lower)

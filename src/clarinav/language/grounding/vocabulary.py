@@ -109,7 +109,9 @@ NUMBER_WORDS = {
     "fifteen": "15", "sixteen": "16", "seventeen": "17", "eighteen": "18", "nineteen": "19", "twenty": "20",
 }
 ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7,
-            "eighth": 8, "ninth": 9, "tenth": 10, "1st": 1, "2nd": 2, "3rd": 3, "4th": 4, "5th": 5}
+            "eighth": 8, "ninth": 9, "tenth": 10}
+ORDINAL_ABBREVIATIONS = {"1st": "first", "2nd": "second", "3rd": "third", "4th": "fourth", "5th": "fifth",
+                         "6th": "sixth", "7th": "seventh", "8th": "eighth", "9th": "ninth", "10th": "tenth"}
 
 IRREGULAR_SINGULARS = {"children": "child", "people": "person", "men": "man", "women": "woman",
                        "feet": "foot", "geese": "goose", "mice": "mouse", "teeth": "tooth", "stairs": "stairs",
