@@ -24,6 +24,8 @@ from clarinav.language.grounding.vocabulary import (
 _LEAST = frozenset({"least", "not", "never"})
 _LIKED = frozenset({"liked", "loved", "preferred", "enjoyed"})
 _VOWELS = "aeiou"
+_LIGHT_VERBS = frozenset({"have", "has", "take", "takes", "get", "gets", "grab", "grabs", "do", "does", "make",
+                          "makes", "drink", "drinks", "eat", "eats"})
 _CHOOSE_VERBS = frozenset({"like", "want", "prefer", "choose", "pick", "wish", "fancy"})
 _JUDGE_VERBS = frozenset({"find", "finds", "consider", "considers", "think", "thinks", "feel", "feels"})
 
@@ -85,12 +87,20 @@ def clause_preference(clause: Sequence[Token], head: str) -> str | None:
             rest = [w for w in words[i + 1:] if w != "the"]
             if len(rest) >= 2 and rest[0] in ("most", "least"):
                 return f"{rest[0]} {rest[1]} {head}"
-    personal = subject == "i"
-    for i, word in enumerate(words):
-        if word in HABIT_ADVERBS and personal:
-            verbs = [w for w in words[i + 1:] if w not in STOP_WORDS or w in ("go", "come", "work", "stay")]
-            verbs = [w for w in verbs if w not in ("go", "come", "to")] or verbs
-            if verbs:
-                return f"{gerund(verbs[0])} {head}"
-            return f"usual {head}"
+    if subject == "i":
+        for i, word in enumerate(words):
+            if word in HABIT_ADVERBS:
+                return _habit_key(words[i + 1:], head)
     return None
+
+
+def _habit_key(after: Sequence[str], head: str) -> str:
+    """ "read" -> "reading room", "have lunch" -> "lunch room", "go to relax" -> "relaxing room"."""
+    content = [w for w in after if w not in ("go", "come", "to") and (w not in STOP_WORDS or w in _LIGHT_VERBS)]
+    if not content:
+        return f"usual {head}"
+    if content[0] in _LIGHT_VERBS:
+        objects = [w for w in content[1:] if w not in _LIGHT_VERBS]
+        if objects:
+            return f"{objects[0]} {head}"
+    return f"{gerund(content[0])} {head}"
