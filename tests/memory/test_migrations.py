@@ -7,13 +7,15 @@ import pytest
 from clarinav.memory import SchemaError, StoreError, migrations, open_store
 from clarinav.memory.migrations import Migration
 
-SESSIONS = Migration(
-    version=2,
-    description="sessions (added by a later release)",
-    sqlite=("CREATE TABLE sessions (id TEXT PRIMARY KEY, user_id TEXT NOT NULL)",
-            "CREATE INDEX sessions_by_user ON sessions (user_id)"),
-    postgresql=("CREATE TABLE sessions (id text PRIMARY KEY, user_id text NOT NULL)",
-                "CREATE INDEX sessions_by_user ON sessions (user_id)"),
+CURRENT = [step.version for step in migrations.MIGRATIONS]
+NEXT = CURRENT[-1] + 1
+LATER = Migration(
+    version=NEXT,
+    description="a table added by a later release",
+    sqlite=("CREATE TABLE later_things (id TEXT PRIMARY KEY, user_id TEXT NOT NULL)",
+            "CREATE INDEX later_things_by_user ON later_things (user_id)"),
+    postgresql=("CREATE TABLE later_things (id text PRIMARY KEY, user_id text NOT NULL)",
+                "CREATE INDEX later_things_by_user ON later_things (user_id)"),
 )
 
 
@@ -49,30 +51,30 @@ def test_new_store_is_migrated_and_reopening_changes_nothing(location, raw_query
             assert store.get("alice", "favourite room", "paper").regions == ("red_room",)
     assert raw_query(location, "SELECT version, description, applied_at FROM schema_version ORDER BY version") \
         == first
-    assert [row[0] for row in first] == [1]
+    assert [row[0] for row in first] == CURRENT
 
 
 def test_a_later_step_upgrades_an_existing_store_and_keeps_its_data(location, monkeypatch, versions, table_exists):
     with open_store(location) as store:
         store.set("alice", "favourite room", ["red_room"], "paper")
-    monkeypatch.setattr(migrations, "MIGRATIONS", (*migrations.MIGRATIONS, SESSIONS))
+    monkeypatch.setattr(migrations, "MIGRATIONS", (*migrations.MIGRATIONS, LATER))
     with open_store(location) as store:
         assert store.get("alice", "favourite room", "paper").regions == ("red_room",)
-    assert versions(location) == [1, 2]
-    assert table_exists(location, "sessions")
+    assert versions(location) == [*CURRENT, NEXT]
+    assert table_exists(location, "later_things")
 
 
 def test_a_failing_step_rolls_back_completely(location, monkeypatch, versions, table_exists):
     with open_store(location) as store:
         store.set("alice", "favourite room", ["red_room"], "paper")
-    broken = Migration(version=2, description="broken", sqlite=(SESSIONS.sqlite[0], "NOT SQL AT ALL"),
-                       postgresql=(SESSIONS.postgresql[0], "NOT SQL AT ALL"))
+    broken = Migration(version=NEXT, description="broken", sqlite=(LATER.sqlite[0], "NOT SQL AT ALL"),
+                       postgresql=(LATER.postgresql[0], "NOT SQL AT ALL"))
     monkeypatch.setattr(migrations, "MIGRATIONS", (*migrations.MIGRATIONS, broken))
     with pytest.raises(StoreError):
         open_store(location)
-    assert versions(location) == [1]
-    assert not table_exists(location, "sessions")
-    monkeypatch.setattr(migrations, "MIGRATIONS", migrations.MIGRATIONS[:1])
+    assert versions(location) == CURRENT
+    assert not table_exists(location, "later_things")
+    monkeypatch.setattr(migrations, "MIGRATIONS", migrations.MIGRATIONS[:-1])
     with open_store(location) as store:
         assert store.get("alice", "favourite room", "paper") is not None
 
@@ -85,7 +87,7 @@ def test_a_store_from_a_newer_clarinav_is_refused_clearly(location, raw_query):
 
 
 def test_a_malformed_migration_list_is_refused(location, monkeypatch):
-    gap = Migration(version=3, description="skips 2", sqlite=("SELECT 1",), postgresql=("SELECT 1",))
+    gap = Migration(version=NEXT + 1, description=f"skips {NEXT}", sqlite=("SELECT 1",), postgresql=("SELECT 1",))
     monkeypatch.setattr(migrations, "MIGRATIONS", (*migrations.MIGRATIONS, gap))
     with pytest.raises(SchemaError, match="malformed"):
         open_store(location)

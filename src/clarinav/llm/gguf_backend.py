@@ -82,11 +82,11 @@ class GGUFChatModel:
 
     def __init__(self, path: str | os.PathLike[str], *, n_ctx: int = 4096, n_threads: int | None = None,
                  n_gpu_layers: int = 0, seed: int = 0) -> None:
-        if importlib.util.find_spec("xllamacpp") is None:
-            raise InputError(f"gguf: models need the xllamacpp package; {INSTALL_HINT}")
         if n_ctx < 256:
             raise InputError("n_ctx must be at least 256 tokens")
         self.path = check_gguf_file(path)
+        if importlib.util.find_spec("xllamacpp") is None:
+            raise InputError(f"gguf: models need the xllamacpp package; {INSTALL_HINT}")
         self.name = f"gguf:{self.path}"
         self.n_ctx = n_ctx
         self.n_threads = n_threads or default_threads()
