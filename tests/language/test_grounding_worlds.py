@@ -7,7 +7,7 @@ from typing import Any
 
 import pytest
 
-from clarinav.language import ground
+from clarinav.language import describe, ground
 from clarinav.world import grid_world, world_from_dict
 
 
@@ -157,3 +157,25 @@ def test_abbreviated_ordinals():
     world = row_world([{"id": "first_floor", "name": "first floor"}, {"id": "second_floor", "name": "2nd floor"}])
     assert statuses("go to the 1st floor, then the second floor", world) == [
         ("resolved", ("first_floor",)), ("resolved", ("second_floor",))]
+
+
+def museum():
+    rooms = [("egypt", "Egyptian gallery", {"type": "gallery", "floor": 1, "colour": "gold"}),
+             ("rome", "Roman gallery", {"type": "gallery", "floor": 2, "size": "large"}),
+             ("shop", "gift shop", {"type": "shop"}), ("wc", "restrooms", {})]
+    world = row_world([{"id": i, "name": n, "attributes": a} for i, n, a in rooms])
+    return world_from_dict({**world.to_dict(), "name": "museum"})
+
+
+def test_an_unseen_museum():
+    world = museum()
+    assert statuses("go to the gallery", world) == [("ambiguous", ("egypt", "rome"))]
+    assert statuses("visit both galleries", world) == [("collective", ("egypt", "rome"))]
+    assert statuses("go to the golden gallery", world) == [("resolved", ("egypt",))]
+    assert statuses("go to the gallery on the second floor", world) == [("resolved", ("rome",))]
+    assert statuses("go to the museum shop", world) == [("resolved", ("shop",))]
+    assert statuses("go to the restrooms", world) == [("resolved", ("wc",))]
+    assert statuses("go to the Greek gallery", world) == [("unknown", ("egypt", "rome"))]
+    assert [m.preference_key for m in ground("go to the gallery I like the most", world).mentions] == [
+        "favourite gallery"]
+    assert describe(("egypt", "rome", "shop"), world) == "the Egyptian gallery, the Roman gallery or the gift shop"

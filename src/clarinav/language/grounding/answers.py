@@ -126,10 +126,12 @@ def match_answer(answer: str, candidates: Sequence[str], world: World) -> tuple[
 
 
 def _with_article(name: str) -> str:
+    """ "the kitchen", "the Egyptian gallery", "the ICU", but "Ana's office", "meeting room A", "Café Olé"."""
     words = name.split()
-    proper = name[:1].isupper() or "'" in name or "’" in name
+    possessive = "'" in name or "’" in name
     designated = len(words) > 1 and (words[-1].isdigit() or (len(words[-1]) == 1 and words[-1].isupper()))
-    return name if proper or designated else f"the {name}"
+    proper = all(w[:1].isupper() and not w.isupper() for w in words)
+    return name if possessive or designated or proper else f"the {name}"
 
 
 def describe(region_ids: Sequence[str], world: World) -> str:

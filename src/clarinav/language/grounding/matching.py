@@ -233,6 +233,9 @@ def read(index: WorldIndex, phrase: Phrase) -> Reading:
         return Reading(found, _by_quantifier(phrase, found))
     preference, words = modifier_preference(phrase.words)
     exact = index.labels.get(tuple(words))
+    if not exact and any(w in index.world_words for w in words[:-1]):
+        words = [w for w in words[:-1] if w not in index.world_words] + words[-1:]
+        exact = index.labels.get(tuple(words))
     if exact and preference is None:
         return Reading(exact, _by_quantifier(phrase, exact))
     head, modifiers = split_head(index, words)

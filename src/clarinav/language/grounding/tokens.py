@@ -14,6 +14,7 @@ from dataclasses import dataclass, replace
 
 from clarinav.language.grounding.vocabulary import (
     BRITISH_TO_AMERICAN,
+    COLOUR_FORMS,
     IRREGULAR_SINGULARS,
     NUMBER_WORDS,
     ORDINAL_ABBREVIATIONS,
@@ -73,7 +74,7 @@ def normalise_word(word: str) -> tuple[str, bool, bool]:
         return "not", False, False
     elif "'" in lower:
         lower = lower.split("'")[0]
-    lower = BRITISH_TO_AMERICAN.get(lower, ORDINAL_ABBREVIATIONS.get(lower, lower))
+    lower = BRITISH_TO_AMERICAN.get(lower, ORDINAL_ABBREVIATIONS.get(lower, COLOUR_FORMS.get(lower, lower)))
     if lower in NUMBER_WORDS:
         return NUMBER_WORDS[lower], False, possessive
     single = singular(lower)

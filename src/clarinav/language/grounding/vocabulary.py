@@ -37,7 +37,7 @@ PLACE_NOUNS = GENERIC_PLACE_NOUNS | frozenset({
     "shed", "greenhouse", "sauna", "spa", "bar", "pub", "restaurant", "cafe", "diner",
     "boardroom", "dormitory", "dorm", "playroom", "mailroom", "darkroom",
     "stockroom", "showroom", "vestibule", "atrium", "gallery", "museum", "walkway", "entryway", "doorway", "annex", "tower", "ballroom",
-    "workspace", "workstation", "conservatory", "observatory", "infirmary", "surgery", "theatre",
+    "workspace", "workstation", "exhibition", "conservatory", "observatory", "infirmary", "surgery", "theatre",
 })
 
 COLOURS = frozenset({
@@ -93,6 +93,11 @@ STOP_WORDS = frozenset({
     "too", "very", "really", "either", "neither", "any", "all", "both", "every", "each", "a", "an", "the",
     "my", "our", "your", "his", "her", "their", "its", "this", "these", "those", "dont", "cannot", "like",
 })
+
+# Colour adjectives in other forms, read as the colour ("the golden gallery" is the gold one).
+COLOUR_FORMS = {"golden": "gold", "reddish": "red", "bluish": "blue", "greenish": "green", "yellowish": "yellow",
+                "greyish": "gray", "grayish": "gray", "pinkish": "pink", "purplish": "purple", "silvery": "silver",
+                "whitish": "white", "blackish": "black", "brownish": "brown"}
 
 BRITISH_TO_AMERICAN = {
     "colour": "color", "colours": "colors", "coloured": "colored", "favourite": "favorite",
