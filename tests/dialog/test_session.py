@@ -260,6 +260,7 @@ def test_constructor_checks(store, worlds):
 def test_two_part_answer_settles_both_phrases(make_session):
     session = make_session("house")
     [question] = session.start("Go to the bedroom, then the other bedroom")
+    assert question.kind == "clarify"
     events = session.reply("the purple one, and the kids' bedroom")
     assert kinds(events) == ["spec", "plan"], session.text
     assert events[0].ltl == "F(master_bedroom & F kids_bedroom)"
