@@ -19,11 +19,20 @@ SETTLED = ("resolved", "any", "collective")
 
 
 def row_world(ids: list[str]):
-    regions = [{"id": rid, "name": rid.replace("_", " "), "shape": {"box": [[4 * i, 4], [4 * i + 4, 8]]}}
-               for i, rid in enumerate(ids)]
+    regions = [
+        {"id": rid, "name": rid.replace("_", " "), "shape": {"box": [[4 * i, 4], [4 * i + 4, 8]]}}
+        for i, rid in enumerate(ids)
+    ]
     regions.append({"id": "hall", "name": "hall", "kind": "free", "shape": {"box": [[0, 0], [4 * len(ids), 4]]}})
-    return world_from_dict({"name": "corpus", "bounds": [[0, 0], [4 * len(ids), 8]], "start": "hall",
-                            "regions": regions, "connections": [["hall", rid] for rid in ids]})
+    return world_from_dict(
+        {
+            "name": "corpus",
+            "bounds": [[0, 0], [4 * len(ids), 8]],
+            "start": "hall",
+            "regions": regions,
+            "connections": [["hall", rid] for rid in ids],
+        }
+    )
 
 
 def agreement(eng: Path, ltl: Path, world, atoms: dict[str, str], skip: set[str]) -> float:

@@ -40,54 +40,63 @@ def test_resolved_maps_mention_text_to_region():
     assert not grounding.is_ambiguous and not grounding.needs_preference
 
 
-@pytest.mark.parametrize(("answer", "picked"), [
-    ("the big one", ("meeting_room_a",)),
-    ("The larger one, please", ("meeting_room_a",)),
-    ("the small one", ("meeting_room_b",)),
-    ("B", ("meeting_room_b",)),
-    ("A", ("meeting_room_a",)),
-    ("meeting room A", ("meeting_room_a",)),
-    ("the second one", ("meeting_room_b",)),
-    ("the first", ("meeting_room_a",)),
-    ("the last one", ("meeting_room_b",)),
-    ("the blue one", ("meeting_room_a",)),
-    ("the orange one", ("meeting_room_b",)),
-    ("the huddle room", ("meeting_room_b",)),
-    ("the one near the kitchen", ("meeting_room_b",)),
-    ("the one next to the lobby", ("meeting_room_a",)),
-    ("both", MEETING),
-    ("both of them", MEETING),
-    ("neither", ()),
-    ("no idea", ()),
-    ("the meeting room", ()),
-    ("I left it in the lab", ("lab",)),
-    ("actually, go to the library instead", ("library",)),
-])
+@pytest.mark.parametrize(
+    ("answer", "picked"),
+    [
+        ("the big one", ("meeting_room_a",)),
+        ("The larger one, please", ("meeting_room_a",)),
+        ("the small one", ("meeting_room_b",)),
+        ("B", ("meeting_room_b",)),
+        ("A", ("meeting_room_a",)),
+        ("meeting room A", ("meeting_room_a",)),
+        ("the second one", ("meeting_room_b",)),
+        ("the first", ("meeting_room_a",)),
+        ("the last one", ("meeting_room_b",)),
+        ("the blue one", ("meeting_room_a",)),
+        ("the orange one", ("meeting_room_b",)),
+        ("the huddle room", ("meeting_room_b",)),
+        ("the one near the kitchen", ("meeting_room_b",)),
+        ("the one next to the lobby", ("meeting_room_a",)),
+        ("both", MEETING),
+        ("both of them", MEETING),
+        ("neither", ()),
+        ("no idea", ()),
+        ("the meeting room", ()),
+        ("I left it in the lab", ("lab",)),
+        ("actually, go to the library instead", ("library",)),
+    ],
+)
 def test_match_answer_on_the_office_meeting_rooms(answer, picked):
     assert match_answer(answer, MEETING, OFFICE) == picked
 
 
-@pytest.mark.parametrize(("answer", "picked"), [
-    ("the kids' one", ("kids_bedroom",)),
-    ("the purple one", ("master_bedroom",)),
-    ("the main bedroom", ("master_bedroom",)),
-    ("the smaller", ("kids_bedroom",)),
-    ("either", BEDROOMS),
-])
+@pytest.mark.parametrize(
+    ("answer", "picked"),
+    [
+        ("the kids' one", ("kids_bedroom",)),
+        ("the purple one", ("master_bedroom",)),
+        ("the main bedroom", ("master_bedroom",)),
+        ("the smaller", ("kids_bedroom",)),
+        ("either", BEDROOMS),
+    ],
+)
 def test_match_answer_on_the_house_bedrooms(answer, picked):
     assert match_answer(answer, BEDROOMS, HOUSE) == picked
 
 
-@pytest.mark.parametrize(("answer", "picked"), [
-    ("not the big one", ("meeting_room_b",)),
-    ("no, not B", ("meeting_room_a",)),
-    ("anything but meeting room A", ("meeting_room_b",)),
-    ("it doesn't matter", MEETING),
-    ("whichever you prefer", MEETING),
-    ("you choose", MEETING),
-    ("I don't know", ()),
-    ("none of them", ()),
-])
+@pytest.mark.parametrize(
+    ("answer", "picked"),
+    [
+        ("not the big one", ("meeting_room_b",)),
+        ("no, not B", ("meeting_room_a",)),
+        ("anything but meeting room A", ("meeting_room_b",)),
+        ("it doesn't matter", MEETING),
+        ("whichever you prefer", MEETING),
+        ("you choose", MEETING),
+        ("I don't know", ()),
+        ("none of them", ()),
+    ],
+)
 def test_match_answer_rejections_and_free_choice(answer, picked):
     assert match_answer(answer, MEETING, OFFICE) == picked
 
@@ -103,8 +112,7 @@ def test_match_answer_on_paper_colours_and_yes():
 
 def test_describe_names_regions_for_a_question():
     assert describe(MEETING, OFFICE) == "meeting room A or meeting room B"
-    assert describe(("red_room", "green_room", "blue_room"), PAPER) == \
-        "the red room, the green room or the blue room"
+    assert describe(("red_room", "green_room", "blue_room"), PAPER) == "the red room, the green room or the blue room"
     assert describe(("ana_office", "kitchen"), OFFICE) == "Ana's office or the kitchen"
     assert describe(("lab",), OFFICE) == "the lab"
     assert describe((), OFFICE) == ""

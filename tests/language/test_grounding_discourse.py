@@ -19,7 +19,8 @@ def summary(text: str, world) -> list[tuple[str, str, tuple[str, ...], str | Non
 
 def test_apposition_settles_a_preference_and_keeps_its_key():
     assert summary("Go to my favourite room, the kitchen.", OFFICE) == [
-        ("my favourite room, the kitchen", "resolved", ("kitchen",), "favourite room")]
+        ("my favourite room, the kitchen", "resolved", ("kitchen",), "favourite room")
+    ]
 
 
 def test_a_definition_earlier_in_the_sentence_settles_the_mention():
@@ -31,9 +32,11 @@ def test_a_definition_earlier_in_the_sentence_settles_the_mention():
 
 def test_the_speaker_owns_my_office():
     assert summary("I'm Ben; please take this to my office.", OFFICE) == [
-        ("my office", "resolved", ("ben_office",), None)]
+        ("my office", "resolved", ("ben_office",), None)
+    ]
     assert summary("This is Ana speaking: bring the charger to my office", OFFICE) == [
-        ("my office", "resolved", ("ana_office",), None)]
+        ("my office", "resolved", ("ana_office",), None)
+    ]
 
 
 def test_a_first_person_clause_names_my_place():
@@ -46,9 +49,13 @@ def test_a_first_person_clause_names_my_place():
 
 def test_one_takes_the_head_noun_of_the_mention_before_it():
     assert summary("Make a stop at the green room and then the red one.", PAPER)[1][:3] == (
-        "the red one", "resolved", ("red_room",))
+        "the red one",
+        "resolved",
+        ("red_room",),
+    )
     assert summary("Go to my bedroom, the big one.", HOUSE) == [
-        ("my bedroom, the big one", "resolved", ("master_bedroom",), "my bedroom")]
+        ("my bedroom, the big one", "resolved", ("master_bedroom",), "my bedroom")
+    ]
 
 
 def test_any_other_room_means_the_rooms_not_named():
@@ -58,43 +65,48 @@ def test_any_other_room_means_the_rooms_not_named():
     assert "lobby" not in other.candidates and "lab" not in other.candidates and "kitchen" in other.candidates
 
 
-@pytest.mark.parametrize(("text", "status"), [
-    ("Go there and pick up the tray.", "ambiguous"),
-    ("go to the kitchen and wait there", None),
-])
+@pytest.mark.parametrize(
+    ("text", "status"),
+    [
+        ("Go there and pick up the tray.", "ambiguous"),
+        ("go to the kitchen and wait there", None),
+    ],
+)
 def test_there_is_ambiguous_only_without_an_earlier_place(text, status):
     there = [m for m in ground(text, OFFICE).mentions if m.text == "there"]
     assert [m.status for m in there] == ([status] if status else [])
 
 
-@pytest.mark.parametrize(("text", "status"), [
-    ("go to any room you like", "any"),
-    ("go to the room where my sister usually reads", "ambiguous"),
-    ("take this to my colleague's office", "ambiguous"),
-    ("go to the room I find most relaxing", "preference"),
-    ("go to my reading nook", "preference"),
-    ("take me to the room in my favourite colour", "preference"),
-])
+@pytest.mark.parametrize(
+    ("text", "status"),
+    [
+        ("go to any room you like", "any"),
+        ("go to the room where my sister usually reads", "ambiguous"),
+        ("take this to my colleague's office", "ambiguous"),
+        ("go to the room I find most relaxing", "preference"),
+        ("go to my reading nook", "preference"),
+        ("take me to the room in my favourite colour", "preference"),
+    ],
+)
 def test_whose_choice_or_preference_it_is(text, status):
     mentions = ground(text, OFFICE).mentions
     assert [m.status for m in mentions] == [status]
 
 
 def test_favourite_colour_key_and_negated_alternatives():
-    assert ground("take me to the room in my favourite colour", PAPER).mentions[0].preference_key == \
-        "favourite colour"
+    assert ground("take me to the room in my favourite colour", PAPER).mentions[0].preference_key == "favourite colour"
     assert summary("go to the room that isn't red or green", PAPER) == [
-        ("the room that isn't red or green", "resolved", ("blue_room",), None)]
-    assert summary("go to the bedroom that isn't the master bedroom", HOUSE)[0][1:3] == (
-        "resolved", ("kids_bedroom",))
+        ("the room that isn't red or green", "resolved", ("blue_room",), None)
+    ]
+    assert summary("go to the bedroom that isn't the master bedroom", HOUSE)[0][1:3] == ("resolved", ("kids_bedroom",))
 
 
 def test_parts_of_named_groups_and_synonyms():
     hospital = load_world(WORLDS / "hospital.yaml")
     assert summary("go to the nurse station of ward A", hospital) == [
-        ("the nurse station of ward A", "resolved", ("ward_a_nurse_station",), None)]
-    assert summary("go to room 3 in ward B", hospital) == [
-        ("room 3 in ward B", "resolved", ("ward_b_room_3",), None)]
+        ("the nurse station of ward A", "resolved", ("ward_a_nurse_station",), None)
+    ]
+    assert summary("go to room 3 in ward B", hospital) == [("room 3 in ward B", "resolved", ("ward_b_room_3",), None)]
     assert summary("wait for me in the corridor", PAPER) == [("the corridor", "resolved", ("hall",), None)]
 
 

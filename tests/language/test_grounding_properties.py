@@ -14,12 +14,64 @@ WORLDS = Path(__file__).resolve().parents[2] / "worlds"
 MAPS = [load_world(WORLDS / f"{name}.yaml") for name in ("paper", "office", "house")]
 STATUSES = {"resolved", "ambiguous", "unknown", "collective", "any", "preference"}
 
-WORDS = st.sampled_from([
-    "the", "a", "my", "both", "all", "one", "of", "room", "rooms", "red", "blue", "big", "meeting", "A", "B",
-    "office", "Ana's", "kitchen", "kitchn", "bedroom", "bathrooms", "where", "I", "like", "most", "usually",
-    "read", "avoid", "never", "don't", "and", "or", "then", ",", ".", "go", "to", "favourite", "that", "is",
-    "not", "kids'", "lab", "-", "'", "either", "any", "101", "two", "one", "spot", "place", "the", "of",
-])
+WORDS = st.sampled_from(
+    [
+        "the",
+        "a",
+        "my",
+        "both",
+        "all",
+        "one",
+        "of",
+        "room",
+        "rooms",
+        "red",
+        "blue",
+        "big",
+        "meeting",
+        "A",
+        "B",
+        "office",
+        "Ana's",
+        "kitchen",
+        "kitchn",
+        "bedroom",
+        "bathrooms",
+        "where",
+        "I",
+        "like",
+        "most",
+        "usually",
+        "read",
+        "avoid",
+        "never",
+        "don't",
+        "and",
+        "or",
+        "then",
+        ",",
+        ".",
+        "go",
+        "to",
+        "favourite",
+        "that",
+        "is",
+        "not",
+        "kids'",
+        "lab",
+        "-",
+        "'",
+        "either",
+        "any",
+        "101",
+        "two",
+        "one",
+        "spot",
+        "place",
+        "the",
+        "of",
+    ]
+)
 SENTENCES = st.one_of(st.text(max_size=80), st.lists(WORDS, max_size=25).map(" ".join))
 
 
@@ -31,7 +83,7 @@ def test_any_text_grounds_to_valid_spans(text, world_index):
     previous_end = 0
     for mention in grounding.mentions:
         assert previous_end <= mention.start < mention.end <= len(text)
-        assert text[mention.start:mention.end] == mention.text
+        assert text[mention.start : mention.end] == mention.text
         assert mention.status in STATUSES
         assert all(world.has(region) for region in mention.candidates)
         assert len(set(mention.candidates)) == len(mention.candidates)

@@ -18,18 +18,34 @@ from itertools import pairwise
 
 from clarinav.language.grounding.ground import ground
 from clarinav.language.grounding.index import WorldIndex, index_of
-from clarinav.language.grounding.matching import holders, nearest
+from clarinav.language.grounding.matching import holders
+from clarinav.language.grounding.spatial import nearest
 from clarinav.language.grounding.tokens import Token, tokenize
 from clarinav.language.grounding.vocabulary import ORDINALS, STOP_WORDS
 from clarinav.world import World
 
-_ALL = frozenset({"both", "all", "either", "any", "whichever", "each", "every", "anywhere", "whatever",
-                  "whatsoever"})
+_ALL = frozenset({"both", "all", "either", "any", "whichever", "each", "every", "anywhere", "whatever", "whatsoever"})
 _FREE = ("matter", "care", "mind", "indifferent")
 _DECIDE = ("choose", "decide", "pick", "like", "want", "prefer")
 _YES = frozenset({"yes", "yeah", "yep", "yup", "correct", "right", "sure", "exactly", "indeed", "ok", "okay"})
-_NEAR = frozenset({"near", "next", "beside", "by", "adjacent", "close", "closest", "nearest", "nearby",
-                   "neighbouring", "neighboring", "opposite", "beyond", "after"})
+_NEAR = frozenset(
+    {
+        "near",
+        "next",
+        "beside",
+        "by",
+        "adjacent",
+        "close",
+        "closest",
+        "nearest",
+        "nearby",
+        "neighbouring",
+        "neighboring",
+        "opposite",
+        "beyond",
+        "after",
+    }
+)
 _LAST = frozenset({"last", "latter", "final"})
 
 
@@ -90,24 +106,26 @@ def _rejects(tokens: list[Token]) -> bool:
     lowered = [t.lower for t in tokens]
     if any(t.norm == "not" for t in tokens[:3]):
         return True
-    return any(pair in pairwise(lowered) for pair in (("anything", "but"), ("other", "than"))) \
-        or "except" in lowered
+    return any(pair in pairwise(lowered) for pair in (("anything", "but"), ("other", "than"))) or "except" in lowered
 
 
 def _leaves_it_open(tokens: list[Token]) -> bool:
     """ "either", "whichever", "doesn't matter", "you choose": any of the candidates will do."""
     lowered = [t.lower for t in tokens]
-    return bool(set(lowered) & _ALL) or any(word in lowered for word in _FREE) \
+    return (
+        bool(set(lowered) & _ALL)
+        or any(word in lowered for word in _FREE)
         or ("you" in lowered and any(w in lowered for w in _DECIDE))
+    )
 
 
-def _pick(world: World, index: WorldIndex, answer: str, candidates: tuple[str, ...],
-          tokens: list[Token]) -> tuple[str, ...] | None:
+def _pick(
+    world: World, index: WorldIndex, answer: str, candidates: tuple[str, ...], tokens: list[Token]
+) -> tuple[str, ...] | None:
     spatial = _spatial(world, answer, candidates, tokens)
     if spatial is not None:
         return spatial
-    return _named(world, answer, candidates) or _described(index, tokens, candidates) \
-        or _ordinal(tokens, candidates)
+    return _named(world, answer, candidates) or _described(index, tokens, candidates) or _ordinal(tokens, candidates)
 
 
 def match_answer(answer: str, candidates: Sequence[str], world: World) -> tuple[str, ...]:

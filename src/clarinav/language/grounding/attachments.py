@@ -29,13 +29,54 @@ _LEVELS = frozenset({"upstairs", "downstairs", "overhead", "below", "above"})
 _TIMES = frozenset({"yesterday", "today", "before", "last", "this", "usual", "earlier", "always"})
 _COPULAS = frozenset({"is", "are", "was", "were", "look", "looks", "seem", "seems"})
 _NEGATED_COPULAS = frozenset({"isn't", "aren't", "wasn't", "weren't", "isn’t", "aren’t", "wasn’t", "weren’t"})
-CLAUSE_ENDS = frozenset({"then", "and", "or", "but", "before", "after", "while", "until", "unless", "once",
-                         "afterwards", "finally", "also", "please", "pls", "plz", "thanks", "thank", "thx", "if",
-                         "so", "because"})
+CLAUSE_ENDS = frozenset(
+    {
+        "then",
+        "and",
+        "or",
+        "but",
+        "before",
+        "after",
+        "while",
+        "until",
+        "unless",
+        "once",
+        "afterwards",
+        "finally",
+        "also",
+        "please",
+        "pls",
+        "plz",
+        "thanks",
+        "thank",
+        "thx",
+        "if",
+        "so",
+        "because",
+    }
+)
 _CLAUSE_EXITS = frozenset({"to", "into", "through", "towards", "toward", "via", "for"})
 _PERSONAL_DETERMINERS = frozenset({"my", "our", "his", "her", "their", "your"})
-_TASTE_VERBS = frozenset({"like", "likes", "liked", "love", "loves", "loved", "prefer", "prefers", "preferred",
-                          "enjoy", "enjoys", "hate", "hates", "use", "uses", "used"})
+_TASTE_VERBS = frozenset(
+    {
+        "like",
+        "likes",
+        "liked",
+        "love",
+        "loves",
+        "loved",
+        "prefer",
+        "prefers",
+        "preferred",
+        "enjoy",
+        "enjoys",
+        "hate",
+        "hates",
+        "use",
+        "uses",
+        "used",
+    }
+)
 
 
 def copula_at(tokens: Sequence[Token], k: int) -> tuple[int, bool] | None:
@@ -66,8 +107,12 @@ def clause_end(index: WorldIndex, tokens: list[Token], start: int) -> int:
         if stop > begin:
             return stop
     m = start + 1
-    while m < len(tokens) and not tokens[m].boundary_before and tokens[m].lower not in CLAUSE_ENDS \
-            and not _leaves_clause(tokens, m):
+    while (
+        m < len(tokens)
+        and not tokens[m].boundary_before
+        and tokens[m].lower not in CLAUSE_ENDS
+        and not _leaves_clause(tokens, m)
+    ):
         m += 1
     return m
 
@@ -88,7 +133,7 @@ def clause_starts(tokens: list[Token], end: int) -> bool:
     if word in SUBJECT_PRONOUNS:
         return True
     if word in _PERSONAL_DETERMINERS:
-        return any(t.lower in _TASTE_VERBS for t in tokens[end + 1:end + 4])
+        return any(t.lower in _TASTE_VERBS for t in tokens[end + 1 : end + 4])
     if word == "with" and end + 1 < len(tokens) and tokens[end + 1].lower in DEFINITE | SELF_POSSESSIVE | {"a", "an"}:
         return True
     return word in RELATIVE_WORDS and end + 1 < len(tokens) and not tokens[end + 1].boundary_before
@@ -100,9 +145,14 @@ def possessor_end(index: WorldIndex, tokens: list[Token], end: int) -> tuple[int
         return end, ()
     k = end + 1 + (end + 1 < len(tokens) and tokens[end + 1].lower in DEFINITE)
     owner: list[str] = []
-    while k < len(tokens) and len(owner) < MAX_OWNER_WORDS and not tokens[k].boundary_before \
-            and tokens[k].norm in index.descriptors and tokens[k].lower not in STOP_WORDS \
-            and not index.is_head(tokens[k].norm):
+    while (
+        k < len(tokens)
+        and len(owner) < MAX_OWNER_WORDS
+        and not tokens[k].boundary_before
+        and tokens[k].norm in index.descriptors
+        and tokens[k].lower not in STOP_WORDS
+        and not index.is_head(tokens[k].norm)
+    ):
         owner.append(tokens[k].norm)
         k += 1
     return (k, tuple(owner)) if owner else (end, ())
@@ -113,7 +163,7 @@ def attribute_end(index: WorldIndex, tokens: list[Token], end: int) -> tuple[int
     if end >= len(tokens) or tokens[end].lower not in ("on", "at", "in") or not index.attribute_keys:
         return end, ()
     k = end + 1 + (end + 1 < len(tokens) and tokens[end + 1].lower in DEFINITE)
-    pair = tokens[k:k + 2]
+    pair = tokens[k : k + 2]
     if len(pair) < 2 or pair[1].boundary_before:
         return end, ()
     for key, value in ((pair[0], pair[1]), (pair[1], pair[0])):
@@ -133,11 +183,14 @@ def side_end(tokens: list[Token], end: int) -> tuple[int, tuple[str, ...]]:
     record, so the phrase stays vague."""
     if end < len(tokens) and not tokens[end].boundary_before and tokens[end].lower in _LEVELS:
         return end + 1, ("other",)
-    if end + 1 < len(tokens) and tokens[end].lower == "as" and not tokens[end + 1].boundary_before \
-            and tokens[end + 1].lower in _TIMES:
+    if (
+        end + 1 < len(tokens)
+        and tokens[end].lower == "as"
+        and not tokens[end + 1].boundary_before
+        and tokens[end + 1].lower in _TIMES
+    ):
         return side_end(tokens, end + 2 + (tokens[end + 1].lower == "this"))[0], ("same",)
-    if end < len(tokens) and tokens[end].lower in ("on", "at", "to") \
-            and not tokens[end].boundary_before:
+    if end < len(tokens) and tokens[end].lower in ("on", "at", "to") and not tokens[end].boundary_before:
         k = end + 1 + (end + 1 < len(tokens) and tokens[end + 1].lower in DEFINITE | SELF_POSSESSIVE)
         if k < len(tokens) and tokens[k].lower in _SIDES and not tokens[k].boundary_before:
             stop = k + 1 + (k + 1 < len(tokens) and tokens[k + 1].lower in ("side", "hand"))
@@ -148,8 +201,13 @@ def side_end(tokens: list[Token], end: int) -> tuple[int, tuple[str, ...]]:
 def favourite_attribute_end(tokens: list[Token], end: int) -> tuple[int, str | None]:
     """ "the room in my favourite colour": (end, the attribute word) when the phrase names a favourite value."""
     k = end
-    if k + 3 <= len(tokens) and tokens[k].lower in ("in", "with", "of") and tokens[k + 1].lower in SELF_POSSESSIVE \
-            and tokens[k + 2].norm in FAVOURITE_WORDS and k + 3 < len(tokens) \
-            and not any(t.boundary_before for t in tokens[k:k + 4]):
+    if (
+        k + 3 <= len(tokens)
+        and tokens[k].lower in ("in", "with", "of")
+        and tokens[k + 1].lower in SELF_POSSESSIVE
+        and tokens[k + 2].norm in FAVOURITE_WORDS
+        and k + 3 < len(tokens)
+        and not any(t.boundary_before for t in tokens[k : k + 4])
+    ):
         return k + 4, tokens[k + 3].norm
     return end, None

@@ -31,8 +31,7 @@ def speaker(index: WorldIndex, tokens: list[Token]) -> str | None:
         if token.lower in ("i'm", "i’m", "im") and m + 1 < len(tokens):
             name = tokens[m + 1]
         else:
-            opening = next((o for o in _INTRODUCTIONS
-                            if tuple(t.lower for t in tokens[m:m + len(o)]) == o), None)
+            opening = next((o for o in _INTRODUCTIONS if tuple(t.lower for t in tokens[m : m + len(o)]) == o), None)
             if opening is None or m + len(opening) >= len(tokens):
                 continue
             name = tokens[m + len(opening)]
@@ -76,9 +75,13 @@ def link(tokens: list[Token], settled: list[Settled]) -> list[Settled]:
     while k < len(settled):
         phrase, reading = settled[k]
         nxt = settled[k + 1] if k + 1 < len(settled) else None
-        if reading.status in _OPEN and nxt is not None and nxt[1].status == "resolved" \
-                and nxt[1].candidates[0] in reading.candidates:
-            gap = tokens[phrase.stop:nxt[0].first]
+        if (
+            reading.status in _OPEN
+            and nxt is not None
+            and nxt[1].status == "resolved"
+            and nxt[1].candidates[0] in reading.candidates
+        ):
+            gap = tokens[phrase.stop : nxt[0].first]
             if not gap and tokens[nxt[0].first].boundary_before:
                 out.append((replace(phrase, stop=nxt[0].stop), _settle_to(reading, nxt[1].candidates[0])))
                 k += 2

@@ -27,7 +27,15 @@ def ground(text: str, world: World) -> Grounding:
     mentions = []
     for (phrase, reading), negated in zip(settled, negated_flags(tokens, phrases)):
         start, end = tokens[phrase.first].start, tokens[phrase.stop - 1].end
-        mentions.append(Mention(text=text[start:end], start=start, end=end, candidates=reading.candidates,
-                                status=reading.status, preference_key=reading.preference_key,
-                                negated=negated))
+        mentions.append(
+            Mention(
+                text=text[start:end],
+                start=start,
+                end=end,
+                candidates=reading.candidates,
+                status=reading.status,
+                preference_key=reading.preference_key,
+                negated=negated,
+            )
+        )
     return Grounding(text=text, mentions=tuple(mentions))

@@ -42,7 +42,7 @@ TYPE_KEYS = ("type", "category", "kind", "function", "use")
 def _core(label: tuple[str, ...]) -> tuple[str, ...]:
     """A label without what follows its head noun: numbers, letters and "of ..." ("meeting room A" ->
     meeting room, "office of Ana" -> office)."""
-    words = list(label[:label.index("of")] if "of" in label[1:] else label)
+    words = list(label[: label.index("of")] if "of" in label[1:] else label)
     while len(words) > 1 and is_designator(words[-1]):
         words.pop()
     return tuple(words)
@@ -87,10 +87,12 @@ class RegionWords:
 
 
 def _region_words(region: Region) -> RegionWords:
-    labels = tuple(dict.fromkeys(
-        words for words in (phrase_words(label) for label in (*region.labels, region.id)) if words))
-    categories = tuple(phrase_words(str(v)) for key in TYPE_KEYS
-                       for v in _listify(region.attributes.get(key)) if phrase_words(str(v)))
+    labels = tuple(
+        dict.fromkeys(words for words in (phrase_words(label) for label in (*region.labels, region.id)) if words)
+    )
+    categories = tuple(
+        phrase_words(str(v)) for key in TYPE_KEYS for v in _listify(region.attributes.get(key)) if phrase_words(str(v))
+    )
     descriptors: set[str] = {word for label in labels for word in label}
     descriptors.update(word for category in categories for word in category)
     for key, value in region.attributes.items():
@@ -99,14 +101,25 @@ def _region_words(region: Region) -> RegionWords:
         descriptors.update(_attribute_words(value))
     colours = frozenset(w for key in COLOUR_KEYS for w in _attribute_words(region.attributes.get(key, ())))
     colours |= frozenset(w for w in descriptors if w in COLOURS)
-    size = next((SIZE_WORD[w] for key in SIZE_KEYS for w in _attribute_words(region.attributes.get(key, ()))
-                 if w in SIZE_WORD), None)
+    size = next(
+        (SIZE_WORD[w] for key in SIZE_KEYS for w in _attribute_words(region.attributes.get(key, ())) if w in SIZE_WORD),
+        None,
+    )
     if size is not None:
         descriptors.update(SIZE_SYNONYMS[size])
-    keyed = frozenset(keyed_value(key, word) for key, value in region.attributes.items()
-                      for word in _attribute_words(value))
-    return RegionWords(id=region.id, kind=region.kind, labels=labels, categories=categories,
-                       descriptors=frozenset(descriptors), colours=colours, size=size, keyed=keyed)
+    keyed = frozenset(
+        keyed_value(key, word) for key, value in region.attributes.items() for word in _attribute_words(value)
+    )
+    return RegionWords(
+        id=region.id,
+        kind=region.kind,
+        labels=labels,
+        categories=categories,
+        descriptors=frozenset(descriptors),
+        colours=colours,
+        size=size,
+        keyed=keyed,
+    )
 
 
 def keyed_value(key: str, value: str) -> str:
@@ -157,11 +170,20 @@ class WorldIndex:
         self.attribute_keys = frozenset(word.split("=")[0] for e in self.entries for word in e.keyed)
         self.head_words = frozenset(
             {_head_of(label) for label in (*self.labels, *(c for e in self.entries for c in e.categories))}
-            | PLACE_NOUNS) - {""}
-        self.vocabulary = (frozenset(self.descriptors) | PLACE_NOUNS | COLOURS | frozenset(SIZE_WORD) | SHAPE_NOUNS
-                           | FAVOURITE_WORDS | HABIT_WORDS)
-        self.compounds = {a + b: (a, b) for label in self.labels for a, b in pairwise(label)
-                          if a.isalpha() and b.isalpha()}
+            | PLACE_NOUNS
+        ) - {""}
+        self.vocabulary = (
+            frozenset(self.descriptors)
+            | PLACE_NOUNS
+            | COLOURS
+            | frozenset(SIZE_WORD)
+            | SHAPE_NOUNS
+            | FAVOURITE_WORDS
+            | HABIT_WORDS
+        )
+        self.compounds = {
+            a + b: (a, b) for label in self.labels for a, b in pairwise(label) if a.isalpha() and b.isalpha()
+        }
         self._typos = TypoCorrector(frozenset(self.descriptors) | (CLOSED_CLASS - COMMON_WORDS))
 
     def sort(self, ids: Iterable[str]) -> tuple[str, ...]:
@@ -204,8 +226,16 @@ class WorldIndex:
                 nxt = tokens[i + 1]
                 joined = token.norm + nxt.norm
                 if joined in self.vocabulary and joined not in STOP_WORDS and token.norm not in self.descriptors:
-                    out.append(replace(token, raw=token.raw + " " + nxt.raw, norm=joined, end=nxt.end,
-                                       plural=nxt.plural, possessive=nxt.possessive))
+                    out.append(
+                        replace(
+                            token,
+                            raw=token.raw + " " + nxt.raw,
+                            norm=joined,
+                            end=nxt.end,
+                            plural=nxt.plural,
+                            possessive=nxt.possessive,
+                        )
+                    )
                     i += 2
                     continue
             if token.norm in self.compounds and token.norm not in self.vocabulary:
@@ -220,13 +250,26 @@ class WorldIndex:
     def _unglue(self, token: Token) -> list[Token]:
         """ "roomand" -> "room", "and" when the first part is a word of this map."""
         for conjunction in _GLUED:
-            stem = token.lower[:-len(conjunction)]
-            if token.lower.endswith(conjunction) and len(stem) >= 3 and token.norm not in self.vocabulary \
-                    and (stem in self.descriptors or stem in CLOSED_CLASS):
+            stem = token.lower[: -len(conjunction)]
+            if (
+                token.lower.endswith(conjunction)
+                and len(stem) >= 3
+                and token.norm not in self.vocabulary
+                and (stem in self.descriptors or stem in CLOSED_CLASS)
+            ):
                 cut = token.start + len(stem)
-                return [replace(token, raw=token.raw[:len(stem)], lower=stem, norm=stem, end=cut, plural=False,
-                                possessive=False),
-                        replace(token, raw=token.raw[len(stem):], lower=conjunction, norm=conjunction, start=cut)]
+                return [
+                    replace(
+                        token,
+                        raw=token.raw[: len(stem)],
+                        lower=stem,
+                        norm=stem,
+                        end=cut,
+                        plural=False,
+                        possessive=False,
+                    ),
+                    replace(token, raw=token.raw[len(stem) :], lower=conjunction, norm=conjunction, start=cut),
+                ]
         return [token]
 
     def _corrected(self, token: Token, min_length: int) -> Token:

@@ -1,11 +1,12 @@
 """Decide what one place phrase denotes on a map: its candidate regions, its status and preference key.
 
 A phrase is split into a head (the longest final part that is a category on this map, or a place noun) and
-modifiers. The head gives the category (every region whose labels or `type` contain it; every room for a
-generic noun such as "room" or "area"); each modifier must then hold for a candidate: a word of its labels or
-attribute values, with size synonyms ("big" = large). A modifier that describes nothing in the category makes
-the reference unknown, except words no attribute of the category covers when the head alone is unique
-("the rectangular kitchen"). Quantifiers and plurals choose between collective, any and a singular reference.
+modifiers. The head gives the category (`WorldIndex.category`: regions whose labels or `type` end with it;
+every room for a generic noun such as "room" or "area"); each modifier must then hold for a candidate: a word
+of its labels or attribute values, with size synonyms ("big" = large). A modifier that describes nothing in
+the category makes the reference unknown, except words no attribute of the category covers when the head
+alone is unique ("the rectangular kitchen"). Quantifiers and plurals choose between collective, any and a
+singular reference; clauses, anchors and "of <place>" refine the reading.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ from clarinav.language.grounding.index import COLOUR_KEYS, WorldIndex, is_design
 from clarinav.language.grounding.model import Status
 from clarinav.language.grounding.phrases import Phrase
 from clarinav.language.grounding.preferences import clause_preference, leaves_the_choice, modifier_preference
+from clarinav.language.grounding.spatial import nearest
 from clarinav.language.grounding.vocabulary import (
     AMERICAN_TO_BRITISH,
     COLOURS,
@@ -28,7 +30,6 @@ from clarinav.language.grounding.vocabulary import (
     VAGUE_MODIFIERS,
 )
 
-_TOUCHING = 1e-6
 _CHOICE = frozenset({"indefinite", "any", "universal", "collective"})
 _OWNERSHIP = ("belong", "owned", "used", "assigned", "reserved")
 
@@ -61,8 +62,11 @@ def split_head(index: WorldIndex, words: Sequence[str]) -> tuple[tuple[str, ...]
         trailing.insert(0, body.pop())
     for k in range(len(body)):
         head = tuple(body[k:])
-        if head in index.endings or head in index.parts \
-                or (len(head) == 1 and (index.is_head(head[0]) or is_generic(head[0]))):
+        if (
+            head in index.endings
+            or head in index.parts
+            or (len(head) == 1 and (index.is_head(head[0]) or is_generic(head[0])))
+        ):
             return head, (*body[:k], *trailing)
     return (body[-1],), (*body[:-1], *trailing)
 
@@ -71,8 +75,9 @@ def holders(index: WorldIndex, word: str, among: frozenset[str]) -> frozenset[st
     """Regions of `among` that a modifier holds for; None when no attribute of `among` speaks about it."""
     if word in SIZE_WORD:
         sized = {r for r in among if index.by_id[r].size is not None}
-        fits = frozenset(r for r in among if index.by_id[r].size == SIZE_WORD[word]
-                         or word in index.by_id[r].descriptors)
+        fits = frozenset(
+            r for r in among if index.by_id[r].size == SIZE_WORD[word] or word in index.by_id[r].descriptors
+        )
         return fits if sized or fits else None
     if word in COLOURS:
         coloured = {r for r in among if index.by_id[r].colours}
@@ -101,22 +106,27 @@ def select(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str]) -
     specific = not (len(head) == 1 and is_generic(head[0]))
     if ignored and matched == 0 and not vague and not (specific and len(category) == 1):
         failed = True
-    return Selection(category=category, candidates=frozenset() if failed else candidates, failed=failed,
-                     vague=vague)
+    return Selection(category=category, candidates=frozenset() if failed else candidates, failed=failed, vague=vague)
 
 
 def _clause_filter(index: WorldIndex, phrase: Phrase, among: frozenset[str]) -> frozenset[str] | None:
     """The candidates a clause keeps: "that is (not) red", "that isn't the master bedroom", "with the chair",
     "that belongs to the kids"; None when the clause says nothing the map records."""
     if phrase.clause[0].lower == "with" or any(t.lower.startswith(_OWNERSHIP) for t in phrase.clause):
-        owners = [t.norm for t in phrase.clause if t.lower not in STOP_WORDS and t.norm in index.descriptors
-                  and t.norm not in COLOURS and t.norm not in SIZE_WORD]
+        owners = [
+            t.norm
+            for t in phrase.clause
+            if t.lower not in STOP_WORDS
+            and t.norm in index.descriptors
+            and t.norm not in COLOURS
+            and t.norm not in SIZE_WORD
+        ]
         kept = frozenset(r for r in among if all(w in index.by_id[r].descriptors for w in owners))
         return kept if owners and kept else None
     copula = copula_at(phrase.clause, 1) if phrase.clause[0].lower in ("that", "which") else None
     if copula is None or copula[0] >= len(phrase.clause):
         return None
-    rest, negated = [t.norm for t in phrase.clause[copula[0]:]], copula[1]
+    rest, negated = [t.norm for t in phrase.clause[copula[0] :]], copula[1]
     if rest and rest[0] in DEFINITE | SELF_POSSESSIVE:
         rest = rest[1:]
     named = index.labels.get(tuple(rest))
@@ -144,8 +154,9 @@ def _by_quantifier(phrase: Phrase, candidates: tuple[str, ...]) -> Status:
         return "unknown"
     if len(candidates) == 1:
         return "resolved"
-    if phrase.quantifier in ("universal", "collective") or (phrase.plural and phrase.quantifier
-                                                             in ("definite", "bare", "self")):
+    if phrase.quantifier in ("universal", "collective") or (
+        phrase.plural and phrase.quantifier in ("definite", "bare", "self")
+    ):
         return "collective"
     if phrase.quantifier in ("indefinite", "any"):
         return "any"
@@ -154,8 +165,10 @@ def _by_quantifier(phrase: Phrase, candidates: tuple[str, ...]) -> Status:
 
 def _read_coordination(index: WorldIndex, phrase: Phrase) -> Reading:
     """Union of the readings of "red and blue rooms": collective for "and", a free choice for "or"."""
-    parts = [read(index, replace(phrase, words=words, alternatives=(), plural=False))
-             for words in (*phrase.alternatives, phrase.words)]
+    parts = [
+        read(index, replace(phrase, words=words, alternatives=(), plural=False))
+        for words in (*phrase.alternatives, phrase.words)
+    ]
     if any(part.status == "unknown" for part in parts):
         return Reading(index.sort(r for part in parts for r in part.candidates), "unknown")
     found = index.sort(r for part in parts for r in part.candidates)
@@ -164,32 +177,15 @@ def _read_coordination(index: WorldIndex, phrase: Phrase) -> Reading:
     return Reading(found, "collective" if phrase.conjunction == "and" else "any")
 
 
-def _separation(index: WorldIndex, region: str, anchor: str) -> float:
-    """0 for regions with a door between them, 0.5 for a shared wall (a corner is none), else 1 + the gap."""
-    world = index.world
-    if world.connected(region, anchor):
-        return 0.0
-    a, b = world.region(region).polygon, world.region(anchor).polygon
-    if a.intersection(b).length > _TOUCHING:
-        return 0.5
-    return 1.0 + a.distance(b)
-
-
-def nearest(index: WorldIndex, among: Sequence[str], anchors: Sequence[str]) -> tuple[str, ...]:
-    """The regions of `among` next to (else nearest to) any anchor, anchors themselves excluded."""
-    separation = {r: min(_separation(index, r, a) for a in anchors) for r in among if r not in anchors}
-    if not separation:
-        return ()
-    closest = min(separation.values())
-    return index.sort(r for r, d in separation.items() if d <= closest + _TOUCHING)
-
-
 def _read_anchored(index: WorldIndex, phrase: Phrase, anchor: Phrase) -> Reading:
     """ "the room next to the kitchen": the category's regions nearest to the anchor place."""
     base = read(index, replace(phrase, anchor=None))
     near = read(index, anchor)
-    if base.status in ("resolved", "unknown", "preference") or near.status in ("unknown", "preference") \
-            or not near.candidates:
+    if (
+        base.status in ("resolved", "unknown", "preference")
+        or near.status in ("unknown", "preference")
+        or not near.candidates
+    ):
         return base
     found = nearest(index, base.candidates, near.candidates)
     return Reading(found, _by_quantifier(phrase, found))
@@ -203,7 +199,7 @@ def settle(index: WorldIndex, phrase: Phrase) -> tuple[Phrase, Reading]:
     inner = phrase.part_of
     if inner is None or reading.status in ("resolved", "unknown") or len(reading.candidates) < 2:
         return base, reading
-    whole = replace(base, stop=inner.stop, words=(*inner.words, *base.words), is_label=False)
+    whole = replace(base, stop=inner.stop, words=(*inner.words, *base.words))
     narrowed = read(index, whole)
     if narrowed.status != "unknown" and set(narrowed.candidates) < set(reading.candidates):
         return whole, narrowed

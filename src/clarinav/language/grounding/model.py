@@ -86,7 +86,7 @@ class Grounding:
                 mapping[name] = mention.candidates
                 if mention.status == "resolved":
                     by_region[mention.candidates[0]] = name
-            pieces.append(self.text[cursor:mention.start])
+            pieces.append(self.text[cursor : mention.start])
             pieces.append(name)
             cursor = mention.end
         pieces.append(self.text[cursor:])

@@ -32,8 +32,10 @@ def negated_flags(tokens: list[Token], phrases: list[Phrase]) -> list[bool]:
         flag = False
         if cues:
             between = range(cues[-1] + 1, phrase.first)
-            flag = not (any(tokens[m].lower in CLAUSE_ENDS for m in between)
-                        or any(tokens[m].boundary_before for m in range(cues[-1] + 1, phrase.first + 1)))
+            flag = not (
+                any(tokens[m].lower in CLAUSE_ENDS for m in between)
+                or any(tokens[m].boundary_before for m in range(cues[-1] + 1, phrase.first + 1))
+            )
         elif flags and flags[-1]:
             flag = all(tokens[m].lower in _CONNECTORS for m in gap)
         flags.append(flag)

@@ -45,19 +45,96 @@ from clarinav.language.grounding.vocabulary import (
 
 MAX_UNKNOWN_WORDS = 3
 _UNKNOWN_PERSON = "other"  # "my colleague's office": someone the map does not name, so one of several
-_NEAR_WORDS = frozenset({"next", "to", "near", "nearest", "closest", "close", "beside", "adjacent", "right",
-                         "just", "neighbouring", "neighboring"})
-_NEAR_HEADS = frozenset({"next", "near", "nearest", "closest", "close", "beside", "adjacent", "neighbouring",
-                         "neighboring"})
+_NEAR_WORDS = frozenset(
+    {
+        "next",
+        "to",
+        "near",
+        "nearest",
+        "closest",
+        "close",
+        "beside",
+        "adjacent",
+        "right",
+        "just",
+        "neighbouring",
+        "neighboring",
+    }
+)
+_NEAR_HEADS = frozenset(
+    {"next", "near", "nearest", "closest", "close", "beside", "adjacent", "neighbouring", "neighboring"}
+)
 _CONTAINERS = frozenset({"in", "inside", "within", "of", "on"})
 _COORDINATING = frozenset({"either", "neither", "both"})
-MOTION_CUES = frozenset({"go", "come", "head", "move", "walk", "drive", "navigate", "return", "back", "travel",
-                         "proceed", "run", "to", "get", "take", "bring", "me"})
-BARE_PLACE_CUES = frozenset({"to", "into", "through", "thru", "via", "past", "from", "toward", "towards", "reach",
-                             "visit", "enter", "avoid", "avoiding", "in", "at", "leave", "pass", "than",
-                             "inside", "reaching", "entering", "visiting", "leaving"})
-BARE_COLOUR_CUES = BARE_PLACE_CUES | {"and", "or", "then", "either", "neither", "nor", "by", "the", "go", "move",
-                                      "head", "walk", "drive", "travel", "proceed", "navigate", "return", "come"}
+MOTION_CUES = frozenset(
+    {
+        "go",
+        "come",
+        "head",
+        "move",
+        "walk",
+        "drive",
+        "navigate",
+        "return",
+        "back",
+        "travel",
+        "proceed",
+        "run",
+        "to",
+        "get",
+        "take",
+        "bring",
+        "me",
+    }
+)
+BARE_PLACE_CUES = frozenset(
+    {
+        "to",
+        "into",
+        "through",
+        "thru",
+        "via",
+        "past",
+        "from",
+        "toward",
+        "towards",
+        "reach",
+        "visit",
+        "enter",
+        "avoid",
+        "avoiding",
+        "in",
+        "at",
+        "leave",
+        "pass",
+        "than",
+        "inside",
+        "reaching",
+        "entering",
+        "visiting",
+        "leaving",
+    }
+)
+BARE_COLOUR_CUES = BARE_PLACE_CUES | {
+    "and",
+    "or",
+    "then",
+    "either",
+    "neither",
+    "nor",
+    "by",
+    "the",
+    "go",
+    "move",
+    "head",
+    "walk",
+    "drive",
+    "travel",
+    "proceed",
+    "navigate",
+    "return",
+    "come",
+}
 
 
 @dataclass(frozen=True)
@@ -69,7 +146,6 @@ class Phrase:
     quantifier: str
     words: tuple[str, ...]
     plural: bool
-    is_label: bool
     clause: tuple[Token, ...] = ()
     headless: bool = False
     modifier_only: bool = False
@@ -107,7 +183,7 @@ def _prefix(tokens: list[Token], i: int) -> tuple[str, int]:
 def _label_end(index: WorldIndex, tokens: list[Token], j: int) -> int:
     """End of the longest exact map label starting at token j (j itself when none)."""
     for length in range(min(index.longest_label, len(tokens) - j), 0, -1):
-        span = tokens[j:j + length]
+        span = tokens[j : j + length]
         if any(t.boundary_before for t in span[1:]):
             continue
         if tuple(t.norm for t in span) in index.labels:
@@ -140,7 +216,8 @@ def _content_end(index: WorldIndex, tokens: list[Token], j: int, determined: boo
             unknown += 1
             if not determined or unknown > MAX_UNKNOWN_WORDS or not token.raw.isalpha():
                 break
-        if index.is_head(token.norm) and not token.possessive or token.norm in SHAPE_NOUNS and m > j and tokens[m - 1].norm in COLOURS:
+        coloured_shape = token.norm in SHAPE_NOUNS and m > j and tokens[m - 1].norm in COLOURS
+        if (index.is_head(token.norm) and not token.possessive) or coloured_shape:
             head_end = m + 1
     return head_end
 
@@ -168,8 +245,7 @@ def _parse_at(index: WorldIndex, tokens: list[Token], i: int, memo: dict[int, Ph
 
 
 def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[int, Phrase | None]) -> Phrase | None:
-    if tokens[i].lower in _COORDINATING and i + 1 < len(tokens) \
-            and tokens[i + 1].lower in DEFINITE | SELF_POSSESSIVE:
+    if tokens[i].lower in _COORDINATING and i + 1 < len(tokens) and tokens[i + 1].lower in DEFINITE | SELF_POSSESSIVE:
         return None
     kind, j = _prefix(tokens, i)
     if j >= len(tokens) or tokens[j].boundary_before and j > i:
@@ -185,18 +261,28 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
     is_label = end == label_end
     end = _designator_end(tokens, end)
     is_label = is_label and end == label_end
-    words = [_UNKNOWN_PERSON if t.possessive and t.raw.islower() and t.norm not in index.descriptors else t.norm
-             for t in tokens[j:end]]
+    words = [
+        _UNKNOWN_PERSON if t.possessive and t.raw.islower() and t.norm not in index.descriptors else t.norm
+        for t in tokens[j:end]
+    ]
     if _anaphoric_one(index, tokens, end - 1):
         words[-1] = "one"
     if tuple(words) == index.world_words and not index.parts.get(tuple(words)):
         return None
-    if kind == "bare" and not any(w in index.descriptors for w in words) \
-            and (i == 0 or tokens[i - 1].lower not in BARE_PLACE_CUES):
+    if (
+        kind == "bare"
+        and not any(w in index.descriptors for w in words)
+        and (i == 0 or tokens[i - 1].lower not in BARE_PLACE_CUES)
+    ):
         return None
-    if len(words) == 1 and words[0] in GENERIC_PLACE_NOUNS and end + 1 < len(tokens) \
-            and tokens[end].lower in _CONTAINERS and not tokens[end].boundary_before \
-            and _parse_at(index, tokens, end + 1, memo) is not None:
+    if (
+        len(words) == 1
+        and words[0] in GENERIC_PLACE_NOUNS
+        and end + 1 < len(tokens)
+        and tokens[end].lower in _CONTAINERS
+        and not tokens[end].boundary_before
+        and _parse_at(index, tokens, end + 1, memo) is not None
+    ):
         return None
     count = count_words(tokens, j, end)
     if count:
@@ -219,9 +305,18 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
         part_of = _part_of(index, tokens, end, memo)
     else:
         part_of = None
-    return Phrase(first=i, stop=end, quantifier=kind, words=(*owner, *words), plural=plural or count > 0,
-                  is_label=is_label and not owner, clause=clause, anchor=anchor, part_of=part_of,
-                  favourite_attribute=favourite, possessor=any(t.possessive for t in tokens[j:end]))
+    return Phrase(
+        first=i,
+        stop=end,
+        quantifier=kind,
+        words=(*owner, *words),
+        plural=plural or count > 0,
+        clause=clause,
+        anchor=anchor,
+        part_of=part_of,
+        favourite_attribute=favourite,
+        possessor=any(t.possessive for t in tokens[j:end]),
+    )
 
 
 def _part_of(index: WorldIndex, tokens: list[Token], end: int, memo: dict[int, Phrase | None]) -> Phrase | None:
@@ -248,8 +343,12 @@ def _is_modifier(index: WorldIndex, token: Token) -> bool:
     if token.lower in STOP_WORDS:
         return False
     word = token.norm
-    return word in COLOURS or word in SIZE_WORD or word in ORDINALS \
+    return (
+        word in COLOURS
+        or word in SIZE_WORD
+        or word in ORDINALS
         or (word in index.descriptors and not index.is_head(word) and not is_designator(word))
+    )
 
 
 def _coordination(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str) -> Phrase | None:
@@ -257,8 +356,13 @@ def _coordination(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: 
     extra: list[str] = []
     conjunction = ""
     m = j
-    while m + 2 < len(tokens) and _is_modifier(index, tokens[m]) and tokens[m + 1].lower in ("and", "or") \
-            and not tokens[m + 1].boundary_before and not tokens[m + 2].boundary_before:
+    while (
+        m + 2 < len(tokens)
+        and _is_modifier(index, tokens[m])
+        and tokens[m + 1].lower in ("and", "or")
+        and not tokens[m + 1].boundary_before
+        and not tokens[m + 2].boundary_before
+    ):
         extra.append(tokens[m].norm)
         conjunction = conjunction or tokens[m + 1].lower
         m += 2
@@ -268,9 +372,15 @@ def _coordination(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: 
     if end <= m + 1:
         return None
     words = tuple(t.norm for t in tokens[m:end])
-    return Phrase(first=i, stop=end, quantifier=kind, words=words, plural=tokens[end - 1].plural,
-                  is_label=False, alternatives=tuple((word, *words[1:]) for word in extra),
-                  conjunction=conjunction)
+    return Phrase(
+        first=i,
+        stop=end,
+        quantifier=kind,
+        words=words,
+        plural=tokens[end - 1].plural,
+        alternatives=tuple((word, *words[1:]) for word in extra),
+        conjunction=conjunction,
+    )
 
 
 def _modifier_phrase(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str) -> Phrase | None:
@@ -282,8 +392,7 @@ def _modifier_phrase(index: WorldIndex, tokens: list[Token], i: int, j: int, kin
         return None
     if j + 1 < len(tokens) and not tokens[j + 1].boundary_before and tokens[j + 1].lower not in STOP_WORDS:
         return None
-    return Phrase(first=i, stop=j + 1, quantifier=kind, words=(token.norm,), plural=False, is_label=False,
-                  modifier_only=True)
+    return Phrase(first=i, stop=j + 1, quantifier=kind, words=(token.norm,), plural=False, modifier_only=True)
 
 
 def _headless(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
@@ -293,15 +402,22 @@ def _headless(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
     if i + 1 >= len(tokens) or tokens[i + 1].lower not in SUBJECT_PRONOUNS:
         return None
     stop = clause_end(index, tokens, i)
-    return Phrase(first=i, stop=stop, quantifier="definite", words=("room",), plural=False, is_label=False,
-                  clause=tuple(tokens[i:stop]), headless=True)
+    return Phrase(
+        first=i,
+        stop=stop,
+        quantifier="definite",
+        words=("room",),
+        plural=False,
+        clause=tuple(tokens[i:stop]),
+        headless=True,
+    )
 
 
 def _deictic(tokens: list[Token], i: int) -> Phrase | None:
     """ "go there" with no place named before it: some room the robot cannot tell."""
     if tokens[i].lower != "there" or i == 0 or tokens[i - 1].lower not in MOTION_CUES | {"it"}:
         return None
-    return Phrase(first=i, stop=i + 1, quantifier="definite", words=("room",), plural=False, is_label=False)
+    return Phrase(first=i, stop=i + 1, quantifier="definite", words=("room",), plural=False)
 
 
 def find_phrases(index: WorldIndex, tokens: list[Token]) -> list[Phrase]:

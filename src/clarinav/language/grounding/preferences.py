@@ -24,8 +24,26 @@ from clarinav.language.grounding.vocabulary import (
 _LEAST = frozenset({"least", "not", "never"})
 _LIKED = frozenset({"liked", "loved", "preferred", "enjoyed"})
 _VOWELS = "aeiou"
-_LIGHT_VERBS = frozenset({"have", "has", "take", "takes", "get", "gets", "grab", "grabs", "do", "does", "make",
-                          "makes", "drink", "drinks", "eat", "eats"})
+_LIGHT_VERBS = frozenset(
+    {
+        "have",
+        "has",
+        "take",
+        "takes",
+        "get",
+        "gets",
+        "grab",
+        "grabs",
+        "do",
+        "does",
+        "make",
+        "makes",
+        "drink",
+        "drinks",
+        "eat",
+        "eats",
+    }
+)
 _CHOOSE_VERBS = frozenset({"like", "want", "prefer", "choose", "pick", "wish", "fancy"})
 _JUDGE_VERBS = frozenset({"find", "finds", "consider", "considers", "think", "thinks", "feel", "feels"})
 
@@ -38,8 +56,13 @@ def gerund(verb: str) -> str:
         return verb[:-2] + "ying"
     if verb.endswith("e") and not verb.endswith(("ee", "ye", "oe")) and len(verb) > 2:
         return verb[:-1] + "ing"
-    if len(verb) >= 3 and verb[-1] not in _VOWELS + "wxy" and verb[-2] in _VOWELS and verb[-3] not in _VOWELS \
-            and len(verb) <= 4:
+    if (
+        len(verb) >= 3
+        and verb[-1] not in _VOWELS + "wxy"
+        and verb[-2] in _VOWELS
+        and verb[-3] not in _VOWELS
+        and len(verb) <= 4
+    ):
         return verb + verb[-1] + "ing"
     return verb + "ing"
 
@@ -84,13 +107,13 @@ def clause_preference(clause: Sequence[Token], head: str) -> str | None:
         return f"{'least liked' if negative else 'favourite'} {head}"
     for i, word in enumerate(words[:-2]):
         if word in _JUDGE_VERBS and words[i + 1] in ("most", "least", "the"):
-            rest = [w for w in words[i + 1:] if w != "the"]
+            rest = [w for w in words[i + 1 :] if w != "the"]
             if len(rest) >= 2 and rest[0] in ("most", "least"):
                 return f"{rest[0]} {rest[1]} {head}"
     if subject == "i":
         for i, word in enumerate(words):
             if word in HABIT_ADVERBS:
-                return _habit_key(words[i + 1:], head)
+                return _habit_key(words[i + 1 :], head)
     return None
 
 

@@ -82,8 +82,19 @@ def normalise_word(word: str) -> tuple[str, bool, bool]:
 
 
 _ABBREVIATIONS = frozenset({"dr", "mr", "mrs", "ms", "prof", "st", "mt", "no", "nr", "rm", "fl", "bldg"})
-_SPLIT_NEGATIONS = {"isn": "is", "aren": "are", "wasn": "was", "weren": "were", "don": "do", "doesn": "does",
-                    "didn": "did", "can": "can", "won": "will", "shouldn": "should", "mustn": "must"}
+_SPLIT_NEGATIONS = {
+    "isn": "is",
+    "aren": "are",
+    "wasn": "was",
+    "weren": "were",
+    "don": "do",
+    "doesn": "does",
+    "didn": "did",
+    "can": "can",
+    "won": "will",
+    "shouldn": "should",
+    "mustn": "must",
+}
 
 
 def tokenize(text: str) -> list[Token]:
@@ -99,12 +110,21 @@ def tokenize(text: str) -> list[Token]:
         if raw.lower() == "t" and tokens and tokens[-1].lower in _SPLIT_NEGATIONS:
             tokens[-1] = replace(tokens[-1], norm=_SPLIT_NEGATIONS[tokens[-1].lower])
             norm = "not"
-        gap = text[previous_end:match.start()]
+        gap = text[previous_end : match.start()]
         if gap.strip() == "." and tokens and tokens[-1].lower in _ABBREVIATIONS:
             gap = " "
-        tokens.append(Token(raw=raw, lower=raw.lower(), norm=norm, start=match.start(), end=match.end(),
-                            plural=plural, possessive=possessive,
-                            boundary_before=bool(tokens) and bool(_BREAK.search(gap))))
+        tokens.append(
+            Token(
+                raw=raw,
+                lower=raw.lower(),
+                norm=norm,
+                start=match.start(),
+                end=match.end(),
+                plural=plural,
+                possessive=possessive,
+                boundary_before=bool(tokens) and bool(_BREAK.search(gap)),
+            )
+        )
         previous_end = match.end()
     return tokens
 
