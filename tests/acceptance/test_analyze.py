@@ -45,6 +45,7 @@ AMBIGUOUS = [
     ("university", "go to the gym", "gym", []),
     ("apartment", "go to the swimming pool", "swimming pool", []),
     ("warehouse", "go to the server room", "server room", "any"),
+    ("warehouse", "go to the parking lot", "parking lot", []),
 ]
 
 PREFERENCE = [
