@@ -11,14 +11,16 @@ from clarinav.errors import InputError
 from clarinav.ltl import parse
 
 
-def test_scenario_file_is_valid_and_large_enough(worlds):
+def test_scenario_file_is_valid_and_large_enough():
+    from clarinav.language.ambiguity.data import world_named
+
     scenarios = load_scenarios()
     assert len(scenarios) >= 60
     assert {s.world for s in scenarios} >= {"paper", "office", "house", "school", "studio"}
     for scenario in scenarios:
         for session in scenario.sessions:
             if session.expected_ltl:
-                assert parse(session.expected_ltl).atoms() <= set(worlds[session.world].ids)
+                assert parse(session.expected_ltl).atoms() <= set(world_named(session.world).ids)
 
 
 def test_bad_scenario_lines_name_the_line(tmp_path):
