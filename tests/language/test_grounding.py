@@ -321,3 +321,17 @@ def test_noun_modifiers_and_letters_after_a_generic_head():
     assert summary("go to room A", PAPER)[0][:2] == ("room A", "unknown")
     assert summary("go to a spot in the green room", PAPER) == [("the green room", "resolved", ("green_room",))]
     assert summary("bring it to Ana's", OFFICE) == [("Ana's", "resolved", ("ana_office",))]
+
+
+@pytest.mark.parametrize(
+    ("world", "text", "expected"),
+    [
+        (OFFICE, "Go to the lab first, then back to the start", [("the lab", "lab"), ("the start", "lobby")]),
+        (OFFICE, "return to your starting position", [("your starting position", "lobby")]),
+        (PAPER, "go back to the starting point", [("the starting point", "start_area")]),
+        (PAPER, "paint the wall red", []),
+        (OFFICE, "at this point go to the lab", [("the lab", "lab")]),
+    ],
+)
+def test_the_start_and_words_that_only_look_like_places(world, text, expected):
+    assert [(m.text, m.candidates[0]) for m in ground(text, world).mentions] == expected

@@ -278,7 +278,9 @@ class WorldIndex:
         fixed = self._typos.correct(token.norm, min_length)
         if fixed is None:
             return token
-        return replace(token, norm=fixed, lower=fixed) if fixed in CLOSED_CLASS else replace(token, norm=fixed)
+        if fixed in CLOSED_CLASS:
+            return replace(token, norm=fixed, lower=fixed, corrected=True)
+        return replace(token, norm=fixed, corrected=True)
 
 
 _CACHE: weakref.WeakKeyDictionary[World, WorldIndex] = weakref.WeakKeyDictionary()

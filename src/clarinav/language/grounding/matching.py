@@ -26,6 +26,8 @@ from clarinav.language.grounding.vocabulary import (
     DEFINITE,
     SELF_POSSESSIVE,
     SIZE_WORD,
+    START_HEADS,
+    START_WORDS,
     STOP_WORDS,
     VAGUE_MODIFIERS,
 )
@@ -234,6 +236,8 @@ def read(index: WorldIndex, phrase: Phrase) -> Reading:
         exact = index.labels.get(tuple(words))
     if exact and preference is None:
         return Reading(exact, _by_quantifier(phrase, exact))
+    if any(w in START_WORDS for w in words) and words[-1] in START_HEADS:
+        return Reading((index.world.start_region,), "resolved")
     head, modifiers = split_head(index, words)
     selection = select(index, head, modifiers)
     category = index.sort(selection.category)

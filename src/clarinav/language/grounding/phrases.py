@@ -38,6 +38,8 @@ from clarinav.language.grounding.vocabulary import (
     SELF_POSSESSIVE,
     SHAPE_NOUNS,
     SIZE_WORD,
+    START_HEADS,
+    START_WORDS,
     STOP_WORDS,
     SUBJECT_PRONOUNS,
     UNIVERSAL,
@@ -217,7 +219,10 @@ def _content_end(index: WorldIndex, tokens: list[Token], j: int, determined: boo
             if not determined or unknown > MAX_UNKNOWN_WORDS or not token.raw.isalpha():
                 break
         coloured_shape = token.norm in SHAPE_NOUNS and m > j and tokens[m - 1].norm in COLOURS
-        if (index.is_head(token.norm) and not token.possessive) or coloured_shape:
+        start = token.norm in START_HEADS and (
+            token.norm in START_WORDS or (m > j and tokens[m - 1].norm in START_WORDS)
+        )
+        if (index.is_head(token.norm) and not token.possessive) or coloured_shape or start:
             head_end = m + 1
     return head_end
 
@@ -269,11 +274,9 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
         words[-1] = "one"
     if tuple(words) == index.world_words and not index.parts.get(tuple(words)):
         return None
-    if (
-        kind == "bare"
-        and not any(w in index.descriptors for w in words)
-        and (i == 0 or tokens[i - 1].lower not in BARE_PLACE_CUES)
-    ):
+    cued = i > 0 and tokens[i - 1].lower in BARE_PLACE_CUES
+    guessed = any(t.corrected for t in tokens[j:end]) or not any(w in index.descriptors for w in words)
+    if kind == "bare" and guessed and not cued:
         return None
     if (
         len(words) == 1

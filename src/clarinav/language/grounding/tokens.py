@@ -35,6 +35,7 @@ class Token:
     end: int
     plural: bool = False
     possessive: bool = False
+    corrected: bool = False
     boundary_before: bool = False
 
     @property

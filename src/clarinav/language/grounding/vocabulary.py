@@ -23,6 +23,10 @@ GENERIC_PLACE_NOUNS = frozenset({
     "destination", "corner", "nook",
 })
 
+# "the start", "your starting position", "the beginning": the robot's start region (unless the map names one).
+START_WORDS = frozenset({"start", "starting", "beginning", "origin"})
+START_HEADS = frozenset({"start", "beginning", "origin", "point", "position", "location", "place", "spot"})
+
 # Shape nouns stand for a region only after a colour ("the green box", "blue square", "red rectangle").
 SHAPE_NOUNS = frozenset({"box", "square", "rectangle", "block", "circle", "tile", "rectangular"})
 
