@@ -5,18 +5,25 @@ the database), so any server process can answer any turn. The turn is written wi
 concurrency: when two requests answer the same session at once, one wins and the other gets a conflict
 (409) without writing anything. Preferences the turn learnt are already in the store by then (the dialog
 writes them as the user answers), which is what the user said either way.
+
+The language models keep per-thread state (the embedding cache holds a SQLite connection usable only by
+the thread that opened it), and their work is CPU-bound under the GIL anyway, so every dialog turn of a
+process runs on one dedicated thread, in arrival order; a deployment scales with processes.
 """
 
 from __future__ import annotations
 
 import uuid
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, TypeVar
 
 from clarinav.dialog import DialogSession, PlanEvent
 from clarinav.server.database import ConflictError, ServerDatabase, SessionRecord, User
 from clarinav.server.worlds import WorldCatalogue
 
+T = TypeVar("T")
 MAX_TURNS = 40
 """User messages per session; a conversation that needs more should start again."""
 
@@ -44,6 +51,14 @@ class DialogService:
                  translator: Any = None) -> None:
         self.database, self.worlds = database, worlds
         self.detector, self.translator = detector, translator
+        self._worker = ThreadPoolExecutor(max_workers=1, thread_name_prefix="clarinav-dialog")
+
+    def on_dialog_thread(self, work: Callable[[], T]) -> T:
+        """Run `work` on the thread every dialog turn of this process runs on, and wait for it."""
+        return self._worker.submit(work).result()
+
+    def close(self) -> None:
+        self._worker.shutdown(wait=True, cancel_futures=True)
 
     def create(self, user: User, world_name: str, instruction: str | None, *, confirm: bool,
                max_questions: int) -> Turn:
@@ -52,7 +67,8 @@ class DialogService:
         session = DialogSession(world, user.id, store=self.database.preferences, detector=self.detector,
                                 translator=self.translator, max_questions=max_questions, confirm=confirm)
         transcript: list[dict[str, Any]] = []
-        events, plan = self._run(session, instruction, transcript) if instruction else ([], None)
+        events, plan = self.on_dialog_thread(lambda: self._run(session, instruction, transcript)) if instruction \
+            else ([], None)
         record = self.database.create_session(user.id, world.name, session.to_state(), transcript,
                                               session.finished, plan)
         return Turn(record, events, plan[0] if plan else None)
@@ -72,7 +88,7 @@ class DialogService:
         session = DialogSession.from_state(record.state, world, store=self.database.preferences,
                                            detector=self.detector, translator=self.translator)
         transcript = list(record.transcript)
-        events, plan = self._run(session, text, transcript)
+        events, plan = self.on_dialog_thread(lambda: self._run(session, text, transcript))
         updated = self.database.save_turn(record, session.to_state(), transcript, session.finished, plan)
         return Turn(updated, events, plan[0] if plan else None)
 

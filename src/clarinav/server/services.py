@@ -22,26 +22,22 @@ class Services:
     dialogs: DialogService
 
     def close(self) -> None:
+        self.dialogs.close()
         self.database.close()
 
 
 def open_services(settings: ServerSettings, *, detector: Any = None, translator: Any = None) -> Services:
     """Open the database (migrating it) and, with `settings.warm_up`, load the language models now."""
     database = ServerDatabase(settings.database_location(), durable=settings.durable)
+    dialogs = None
     try:
         worlds = WorldCatalogue(settings.worlds_directory(), database)
-        if settings.warm_up and detector is None:
-            from clarinav.dialog.session import default_detector
-
-            detector = default_detector()
-        if settings.warm_up and translator is None:
-            from clarinav.language.translate import default_translator
-
-            translator = default_translator()
         dialogs = DialogService(database, worlds, detector=detector, translator=translator)
         if settings.warm_up:
-            _warm_up(translator)
+            dialogs.on_dialog_thread(lambda: _warm_up(dialogs))
     except BaseException:
+        if dialogs is not None:
+            dialogs.close()
         database.close()
         raise
     log.info("clarinav server: %s database at %s, worlds from %s", database.backend, database.location,
@@ -49,11 +45,19 @@ def open_services(settings: ServerSettings, *, detector: Any = None, translator:
     return Services(settings, database, worlds, dialogs)
 
 
-def _warm_up(translator: Any) -> None:
-    """Translate and plan once on a two-cell grid, so the first user does not wait for imports and caches."""
-    from clarinav.language.translate import translate
+def _warm_up(dialogs: DialogService) -> None:
+    """Load the models and plan once on a two-cell grid (on the dialog thread), so the first user does not
+    wait for training, imports and caches."""
+    from clarinav.language.translate import default_translator, translate
     from clarinav.planning import plan
     from clarinav.world import grid_world
 
+    if dialogs.detector is None:
+        from clarinav.dialog.session import default_detector
+
+        dialogs.detector = default_detector()
+    if dialogs.translator is None:
+        dialogs.translator = default_translator()
     world = grid_world(1, 2)
-    plan(world, translate("go to cell 0 1", world, translator=translator).ltl)
+    dialogs.detector.analyze("go to cell 0 1", world)
+    plan(world, translate("go to cell 0 1", world, translator=dialogs.translator).ltl)

@@ -1,0 +1,257 @@
+"""Load test of `clarinav serve`: concurrent clients run scripted dialogs against a real uvicorn server.
+
+The script starts the server itself (`clarinav serve`, loopback only) on a fresh database, creates one
+user per client, and lets N clients (default 20) replay the dialogs of data/dialogs.jsonl (shuffled with a
+seed) until M messages (default 1,000) have been sent: each dialog's first turn creates the session
+(POST /api/sessions with the instruction), every later turn is POST /api/sessions/{id}/messages, until
+the session finishes. A message is one of those POSTs; its latency is measured by the client from request
+to complete response. Errors are transport failures and any status other than 200/201. Clients send their
+next message as soon as the answer arrives unless --think-ms gives a mean pause (exponential, seeded), the
+time a person takes to read and type. Bounded: --messages in total, 30 s per request, --deadline overall.
+
+    .venv/bin/python benchmarks/load_test.py                          # SQLite (the embedded default)
+    .venv/bin/python benchmarks/load_test.py --postgres postgresql://user:pw@127.0.0.1/db  # also PostgreSQL
+    .venv/bin/python benchmarks/load_test.py --workers 2 --think-ms 500 --plot out/artifacts/load_test.png
+
+With --postgres the run uses a fresh schema in that database, dropped afterwards. The table gives the
+latency percentiles per store and, for PostgreSQL, the ratio to the SQLite run of this process.
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import json
+import os
+import random
+import socket
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+import uuid
+from dataclasses import dataclass, field
+from pathlib import Path
+from urllib.parse import parse_qsl, urlencode, urlsplit, urlunsplit
+
+import httpx
+
+ROOT = Path(__file__).resolve().parents[1]
+DIALOGS = ROOT / "data" / "dialogs.jsonl"
+WORLDS = ROOT / "worlds"
+REQUEST_TIMEOUT_S = 30.0
+START_TIMEOUT_S = 300.0
+
+
+@dataclass
+class Results:
+    store: str
+    latencies_ms: list[float] = field(default_factory=list)
+    errors: list[str] = field(default_factory=list)
+    sessions: int = 0
+    plans: int = 0
+    wall_s: float = 0.0
+
+    def percentile(self, q: float) -> float:
+        ordered = sorted(self.latencies_ms)
+        return ordered[min(len(ordered) - 1, max(0, round(q / 100 * len(ordered)) - 1))] if ordered else float("nan")
+
+
+def scripted_dialogs() -> list[tuple[str, list[str]]]:
+    """(world, turns) of every scripted session in data/dialogs.jsonl."""
+    dialogs = []
+    for line in DIALOGS.read_text(encoding="utf-8").splitlines():
+        if line.strip():
+            record = json.loads(line)
+            dialogs.extend((record["world"], session["turns"]) for session in record["sessions"] if session["turns"])
+    return dialogs
+
+
+def free_port() -> int:
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        return probe.getsockname()[1]
+
+
+def with_schema(url: str, schema: str) -> str:
+    parts = urlsplit(url)
+    query = [(k, v) for k, v in parse_qsl(parts.query) if k != "options"] + [("options", f"-csearch_path={schema}")]
+    return urlunsplit(parts._replace(query=urlencode(query)))
+
+
+def make_users(location: str, count: int) -> list[str]:
+    from clarinav.server.database import ServerDatabase
+
+    database = ServerDatabase(location)
+    try:
+        return [database.add_user(f"load{i:03d}")[1] for i in range(count)]
+    finally:
+        database.close()
+
+
+def start_server(location: str, port: int, workers: int, log: Path) -> subprocess.Popen:
+    """`clarinav serve` in a child process, its stderr (warnings, tracebacks) written to `log`."""
+    command = [sys.executable, "-m", "clarinav.cli.main", "serve", "--host", "127.0.0.1", "--port", str(port),
+               "--database", location, "--worlds", str(WORLDS), "--workers", str(workers), "--log-level", "warning"]
+    log.parent.mkdir(parents=True, exist_ok=True)
+    with log.open("w", encoding="utf-8") as stream:
+        server = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=stream, text=True)
+    deadline = time.monotonic() + START_TIMEOUT_S
+    while time.monotonic() < deadline:
+        if server.poll() is not None:
+            raise RuntimeError(f"the server exited: {log.read_text(encoding='utf-8')[-2000:]}")
+        try:
+            if httpx.get(f"http://127.0.0.1:{port}/health", timeout=2).status_code == 200:
+                return server
+        except httpx.HTTPError:
+            pass
+        time.sleep(0.25)
+    server.kill()
+    raise RuntimeError("the server did not answer /health in time")
+
+
+async def client(base: str, token: str, dialogs: list[tuple[str, list[str]]], budget: list[int], think_ms: float,
+                 rng: random.Random, results: Results, deadline: float) -> None:
+    headers = {"Authorization": f"Bearer {token}"}
+    async with httpx.AsyncClient(base_url=base, headers=headers, timeout=REQUEST_TIMEOUT_S) as http:
+        while budget[0] > 0 and time.monotonic() < deadline:
+            world, turns = dialogs[rng.randrange(len(dialogs))]
+            session_id = None
+            for turn in turns:
+                if budget[0] <= 0 or time.monotonic() >= deadline:
+                    return
+                budget[0] -= 1
+                if think_ms > 0:
+                    await asyncio.sleep(rng.expovariate(1000.0 / think_ms))
+                if session_id is None:
+                    request = http.post("/api/sessions", json={"world": world, "instruction": turn, "confirm": False})
+                else:
+                    request = http.post(f"/api/sessions/{session_id}/messages", json={"text": turn})
+                began = time.perf_counter()
+                try:
+                    answer = await request
+                except httpx.HTTPError as error:
+                    results.errors.append(f"{type(error).__name__}: {error}")
+                    break
+                results.latencies_ms.append((time.perf_counter() - began) * 1000)
+                if answer.status_code not in (200, 201):
+                    results.errors.append(f"{answer.status_code}: {answer.text[:200]}")
+                    break
+                body = answer.json()
+                if session_id is None:
+                    results.sessions += 1
+                session_id = body["session"]["id"]
+                results.plans += body["plan_id"] is not None
+                if body["session"]["finished"]:
+                    break
+
+
+async def drive(base: str, tokens: list[str], messages: int, think_ms: float, seed: int, results: Results,
+                deadline_s: float) -> None:
+    dialogs = scripted_dialogs()
+    budget = [messages]
+    deadline = time.monotonic() + deadline_s
+    began = time.perf_counter()
+    await asyncio.gather(*(client(base, token, dialogs, budget, think_ms, random.Random(seed + i), results, deadline)
+                           for i, token in enumerate(tokens)))
+    results.wall_s = time.perf_counter() - began
+
+
+def run_store(store: str, location: str, args: argparse.Namespace) -> Results:
+    tokens = make_users(location, args.clients)
+    port = free_port()
+    server = start_server(location, port, args.workers, args.server_log.with_suffix(f".{store.lower()}.log"))
+    results = Results(store)
+    try:
+        asyncio.run(drive(f"http://127.0.0.1:{port}", tokens, args.messages, args.think_ms, args.seed, results,
+                          args.deadline))
+    finally:
+        server.terminate()
+        try:
+            server.wait(timeout=20)
+        except subprocess.TimeoutExpired:
+            server.kill()
+    return results
+
+
+def table(runs: list[Results], args: argparse.Namespace) -> str:
+    baseline = runs[0]
+    lines = [f"clients {args.clients}, workers {args.workers}, think time {args.think_ms:g} ms (mean), "
+             f"load average at start {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores",
+             "| store | messages | errors | sessions | plans | p50 ms | p90 ms | p99 ms | max ms | msg/s "
+             "| p50, p99 vs SQLite |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for run in runs:
+        ratio = "1.00, 1.00" if run is baseline else \
+            f"{run.percentile(50) / baseline.percentile(50):.2f}, {run.percentile(99) / baseline.percentile(99):.2f}"
+        lines.append(f"| {run.store} | {len(run.latencies_ms)} | {len(run.errors)} | {run.sessions} | {run.plans} "
+                     f"| {run.percentile(50):.1f} | {run.percentile(90):.1f} | {run.percentile(99):.1f} "
+                     f"| {max(run.latencies_ms, default=float('nan')):.1f} "
+                     f"| {len(run.latencies_ms) / max(run.wall_s, 1e-9):.1f} | {ratio} |")
+    return "\n".join(lines)
+
+
+def plot(runs: list[Results], path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for run in runs:
+        ordered = sorted(run.latencies_ms)
+        ax.plot(ordered, [(i + 1) / len(ordered) for i in range(len(ordered))], label=run.store)
+    ax.axvline(200, color="grey", linestyle="--", linewidth=1, label="200 ms")
+    ax.set_xscale("log")
+    ax.set_xlabel("message latency (ms, log scale)")
+    ax.set_ylabel("fraction of messages")
+    ax.set_title("clarinav serve under load: latency CDF")
+    ax.legend()
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--clients", type=int, default=20)
+    parser.add_argument("--messages", type=int, default=1000)
+    parser.add_argument("--workers", type=int, default=1, help="server processes (default 1)")
+    parser.add_argument("--think-ms", type=float, default=0.0, help="mean pause before each message (default 0)")
+    parser.add_argument("--postgres", metavar="URL", help="also run on PostgreSQL (fresh schema in this database)")
+    parser.add_argument("--deadline", type=float, default=600.0, help="seconds per store before stopping (600)")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--plot", type=Path, help="write a latency CDF (PNG)")
+    parser.add_argument("--server-log", type=Path, default=ROOT / "out" / "artifacts" / "load_test_server.log",
+                        help="where the server's stderr goes (one file per store)")
+    args = parser.parse_args()
+    if not (0 < args.clients <= 200 and 0 < args.messages <= 100_000):
+        parser.error("--clients must be 1-200 and --messages 1-100000")
+    runs = []
+    with tempfile.TemporaryDirectory(prefix="clarinav-load-") as directory:
+        runs.append(run_store("SQLite", str(Path(directory) / "server.sqlite3"), args))
+    if args.postgres:
+        import psycopg
+
+        schema = f"clarinav_load_{uuid.uuid4().hex[:10]}"
+        with psycopg.connect(args.postgres, autocommit=True) as connection:
+            connection.execute(f'CREATE SCHEMA "{schema}"')
+        try:
+            runs.append(run_store("PostgreSQL", with_schema(args.postgres, schema), args))
+        finally:
+            with psycopg.connect(args.postgres, autocommit=True) as connection:
+                connection.execute(f'DROP SCHEMA "{schema}" CASCADE')
+    print(table(runs, args))
+    for run in runs:
+        for error in sorted(set(run.errors))[:5]:
+            print(f"{run.store} error: {error}")
+    if args.plot:
+        plot(runs, args.plot)
+        print(f"wrote {args.plot}")
+    return 1 if any(run.errors for run in runs) else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
