@@ -34,8 +34,10 @@ def check_plan(world: World, formula: str, plan: Plan) -> None:
     # consecutive waypoints share a region: the one claimed for the later (a junction is in both)
     for i in range(1, len(visits)):
         assert world.region(regions[visits[i]]).contains(plan.waypoints[i - 1])
+    # cost is the arc length of the curve; the waypoints are samples of it, so their polyline is shorter
     points = np.asarray(plan.waypoints)
-    assert plan.cost == pytest.approx(float(np.linalg.norm(np.diff(points, axis=0), axis=1).sum()))
+    sampled = float(np.linalg.norm(np.diff(points, axis=0), axis=1).sum())
+    assert sampled * (1 - 1e-9) <= plan.cost <= sampled * 1.02 + 1e-9, (plan.cost, sampled)
 
 
 def reachable_avoiding(world: World, source: str, avoid: set[str]) -> set[str]:

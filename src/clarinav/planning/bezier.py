@@ -1,10 +1,14 @@
 """Bezier pieces and the costs shared by the convex restriction and the full GCS solve.
 
 Each region visit is one Bezier curve whose control points lie in the region's polytope, so by the convex
-hull property the whole curve does. Its length is measured by the polyline through `LENGTH_SAMPLES` + 1
-evenly spaced points of the curve: convex in the control points (like the control-polygon proxy of Kurtz
-& Lin 2023) but a lower bound on the curve's length rather than an upper one, and tight for smooth
-pieces. That is what makes the GCS relaxation's optimum a true lower bound on the length of any plan.
+hull property the whole curve does. Both the convex restriction and the GCS minimise the same length
+functional: the polyline through `LENGTH_SAMPLES` + 1 evenly spaced points of each piece (`chord_weights`).
+It is convex in the control points (a sum of norms of linear maps, like the control-polygon length of
+Kurtz & Lin 2023), but a lower bound on the curve's arc length where the control polygon is an upper
+one: a polyline inscribed in a curve is never longer than the curve. A plan's `cost` is its arc length
+(`curve_length`), so for every feasible curve arc length >= sampled length >= the GCS optimum of the
+sampled length >= its convex relaxation, which makes the relaxation a true lower bound on `cost`. With
+the control polygon instead, the relaxation would bound the polygon, not the curve, from below.
 The restriction adds `energy_weight` times the squared control-point differences, which spreads the
 control points so the curve does not stop at every door.
 Every visit after the first also brings the middle of its piece `visit_depth` into the region, so a plan
@@ -27,6 +31,8 @@ LENGTH_SAMPLES = 8
 ENERGY_SCALE = 0.05
 VISIT_DEPTH = 0.5
 DOOR_CLEARANCE = 0.3
+QUADRATURE_NODES = 8
+QUADRATURE_INTERVALS = 8
 
 
 def visit_depth(region: Region) -> float:
@@ -80,6 +86,26 @@ def sample_pieces(pieces: Sequence[np.ndarray], samples: int = SAMPLES_PER_PIECE
         points.append(chosen)
         owner.extend([visit] * len(chosen))
     return np.vstack(points), owner
+
+
+def curve_length(pieces: Sequence[np.ndarray]) -> float:
+    """Arc length of the piecewise Bezier curve: composite Gauss-Legendre quadrature of its speed.
+
+    The speed of a cubic is the square root of a quartic, which is smooth except where a piece nearly
+    stops; `QUADRATURE_INTERVALS` panels of `QUADRATURE_NODES` nodes per piece keep the relative error
+    under 2e-4 even on random pieces with cusps (tests compare with adaptive quadrature), far less on
+    the planner's smooth pieces.
+    """
+    nodes, weights = np.polynomial.legendre.leggauss(QUADRATURE_NODES)
+    panels = np.arange(QUADRATURE_INTERVALS)[:, None]
+    ts = ((panels + 0.5 * (nodes[None, :] + 1.0)) / QUADRATURE_INTERVALS).ravel()
+    weights = np.tile(weights, QUADRATURE_INTERVALS) / (2.0 * QUADRATURE_INTERVALS)
+    total = 0.0
+    for control in pieces:
+        degree = len(control) - 1
+        velocity = degree * bernstein(degree - 1, ts) @ np.diff(control, axis=0)
+        total += float(weights @ np.linalg.norm(velocity, axis=1))
+    return total
 
 
 def polyline_length(points: np.ndarray) -> float:

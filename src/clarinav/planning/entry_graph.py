@@ -3,8 +3,11 @@
 A node is either the start (in the start region, at the start point) or a directed door a -> b (in region
 b, standing at the midpoint of the door it came through). From a node in region b the robot may move
 to any connected region c != b, at cost |position - midpoint(b, c)|; stopping costs |position - centre(b)|.
-So a path through this graph costs exactly the length of the polyline start -> door midpoints -> centre of
-the final region, which a graph over regions alone cannot express. Forbidden regions have no nodes.
+So a path through this graph costs the length of the polyline start -> door midpoints -> centre of the
+final region, which a graph over regions alone cannot express. The one exception is leaving b through
+the door it came in by: the polyline pays nothing, but a smooth plan must reach `visit_depth(b)` into b
+and come back, so that step costs twice the depth. Without it, free out-and-back steps tie with the
+real alternatives and crowd them out of the candidate routes. Forbidden regions have no nodes.
 
 Built with NumPy array operations (no Python loop over edges) and cached per world, because the same map
 is planned on many times.
@@ -17,6 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from clarinav.planning.bezier import visit_depth
 from clarinav.world import World
 
 START_NODE = 0
@@ -31,7 +35,7 @@ class EntryGraph:
     stop_cost: np.ndarray        # (N,) distance from the arrival point to the region centre
     edge_tail: np.ndarray        # (E,) node indices
     edge_head: np.ndarray        # (E,) node indices
-    edge_cost: np.ndarray        # (E,) metres
+    edge_cost: np.ndarray        # (E,) metres (polyline length, plus the visit depth on U-turns)
 
     @property
     def num_nodes(self) -> int:
@@ -83,5 +87,8 @@ def _build(world: World, blocked: frozenset[str]) -> EntryGraph:
     within = np.arange(counts.sum()) - np.repeat(np.cumsum(counts) - counts, counts)
     edge_head = 1 + order[leaving_offset[node_region[edge_tail]] + within]
     edge_cost = np.linalg.norm(node_position[edge_head] - node_position[edge_tail], axis=1)
+    depth = np.array([visit_depth(world.region(r)) for r in ids])
+    u_turn = (edge_tail > START_NODE) & (node_region[edge_head] == door_from[np.maximum(edge_tail - 1, 0)])
+    edge_cost[u_turn] += 2.0 * depth[node_region[edge_tail[u_turn]]]
     return EntryGraph(node_region=node_region, node_position=node_position,
                       stop_cost=stop_cost, edge_tail=edge_tail, edge_head=edge_head, edge_cost=edge_cost)

@@ -1,7 +1,10 @@
 """`plan(world, formula)`: a path through the map that provably satisfies an LTLf formula.
 
 Discrete search over the product of the formula's DFA with the world (exact door-midpoint polyline
-costs) picks the region sequence; the convex restriction then fits a smooth curve inside those regions.
+costs) proposes a few distinct region sequences; the convex restriction fits a smooth curve inside each
+and the shortest curve is the plan. The polyline and the smooth curve can disagree about which route or
+which order of goals is shorter, so committing to the polyline's best alone loses up to 15 % on the
+example maps.
 `method="gcs"` instead solves the whole product graph as a Graph of Convex Sets, which also yields a
 lower bound on the cost any plan can have. Without pydrake both fall back to the polyline, and say so.
 """
@@ -18,10 +21,10 @@ import numpy as np
 from clarinav.errors import InputError
 from clarinav.ltl import Formula, simplify, to_spot
 from clarinav.planning.automaton import world_automaton
-from clarinav.planning.bezier import polyline_length, sample_pieces
+from clarinav.planning.bezier import curve_length, polyline_length, sample_pieces
 from clarinav.planning.entry_graph import entry_graph
 from clarinav.planning.explain import explain_infeasible
-from clarinav.planning.product_search import LetterAutomaton, shortest_accepted_path
+from clarinav.planning.product_search import LetterAutomaton, ProductPath, candidate_paths
 from clarinav.planning.result import Plan
 from clarinav.planning.spec import resolve_formula
 from clarinav.world import World
@@ -31,7 +34,13 @@ POLYLINE = "discrete search (door-midpoint polyline)"
 RESTRICTION = "discrete search + convex restriction (Bezier, Clarabel)"
 GCS = "GCS over the product graph (Clarabel relaxation + rounding)"
 
+ROUTE_CANDIDATES = 8             # distinct region sequences proposed on small product graphs
+PRODUCT_NODES_PER_SEARCH = 25_000   # fewer candidates on larger products: one Dijkstra each
+ROUTE_SLACK = 1.5                # candidates whose polyline is this much longer than the best are not smoothed
+SMOOTHED_VISITS = 240            # restriction budget: visits smoothed over all candidates (the best always)
+
 Waypoints = tuple[tuple[tuple[float, float], ...], tuple[int, ...]]
+Curve = tuple[tuple[str, ...], Waypoints, float]    # regions, waypoints, arc length
 
 
 def plan(world: World, formula: Formula | str, *, method: str = "discrete", smooth: bool = True) -> Plan:
@@ -46,45 +55,47 @@ def plan(world: World, formula: Formula | str, *, method: str = "discrete", smoo
         dfa, automaton = world_automaton(normalised, world)
     with timer("search"):
         graph = entry_graph(world)
-        found = shortest_accepted_path(graph, automaton)
-    if found is None:
+        found = candidate_paths(graph, automaton, _candidate_count(graph.num_nodes, automaton)
+                                if smooth or method == "gcs" else 1)
+    if not found:
         with timer("explain"):
             reason = explain_infeasible(world, normalised.atoms(), automaton)
         return Plan(satisfiable=False, ltl=text, reason=reason, dfa_states=dfa.num_states,
                     time_ms=timer.finish())
-    ids = world.ids
-    regions = tuple(ids[graph.node_region[n]] for n in found.nodes)
+    routes = _region_sequences(world, graph.node_region, found, automaton)
+    regions = routes[0]
 
     warnings: list[str] = []
     lower_bound = None
     planner = POLYLINE
     waypoints = polyline_waypoints(world, regions)
+    cost = polyline_length(np.asarray(waypoints[0]))
     if (smooth or method == "gcs") and not _drake_available():
         warnings.append("pydrake is not installed: returning the door-midpoint polyline, not a smooth "
                         "trajectory" + (" or a GCS solve" if method == "gcs" else ""))
     elif method == "gcs":
         with timer("gcs"):
-            outcome = _gcs(world, automaton, smooth, [regions, *_accepted_prefix(automaton, regions)])
+            outcome = _gcs(world, automaton, smooth, routes)
         if outcome is None:
             warnings.append("the GCS solve failed; returning the discrete search's polyline")
         elif smooth:
-            regions, waypoints, lower_bound = outcome
+            (regions, waypoints, cost), lower_bound = outcome
             planner = GCS
         else:
-            regions, waypoints, _ = outcome
+            (regions, waypoints, cost), _ = outcome
             planner = GCS + ", door-midpoint polyline"
             warnings.append("no lower bound with --no-smooth: the GCS bound holds for smooth trajectories only")
     elif smooth:
         with timer("smooth"):
-            curve = _smoothest(world, [regions, *_accepted_prefix(automaton, regions)])
+            curve = _smoothest(world, _within_budget(routes))
         if curve is None:
             warnings.append("the convex restriction failed; returning the door-midpoint polyline")
         else:
-            regions, waypoints = curve
+            regions, waypoints, cost = curve
             planner = RESTRICTION
     points, _ = waypoints
     return Plan(satisfiable=True, ltl=text, regions=regions, waypoints=points,
-                cost=polyline_length(np.asarray(points)), lower_bound=lower_bound, planner=planner,
+                cost=cost, lower_bound=lower_bound, planner=planner,
                 dfa_states=dfa.num_states, time_ms=timer.finish(), warnings=tuple(warnings),
                 waypoint_visits=waypoints[1])
 
@@ -98,8 +109,9 @@ def polyline_waypoints(world: World, regions: Sequence[str]) -> Waypoints:
     return tuple((float(x), float(y)) for x, y in points), visits
 
 
-def smooth_waypoints(world: World, regions: Sequence[str]) -> Waypoints | None:
-    """Dense samples of the convex restriction's curve, or None if the solver fails or drifts outside."""
+def smooth_curve(world: World, regions: Sequence[str]) -> tuple[Waypoints, float] | None:
+    """Dense samples of the convex restriction's curve and its arc length, or None if the solver fails
+    or drifts outside."""
     from clarinav.planning.restriction import convex_restriction
 
     pieces = convex_restriction(world, regions, world.start_point, world.region(regions[-1]).center)
@@ -108,7 +120,38 @@ def smooth_waypoints(world: World, regions: Sequence[str]) -> Waypoints | None:
     points, visits = sample_pieces(pieces)
     if not all(world.region(regions[v]).contains(p) for p, v in zip(points, visits, strict=True)):
         return None
-    return tuple((float(x), float(y)) for x, y in points), tuple(visits)
+    return (tuple((float(x), float(y)) for x, y in points), tuple(visits)), curve_length(pieces)
+
+
+def _candidate_count(entry_nodes: int, automaton: LetterAutomaton) -> int:
+    """How many region sequences to propose: `ROUTE_CANDIDATES`, fewer on large product graphs."""
+    product_nodes = entry_nodes * int(automaton.live.sum())
+    return max(2, min(ROUTE_CANDIDATES, PRODUCT_NODES_PER_SEARCH * ROUTE_CANDIDATES // max(product_nodes, 1)))
+
+
+def _region_sequences(world: World, node_region: np.ndarray, found: list[ProductPath],
+                      automaton: LetterAutomaton) -> list[tuple[str, ...]]:
+    """The candidates' region sequences, each followed by its shortest accepted prefix, cheapest first,
+    without repeats; candidates more than `ROUTE_SLACK` times the best polyline are dropped."""
+    ids = world.ids
+    sequences: list[tuple[str, ...]] = []
+    for path in found:
+        if path.cost > ROUTE_SLACK * found[0].cost + 1e-9:
+            break
+        regions = tuple(ids[node_region[n]] for n in path.nodes)
+        sequences += [regions, *_accepted_prefix(automaton, regions)]
+    return list(dict.fromkeys(sequences))
+
+
+def _within_budget(sequences: list[tuple[str, ...]]) -> list[tuple[str, ...]]:
+    """The leading sequences whose visits add up to at most `SMOOTHED_VISITS` (always the first)."""
+    chosen, visits = [], 0
+    for regions in sequences:
+        visits += len(regions)
+        if chosen and visits > SMOOTHED_VISITS:
+            break
+        chosen.append(regions)
+    return chosen
 
 
 def _accepted_prefix(automaton: LetterAutomaton, regions: tuple[str, ...]) -> list[tuple[str, ...]]:
@@ -126,20 +169,18 @@ def _accepted_prefix(automaton: LetterAutomaton, regions: tuple[str, ...]) -> li
     return []
 
 
-def _smoothest(world: World, candidates: list[tuple[str, ...]]) -> tuple[tuple[str, ...], Waypoints] | None:
+def _smoothest(world: World, candidates: list[tuple[str, ...]]) -> Curve | None:
     """The candidate region sequence whose convex restriction gives the shortest curve."""
-    best: tuple[float, tuple[str, ...], Waypoints] | None = None
+    best: Curve | None = None
     for regions in candidates:
-        waypoints = smooth_waypoints(world, regions)
-        if waypoints is not None:
-            cost = polyline_length(np.asarray(waypoints[0]))
-            if best is None or cost < best[0]:
-                best = (cost, regions, waypoints)
-    return None if best is None else (best[1], best[2])
+        curve = smooth_curve(world, regions)
+        if curve is not None and (best is None or curve[1] < best[2]):
+            best = (regions, *curve)
+    return best
 
 
 def _gcs(world: World, automaton: LetterAutomaton, smooth: bool,
-         discrete: list[tuple[str, ...]]) -> tuple[tuple[str, ...], Waypoints, float] | None:
+         discrete: list[tuple[str, ...]]) -> tuple[Curve, float] | None:
     """Relax, round, and keep the cheapest region sequence among the rounded ones and the discrete
     search's candidates (rounding samples paths at random and can miss them)."""
     from clarinav.planning.gcs import solve_gcs
@@ -151,9 +192,9 @@ def _gcs(world: World, automaton: LetterAutomaton, smooth: bool,
     if smooth:
         best = _smoothest(world, candidates)
     else:
-        best = min(((r, polyline_waypoints(world, r)) for r in candidates),
-                   key=lambda pair: polyline_length(np.asarray(pair[1][0])))
-    return None if best is None else (*best, solution.lower_bound)
+        polylines = [(r, polyline_waypoints(world, r)) for r in candidates]
+        best = min(((r, w, polyline_length(np.asarray(w[0]))) for r, w in polylines), key=lambda c: c[2])
+    return None if best is None else (best, solution.lower_bound)
 
 
 def _drake_available() -> bool:

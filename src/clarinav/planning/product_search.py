@@ -16,6 +16,8 @@ from scipy.sparse.csgraph import dijkstra
 
 from clarinav.planning.entry_graph import START_NODE, EntryGraph
 
+ROUTE_PENALTY = 1.5
+
 
 @dataclass(frozen=True)
 class LetterAutomaton:
@@ -38,7 +40,7 @@ class LetterAutomaton:
 
 @dataclass(frozen=True)
 class ProductPath:
-    """The entry-graph nodes visited (the first is the start) and the exact polyline length."""
+    """The entry-graph nodes visited (the first is the start) and their entry-graph cost."""
 
     nodes: tuple[int, ...]
     cost: float
@@ -46,31 +48,94 @@ class ProductPath:
 
 def shortest_accepted_path(graph: EntryGraph, automaton: LetterAutomaton) -> ProductPath | None:
     """The cheapest trace from the start that ends in an accepting state, or None if there is none."""
-    q_start = int(automaton.table[automaton.initial, graph.node_region[START_NODE]])
-    if not automaton.live[q_start]:
-        return None
-    num_states = automaton.num_states
-    live_states = np.flatnonzero(automaton.live)
-    head_region = graph.node_region[graph.edge_head]
-    next_state = automaton.table[live_states[:, None], head_region[None, :]]    # (L, E)
-    keep = automaton.live[next_state]
-    tails = (graph.edge_tail[None, :] * num_states + live_states[:, None])[keep]
-    heads = (graph.edge_head[None, :] * num_states + next_state)[keep]
-    costs = np.broadcast_to(graph.edge_cost[None, :], keep.shape)[keep]
-    size = graph.num_nodes * num_states
-    matrix = csr_matrix((costs, (tails, heads)), shape=(size, size))
-    source = START_NODE * num_states + q_start
-    distance, predecessor = dijkstra(matrix, directed=True, indices=source, return_predecessors=True)
+    product = _Product.build(graph, automaton)
+    return None if product is None else product.shortest()
 
-    node_of = np.arange(size) // num_states
-    state_of = np.arange(size) % num_states
-    total = distance + graph.stop_cost[node_of]
-    total[~automaton.accepting[state_of]] = np.inf
-    best = int(np.argmin(total))
-    if not np.isfinite(total[best]):
-        return None
-    chain = [best]
-    while chain[-1] != source:
-        chain.append(int(predecessor[chain[-1]]))
-    nodes = tuple(int(node_of[i]) for i in reversed(chain))
-    return ProductPath(nodes=nodes, cost=float(total[best]))
+
+def candidate_paths(graph: EntryGraph, automaton: LetterAutomaton, count: int,
+                    penalty: float = ROUTE_PENALTY) -> list[ProductPath]:
+    """Up to `count` distinct accepted traces, the cheapest first: alternative routes by the penalty method.
+
+    After each search the product edges of the path found cost `penalty` times more, and the search
+    runs again; a trace already found is skipped (at most `2 * count` searches). Penalising product
+    edges (door, DFA state) rather than doors alone lets another order of the same goals surface as
+    readily as another corridor. Yen's k shortest paths would instead return near-copies of the best
+    trace (a zero-cost step out of the door it entered and back), one Dijkstra per node of the path.
+    Costs in the result are the true, unpenalised polyline lengths.
+    """
+    product = _Product.build(graph, automaton)
+    if product is None:
+        return []
+    found: dict[tuple[int, ...], ProductPath] = {}
+    for _ in range(2 * count):
+        path = product.shortest()
+        if path is None:
+            break
+        found.setdefault(path.nodes, product.true_cost(path))
+        if len(found) == count:
+            break
+        product.penalise(path, penalty)
+    return sorted(found.values(), key=lambda p: p.cost)
+
+
+@dataclass
+class _Product:
+    """The product graph as a CSR matrix whose edge costs `penalise` can raise in place."""
+
+    matrix: csr_matrix
+    original: np.ndarray
+    source: int
+    num_states: int
+    final_cost: np.ndarray      # stop cost at accepting product nodes, inf elsewhere
+    chain_of: dict[int, tuple[int, ...]]
+
+    @classmethod
+    def build(cls, graph: EntryGraph, automaton: LetterAutomaton) -> _Product | None:
+        q_start = int(automaton.table[automaton.initial, graph.node_region[START_NODE]])
+        if not automaton.live[q_start]:
+            return None
+        num_states = automaton.num_states
+        live_states = np.flatnonzero(automaton.live)
+        head_region = graph.node_region[graph.edge_head]
+        next_state = automaton.table[live_states[:, None], head_region[None, :]]    # (L, E)
+        keep = automaton.live[next_state]
+        tails = (graph.edge_tail[None, :] * num_states + live_states[:, None])[keep]
+        heads = (graph.edge_head[None, :] * num_states + next_state)[keep]
+        costs = np.broadcast_to(graph.edge_cost[None, :], keep.shape)[keep]
+        size = graph.num_nodes * num_states
+        matrix = csr_matrix((costs, (tails, heads)), shape=(size, size))
+        matrix.sort_indices()
+        node_of = np.arange(size) // num_states
+        final_cost = graph.stop_cost[node_of].astype(float)
+        final_cost[~automaton.accepting[np.arange(size) % num_states]] = np.inf
+        return cls(matrix=matrix, original=matrix.data.copy(), source=START_NODE * num_states + q_start,
+                   num_states=num_states, final_cost=final_cost, chain_of={})
+
+    def shortest(self) -> ProductPath | None:
+        distance, predecessor = dijkstra(self.matrix, directed=True, indices=self.source,
+                                         return_predecessors=True)
+        total = distance + self.final_cost
+        best = int(np.argmin(total))
+        if not np.isfinite(total[best]):
+            return None
+        chain = [best]
+        while chain[-1] != self.source:
+            chain.append(int(predecessor[chain[-1]]))
+        chain.reverse()
+        nodes = tuple(i // self.num_states for i in chain)
+        self.chain_of[nodes] = tuple(chain)
+        return ProductPath(nodes=nodes, cost=float(total[best]))
+
+    def _entries(self, path: ProductPath) -> np.ndarray:
+        chain = self.chain_of[path.nodes]
+        pointer, columns = self.matrix.indptr, self.matrix.indices
+        return np.array([pointer[t] + np.searchsorted(columns[pointer[t]:pointer[t + 1]], h)
+                         for t, h in zip(chain, chain[1:])], dtype=np.int64)
+
+    def true_cost(self, path: ProductPath) -> ProductPath:
+        entries = self._entries(path)
+        final = self.final_cost[self.chain_of[path.nodes][-1]]
+        return ProductPath(nodes=path.nodes, cost=float(self.original[entries].sum() + final))
+
+    def penalise(self, path: ProductPath, factor: float) -> None:
+        self.matrix.data[self._entries(path)] *= factor
