@@ -30,6 +30,12 @@ def test_lift_keeps_unresolved_mentions_apart_with_their_candidates():
     assert lifted == "go to A, then B" and mapping["A"] == mapping["B"]
 
 
+def test_lift_skips_letters_the_text_already_uses():
+    lifted, mapping = ground("go to the kitchen and the lab, not B", OFFICE).lift()
+    assert lifted == "go to A and C, not B"
+    assert mapping == {"A": ("kitchen",), "C": ("lab",)}
+
+
 def test_lift_of_a_sentence_without_places_is_the_sentence():
     assert ground("wait here", PAPER).lift() == ("wait here", {})
 

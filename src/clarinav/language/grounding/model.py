@@ -2,8 +2,13 @@
 
 from __future__ import annotations
 
+import re
+from collections.abc import Iterator
 from dataclasses import dataclass
+from itertools import count
 from typing import Literal
+
+_CAPITALS = re.compile(r"\b[A-Z]{1,3}\b")
 
 Status = Literal["resolved", "ambiguous", "unknown", "collective", "any", "preference"]
 
@@ -73,16 +78,18 @@ class Grounding:
         """The text with each mention replaced by a placeholder, and placeholder -> candidate region ids.
 
         Placeholders are A, B, C... in order of first appearance; mentions resolved to the same region share
-        one placeholder, every other mention gets its own.
+        one placeholder, every other mention gets its own. A letter the text already uses as a word outside
+        the mentions ("... then B") is skipped, so a placeholder is never ambiguous.
         """
         pieces: list[str] = []
         mapping: dict[str, tuple[str, ...]] = {}
         by_region: dict[str, str] = {}
+        names = self._placeholders()
         cursor = 0
         for mention in self.mentions:
             name = by_region.get(mention.candidates[0]) if mention.status == "resolved" else None
             if name is None:
-                name = placeholder(len(mapping))
+                name = next(names)
                 mapping[name] = mention.candidates
                 if mention.status == "resolved":
                     by_region[mention.candidates[0]] = name
@@ -91,3 +98,12 @@ class Grounding:
             cursor = mention.end
         pieces.append(self.text[cursor:])
         return "".join(pieces), mapping
+
+    def _placeholders(self) -> Iterator[str]:
+        outside, cursor = [], 0
+        for mention in self.mentions:
+            outside.append(self.text[cursor : mention.start])
+            cursor = mention.end
+        outside.append(self.text[cursor:])
+        taken = set(_CAPITALS.findall(" ".join(outside)))
+        return (name for name in map(placeholder, count()) if name not in taken)
