@@ -131,16 +131,40 @@ def _candidate_count(entry_nodes: int, automaton: LetterAutomaton) -> int:
 
 def _region_sequences(world: World, node_region: np.ndarray, found: list[ProductPath],
                       automaton: LetterAutomaton) -> list[tuple[str, ...]]:
-    """The candidates' region sequences, each followed by its shortest accepted prefix, cheapest first,
-    without repeats; candidates more than `ROUTE_SLACK` times the best polyline are dropped."""
+    """The candidates' region sequences, each followed by its shortest accepted prefix and its best
+    one-region extension, cheapest first, without repeats; candidates more than `ROUTE_SLACK` times the
+    best polyline are dropped."""
     ids = world.ids
     sequences: list[tuple[str, ...]] = []
     for path in found:
         if path.cost > ROUTE_SLACK * found[0].cost + 1e-9:
             break
         regions = tuple(ids[node_region[n]] for n in path.nodes)
-        sequences += [regions, *_accepted_prefix(automaton, regions)]
+        sequences += [regions, *_accepted_prefix(automaton, regions), *_accepted_extension(world, automaton, regions)]
     return list(dict.fromkeys(sequences))
+
+
+def _accepted_extension(world: World, automaton: LetterAutomaton, regions: tuple[str, ...]) -> list[tuple[str, ...]]:
+    """`regions` plus the neighbour that ends the polyline soonest while the DFA still accepts.
+
+    A curve must end at the final region's centre; dipping `visit_depth` into the goal and stopping at
+    the centre of the region it came from (or another neighbour) is often shorter, which the entry
+    graph's stop cost cannot see (it would have to pay the U-turn's depth and the neighbour's centre).
+    """
+    state = automaton.initial
+    for region in regions:
+        state = automaton.after(state, region)
+    last = regions[-1]
+    arrival = np.asarray(world.door(regions[-2], last).midpoint if len(regions) > 1 else world.start_point)
+    best: tuple[float, str] | None = None
+    for other in world.neighbours(last):
+        if other in world.forbidden or not automaton.accepting[automaton.after(state, other)]:
+            continue
+        door = np.asarray(world.door(last, other).midpoint)
+        length = float(np.linalg.norm(door - arrival) + np.linalg.norm(np.asarray(world.region(other).center) - door))
+        if best is None or length < best[0]:
+            best = (length, other)
+    return [] if best is None else [(*regions, best[1])]
 
 
 def _within_budget(sequences: list[tuple[str, ...]]) -> list[tuple[str, ...]]:

@@ -56,12 +56,13 @@ def candidate_paths(graph: EntryGraph, automaton: LetterAutomaton, count: int,
                     penalty: float = ROUTE_PENALTY) -> list[ProductPath]:
     """Up to `count` distinct accepted traces, the cheapest first: alternative routes by the penalty method.
 
-    After each search the product edges of the path found cost `penalty` times more, and the search
-    runs again; a trace already found is skipped (at most `2 * count` searches). Penalising product
-    edges (door, DFA state) rather than doors alone lets another order of the same goals surface as
-    readily as another corridor. Yen's k shortest paths would instead return near-copies of the best
-    trace (a zero-cost step out of the door it entered and back), one Dijkstra per node of the path.
-    Costs in the result are the true, unpenalised polyline lengths.
+    After each search every product edge into a node of the path found costs `penalty` times more, and
+    the search runs again; a trace already found is skipped (at most `2 * count` searches). Penalising
+    the nodes (door entered, DFA state) rather than the edges between them matters: a penalised edge is
+    dodged by stepping out into a side room and back, which changes the door the next edge leaves from
+    but not the route. Nodes carry the DFA state, so another order of the same goals surfaces as readily
+    as another corridor. Yen's k shortest paths would instead return near-copies of the best trace, at
+    one Dijkstra per node of the path. Costs in the result are the true, unpenalised ones.
     """
     product = _Product.build(graph, automaton)
     if product is None:
@@ -80,7 +81,7 @@ def candidate_paths(graph: EntryGraph, automaton: LetterAutomaton, count: int,
 
 @dataclass
 class _Product:
-    """The product graph as a CSR matrix whose edge costs `penalise` can raise in place."""
+    """The product graph as a CSR matrix whose edge costs `penalise` raises in place."""
 
     matrix: csr_matrix
     original: np.ndarray
@@ -138,4 +139,4 @@ class _Product:
         return ProductPath(nodes=path.nodes, cost=float(self.original[entries].sum() + final))
 
     def penalise(self, path: ProductPath, factor: float) -> None:
-        self.matrix.data[self._entries(path)] *= factor
+        self.matrix.data[np.isin(self.matrix.indices, self.chain_of[path.nodes][1:])] *= factor
