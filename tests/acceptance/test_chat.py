@@ -169,3 +169,34 @@ def test_bad_turns_never_crash(turns, tmp_path):
     run, _ = chat("apartment", "alice", tmp_path / "m.sqlite3", turns, "--yes")
     assert run.code in (0, 2, 3)
     assert "Traceback" not in run.err
+
+
+def test_ambiguity_and_preference_in_one_instruction(tmp_path):
+    memory = tmp_path / "m.sqlite3"
+    run, events = chat("university", "frank", memory,
+                       ["go to my favourite spot and then the lab", "the chemistry lab", "the cafeteria"], "--yes")
+    assert run.code == 0, run.err
+    assert len(questions(events)) == 2
+    assert_spec("university", events, "F(cafeteria & F chemistry_lab)")
+    run, events = chat("university", "frank", memory, ["go to the physics lab, then my favourite spot"], "--yes")
+    assert not questions(events)
+    assert_spec("university", events, "F(physics_lab & F cafeteria)")
+
+
+def test_memory_defaults_to_clarinav_memory_and_keys_are_normalised(private_memory):
+    run = cli("prefs", "set", "--user", "gina", "--key", "My Favorite room", "--regions", "kitchen",
+              "--world", world("apartment"))
+    assert run.code == 0, run.err
+    assert private_memory.exists()
+    [stored] = cli("prefs", "list", "--user", "gina", "--memory", str(private_memory), "--json").json_lines()
+    assert stored["key"] == "favourite room"
+    assert stored["regions"] == ["kitchen"]
+    assert cli("prefs", "list", "--user", "someone_else", "--json").json_lines() == []
+
+
+def test_answer_outside_the_options_gets_a_follow_up(tmp_path):
+    """Asked 'which lab: chemistry or physics?', the answer 'the cafeteria' names no candidate."""
+    run, events = chat("university", "hana", tmp_path / "m.sqlite3",
+                       ["go to the lab", "the cafeteria", "the physics lab"], "--yes")
+    assert len(questions(events, "clarify")) == 2, events
+    assert_spec("university", events, "F physics_lab")

@@ -41,6 +41,7 @@ INFEASIBLE = [
     ("apartment", "F bathroom & G !study", []),
     ("apartment", "!study U bathroom", []),
     ("apartment", "F balcony", ["balcony"]),
+    ("apartment", "G !entryway & F kitchen", ["entryway"]),
 ]
 
 
