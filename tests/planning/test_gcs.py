@@ -2,17 +2,37 @@
 
 from __future__ import annotations
 
+import random
 import sys
 from pathlib import Path
+
+import numpy as np
 
 import pytest
 
 from clarinav.planning import plan
+from clarinav.planning.bezier import bernstein, chord_weights, curve_length
 from clarinav.world import load_world
 
 pytest.importorskip("pydrake.geometry.optimization")
 
 WORLDS = Path(__file__).resolve().parents[2] / "worlds"
+
+
+def _seeded_goal_formulas(path: Path) -> list[tuple[str, str]]:
+    """Two goals per world (seeded by its file name): one visited alone, then both in order."""
+    world = load_world(path)
+    allowed = sorted(r for r in world.reachable() if r not in world.forbidden and r != world.start_region)
+    a, b = random.Random(f"gap-{path.stem}").sample(allowed, 2)
+    return [(path.stem, f"F {a}"), (path.stem, f"F({a} & F {b})")]
+
+
+# On office the relaxation itself is loose (GCS's own best rounded plan equals ours, about 6 % above the
+# bound): a known weakness of the bound, kept visible as a strict expected failure.
+LOOSE_RELAXATION = {("office", "F(meeting_room_b & F kitchen)")}
+EVERY_WORLD = [pytest.param(*case, marks=pytest.mark.xfail(strict=True, reason="relaxation ~6 % loose on office"))
+               if case in LOOSE_RELAXATION else case
+               for path in sorted(WORLDS.glob("*.yaml")) for case in _seeded_goal_formulas(path)]
 # Small worlds where the relaxation solves in about a second; measured gaps are listed in docs/planning.md.
 CASES = [
     ("paper", "F(red_room & F green_room) & G !blue_room"),
@@ -23,7 +43,7 @@ CASES = [
 ]
 
 
-@pytest.mark.parametrize(("name", "formula"), CASES)
+@pytest.mark.parametrize(("name", "formula"), CASES + EVERY_WORLD)
 def test_discrete_plan_within_five_percent_of_the_gcs_lower_bound(name: str, formula: str,
                                                                    assert_valid_plan) -> None:
     world = load_world(WORLDS / f"{name}.yaml")
@@ -53,3 +73,15 @@ def test_without_pydrake_the_polyline_is_returned_with_a_warning(monkeypatch, as
         assert_valid_plan(world, "F green_room", result)
         assert "polyline" in result.planner and result.lower_bound is None
         assert any("pydrake" in w for w in result.warnings)
+
+
+def test_curve_length_matches_adaptive_quadrature_and_bounds_the_sampled_length() -> None:
+    from scipy.integrate import quad
+
+    rng = np.random.default_rng(7)
+    for _ in range(50):
+        control = rng.normal(size=(4, 2))
+        exact = quad(lambda t: float(np.linalg.norm(3 * bernstein(2, np.array([t]))[0] @ np.diff(control, axis=0))),
+                     0.0, 1.0, limit=200)[0]
+        assert curve_length([control]) == pytest.approx(exact, rel=1e-3)
+        assert curve_length([control]) >= np.linalg.norm(chord_weights() @ control, axis=1).sum()

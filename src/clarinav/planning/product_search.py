@@ -56,13 +56,12 @@ def candidate_paths(graph: EntryGraph, automaton: LetterAutomaton, count: int,
                     penalty: float = ROUTE_PENALTY) -> list[ProductPath]:
     """Up to `count` distinct accepted traces, the cheapest first: alternative routes by the penalty method.
 
-    After each search every product edge into a node of the path found costs `penalty` times more, and
-    the search runs again; a trace already found is skipped (at most `2 * count` searches). Penalising
-    the nodes (door entered, DFA state) rather than the edges between them matters: a penalised edge is
-    dodged by stepping out into a side room and back, which changes the door the next edge leaves from
-    but not the route. Nodes carry the DFA state, so another order of the same goals surfaces as readily
-    as another corridor. Yen's k shortest paths would instead return near-copies of the best trace, at
-    one Dijkstra per node of the path. Costs in the result are the true, unpenalised ones.
+    After each search the product edges of the path found cost `penalty` times more, and the search
+    runs again; a trace already found is skipped (at most `2 * count` searches). Product edges carry
+    the DFA state, so another order of the same goals surfaces as readily as another corridor. (Raising
+    every edge into the path's nodes instead was tried: it lost the better goal order on the drone map.)
+    Yen's k shortest paths would instead return near-copies of the best trace, at one Dijkstra per node
+    of the path. Costs in the result are the true, unpenalised ones.
     """
     product = _Product.build(graph, automaton)
     if product is None:
@@ -139,4 +138,4 @@ class _Product:
         return ProductPath(nodes=path.nodes, cost=float(self.original[entries].sum() + final))
 
     def penalise(self, path: ProductPath, factor: float) -> None:
-        self.matrix.data[np.isin(self.matrix.indices, self.chain_of[path.nodes][1:])] *= factor
+        self.matrix.data[self._entries(path)] *= factor
