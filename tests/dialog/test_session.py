@@ -264,3 +264,18 @@ def test_two_part_answer_settles_both_phrases(make_session):
     events = session.reply("the purple one, and the kids' bedroom")
     assert kinds(events) == ["spec", "plan"], session.text
     assert events[0].ltl == "F(master_bedroom & F kids_bedroom)"
+
+
+def test_a_place_phrase_the_grounding_misses_is_asked_about(make_session, worlds, monkeypatch):
+    from clarinav.language import Grounding
+
+    monkeypatch.setattr("clarinav.language.ground", lambda text, world: Grounding(text, ()))
+    session = make_session("office")
+    [question] = session.start("Take the pallet to the parking lot, please")
+    assert question.text.startswith("I don't know a place called 'the parking lot' here.")
+    assert "server_room" not in question.options
+
+
+def test_questions_offer_only_places_the_robot_may_enter(make_session):
+    [question] = make_session("office").start("Go to the room where we met")
+    assert "server_room" not in question.options and "lab" in question.options

@@ -6,6 +6,7 @@ clarification issue, a preference mention ("my favourite room") is a preference 
 
 from __future__ import annotations
 
+import re
 from dataclasses import asdict, dataclass
 from typing import Any, Literal
 
@@ -14,6 +15,11 @@ from clarinav.memory import normalise_key
 from clarinav.world import World
 
 IssueKind = Literal["clarify", "preference"]
+_UNGROUNDED_PLACE = re.compile(
+    r"\b(?:to|into|through|past|by|at|in|towards?|reach|visit|enter|avoid|find|check|clean|explore|leave)\s+"
+    r"((?:the|a|an|my|our|that|this)\s+[a-z][\w'-]*"
+    r"(?:\s+(?!(?:and|then|but|or|until|before|after|while|please|now|first|again)\b)[a-z][\w'-]*){0,3})",
+    re.IGNORECASE)
 
 
 @dataclass(frozen=True)
@@ -37,14 +43,33 @@ class Issue:
         return cls(**{**data, "candidates": tuple(data["candidates"])})
 
 
-def _options(world: World, candidates: tuple[str, ...]) -> tuple[str, ...]:
-    """The regions a question offers: the mention's candidates, else every room of the map."""
-    known = tuple(c for c in candidates if world.has(c))
-    return known or tuple(r.id for r in world.regions if r.kind == "room") or world.ids
+def _options(world: World, candidates: tuple[str, ...], negated: bool) -> tuple[str, ...]:
+    """The regions a question offers: the mention's candidates, else every room of the map.
+
+    A place to go to is offered only if the robot may enter and reach it; a place to avoid may be any.
+    """
+    known = tuple(c for c in candidates if world.has(c)) or tuple(r.id for r in world.regions if r.kind == "room")
+    if negated:
+        return known or world.ids
+    reachable = world.reachable()
+    return tuple(c for c in known if c in reachable) or known or world.ids
+
+
+def _ungrounded_place(text: str, world: World) -> list[Issue]:
+    """A determiner phrase after a motion word in an instruction where the grounding found no place at all
+    ("go to the parking lot" on a map without one): asked about as an unknown place."""
+    match = _UNGROUNDED_PLACE.search(text)
+    if match is None:
+        return []
+    return [Issue("clarify", match.group(1), match.start(1), match.end(1), _options(world, (), False), "unknown")]
 
 
 def clarification_issues(grounding: Grounding, world: World) -> list[Issue]:
-    return [Issue("clarify", m.text, m.start, m.end, _options(world, m.candidates), m.status, negated=m.negated)
+    """The phrases to ask about: ambiguous or unknown mentions, or a place-like phrase when nothing grounded."""
+    if not grounding.mentions:
+        return _ungrounded_place(grounding.text, world)
+    return [Issue("clarify", m.text, m.start, m.end, _options(world, m.candidates, m.negated), m.status,
+                  negated=m.negated)
             for m in grounding.mentions if m.status in ("ambiguous", "unknown")]
 
 
@@ -52,6 +77,6 @@ def preference_issues(grounding: Grounding, world: World) -> list[Issue]:
     issues = []
     for m in grounding.preferences:
         key = normalise_key(m.preference_key or m.text)
-        issues.append(Issue("preference", m.text, m.start, m.end, _options(world, m.candidates), m.status, key,
-                            m.negated))
+        issues.append(Issue("preference", m.text, m.start, m.end, _options(world, m.candidates, m.negated),
+                            m.status, key, m.negated))
     return issues
