@@ -35,6 +35,8 @@ def run(args: argparse.Namespace) -> int:
         rows.append(cross_validate(examples, f"{name} 5-fold CV", grouped, seed=args.seed))
         rows.append(cross_validate(examples, f"{name} 5-fold CV, noise-corrected training", grouped,
                                    corrected=True, seed=args.seed))
+        if grouped:
+            rows.append(cross_validate(examples, f"{name} 5-fold CV, ungrouped folds", False, seed=args.seed))
     for corrected in (True, False):
         label = "noise-corrected training" if corrected else "raw training"
         rows.append(across(sets["drone"], sets["cleanup"], f"train Drone, test CleanUp, {label}",
@@ -58,9 +60,10 @@ def write_report(rows, out: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    header = "| setting | translator | accuracy | correct / total | median ms |\n|---|---|---:|---:|---:|\n"
+    header = ("| setting | translator | accuracy | correct / total | accuracy without known noise | median ms |\n"
+              "|---|---|---:|---:|---:|---:|\n")
     lines = [f"| {r.setting} | {r.translator} | {100 * r.accuracy:.1f} % | {r.correct} / {r.total} | "
-             f"{r.median_ms:.2f} |" for r in rows]
+             f"{100 * r.clean_accuracy:.1f} % ({r.clean_total}) | {r.median_ms:.2f} |" for r in rows]
     table = header + "\n".join(lines) + "\n"
     print(table)
     out.mkdir(parents=True, exist_ok=True)

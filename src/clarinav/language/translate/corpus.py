@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -23,6 +24,7 @@ WORLDS = REPOSITORY / "worlds"
 CLEANUP_ATOMS = {"B": "blue_room", "C": "green_room", "R": "red_room", "Y": "yellow_room",
                  "X": "chair_alcove_east", "Z": "chair_alcove_north"}
 PUBLIC_SETS = ("cleanup", "drone")
+RETURNING = re.compile(r"\b(?:back|return\w*|home|start\w*)\b")
 
 
 @dataclass(frozen=True)
@@ -99,20 +101,22 @@ def lift_example(example: Example) -> LiftedExample | None:
         lifted = lift_instruction(example.text, world)
     except ClarinavError:
         return None
-    mapping = _lifting_map(example.gold.atoms(), lifted.slots, world)
+    mapping = _lifting_map(example.gold.atoms(), lifted.slots, world, RETURNING.search(example.text.lower()))
     if mapping is None:
         return None
     return LiftedExample(example=example, lifted=lifted, template=to_spot(rename_atoms(example.gold, mapping)))
 
 
-def _lifting_map(atoms: frozenset[str], slots: tuple[Slot, ...], world: World) -> dict[str, str] | None:
+def _lifting_map(atoms: frozenset[str], slots: tuple[Slot, ...], world: World,
+                 returning: object) -> dict[str, str] | None:
+    """Gold atom -> lifted atom; an unmentioned start region is `home` only when the sentence says to return."""
     mapping: dict[str, str] = {}
     for atom in atoms:
         lifted = next((f"p{i}" for i, s in enumerate(slots) if s.mode == "one" and s.ids[0] == atom), None)
         if lifted is None:
             lifted = next((f"w{i}" for i, s in enumerate(slots)
                            if s.mode == "one" and object_variants(s.ids[0], world) == [atom]), None)
-        if lifted is None and atom == world.start_region:
+        if lifted is None and returning and atom == world.start_region:
             lifted = "home"
         if lifted is None:
             return None

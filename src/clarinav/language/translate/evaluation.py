@@ -8,6 +8,7 @@ lifted wording and lifted formula coincide form one group and never straddle fol
 
 from __future__ import annotations
 
+import re
 import statistics
 import time
 from collections.abc import Callable, Sequence
@@ -18,22 +19,44 @@ from clarinav.language.translate.corpus import Example, LiftedExample, lift_exam
 from clarinav.language.translate.embedded import EmbeddedTranslator
 from clarinav.language.translate.training import lifted_examples, train
 from clarinav.language.translate.types import Translator
-from clarinav.ltl import equivalent
+from clarinav.ltl import And, Atom, Eventually, Not, equivalent
 
 FOLDS = 5
 
 
 @dataclass(frozen=True)
 class Score:
+    """`clean_*` count only sentences whose gold label is not known noise (see `known_noise`)."""
+
     setting: str
     translator: str
     correct: int
     total: int
     median_ms: float
+    clean_correct: int = 0
+    clean_total: int = 0
 
     @property
     def accuracy(self) -> float:
         return self.correct / self.total if self.total else 0.0
+
+    @property
+    def clean_accuracy(self) -> float:
+        return self.clean_correct / self.clean_total if self.clean_total else 0.0
+
+
+CORRUPTED_WORDS = re.compile(r"\b(?:onest|one st|twond|threerd)\b")
+
+
+def known_noise(example: Example) -> bool:
+    """The two documented kinds of Drone label noise: "go to a while avoiding b" labelled F(a & !b) (which
+    says nothing about b before a), and the augmentation's corrupted floor words ("twond floor"), whose
+    labels are spread evenly over the three floors."""
+    if CORRUPTED_WORDS.search(example.text.lower()):
+        return True
+    f = example.gold
+    return (isinstance(f, Eventually) and isinstance(f.arg, And) and len(f.arg.args) == 2
+            and isinstance(f.arg.args[1], Not) and isinstance(f.arg.args[0], Atom))
 
 
 class _Equivalence:
@@ -52,7 +75,7 @@ class _Equivalence:
 def score(translator: Translator, examples: Sequence[Example], setting: str,
           same: _Equivalence | None = None) -> Score:
     same = same or _Equivalence()
-    correct, times = 0, []
+    correct, clean_correct, clean_total, times = 0, 0, 0, []
     for example in examples:
         world = world_named(example.world)
         started = time.perf_counter()
@@ -61,8 +84,12 @@ def score(translator: Translator, examples: Sequence[Example], setting: str,
         except ClarinavError:
             predicted = None
         times.append((time.perf_counter() - started) * 1000.0)
-        correct += predicted is not None and same(predicted, example.gold, world.ids)
-    return Score(setting, translator.name, correct, len(examples), statistics.median(times) if times else 0.0)
+        right = predicted is not None and same(predicted, example.gold, world.ids)
+        correct += right
+        if not known_noise(example):
+            clean_correct, clean_total = clean_correct + right, clean_total + 1
+    return Score(setting, translator.name, correct, len(examples), statistics.median(times) if times else 0.0,
+                 clean_correct, clean_total)
 
 
 def group_keys(examples: Sequence[Example]) -> list[str]:
@@ -91,16 +118,17 @@ def cross_validate(examples: Sequence[Example], setting: str, grouped: bool, cor
     make = make or (lambda model: EmbeddedTranslator(model=model))
     lifted = {i: lift_example(e) for i, e in enumerate(examples)}
     same = _Equivalence()
-    correct = total = 0
+    correct = total = clean_correct = clean_total = 0
     times: list[float] = []
     for train_rows, test_rows in folds(examples, grouped, seed):
         training = [lifted[i] for i in train_rows if lifted[i] is not None] + list(extra_training)
         translator = make(train(training, corrected=corrected, seed=seed))
         part = score(translator, [examples[i] for i in test_rows], setting, same)
         correct, total = correct + part.correct, total + part.total
+        clean_correct, clean_total = clean_correct + part.clean_correct, clean_total + part.clean_total
         times.append(part.median_ms)
         name = part.translator
-    return Score(setting, name, correct, total, statistics.median(times))
+    return Score(setting, name, correct, total, statistics.median(times), clean_correct, clean_total)
 
 
 def across(train_on: Sequence[Example], test_on: Sequence[Example], setting: str, corrected: bool = False,
