@@ -307,6 +307,7 @@ class AmbiguityDetector:
                 return cls.load(path)
             except (OSError, ValueError, EOFError, pickle.UnpicklingError, AttributeError, KeyError):
                 pass  # an unreadable cache entry is rebuilt below
+        detector.embedder  # noqa: B018 - fail now (no model, no API key), not after grounding the data
         examples = load_examples()
         extra = public_clear_texts()
         detector.fit([e.text for e in examples], [world_named(e.world) for e in examples],
