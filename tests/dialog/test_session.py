@@ -279,3 +279,12 @@ def test_a_place_phrase_the_grounding_misses_is_asked_about(make_session, worlds
 def test_questions_offer_only_places_the_robot_may_enter(make_session):
     [question] = make_session("office").start("Go to the room where we met")
     assert "server_room" not in question.options and "lab" in question.options
+
+
+def test_an_answer_outside_the_options_gets_a_follow_up(make_session):
+    session = make_session("office")
+    session.start("Go to the meeting room")
+    [follow_up] = session.reply("the kitchen")
+    assert follow_up.text.startswith("The kitchen is not one of the options.")
+    assert follow_up.options == ("meeting_room_a", "meeting_room_b")
+    assert session.reply("meeting room B")[0].ltl == "F meeting_room_b"

@@ -47,7 +47,7 @@ def test_rewrite_replaces_the_span_and_adds_to_before_there(worlds):
 
 
 @pytest.mark.parametrize("reply, chosen", [("the big one", "meeting_room_a"), ("B", "meeting_room_b"),
-                                           ("I left it in the lab", "lab"), ("no idea", None)])
+                                           ("I left it in the lab", None), ("no idea", None)])
 def test_region_answers(worlds, reply, chosen):
     assert read_region_answer(reply, ("meeting_room_a", "meeting_room_b"), worlds["office"]).chosen == chosen
 

@@ -183,7 +183,8 @@ class DialogSession:
                 self._fail(f"I still do not know what '{issue.text}' means after {self.asked['clarify']} "
                            "questions")
                 return
-            question = clarify_question(issue, self.world, reading.narrowed or self.options, follow_up=True)
+            question = clarify_question(issue, self.world, reading.narrowed or self.options, True,
+                                        reading.outside)
             self._ask(question, State.AWAIT_CLARIFICATION, issue)
             return
         self._rewrite(issue, reading.chosen, answer)
@@ -198,7 +199,8 @@ class DialogSession:
             if self._out_of_questions("preference"):
                 self._fail(f"I still do not know {issue.text} after {self.asked['preference']} questions")
                 return
-            question = preference_question(issue, self.world, reading.narrowed or self.options, follow_up=True)
+            question = preference_question(issue, self.world, reading.narrowed or self.options, True,
+                                           reading.outside)
             self._ask(question, State.AWAIT_PREFERENCE, issue)
             return
         stored = self.store.set(self.user, issue.key, [reading.chosen], self.world.name, answer)

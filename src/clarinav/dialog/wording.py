@@ -56,8 +56,17 @@ def _second_person(text: str) -> str:
     return " ".join(_PRONOUNS.get(w.lower(), w) for w in text.split())
 
 
+def _apology(world: World, named_outside: Sequence[str]) -> str:
+    """The start of a follow-up: what was wrong with the last answer."""
+    if named_outside:
+        names = describe(named_outside, world).replace(" or ", " and ")
+        verb = "is" if len(named_outside) == 1 else "are"
+        return f"{names[:1].upper()}{names[1:]} {verb} not one of the options."
+    return "Sorry, I did not get that."
+
+
 def clarify_question(issue: Issue, world: World, options: Sequence[str] | None = None,
-                     follow_up: bool = False) -> Question:
+                     follow_up: bool = False, named_outside: Sequence[str] = ()) -> Question:
     """"Which meeting room do you mean: ...?", or for a place the map lacks "I don't know a place called ..."."""
     options = tuple(options or issue.candidates)
     listed = _options_text(options, world)
@@ -67,7 +76,7 @@ def clarify_question(issue: Issue, world: World, options: Sequence[str] | None =
     head = head_phrase(issue.text)
     plain = " ".join(_words(issue.text)).lower() in (f"the {head}".lower(), head.lower())
     if follow_up:
-        text = f"Sorry, I did not get that. Which one do you mean: {listed}?"
+        text = f"{_apology(world, named_outside)} Which one do you mean: {listed}?"
     elif not head:
         text = f"Where do you mean by '{issue.text}': {listed}?"
     elif plain:
@@ -78,14 +87,14 @@ def clarify_question(issue: Issue, world: World, options: Sequence[str] | None =
 
 
 def preference_question(issue: Issue, world: World, options: Sequence[str] | None = None,
-                        follow_up: bool = False) -> Question:
+                        follow_up: bool = False, named_outside: Sequence[str] = ()) -> Question:
     """"Which room is your favourite: ...?"; "Which place is where you usually read: ...?"."""
     options = tuple(options or issue.candidates)
     listed = _options_text(options, world)
     phrase = _second_person(issue.text)
     words = phrase.split()
     if follow_up:
-        text = f"Sorry, I did not get that. Which one is {phrase}: {listed}?"
+        text = f"{_apology(world, named_outside)} Which one is {phrase}: {listed}?"
     elif len(words) >= 3 and words[0].lower() == "your" and words[1].lower() in _PREFERENCE_ADJECTIVES:
         text = f"Which {' '.join(words[2:])} is your {words[1]}: {listed}?"
     elif words and words[0].lower() == "your":
