@@ -43,7 +43,7 @@ def server(tmp_path):
             assert process.poll() is None, process.stderr.read()
         else:
             pytest.fail("server did not answer /health within 60 s")
-        yield base, env
+        yield base, env, tmp_path / "server.sqlite3"
     finally:
         process.terminate()
         process.wait(timeout=10)
@@ -52,7 +52,7 @@ def server(tmp_path):
 def test_health_needs_no_token_and_api_needs_one(server):
     import httpx
 
-    base, _ = server
+    base, _, _ = server
     assert httpx.get(f"{base}/health").status_code == 200
     for path in ("/api/worlds", "/api/preferences"):
         response = httpx.get(f"{base}{path}")
@@ -65,7 +65,77 @@ def test_health_needs_no_token_and_api_needs_one(server):
 def test_openapi_description_is_served(server):
     import httpx
 
-    base, _ = server
+    base, _, _ = server
     response = httpx.get(f"{base}/openapi.json")
     assert response.status_code == 200
     assert response.json()["paths"]
+
+
+def add_user(database, name: str) -> dict[str, str]:
+    run = cli("users", "add", "--database", str(database), name)
+    assert run.code == 0, run.err
+    token = run.out.strip().split()[-1]
+    return {"Authorization": f"Bearer {token}"}
+
+
+def test_dialog_over_http_on_an_acceptance_world(server):
+    import httpx
+
+    base, _, database = server
+    alice = add_user(database, "alice")
+    names = [w["name"] if isinstance(w, dict) else w for w in httpx.get(f"{base}/api/worlds", headers=alice).json()
+             ["worlds"]]
+    assert "university" in names
+    created = httpx.post(f"{base}/api/sessions", headers=alice, timeout=120,
+                         json={"world": "university", "instruction": "go to the lab", "confirm": False})
+    assert created.status_code == 201, created.text
+    first = created.json()
+    [question] = [e for e in first["events"] if e["type"] == "question"]
+    assert set(question["options"]) == {"chemistry_lab", "physics_lab"}
+    answer = httpx.post(f"{base}/api/sessions/{first['session']['id']}/messages", headers=alice, timeout=120,
+                        json={"text": "the physics lab"})
+    assert answer.status_code == 200, answer.text
+    events = answer.json()["events"]
+    [spec] = [e for e in events if e["type"] == "spec"]
+    assert spec["ltl"] == "F physics_lab"
+    [plan] = [e for e in events if e["type"] == "plan"]
+    assert plan["regions"][-1] == "physics_lab"
+    bob = add_user(database, "bob")
+    other = httpx.get(f"{base}/api/sessions/{first['session']['id']}", headers=bob)
+    assert other.status_code in (403, 404)
+    plan_id = answer.json()["plan_id"]
+    assert httpx.get(f"{base}/api/plans/{plan_id}", headers=alice).status_code == 200
+    assert httpx.get(f"{base}/api/plans/{plan_id}", headers=bob).status_code in (403, 404)
+    image = httpx.get(f"{base}/api/plans/{plan_id}/image.png", headers=alice, timeout=60)
+    assert image.status_code == 200 and image.content.startswith(b"\x89PNG")
+
+
+def test_preferences_are_per_user_and_checked_against_the_world(server):
+    import httpx
+
+    base, _, database = server
+    carol, dave = add_user(database, "carol"), add_user(database, "dave")
+    stored = httpx.put(f"{base}/api/preferences", headers=carol,
+                       json={"world": "apartment", "key": "favourite room", "regions": ["study"]})
+    assert stored.status_code == 200, stored.text
+    assert [p["regions"] for p in httpx.get(f"{base}/api/preferences", headers=carol).json()["preferences"]] \
+        == [["study"]]
+    assert httpx.get(f"{base}/api/preferences", headers=dave).json()["preferences"] == []
+    bad = httpx.put(f"{base}/api/preferences", headers=carol,
+                    json={"world": "apartment", "key": "favourite room", "regions": ["sauna"]})
+    assert bad.status_code == 422 and "sauna" in bad.text and "Traceback" not in bad.text
+
+
+def test_broken_world_upload_is_422_with_line_and_field(server):
+    import httpx
+
+    base, _, database = server
+    erin = add_user(database, "erin")
+    text = (WORLDS / "broken" / "overlap.yaml").read_text()
+    response = httpx.post(f"{base}/api/worlds", headers={**erin, "Content-Type": "application/yaml"},
+                          content=text)
+    assert response.status_code == 422
+    assert "line 6" in response.text and "overlap" in response.text
+    huge = httpx.post(f"{base}/api/worlds", headers={**erin, "Content-Type": "application/yaml"},
+                      content="x" * 20_000_000)
+    assert huge.status_code == 413

@@ -37,6 +37,11 @@ CASES = [
     ("university", "go to the big lecture hall then the small lecture hall",
      ["F(lecture_hall_1 & F lecture_hall_2)"]),
     ("warehouse", "go to the red aisle and then the orange dock", ["F(aisle_1 & F loading_dock_b)"]),
+    ("university", "go to the cafeteria, but before that, visit the seminar room",
+     ["F(seminar_room & F cafeteria)", "!cafeteria U seminar_room & F cafeteria"]),
+    ("apartment", "after visiting the study, go to the kitchen", ["F(study & F kitchen)"]),
+    ("university", "go to the chemistry lab, and come back to the elevator lobby",
+     ["F(chemistry_lab & F elevator_lobby)"]),
     # all in any order
     ("university", "visit the chemistry lab, the physics lab and the cafeteria in any order",
      ["F chemistry_lab & F physics_lab & F cafeteria"]),
@@ -55,6 +60,7 @@ CASES = [
     ("university", "avoid both lecture halls", ["G !lecture_hall_1 & G !lecture_hall_2"]),
     ("university", "keep away from the cafeteria and go to the supply closet",
      ["G !cafeteria & F supply_closet"]),
+    ("warehouse", "stay out of the break room and the packing station", ["G !break_room & G !packing_station"]),
     # avoid until
     ("university", "don't enter the cafeteria until you have visited the seminar room",
      ["!cafeteria U seminar_room"]),
