@@ -27,12 +27,7 @@ def _seeded_goal_formulas(path: Path) -> list[tuple[str, str]]:
     return [(path.stem, f"F {a}"), (path.stem, f"F({a} & F {b})")]
 
 
-# On office the relaxation itself is loose (GCS's own best rounded plan equals ours, about 6 % above the
-# bound): a known weakness of the bound, kept visible as a strict expected failure.
-LOOSE_RELAXATION = {("office", "F(meeting_room_b & F kitchen)")}
-EVERY_WORLD = [pytest.param(*case, marks=pytest.mark.xfail(strict=True, reason="relaxation ~6 % loose on office"))
-               if case in LOOSE_RELAXATION else case
-               for path in sorted(WORLDS.glob("*.yaml")) for case in _seeded_goal_formulas(path)]
+EVERY_WORLD = [case for path in sorted(WORLDS.glob("*.yaml")) for case in _seeded_goal_formulas(path)]
 # Small worlds where the relaxation solves in about a second; measured gaps are listed in docs/planning.md.
 CASES = [
     ("paper", "F(red_room & F green_room) & G !blue_room"),

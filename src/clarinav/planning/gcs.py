@@ -1,15 +1,22 @@
 """The full Graph-of-Convex-Sets solve over the product graph (Kurtz & Lin 2023), with Drake and Clarabel.
 
-Vertices are (region, DFA state) pairs with the state live and the region not forbidden, plus a source
-copy of the start visit (its curve begins at the start point) and a target reached from accepting
-vertices (the curve ends at the region centre). A vertex's variable is its Bezier piece's control
-points, its convex set the region polytope for every control point with the piece's middle kept
-`visit_depth` inside; edges impose position and velocity continuity and door clearance, exactly the
-constraints of `clarinav.planning.restriction`, and vertex costs are the sampled-length lower bound of
-`clarinav.planning.bezier` (without the restriction's smoothing term). So the convex relaxation's optimum
-is a lower bound on the length of every plan either method can return, which makes a plan's optimality
-gap measurable. Rounding samples paths from the relaxation's flows; the best one,
-re-solved by the convex restriction, is the plan.
+Vertices are the product nodes of `clarinav.planning.product_search` reachable from the start: "in
+region b, entered through door a -> b, DFA state q" (q live, b not forbidden), plus a source for the
+start visit (its curve begins at the start point) and a target reached from accepting vertices (the
+curve ends at the region centre). A vertex's variable is its Bezier piece's control points, its convex
+set the region polytope for every control point, the piece's middle `visit_depth` inside, and its first
+point on the entry door (less the door clearance); edges impose position and velocity continuity:
+exactly the constraints of `clarinav.planning.restriction`. Vertex costs are the sampled length of
+`clarinav.planning.bezier` (without the restriction's smoothing term).
+
+Every plan is a path in this graph with the same cost, so the convex relaxation's optimum is a lower
+bound on the sampled length, hence on the arc length, of every plan either method can return. Keying
+vertices by the entry door rather than by (region, state) alone does not change that set of paths but
+tightens the relaxation: with one vertex per region, a fractional flow can split a piece into copies
+that start at different doors of the region (one at the door it really came through, one at a door
+across the room) whose average is continuous with the previous piece, and pay less than any real
+curve (office `F ben_office`: 5.7 % below the best plan; 0.x % with entry doors). Rounding samples
+paths from the relaxation's flows; the best one, re-solved by the convex restriction, is the plan.
 """
 
 from __future__ import annotations
@@ -22,10 +29,11 @@ import numpy as np
 
 from clarinav.planning.bezier import DEGREE, bernstein, chord_weights, door_clearance, visit_depth
 from clarinav.planning.product_search import LetterAutomaton
-from clarinav.world import World
+from clarinav.world import Door, World
 
 MAX_ROUNDED_PATHS = 10
 POINTS = DEGREE + 1
+DOOR_TOLERANCE = 1e-9           # metres either side of a door's line: its endpoints are rounded floats
 
 
 @dataclass(frozen=True)
@@ -50,17 +58,28 @@ def _quiet_drake():
         logger.setLevel(level)
 
 
-def _piece_set(region_a: np.ndarray, region_b: np.ndarray, depth: float | None):
-    """HPolyhedron of control-point stacks [p0, ..., pd] with every point in the region (and the middle deep)."""
+def _piece_set(region_a: np.ndarray, region_b: np.ndarray, depth: float | None, entry: Door | None):
+    """HPolyhedron of control-point stacks [p0, ..., pd]: every point in the region, the middle `depth`
+    inside, and p0 on the `entry` door (less its clearance at each end)."""
     from pydrake.geometry.optimization import HPolyhedron
 
-    rows = np.kron(np.eye(POINTS), region_a)
-    bounds = np.tile(region_b, POINTS)
+    rows = [np.kron(np.eye(POINTS), region_a)]
+    bounds = [np.tile(region_b, POINTS)]
     if depth is not None:
         middle = bernstein(DEGREE, np.array([0.5]))[0]
-        rows = np.vstack([rows, np.kron(middle[None, :], region_a)])
-        bounds = np.concatenate([bounds, region_b - depth])
-    return HPolyhedron(rows, bounds)
+        rows.append(np.kron(middle[None, :], region_a))
+        bounds.append(region_b - depth)
+    if entry is not None:
+        (ax, ay), (bx, by) = entry.segment
+        along = np.array([bx - ax, by - ay]) / entry.width
+        normal = np.array([-along[1], along[0]])
+        clearance = door_clearance(entry.width) * entry.width
+        first = _select(0)
+        rows += [normal @ first, -normal @ first, along @ first, -along @ first]
+        at = np.array([ax, ay])
+        bounds.append(np.array([normal @ at + DOOR_TOLERANCE, -(normal @ at) + DOOR_TOLERANCE,
+                                along @ at + entry.width - clearance, -(along @ at + clearance)]))
+    return HPolyhedron(np.vstack(rows), np.concatenate(bounds))
 
 
 def _select(point: int) -> np.ndarray:
@@ -80,67 +99,54 @@ def solve_gcs(world: World, automaton: LetterAutomaton, *, max_rounded_paths: in
         Constraint,
         Cost,
         L2NormCost,
-        LinearConstraint,
         LinearEqualityConstraint,
     )
 
-    ids = world.ids
     start = world.start_region
     q_start = automaton.after(automaton.initial, start)
     if not automaton.live[q_start]:
         return None
     gcs = GraphOfConvexSets()
-    allowed = [r for r in ids if r not in world.forbidden]
-    live_states = [int(q) for q in np.flatnonzero(automaton.live)]
-    vertex = {}
-    region_of = {}
-    for region_id in allowed:
+    chords = [np.kron(row[None, :], np.eye(2)) for row in chord_weights()]
+    region_of: dict[int, str] = {}
+
+    def add_vertex(region_id: str, entry: Door | None, name: str):
         region = world.region(region_id)
         a, b = region.halfspaces
-        piece = _piece_set(a, b, visit_depth(region))
-        for q in live_states:
-            vertex[(region_id, q)] = gcs.AddVertex(piece, f"{region_id}|{q}")
-            region_of[vertex[(region_id, q)].id()] = region_id
-    a, b = world.region(start).halfspaces
-    source = gcs.AddVertex(_piece_set(a, b, None), "source")
-    target = gcs.AddVertex(Point(np.zeros(0)), "target")
-    start_point = np.asarray(world.start_point, dtype=float)
-    source.AddConstraint(Binding[Constraint](LinearEqualityConstraint(_select(0), start_point), source.x()))
-
-    chords = [np.kron(row[None, :], np.eye(2)) for row in chord_weights()]
-    for v in [*vertex.values(), source]:
+        v = gcs.AddVertex(_piece_set(a, b, None if entry is None else visit_depth(region), entry), name)
         for chord in chords:
             v.AddCost(Binding[Cost](L2NormCost(chord, np.zeros(2)), v.x()))
+        region_of[v.id()] = region_id
+        return v
+
+    source = add_vertex(start, None, "source")
+    target = gcs.AddVertex(Point(np.zeros(0)), "target")
+    source.AddConstraint(Binding[Constraint](
+        LinearEqualityConstraint(_select(0), np.asarray(world.start_point, dtype=float)), source.x()))
 
     last, before_last = _select(DEGREE), _select(DEGREE - 1)
     first, second = _select(0), _select(1)
-    continuity = np.vstack([np.hstack([last, -first]),
-                            np.hstack([last - before_last, -(second - first)])])
-
-    def connect(tail, tail_region: str, q: int) -> None:
-        for other in world.neighbours(tail_region):
+    continuity = LinearEqualityConstraint(np.vstack([np.hstack([last, -first]),
+                                                     np.hstack([last - before_last, -(second - first)])]),
+                                          np.zeros(4))
+    vertex: dict[tuple[str, str, int], object] = {}
+    frontier = [(source, start, q_start)]
+    while frontier:
+        tail, region_id, q = frontier.pop()
+        for other in world.neighbours(region_id):
             q_next = automaton.after(q, other)
             if other in world.forbidden or not automaton.live[q_next]:
                 continue
-            edge = gcs.AddEdge(tail, vertex[(other, q_next)])
-            variables = np.concatenate([edge.xu(), edge.xv()])
-            edge.AddConstraint(Binding[Constraint](LinearEqualityConstraint(continuity, np.zeros(4)), variables))
-            door = world.door(tail_region, other)
-            (ax, ay), (bx, by) = door.segment
-            direction = np.array([bx - ax, by - ay]) / door.width
-            along = direction @ last
-            clearance = door_clearance(door.width) * door.width
-            offset = direction @ np.array([ax, ay])
-            edge.AddConstraint(Binding[Constraint](LinearConstraint(
-                along[None, :], [offset + clearance], [offset + door.width - clearance]), edge.xu()))
+            key = (region_id, other, q_next)
+            if key not in vertex:
+                vertex[key] = add_vertex(other, world.door(region_id, other), f"{region_id}>{other}|{q_next}")
+                frontier.append((vertex[key], other, q_next))
+            edge = gcs.AddEdge(tail, vertex[key])
+            edge.AddConstraint(Binding[Constraint](continuity, np.concatenate([edge.xu(), edge.xv()])))
         if automaton.accepting[q]:
-            centre = np.asarray(world.region(tail_region).center, dtype=float)
+            centre = np.asarray(world.region(region_id).center, dtype=float)
             edge = gcs.AddEdge(tail, target)
             edge.AddConstraint(Binding[Constraint](LinearEqualityConstraint(last, centre), edge.xu()))
-
-    connect(source, start, q_start)
-    for (region_id, q), v in vertex.items():
-        connect(v, region_id, q)
 
     options = GraphOfConvexSetsOptions()
     options.convex_relaxation = True
@@ -162,4 +168,3 @@ def solve_gcs(world: World, automaton: LetterAutomaton, *, max_rounded_paths: in
         candidates.append(tuple(regions))
     return GcsSolution(candidates=tuple(candidates), lower_bound=float(relaxation.get_optimal_cost()),
                        vertices=gcs.num_vertices(), edges=gcs.num_edges())
-
