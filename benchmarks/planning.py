@@ -5,7 +5,7 @@ F(g1 & F(g2 & ...)) & G !d. Methods: the discrete product search alone (door-mid
 discrete search + convex restriction (the default plan), and the full GCS solve (relaxation + rounding),
 which also gives a lower bound on the length of any plan. Times are medians over repeats in this process,
 with the ratio to the discrete search; GCS runs once per case and only on small maps (it takes minutes on
-100 rooms with two goals and grows with rooms x DFA states).
+100 rooms with two goals and grows with doors x DFA states: one vertex per entry door and state).
 
     .venv/bin/python benchmarks/planning.py [--quick] [--plot benchmarks/results/planning.png]
     .venv/bin/python benchmarks/planning.py --gaps     # optimality gaps on every map in worlds/
