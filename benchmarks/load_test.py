@@ -25,7 +25,6 @@ import json
 import os
 import random
 import socket
-import statistics
 import subprocess
 import sys
 import tempfile
@@ -48,13 +47,14 @@ START_TIMEOUT_S = 300.0
 class Results:
     store: str
     latencies_ms: list[float] = field(default_factory=list)
+    by_outcome: dict[str, list[float]] = field(default_factory=dict)
     errors: list[str] = field(default_factory=list)
     sessions: int = 0
     plans: int = 0
     wall_s: float = 0.0
 
-    def percentile(self, q: float) -> float:
-        ordered = sorted(self.latencies_ms)
+    def percentile(self, q: float, outcome: str | None = None) -> float:
+        ordered = sorted(self.latencies_ms if outcome is None else self.by_outcome[outcome])
         return ordered[min(len(ordered) - 1, max(0, round(q / 100 * len(ordered)) - 1))] if ordered else float("nan")
 
 
@@ -134,11 +134,14 @@ async def client(base: str, token: str, dialogs: list[tuple[str, list[str]]], bu
                 except httpx.HTTPError as error:
                     results.errors.append(f"{type(error).__name__}: {error}")
                     break
-                results.latencies_ms.append((time.perf_counter() - began) * 1000)
+                elapsed_ms = (time.perf_counter() - began) * 1000
+                results.latencies_ms.append(elapsed_ms)
                 if answer.status_code not in (200, 201):
                     results.errors.append(f"{answer.status_code}: {answer.text[:200]}")
                     break
                 body = answer.json()
+                outcome = body["events"][-1]["type"] if body["events"] else "none"
+                results.by_outcome.setdefault(outcome, []).append(elapsed_ms)
                 if session_id is None:
                     results.sessions += 1
                 session_id = body["session"]["id"]
@@ -177,10 +180,10 @@ def run_store(store: str, location: str, args: argparse.Namespace) -> Results:
 
 def table(runs: list[Results], args: argparse.Namespace) -> str:
     baseline = runs[0]
-    lines = [f"clients {args.clients}, workers {args.workers}, think time {args.think_ms:g} ms (mean), "
-             f"load average at start {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores",
-             "| store | messages | errors | sessions | plans | p50 ms | p90 ms | p99 ms | max ms | msg/s "
-             "| p50, p99 vs SQLite |",
+    lines = [(f"clients {args.clients}, workers {args.workers}, think time {args.think_ms:g} ms (mean), load "
+              f"average {args.load_before:.1f} before and {os.getloadavg()[0]:.1f} after, {os.cpu_count()} cores"),
+             ("| store | messages | errors | sessions | plans | p50 ms | p90 ms | p99 ms | max ms | msg/s "
+              "| p50, p99 vs SQLite |"),
              "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     for run in runs:
         ratio = "1.00, 1.00" if run is baseline else \
@@ -189,6 +192,13 @@ def table(runs: list[Results], args: argparse.Namespace) -> str:
                      f"| {run.percentile(50):.1f} | {run.percentile(90):.1f} | {run.percentile(99):.1f} "
                      f"| {max(run.latencies_ms, default=float('nan')):.1f} "
                      f"| {len(run.latencies_ms) / max(run.wall_s, 1e-9):.1f} | {ratio} |")
+    lines += ["", "By the last event of the answer (question: the robot asks; plan: translated and planned):",
+              "| store | answer | messages | p50 ms | p90 ms | p99 ms |", "| --- | --- | --- | --- | --- | --- |"]
+    for run in runs:
+        for outcome in sorted(run.by_outcome):
+            lines.append(f"| {run.store} | {outcome} | {len(run.by_outcome[outcome])} "
+                         f"| {run.percentile(50, outcome):.1f} | {run.percentile(90, outcome):.1f} "
+                         f"| {run.percentile(99, outcome):.1f} |")
     return "\n".join(lines)
 
 
@@ -229,6 +239,7 @@ def main() -> int:
     args = parser.parse_args()
     if not (0 < args.clients <= 200 and 0 < args.messages <= 100_000):
         parser.error("--clients must be 1-200 and --messages 1-100000")
+    args.load_before = os.getloadavg()[0]
     runs = []
     with tempfile.TemporaryDirectory(prefix="clarinav-load-") as directory:
         runs.append(run_store("SQLite", str(Path(directory) / "server.sqlite3"), args))

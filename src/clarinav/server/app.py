@@ -12,17 +12,16 @@ from contextlib import asynccontextmanager
 from importlib import resources
 from typing import Any
 
-from fastapi import Depends, FastAPI
+from fastapi import FastAPI
 from fastapi.responses import FileResponse, JSONResponse
 from fastapi.staticfiles import StaticFiles
 
 from clarinav.memory import StoreError
-from clarinav.server.auth import current_user, services
-from clarinav.server.database import User
+from clarinav.server.auth import CurrentUser, Found
 from clarinav.server.errors import CatchUnexpected, error_body, install_error_handlers
 from clarinav.server.limits import BodySizeLimit
 from clarinav.server.routes import plans, preferences, sessions, worlds
-from clarinav.server.services import Services, open_services
+from clarinav.server.services import open_services
 from clarinav.server.settings import ServerSettings, settings_from_environment
 
 STATIC = resources.files("clarinav.server") / "static"
@@ -57,7 +56,7 @@ def create_app(settings: ServerSettings | None = None, *, detector: Any = None, 
         app.include_router(module.router)
 
     @app.get("/health", tags=["health"], summary="Liveness and database reachability (no token needed)")
-    def health(found: Services = Depends(services)) -> JSONResponse:
+    def health(found: Found) -> JSONResponse:
         try:
             found.database.ping()
         except StoreError:
@@ -66,7 +65,7 @@ def create_app(settings: ServerSettings | None = None, *, detector: Any = None, 
         return JSONResponse({"status": "ok", "database": found.database.backend})
 
     @app.get("/api/me", tags=["users"], summary="Who the token belongs to")
-    def me(user: User = Depends(current_user)) -> dict[str, Any]:
+    def me(user: CurrentUser) -> dict[str, Any]:
         return user.to_json()
 
     @app.get("/", include_in_schema=False)

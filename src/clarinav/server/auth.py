@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Annotated
+
 from fastapi import Depends, HTTPException, Request
 from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 
@@ -18,8 +20,11 @@ def services(request: Request) -> Services:
     return request.app.state.services
 
 
-def current_user(credentials: HTTPAuthorizationCredentials | None = Depends(bearer),
-                 found: Services = Depends(services)) -> User:
+Found = Annotated[Services, Depends(services)]
+"""A route parameter of this type receives the app's services."""
+
+
+def current_user(credentials: Annotated[HTTPAuthorizationCredentials | None, Depends(bearer)], found: Found) -> User:
     """The user whose token is in the Authorization header, else 401."""
     if credentials is None:
         raise HTTPException(401, "missing bearer token: send 'Authorization: Bearer <token>'", headers=CHALLENGE)
@@ -28,3 +33,7 @@ def current_user(credentials: HTTPAuthorizationCredentials | None = Depends(bear
     if user is None:
         raise HTTPException(401, "invalid bearer token", headers=CHALLENGE)
     return user
+
+
+CurrentUser = Annotated[User, Depends(current_user)]
+"""A route parameter of this type receives the authenticated user (and makes the route need a token)."""

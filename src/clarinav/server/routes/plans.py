@@ -4,10 +4,10 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-from fastapi import APIRouter, Depends, HTTPException
+from fastapi import APIRouter, HTTPException
 from fastapi.responses import Response
 
-from clarinav.server.auth import current_user, services
+from clarinav.server.auth import CurrentUser, Found
 from clarinav.server.database import PlanRecord, User
 from clarinav.server.services import Services
 
@@ -15,7 +15,7 @@ router = APIRouter(prefix="/api/plans", tags=["plans"])
 
 
 @router.get("/{plan_id}", summary="A plan of the caller's (404 for anyone else's)")
-def get_plan(plan_id: str, user: User = Depends(current_user), found: Services = Depends(services)) -> dict[str, Any]:
+def get_plan(plan_id: str, user: CurrentUser, found: Found) -> dict[str, Any]:
     record = _own_plan(found, user, plan_id)
     return {"id": record.id, "session_id": record.session_id, "world": record.world,
             "created_at": record.created_at, "plan": record.plan}
@@ -23,8 +23,8 @@ def get_plan(plan_id: str, user: User = Depends(current_user), found: Services =
 
 @router.get("/{plan_id}/image.{image_format}", summary="The plan drawn on its map",
             responses={200: {"content": {"image/png": {}, "image/svg+xml": {}}}})
-def plan_image(plan_id: str, image_format: Literal["png", "svg"], user: User = Depends(current_user),
-               found: Services = Depends(services)) -> Response:
+def plan_image(plan_id: str, image_format: Literal["png", "svg"], user: CurrentUser,
+               found: Found) -> Response:
     from clarinav.server.rendering import MEDIA_TYPES, render_plan
 
     record = _own_plan(found, user, plan_id)

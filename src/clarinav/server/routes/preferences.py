@@ -2,16 +2,14 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Annotated, Any
 
-from fastapi import APIRouter, Depends, Query
+from fastapi import APIRouter, Query
 
 from clarinav.errors import InputError
 from clarinav.memory import Preference
-from clarinav.server.auth import current_user, services
-from clarinav.server.database import User
+from clarinav.server.auth import CurrentUser, Found
 from clarinav.server.schemas import PreferenceSet
-from clarinav.server.services import Services
 
 router = APIRouter(prefix="/api/preferences", tags=["preferences"])
 
@@ -21,14 +19,13 @@ def _public(preference: Preference) -> dict[str, Any]:
 
 
 @router.get("", summary="The caller's preferences, by world then key")
-def list_preferences(world: str | None = Query(default=None, max_length=64), user: User = Depends(current_user),
-                     found: Services = Depends(services)) -> dict[str, Any]:
+def list_preferences(user: CurrentUser, found: Found,
+                     world: Annotated[str | None, Query(max_length=64)] = None) -> dict[str, Any]:
     return {"preferences": [_public(p) for p in found.database.preferences.list(user.id, world)]}
 
 
 @router.put("", summary="Remember a preference (region ids are checked against the world)")
-def set_preference(body: PreferenceSet, user: User = Depends(current_user),
-                   found: Services = Depends(services)) -> dict[str, Any]:
+def set_preference(body: PreferenceSet, user: CurrentUser, found: Found) -> dict[str, Any]:
     world = found.worlds.get(body.world)
     unknown = [region for region in body.regions if not world.has(region)]
     if unknown:
@@ -38,7 +35,6 @@ def set_preference(body: PreferenceSet, user: User = Depends(current_user),
 
 
 @router.delete("", summary="Forget the caller's preferences, narrowed by world and/or key")
-def forget_preferences(world: str | None = Query(default=None, max_length=64),
-                       key: str | None = Query(default=None, max_length=200), user: User = Depends(current_user),
-                       found: Services = Depends(services)) -> dict[str, Any]:
+def forget_preferences(user: CurrentUser, found: Found, world: Annotated[str | None, Query(max_length=64)] = None,
+                       key: Annotated[str | None, Query(max_length=200)] = None) -> dict[str, Any]:
     return {"removed": found.database.preferences.forget(user.id, key=key, world=world)}

@@ -6,10 +6,10 @@ import json
 from collections.abc import Iterator
 from typing import Any
 
-from fastapi import APIRouter, Depends, HTTPException, Request
+from fastapi import APIRouter, HTTPException, Request
 from fastapi.responses import StreamingResponse
 
-from clarinav.server.auth import current_user, services
+from clarinav.server.auth import CurrentUser, Found
 from clarinav.server.database import SessionRecord, User
 from clarinav.server.dialogs import Turn
 from clarinav.server.schemas import Message, SessionCreate
@@ -20,21 +20,21 @@ EVENT_STREAM = "text/event-stream"
 
 
 @router.post("", status_code=201, summary="Start a session on a world, optionally with its first message")
-def create_session(body: SessionCreate, request: Request, user: User = Depends(current_user),
-                   found: Services = Depends(services)) -> Any:
+def create_session(body: SessionCreate, request: Request, user: CurrentUser,
+                   found: Found) -> Any:
     turn = found.dialogs.create(user, body.world, body.instruction, confirm=body.confirm,
                                 max_questions=body.max_questions)
     return _answer(turn, request, status=201)
 
 
 @router.get("", summary="The caller's sessions, newest first")
-def list_sessions(user: User = Depends(current_user), found: Services = Depends(services)) -> dict[str, Any]:
+def list_sessions(user: CurrentUser, found: Found) -> dict[str, Any]:
     return {"sessions": [record.summary() for record in found.database.sessions(user.id)]}
 
 
 @router.get("/{session_id}", summary="One of the caller's sessions with its transcript (404 for anyone else)")
-def get_session(session_id: str, user: User = Depends(current_user),
-                found: Services = Depends(services)) -> dict[str, Any]:
+def get_session(session_id: str, user: CurrentUser,
+                found: Found) -> dict[str, Any]:
     record = _own_session(found, user, session_id)
     return {**record.summary(), "transcript": record.transcript}
 
@@ -43,8 +43,8 @@ def get_session(session_id: str, user: User = Depends(current_user),
              summary="Say something in the session; the answer is the dialog's events (as `clarinav chat --json`)",
              description="With `Accept: text/event-stream` the events come as Server-Sent Events (event name = "
                          "event type) followed by a `done` event carrying the session and the plan id.")
-def post_message(session_id: str, body: Message, request: Request, user: User = Depends(current_user),
-                 found: Services = Depends(services)) -> Any:
+def post_message(session_id: str, body: Message, request: Request, user: CurrentUser,
+                 found: Found) -> Any:
     record = _own_session(found, user, session_id)
     return _answer(found.dialogs.post(user, record, body.text), request, status=200)
 
