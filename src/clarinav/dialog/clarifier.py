@@ -32,20 +32,27 @@ _REWRITE_SCHEMA = {"type": "object", "properties": {"rewrite": {"type": "string"
 
 
 @dataclass(frozen=True)
-class Drafted:
-    """A question or a rewrite, with what was replaced on the way (shown to the user as warnings)."""
+class DraftedQuestion:
+    """A question, with what was replaced on the way (shown to the user as warnings)."""
 
-    question: Question | None = None
-    rewrite: str = ""
+    question: Question
+    warnings: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class DraftedRewrite:
+    """A rewritten instruction, with what was replaced on the way."""
+
+    rewrite: str
     warnings: tuple[str, ...] = ()
 
 
 class Clarifier(Protocol):
     name: str
 
-    def question(self, instruction: str, issue: Issue, world: World) -> Drafted: ...
+    def question(self, instruction: str, issue: Issue, world: World) -> DraftedQuestion: ...
 
-    def rewrite(self, instruction: str, issue: Issue, region: str, answer: str, world: World) -> Drafted: ...
+    def rewrite(self, instruction: str, issue: Issue, region: str, answer: str, world: World) -> DraftedRewrite: ...
 
 
 def embedded_question(issue: Issue, world: World) -> Question:
@@ -58,11 +65,11 @@ class EmbeddedClarifier:
 
     name = "embedded"
 
-    def question(self, instruction: str, issue: Issue, world: World) -> Drafted:
-        return Drafted(question=embedded_question(issue, world))
+    def question(self, instruction: str, issue: Issue, world: World) -> DraftedQuestion:
+        return DraftedQuestion(embedded_question(issue, world))
 
-    def rewrite(self, instruction: str, issue: Issue, region: str, answer: str, world: World) -> Drafted:
-        return Drafted(rewrite=embedded_rewrite(instruction, issue, (region,), world))
+    def rewrite(self, instruction: str, issue: Issue, region: str, answer: str, world: World) -> DraftedRewrite:
+        return DraftedRewrite(embedded_rewrite(instruction, issue, (region,), world))
 
 
 def _map_description(world: World) -> str:
@@ -132,7 +139,7 @@ class LLMClarifier:
 
         return complete_validated(self.model, messages, parse, json_schema=schema, temperature=0.0, max_tokens=200)
 
-    def question(self, instruction: str, issue: Issue, world: World) -> Drafted:
+    def question(self, instruction: str, issue: Issue, world: World) -> DraftedQuestion:
         fallback = embedded_question(issue, world)
         purpose = ("which of the options the user personally means" if issue.kind == "preference"
                    else "which of the options the phrase refers to")
@@ -145,11 +152,11 @@ class LLMClarifier:
             text = self._ask(system, user, _QUESTION_SCHEMA, "question",
                              lambda value: question_problem(value, issue, world))
         except (LLMOutputError, LLMError) as error:
-            return Drafted(question=fallback, warnings=((f"LLM question rejected ({error}); asked the embedded "
+            return DraftedQuestion(fallback, warnings=((f"LLM question rejected ({error}); asked the embedded "
                                                         "question instead"),))
-        return Drafted(question=Question(text, fallback.kind, fallback.options))
+        return DraftedQuestion(Question(text, fallback.kind, fallback.options))
 
-    def rewrite(self, instruction: str, issue: Issue, region: str, answer: str, world: World) -> Drafted:
+    def rewrite(self, instruction: str, issue: Issue, region: str, answer: str, world: World) -> DraftedRewrite:
         embedded = embedded_rewrite(instruction, issue, (region,), world)
         name = world.region(region).name
         system = ("You rewrite a robot navigation instruction after the user answered a clarifying question. "
@@ -161,5 +168,5 @@ class LLMClarifier:
             text = self._ask(system, user, _REWRITE_SCHEMA, "rewrite",
                              lambda value: rewrite_problem(instruction, embedded, value, world))
         except (LLMOutputError, LLMError) as error:
-            return Drafted(rewrite=embedded, warnings=(f"LLM rewrite rejected ({error}); used '{embedded}'",))
-        return Drafted(rewrite=text)
+            return DraftedRewrite(embedded, warnings=(f"LLM rewrite rejected ({error}); used '{embedded}'",))
+        return DraftedRewrite(text)
