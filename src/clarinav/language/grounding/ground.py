@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from clarinav.language.grounding.access import enterable_only
 from clarinav.language.grounding.discourse import link, speaker, with_context
 from clarinav.language.grounding.index import index_of
 from clarinav.language.grounding.matching import Reading, settle
@@ -27,15 +28,14 @@ def ground(text: str, world: World) -> Grounding:
     mentions = []
     for (phrase, reading), negated in zip(settled, negated_flags(tokens, phrases)):
         start, end = tokens[phrase.first].start, tokens[phrase.stop - 1].end
-        mentions.append(
-            Mention(
-                text=text[start:end],
-                start=start,
-                end=end,
-                candidates=reading.candidates,
-                status=reading.status,
-                preference_key=reading.preference_key,
-                negated=negated,
-            )
+        mention = Mention(
+            text=text[start:end],
+            start=start,
+            end=end,
+            candidates=reading.candidates,
+            status=reading.status,
+            preference_key=reading.preference_key,
+            negated=negated,
         )
+        mentions.append(enterable_only(mention, index))
     return Grounding(text=text, mentions=tuple(mentions))

@@ -141,6 +141,7 @@ class WorldIndex:
         self.entries = tuple(_region_words(region) for region in world.regions)
         self.by_id = {entry.id: entry for entry in self.entries}
         self.order = {entry.id: i for i, entry in enumerate(self.entries)}
+        self.enterable = world.reachable() - world.forbidden
         self.rooms = frozenset(entry.id for entry in self.entries if entry.kind == "room")
         labels: dict[tuple[str, ...], list[str]] = defaultdict(list)
         parts: dict[tuple[str, ...], set[str]] = defaultdict(set)
