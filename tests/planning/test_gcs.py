@@ -7,7 +7,6 @@ import sys
 from pathlib import Path
 
 import numpy as np
-
 import pytest
 
 from clarinav.planning import plan
@@ -76,7 +75,8 @@ def test_curve_length_matches_adaptive_quadrature_and_bounds_the_sampled_length(
     rng = np.random.default_rng(7)
     for _ in range(50):
         control = rng.normal(size=(4, 2))
-        exact = quad(lambda t: float(np.linalg.norm(3 * bernstein(2, np.array([t]))[0] @ np.diff(control, axis=0))),
+        steps = np.diff(control, axis=0)
+        exact = quad(lambda t, steps=steps: float(np.linalg.norm(3 * bernstein(2, np.array([t]))[0] @ steps)),
                      0.0, 1.0, limit=200)[0]
         assert curve_length([control]) == pytest.approx(exact, rel=1e-3)
         assert curve_length([control]) >= np.linalg.norm(chord_weights() @ control, axis=1).sum()

@@ -181,9 +181,9 @@ def _within_budget(sequences: list[tuple[str, ...]]) -> list[tuple[str, ...]]:
 def _accepted_prefix(automaton: LetterAutomaton, regions: tuple[str, ...]) -> list[tuple[str, ...]]:
     """The shortest prefix of `regions` the DFA already accepts, if shorter than the whole trace.
 
-    The polyline cost lets a trace step back out through the door it came in at no cost, so the
-    cheapest polyline sometimes ends one region past the goal, which a curve that must go into each
-    region it visits pays for; the curve through the prefix is then the better plan.
+    The cheapest polyline sometimes ends one region past the goal (stopping at that region's centre is
+    nearer), which a curve that must reach into each region it visits may pay more for; the curve
+    through the prefix is then the better plan.
     """
     state = automaton.initial
     for length, region in enumerate(regions[:-1], start=1):

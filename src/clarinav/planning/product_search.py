@@ -9,6 +9,7 @@ is built with NumPy and searched with SciPy's compiled Dijkstra (`scipy.sparse.c
 from __future__ import annotations
 
 from dataclasses import dataclass
+from itertools import pairwise
 
 import numpy as np
 from scipy.sparse import csr_matrix
@@ -130,7 +131,7 @@ class _Product:
         chain = self.chain_of[path.nodes]
         pointer, columns = self.matrix.indptr, self.matrix.indices
         return np.array([pointer[t] + np.searchsorted(columns[pointer[t]:pointer[t + 1]], h)
-                         for t, h in zip(chain, chain[1:])], dtype=np.int64)
+                         for t, h in pairwise(chain)], dtype=np.int64)
 
     def true_cost(self, path: ProductPath) -> ProductPath:
         entries = self._entries(path)
