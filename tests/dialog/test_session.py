@@ -288,3 +288,10 @@ def test_an_answer_outside_the_options_gets_a_follow_up(make_session):
     assert follow_up.text.startswith("The kitchen is not one of the options.")
     assert follow_up.options == ("meeting_room_a", "meeting_room_b")
     assert session.reply("meeting room B")[0].ltl == "F meeting_room_b"
+
+
+def test_a_generic_place_may_be_free_space(make_session):
+    session = make_session("house")
+    [question] = session.start("Go to the place where we keep the bikes")
+    assert "hallway" in question.options and "garage" not in question.options
+    assert session.reply("the hallway")[0].ltl == "F hallway"

@@ -10,11 +10,12 @@ import re
 from dataclasses import asdict, dataclass
 from typing import Any, Literal
 
-from clarinav.language import Grounding
+from clarinav.language import Grounding, Mention
 from clarinav.memory import normalise_key
 from clarinav.world import World
 
 IssueKind = Literal["clarify", "preference"]
+GENERIC_PLACE_WORDS = frozenset({"place", "places", "space", "area", "spot", "location", "somewhere", "anywhere"})
 _UNGROUNDED_PLACE = re.compile(
     r"\b(?:to|into|through|past|by|at|in|towards?|reach|visit|enter|avoid|find|check|clean|explore|leave)\s+"
     r"((?:the|a|an|my|our|that|this)\s+[a-z][\w'-]*"
@@ -64,11 +65,22 @@ def _ungrounded_place(text: str, world: World) -> list[Issue]:
     return [Issue("clarify", match.group(1), match.start(1), match.end(1), _options(world, (), False), "unknown")]
 
 
+def _widened(world: World, mention: Mention) -> tuple[str, ...]:
+    """A generic place word ("the place where we keep the bikes", "there") may mean any region, free space
+    such as a hallway included, not only the rooms the grounding lists."""
+    from clarinav.dialog.wording import head_phrase
+
+    head = head_phrase(mention.text).lower().split()
+    if mention.status == "ambiguous" and (not head or head[-1] in GENERIC_PLACE_WORDS):
+        return tuple(dict.fromkeys([*mention.candidates, *world.ids]))
+    return mention.candidates
+
+
 def clarification_issues(grounding: Grounding, world: World) -> list[Issue]:
     """The phrases to ask about: ambiguous or unknown mentions, or a place-like phrase when nothing grounded."""
     if not grounding.mentions:
         return _ungrounded_place(grounding.text, world)
-    return [Issue("clarify", m.text, m.start, m.end, _options(world, m.candidates, m.negated), m.status,
+    return [Issue("clarify", m.text, m.start, m.end, _options(world, _widened(world, m), m.negated), m.status,
                   negated=m.negated)
             for m in grounding.mentions if m.status in ("ambiguous", "unknown")]
 
