@@ -15,7 +15,7 @@ vertices by the entry door rather than by (region, state) alone does not change 
 tightens the relaxation: with one vertex per region, a fractional flow can split a piece into copies
 that start at different doors of the region (one at the door it really came through, one at a door
 across the room) whose average is continuous with the previous piece, and pay less than any real
-curve (office `F ben_office`: 5.7 % below the best plan; 0.x % with entry doors). Rounding samples
+curve (office `F ben_office`: 5.7 % below the best plan; 0.2 % with entry doors). Rounding samples
 paths from the relaxation's flows; the best one, re-solved by the convex restriction, is the plan.
 """
 
