@@ -36,7 +36,7 @@ GCS = "GCS over the product graph (Clarabel relaxation + rounding)"
 
 ROUTE_CANDIDATES = 8             # distinct region sequences proposed on small product graphs
 PRODUCT_NODES_PER_SEARCH = 25_000   # fewer candidates on larger products: one Dijkstra each
-ROUTE_SLACK = 1.5                # candidates whose polyline is this much longer than the best are not smoothed
+ROUTE_SLACK = 1.25               # candidates whose polyline is this much longer than the best are not smoothed
 SMOOTHED_VISITS = 240            # restriction budget: visits smoothed over all candidates (the best always)
 
 Waypoints = tuple[tuple[tuple[float, float], ...], tuple[int, ...]]
