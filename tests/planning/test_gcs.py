@@ -11,7 +11,7 @@ import pytest
 
 from clarinav.planning import plan
 from clarinav.planning.bezier import bernstein, chord_weights, curve_length
-from clarinav.world import load_world
+from clarinav.world import grid_world, load_world
 
 pytest.importorskip("pydrake.geometry.optimization")
 
@@ -46,8 +46,8 @@ def test_discrete_plan_within_five_percent_of_the_gcs_lower_bound(name: str, for
     assert_valid_plan(world, formula, ours)
     assert_valid_plan(world, formula, full)
     assert full.lower_bound is not None and full.lower_bound > 0
-    assert full.cost >= full.lower_bound * (1 - 1e-6)
-    assert ours.cost >= full.lower_bound * (1 - 1e-6)
+    assert full.lower_bound <= full.cost
+    assert full.lower_bound <= ours.cost
     assert ours.cost <= 1.05 * full.lower_bound, (ours.cost, full.lower_bound)
     assert full.cost <= ours.cost + 1e-6          # the discrete sequence is one of GCS's candidates
     assert {"gcs", "total"} <= set(full.time_ms)
@@ -80,3 +80,18 @@ def test_curve_length_matches_adaptive_quadrature_and_bounds_the_sampled_length(
                      0.0, 1.0, limit=200)[0]
         assert curve_length([control]) == pytest.approx(exact, rel=1e-3)
         assert curve_length([control]) >= np.linalg.norm(chord_weights() @ control, axis=1).sum()
+
+
+@pytest.mark.parametrize(("rows", "columns", "formula"), [
+    (2, 4, "F r0_c3"),                                  # a straight line: the plan meets the bound exactly
+    (3, 3, "F(r2_c2 & F r1_c1)"),
+    (2, 4, "F r1_c3 & F r0_c1 & G !r1_c0"),
+    (3, 3, "!r0_c1 U r2_c1"),
+])
+def test_lower_bound_never_exceeds_either_plan_on_grids(rows: int, columns: int, formula: str) -> None:
+    world = grid_world(rows, columns)
+    ours = plan(world, formula)
+    full = plan(world, formula, method="gcs")
+    assert full.lower_bound is not None
+    assert full.lower_bound <= full.cost and full.lower_bound <= ours.cost
+    assert ours.cost <= 1.05 * full.lower_bound

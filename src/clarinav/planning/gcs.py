@@ -33,6 +33,7 @@ from clarinav.world import Door, World
 
 MAX_ROUNDED_PATHS = 10
 POINTS = DEGREE + 1
+BOUND_TOLERANCE = 1e-6          # relative: Clarabel stops within ~1e-8 of the optimum, either side
 DOOR_TOLERANCE = 1e-9           # metres either side of a door's line: its endpoints are rounded floats
 
 
@@ -166,5 +167,12 @@ def solve_gcs(world: World, automaton: LetterAutomaton, *, max_rounded_paths: in
     for path in paths:
         regions = [start] + [region_of[edge.v().id()] for edge in path if edge.v().id() != target.id()]
         candidates.append(tuple(regions))
-    return GcsSolution(candidates=tuple(candidates), lower_bound=float(relaxation.get_optimal_cost()),
+    return GcsSolution(candidates=tuple(candidates), lower_bound=_certain_lower_bound(relaxation.get_optimal_cost()),
                        vertices=gcs.num_vertices(), edges=gcs.num_edges())
+
+
+def _certain_lower_bound(relaxed_cost: float) -> float:
+    """The relaxation's optimum less the solver's tolerance: Clarabel's reported optimum can exceed the
+    true one by its duality-gap and feasibility tolerances (about 1e-8; seen 2e-8 on a 3 m straight
+    line), which would put the bound above a plan that meets it exactly."""
+    return float(relaxed_cost) - BOUND_TOLERANCE * max(1.0, abs(float(relaxed_cost)))
