@@ -96,7 +96,36 @@ def test_model_answers_what_the_grammar_cannot(paper) -> None:
               "go to ph0", "walk to ph0", "enter ph0 then enter ph1", "go to ph0 then go to ph1"]
     templates = ["F(p0 & F w1)", "F(p0 & F w1)", "F p0", "F p0", "F(p0 & F p1)", "F(p0 & F p1)"]
     translator = EmbeddedTranslator(model=TemplateModel().fit(lifted, templates))
-    result = translator.translate("go to the red room and drag the box into the green room", paper)
+    result = translator.translate("go to the red room and drag the box into the green room, okay", paper)
     assert result.translator == "embedded:model"
     assert equivalent(result.formula, parse("F(red_room & F green_room)"), paper.ids).equivalent
     assert any("no region for 'green room' with an object" in w for w in result.warnings)
+
+
+def test_empty_instruction_is_bad_input(paper) -> None:
+    from clarinav.errors import InputError
+
+    for text in ("", "   \n"):
+        with pytest.raises(InputError):
+            translate(text, paper, translator=EmbeddedTranslator(use_model=False))
+
+
+@pytest.mark.parametrize("sentence", ["reach the red room without passing through the blue room",
+                                      "without passing through the blue room, reach the red room"])
+def test_a_learned_override_never_swaps_the_places_roles(paper, sentence: str) -> None:
+    """A model sure of the swapped reading (the goal avoided, the avoided place the goal) must not win."""
+    lifted = ["reach ph0 without passing through ph1", "without passing through ph0, reach ph1",
+              "go to ph0", "go to ph0 then ph1"] * 3
+    templates = ["F p1 & G !p0", "F p0 & G !p1", "F p0", "F(p0 & F p1)"] * 3
+    translator = EmbeddedTranslator(model=TemplateModel().fit(lifted, templates), override_margin=0.0)
+    result = translator.translate(sentence, paper)
+    assert equivalent(result.formula, parse("!blue_room U red_room"), paper.ids).equivalent
+
+
+def test_the_shipped_translator_keeps_a_confident_grammar_reading(paper) -> None:
+    lifted = ["reach ph0 without passing through ph1", "go to ph0"] * 3
+    templates = ["F p0 & G !p1", "F p0"] * 3
+    translator = EmbeddedTranslator(model=TemplateModel().fit(lifted, templates))
+    result = translator.translate("reach the red room without passing through the blue room", paper)
+    assert result.translator == "embedded:grammar"
+    assert equivalent(result.formula, parse("!blue_room U red_room"), paper.ids).equivalent

@@ -14,7 +14,7 @@ from clarinav.language.translate.corpus import (
     public_examples,
     world_named,
 )
-from clarinav.language.translate.embedded import EmbeddedTranslator
+from clarinav.language.translate.embedded import DATASET_OVERRIDE_MARGIN, EmbeddedTranslator
 from clarinav.language.translate.evaluation import group_keys, score
 from clarinav.language.translate.lifting import lift_instruction
 from clarinav.language.translate.training import lifted_examples, train
@@ -63,7 +63,8 @@ def test_held_out_accuracy_on_a_sample(name: str, floor: float) -> None:
     examples = public_examples(name)
     random.Random(0).shuffle(examples)
     training, testing = examples[:1500], examples[1500:1800]
-    translator = EmbeddedTranslator(model=train(lifted_examples(training), corrected=False))
+    translator = EmbeddedTranslator(model=train(lifted_examples(training), corrected=False),
+                                    override_margin=DATASET_OVERRIDE_MARGIN)
     assert score(translator, testing, name).accuracy >= floor
 
 

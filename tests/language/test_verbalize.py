@@ -8,7 +8,7 @@ from hypothesis import strategies as st
 
 from clarinav.language.verbalize import verbalize
 from clarinav.ltl import Always, And, Atom, Eventually, Next, Not, Or, Release, Until, WeakNext, WeakUntil, parse
-from clarinav.world import load_world
+from clarinav.world import load_world, world_from_dict
 
 PAPER = load_world("worlds/paper.yaml")
 
@@ -46,3 +46,12 @@ def test_every_formula_gets_a_sentence_naming_its_regions(formula) -> None:
     assert text.endswith(".") and text[0].isupper()
     for atom in formula.atoms():
         assert PAPER.region(atom).name in text
+
+
+def test_names_take_articles_like_grounding_describe() -> None:
+    world = world_from_dict({"name": "names", "bounds": [[0, 0], [3, 1]], "start": "dock", "regions": [
+        {"id": "maria", "name": "Maria's office", "shape": {"box": [[0, 0], [1, 1]]}},
+        {"id": "aisle_2", "name": "aisle 2", "shape": {"box": [[1, 0], [2, 1]]}},
+        {"id": "dock", "name": "loading dock", "shape": {"box": [[2, 0], [3, 1]]}}]})
+    assert verbalize(parse("F(maria & F aisle_2) & G !dock"), world) == (
+        "Go to Maria's office, then aisle 2, and never enter the loading dock.")

@@ -23,6 +23,7 @@ from clarinav.ltl import (
     WeakNext,
     WeakUntil,
 )
+from clarinav.language.grounding import describe
 from clarinav.world import World
 
 
@@ -41,9 +42,10 @@ def verbalize(formula: Formula, world: World) -> str:
 
 
 def _name(f: Formula, world: World) -> str | None:
-    """'the red room', 'the red room or the blue room' for atoms and disjunctions of atoms."""
+    """'the red room', "Maria's office", 'aisle 2' (grounding.describe's articles) for atoms, and 'either
+    ... or ...' for disjunctions of atoms."""
     if isinstance(f, Atom):
-        return f"the {world.region(f.name).name}" if world.has(f.name) else f"'{f.name}'"
+        return describe((f.name,), world) if world.has(f.name) else f"'{f.name}'"
     if isinstance(f, Or) and all(isinstance(a, Atom) for a in f.args):
         names = [_name(a, world) for a in f.args]
         return "either " + ", ".join(names[:-1]) + " or " + names[-1]

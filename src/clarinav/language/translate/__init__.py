@@ -15,6 +15,7 @@ __all__ = ["EmbeddedTranslator", "Translation", "TranslationError", "Translator"
            "translate"]
 
 _DEFAULT: list[Translator] = []
+MAX_INSTRUCTION_CHARS = 2000  # a spoken instruction is far shorter; longer input is a pasted document
 
 
 def default_translator() -> Translator:
@@ -25,5 +26,13 @@ def default_translator() -> Translator:
 
 
 def translate(text: str, world: World, *, translator: Translator | None = None) -> Translation:
-    """Translate one settled instruction; raises `TranslationError` naming words that do not ground."""
+    """Translate one settled instruction; raises `TranslationError` naming words that do not ground and
+    `InputError` for an empty or overly long instruction."""
+    from clarinav.errors import InputError, Location
+
+    if not text.strip():
+        raise InputError("the instruction is empty", Location(field="TEXT"))
+    if len(text) > MAX_INSTRUCTION_CHARS:
+        raise InputError(f"the instruction is too long ({len(text)} characters, at most {MAX_INSTRUCTION_CHARS})",
+                         Location(field="TEXT"))
     return (translator or default_translator()).translate(text, world)

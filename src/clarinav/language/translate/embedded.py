@@ -1,9 +1,12 @@
 """The embedded translator: grounding, the lifted-English grammar, a learned template model, no network.
 
-The grammar answers when it parses the lifted sentence with one meaning; the model answers otherwise, and
-also overrides the grammar when it is very sure (SVM margin) of a different reading over the same places,
-learned from data (the public sets' own conventions); a model answer that drops or adds a place never
-overrides the grammar. Either way the lifted formula is filled with the grounded region ids.
+The grammar answers when it parses the lifted sentence with one meaning; the model answers otherwise.
+With `override_margin` set (the dataset evaluations, where each set's conventions are learned from the
+training folds), the model also overrides a confident grammar when it is that sure (SVM margin) of a
+different reading that gives every place the same role (`roles`): a learned template can change how a
+constraint is phrased in LTL, never which place is the goal and which is avoided. The shipped translator
+leaves `override_margin` unset, so the grammar, which encodes the project's conventions (issue 4: "reach
+Y without passing through X" is `!X U Y`), always wins when it is confident.
 """
 
 from __future__ import annotations
@@ -11,7 +14,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
-from clarinav.language.translate.lifting import LiftedInstruction, fill, lift_instruction, template_atoms
+from clarinav.language.translate.lifting import LiftedInstruction, fill, lift_instruction
+from clarinav.language.translate.roles import roles
 from clarinav.language.translate.parser import parse_lifted
 from clarinav.language.translate.types import Translation, TranslationError
 
@@ -19,7 +23,7 @@ if TYPE_CHECKING:
     from clarinav.language.translate.model import TemplateModel
     from clarinav.world import World
 
-OVERRIDE_MARGIN = 1.0
+DATASET_OVERRIDE_MARGIN = 1.0
 
 
 @dataclass(frozen=True)
@@ -29,12 +33,13 @@ class LiftedAnswer:
 
 
 class EmbeddedTranslator:
-    """`model=None` trains (or loads from cache) the default template model on first use."""
+    """`model=None` trains (or loads from cache) the default template model on first use; `override_margin`
+    None never lets the model replace a confident grammar reading."""
 
     name = "embedded"
 
     def __init__(self, model: TemplateModel | None = None, use_model: bool = True,
-                 override_margin: float = OVERRIDE_MARGIN) -> None:
+                 override_margin: float | None = None) -> None:
         self._model = model
         self.use_model = use_model
         self.override_margin = override_margin
@@ -50,9 +55,11 @@ class EmbeddedTranslator:
     def answer(self, lifted: LiftedInstruction) -> LiftedAnswer:
         """The lifted formula of a lifted sentence, and which component produced it."""
         parsed = parse_lifted(lifted.lifted)
+        if parsed.confident and (self.override_margin is None or not self.use_model):
+            return LiftedAnswer(parsed.formula, "grammar")
         prediction = self.model.predict(lifted.lifted, len(lifted.slots)) if self.use_model else None
         if parsed.confident and (prediction is None or prediction.margin < self.override_margin
-                                 or template_atoms(prediction.template) != template_atoms(parsed.formula)):
+                                 or roles(prediction.template) != roles(parsed.formula)):
             return LiftedAnswer(parsed.formula, "grammar")
         if prediction is not None:
             return LiftedAnswer(prediction.template, "model")

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 from clarinav.errors import ClarinavError
 from clarinav.language.translate.corpus import Example, LiftedExample, lift_example, world_named
-from clarinav.language.translate.embedded import EmbeddedTranslator
+from clarinav.language.translate.embedded import DATASET_OVERRIDE_MARGIN, EmbeddedTranslator
 from clarinav.language.translate.training import lifted_examples, train
 from clarinav.language.translate.types import Translator
 from clarinav.ltl import And, Atom, Eventually, Not, equivalent
@@ -115,7 +115,7 @@ def cross_validate(examples: Sequence[Example], setting: str, grouped: bool, cor
                    seed: int = 0, extra_training: Sequence[LiftedExample] = (),
                    make: Callable[[object], Translator] | None = None) -> Score:
     """Train the embedded translator's model on four folds, score on the fifth, sum over the folds."""
-    make = make or (lambda model: EmbeddedTranslator(model=model))
+    make = make or (lambda model: EmbeddedTranslator(model=model, override_margin=DATASET_OVERRIDE_MARGIN))
     lifted = {i: lift_example(e) for i, e in enumerate(examples)}
     same = _Equivalence()
     correct = total = clean_correct = clean_total = 0
@@ -133,5 +133,6 @@ def cross_validate(examples: Sequence[Example], setting: str, grouped: bool, cor
 
 def across(train_on: Sequence[Example], test_on: Sequence[Example], setting: str, corrected: bool = False,
            seed: int = 0) -> Score:
-    translator = EmbeddedTranslator(model=train(lifted_examples(train_on), corrected=corrected, seed=seed))
+    translator = EmbeddedTranslator(model=train(lifted_examples(train_on), corrected=corrected, seed=seed),
+                                    override_margin=DATASET_OVERRIDE_MARGIN)
     return score(translator, test_on, setting)
