@@ -24,6 +24,7 @@ from clarinav.language.grounding.vocabulary import (
     FAVOURITE_WORDS,
     GENERIC_PLACE_NOUNS,
     HABIT_WORDS,
+    NON_PLACE_NOUNS,
     PLACE_NOUNS,
     SHAPE_NOUNS,
     SIZE_SYNONYMS,
@@ -186,6 +187,7 @@ class WorldIndex:
             a + b: (a, b) for label in self.labels for a, b in pairwise(label) if a.isalpha() and b.isalpha()
         }
         self._typos = TypoCorrector(frozenset(self.descriptors) | (CLOSED_CLASS - COMMON_WORDS))
+        self._known = TypoCorrector(self.vocabulary | NON_PLACE_NOUNS)
 
     def sort(self, ids: Iterable[str]) -> tuple[str, ...]:
         """Region ids in map order, without repeats."""
@@ -211,6 +213,11 @@ class WorldIndex:
         "ward A room 1"): then all that contain it, so the reference stays open."""
         ending, containing = self.endings.get(head, frozenset()), self.parts.get(head, frozenset())
         return ending if 2 * len(ending) >= len(containing) else containing
+
+    def looks_misspelt(self, word: str) -> bool:
+        """True when `word` is one edit from a word this map or the grammar knows ("rpom", "odrer"), unless
+        it is a frequent English word in its own right ("roof")."""
+        return word not in COMMON_WORDS and self._known.near(word)
 
     def is_head(self, word: str) -> bool:
         return word in self.head_words

@@ -220,6 +220,8 @@ def _read_favourite_attribute(index: WorldIndex, phrase: Phrase, attribute: str)
 
 def read(index: WorldIndex, phrase: Phrase) -> Reading:
     """Ground one phrase."""
+    if phrase.unlisted:
+        return Reading((), "unknown")
     if phrase.favourite_attribute is not None:
         return _read_favourite_attribute(index, phrase, phrase.favourite_attribute)
     if phrase.alternatives:

@@ -28,6 +28,7 @@ from clarinav.language.grounding.attachments import (
 )
 from clarinav.language.grounding.index import WorldIndex, is_designator
 from clarinav.language.grounding.tokens import Token
+from clarinav.language.grounding.unlisted import unlisted_place_end
 from clarinav.language.grounding.vocabulary import (
     COLOURS,
     DEFINITE,
@@ -157,6 +158,7 @@ class Phrase:
     part_of: Phrase | None = None
     favourite_attribute: str | None = None
     possessor: bool = False
+    unlisted: bool = False
 
 
 def _prefix(tokens: list[Token], i: int) -> tuple[str, int]:
@@ -262,7 +264,11 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
     label_end = _label_end(index, tokens, j)
     end = max(label_end, _content_end(index, tokens, j, determined))
     if end == j:
-        return _modifier_phrase(index, tokens, i, j, kind) or _headless(index, tokens, i)
+        return (
+            _modifier_phrase(index, tokens, i, j, kind)
+            or _headless(index, tokens, i)
+            or _unlisted(index, tokens, i, j, kind)
+        )
     is_label = end == label_end
     end = _designator_end(tokens, end)
     is_label = is_label and end == label_end
@@ -284,7 +290,7 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
         and end + 1 < len(tokens)
         and tokens[end].lower in _CONTAINERS
         and not tokens[end].boundary_before
-        and _parse_at(index, tokens, end + 1, memo) is not None
+        and _contains_a_place(index, tokens, end + 1, memo)
     ):
         return None
     count = count_words(tokens, j, end)
@@ -320,6 +326,12 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
         favourite_attribute=favourite,
         possessor=any(t.possessive for t in tokens[j:end]),
     )
+
+
+def _contains_a_place(index: WorldIndex, tokens: list[Token], k: int, memo: dict[int, Phrase | None]) -> bool:
+    """ "the room in the garden": a known place follows, so it is the mention (an unlisted one is not)."""
+    inner = _parse_at(index, tokens, k, memo)
+    return inner is not None and not inner.unlisted
 
 
 def _part_of(index: WorldIndex, tokens: list[Token], end: int, memo: dict[int, Phrase | None]) -> Phrase | None:
@@ -414,6 +426,15 @@ def _headless(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
         clause=tuple(tokens[i:stop]),
         headless=True,
     )
+
+
+def _unlisted(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str) -> Phrase | None:
+    """ "go to the parking lot": a determined phrase after a motion word that no list or map word names."""
+    end = unlisted_place_end(index, tokens, i, j) if kind != "bare" else j
+    if end == j:
+        return None
+    words = tuple(t.norm for t in tokens[j:end])
+    return Phrase(first=i, stop=end, quantifier=kind, words=words, plural=tokens[end - 1].plural, unlisted=True)
 
 
 def _deictic(tokens: list[Token], i: int) -> Phrase | None:

@@ -47,6 +47,13 @@ class TypoCorrector:
             for key in _deletions(word):
                 self._by_deletion[key].add(word)
 
+    def near(self, word: str) -> bool:
+        """True when some vocabulary word other than `word` is one edit away (a possible typo of it)."""
+        if not word.isalpha() or len(word) < MIN_TYPO_LENGTH - 2:
+            return False
+        targets = {t for key in _deletions(word) for t in self._by_deletion.get(key, ())}
+        return any(t != word and within_one_edit(word, t) for t in targets)
+
     def correct(self, word: str, min_length: int = MIN_TYPO_LENGTH) -> str | None:
         """The vocabulary word `word` is a typo of, or None when there is none or several."""
         if len(word) < min_length or not word.isalpha() or word in self._vocabulary:

@@ -47,6 +47,26 @@ PLACE_NOUNS = GENERIC_PLACE_NOUNS | frozenset({
     "workspace", "workstation", "exhibition", "conservatory", "observatory", "infirmary", "surgery", "theatre",
 })
 
+# Nouns that follow "in the" / "to the" without naming a place: times, directions, order and amounts.
+NON_PLACE_NOUNS = frozenset({
+    "morning", "afternoon", "evening", "night", "noon", "midnight", "day", "week", "weekend", "moment",
+    "meantime", "meanwhile", "minute", "hour", "time", "future", "past", "present", "today", "tomorrow",
+    "tonight", "yesterday", "now", "soon", "later", "end", "beginning", "middle", "center", "north", "south",
+    "east", "west", "top", "bottom", "front", "back", "side", "way", "order", "sequence", "rest", "one",
+    "following", "list", "plan", "instruction", "process", "case", "event", "total",
+    "lead", "finish", "point", "extent", "degree", "fact", "mood", "direction", "opposite",
+    "object", "item", "thing", "stuff", "obstacle", "door", "wall", "window",
+})
+# Verbs whose direct object is a thing being handled ("push the chair"), never the place to go.
+HANDLING_VERBS = frozenset({
+    "push", "pull", "move", "carry", "bring", "take", "grab", "fetch", "pick", "put", "place", "drop",
+    "deliver", "lift", "hold", "collect", "get", "drag", "hand", "give", "throw", "kick", "roll",
+})
+
+# Nouns for the whole building or site the map shows ("every bathroom in the house"), not a region of it.
+WHOLE_MAP_NOUNS = frozenset({"building", "house", "home", "premises", "facility", "apartment", "flat", "campus",
+                             "complex", "map", "property", "site", "floorplan"})
+
 COLOURS = frozenset({
     "red", "green", "blue", "yellow", "orange", "purple", "pink", "white", "black", "gray", "brown", "beige",
     "violet", "crimson", "scarlet", "cyan", "magenta", "turquoise", "teal", "navy", "maroon", "gold", "golden",
@@ -143,6 +163,8 @@ COMMON_WORDS = frozenset({
     "found", "given", "going", "house", "large", "little", "might", "often", "place", "point", "quite",
     "really", "since", "small", "start", "still", "taken", "their", "third", "three", "under", "until",
     "using", "wants", "watch", "whose", "without", "write", "years", "young", "choose", "decide",
+    # places in their own right, one edit from a place noun (roof / room, desk / deck, lot / loft)
+    "roof", "hill", "desk", "lot", "car", "cave", "park", "bank", "farm", "lake", "boat", "pier", "bed",
 })
 
 # Words the typo corrector must leave alone: they are English words the grounder already understands.

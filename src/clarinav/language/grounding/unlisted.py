@@ -1,0 +1,141 @@
+"""Places no word list knows: "go to the parking lot", "avoid the loading ramp", "stop by the kiosk".
+
+The place nouns of the vocabulary and of the map cannot cover every place a person may name. A determined noun
+phrase is still a place when its position says so: the object of a preposition of motion ("to", "into",
+"through", "in"...), of a verb whose object is a place ("visit", "reach", "enter", "avoid"), or of "stop by" /
+"stay out of" / "keep away from". Such a phrase, made of words neither the map nor the grammar knows, is an
+unknown place, so the robot asks instead of ignoring it. Phrases that are clearly not places are left alone:
+times ("in the morning"), directions ("to the left"), order words ("in the same order"), numbers, pronouns,
+the building itself ("in the house"), doors and things ("through the door", "any other objects"), a
+thing that the sentence also handles ("go to the chair and push the chair into the blue room"),
+and words one edit from a known word ("the green rpom" is a misspelt room, not a new place).
+"""
+
+from __future__ import annotations
+
+from clarinav.language.grounding.attachments import CLAUSE_ENDS
+from clarinav.language.grounding.index import WorldIndex
+from clarinav.language.grounding.tokens import Token
+from clarinav.language.grounding.vocabulary import (
+    CLOSED_CLASS,
+    COMMON_WORDS,
+    COLOURS,
+    DEFINITE,
+    FAVOURITE_WORDS,
+    HABIT_WORDS,
+    HANDLING_VERBS,
+    INDEFINITE,
+    RELATIVE_WORDS,
+    SELF_POSSESSIVE,
+    SUBJECT_PRONOUNS,
+    UNIVERSAL,
+    NON_PLACE_NOUNS,
+    ORDINALS,
+    SIZE_WORD,
+    STOP_WORDS,
+    VAGUE_MODIFIERS,
+    WHOLE_MAP_NOUNS,
+)
+
+MAX_WORDS = 3
+_PLACE_OBJECT_CUES = frozenset(
+    {
+        "to",
+        "into",
+        "through",
+        "thru",
+        "via",
+        "toward",
+        "towards",
+        "in",
+        "inside",
+        "visit",
+        "visits",
+        "visiting",
+        "reach",
+        "reaches",
+        "reaching",
+        "enter",
+        "enters",
+        "entering",
+        "avoid",
+        "avoids",
+        "avoiding",
+        "explore",
+        "approach",
+        "cross",
+    }
+)
+# Two-word cues: "stop by the kiosk", "stay out of the yard", "keep away from the ramp".
+_PAIRED_CUES = {
+    "by": frozenset({"stop", "drop", "swing", "come", "pop"}),
+    "of": frozenset({"out"}),
+    "from": frozenset({"away"}),
+}
+# "talk to the guard", "listen to the radio": "to" that does not mark a destination.
+_NOT_DESTINATION_BEFORE_TO = frozenset(
+    {"talk", "speak", "say", "listen", "belong", "belongs", "according", "due", "reply", "answer", "thanks"}
+)
+_MODIFIERS_ONLY = VAGUE_MODIFIERS | COLOURS | frozenset(ORDINALS) | frozenset(SIZE_WORD)
+_NOT_HEADS = _MODIFIERS_ONLY | WHOLE_MAP_NOUNS
+_PREFERENCE_WORDS = FAVOURITE_WORDS | HABIT_WORDS
+_PHRASE_BREAKS = DEFINITE | INDEFINITE | UNIVERSAL | SELF_POSSESSIVE | RELATIVE_WORDS | SUBJECT_PRONOUNS | CLAUSE_ENDS
+_OBJECT_REACH = 4
+_GRAMMAR = CLOSED_CLASS - COMMON_WORDS
+
+
+def _cued(tokens: list[Token], i: int) -> bool:
+    """True when the phrase starting at token i is the object of a motion/visit/avoid word."""
+    if i == 0 or tokens[i].boundary_before:
+        return False
+    cue = tokens[i - 1].lower
+    before = tokens[i - 2].lower if i >= 2 and not tokens[i - 1].boundary_before else ""
+    if cue in _PAIRED_CUES:
+        return before in _PAIRED_CUES[cue]
+    if cue == "to" and before in _NOT_DESTINATION_BEFORE_TO:
+        return False
+    return cue in _PLACE_OBJECT_CUES
+
+
+def _phrase_word(token: Token) -> bool:
+    """A word that can be part of a place's name: not a grammar word, number, time, direction or adverb."""
+    word = token.norm
+    return (
+        token.raw.isalpha()
+        and token.lower not in STOP_WORDS
+        and token.lower not in _PHRASE_BREAKS
+        and word not in NON_PLACE_NOUNS
+        and not (len(word) > 4 and word.endswith("ly"))
+    )
+
+
+def _handled(tokens: list[Token], head: str) -> bool:
+    """True when `head` is the direct object of a handling verb somewhere in the sentence ("go to the chair,
+    then push the chair"): a thing, not a place."""
+    for m, token in enumerate(tokens):
+        if token.norm not in HANDLING_VERBS:
+            continue
+        for k in range(m + 1, min(m + 1 + _OBJECT_REACH, len(tokens))):
+            if tokens[k].boundary_before or (tokens[k].lower in STOP_WORDS and tokens[k].lower not in DEFINITE):
+                break
+            if tokens[k].norm == head:
+                return True
+    return False
+
+
+def unlisted_place_end(index: WorldIndex, tokens: list[Token], i: int, j: int) -> int:
+    """End of an unknown place phrase whose determiner is at i and whose words start at j (j when none)."""
+    if j == i or not _cued(tokens, i):
+        return j
+    end = j
+    while end < len(tokens) and not (end > j and tokens[end].boundary_before) and _phrase_word(tokens[end]):
+        end += 1
+    words = [t.norm for t in tokens[j:end]]
+    if not words or len(words) > MAX_WORDS or words[-1] in _NOT_HEADS or tuple(words) == index.world_words:
+        return j
+    unknown = [w for w in words if w not in index.vocabulary and w not in _GRAMMAR]
+    if not unknown or _PREFERENCE_WORDS & set(words) or any(index.looks_misspelt(w) for w in unknown):
+        return j
+    if any(_handled(tokens, word) for word in words):
+        return j
+    return end

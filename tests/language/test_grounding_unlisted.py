@@ -1,0 +1,64 @@
+"""Places no word list knows are still places when a motion, visit or avoid word takes them as its object."""
+
+from __future__ import annotations
+
+import pytest
+
+from clarinav.language import ground
+from clarinav.world import load_world
+
+OFFICE = load_world("worlds/office.yaml")
+
+
+def readings(text: str) -> list[tuple[str, str, tuple[str, ...], bool]]:
+    return [(m.text, m.status, m.candidates, m.negated) for m in ground(text, OFFICE).mentions]
+
+
+@pytest.mark.parametrize(
+    ("text", "phrase"),
+    [
+        ("go to the parking lot", "the parking lot"),
+        ("head to the loading ramp quickly", "the loading ramp"),
+        ("please visit the old mill tomorrow", "the old mill"),
+        ("stop by the kiosk", "the kiosk"),
+        ("drive into the big yellow hangar bay now", "the big yellow hangar bay"),
+        ("get to my car", "my car"),
+        ("go to the roof", "the roof"),
+    ],
+)
+def test_unlisted_place_after_a_motion_word_is_unknown(text, phrase):
+    assert readings(text) == [(phrase, "unknown", (), False)]
+
+
+@pytest.mark.parametrize("text", ["avoid the parking lot", "stay out of the parking lot", "keep away from the parking lot"])
+def test_unlisted_place_under_negation_is_unknown_and_negated(text):
+    assert readings(text) == [("the parking lot", "unknown", (), True)]
+
+
+def test_unlisted_place_keeps_the_known_places_around_it():
+    assert readings("go to the parking lot and then the kitchen") == [
+        ("the parking lot", "unknown", (), False),
+        ("the kitchen", "resolved", ("kitchen",), False),
+    ]
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "turn to the left",
+        "go there in the morning",
+        "visit them in the same order",
+        "talk to the guard",
+        "pick up the parcel",
+        "go through the door",
+        "go to it",
+        "go home",
+        "avoid any other objects",
+        "go to the chair and push the chair",
+        "visit every room in the building",
+        "go to the kitchn",
+        "go to the green rpom",
+    ],
+)
+def test_phrases_that_are_not_new_places_are_left_alone(text):
+    assert all(m.status != "unknown" or m.candidates for m in ground(text, OFFICE).mentions), readings(text)
