@@ -14,17 +14,17 @@ start: red_room
 regions:
   - id: red_room
     name: red room
-    aliases: [pink room, red area, red box, red square, red rectangle, red region, red space, large red room, small red room, big red room, pink area, pink box, pink square, pink rectangle, pink region, pink space, large pink room, small pink room, big pink room]
+    aliases: [red, pink, pink room, red area, red box, red square, red rectangle, red region, red space, large red room, small red room, big red room, pink area, pink box, pink square, pink rectangle, pink region, pink space, large pink room, small pink room, big pink room]
     shape: {box: [[0, 0], [4, 4]]}
     attributes: {color: red}
   - id: yellow_room
     name: yellow room
-    aliases: [yellow area, yellow box, yellow square, yellow rectangle, yellow region, yellow space, large yellow room, small yellow room, big yellow room]
+    aliases: [yellow, yellow area, yellow box, yellow square, yellow rectangle, yellow region, yellow space, large yellow room, small yellow room, big yellow room]
     shape: {box: [[4, 0], [8, 4]]}
     attributes: {color: yellow}
   - id: blue_room
     name: blue room
-    aliases: [purple room, violet room, blue area, blue box, blue square, blue rectangle, blue region, blue space, large blue room, small blue room, big blue room, purple area, purple box, purple square, purple rectangle, purple region, purple space, large purple room, small purple room, big purple room]
+    aliases: [blue, purple, violet, purple room, violet room, blue area, blue box, blue square, blue rectangle, blue region, blue space, large blue room, small blue room, big blue room, purple area, purple box, purple square, purple rectangle, purple region, purple space, large purple room, small purple room, big purple room]
     shape: {box: [[8, 0], [11, 4]]}
     attributes: {color: blue}
   - id: chair_alcove_east
@@ -33,7 +33,7 @@ regions:
     attributes: {with: chair}
   - id: green_room
     name: green room
-    aliases: [green area, green box, green square, green rectangle, green region, green space, large green room, small green room, big green room]
+    aliases: [green, green area, green box, green square, green rectangle, green region, green space, large green room, small green room, big green room]
     shape: {box: [[0, 4], [7, 8]]}
     attributes: {color: green}
   - id: chair_alcove_north

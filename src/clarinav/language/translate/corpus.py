@@ -53,6 +53,16 @@ def public_available(name: str) -> bool:
 
 
 _FOLDERS = {"cleanup": "cleanup_gopalan2018", "drone": "drone_oh2019"}
+PROJECT_INSTRUCTIONS = REPOSITORY / "data" / "instructions.jsonl"
+
+
+def source_files() -> list[Path]:
+    """Every file the training sentences and their lifting come from (sentences, labels, maps), so a cache
+    keyed by their bytes is rebuilt exactly when the data change."""
+    files = [PROJECT_INSTRUCTIONS, *sorted(WORLDS.glob("*.yaml"))]
+    for name in PUBLIC_SETS:
+        files += [datasets_dir() / _FOLDERS[name] / "eng.txt", datasets_dir() / _FOLDERS[name] / "ltl.txt"]
+    return [path for path in files if path.is_file()]
 
 
 @lru_cache(maxsize=4)
@@ -77,7 +87,7 @@ def public_examples(name: str) -> list[Example]:
 
 def project_examples(path: Path | None = None) -> list[Example]:
     """Labelled records of data/instructions.jsonl (those with an `ltl` field on a map in worlds/)."""
-    path = path or REPOSITORY / "data" / "instructions.jsonl"
+    path = path or PROJECT_INSTRUCTIONS
     if not path.is_file():
         return []
     examples = []

@@ -8,6 +8,7 @@ lifted wording and lifted formula coincide form one group and never straddle fol
 
 from __future__ import annotations
 
+import dataclasses
 import re
 import statistics
 import time
@@ -35,6 +36,7 @@ class Score:
     median_ms: float
     clean_correct: int = 0
     clean_total: int = 0
+    protocol: str = ""
 
     @property
     def accuracy(self) -> float:
@@ -128,11 +130,14 @@ def cross_validate(examples: Sequence[Example], setting: str, grouped: bool, cor
         clean_correct, clean_total = clean_correct + part.clean_correct, clean_total + part.clean_total
         times.append(part.median_ms)
         name = part.translator
-    return Score(setting, name, correct, total, statistics.median(times), clean_correct, clean_total)
+    protocol = ("grouped 5-fold CV (a lifted wording never in both train and test)" if grouped
+                else "standard shuffled 5-fold CV (as Pan et al. 2023)")
+    return Score(setting, name, correct, total, statistics.median(times), clean_correct, clean_total, protocol)
 
 
 def across(train_on: Sequence[Example], test_on: Sequence[Example], setting: str, corrected: bool = False,
            seed: int = 0) -> Score:
     translator = EmbeddedTranslator(model=train(lifted_examples(train_on), corrected=corrected, seed=seed),
                                     override_margin=DATASET_OVERRIDE_MARGIN)
-    return score(translator, test_on, setting)
+    found = score(translator, test_on, setting)
+    return dataclasses.replace(found, protocol="cross-dataset (train on all of one set, test on the other)")

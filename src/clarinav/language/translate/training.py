@@ -22,13 +22,21 @@ from clarinav.language.translate.corpus import (
     project_examples,
     public_available,
     public_examples,
+    source_files,
 )
 from clarinav.language.translate.model import TemplateModel
 
-MODEL_VERSION = "templates-2"
+MODEL_VERSION = "templates-3"
 
 
-def lifted_examples(examples: Iterable[Example]) -> list[LiftedExample]:
+def lifted_examples(examples: Iterable[Example], progress: str | None = None) -> list[LiftedExample]:
+    """Ground and lift each example (the slow part of training); `progress` labels a bar on stderr."""
+    if progress is not None:
+        import sys
+
+        from tqdm import tqdm
+
+        examples = tqdm(list(examples), desc=progress, unit="sentence", file=sys.stderr)
     return [lifted for lifted in map(lift_example, examples) if lifted is not None]
 
 
@@ -50,17 +58,17 @@ def default_model() -> TemplateModel:
     """The model trained on every labelled sentence available, loaded from the user cache when it exists."""
     from platformdirs import user_cache_dir
 
-    examples = available_examples()
-    if not examples:
-        raise RuntimeError("no training sentences: data/instructions.jsonl and the public sets are missing")
     digest = hashlib.sha256(MODEL_VERSION.encode())
-    for example in examples:
-        digest.update(f"{example.world}\t{example.text}\t{example.gold}\n".encode())
+    for source in source_files():
+        digest.update(f"{source.name}\n".encode() + source.read_bytes())
     path = Path(user_cache_dir("clarinav")) / f"translation-{digest.hexdigest()[:16]}.pkl"
     if path.is_file():
         with path.open("rb") as handle:
             return pickle.load(handle)
-    model = train(lifted_examples(examples))
+    examples = available_examples()
+    if not examples:
+        raise RuntimeError("no training sentences: data/instructions.jsonl and the public sets are missing")
+    model = train(lifted_examples(examples, progress="training the translation model (once per data change)"))
     path.parent.mkdir(parents=True, exist_ok=True)
     temporary = path.with_suffix(".tmp")
     with temporary.open("wb") as handle:
