@@ -19,8 +19,14 @@ def site(forbidden: list[str]):
         {"id": rid, "name": name, "attributes": attributes, "shape": {"box": [[4 * i, 4], [4 * i + 4, 8]]}}
         for i, (rid, name, attributes) in enumerate(rooms)
     ]
-    regions.append({"id": "strongroom", "name": "strongroom", "attributes": {"type": "storage room"},
-                    "shape": {"box": [[8, 8], [12, 12]]}})
+    regions.append(
+        {
+            "id": "strongroom",
+            "name": "strongroom",
+            "attributes": {"type": "storage room"},
+            "shape": {"box": [[8, 8], [12, 12]]},
+        }
+    )
     regions.append({"id": "corridor", "name": "corridor", "kind": "free", "shape": {"box": [[0, 0], [12, 4]]}})
     return world_from_dict(
         {
@@ -75,6 +81,10 @@ def test_negated_and_named_mentions_keep_forbidden_regions():
     world = site(["vault"])
     assert readings("stay out of the storage rooms", world) == [("collective", ("vault", "strongroom"), True)]
     assert readings("avoid the room where I left my bag", world)[0][1] == (
-        "study", "guest_bedroom", "vault", "strongroom")
+        "study",
+        "guest_bedroom",
+        "vault",
+        "strongroom",
+    )
     assert readings("go to the strongroom", world) == [("resolved", ("strongroom",), False)]
     assert readings("go to the vault", world) == [("resolved", ("vault",), False)]

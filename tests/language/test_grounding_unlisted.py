@@ -30,9 +30,17 @@ def test_unlisted_place_after_a_motion_word_is_unknown(text, phrase):
     assert readings(text) == [(phrase, "unknown", (), False)]
 
 
-@pytest.mark.parametrize("text", ["avoid the parking lot", "stay out of the parking lot", "keep away from the parking lot"])
+@pytest.mark.parametrize(
+    "text", ["avoid the parking lot", "stay out of the parking lot", "keep away from the parking lot"]
+)
 def test_unlisted_place_under_negation_is_unknown_and_negated(text):
     assert readings(text) == [("the parking lot", "unknown", (), True)]
+
+
+def test_container_clause_does_not_hide_a_later_destination():
+    assert readings("put the cup in the dishwasher, then go into the parking lot") == [
+        ("the parking lot", "unknown", (), False)
+    ]
 
 
 def test_unlisted_place_keeps_the_known_places_around_it():
@@ -55,6 +63,7 @@ def test_unlisted_place_keeps_the_known_places_around_it():
         "go home",
         "avoid any other objects",
         "go to the chair and push the chair",
+        "put the cup in the dishwasher",
         "visit every room in the building",
         "go to the kitchn",
         "go to the green rpom",

@@ -18,21 +18,21 @@ from clarinav.language.grounding.index import WorldIndex
 from clarinav.language.grounding.tokens import Token
 from clarinav.language.grounding.vocabulary import (
     CLOSED_CLASS,
-    COMMON_WORDS,
     COLOURS,
+    COMMON_WORDS,
     DEFINITE,
     FAVOURITE_WORDS,
     HABIT_WORDS,
     HANDLING_VERBS,
     INDEFINITE,
-    RELATIVE_WORDS,
-    SELF_POSSESSIVE,
-    SUBJECT_PRONOUNS,
-    UNIVERSAL,
     NON_PLACE_NOUNS,
     ORDINALS,
+    RELATIVE_WORDS,
+    SELF_POSSESSIVE,
     SIZE_WORD,
     STOP_WORDS,
+    SUBJECT_PRONOUNS,
+    UNIVERSAL,
     VAGUE_MODIFIERS,
     WHOLE_MAP_NOUNS,
 )
@@ -76,6 +76,9 @@ _PAIRED_CUES = {
 _NOT_DESTINATION_BEFORE_TO = frozenset(
     {"talk", "speak", "say", "listen", "belong", "belongs", "according", "due", "reply", "answer", "thanks"}
 )
+# "put the cup in the dishwasher": after these verbs "in"/"into" names a container, not where to go.
+_CONTAINER_VERBS = frozenset({"put", "place", "drop", "throw", "store", "stow", "hide", "pack", "load", "insert"})
+_CONTAINER_CUES = frozenset({"in", "inside", "into"})
 _MODIFIERS_ONLY = VAGUE_MODIFIERS | COLOURS | frozenset(ORDINALS) | frozenset(SIZE_WORD)
 _NOT_HEADS = _MODIFIERS_ONLY | WHOLE_MAP_NOUNS
 _PREFERENCE_WORDS = FAVOURITE_WORDS | HABIT_WORDS
@@ -94,7 +97,18 @@ def _cued(tokens: list[Token], i: int) -> bool:
         return before in _PAIRED_CUES[cue]
     if cue == "to" and before in _NOT_DESTINATION_BEFORE_TO:
         return False
+    if cue in _CONTAINER_CUES and _after_container_verb(tokens, i - 1):
+        return False
     return cue in _PLACE_OBJECT_CUES
+
+
+def _after_container_verb(tokens: list[Token], m: int) -> bool:
+    """True when a verb such as "put" starts the clause that token m belongs to."""
+    while m > 0 and not tokens[m].boundary_before and tokens[m - 1].lower not in CLAUSE_ENDS:
+        m -= 1
+        if tokens[m].norm in _CONTAINER_VERBS:
+            return True
+    return False
 
 
 def _phrase_word(token: Token) -> bool:
