@@ -49,7 +49,7 @@ def test_demo_plays_the_paper_dialog(use_test_models, capsys, tmp_path):
     code = main(["demo", "--out", str(tmp_path)])
     out = capsys.readouterr().out
     assert code == 0
-    assert "Which room do you mean: the red room, the green room or the blue room?" in out
+    assert "Which room do you mean: the red room or the green room?" in out
     assert "Which room is your favourite" in out
     second = out.split("--- session 2")[1]
     assert "favourite" not in second.split("remembered")[0].replace("my favourite room", "")

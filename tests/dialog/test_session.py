@@ -35,6 +35,13 @@ def test_ambiguous_reference_is_asked_with_the_map_options(make_session):
     assert events[0].ltl == "F(meeting_room_a & F kitchen)"
 
 
+def test_a_region_the_instruction_avoids_is_not_offered_as_the_goal(make_session):
+    session = make_session()
+    [question] = session.start("Go to the room, and avoid the blue room")
+    assert question.options == ("red_room", "green_room")
+    assert question.text == "Which room do you mean: the red room or the green room?"
+
+
 def test_unknown_place_question_names_the_rooms(make_session):
     session = make_session()
     [question] = session.start("Navigate through the blue room to find your way to the illuminated space")

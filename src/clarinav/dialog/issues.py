@@ -76,11 +76,21 @@ def _widened(world: World, mention: Mention) -> tuple[str, ...]:
     return mention.candidates
 
 
+def _without_avoided(options: tuple[str, ...], avoided: frozenset[str], negated: bool) -> tuple[str, ...]:
+    """A place to go to is not one the same instruction says to avoid ("go to the room, and avoid the blue
+    room": the room is not the blue room), unless nothing would be left."""
+    if negated:
+        return options
+    return tuple(o for o in options if o not in avoided) or options
+
+
 def clarification_issues(grounding: Grounding, world: World) -> list[Issue]:
     """The phrases to ask about: ambiguous or unknown mentions, or a place-like phrase when nothing grounded."""
     if not grounding.mentions:
         return _ungrounded_place(grounding.text, world)
-    return [Issue("clarify", m.text, m.start, m.end, _options(world, _widened(world, m), m.negated), m.status,
+    avoided = frozenset(m.candidates[0] for m in grounding.mentions if m.status == "resolved" and m.negated)
+    return [Issue("clarify", m.text, m.start, m.end,
+                  _without_avoided(_options(world, _widened(world, m), m.negated), avoided, m.negated), m.status,
                   negated=m.negated)
             for m in grounding.mentions if m.status in ("ambiguous", "unknown")]
 
