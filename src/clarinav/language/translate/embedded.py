@@ -3,7 +3,9 @@
 The grammar answers when it parses the lifted sentence with one meaning; the model answers otherwise.
 With `override_margin` set (the dataset evaluations, where each set's conventions are learned from the
 training folds), the model also overrides a confident grammar when it is that sure (SVM margin) of a
-different reading that gives every place the same role (`roles`): a learned template can change how a
+different reading, or when the training labels gave sentences with this grammar reading the model's
+reading more often (`TemplateModel.conventionally`), and only with a reading that gives every place the
+same role (`roles`): a learned template can change how a
 constraint is phrased in LTL, never which place is the goal and which is avoided. The shipped translator
 leaves `override_margin` unset, so the grammar, which encodes the project's conventions (issue 4: "reach
 Y without passing through X" is `!X U Y`), always wins when it is confident.
@@ -15,7 +17,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from clarinav.language.translate.lifting import LiftedInstruction, fill, lift_instruction
-from clarinav.language.translate.roles import roles
+from clarinav.language.translate.roles import canonical, roles
 from clarinav.language.translate.parser import parse_lifted
 from clarinav.language.translate.types import Translation, TranslationError
 
@@ -58,9 +60,13 @@ class EmbeddedTranslator:
         if parsed.confident and (self.override_margin is None or not self.use_model):
             return LiftedAnswer(parsed.formula, "grammar")
         prediction = self.model.predict(lifted.lifted, len(lifted.slots)) if self.use_model else None
-        if parsed.confident and (prediction is None or prediction.margin < self.override_margin
-                                 or roles(prediction.template) != roles(parsed.formula)):
-            return LiftedAnswer(parsed.formula, "grammar")
+        if parsed.confident:
+            overrides = (prediction is not None and canonical(prediction.template) != canonical(parsed.formula)
+                         and roles(prediction.template) == roles(parsed.formula)
+                         and (prediction.margin >= self.override_margin
+                              or self.model.conventionally(parsed.formula, prediction.template)))
+            return LiftedAnswer(prediction.template, "model") if overrides else LiftedAnswer(parsed.formula,
+                                                                                             "grammar")
         if prediction is not None:
             return LiftedAnswer(prediction.template, "model")
         if parsed.readings:

@@ -1,4 +1,5 @@
-"""The role each place plays in a lifted formula: required (appears positively) or avoided (negated).
+"""The role each place plays in a lifted formula (required: positive, avoided: negated), and one spelling
+per lifted formula so the grammar's readings and the training labels compare as strings.
 
 Used to stop a learned template from overriding the grammar with a reading that swaps places: `!p1 U p0`
 and `F p0 & G !p1` give p0 and p1 the same roles (a difference of convention), `F p1 & G !p0` does not
@@ -9,7 +10,20 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-from clarinav.ltl import Atom, Formula, Not, nnf, parse
+from clarinav.ltl import And, Atom, Formula, Not, nnf, parse, to_spot
+
+
+@lru_cache(maxsize=4096)
+def canonical(template: str) -> str:
+    """Spot syntax with the top-level conjuncts sorted: 'F p0 & G !p1' for '(G(!p1)) & (F(p0))'."""
+    formula = parse(template)
+    if isinstance(formula, And):
+        return " & ".join(sorted(_wrapped(to_spot(part)) for part in formula.args))
+    return to_spot(formula)
+
+
+def _wrapped(text: str) -> str:
+    return f"({text})" if " " in text and not text.startswith("(") else text
 
 
 @lru_cache(maxsize=4096)

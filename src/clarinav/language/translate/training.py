@@ -41,8 +41,12 @@ def lifted_examples(examples: Iterable[Example], progress: str | None = None) ->
 
 
 def train(examples: Sequence[LiftedExample], corrected: bool = True, seed: int = 0) -> TemplateModel:
+    from clarinav.language.translate.parser import parse_lifted
+
     templates = [corrected_template(e.template) if corrected else e.template for e in examples]
-    return TemplateModel(seed=seed).fit([e.lifted.lifted for e in examples], templates)
+    lifted = [e.lifted.lifted for e in examples]
+    model = TemplateModel(seed=seed).fit(lifted, templates)
+    return model.learn_conventions([parse_lifted(text).formula for text in lifted], templates)
 
 
 def available_examples() -> list[Example]:
