@@ -164,7 +164,8 @@ async def drive(base: str, tokens: list[str], messages: int, think_ms: float, se
 def run_store(store: str, location: str, args: argparse.Namespace) -> Results:
     tokens = make_users(location, args.clients)
     port = free_port()
-    server = start_server(location, port, args.workers, args.server_log.with_suffix(f".{store.lower()}.log"))
+    log = args.server_log.with_suffix(f".{store.lower()}.{time.strftime('%Y%m%dT%H%M%S')}.log")
+    server = start_server(location, port, args.workers, log)
     results = Results(store)
     try:
         asyncio.run(drive(f"http://127.0.0.1:{port}", tokens, args.messages, args.think_ms, args.seed, results,
@@ -235,7 +236,7 @@ def main() -> int:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--plot", type=Path, help="write a latency CDF (PNG)")
     parser.add_argument("--server-log", type=Path, default=ROOT / "out" / "artifacts" / "load_test_server.log",
-                        help="where the server's stderr goes (one file per store)")
+                        help="where the server's stderr goes (one file per store and run, time-stamped)")
     args = parser.parse_args()
     if not (0 < args.clients <= 200 and 0 < args.messages <= 100_000):
         parser.error("--clients must be 1-200 and --messages 1-100000")

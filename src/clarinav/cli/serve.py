@@ -8,6 +8,11 @@ from pathlib import Path
 
 from clarinav.cli.common import EXIT_OK
 
+WORKER_HEALTHCHECK_S = 60
+"""How long uvicorn's supervisor waits for a worker's ping answer before killing it (uvicorn's default is
+5 s). A worker busy planning on a loaded machine can miss 5 s; being killed drops its requests in flight
+and the replacement spends its start-up loading the models again."""
+
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser(
@@ -51,5 +56,6 @@ def run(args: argparse.Namespace) -> int:
         os.environ[WORLDS_ENV] = str(args.worlds.resolve())
     os.environ["CLARINAV_MAX_BODY_BYTES"] = str(max_body)
     uvicorn.run("clarinav.server.app:app_from_environment", factory=True, host=args.host, port=args.port,
-                workers=args.workers, log_level=args.log_level, access_log=args.log_level == "debug")
+                workers=args.workers, log_level=args.log_level, access_log=args.log_level == "debug",
+                timeout_worker_healthcheck=WORKER_HEALTHCHECK_S)
     return EXIT_OK
