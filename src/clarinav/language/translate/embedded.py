@@ -4,7 +4,8 @@ The grammar answers when it parses the lifted sentence with one meaning; the mod
 With `override_margin` set (the dataset evaluations, where each set's conventions are learned from the
 training folds), the model also overrides a confident grammar when it is that sure (SVM margin) of a
 different reading, or when the training labels gave sentences with this grammar reading the model's
-reading more often (`TemplateModel.conventionally`), and only with a reading that gives every place the
+reading more often on the same map (`TemplateModel.conventionally`; conventions are a data set's, so they
+are kept per map), and only with a reading that gives every place the
 same role (`roles`): a learned template can change how a
 constraint is phrased in LTL, never which place is the goal and which is avoided. The shipped translator
 leaves `override_margin` unset, so the grammar, which encodes the project's conventions (issue 4: "reach
@@ -54,8 +55,8 @@ class EmbeddedTranslator:
             self._model = default_model()
         return self._model
 
-    def answer(self, lifted: LiftedInstruction) -> LiftedAnswer:
-        """The lifted formula of a lifted sentence, and which component produced it."""
+    def answer(self, lifted: LiftedInstruction, world: str = "") -> LiftedAnswer:
+        """The lifted formula of a lifted sentence on the map named `world`, and which component produced it."""
         parsed = parse_lifted(lifted.lifted)
         if parsed.confident and (self.override_margin is None or not self.use_model):
             return LiftedAnswer(parsed.formula, "grammar")
@@ -64,7 +65,7 @@ class EmbeddedTranslator:
             overrides = (prediction is not None and canonical(prediction.template) != canonical(parsed.formula)
                          and roles(prediction.template) == roles(parsed.formula)
                          and (prediction.margin >= self.override_margin
-                              or self.model.conventionally(parsed.formula, prediction.template)))
+                              or self.model.conventionally(world, parsed.formula, prediction.template)))
             return LiftedAnswer(prediction.template, "model") if overrides else LiftedAnswer(parsed.formula,
                                                                                              "grammar")
         if prediction is not None:
@@ -80,7 +81,7 @@ class EmbeddedTranslator:
         lifted = lift_instruction(text, world)
         if not lifted.slots:
             raise TranslationError(f"the instruction '{text}' names no place on the map '{world.name}'")
-        answer = self.answer(lifted)
+        answer = self.answer(lifted, world.name)
         ltl, warnings = fill(answer.template, lifted.slots, world)
         formula = parse(ltl)
         return Translation(ltl=to_spot(formula), formula=formula, english=verbalize(formula, world),

@@ -37,23 +37,26 @@ class TemplateModel:
         ])
         self.pipeline = make_pipeline(features, LinearSVC(C=0.5, random_state=seed))
         self.templates: tuple[str, ...] = ()
-        self.conventions: dict[str, dict[str, int]] = {}
+        self.conventions: dict[tuple[str, str], dict[str, int]] = {}
 
-    def learn_conventions(self, readings: Sequence[str | None], templates: Sequence[str]) -> TemplateModel:
-        """Count, per confident grammar reading of a training sentence, the labels it was given: a dataset's
-        conventions ("without passing through" labelled `F y & G !x` in CleanUp) show as a label that
-        outnumbers the grammar's own reading."""
-        counts: dict[str, dict[str, int]] = {}
-        for reading, template in zip(readings, templates):
+    def learn_conventions(self, worlds: Sequence[str], readings: Sequence[str | None],
+                          templates: Sequence[str]) -> TemplateModel:
+        """Count, per map and confident grammar reading of a training sentence, the labels it was given: a
+        dataset's conventions ("without passing through" labelled `F y & G !x` in CleanUp) show as a label
+        that outnumbers the grammar's own reading. Kept per map (= per data set), since conventions differ
+        between sets."""
+        counts: dict[tuple[str, str], dict[str, int]] = {}
+        for world, reading, template in zip(worlds, readings, templates):
             if reading is not None:
-                row = counts.setdefault(canonical(reading), {})
+                row = counts.setdefault((world, canonical(reading)), {})
                 row[canonical(template)] = row.get(canonical(template), 0) + 1
         self.conventions = counts
         return self
 
-    def conventionally(self, reading: str, alternative: str) -> bool:
-        """True when the training labels gave sentences read as `reading` the `alternative` more often."""
-        row = self.conventions.get(canonical(reading), {})
+    def conventionally(self, world: str, reading: str, alternative: str) -> bool:
+        """True when the training labels on `world` gave sentences read as `reading` the `alternative` more
+        often."""
+        row = self.conventions.get((world, canonical(reading)), {})
         return row.get(canonical(alternative), 0) > row.get(canonical(reading), 0)
 
     def fit(self, lifted: Sequence[str], templates: Sequence[str]) -> TemplateModel:

@@ -26,7 +26,7 @@ from clarinav.language.translate.corpus import (
 )
 from clarinav.language.translate.model import TemplateModel
 
-MODEL_VERSION = "templates-4"
+MODEL_VERSION = "templates-5"
 
 
 def lifted_examples(examples: Iterable[Example], progress: str | None = None) -> list[LiftedExample]:
@@ -46,7 +46,8 @@ def train(examples: Sequence[LiftedExample], corrected: bool = True, seed: int =
     templates = [corrected_template(e.template) if corrected else e.template for e in examples]
     lifted = [e.lifted.lifted for e in examples]
     model = TemplateModel(seed=seed).fit(lifted, templates)
-    return model.learn_conventions([parse_lifted(text).formula for text in lifted], templates)
+    return model.learn_conventions([e.example.world for e in examples],
+                                   [parse_lifted(text).formula for text in lifted], templates)
 
 
 def available_examples() -> list[Example]:
