@@ -8,6 +8,7 @@ gets a faithful reading.
 
 from __future__ import annotations
 
+from clarinav.language.grounding import describe
 from clarinav.ltl import (
     Always,
     And,
@@ -23,7 +24,6 @@ from clarinav.ltl import (
     WeakNext,
     WeakUntil,
 )
-from clarinav.language.grounding import describe
 from clarinav.world import World
 
 

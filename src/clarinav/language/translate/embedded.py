@@ -18,8 +18,8 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from clarinav.language.translate.lifting import LiftedInstruction, fill, lift_instruction
-from clarinav.language.translate.roles import canonical, roles
 from clarinav.language.translate.parser import parse_lifted
+from clarinav.language.translate.roles import canonical, roles
 from clarinav.language.translate.types import Translation, TranslationError
 
 if TYPE_CHECKING:
