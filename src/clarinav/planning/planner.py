@@ -11,7 +11,10 @@ lower bound on the cost any plan can have. Without pydrake both fall back to the
 
 from __future__ import annotations
 
+import threading
 import time
+import weakref
+from collections import OrderedDict
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from itertools import pairwise
@@ -38,6 +41,7 @@ ROUTE_CANDIDATES = 8             # distinct region sequences proposed on small p
 PRODUCT_NODES_PER_SEARCH = 25_000   # fewer candidates on larger products: one Dijkstra each
 ROUTE_SLACK = 1.25               # candidates whose polyline is this much longer than the best are not smoothed
 SMOOTHED_VISITS = 240            # restriction budget: visits smoothed over all candidates (the best always)
+SMOOTHED_PER_WORLD = 512         # remembered convex restrictions per world (least recently used dropped)
 
 Waypoints = tuple[tuple[tuple[float, float], ...], tuple[int, ...]]
 Curve = tuple[tuple[str, ...], Waypoints, float]    # regions, waypoints, arc length
@@ -109,9 +113,34 @@ def polyline_waypoints(world: World, regions: Sequence[str]) -> Waypoints:
     return tuple((float(x), float(y)) for x, y in points), visits
 
 
-def smooth_curve(world: World, regions: Sequence[str]) -> tuple[Waypoints, float] | None:
+SmoothCurve = tuple[Waypoints, float] | None
+_smoothed: weakref.WeakKeyDictionary[World, OrderedDict[tuple[str, ...], SmoothCurve]] = weakref.WeakKeyDictionary()
+_smoothed_lock = threading.Lock()
+
+
+def smooth_curve(world: World, regions: Sequence[str]) -> SmoothCurve:
     """Dense samples of the convex restriction's curve and its arc length, or None if the solver fails
-    or drifts outside."""
+    or drifts outside.
+
+    The restriction is a pure function of the (immutable) world and the region sequence, and the dearest
+    step of planning, so recent results are remembered per world: a server answering many users replans
+    the same routes often.
+    """
+    key = tuple(regions)
+    with _smoothed_lock:
+        remembered = _smoothed.setdefault(world, OrderedDict())
+        if key in remembered:
+            remembered.move_to_end(key)
+            return remembered[key]
+    curve = _solve_smooth_curve(world, key)
+    with _smoothed_lock:
+        remembered[key] = curve
+        if len(remembered) > SMOOTHED_PER_WORLD:
+            remembered.popitem(last=False)
+    return curve
+
+
+def _solve_smooth_curve(world: World, regions: tuple[str, ...]) -> SmoothCurve:
     from clarinav.planning.restriction import convex_restriction
 
     pieces = convex_restriction(world, regions, world.start_point, world.region(regions[-1]).center)
