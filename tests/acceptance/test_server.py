@@ -12,10 +12,6 @@ import pytest
 from .conftest import CLARINAV, WORLDS, cli
 
 
-def serve_exists() -> bool:
-    return cli("serve", "--help").code == 0
-
-
 def free_port() -> int:
     with socket.socket() as sock:
         sock.bind(("127.0.0.1", 0))
@@ -24,9 +20,8 @@ def free_port() -> int:
 
 @pytest.fixture
 def server(tmp_path):
-    if not serve_exists():
-        pytest.skip("`clarinav serve` is not a command yet (issue 6)")
-    httpx = pytest.importorskip("httpx")
+    import httpx
+
     port = free_port()
     env = {**os.environ, "CLARINAV_DATABASE_URL": str(tmp_path / "server.sqlite3"), "CLARINAV_WORLDS": str(WORLDS)}
     process = subprocess.Popen([str(CLARINAV), "serve", "--host", "127.0.0.1", "--port", str(port)], env=env,
