@@ -1,8 +1,10 @@
-"""The persistent embedding cache: hits, misses, isolation by embedder name, concurrent writers."""
+"""The persistent embedding cache: hits, misses, isolation by embedder name, concurrent processes and threads."""
 
 from __future__ import annotations
 
 import multiprocessing
+import threading
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -60,6 +62,41 @@ def test_concurrent_processes_share_one_cache(tmp_path):
     assert [w.exitcode for w in workers] == [0, 0]
     inner = CountingEmbedder()
     CachedEmbedder(inner, EmbeddingCache(Path(path))).embed(["text 0", "text 119", "shared"])
+    assert inner.seen == []
+
+
+def test_threads_share_one_cache_object(tmp_path):
+    """Server dialog turns run on a thread pool with one shared embedder: every thread reads and writes."""
+    cache = EmbeddingCache(tmp_path / "e.sqlite3")
+    embedder = CachedEmbedder(CountingEmbedder(), cache)
+    threads = 6
+    start = threading.Barrier(threads)
+
+    def work(k: int) -> list[np.ndarray]:
+        start.wait(10)
+        return [embedder.embed([f"text {k} {i}", "shared", f"text {(k + 1) % threads} {i}"]) for i in range(15)]
+
+    with ThreadPoolExecutor(threads) as pool:
+        results = list(pool.map(work, range(threads)))
+    reference = CachedEmbedder(CountingEmbedder(), EmbeddingCache(tmp_path / "other.sqlite3"))
+    for k, batches in enumerate(results):
+        for i, vectors in enumerate(batches):
+            np.testing.assert_array_equal(vectors, reference.embed([f"text {k} {i}", "shared",
+                                                                    f"text {(k + 1) % threads} {i}"]))
+    cache.close()
+    fresh = CountingEmbedder()
+    CachedEmbedder(fresh, EmbeddingCache(tmp_path / "e.sqlite3")).embed(["shared", "text 0 14", "text 5 0"])
+    assert fresh.seen == []
+
+
+def test_close_closes_every_threads_connection_and_cache_reopens(tmp_path):
+    cache = EmbeddingCache(tmp_path / "e.sqlite3")
+    embedder = CachedEmbedder(CountingEmbedder(), cache)
+    with ThreadPoolExecutor(2) as pool:
+        list(pool.map(lambda t: embedder.embed([t]), ["a", "b"]))
+    cache.close()
+    inner = CountingEmbedder()
+    assert CachedEmbedder(inner, cache).embed(["a", "b"]).shape == (2, 8)
     assert inner.seen == []
 
 

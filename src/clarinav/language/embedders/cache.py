@@ -4,6 +4,8 @@ Embedding the public datasets with MiniLM takes about a minute on a laptop CPU a
 OpenAI, so vectors are stored once per (embedder name, text hash). SQLite is the store because it already
 gives what a hand-rolled file cache would have to reimplement: atomic commits (a crash never leaves half
 a vector), and safe concurrent readers and writers across processes (WAL journal plus a busy timeout).
+A SQLite connection must not be used by two threads at once, so each thread gets its own connection
+(threading.local); WAL lets those readers run side by side, and the busy timeout orders their writes.
 """
 
 from __future__ import annotations
@@ -11,6 +13,7 @@ from __future__ import annotations
 import hashlib
 import os
 import sqlite3
+import threading
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -39,23 +42,30 @@ def text_key(text: str) -> str:
 
 
 class EmbeddingCache:
-    """Vectors keyed by (embedder name, sha256 of the text) in one SQLite file."""
+    """Vectors keyed by (embedder name, sha256 of the text) in one SQLite file; usable from any thread."""
 
     def __init__(self, path: Path | None = None) -> None:
         self.path = path or cache_dir() / "embeddings.sqlite3"
-        self._connection: sqlite3.Connection | None = None
+        self._local = threading.local()
+        self._opened: list[sqlite3.Connection] = []
+        self._opened_lock = threading.Lock()
 
     def _connect(self) -> sqlite3.Connection:
-        if self._connection is None:
-            connection = sqlite3.connect(self.path, timeout=30.0)
+        """This thread's connection, opened on first use. check_same_thread=False only so that `close`
+        (called from whichever thread shuts down) can close them all; each is used by its own thread."""
+        connection: sqlite3.Connection | None = getattr(self._local, "connection", None)
+        if connection is None:
+            connection = sqlite3.connect(self.path, timeout=30.0, check_same_thread=False)
             connection.execute("PRAGMA journal_mode=WAL")
             # A cache may lose its last writes on power loss, never its consistency: no fsync per commit.
             connection.execute("PRAGMA synchronous=NORMAL")
             connection.execute("CREATE TABLE IF NOT EXISTS vectors (embedder TEXT NOT NULL, key TEXT NOT NULL, "
                                "vector BLOB NOT NULL, PRIMARY KEY (embedder, key))")
             connection.commit()
-            self._connection = connection
-        return self._connection
+            self._local.connection = connection
+            with self._opened_lock:
+                self._opened.append(connection)
+        return connection
 
     def get_many(self, embedder: str, keys: Sequence[str], dim: int) -> dict[str, np.ndarray]:
         found: dict[str, np.ndarray] = {}
@@ -82,9 +92,12 @@ class EmbeddingCache:
                                     for key, v in items.items()])
 
     def close(self) -> None:
-        if self._connection is not None:
-            self._connection.close()
-            self._connection = None
+        """Close every thread's connection; a thread that uses the cache afterwards opens a new one."""
+        with self._opened_lock:
+            opened, self._opened = self._opened, []
+        for connection in opened:
+            connection.close()
+        self._local = threading.local()
 
 
 class CachedEmbedder:
