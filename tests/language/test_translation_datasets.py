@@ -18,6 +18,7 @@ from clarinav.language.translate.embedded import DATASET_OVERRIDE_MARGIN, Embedd
 from clarinav.language.translate.evaluation import group_keys, score
 from clarinav.language.translate.lifting import lift_instruction
 from clarinav.language.translate.training import lifted_examples, train
+from clarinav.language.translate.types import TranslationError
 from clarinav.ltl import equivalent, parse
 
 DRONE_ATOMS = {f"{c}_room" for c in ("blue", "green", "orange", "purple", "red", "yellow")} | {
@@ -77,3 +78,15 @@ def test_drone_groups_join_copies_of_one_command() -> None:
         members = [e for e, k in zip(examples, keys) if k == key]
         templates = {lift_example(e).template for e in members if lift_example(e)}
         assert len(templates) <= 1
+
+
+def test_unknown_places_are_scenery_only_when_asked() -> None:
+    world = world_named("cleanup")
+    text = "move through the hallway to the blue room"
+    with pytest.raises(TranslationError, match="hallway"):
+        lift_instruction(text, world)
+    lifted = lift_instruction(text, world, skip_unknown=True)
+    assert [s.ids for s in lifted.slots] == [("blue_room",)]
+    assert "hallway" in lifted.lifted
+    with pytest.raises(TranslationError):
+        lift_instruction("go to the hallway", world, skip_unknown=True)

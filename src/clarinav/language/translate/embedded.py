@@ -37,13 +37,15 @@ class LiftedAnswer:
 
 class EmbeddedTranslator:
     """`model=None` trains (or loads from cache) the default template model on first use; `override_margin`
-    None never lets the model replace a confident grammar reading."""
+    None never lets the model replace a confident grammar reading; `skip_unknown_places` (dataset
+    evaluations only) keeps words that name no region of the map as scenery instead of refusing."""
 
     name = "embedded"
 
     def __init__(self, model: TemplateModel | None = None, use_model: bool = True,
-                 override_margin: float | None = None) -> None:
+                 override_margin: float | None = None, skip_unknown_places: bool = False) -> None:
         self._model = model
+        self.skip_unknown_places = skip_unknown_places
         self.use_model = use_model
         self.override_margin = override_margin
 
@@ -78,7 +80,7 @@ class EmbeddedTranslator:
         from clarinav.language.verbalize import verbalize
         from clarinav.ltl import parse, to_spot
 
-        lifted = lift_instruction(text, world)
+        lifted = lift_instruction(text, world, skip_unknown=self.skip_unknown_places)
         if not lifted.slots:
             raise TranslationError(f"the instruction '{text}' names no place on the map '{world.name}'")
         answer = self.answer(lifted, world.name)

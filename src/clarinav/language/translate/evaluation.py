@@ -117,7 +117,8 @@ def cross_validate(examples: Sequence[Example], setting: str, grouped: bool, cor
                    seed: int = 0, extra_training: Sequence[LiftedExample] = (),
                    make: Callable[[object], Translator] | None = None) -> Score:
     """Train the embedded translator's model on four folds, score on the fifth, sum over the folds."""
-    make = make or (lambda model: EmbeddedTranslator(model=model, override_margin=DATASET_OVERRIDE_MARGIN))
+    make = make or (lambda model: EmbeddedTranslator(model=model, override_margin=DATASET_OVERRIDE_MARGIN,
+                                                     skip_unknown_places=True))
     lifted = {i: lift_example(e) for i, e in enumerate(examples)}
     same = _Equivalence()
     correct = total = clean_correct = clean_total = 0
@@ -138,6 +139,6 @@ def cross_validate(examples: Sequence[Example], setting: str, grouped: bool, cor
 def across(train_on: Sequence[Example], test_on: Sequence[Example], setting: str, corrected: bool = False,
            seed: int = 0) -> Score:
     translator = EmbeddedTranslator(model=train(lifted_examples(train_on), corrected=corrected, seed=seed),
-                                    override_margin=DATASET_OVERRIDE_MARGIN)
+                                    override_margin=DATASET_OVERRIDE_MARGIN, skip_unknown_places=True)
     found = score(translator, test_on, setting)
     return dataclasses.replace(found, protocol="cross-dataset (train on all of one set, test on the other)")

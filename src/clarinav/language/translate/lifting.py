@@ -46,8 +46,11 @@ def placeholder(index: int) -> str:
     return f"ph{index}"
 
 
-def lift_instruction(text: str, world: World) -> LiftedInstruction:
-    """Ground the instruction's referring expressions; raise `TranslationError` naming any that fail."""
+def lift_instruction(text: str, world: World, skip_unknown: bool = False) -> LiftedInstruction:
+    """Ground the instruction's referring expressions; raise `TranslationError` naming any that fail, or,
+    with `skip_unknown`, leave their words in the sentence as scenery as long as another place grounds
+    (the public sets' labels name only their map's atoms: "move through the hallway to the blue room" is
+    labelled with the blue room alone)."""
     from clarinav.language import ground
 
     grounding = ground(text, world)
@@ -72,7 +75,7 @@ def lift_instruction(text: str, world: World) -> LiftedInstruction:
         pieces.append(text[cursor:mention.start])
         pieces.append(f" {words.format(token) if words else token} ")
         cursor = mention.end
-    if problems:
+    if problems and not (skip_unknown and slots):
         raise TranslationError("; ".join(problems))
     pieces.append(text[cursor:])
     return LiftedInstruction(text=text, lifted=" ".join("".join(pieces).split()), slots=tuple(slots))
