@@ -104,11 +104,12 @@ def project_examples(path: Path | None = None) -> list[Example]:
 
 
 def lift_example(example: Example) -> LiftedExample | None:
-    """The example with its gold formula over placeholders, or None when its places do not ground
+    """The example with its gold formula over placeholders (words naming no region of the map kept as
+    scenery, as the dataset evaluations translate them), or None when no place grounds
     or its formula names a region the sentence does not mention."""
     world = world_named(example.world)
     try:
-        lifted = lift_instruction(example.text, world)
+        lifted = lift_instruction(example.text, world, skip_unknown=True)
     except ClarinavError:
         return None
     mapping = _lifting_map(example.gold.atoms(), lifted.slots, world, RETURNING.search(example.text.lower()))

@@ -26,7 +26,7 @@ from clarinav.language.translate.corpus import (
 )
 from clarinav.language.translate.model import TemplateModel
 
-MODEL_VERSION = "templates-5"
+MODEL_VERSION = "templates-6"
 
 
 def lifted_examples(examples: Iterable[Example], progress: str | None = None) -> list[LiftedExample]:
