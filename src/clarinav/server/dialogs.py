@@ -6,14 +6,20 @@ concurrency: when two requests answer the same session at once, one wins and the
 (409) without writing anything. Preferences the turn learnt are already in the store by then (the dialog
 writes them as the user answers), which is what the user said either way.
 
-The language models keep per-thread state (the embedding cache holds a SQLite connection usable only by
-the thread that opened it), and their work is CPU-bound under the GIL anyway, so every dialog turn of a
-process runs on one dedicated thread, in arrival order; a deployment scales with processes.
+Turns run on a small pool of dialog threads (`dialog_threads()`), so a cheap question turn does not wait
+behind another user's 300 ms plan: Python switches threads every few milliseconds, and BLAS and SQLite
+release the GIL while they work. The models are shared by the threads: they are loaded once under a lock
+(`load_models`), and the embedding cache opens one SQLite connection per thread. A session's own turns
+never run at once: a per-session lock orders them within the process, and a turn whose session changed
+while it waited is refused (409) before it runs.
 """
 
 from __future__ import annotations
 
+import os
+import threading
 import uuid
+import weakref
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
@@ -26,6 +32,11 @@ from clarinav.server.worlds import WorldCatalogue
 T = TypeVar("T")
 MAX_TURNS = 40
 """User messages per session; a conversation that needs more should start again."""
+
+
+def dialog_threads() -> int:
+    """Threads that run dialog turns: two per core, at most four (more would only add GIL contention)."""
+    return min(4, 2 * (os.cpu_count() or 1))
 
 
 @dataclass(frozen=True)
@@ -51,19 +62,45 @@ class DialogService:
                  translator: Any = None) -> None:
         self.database, self.worlds = database, worlds
         self.detector, self.translator = detector, translator
-        self._worker = ThreadPoolExecutor(max_workers=1, thread_name_prefix="clarinav-dialog")
+        self._workers = ThreadPoolExecutor(max_workers=dialog_threads(), thread_name_prefix="clarinav-dialog")
+        self._session_locks: weakref.WeakValueDictionary[str, threading.Lock] = weakref.WeakValueDictionary()
+        self._session_locks_guard = threading.Lock()
+        self._models_lock = threading.Lock()
+
+    def load_models(self) -> None:
+        """Load the default detector and translator once, before threads share them (no double loading)."""
+        if self.detector is not None and self.translator is not None:
+            return
+        with self._models_lock:
+            if self.detector is None:
+                from clarinav.dialog.session import default_detector
+
+                self.detector = default_detector()
+            if self.translator is None:
+                from clarinav.language.translate import default_translator
+
+                self.translator = default_translator()
 
     def on_dialog_thread(self, work: Callable[[], T]) -> T:
-        """Run `work` on the thread every dialog turn of this process runs on, and wait for it."""
-        return self._worker.submit(work).result()
+        """Run `work` on one of the dialog threads and wait for it."""
+        return self._workers.submit(work).result()
+
+    def _session_lock(self, session_id: str) -> threading.Lock:
+        """The lock a session's turns take in this process; dropped once no request holds a reference."""
+        with self._session_locks_guard:
+            lock = self._session_locks.get(session_id)
+            if lock is None:
+                lock = self._session_locks[session_id] = threading.Lock()
+            return lock
 
     def close(self) -> None:
-        self._worker.shutdown(wait=True, cancel_futures=True)
+        self._workers.shutdown(wait=True, cancel_futures=True)
 
     def create(self, user: User, world_name: str, instruction: str | None, *, confirm: bool,
                max_questions: int) -> Turn:
         """A new session for `user` on `world_name`, running the instruction as its first turn when given."""
         world = self.worlds.get(world_name)
+        self.load_models()
         session = DialogSession(world, user.id, store=self.database.preferences, detector=self.detector,
                                 translator=self.translator, max_questions=max_questions, confirm=confirm)
         transcript: list[dict[str, Any]] = []
@@ -85,11 +122,16 @@ class DialogService:
             raise FinishedSessionError(f"session {record.id} has reached {MAX_TURNS} messages; create a new "
                                        "session")
         world = self.worlds.get(record.world)
-        session = DialogSession.from_state(record.state, world, store=self.database.preferences,
-                                           detector=self.detector, translator=self.translator)
-        transcript = list(record.transcript)
-        events, plan = self.on_dialog_thread(lambda: self._run(session, text, transcript))
-        updated = self.database.save_turn(record, session.to_state(), transcript, session.finished, plan)
+        with self._session_lock(record.id):
+            current = self.database.session(user.id, record.id)
+            if current is None or current.revision != record.revision:
+                raise ConflictError(f"session {record.id} was changed by another request; send the message again")
+            self.load_models()
+            session = DialogSession.from_state(record.state, world, store=self.database.preferences,
+                                               detector=self.detector, translator=self.translator)
+            transcript = list(record.transcript)
+            events, plan = self.on_dialog_thread(lambda: self._run(session, text, transcript))
+            updated = self.database.save_turn(record, session.to_state(), transcript, session.finished, plan)
         return Turn(updated, events, plan[0] if plan else None)
 
     @staticmethod

@@ -46,18 +46,13 @@ def open_services(settings: ServerSettings, *, detector: Any = None, translator:
 
 
 def _warm_up(dialogs: DialogService) -> None:
-    """Load the models and plan once on a two-cell grid (on the dialog thread), so the first user does not
+    """Load the models and plan once on a two-cell grid (on a dialog thread), so the first user does not
     wait for training, imports and caches."""
-    from clarinav.language.translate import default_translator, translate
+    from clarinav.language.translate import translate
     from clarinav.planning import plan
     from clarinav.world import grid_world
 
-    if dialogs.detector is None:
-        from clarinav.dialog.session import default_detector
-
-        dialogs.detector = default_detector()
-    if dialogs.translator is None:
-        dialogs.translator = default_translator()
+    dialogs.load_models()
     world = grid_world(1, 2)
     dialogs.detector.analyze("go to cell 0 1", world)
     plan(world, translate("go to cell 0 1", world, translator=dialogs.translator).ltl)
