@@ -14,6 +14,7 @@ import hashlib
 import os
 import sqlite3
 import threading
+import time
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -55,16 +56,36 @@ class EmbeddingCache:
         (called from whichever thread shuts down) can close them all; each is used by its own thread."""
         connection: sqlite3.Connection | None = getattr(self._local, "connection", None)
         if connection is None:
-            connection = sqlite3.connect(self.path, timeout=30.0, check_same_thread=False)
+            # Switching a new file to WAL takes an exclusive lock that SQLite's busy timeout does not wait
+            # for, so this process's threads set up one at a time, and another process's set-up is retried.
+            with self._opened_lock:
+                connection = self._open_with_retries()
+                self._opened.append(connection)
+            self._local.connection = connection
+        return connection
+
+    def _open_with_retries(self, attempts: int = 50) -> sqlite3.Connection:
+        for attempt in range(1, attempts):
+            try:
+                return self._open()
+            except sqlite3.OperationalError as error:
+                if "locked" not in str(error):
+                    raise
+                time.sleep(0.02 * attempt)
+        return self._open()
+
+    def _open(self) -> sqlite3.Connection:
+        connection = sqlite3.connect(self.path, timeout=30.0, check_same_thread=False)
+        try:
             connection.execute("PRAGMA journal_mode=WAL")
             # A cache may lose its last writes on power loss, never its consistency: no fsync per commit.
             connection.execute("PRAGMA synchronous=NORMAL")
             connection.execute("CREATE TABLE IF NOT EXISTS vectors (embedder TEXT NOT NULL, key TEXT NOT NULL, "
                                "vector BLOB NOT NULL, PRIMARY KEY (embedder, key))")
             connection.commit()
-            self._local.connection = connection
-            with self._opened_lock:
-                self._opened.append(connection)
+        except sqlite3.OperationalError:
+            connection.close()
+            raise
         return connection
 
     def get_many(self, embedder: str, keys: Sequence[str], dim: int) -> dict[str, np.ndarray]:
