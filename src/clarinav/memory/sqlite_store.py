@@ -12,6 +12,7 @@ from __future__ import annotations
 import builtins
 import json
 import sqlite3
+import time
 from collections.abc import Iterator
 from contextlib import contextmanager
 from datetime import UTC, datetime
@@ -60,9 +61,22 @@ class SQLitePreferenceStore(PreferenceStore):
         return str(self._connection.execute("PRAGMA journal_mode").fetchone()[0])
 
     def _configure(self, durable: bool) -> None:
-        self._connection.execute("PRAGMA journal_mode = WAL")
+        self._switch_to_wal()
         self._connection.execute(f"PRAGMA synchronous = {'FULL' if durable else 'NORMAL'}")
         self._connection.execute("PRAGMA foreign_keys = ON")
+
+    def _switch_to_wal(self, attempts: int = 100) -> None:
+        """Switching a new file to WAL takes an exclusive lock that the busy timeout does not wait for, so
+        processes opening a fresh store at the same moment retry it (seen with 8 writers starting together)."""
+        for attempt in range(1, attempts):
+            try:
+                self._connection.execute("PRAGMA journal_mode = WAL")
+                return
+            except sqlite3.OperationalError as exc:
+                if "locked" not in str(exc):
+                    raise
+                time.sleep(min(0.01 * attempt, 0.2))
+        self._connection.execute("PRAGMA journal_mode = WAL")
 
     def _migrate(self) -> None:
         if not migrations.pending(self._schema_version(), self.location):
