@@ -17,8 +17,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
-from clarinav.language.translate.lifting import LiftedInstruction, fill, lift_instruction
-from clarinav.language.translate.parser import parse_lifted
+from clarinav.language.translate.lifting import LiftedInstruction, fill, fits, lift_instruction
+from clarinav.language.translate.parser import construction, parse_lifted
 from clarinav.language.translate.roles import canonical, roles
 from clarinav.language.translate.types import Translation, TranslationError
 
@@ -32,7 +32,7 @@ DATASET_OVERRIDE_MARGIN = 1.0
 @dataclass(frozen=True)
 class LiftedAnswer:
     template: str
-    source: str  # "grammar" or "model"
+    source: str  # "grammar", "convention" (the grammar's construction, labelled as training did) or "model"
 
 
 class EmbeddedTranslator:
@@ -62,6 +62,10 @@ class EmbeddedTranslator:
         parsed = parse_lifted(lifted.lifted)
         if parsed.confident and (self.override_margin is None or not self.use_model):
             return LiftedAnswer(parsed.formula, "grammar")
+        if parsed.confident:
+            usual = self.model.convention(world, construction(lifted.lifted), parsed.formula)
+            if usual is not None and fits(usual, len(lifted.slots)) and roles(usual) == roles(parsed.formula):
+                return LiftedAnswer(usual, "convention")
         prediction = self.model.predict(lifted.lifted, len(lifted.slots)) if self.use_model else None
         if parsed.confident:
             overrides = (prediction is not None and canonical(prediction.template) != canonical(parsed.formula)

@@ -8,8 +8,9 @@ from __future__ import annotations
 
 import re
 
-_GO = r"(?:go(?:es|ing)?|went|gone|move(?:s|d)?|moving|head(?:s|ed|ing)?|navigate(?:s|d)?|navigating|travel(?:s|led|ling|ing)?" \
-      r"|proceed(?:s|ed|ing)?|walk(?:s|ed|ing)?|drive(?:s|ing)?|fly(?:ing)?|run(?:ning)?|get(?:ting)?|make (?:your|its) way|continue)"
+_GO = r"(?:go(?:es|ing)?|got|went|gone|move(?:s|d)?|moving|head(?:s|ed|ing)?|navigate(?:s|d)?|navigating|travel(?:s|led|ling|ing)?" \
+      r"|proceed(?:s|ed|ing)?|walk(?:s|ed|ing)?|drive(?:s|ing)?|fly(?:ing)?|run(?:ning)?|get(?:ting)?|make (?:your|its) way|continue)" \
+      r"(?: up| down)?"
 _ENTER = r"(?:enter(?:s|ed|ing)?|visit(?:s|ed|ing)?|reach(?:es|ed|ing)?|arrive(?:s|d)? (?:at|in)|arriving (?:at|in)" \
          r"|stop(?:ping)? (?:by|at)|check(?:ing)? out|pass(?:ing)? by|touch(?:ing)?|step(?:ping)? (?:in|into|on))"
 _INTO = r"(?:to|into|in|inside|towards?|over to|on to|onto|up to|down to|at)"
@@ -19,17 +20,37 @@ _NEG = r"(?:do not|does not|dont|never|not|must not|should not|cannot|can not|ma
 
 # (pattern, token); earlier patterns win, so longer phrases come first.
 LEXICON: tuple[tuple[str, str], ...] = (
-    (rf"(?:(?:{_GO}|pass(?:ing)?|cross(?:ing)?) )?(?:only )?(?:{_THROUGH}|using|use) (?:the |a |any )?room that is not", "AVOID"),
+    ((rf"(?:(?:(?:{_GO}|pass(?:ing)?|cross(?:ing)?) )?(?:only )?(?:{_THROUGH}|using|use)|{_GO} {_INTO}|{_ENTER}) "
+      r"(?:the |a |any |only )?(?:rooms? )?(?:that|which) (?:is|are) not"), "AVOID"),
+    (r"(?:then )?you (?:can|may|are (?:free|allowed|permitted) to)(?: then| now| also)?|feel free to"
+     r"|it is (?:ok|okay|fine|alright) to", "PERMIT"),
+    (r"(?:only )?if|as soon as|provided(?: that)?", "IF"),
+    (r"or (?:just |simply )?(?:stay(?: put| there| here)?|remain(?: there)?|be done|stop(?: there)?|wait(?: there)?)",
+     "ORSTAY"),
+    (r"and (?:then )?stop(?: there)?", "FILLER"),
+    (r"(?:just )?(?:stay|remain|wait)(?: put| there| here)", "STAYPUT"),
+    (rf"on (?:your|its|the) way (?:to|towards?)|en route to", "ONWAY"),
+    (r"on (?:your|its|the) way|along the way|en route", "FILLER"),
+    (r"(?:which|that) (?:will )?leads? (?:you )?(?:in)?to|leading (?:you )?(?:in)?to", "TO"),
+    (r"(?:follow|take|find|use) (?:the |a )?(?:shortest |quickest |fastest )?(?:path|route|way) (?:to|into|towards?)", "VISIT"),
+    (rf"{_NEG} first (?:{_TRAVERSE}|{_ENTER}|{_GO} {_INTO}|{_GO})|without first (?:{_TRAVERSE}|{_ENTER}|{_GO})", "NOTFIRST"),
+    ((r"(?:travell?ing|going|passing|moving|heading|cutting|walking|driving|flying|navigating) (?:through|thru|via|across|by way of)"
+      r"|by (?:way of|(?:going|passing|travell?ing|moving|cutting) (?:through|thru|via|across))"), "PTHROUGH"),
+    (rf"(?:{_GO}) (?:to|into) or (?:through|via)|(?:{_GO}) (?:through|via) or (?:to|into)", "VISIT"),
     ((r"(?:push|move|bring|take|carry|drag|get|put|shove)(?:s|ed|ing)? (?:the |a |an |that |this )?(?:[a-z]+ ){0,2}?"
       r"(?:chair|object|item|thing|box|block|it)(?: (?:back|over|up|out))*(?: (?:in)?to| towards?| in)"), "DELIVER"),
     (r"in (?:any|whatever|no particular|an arbitrary|either) order|(?:the )?order (?:does not|doesn t) matter", "ANYORDER"),
     (r"(?:come|coming|go|going|get|head|move|fly|drive) back(?: (?:to|into|in))?|return(?:s|ing)?(?: (?:to|into))?", "RETURN"),
     ((rf"(?:stay(?:s|ing)?|remain(?:s|ing)?|keep(?:ing)?|be|stick(?:ing)?) (?:away from|out of|clear of|outside(?: of)?)"
-      rf"|steer(?:ing)? clear of|avoid(?:s|ed|ing)?(?: (?:{_ENTER}|{_GO} {_INTO}|{_TRAVERSE}))?|keep(?:ing)? off"), "AVOID"),
-    (rf"{_NEG} (?:leave|leaving|exit|exiting|go(?:ing)? out of|get(?:ting)? out of|step(?:ping)? out of)", "STAY"),
-    (rf"{_NEG} (?:{_GO} {_INTO}|{_TRAVERSE}|{_ENTER}|{_GO})", "NOTGO"),
+      rf"|steer(?:ing)? clear of|(?:by )?avoid(?:s|ed|ing)?(?: (?:{_ENTER}|{_GO} {_INTO}|{_TRAVERSE}))?|keep(?:ing)? off"), "AVOID"),
+    ((rf"(?:{_NEG}|without) (?:ever )?(?:leave|leaving|exit|exiting|(?:go(?:ing)?|mov(?:e|ing)|step(?:ping)?|get(?:ting)?"
+      r"|travel(?:l?ing)?|wander(?:ing)?|fly(?:ing)?|driv(?:e|ing)|navigat(?:e|ing))"
+      r" (?:out|outside|away)(?: of| from)?)"), "STAY"),
+    ((r"(?:by )?only (?:navigat|mov|stepp|travell?|stay|go|driv|fly|walk)(?:e|ing)(?: around)? (?:with)?in(?:side)?(?: of)?"
+      r"|only (?:move|travel|stay|go|navigate) (?:with)?in(?:side)?(?: of)?"), "STAY"),
+    (rf"{_NEG} (?:{_GO} {_INTO}|{_TRAVERSE}|{_ENTER}|{_GO}|take|use|using|taking)", "NOTGO"),
     (rf"without (?:ever )?(?:{_TRAVERSE}|{_ENTER}|{_GO} {_INTO}|{_GO})", "WITHOUT"),
-    (r"(?:stay(?:s|ing)?|remain(?:s|ing)?|keep(?:ing)?|be) (?:with)?in(?:side)?(?: of)?|(?:stay(?:s|ing)?|remain(?:s|ing)?) on|only (?:move|travel|stay) (?:with)?in", "STAY"),
+    (r"(?:stay(?:s|ing)?|remain(?:s|ing)?|keep(?:ing)?|be) (?:with)?in(?:side)?(?: of)?|(?:stay(?:s|ing)?|remain(?:s|ing)?) on", "STAY"),
     (rf"(?:{_GO}) {_THROUGH}|{_TRAVERSE}|{_THROUGH}", "THROUGH"),
     (r"until|till|unless", "UNTIL"),
     (r"and then|, then|then|after that|afterwards|next|subsequently|followed by|and later|later", "THEN"),
@@ -37,8 +58,10 @@ LEXICON: tuple[tuple[str, str], ...] = (
     (r"first of all|firstly|first|to start(?: with)?|start by|begin by|initially", "FIRST"),
     (r"before|prior to|ahead of", "BEFORE"),
     (r"after|once", "AFTER"),
+    (r"from", "FROM"),
     (rf"(?:{_GO}) {_INTO}|{_ENTER}|(?:{_GO})", "VISIT"),
     (r"either|one of", "EITHER"),
+    (r"only", "FILLER"),
     (r"both|all of|each of|every one of", "BOTH"),
     (r"always|at all times|ever|at any time|at any point|all the time", "ALWAYS"),
     (r"while|whilst|as you|when you", "WHILE"),
@@ -113,15 +136,17 @@ _STEP_STARTS = frozenset({"VISIT", "THROUGH", "RETURN"})
 
 
 def simplify(sequence: list[str]) -> list[str]:
-    """Fold tokens that do not change the meaning: "always" (every constraint here is global), "first" at
-    the start of a step, and the many spellings of "then" and of "and". A trailing "first" ("go to a
-    but through b first") is kept, so the grammar fails on it and the model answers."""
+    """Fold tokens that do not change the meaning: "always" (every constraint here is global), "first" and
+    "you can" opening a sentence, and the many spellings of "then" and of "and". A "first" inside a
+    sentence ("go to a but through b first") is kept: it moves its step to the front."""
     out: list[str] = []
     for index, token in enumerate(sequence):
         following = sequence[index + 1] if index + 1 < len(sequence) else None
         if token == "ALWAYS":
             continue
-        if token == "FIRST" and (following in _STEP_STARTS or (following or "").startswith("ph")):
+        at_start = not out or out[-1] == "PERIOD"
+        if at_start and (token == "PERMIT" or (token == "FIRST" and (following in _STEP_STARTS
+                                                                     or (following or "").startswith("ph")))):
             continue
         out.append(token)
         for pattern, replacement in _FOLDS:

@@ -50,7 +50,8 @@ def lift_instruction(text: str, world: World, skip_unknown: bool = False) -> Lif
     """Ground the instruction's referring expressions; raise `TranslationError` naming any that fail, or,
     with `skip_unknown`, leave their words in the sentence as scenery as long as another place grounds
     (the public sets' labels name only their map's atoms: "move through the hallway to the blue room" is
-    labelled with the blue room alone)."""
+    labelled with the blue room alone). Mentions of one region share a placeholder, so "avoid ph0 ... once
+    there you may enter ph0" can relate the two."""
     from clarinav.language import ground
 
     grounding = ground(text, world)
@@ -70,8 +71,10 @@ def lift_instruction(text: str, world: World, skip_unknown: bool = False) -> Lif
         if mode is None:
             problems.append(_failure(mention.text, mention.status, ids))
             continue
-        token = placeholder(len(slots))
-        slots.append(Slot(token=token, text=mention.text, ids=ids, mode=mode))
+        same = next((s for s in slots if s.mode == mode == "one" and s.ids == ids), None)
+        token = same.token if same else placeholder(len(slots))
+        if same is None:
+            slots.append(Slot(token=token, text=mention.text, ids=ids, mode=mode))
         pieces.append(text[cursor:mention.start])
         pieces.append(f" {words.format(token) if words else token} ")
         cursor = mention.end

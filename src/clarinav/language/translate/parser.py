@@ -12,7 +12,7 @@ from functools import lru_cache
 from importlib import resources
 
 from lark import Lark, Token, Transformer
-from lark.exceptions import LarkError
+from lark.exceptions import LarkError, VisitError
 from lark.visitors import CollapseAmbiguities
 
 from clarinav.language.translate.lexicon import simplify, tokens
@@ -43,10 +43,16 @@ def _grammar() -> Lark:
     return Lark(text, parser="earley", ambiguity="explicit", lexer="basic")
 
 
+def construction(lifted: str) -> str:
+    """The grammar tokens of a lifted sentence ("VISIT ph0 WITHOUT ph1"), '' when a word is unknown:
+    sentences built the same way share it, whatever their wording."""
+    sequence = tokens(lifted)
+    return " ".join(simplify(sequence)) if sequence else ""
+
+
 def parse_lifted(lifted: str) -> ParseResult:
     """All distinct formulas the grammar reads into a lifted sentence (none if it does not parse)."""
-    sequence = tokens(lifted)
-    return _parse_tokens(" ".join(simplify(sequence))) if sequence else ParseResult(())
+    return _parse_tokens(construction(lifted))
 
 
 @lru_cache(maxsize=4096)
@@ -60,7 +66,11 @@ def _parse_tokens(sequence: str) -> ParseResult:
         return ParseResult(())
     readings: dict[str, None] = {}
     for derivation in CollapseAmbiguities().transform(tree)[:MAX_READINGS]:
-        readings[_Semantics().transform(derivation)] = None
+        try:
+            readings[_Semantics().transform(derivation)] = None
+        except VisitError as error:
+            if not isinstance(error.orig_exc, _Unresolved):
+                raise
     return ParseResult(tuple(readings))
 
 
@@ -72,12 +82,34 @@ def _disjunction(atoms: tuple[str, ...]) -> str:
     return atoms[0] if len(atoms) == 1 else "(" + " | ".join(atoms) + ")"
 
 
-Conjuncts = frozenset[str]
+@dataclass(frozen=True)
+class _Route:
+    """The first and last goal of a route, for constraints phrased relative to it ("once there")."""
+
+    first: Goal
+    last: Goal
+
+
+@dataclass(frozen=True)
+class _Pending:
+    """A constraint that needs a goal: `place` is allowed only once `after` is reached ('permit', with
+    None meaning the route's last goal) or avoided until the route's first goal ('not_first')."""
+
+    kind: str
+    place: Goal
+    after: Goal | None = None
+
+
+class _Unresolved(Exception):
+    """A reading whose pending constraint has no single route to refer to; it is dropped."""
+
+
+Conjuncts = frozenset[str | _Route | _Pending]
 
 
 def _render(conjuncts: Conjuncts) -> str:
     """One canonical string per set of conjuncts, so equal readings compare equal."""
-    parts = sorted(conjuncts)
+    parts = sorted(c for c in conjuncts if isinstance(c, str))
     if not parts:
         return "1"
     return parts[0] if len(parts) == 1 else " & ".join(f"({p})" for p in parts)
@@ -94,6 +126,26 @@ def _eventually(goals: list[Goal]) -> Conjuncts:
         here = _disjunction(tail)
         parts.add(f"F({here})" if not rest else f"F({here} & {_render(rest)})")
     return frozenset(parts)
+
+
+def _route(goals: list[Goal]) -> Conjuncts:
+    return _eventually(goals) | {_Route(goals[0], goals[-1])} if goals else frozenset()
+
+
+def _resolve(conjuncts: Conjuncts) -> Conjuncts:
+    """Turn pending constraints into formulas: permission to enter a place after a goal replaces avoiding
+    it for ever by avoiding it until that goal."""
+    routes = {c for c in conjuncts if isinstance(c, _Route)}
+    resolved = {c for c in conjuncts if isinstance(c, str)}
+    for pending in (c for c in conjuncts if isinstance(c, _Pending)):
+        goal = pending.after
+        if goal is None:
+            if len(routes) != 1:
+                raise _Unresolved(pending)
+            route = next(iter(routes))
+            goal = route.last if pending.kind == "permit" else route.first
+        resolved = (resolved - _avoid(pending.place)) | _until(pending.place, goal)
+    return frozenset(resolved)
 
 
 def _avoid(goal: Goal) -> Conjuncts:
@@ -135,6 +187,11 @@ class _Semantics(Transformer):
     def through_to(self, children: list) -> list[Goal]:
         return self._goals(children)
 
+    def from_to(self, children: list) -> list[Goal]:
+        """"go from ph0 to ph1": be in ph0, then go to ph1 (the Drone set's reading, and safe when the
+        robot is already in ph0)."""
+        return self._goals(children)
+
     def back(self, children: list) -> list[Goal]:
         return self._goals(children) or [("one", ("home",))]
 
@@ -143,15 +200,18 @@ class _Semantics(Transformer):
         return [c for c in children if isinstance(c, list)]
 
     def sequence(self, children: list) -> Conjuncts:
-        return _eventually([goal for step in self._steps(children) for goal in step])
+        return _route([goal for step in self._steps(children) for goal in step])
 
     def after(self, children: list) -> Conjuncts:
-        later, earlier = self._steps(children)
-        return _eventually(earlier + later)
+        later, earlier = self._steps_or_groups(children)
+        return _route(earlier + later)
 
     def leading_after(self, children: list) -> Conjuncts:
         earlier, later = self._steps(children)
-        return _eventually(earlier + later)
+        return _route(earlier + later)
+
+    def _steps_or_groups(self, children: list) -> list[list[Goal]]:
+        return [c if isinstance(c, list) else [c] for c in children if isinstance(c, (list, tuple))]
 
     def avoid(self, children: list) -> Conjuncts:
         return _avoid(self._goals(children)[0])
@@ -168,6 +228,24 @@ class _Semantics(Transformer):
         avoided, target = self._goals(children)
         return _until(avoided, target)
 
+    def avoid_via(self, children: list) -> Conjuncts:
+        """"avoid going to ph0 through ph1": reach ph0, not through ph1."""
+        target, avoided = self._goals(children)
+        return _until(avoided, target)
+
+    def not_first(self, children: list) -> Conjuncts:
+        return frozenset({_Pending("not_first", self._goals(children)[0])})
+
+    def permit(self, children: list) -> Conjuncts:
+        goal, place = self._goals(children)[:2]
+        return frozenset({_Pending("permit", place, goal)})
+
+    def permit_last(self, children: list) -> Conjuncts:
+        """The place allowed is the one to go to, not the one to stay in ("stay in ph0 or go to ph1")."""
+        goals = self._goals(children)
+        stays_first = isinstance(children[0], Token) and children[0].type in ("STAY", "STAYPUT")
+        return frozenset({_Pending("permit", goals[-1] if stays_first else goals[0])})
+
     def stay(self, children: list) -> Conjuncts:
         return frozenset({f"G({_disjunction(self._goals(children)[0][1])})"})
 
@@ -175,4 +253,4 @@ class _Semantics(Transformer):
         return frozenset().union(*(c for c in children if isinstance(c, frozenset)))
 
     def start(self, children: list) -> str:
-        return _render(frozenset().union(*(c for c in children if isinstance(c, frozenset))))
+        return _render(_resolve(frozenset().union(*(c for c in children if isinstance(c, frozenset)))))

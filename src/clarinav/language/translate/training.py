@@ -26,7 +26,7 @@ from clarinav.language.translate.corpus import (
 )
 from clarinav.language.translate.model import TemplateModel
 
-MODEL_VERSION = "templates-6"
+MODEL_VERSION = "templates-7"
 
 
 def lifted_examples(examples: Iterable[Example], progress: str | None = None) -> list[LiftedExample]:
@@ -41,12 +41,12 @@ def lifted_examples(examples: Iterable[Example], progress: str | None = None) ->
 
 
 def train(examples: Sequence[LiftedExample], corrected: bool = True, seed: int = 0) -> TemplateModel:
-    from clarinav.language.translate.parser import parse_lifted
+    from clarinav.language.translate.parser import construction, parse_lifted
 
     templates = [corrected_template(e.template) if corrected else e.template for e in examples]
     lifted = [e.lifted.lifted for e in examples]
     model = TemplateModel(seed=seed).fit(lifted, templates)
-    return model.learn_conventions([e.example.world for e in examples],
+    return model.learn_conventions([e.example.world for e in examples], [construction(text) for text in lifted],
                                    [parse_lifted(text).formula for text in lifted], templates)
 
 
