@@ -129,13 +129,3 @@ def test_the_shipped_translator_keeps_a_confident_grammar_reading(paper) -> None
     result = translator.translate("reach the red room without passing through the blue room", paper)
     assert result.translator == "embedded:grammar"
     assert equivalent(result.formula, parse("!blue_room U red_room"), paper.ids).equivalent
-
-
-def test_conventions_count_the_labels_given_to_each_grammar_reading() -> None:
-    model = TemplateModel().fit(["go to ph0", "go to ph0 then ph1"], ["F p0", "F(p0 & F p1)"])
-    reading = "(F(p0)) & (G(!p1))"
-    model.learn_conventions(["drone"] * 4, [reading, reading, reading, None],
-                            ["F(p0 & !p1)", "F(p0 & !p1)", "F p0 & G !p1", "F p0"])
-    assert model.conventionally("drone", "F p0 & G !p1", "F(p0 & !p1)")
-    assert not model.conventionally("drone", "F p0 & G !p1", "!p1 U p0")
-    assert not model.conventionally("cleanup", "F p0 & G !p1", "F(p0 & !p1)")

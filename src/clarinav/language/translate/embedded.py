@@ -27,6 +27,7 @@ if TYPE_CHECKING:
     from clarinav.world import World
 
 DATASET_OVERRIDE_MARGIN = 1.0
+SEEN_MAP_CONVENTION_SHARE = 0.9
 
 
 @dataclass(frozen=True)
@@ -63,22 +64,33 @@ class EmbeddedTranslator:
         if parsed.confident and (self.override_margin is None or not self.use_model):
             return LiftedAnswer(parsed.formula, "grammar")
         if parsed.confident:
-            usual = self.model.convention(world, construction(lifted.lifted), parsed.formula)
-            if usual is not None and fits(usual, len(lifted.slots)) and roles(usual) == roles(parsed.formula):
-                return LiftedAnswer(usual, "convention")
+            return self._reconsider(lifted, parsed.formula, world)
         prediction = self.model.predict(lifted.lifted, len(lifted.slots)) if self.use_model else None
-        if parsed.confident:
-            overrides = (prediction is not None and canonical(prediction.template) != canonical(parsed.formula)
-                         and roles(prediction.template) == roles(parsed.formula)
-                         and (prediction.margin >= self.override_margin
-                              or self.model.conventionally(world, parsed.formula, prediction.template)))
-            return LiftedAnswer(prediction.template, "model") if overrides else LiftedAnswer(parsed.formula,
-                                                                                             "grammar")
         if prediction is not None:
             return LiftedAnswer(prediction.template, "model")
         if parsed.readings:
             return LiftedAnswer(parsed.readings[0], "grammar")
         raise TranslationError(f"could not understand the instruction '{lifted.text}'")
+
+    def _reconsider(self, lifted: LiftedInstruction, reading: str, world: str) -> LiftedAnswer:
+        """A confident grammar reading in a dataset evaluation, replaced by the training set's convention
+        when one is known: the label sentences of this grammar construction were given (by a majority on a
+        new map, by nearly all of them on a map seen in training, where the model's reading of the wording
+        itself decides otherwise, when sure or when it is the labels' usual answer for this reading; wording
+        learned on another set does not carry over: model overrides lost 3 points across sets). A
+        convention may leave a place out ("go from a to b" is F b in CleanUp) but never flip its role."""
+        conventions = self.model.conventions
+        share = SEEN_MAP_CONVENTION_SHARE if conventions.knows(world) else 0.5
+        usual = conventions.usual(world, construction(lifted.lifted), reading, share)
+        if usual is not None and fits(usual, len(lifted.slots)) and roles(usual) <= roles(reading):
+            return LiftedAnswer(usual, "convention")
+        prediction = self.model.predict(lifted.lifted, len(lifted.slots))
+        if (prediction is not None and canonical(prediction.template) != canonical(reading)
+                and roles(prediction.template) == roles(reading)
+                and ((conventions.knows(world) and prediction.margin >= self.override_margin)
+                     or conventions.prefers(world, reading, prediction.template))):
+            return LiftedAnswer(prediction.template, "model")
+        return LiftedAnswer(reading, "grammar")
 
     def translate(self, text: str, world: World) -> Translation:
         from clarinav.language.verbalize import verbalize

@@ -12,12 +12,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from clarinav.language.translate.conventions import Conventions
 from clarinav.language.translate.lexicon import normalise
 from clarinav.language.translate.lifting import TEMPLATE_ATOM
-from clarinav.language.translate.roles import canonical
-
-
-ANY_WORLD = "*"
 
 
 @dataclass(frozen=True)
@@ -40,45 +37,7 @@ class TemplateModel:
         ])
         self.pipeline = make_pipeline(features, LinearSVC(C=0.5, random_state=seed))
         self.templates: tuple[str, ...] = ()
-        self.conventions: dict[tuple[str, str], dict[str, int]] = {}
-        self.convention_worlds: frozenset[str] = frozenset()
-
-    def learn_conventions(self, worlds: Sequence[str], constructions: Sequence[str], readings: Sequence[str | None],
-                          templates: Sequence[str]) -> TemplateModel:
-        """Count the labels given to training sentences per map and grammar construction (and per map and
-        confident grammar reading): a data set's conventions ("without passing through" labelled
-        `F y & G !x` in CleanUp) show as a label that outnumbers the grammar's own reading. Kept per map
-        (= per data set), since conventions differ between sets, and pooled for maps training never saw."""
-        counts: dict[tuple[str, str], dict[str, int]] = {}
-        for world, built, reading, template in zip(worlds, constructions, readings, templates):
-            if reading is None:
-                continue
-            for key in ((world, canonical(reading)), (ANY_WORLD, canonical(reading)), (world, built),
-                        (ANY_WORLD, built)):
-                row = counts.setdefault(key, {})
-                row[canonical(template)] = row.get(canonical(template), 0) + 1
-        self.conventions = counts
-        self.convention_worlds = frozenset(worlds)
-        return self
-
-    def _labels(self, world: str, key: str) -> dict[str, int]:
-        return self.conventions.get((world if world in self.convention_worlds else ANY_WORLD, key), {})
-
-    def conventionally(self, world: str, reading: str, alternative: str) -> bool:
-        """True when the training labels on `world` gave sentences read as `reading` the `alternative` more
-        often."""
-        row = self._labels(world, canonical(reading))
-        return row.get(canonical(alternative), 0) > row.get(canonical(reading), 0)
-
-    def convention(self, world: str, built: str, reading: str) -> str | None:
-        """The label training sentences of this construction were given most often on `world`, when that is
-        not the grammar's `reading` and outnumbers it (seen at least twice)."""
-        row = self._labels(world, built)
-        if not row:
-            return None
-        label, count = max(row.items(), key=lambda item: (item[1], item[0]))
-        own = canonical(reading)
-        return label if label != own and count >= 2 and count > row.get(own, 0) else None
+        self.conventions = Conventions()
 
     def fit(self, lifted: Sequence[str], templates: Sequence[str]) -> TemplateModel:
         if len(set(templates)) < 2:

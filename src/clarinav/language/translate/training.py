@@ -46,8 +46,9 @@ def train(examples: Sequence[LiftedExample], corrected: bool = True, seed: int =
     templates = [corrected_template(e.template) if corrected else e.template for e in examples]
     lifted = [e.lifted.lifted for e in examples]
     model = TemplateModel(seed=seed).fit(lifted, templates)
-    return model.learn_conventions([e.example.world for e in examples], [construction(text) for text in lifted],
-                                   [parse_lifted(text).formula for text in lifted], templates)
+    model.conventions.learn([e.example.world for e in examples], [construction(text) for text in lifted],
+                            [parse_lifted(text).formula for text in lifted], templates)
+    return model
 
 
 def available_examples() -> list[Example]:
