@@ -13,9 +13,10 @@ def without_counts(world: str, labels: list[str]) -> Conventions:
     return Conventions().learn([world] * n, ["VISIT ph0 WITHOUT ph1"] * n, [UNTIL_READING] * n, labels)
 
 
-def test_a_label_that_outnumbers_the_grammar_reading_is_the_convention() -> None:
-    conventions = without_counts("drone", [AVOID_LABEL, AVOID_LABEL, UNTIL_READING, "!p0 U p1"])
+def test_a_majority_label_other_than_the_grammar_reading_is_the_convention() -> None:
+    conventions = without_counts("drone", [AVOID_LABEL] * 3 + [UNTIL_READING, "!p0 U p1"])
     assert conventions.usual("drone", "VISIT ph0 WITHOUT ph1", UNTIL_READING) == "(F p0) & (G !p1)"
+    assert conventions.usual("drone", "VISIT ph0 WITHOUT ph1", UNTIL_READING, share=0.9) is None
     assert conventions.prefers("drone", UNTIL_READING, AVOID_LABEL)
     assert conventions.usual("drone", "VISIT ph0 THEN ph1", UNTIL_READING) is None
 
@@ -23,6 +24,8 @@ def test_a_label_that_outnumbers_the_grammar_reading_is_the_convention() -> None
 def test_a_tie_or_a_single_example_is_no_convention() -> None:
     assert without_counts("drone", [AVOID_LABEL, UNTIL_READING]).usual("drone", "VISIT ph0 WITHOUT ph1",
                                                                        UNTIL_READING) is None
+    assert without_counts("drone", [UNTIL_READING] * 3).usual("drone", "VISIT ph0 WITHOUT ph1",
+                                                              UNTIL_READING) is None
     assert without_counts("drone", [AVOID_LABEL]).usual("drone", "VISIT ph0 WITHOUT ph1", UNTIL_READING) is None
 
 

@@ -80,3 +80,21 @@ def test_embedded_output_names_only_world_regions(words: list[str]) -> None:
     assert result.formula.atoms() <= set(PAPER.ids)
 
 
+
+
+@pytest.mark.parametrize("spec", ["none", "NONE", ""])
+def test_llm_none_means_the_embedded_translator_even_when_the_environment_names_one(monkeypatch, spec) -> None:
+    from clarinav.language.translate.choice import translator_for
+
+    monkeypatch.setenv("CLARINAV_LLM", "openai:some-model")
+    assert translator_for(spec) is None
+
+
+def test_the_environment_chooses_the_llm_translator_when_no_flag_is_given(monkeypatch) -> None:
+    from clarinav.language.translate.choice import translator_for
+
+    monkeypatch.delenv("CLARINAV_LLM", raising=False)
+    assert translator_for(None) is None
+    monkeypatch.setenv("CLARINAV_LLM", "openai:some-model")
+    monkeypatch.setenv("OPENAI_API_KEY", "test")
+    assert isinstance(translator_for(None), LLMTranslator)

@@ -5,67 +5,119 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+PROTOCOLS = ("cv", "grouped", "across")
+PUBLIC_SET_NAMES = ("cleanup", "drone")
+TITLES = {"cleanup": "CleanUp", "drone": "Drone"}
+
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser("translation", help="NL-to-LTL accuracy on the public CleanUp and Drone sets",
-                                   description="Standard shuffled 5-fold CV, grouped 5-fold CV (a lifted "
-                                               "wording never in both train and test) and cross-dataset "
-                                               "accuracy, seeded, trained on the labels as given and scored "
-                                               "by LTL equivalence against the gold labels (with and without "
-                                               "the known label noise).")
+                                   description="Standard shuffled 5-fold CV (cv), grouped 5-fold CV, a lifted "
+                                               "wording never in both train and test (grouped), and "
+                                               "train-on-one, test-on-the-other (across), seeded and scored "
+                                               "by LTL equivalence against the gold labels as given, without "
+                                               "the known label noise, and against the labels with that "
+                                               "noise corrected.")
+    parser.add_argument("--sets", nargs="+", choices=PUBLIC_SET_NAMES, default=list(PUBLIC_SET_NAMES),
+                        help="data sets to test on (default: both; 'across' trains on the other one)")
+    parser.add_argument("--protocols", nargs="+", choices=PROTOCOLS, default=list(PROTOCOLS),
+                        help="evaluations to run (default: all)")
+    parser.add_argument("--limit", type=int, default=None, metavar="N",
+                        help="use a seeded sample of N sentences per set (default: all)")
     parser.add_argument("--out", default="out/eval/translation", help="folder for the Markdown table and chart")
     parser.add_argument("--llm", metavar="SPEC", default=None, help="also score this LLM translator")
     parser.add_argument("--llm-limit", type=int, default=200, help="sentences per set for the LLM (default 200)")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--json", action="store_true", help="print the rows as JSON instead of a table")
     parser.set_defaults(handler=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    import dataclasses
     import random
+    import sys
 
-    from clarinav.errors import InfeasibleError
-    from clarinav.language.translate.corpus import PUBLIC_SETS, datasets_dir, public_available, public_examples
-    from clarinav.language.translate.evaluation import across, cross_validate, score
+    from clarinav.errors import InfeasibleError, InputError, Location
+    from clarinav.language.translate.corpus import datasets_dir, public_available, public_examples
+    from clarinav.language.translate.evaluation import across, cross_validate
 
-    missing = [name for name in PUBLIC_SETS if not public_available(name)]
+    if args.limit is not None and args.limit < 10:
+        raise InputError("--limit must be at least 10 (five folds need two sentences each)",
+                         Location(field="--limit"))
+    needed = set(args.sets) | ({"cleanup", "drone"} if "across" in args.protocols else set())
+    missing = [name for name in sorted(needed) if not public_available(name)]
     if missing:
-        raise InfeasibleError(f"the public data sets are not in {datasets_dir()} (set CLARINAV_DATASETS)")
-    sets = {name: public_examples(name) for name in PUBLIC_SETS}
+        raise InfeasibleError(f"the public data sets {', '.join(missing)} are not in {datasets_dir()} "
+                              "(run 'clarinav data fetch' or set CLARINAV_DATASETS)")
+    sets = {}
+    for name in sorted(needed):
+        examples = public_examples(name)
+        if args.limit is not None and args.limit < len(examples):
+            examples = random.Random(args.seed).sample(examples, args.limit)
+        sets[name] = examples
     rows = []
-    for grouped in (False, True):
-        for name, examples in sets.items():
-            rows.append(cross_validate(examples, name, grouped, seed=args.seed))
-    rows.append(across(sets["drone"], sets["cleanup"], "train Drone, test CleanUp", seed=args.seed))
-    rows.append(across(sets["cleanup"], sets["drone"], "train CleanUp, test Drone", seed=args.seed))
+    for protocol in args.protocols:
+        for name in args.sets:
+            print(f"{protocol}: {TITLES[name]} ...", file=sys.stderr, flush=True)
+            if protocol == "across":
+                other = next(n for n in PUBLIC_SET_NAMES if n != name)
+                rows.append(across(sets[other], sets[name], f"train {TITLES[other]}, test {TITLES[name]}",
+                                   seed=args.seed))
+            else:
+                rows.append(cross_validate(sets[name], TITLES[name], protocol == "grouped", seed=args.seed))
     if args.llm:
-        from clarinav.language.translate.choice import translator_for
-
-        translator = translator_for(args.llm)
-        for name, examples in sets.items():
-            sample = random.Random(args.seed).sample(examples, min(args.llm_limit, len(examples)))
-            rows.append(dataclasses.replace(score(translator, sample, name),
-                                            protocol=f"{len(sample)} sentences, no training"))
-    write_report(rows, Path(args.out))
+        rows.extend(_llm_rows(args, sets))
+    write_report(rows, Path(args.out), as_json=args.json)
     return 0
 
 
-def write_report(rows, out: Path) -> None:
+def _llm_rows(args: argparse.Namespace, sets: dict) -> list:
+    import dataclasses
+    import random
+
+    from clarinav.errors import InputError, Location
+    from clarinav.language.translate.choice import translator_for
+    from clarinav.language.translate.evaluation import score
+
+    translator = translator_for(args.llm)
+    if translator is None:
+        raise InputError("--llm names no model", Location(field="--llm"))
+    rows = []
+    for name in args.sets:
+        sample = random.Random(args.seed).sample(sets[name], min(args.llm_limit, len(sets[name])))
+        rows.append(dataclasses.replace(score(translator, sample, TITLES[name]),
+                                        protocol=f"{len(sample)} sentences, no training"))
+    return rows
+
+
+def write_report(rows, out: Path, as_json: bool = False) -> None:
+    import json
+    import sys
+
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     header = ("| protocol | data | translator | accuracy | correct / total | accuracy without known noise "
-              "| median ms |\n|---|---|---|---:|---:|---:|---:|\n")
+              "| accuracy vs corrected labels | median ms |\n|---|---|---|---:|---:|---:|---:|---:|\n")
     lines = [f"| {r.protocol} | {r.setting} | {r.translator} | {100 * r.accuracy:.1f} % | {r.correct} / {r.total} | "
-             f"{100 * r.clean_accuracy:.1f} % ({r.clean_total}) | {r.median_ms:.2f} |" for r in rows]
+             f"{100 * r.clean_accuracy:.1f} % ({r.clean_total}) | {100 * r.fixed_accuracy:.1f} % | "
+             f"{r.median_ms:.2f} |" for r in rows]
     table = header + "\n".join(lines) + "\n"
-    print(table)
+    if as_json:
+        print(json.dumps([{"protocol": r.protocol, "data": r.setting, "translator": r.translator,
+                           "accuracy": r.accuracy, "correct": r.correct, "total": r.total,
+                           "accuracy_without_known_noise": r.clean_accuracy,
+                           "accuracy_vs_corrected_labels": r.fixed_accuracy, "median_ms": r.median_ms}
+                          for r in rows], indent=2))
+    else:
+        print(table)
     out.mkdir(parents=True, exist_ok=True)
-    note = ("Models are trained on the training part's labels as given (no relabelling); \"without known "
-            "noise\" leaves the documented noisy Drone sentences out of the score only. The shipped default "
-            "model is trained on every set with Drone's F(a & !b) noise corrected.\n\n")
+    note = ("Cross-validation models are trained on the training folds' labels as given; cross-dataset models "
+            "on the other set's labels with the documented Drone noise corrected (F(a & !b) -> F a & G !b), "
+            "as the shipped model is. \"Without known noise\" leaves the documented noisy Drone sentences out "
+            "of the score; \"vs corrected labels\" scores every sentence against its label with that noise "
+            "corrected. The score against the labels as given never changes a label.\n\n")
     (out / "translation.md").write_text("# Translation accuracy (LTL equivalence with the gold labels)\n\n" + note
                                         + table, encoding="utf-8")
     figure, axes = plt.subplots(figsize=(9, 0.5 * len(rows) + 1.5))
@@ -80,4 +132,4 @@ def write_report(rows, out: Path) -> None:
     figure.tight_layout()
     figure.savefig(out / "translation.png", dpi=120)
     plt.close(figure)
-    print(f"wrote {out / 'translation.md'} and {out / 'translation.png'}")
+    print(f"wrote {out / 'translation.md'} and {out / 'translation.png'}", file=sys.stderr if as_json else sys.stdout)

@@ -2,17 +2,17 @@
 
 from __future__ import annotations
 
-import os
-
 from clarinav.language.translate.types import Translator
 
 
 def translator_for(llm_spec: str | None) -> Translator | None:
-    """None means the default embedded translator."""
-    spec = llm_spec or os.environ.get("CLARINAV_LLM")
-    if not spec:
-        return None
-    from clarinav.language.translate.llm import LLMTranslator
+    """None means the default embedded translator: no spec, no $CLARINAV_LLM, or "none"/"" to switch an
+    LLM in the environment off."""
     from clarinav.llm import get_chat_model
 
-    return LLMTranslator(get_chat_model(spec))
+    model = get_chat_model(llm_spec)
+    if model is None:
+        return None
+    from clarinav.language.translate.llm import LLMTranslator
+
+    return LLMTranslator(model)

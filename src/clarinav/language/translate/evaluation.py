@@ -1,9 +1,14 @@
 """Semantic accuracy of translators on the public sets: 5-fold CV and train-on-one, test-on-the-other.
 
 A prediction is correct when it is LTL-equivalent to the gold label over the dataset world's region
-alphabet (one region at a time), scored against the gold labels as published, noise included. Drone folds
-are grouped: the augmented set repeats each command with other places substituted, so sentences whose
-lifted wording and lifted formula coincide form one group and never straddle folds.
+alphabet (one region at a time), scored against the gold labels as published, noise included, and also
+without the sentences whose label is known noise and against the labels with that noise corrected. In
+grouped folds the augmented Drone set's copies of one command (other places substituted: same lifted
+wording and lifted formula) never straddle folds.
+
+Cross-dataset models learn from the training set's labels with the documented noise corrected (as the
+shipped model does): a model meant to generalise should learn what the sentences mean, not one set's
+annotation slips. Cross-validation trains on the labels as given, since it is scored on the same noise.
 """
 
 from __future__ import annotations
@@ -16,11 +21,11 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from clarinav.errors import ClarinavError
-from clarinav.language.translate.corpus import Example, LiftedExample, lift_example, world_named
+from clarinav.language.translate.corpus import Example, LiftedExample, corrected_template, lift_example, world_named
 from clarinav.language.translate.embedded import DATASET_OVERRIDE_MARGIN, EmbeddedTranslator
 from clarinav.language.translate.training import lifted_examples, train
 from clarinav.language.translate.types import Translator
-from clarinav.ltl import And, Atom, Eventually, Not, equivalent
+from clarinav.ltl import And, Atom, Eventually, Not, equivalent, parse, to_spot
 
 FOLDS = 5
 
@@ -37,6 +42,7 @@ class Score:
     clean_correct: int = 0
     clean_total: int = 0
     protocol: str = ""
+    fixed_correct: int = 0  # against the gold labels with the documented noise corrected
 
     @property
     def accuracy(self) -> float:
@@ -45,6 +51,16 @@ class Score:
     @property
     def clean_accuracy(self) -> float:
         return self.clean_correct / self.clean_total if self.clean_total else 0.0
+
+    @property
+    def fixed_accuracy(self) -> float:
+        return self.fixed_correct / self.total if self.total else 0.0
+
+    def __add__(self, other: Score) -> Score:
+        return dataclasses.replace(self, correct=self.correct + other.correct, total=self.total + other.total,
+                                   clean_correct=self.clean_correct + other.clean_correct,
+                                   clean_total=self.clean_total + other.clean_total,
+                                   fixed_correct=self.fixed_correct + other.fixed_correct)
 
 
 CORRUPTED_WORDS = re.compile(r"\b(?:onest|one st|twond|threerd)\b")
@@ -77,7 +93,7 @@ class _Equivalence:
 def score(translator: Translator, examples: Sequence[Example], setting: str,
           same: _Equivalence | None = None) -> Score:
     same = same or _Equivalence()
-    correct, clean_correct, clean_total, times = 0, 0, 0, []
+    correct, clean_correct, clean_total, fixed_correct, times = 0, 0, 0, 0, []
     for example in examples:
         world = world_named(example.world)
         started = time.perf_counter()
@@ -88,10 +104,13 @@ def score(translator: Translator, examples: Sequence[Example], setting: str,
         times.append((time.perf_counter() - started) * 1000.0)
         right = predicted is not None and same(predicted, example.gold, world.ids)
         correct += right
+        fixed = parse(corrected_template(to_spot(example.gold)))
+        fixed_correct += right if fixed == example.gold else predicted is not None and same(predicted, fixed,
+                                                                                             world.ids)
         if not known_noise(example):
             clean_correct, clean_total = clean_correct + right, clean_total + 1
     return Score(setting, translator.name, correct, len(examples), statistics.median(times) if times else 0.0,
-                 clean_correct, clean_total)
+                 clean_correct, clean_total, fixed_correct=fixed_correct)
 
 
 def group_keys(examples: Sequence[Example]) -> list[str]:
@@ -121,23 +140,22 @@ def cross_validate(examples: Sequence[Example], setting: str, grouped: bool, cor
                                                      skip_unknown_places=True))
     lifted = {i: lift_example(e) for i, e in enumerate(examples)}
     same = _Equivalence()
-    correct = total = clean_correct = clean_total = 0
+    total: Score | None = None
     times: list[float] = []
     for train_rows, test_rows in folds(examples, grouped, seed):
         training = [lifted[i] for i in train_rows if lifted[i] is not None] + list(extra_training)
         translator = make(train(training, corrected=corrected, seed=seed))
         part = score(translator, [examples[i] for i in test_rows], setting, same)
-        correct, total = correct + part.correct, total + part.total
-        clean_correct, clean_total = clean_correct + part.clean_correct, clean_total + part.clean_total
+        total = part if total is None else total + part
         times.append(part.median_ms)
-        name = part.translator
     protocol = ("grouped 5-fold CV (a lifted wording never in both train and test)" if grouped
                 else "standard shuffled 5-fold CV (as Pan et al. 2023)")
-    return Score(setting, name, correct, total, statistics.median(times), clean_correct, clean_total, protocol)
+    return dataclasses.replace(total, median_ms=statistics.median(times), protocol=protocol)
 
 
-def across(train_on: Sequence[Example], test_on: Sequence[Example], setting: str, corrected: bool = False,
+def across(train_on: Sequence[Example], test_on: Sequence[Example], setting: str, corrected: bool = True,
            seed: int = 0) -> Score:
+    """Train on every sentence of one set (noise corrected unless `corrected` is False), test on another."""
     translator = EmbeddedTranslator(model=train(lifted_examples(train_on), corrected=corrected, seed=seed),
                                     override_margin=DATASET_OVERRIDE_MARGIN, skip_unknown_places=True)
     found = score(translator, test_on, setting)
