@@ -42,6 +42,16 @@ def test_a_region_the_instruction_avoids_is_not_offered_as_the_goal(make_session
     assert question.text == "Which room do you mean: the red room or the green room?"
 
 
+def test_insisting_on_the_avoided_region_is_taken_and_the_contradiction_reported(make_session):
+    session = make_session()
+    session.start("Go to the room but never enter the red room")
+    state = json.loads(json.dumps(session.to_state()))
+    assert state["pending"]["avoided"] == ["red_room"]
+    events = session.reply("the red room")
+    assert kinds(events)[-1] == "infeasible"
+    assert session.text == "Go to the red room but never enter the red room"
+
+
 def test_unknown_place_question_names_the_rooms(make_session):
     session = make_session()
     [question] = session.start("Navigate through the blue room to find your way to the illuminated space")

@@ -27,6 +27,29 @@ LIFTED = [
     ("reach ph0 without passing through ph1", "!p1 U p0"),
     ("stay within ph0", "G p0"),
     ("go to ph0 through ph1", "F(p1 & F p0)"),
+    ("move to ph0, travelling through ph1", "F(p1 & F p0)"),
+    ("go to ph0, but go through ph1 first", "F(p1 & F p0)"),
+    ("go to ph0 but first visit ph1", "F(p1 & F p0)"),
+    ("go through ph0 until you get to ph1", "F(p0 & F p1)"),
+    ("to reach ph0 go through ph1", "F(p1 & F p0)"),
+    ("go from ph0 to ph1", "F(p0 & F p1)"),
+    ("go to or through ph0", "F p0"),
+    ("avoid going through ph0 until you go through ph1", "!p0 U p1"),
+    ("avoid ph0 on your way to ph1", "!p0 U p1"),
+    ("to reach ph0 do not go through ph1", "!p1 U p0"),
+    ("go to ph0 but do not enter ph1 first", "!p1 U p0"),
+    ("go to ph0 but do not first pass through ph1", "!p1 U p0"),
+    ("go to ph0 avoiding ph1. if you reached ph0 then you can go to ph1, or be done", "!p1 U p0"),
+    ("avoid ph1 while traveling to ph0. once there, you may travel to ph1", "!p1 U p0"),
+    ("go to ph0 by avoiding ph1 and then stay there or continue to ph1", "!p1 U p0"),
+    ("go to ph0 avoiding ph1. then go to ph1 or stay in ph0", "!p1 U p0"),
+    ("go to ph0 without ever leaving ph1", "F p0 & G p1"),
+    ("while remaining within ph1, go to ph0", "F p0 & G p1"),
+    ("proceed to ph0, but never move outside of ph1", "F p0 & G p1"),
+    ("go directly to ph0 by only moving in ph1", "F p0 & G p1"),
+    ("go through the room that is not ph1 to ph0", "F p0 & G !p1"),
+    ("while avoiding ph1 follow the shortest path to ph0", "F p0 & G !p1"),
+    ("do not take ph1 to reach ph0", "F p0 & G !p1"),
 ]
 
 
@@ -36,6 +59,19 @@ def test_grammar_reads_each_construction(lifted: str, expected: str) -> None:
     assert result.confident, result.readings
     atoms = ["p0", "p1", "p2"]
     assert equivalent(parse(result.formula), parse(expected), atoms).equivalent
+
+
+def test_permission_without_a_route_to_refer_to_is_not_read() -> None:
+    """"once there" needs one route: with two, no reading is kept and the model answers."""
+    assert not parse_lifted("go to ph0. go to ph2. once there, you may go to ph1").confident
+
+
+def test_a_place_named_twice_keeps_one_placeholder(paper) -> None:
+    from clarinav.language.translate.lifting import lift_instruction
+
+    lifted = lift_instruction("avoid the blue room on your way to the red room, then you can enter the blue room",
+                              paper)
+    assert lifted.lifted.count("ph0") == 2 and len(lifted.slots) == 2
 
 
 def test_grammar_declines_words_it_does_not_know() -> None:

@@ -35,13 +35,14 @@ class Issue:
     status: str
     key: str | None = None
     negated: bool = False
+    avoided: tuple[str, ...] = ()  # could be meant, but not offered: the instruction says to avoid them
 
     def to_json(self) -> dict[str, Any]:
-        return {**asdict(self), "candidates": list(self.candidates)}
+        return {**asdict(self), "candidates": list(self.candidates), "avoided": list(self.avoided)}
 
     @classmethod
     def from_json(cls, data: dict[str, Any]) -> Issue:
-        return cls(**{**data, "candidates": tuple(data["candidates"])})
+        return cls(**{**data, "candidates": tuple(data["candidates"]), "avoided": tuple(data.get("avoided", ()))})
 
 
 def _options(world: World, candidates: tuple[str, ...], negated: bool) -> tuple[str, ...]:
@@ -89,10 +90,14 @@ def clarification_issues(grounding: Grounding, world: World) -> list[Issue]:
     if not grounding.mentions:
         return _ungrounded_place(grounding.text, world)
     avoided = frozenset(m.candidates[0] for m in grounding.mentions if m.status == "resolved" and m.negated)
-    return [Issue("clarify", m.text, m.start, m.end,
-                  _without_avoided(_options(world, _widened(world, m), m.negated), avoided, m.negated), m.status,
-                  negated=m.negated)
-            for m in grounding.mentions if m.status in ("ambiguous", "unknown")]
+    issues = []
+    for m in grounding.mentions:
+        if m.status in ("ambiguous", "unknown"):
+            everything = _options(world, _widened(world, m), m.negated)
+            offered = _without_avoided(everything, avoided, m.negated)
+            issues.append(Issue("clarify", m.text, m.start, m.end, offered, m.status, negated=m.negated,
+                                avoided=tuple(r for r in everything if r not in offered)))
+    return issues
 
 
 def preference_issues(grounding: Grounding, world: World) -> list[Issue]:

@@ -13,7 +13,7 @@ from __future__ import annotations
 import enum
 from typing import Any
 
-from clarinav.dialog.answers import read_region_answer, read_yes_no
+from clarinav.dialog.answers import Reading, read_region_answer, read_yes_no
 from clarinav.dialog.clarifier import Clarifier, EmbeddedClarifier, LLMClarifier
 from clarinav.dialog.events import Error, Event, Infeasible, PlanEvent, Question, Spec
 from clarinav.dialog.issues import Issue, clarification_issues, preference_issues
@@ -178,6 +178,9 @@ class DialogSession:
         issue = self.pending
         assert issue is not None
         reading = read_region_answer(answer, self.options, self.world, head_phrase(issue.text))
+        insisted = [r for r in reading.outside if r in issue.avoided]
+        if reading.chosen is None and not reading.narrowed and len(insisted) == 1:
+            reading = Reading(insisted[0])
         if reading.chosen is None:
             if self._out_of_questions("clarify"):
                 self._fail(f"I still do not know what '{issue.text}' means after {self.asked['clarify']} "
