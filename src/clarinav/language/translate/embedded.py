@@ -1,15 +1,14 @@
 """The embedded translator: grounding, the lifted-English grammar, a learned template model, no network.
 
 The grammar answers when it parses the lifted sentence with one meaning; the model answers otherwise.
-With `override_margin` set (the dataset evaluations, where each set's conventions are learned from the
-training folds), the model also overrides a confident grammar when it is that sure (SVM margin) of a
-different reading, or when the training labels gave sentences with this grammar reading the model's
-reading more often on the same map (`TemplateModel.conventionally`; conventions are a data set's, so they
-are kept per map), and only with a reading that gives every place the
-same role (`roles`): a learned template can change how a
-constraint is phrased in LTL, never which place is the goal and which is avoided. The shipped translator
-leaves `override_margin` unset, so the grammar, which encodes the project's conventions (issue 4: "reach
-Y without passing through X" is `!X U Y`), always wins when it is confident.
+With `override_margin` set (the dataset evaluations, where each set's conventions are learned from its
+training data), a confident grammar reading may be replaced by the training set's convention for that
+grammar construction (`conventions.py`), or, on a map seen in training, by the model when it is that sure
+(SVM margin) of a different reading or gives the labels' usual answer for the reading; always with a
+reading that keeps every place's role (`roles`): a learned template can change how a constraint is
+phrased in LTL, never which place is the goal and which is avoided. The shipped translator leaves
+`override_margin` unset, so the grammar, which encodes the project's conventions (issue 4: "reach Y
+without passing through X" is `!X U Y`), always wins when it is confident.
 """
 
 from __future__ import annotations
