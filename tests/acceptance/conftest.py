@@ -73,7 +73,7 @@ def run_subprocess(*args: str, stdin: str | None = None, timeout: float = 120, e
     """Run the installed console script, as a user's shell would."""
     full_env = {**os.environ, **(env or {})}
     done = subprocess.run([str(CLARINAV), *args], input=stdin, capture_output=True, text=True,
-                          timeout=timeout, env=full_env)
+                          timeout=timeout, env=full_env, check=False)
     return Run(done.returncode, done.stdout, done.stderr)
 
 

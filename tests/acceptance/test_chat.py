@@ -100,7 +100,7 @@ def test_preference_is_not_shared_between_users(tmp_path):
 
 
 def test_preference_question_offers_only_places_the_robot_may_enter(tmp_path):
-    run, events = chat("university", "alice", tmp_path / "m.sqlite3", ["take me to my favourite spot",
+    _, events = chat("university", "alice", tmp_path / "m.sqlite3", ["take me to my favourite spot",
                                                                        "the cafeteria"], "--yes")
     [question] = questions(events)
     assert question["options"]
@@ -157,7 +157,7 @@ def test_input_ending_mid_dialog_is_exit_2_one_line(tmp_path):
 
 
 def test_unknown_place_asks_instead_of_planning(tmp_path):
-    run, events = chat("warehouse", "alice", tmp_path / "m.sqlite3", ["go to the parking lot", "dock A"], "--yes")
+    _, events = chat("warehouse", "alice", tmp_path / "m.sqlite3", ["go to the parking lot", "dock A"], "--yes")
     assert questions(events)
     assert "parking lot" in questions(events)[0]["text"]
     assert "cold_store" not in questions(events)[0].get("options", [])
@@ -196,7 +196,7 @@ def test_memory_defaults_to_clarinav_memory_and_keys_are_normalised(private_memo
 
 def test_answer_outside_the_options_gets_a_follow_up(tmp_path):
     """Asked 'which lab: chemistry or physics?', the answer 'the cafeteria' names no candidate."""
-    run, events = chat("university", "hana", tmp_path / "m.sqlite3",
+    _, events = chat("university", "hana", tmp_path / "m.sqlite3",
                        ["go to the lab", "the cafeteria", "the physics lab"], "--yes")
     assert len(questions(events, "clarify")) == 2, events
     assert_spec("university", events, "F physics_lab")

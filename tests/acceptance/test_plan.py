@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import itertools
+
 import pytest
 from shapely.geometry import Point
 
@@ -67,7 +69,7 @@ def check_plan(world_name: str, formula: str, plan: dict) -> None:
     assert regions[0] == loaded.start_region
     assert evaluate(parse(formula), regions), f"plan {regions} violates {formula}"
     assert evaluate(parse(plan["ltl"]), regions)
-    for a, b in zip(regions, regions[1:]):
+    for a, b in itertools.pairwise(regions):
         assert a != b, f"{a} repeated back to back in {regions}"
         assert loaded.connected(a, b), f"{a} -> {b} is not a connection"
     assert not set(regions) & loaded.forbidden

@@ -8,12 +8,12 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.colors as mcolors  # noqa: E402
-import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib.axes import Axes  # noqa: E402
-from matplotlib.patches import Polygon as PolygonPatch  # noqa: E402
+import matplotlib.colors as mcolors
+import matplotlib.pyplot as plt
+from matplotlib.axes import Axes
+from matplotlib.patches import Polygon as PolygonPatch
 
-from clarinav.world.model import Region, World  # noqa: E402
+from clarinav.world.model import Region, World
 
 FREE_COLOUR = "#eeeeee"
 ROOM_COLOUR = "#cfd8e3"

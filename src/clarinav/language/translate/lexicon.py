@@ -22,14 +22,14 @@ _NEG = r"(?:do not|does not|dont|never|not|must not|should not|cannot|can not|ma
 LEXICON: tuple[tuple[str, str], ...] = (
     ((rf"(?:(?:(?:{_GO}|pass(?:ing)?|cross(?:ing)?) )?(?:only )?(?:{_THROUGH}|using|use)|{_GO} {_INTO}|{_ENTER}) "
       r"(?:the |a |any |only )?(?:rooms? )?(?:that|which) (?:is|are) not"), "AVOID"),
-    (r"(?:then )?you (?:can|may|are (?:free|allowed|permitted) to)(?: then| now| also)?|feel free to"
-     r"|it is (?:ok|okay|fine|alright) to", "PERMIT"),
+    ((r"(?:then )?you (?:can|may|are (?:free|allowed|permitted) to)(?: then| now| also)?|feel free to"
+      r"|it is (?:ok|okay|fine|alright) to"), "PERMIT"),
     (r"(?:only )?if|as soon as|provided(?: that)?", "IF"),
     (r"or (?:just |simply )?(?:stay(?: put| there| here)?|remain(?: there)?|be done|stop(?: there)?|wait(?: there)?)",
      "ORSTAY"),
     (r"and (?:then )?stop(?: there)?", "FILLER"),
     (r"(?:just )?(?:stay|remain|wait)(?: put| there| here)", "STAYPUT"),
-    (rf"on (?:your|its|the) way (?:to|towards?)|en route to", "ONWAY"),
+    (r"on (?:your|its|the) way (?:to|towards?)|en route to", "ONWAY"),
     (r"on (?:your|its|the) way|along the way|en route", "FILLER"),
     (r"(?:which|that) (?:will )?leads? (?:you )?(?:in)?to|leading (?:you )?(?:in)?to", "TO"),
     (r"(?:follow|take|find|use) (?:the |a )?(?:shortest |quickest |fastest )?(?:path|route|way) (?:to|into|towards?)", "VISIT"),
