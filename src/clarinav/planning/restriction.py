@@ -13,6 +13,7 @@ Clarabel through Drake.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from functools import lru_cache
 
 import numpy as np
 from scipy import sparse
@@ -50,7 +51,7 @@ def convex_restriction(world: World, regions: Sequence[str], start: Sequence[flo
     program.AddLinearConstraint(sparse.csc_matrix(inside @ control), np.full(len(limit), -np.inf),
                                 limit - inside @ offset, z)
 
-    chords = _per_piece(chord_weights(), visits)
+    chords = _chord_blocks(visits)
     chord_matrix = (chords @ control).tocsr()
     chord_matrix.sum_duplicates()
     chord_offset = chords @ offset
@@ -66,7 +67,7 @@ def convex_restriction(world: World, regions: Sequence[str], start: Sequence[flo
         cone[2, position[middle - begin:]] = values[middle:end]
         program.AddLorentzConeConstraint(cone, np.concatenate([[0.0], chord_offset[2 * k:2 * k + 2]]),
                                          np.append(z[used], slack[k]))
-    steps = _per_piece(np.diff(np.eye(DEGREE + 1), axis=0), visits)
+    steps = _step_blocks(visits)
     step_matrix = (steps @ control).toarray()
     weight = 2.0 * energy_weight(world)
     program.AddQuadraticCost(weight * step_matrix.T @ step_matrix, weight * step_matrix.T @ (steps @ offset),
@@ -136,6 +137,18 @@ def _control_points(visits: int, doors: Sequence[Door], start: Sequence[float],
 def _per_piece(weights: np.ndarray, visits: int) -> sparse.csr_matrix:
     """Apply `weights` (m, DEGREE + 1) to every piece's control points: block diagonal over pieces and x/y."""
     return sparse.kron(sparse.eye(visits), sparse.kron(weights, np.eye(2))).tocsr()
+
+
+@lru_cache(maxsize=64)
+def _chord_blocks(visits: int) -> sparse.csr_matrix:
+    """The sampled chords of every piece (the same for every map with this many visits, so kept)."""
+    return _per_piece(chord_weights(), visits)
+
+
+@lru_cache(maxsize=64)
+def _step_blocks(visits: int) -> sparse.csr_matrix:
+    """Differences of consecutive control points of every piece, for the smoothing term."""
+    return _per_piece(np.diff(np.eye(DEGREE + 1), axis=0), visits)
 
 
 def _containment(world: World, regions: Sequence[str]) -> tuple[sparse.csr_matrix, np.ndarray]:

@@ -79,7 +79,7 @@ class DialogService:
             if self.translator is None:
                 from clarinav.language.translate import default_translator
 
-                self.translator = default_translator()
+                self.translator = default_translator().load()
 
     def on_dialog_thread(self, work: Callable[[], T]) -> T:
         """Run `work` on one of the dialog threads and wait for it."""

@@ -57,6 +57,13 @@ class EmbeddedTranslator:
             self._model = default_model()
         return self._model
 
+    def load(self) -> EmbeddedTranslator:
+        """Train or load the model now rather than on the first sentence the grammar cannot read (about a
+        second from the cache): servers call this at start, before threads share the translator."""
+        if self.use_model:
+            _ = self.model
+        return self
+
     def answer(self, lifted: LiftedInstruction, world: str = "") -> LiftedAnswer:
         """The lifted formula of a lifted sentence on the map named `world`, and which component produced it."""
         parsed = parse_lifted(lifted.lifted)
