@@ -45,3 +45,26 @@ def test_a_tiny_limit_is_bad_input(tmp_path, capsys) -> None:
     assert main(["eval", "translation", "--limit", "3", "--out", str(tmp_path)]) == 2
     error = capsys.readouterr().err.strip()
     assert "--limit" in error and len(error.splitlines()) == 1
+
+
+@needs_data
+def test_the_llm_is_scored_alone_and_an_invented_room_counts_as_wrong(tmp_path, capsys, monkeypatch) -> None:
+    from clarinav.llm.stub import StubLLMServer
+
+    invented = json.dumps({"ltl": "F kitchen", "english": "Go to the kitchen."})
+    with StubLLMServer(lambda messages: invented) as server:
+        monkeypatch.setenv("OPENAI_BASE_URL", server.base_url)
+        monkeypatch.setenv("OPENAI_API_KEY", "test")
+        code = main(["eval", "translation", "--sets", "cleanup", "--protocols", "--limit", "20", "--llm",
+                     f"openai:{server.model}", "--llm-limit", "5", "--out", str(tmp_path), "--json"])
+        requests = len(server.chat_requests)
+    assert code == 0
+    [row] = json.loads(capsys.readouterr().out)
+    assert row["translator"].startswith("llm:") and "no fallback" in row["protocol"]
+    assert row["total"] == 5 and row["correct"] == 0
+    assert requests >= 10  # every sentence retried with the error, and no embedded answer taken
+
+
+def test_nothing_to_evaluate_is_bad_input(tmp_path, capsys) -> None:
+    assert main(["eval", "translation", "--protocols", "--out", str(tmp_path)]) == 2
+    assert "nothing to evaluate" in capsys.readouterr().err

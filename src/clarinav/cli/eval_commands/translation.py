@@ -20,12 +20,15 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                                                "noise corrected.")
     parser.add_argument("--sets", nargs="+", choices=PUBLIC_SET_NAMES, default=list(PUBLIC_SET_NAMES),
                         help="data sets to test on (default: both; 'across' trains on the other one)")
-    parser.add_argument("--protocols", nargs="+", choices=PROTOCOLS, default=list(PROTOCOLS),
-                        help="evaluations to run (default: all)")
+    parser.add_argument("--protocols", nargs="*", choices=PROTOCOLS, default=list(PROTOCOLS),
+                        help="evaluations of the embedded translator to run (default: all; none with --llm "
+                             "scores the LLM only)")
     parser.add_argument("--limit", type=int, default=None, metavar="N",
                         help="use a seeded sample of N sentences per set (default: all)")
     parser.add_argument("--out", default="out/eval/translation", help="folder for the Markdown table and chart")
-    parser.add_argument("--llm", metavar="SPEC", default=None, help="also score this LLM translator")
+    parser.add_argument("--llm", metavar="SPEC", default=None,
+                        help="also score this LLM translator alone (an answer it cannot make valid counts "
+                             "as wrong; the shipped translator would fall back to the embedded one)")
     parser.add_argument("--llm-limit", type=int, default=200, help="sentences per set for the LLM (default 200)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--json", action="store_true", help="print the rows as JSON instead of a table")
@@ -43,6 +46,8 @@ def run(args: argparse.Namespace) -> int:
     if args.limit is not None and args.limit < 10:
         raise InputError("--limit must be at least 10 (five folds need two sentences each)",
                          Location(field="--limit"))
+    if not args.protocols and not args.llm:
+        raise InputError("nothing to evaluate: give --protocols or --llm", Location(field="--protocols"))
     needed = set(args.sets) | ({"cleanup", "drone"} if "across" in args.protocols else set())
     missing = [name for name in sorted(needed) if not public_available(name)]
     if missing:
@@ -73,20 +78,35 @@ def run(args: argparse.Namespace) -> int:
 def _llm_rows(args: argparse.Namespace, sets: dict) -> list:
     import dataclasses
     import random
+    import sys
 
     from clarinav.errors import InputError, Location
     from clarinav.language.translate.choice import translator_for
     from clarinav.language.translate.evaluation import score
+    from clarinav.language.translate.llm import LLMTranslator
 
-    translator = translator_for(args.llm)
-    if translator is None:
+    chosen = translator_for(args.llm)
+    if chosen is None:
         raise InputError("--llm names no model", Location(field="--llm"))
+    translator = LLMTranslator(chosen.model, fallback=_NoFallback())
     rows = []
     for name in args.sets:
         sample = random.Random(args.seed).sample(sets[name], min(args.llm_limit, len(sets[name])))
+        print(f"llm: {TITLES[name]}, {len(sample)} sentences ...", file=sys.stderr, flush=True)
         rows.append(dataclasses.replace(score(translator, sample, TITLES[name]),
-                                        protocol=f"{len(sample)} sentences, no training"))
+                                        protocol=f"{len(sample)} sentences, no training, no fallback"))
     return rows
+
+
+class _NoFallback:
+    """Stands in for the embedded fallback so that the LLM is scored on its own answers."""
+
+    name = "none"
+
+    def translate(self, text: str, world: object) -> object:
+        from clarinav.language.translate.types import TranslationError
+
+        raise TranslationError("the LLM gave no valid answer")
 
 
 def write_report(rows, out: Path, as_json: bool = False) -> None:
