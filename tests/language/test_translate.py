@@ -50,6 +50,13 @@ LIFTED = [
     ("go through the room that is not ph1 to ph0", "F p0 & G !p1"),
     ("while avoiding ph1 follow the shortest path to ph0", "F p0 & G !p1"),
     ("do not take ph1 to reach ph0", "F p0 & G !p1"),
+    ("go to ph0 without entering ph1, then go to ph2", "F(p0 & F p2) & (!p1 U p0)"),
+    ("without passing through ph1, reach ph0 and then ph2", "F(p0 & F p2) & (!p1 U p0)"),
+    ("go to ph0, then ph2 without passing through ph1", "F(p0 & F p2) & (!p1 U p2)"),
+    ("go to ph0 via ph1 and then to ph2 via ph1", "F(p1 & F(p0 & F(p1 & F p2)))"),
+    ("do not enter ph1 before you have been to ph0", "!p1 U p0"),
+    ("go to ph0, but not through ph1", "F p0 & G !p1"),
+    ("check ph0, then come back here", "F(p0 & F home)"),
 ]
 
 
@@ -57,7 +64,7 @@ LIFTED = [
 def test_grammar_reads_each_construction(lifted: str, expected: str) -> None:
     result = parse_lifted(lifted)
     assert result.confident, result.readings
-    atoms = ["p0", "p1", "p2"]
+    atoms = ["p0", "p1", "p2", "home"]
     assert equivalent(parse(result.formula), parse(expected), atoms).equivalent
 
 

@@ -11,7 +11,7 @@ import re
 _GO = r"(?:go(?:es|ing)?|got|went|gone|move(?:s|d)?|moving|head(?:s|ed|ing)?|navigate(?:s|d)?|navigating|travel(?:s|led|ling|ing)?" \
       r"|proceed(?:s|ed|ing)?|walk(?:s|ed|ing)?|drive(?:s|ing)?|fly(?:ing)?|run(?:ning)?|get(?:ting)?|make (?:your|its) way|continue)" \
       r"(?: up| down)?"
-_ENTER = r"(?:enter(?:s|ed|ing)?|visit(?:s|ed|ing)?|reach(?:es|ed|ing)?|arrive(?:s|d)? (?:at|in)|arriving (?:at|in)" \
+_ENTER = r"(?:enter(?:s|ed|ing)?|visit(?:s|ed|ing)?|check(?:s|ed|ing)?(?: on| in on)?|reach(?:es|ed|ing)?|arrive(?:s|d)? (?:at|in)|arriving (?:at|in)" \
          r"|stop(?:ping)? (?:by|at)|check(?:ing)? out|pass(?:ing)? by|touch(?:ing)?|step(?:ping)? (?:in|into|on))"
 _INTO = r"(?:to|into|in|inside|towards?|over to|on to|onto|up to|down to|at)"
 _THROUGH = r"(?:through|thru|via|across|by way of)"
@@ -48,7 +48,7 @@ LEXICON: tuple[tuple[str, str], ...] = (
       r" (?:out|outside|away)(?: of| from)?)"), "STAY"),
     ((r"(?:by )?only (?:navigat|mov|stepp|travell?|stay|go|driv|fly|walk)(?:e|ing)(?: around)? (?:with)?in(?:side)?(?: of)?"
       r"|only (?:move|travel|stay|go|navigate) (?:with)?in(?:side)?(?: of)?"), "STAY"),
-    (rf"{_NEG} (?:{_GO} {_INTO}|{_TRAVERSE}|{_ENTER}|{_GO}|take|use|using|taking)", "NOTGO"),
+    (rf"{_NEG} (?:{_GO} {_INTO}|{_TRAVERSE}|{_ENTER}|{_GO}|take|use|using|taking|{_THROUGH})", "NOTGO"),
     (rf"without (?:ever )?(?:{_TRAVERSE}|{_ENTER}|{_GO} {_INTO}|{_GO})", "WITHOUT"),
     (r"(?:stay(?:s|ing)?|remain(?:s|ing)?|keep(?:ing)?|be) (?:with)?in(?:side)?(?: of)?|(?:stay(?:s|ing)?|remain(?:s|ing)?) on", "STAY"),
     (rf"(?:{_GO}) {_THROUGH}|{_TRAVERSE}|{_THROUGH}", "THROUGH"),
@@ -72,7 +72,7 @@ LEXICON: tuple[tuple[str, str], ...] = (
     ((r"please|robot|can you|could you|would you|i want you to|i would like you to|i need you to|you should|you must"
       r"|you need to|you have to|should|must|need to|have to|make sure (?:to|that you|you)|be sure to|try to|kindly"
       r"|the|a|an|you|now|just|directly|straight|quickly|eventually|will|can|could|go ahead and"
-      r"|you have (?:been|gone)|have been|been|has been|have|are|is|there|it|way|your|ll|ve|s|t"), "FILLER"),
+      r"|you have (?:been|gone)|have been|been|has been|have|are|is|there|here|it|way|your|ll|ve|s|t"), "FILLER"),
 )
 
 _COMPILED = tuple((re.compile(rf"\b(?:{pattern})\b"), token) for pattern, token in LEXICON)

@@ -100,6 +100,13 @@ class _Pending:
     after: Goal | None = None
 
 
+@dataclass(frozen=True)
+class _Side:
+    """Constraints a step of a route brings along ("... without passing through ph1")."""
+
+    conjuncts: frozenset[str]
+
+
 class _Unresolved(Exception):
     """A reading whose pending constraint has no single route to refer to; it is dropped."""
 
@@ -128,8 +135,11 @@ def _eventually(goals: list[Goal]) -> Conjuncts:
     return frozenset(parts)
 
 
-def _route(goals: list[Goal]) -> Conjuncts:
-    return _eventually(goals) | {_Route(goals[0], goals[-1])} if goals else frozenset()
+def _route(items: list[Goal | _Side]) -> Conjuncts:
+    """The sequence of goals, the constraints its steps brought along, and the route's ends."""
+    goals = [item for item in items if not isinstance(item, _Side)]
+    sides = frozenset().union(*(item.conjuncts for item in items if isinstance(item, _Side)))
+    return _eventually(goals) | sides | {_Route(goals[0], goals[-1])} if goals else sides
 
 
 def _resolve(conjuncts: Conjuncts) -> Conjuncts:
@@ -200,7 +210,7 @@ class _Semantics(Transformer):
         return [c for c in children if isinstance(c, list)]
 
     def sequence(self, children: list) -> Conjuncts:
-        return _route([goal for step in self._steps(children) for goal in step])
+        return _route([item for step in self._steps(children) for item in step])
 
     def after(self, children: list) -> Conjuncts:
         later, earlier = self._steps_or_groups(children)
@@ -224,9 +234,16 @@ class _Semantics(Transformer):
         target, avoided = self._goals(children)
         return _until(avoided, target)
 
-    def without_reach(self, children: list) -> Conjuncts:
+    def visit_without(self, children: list) -> list:
+        """"reach ph0 without passing through ph1" is a step of the route (ph0) that brings a constraint
+        along (ph1 avoided until ph0)."""
+        target, avoided = self._goals(children)
+        return [target, _Side(_until(avoided, target))]
+
+    def without_visit(self, children: list) -> list:
         avoided, target = self._goals(children)
-        return _until(avoided, target)
+        return [target, _Side(_until(avoided, target))]
+
 
     def avoid_via(self, children: list) -> Conjuncts:
         """"avoid going to ph0 through ph1": reach ph0, not through ph1."""
