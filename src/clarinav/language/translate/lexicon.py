@@ -30,7 +30,10 @@ LEXICON: tuple[tuple[str, str], ...] = (
     (r"and (?:then )?stop(?: there)?", "FILLER"),
     (r"(?:just )?(?:stay|remain|wait)(?: put| there| here)", "STAYPUT"),
     (r"on (?:your|its|the) way (?:to|towards?)|en route to", "ONWAY"),
+    ((r"(?:and )?(?:on|along) (?:the|your|its) way(?: there)?(?: ,)? (?:please )?(?:stop|pass|drop|swing|call|look)"
+      r"(?:ping|ing)?(?: by| at| in| through| into| past)?"), "PTHROUGH"),
     (r"on (?:your|its|the) way|along the way|en route", "FILLER"),
+    (r"(?:leave|leaving|exit|exiting|get out of|getting out of) (?:from )?", "LEAVE"),
     (r"(?:which|that) (?:will )?leads? (?:you )?(?:in)?to|leading (?:you )?(?:in)?to", "TO"),
     (r"(?:follow|take|find|use) (?:the |a )?(?:shortest |quickest |fastest )?(?:path|route|way) (?:to|into|towards?)", "VISIT"),
     (rf"{_NEG} first (?:{_TRAVERSE}|{_ENTER}|{_GO} {_INTO}|{_GO})|without first (?:{_TRAVERSE}|{_ENTER}|{_GO})", "NOTFIRST"),
