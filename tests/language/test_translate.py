@@ -175,3 +175,13 @@ def test_the_shipped_translator_keeps_a_confident_grammar_reading(paper) -> None
     result = translator.translate("reach the red room without passing through the blue room", paper)
     assert result.translator == "embedded:grammar"
     assert equivalent(result.formula, parse("!blue_room U red_room"), paper.ids).equivalent
+
+
+def test_the_model_never_sends_the_robot_into_a_place_named_after_an_avoid_word(paper) -> None:
+    """A model whose best guess visits the avoided room answers with its best template that keeps out."""
+    lifted = ["head to ph0 while you cross ph1 somehow", "move to ph0 somehow", "ph0 please, ph1 avoided"] * 3
+    templates = ["F(p1 & F p0)", "F p0", "F p0 & G !p1"] * 3
+    translator = EmbeddedTranslator(model=TemplateModel().fit(lifted, templates))
+    result = translator.translate("head to the red room somehow, never cross the blue room somehow", paper)
+    assert result.translator == "embedded:model"
+    assert equivalent(result.formula, parse("F red_room & G !blue_room"), paper.ids).equivalent

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from clarinav.language.translate.lifting import LiftedInstruction, fill, fits, lift_instruction
-from clarinav.language.translate.parser import construction, parse_lifted
+from clarinav.language.translate.parser import avoided_places, construction, parse_lifted
 from clarinav.language.translate.roles import canonical, roles
 from clarinav.language.translate.types import Translation, TranslationError
 
@@ -71,7 +71,8 @@ class EmbeddedTranslator:
             return LiftedAnswer(parsed.formula, "grammar")
         if parsed.confident:
             return self._reconsider(lifted, parsed.formula, world)
-        prediction = self.model.predict(lifted.lifted, len(lifted.slots)) if self.use_model else None
+        prediction = (self.model.predict(lifted.lifted, len(lifted.slots), avoided_places(lifted.lifted))
+                      if self.use_model else None)
         if prediction is not None:
             return LiftedAnswer(prediction.template, "model")
         if parsed.readings:

@@ -16,7 +16,7 @@ _ENTER = r"(?:enter(?:s|ed|ing)?|visit(?:s|ed|ing)?|check(?:s|ed|ing)?(?: on| in
 _INTO = r"(?:to|into|in|inside|towards?|over to|on to|onto|up to|down to|at)"
 _THROUGH = r"(?:through|thru|via|across|by way of)"
 _TRAVERSE = rf"(?:(?:{_GO}|pass(?:es|ed|ing)?|cross(?:es|ed|ing)?|cut(?:ting)?) {_THROUGH}|cross(?:es|ed|ing)?|pass(?:es|ed|ing)?)"
-_NEG = r"(?:do not|does not|dont|never|not|must not|should not|cannot|can not|may not|no)"
+_NEG = r"(?:do not|does not|dont|never|not|must not|should not|cannot|can not|may not|no)(?: to)?"
 
 # (pattern, token); earlier patterns win, so longer phrases come first.
 LEXICON: tuple[tuple[str, str], ...] = (
@@ -73,7 +73,8 @@ LEXICON: tuple[tuple[str, str], ...] = (
     (r"or", "OR"),
     (r"to|into|in|towards?|toward|at|on", "TO"),
     ((r"please|robot|can you|could you|would you|i want you to|i would like you to|i need you to|you should|you must"
-      r"|you need to|you have to|should|must|need to|have to|make sure (?:to|that you|you)|be sure to|try to|kindly"
+      r"|you need to|you have to|should|must|need to|have to|mak(?:e|ing) sure(?: to| that you| you| that)?|be sure to"
+      r"|being careful(?: to)?|try to|kindly"
       r"|the|a|an|you|now|just|directly|straight|quickly|eventually|will|can|could|go ahead and"
       r"|you have (?:been|gone)|have been|been|has been|have|are|is|there|here|it|way|your|ll|ve|s|t"), "FILLER"),
 )
@@ -94,8 +95,9 @@ def normalise(lifted: str) -> str:
     return " ".join(text.split())
 
 
-def tokens(lifted: str) -> list[str] | None:
-    """The token sequence of a lifted sentence, or None when a word is not in the lexicon."""
+def tokens(lifted: str, skip_unknown: bool = False) -> list[str] | None:
+    """The token sequence of a lifted sentence, or None when a word is not in the lexicon (with
+    `skip_unknown`, such words are left out instead)."""
     text = normalise(lifted)
     out: list[str] = []
     position = 0
@@ -120,7 +122,10 @@ def tokens(lifted: str) -> list[str] | None:
                 position = match.end()
                 break
         else:
-            return None
+            if not skip_unknown:
+                return None
+            space = text.find(" ", position)
+            position = len(text) if space < 0 else space
     while out and out[-1] == "PERIOD":
         out.pop()
     return out

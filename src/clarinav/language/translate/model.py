@@ -15,6 +15,7 @@ import numpy as np
 from clarinav.language.translate.conventions import Conventions
 from clarinav.language.translate.lexicon import normalise
 from clarinav.language.translate.lifting import TEMPLATE_ATOM
+from clarinav.language.translate.roles import roles
 
 
 @dataclass(frozen=True)
@@ -47,13 +48,18 @@ class TemplateModel:
         self._needs = np.array([_placeholders_needed(t) for t in self.templates])
         return self
 
-    def predict(self, lifted: str, slot_count: int) -> Prediction | None:
-        """The best template whose placeholders all occur in the sentence (None if none does)."""
+    def predict(self, lifted: str, slot_count: int, avoided: frozenset[str] = frozenset()) -> Prediction | None:
+        """The best template whose placeholders all occur in the sentence and that keeps out of every
+        lifted atom in `avoided` (a place the sentence names right after an avoid word); None if none does."""
         features, svm = self.pipeline[0], self.pipeline[-1]
         scores = np.ravel(features.transform([normalise(lifted)]) @ svm.coef_.T + svm.intercept_)
         if len(self.templates) == 2:
             scores = np.array([-scores[0], scores[0]])
         scores = np.where(self._needs <= slot_count, scores, -np.inf)
+        if avoided:
+            keeps_out = np.array([avoided <= {atom for atom, positive in roles(t) if not positive}
+                                  for t in self.templates])
+            scores = np.where(keeps_out, scores, -np.inf)
         order = np.argsort(-scores)[:2]
         best = int(order[0])
         if not np.isfinite(scores[best]):

@@ -50,6 +50,26 @@ def construction(lifted: str) -> str:
     return " ".join(simplify(sequence)) if sequence else ""
 
 
+AVOID_WORDS = frozenset({"AVOID", "NOTGO", "WITHOUT", "NOTFIRST"})
+_IN_GROUP = frozenset({"AND", "OR", "COMMA", "EITHER", "BOTH"})
+
+
+def avoided_places(lifted: str) -> frozenset[str]:
+    """Lifted atoms of the places named right after an avoid word ("never enter ph0 or ph1": p0, p1),
+    which no reading of the sentence may require visiting without also keeping out of them."""
+    sequence = tokens(lifted, skip_unknown=True) or []
+    found: set[str] = set()
+    for index, token in enumerate(sequence):
+        if token not in AVOID_WORDS:
+            continue
+        for following in sequence[index + 1:]:
+            if following.startswith("ph"):
+                found.add(_atom(following))
+            elif following not in _IN_GROUP:
+                break
+    return frozenset(found)
+
+
 def parse_lifted(lifted: str) -> ParseResult:
     """All distinct formulas the grammar reads into a lifted sentence (none if it does not parse)."""
     return _parse_tokens(construction(lifted))
