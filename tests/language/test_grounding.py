@@ -335,3 +335,11 @@ def test_noun_modifiers_and_letters_after_a_generic_head():
 )
 def test_the_start_and_words_that_only_look_like_places(world, text, expected):
     assert [(m.text, m.candidates[0]) for m in ground(text, world).mentions] == expected
+
+
+@pytest.mark.parametrize("text", ["Go to the lab and then where I usually read",
+                                  "Visit the kitchen, finally where I usually read"])
+def test_a_habit_clause_after_a_sequence_word_is_a_preference_place(text):
+    mentions = ground(text, OFFICE).mentions
+    assert [m.status for m in mentions] == ["resolved", "preference"]
+    assert mentions[-1].text == "where I usually read"

@@ -410,9 +410,13 @@ def _modifier_phrase(index: WorldIndex, tokens: list[Token], i: int, j: int, kin
     return Phrase(first=i, stop=j + 1, quantifier=kind, words=(token.norm,), plural=False, modifier_only=True)
 
 
+SEQUENCE_CUES = frozenset({"then", "next", "finally", "lastly", "afterwards", "first"})
+
+
 def _headless(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
-    """ "go where I usually read": a relative clause standing for a place, after a motion word."""
-    if tokens[i].lower != "where" or i == 0 or tokens[i - 1].lower not in MOTION_CUES:
+    """ "go where I usually read": a relative clause standing for a place, after a motion word or a word
+    that starts the next step of a route ("go to the lab and then where I usually read")."""
+    if tokens[i].lower != "where" or i == 0 or tokens[i - 1].lower not in MOTION_CUES | SEQUENCE_CUES:
         return None
     if i + 1 >= len(tokens) or tokens[i + 1].lower not in SUBJECT_PRONOUNS:
         return None
