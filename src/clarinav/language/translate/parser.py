@@ -56,18 +56,28 @@ _IN_GROUP = frozenset({"AND", "OR", "COMMA", "EITHER", "BOTH"})
 
 def avoided_places(lifted: str) -> frozenset[str]:
     """Lifted atoms of the places named right after an avoid word ("never enter ph0 or ph1": p0, p1),
-    which no reading of the sentence may require visiting without also keeping out of them."""
+    which no reading of the sentence may require visiting without also keeping out of them. In "avoid
+    going to ph0 through ph1" the place avoided is the one gone through."""
     sequence = tokens(lifted, skip_unknown=True) or []
     found: set[str] = set()
     for index, token in enumerate(sequence):
-        if token not in AVOID_WORDS:
-            continue
-        for following in sequence[index + 1:]:
-            if following.startswith("ph"):
-                found.add(_atom(following))
-            elif following not in _IN_GROUP:
-                break
+        if token in AVOID_WORDS:
+            group, after = _group_at(sequence, index + 1)
+            if after < len(sequence) and sequence[after] in ("THROUGH", "PTHROUGH"):
+                group, _ = _group_at(sequence, after + 1)
+            found |= group
     return frozenset(found)
+
+
+def _group_at(sequence: list[str], start: int) -> tuple[set[str], int]:
+    """The lifted atoms of the places listed from `start` ("ph0 and ph1") and the index after them."""
+    group: set[str] = set()
+    index = start
+    while index < len(sequence) and (sequence[index].startswith("ph") or sequence[index] in _IN_GROUP):
+        if sequence[index].startswith("ph"):
+            group.add(_atom(sequence[index]))
+        index += 1
+    return group, index
 
 
 def parse_lifted(lifted: str) -> ParseResult:
