@@ -98,3 +98,25 @@ def test_the_environment_chooses_the_llm_translator_when_no_flag_is_given(monkey
     monkeypatch.setenv("CLARINAV_LLM", "openai:some-model")
     monkeypatch.setenv("OPENAI_API_KEY", "test")
     assert isinstance(translator_for(None), LLMTranslator)
+
+
+def test_an_answer_that_drops_a_named_place_is_retried_with_the_reason() -> None:
+    text = "go to the green room, then the red room, and never enter the blue room"
+    good = "F(green_room & F red_room) & G !blue_room"
+    with StubLLMServer([answer("F green_room"), answer(good)]) as server:
+        result = LLMTranslator(server.chat_model(output_retries=0), fallback=GRAMMAR_ONLY).translate(text, PAPER)
+        retry = server.chat_requests[1]["messages"]
+    assert result.formula == parse(good) and result.translator.startswith("llm:")
+    assert any("leaves out places the instruction names: the red room, the blue room" in m["content"]
+               for m in retry)
+
+
+def test_an_answer_that_enters_the_avoided_place_falls_back_to_the_embedded_translator() -> None:
+    text = "go to the red room and never enter the blue room"
+    wrong = answer("F(blue_room & F red_room)")
+    with StubLLMServer([wrong, wrong]) as server:
+        result = LLMTranslator(server.chat_model(output_retries=0), fallback=GRAMMAR_ONLY).translate(text, PAPER)
+        retry = server.chat_requests[1]["messages"]
+    assert any("keep out of the blue room" in m["content"] for m in retry)
+    assert result.translator == "embedded:grammar" and result.warnings
+    assert result.formula == parse("F red_room & G !blue_room")

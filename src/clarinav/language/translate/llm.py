@@ -2,7 +2,8 @@
 
 The answer is untrusted: decoding is constrained by a GBNF grammar over the world's ids where the backend
 supports it (a JSON schema otherwise), then the formula is parsed and checked to name only regions of the
-map. A bad answer gets one retry with the error; after that, or on a transport failure, the embedded
+map, every place the grounding found in the instruction, and to keep out of every place named after an
+avoid word. A bad answer gets one retry with the error; after that, or on a transport failure, the embedded
 translator answers instead and the translation carries a warning saying so.
 """
 
@@ -33,8 +34,36 @@ def regions_prompt(world: World) -> str:
     return "Regions of the map:\n" + "\n".join(lines)
 
 
-def parse_answer(text: str, world: World) -> Formula:
-    """The formula of a JSON answer; ValueError (fed back to the model) when it is not valid on this map."""
+def grounding_problem(formula: Formula, text: str, world: World) -> str | None:
+    """Why the formula does not say what the instruction says about its places, or None: every place the
+    grounding found must occur in it, and a place named right after an avoid word must be kept out of
+    (an LLM that answers "F green_room" to "go to the green room, then the red room, and never enter the
+    blue room" dropped two of three places). Instructions that do not ground are not checked here."""
+    from clarinav.errors import ClarinavError
+    from clarinav.language.translate.lifting import lift_instruction
+    from clarinav.language.translate.parser import avoided_places
+    from clarinav.language.translate.roles import roles
+    from clarinav.ltl import to_spot
+
+    try:
+        lifted = lift_instruction(text, world)
+    except ClarinavError:
+        return None
+    atoms = formula.atoms()
+    missing = [slot.text for slot in lifted.slots if not set(slot.ids) & atoms]
+    if missing:
+        return f"the formula leaves out places the instruction names: {', '.join(missing)}"
+    kept_out = {atom for atom, positive in roles(to_spot(formula)) if not positive}
+    for atom in sorted(avoided_places(lifted.lifted)):
+        slot = lifted.slots[int(atom[1:])]
+        if not set(slot.ids) <= kept_out:
+            return f"the instruction says to keep out of {slot.text}, but the formula does not"
+    return None
+
+
+def parse_answer(text: str, world: World, instruction: str | None = None) -> Formula:
+    """The formula of a JSON answer; ValueError (fed back to the model) when it is not valid on this map,
+    or, given the `instruction`, when it leaves out or enters a place against what the instruction says."""
     from clarinav.llm import parse_json_answer
     from clarinav.ltl import parse
 
@@ -49,6 +78,9 @@ def parse_answer(text: str, world: World) -> Formula:
     if invented:
         raise ValueError(f"the formula names regions that are not on the map: {', '.join(invented)}; "
                          f"use only {', '.join(world.ids)}")
+    problem = grounding_problem(formula, instruction, world) if instruction is not None else None
+    if problem:
+        raise ValueError(problem)
     return formula
 
 
@@ -74,7 +106,7 @@ class LLMTranslator:
         messages = [Message("system", SYSTEM_PROMPT),
                     Message("user", f"{regions_prompt(world)}\n\nInstruction: {json.dumps(text)}")]
         try:
-            formula = complete_validated(self.model, messages, lambda answer: parse_answer(answer, world),
+            formula = complete_validated(self.model, messages, lambda answer: parse_answer(answer, world, text),
                                          retries=1, grammar=ltl_answer_gbnf(world.ids),
                                          json_schema=ltl_answer_schema())
         except LLMError as error:
