@@ -97,7 +97,7 @@ def normalise(lifted: str) -> str:
 
 def tokens(lifted: str, skip_unknown: bool = False) -> list[str] | None:
     """The token sequence of a lifted sentence, or None when a word is not in the lexicon (with
-    `skip_unknown`, such words are left out instead)."""
+    `skip_unknown`, each such word becomes the token UNKNOWN instead)."""
     text = normalise(lifted)
     out: list[str] = []
     position = 0
@@ -124,6 +124,7 @@ def tokens(lifted: str, skip_unknown: bool = False) -> list[str] | None:
         else:
             if not skip_unknown:
                 return None
+            out.append("UNKNOWN")
             space = text.find(" ", position)
             position = len(text) if space < 0 else space
     while out and out[-1] == "PERIOD":
