@@ -59,6 +59,8 @@ LIFTED = [
     ("check ph0, then come back here", "F(p0 & F home)"),
     ("stay inside ph0 until you reach ph1", "p0 U p1"),
     ("leave ph0 and go to ph1", "F p1"),
+    ("leave ph0", "F !p0"),
+    ("go to ph0; you may then enter ph1", "F p0 & (!p1 U p0)"),
     ("go to ph0, and on the way, stop at ph1", "F(p1 & F p0)"),
 ]
 

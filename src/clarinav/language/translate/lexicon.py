@@ -145,8 +145,8 @@ _STEP_STARTS = frozenset({"VISIT", "THROUGH", "RETURN"})
 
 
 def simplify(sequence: list[str]) -> list[str]:
-    """Fold tokens that do not change the meaning: "always" (every constraint here is global), "first" and
-    "you can" opening a sentence, and the many spellings of "then" and of "and". A "first" inside a
+    """Fold tokens that do not change the meaning: "always" (every constraint here is global), "first"
+    opening a sentence, "you can" opening the instruction, and the many spellings of "then" and of "and". A "first" inside a
     sentence ("go to a but through b first") is kept: it moves its step to the front."""
     out: list[str] = []
     for index, token in enumerate(sequence):
@@ -154,8 +154,8 @@ def simplify(sequence: list[str]) -> list[str]:
         if token == "ALWAYS":
             continue
         at_start = not out or out[-1] == "PERIOD"
-        if at_start and (token == "PERMIT" or (token == "FIRST" and (following in _STEP_STARTS
-                                                                     or (following or "").startswith("ph")))):
+        if (token == "PERMIT" and not out) or (at_start and token == "FIRST" and (
+                following in _STEP_STARTS or (following or "").startswith("ph"))):
             continue
         out.append(token)
         for pattern, replacement in _FOLDS:

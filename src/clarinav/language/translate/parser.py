@@ -293,9 +293,9 @@ class _Semantics(Transformer):
         stays_first = isinstance(children[0], Token) and children[0].type in ("STAY", "STAYPUT")
         return frozenset({_Pending("permit", goals[-1] if stays_first else goals[0])})
 
-    def left_for(self, children: list) -> list[Goal]:
-        """"leave ph0 and go to ph1": going to ph1 leaves ph0 (one region at a time), so only ph1 is a goal."""
-        return self._goals(children)[-1:]
+    def leave(self, children: list) -> Conjuncts:
+        """"leave ph0": end up somewhere else."""
+        return frozenset({f"F(!{_disjunction(self._goals(children)[0][1])})"})
 
     def stay_until(self, children: list) -> Conjuncts:
         kept, target = self._goals(children)
