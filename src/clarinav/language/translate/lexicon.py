@@ -9,7 +9,7 @@ from __future__ import annotations
 import re
 
 _GO = r"(?:go(?:es|ing)?|got|went|gone|move(?:s|d)?|moving|head(?:s|ed|ing)?|navigate(?:s|d)?|navigating|travel(?:s|led|ling|ing)?" \
-      r"|proceed(?:s|ed|ing)?|walk(?:s|ed|ing)?|drive(?:s|ing)?|fly(?:ing)?|run(?:ning)?|get(?:ting)?|make (?:your|its) way|continue)" \
+      r"|proceed(?:s|ed|ing)?|walk(?:s|ed|ing)?|drive(?:s|ing)?|fly(?:ing)?|run(?:ning)?|get(?:ting)?|(?:make|find) (?:your|its|the|a) way|continue)" \
       r"(?: up| down)?"
 _ENTER = r"(?:enter(?:s|ed|ing)?|visit(?:s|ed|ing)?|check(?:s|ed|ing)?(?: on| in on)?|reach(?:es|ed|ing)?|arrive(?:s|d)? (?:at|in)|arriving (?:at|in)" \
          r"|stop(?:ping)? (?:by|at)|check(?:ing)? out|pass(?:ing)? by|touch(?:ing)?|step(?:ping)? (?:in|into|on))"
