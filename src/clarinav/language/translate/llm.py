@@ -28,6 +28,9 @@ SYSTEM_PROMPT = (
 )
 
 
+ANSWER_TOKENS = 200  # a formula and one English sentence; a model that rambles is cut off and retried
+
+
 def regions_prompt(world: World) -> str:
     lines = [f"- {r.id}: {r.name}" + (f" (also: {', '.join(r.aliases)})" if r.aliases else "")
              for r in world.regions]
@@ -108,7 +111,7 @@ class LLMTranslator:
         try:
             formula = complete_validated(self.model, messages, lambda answer: parse_answer(answer, world, text),
                                          retries=1, grammar=ltl_answer_gbnf(world.ids),
-                                         json_schema=ltl_answer_schema())
+                                         json_schema=ltl_answer_schema(), max_tokens=ANSWER_TOKENS)
         except LLMError as error:
             fallback = self.fallback.translate(text, world)
             warning = f"{self.name} gave no usable answer ({error}); using the {fallback.translator} translator"
