@@ -343,3 +343,14 @@ def test_a_habit_clause_after_a_sequence_word_is_a_preference_place(text):
     mentions = ground(text, OFFICE).mentions
     assert [m.status for m in mentions] == ["resolved", "preference"]
     assert mentions[-1].text == "where I usually read"
+
+
+@pytest.mark.parametrize("text, spans", [
+    ("Go to meeting rooms A and B.", [("meeting rooms A", "meeting_room_a"), ("B", "meeting_room_b")]),
+    ("Visit meeting rooms B, A and then the lab.", [("meeting rooms B", "meeting_room_b"), ("A", "meeting_room_a"),
+                                                     ("the lab", "lab")]),
+])
+def test_a_plural_noun_with_a_list_of_designators_names_each_place(text, spans):
+    mentions = ground(text, OFFICE).mentions
+    assert [(m.text, m.candidates[0]) for m in mentions] == spans
+    assert all(text[m.start:m.end] == m.text and m.status == "resolved" for m in mentions)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from clarinav.language.grounding.access import enterable_only
+from clarinav.language.grounding.designators import distribute
 from clarinav.language.grounding.discourse import link, speaker, with_context
 from clarinav.language.grounding.index import index_of
 from clarinav.language.grounding.matching import Reading, settle
@@ -16,7 +17,7 @@ from clarinav.world import World
 def ground(text: str, world: World) -> Grounding:
     """Ground every referring expression of `text` against `world` (see docs/grounding.md)."""
     index = index_of(world)
-    tokens = index.canonical(tokenize(text))
+    tokens = distribute(index, index.canonical(tokenize(text)), text)
     who = speaker(index, tokens)
     settled: list[tuple[Phrase, Reading]] = []
     for phrase in find_phrases(index, tokens):
