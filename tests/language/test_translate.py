@@ -62,6 +62,7 @@ LIFTED = [
     ("leave ph0", "F !p0"),
     ("go to ph0; you may then enter ph1", "F p0 & (!p1 U p0)"),
     ("find your way to ph0", "F p0"),
+    ("go to ph0 or ph1, whichever, then ph2", "F((p0 | p1) & F p2)"),
     ("go to ph0, and on the way, stop at ph1", "F(p1 & F p0)"),
 ]
 

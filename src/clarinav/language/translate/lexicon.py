@@ -64,7 +64,7 @@ LEXICON: tuple[tuple[str, str], ...] = (
     (r"from", "FROM"),
     (rf"(?:{_GO}) {_INTO}|{_ENTER}|(?:{_GO})", "VISIT"),
     (r"either|one of", "EITHER"),
-    (r"only", "FILLER"),
+    (r"only|whichever(?: one)?(?: you (?:like|prefer|want))?(?: is (?:closer|nearer|quicker))?", "FILLER"),
     (r"both|all of|each of|every one of", "BOTH"),
     (r"always|at all times|ever|at any time|at any point|all the time", "ALWAYS"),
     (r"while|whilst|as you|when you", "WHILE"),
@@ -127,12 +127,13 @@ def tokens(lifted: str, skip_unknown: bool = False) -> list[str] | None:
             out.append("UNKNOWN")
             space = text.find(" ", position)
             position = len(text) if space < 0 else space
-    while out and out[-1] == "PERIOD":
+    while out and out[-1] in ("PERIOD", "COMMA"):
         out.pop()
     return out
 
 
 _FOLDS: tuple[tuple[tuple[str, ...], tuple[str, ...]], ...] = (
+    (("COMMA", "COMMA"), ("COMMA",)),
     (("COMMA", "AND", "THEN"), ("THEN",)), (("PERIOD", "THEN"), ("THEN",)), (("COMMA", "THEN"), ("THEN",)),
     (("AND", "THEN"), ("THEN",)), (("THEN", "FINALLY"), ("THEN",)), (("COMMA", "AND", "FINALLY"), ("THEN",)),
     (("AND", "FINALLY"), ("THEN",)), (("COMMA", "FINALLY"), ("THEN",)), (("FINALLY",), ("THEN",)),
