@@ -105,8 +105,10 @@ def score(translator: Translator, examples: Sequence[Example], setting: str,
         right = predicted is not None and same(predicted, example.gold, world.ids)
         correct += right
         fixed = parse(corrected_template(to_spot(example.gold)))
-        fixed_correct += right if fixed == example.gold else predicted is not None and same(predicted, fixed,
-                                                                                             world.ids)
+        if fixed == example.gold:
+            fixed_correct += right
+        else:
+            fixed_correct += predicted is not None and same(predicted, fixed, world.ids)
         if not known_noise(example):
             clean_correct, clean_total = clean_correct + right, clean_total + 1
     return Score(setting, translator.name, correct, len(examples), statistics.median(times) if times else 0.0,

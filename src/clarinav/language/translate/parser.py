@@ -152,14 +152,20 @@ def _render(conjuncts: Conjuncts) -> str:
     return parts[0] if len(parts) == 1 else " & ".join(f"({p})" for p in parts)
 
 
+def _alternatives(goal: Goal) -> list[tuple[str, ...]]:
+    """The atom sets a formula is stated for: the whole disjunction of an 'any' goal, else each atom
+    ("all" goals are required one by one)."""
+    mode, atoms = goal
+    return [atoms] if mode == "any" else [(a,) for a in atoms]
+
+
 def _eventually(goals: list[Goal]) -> Conjuncts:
     """F(g1 & F(g2 & ...)): every goal of an 'all' step must come before the rest of the sequence."""
     if not goals:
         return frozenset()
-    (mode, atoms), rest = goals[0], _eventually(goals[1:])
-    tails = [atoms] if mode == "any" else [(a,) for a in atoms]
+    rest = _eventually(goals[1:])
     parts = set()
-    for tail in tails:
+    for tail in _alternatives(goals[0]):
         here = _disjunction(tail)
         parts.add(f"F({here})" if not rest else f"F({here} & {_render(rest)})")
     return frozenset(parts)
@@ -192,10 +198,10 @@ def _avoid(goal: Goal) -> Conjuncts:
     return frozenset({f"G(!{_disjunction(goal[1])})"})
 
 
-def _until(avoided: Goal, target: Goal) -> Conjuncts:
-    mode, atoms = target
-    targets = [atoms] if mode == "any" else [(a,) for a in atoms]
-    return frozenset(f"!{_disjunction(avoided[1])} U {_disjunction(t)}" for t in targets)
+def _until(avoided: Goal, target: Goal, kept_out: bool = True) -> Conjuncts:
+    """(!)avoided U target: kept out of (or, with `kept_out` False, kept in) `avoided` until `target`."""
+    held = ("!" if kept_out else "") + _disjunction(avoided[1])
+    return frozenset(f"{held} U {_disjunction(t)}" for t in _alternatives(target))
 
 
 class _Semantics(Transformer):
@@ -299,9 +305,7 @@ class _Semantics(Transformer):
 
     def stay_until(self, children: list) -> Conjuncts:
         kept, target = self._goals(children)
-        modes, atoms = target
-        targets = [atoms] if modes == "any" else [(a,) for a in atoms]
-        return frozenset(f"{_disjunction(kept[1])} U {_disjunction(t)}" for t in targets)
+        return _until(kept, target, kept_out=False)
 
     def stay(self, children: list) -> Conjuncts:
         return frozenset({f"G({_disjunction(self._goals(children)[0][1])})"})
