@@ -1,8 +1,7 @@
-"""Shared fixtures: a small TF-IDF detector (seconds to train), the grammar-only translator, temporary memory."""
+"""Shared fixtures: the grammar-only translator and temporary memory (the light detector is in tests/conftest.py)."""
 
 from __future__ import annotations
 
-import random
 from pathlib import Path
 
 import pytest
@@ -10,18 +9,6 @@ import pytest
 from clarinav.world import World, load_world
 
 WORLDS = Path(__file__).resolve().parents[2] / "worlds"
-
-
-@pytest.fixture(scope="session")
-def detector():
-    from clarinav.language.ambiguity.data import load_examples, world_named
-    from clarinav.language.ambiguity.detector import AmbiguityDetector
-    from clarinav.language.embedders import get_embedder
-
-    examples = random.Random(0).sample(load_examples(), 600)
-    return AmbiguityDetector(get_embedder("tfidf"), n_estimators=20, random_state=0).fit(
-        [e.text for e in examples], [world_named(e.world) for e in examples], [e.label for e in examples],
-        [e.group for e in examples])
 
 
 @pytest.fixture(scope="session")

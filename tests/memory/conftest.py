@@ -6,42 +6,14 @@ in); each test gets its own schema through the URL's search_path, so runs never 
 
 from __future__ import annotations
 
-import os
 import sqlite3
-import uuid
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
-from urllib.parse import parse_qsl, urlencode, urlsplit, urlunsplit
 
 import pytest
 
-DATABASE_URL_VAR = "CLARINAV_TEST_DATABASE_URL"
 BACKENDS = ("sqlite", "postgresql")
-
-
-def url_with_search_path(url: str, schema: str) -> str:
-    parts = urlsplit(url)
-    query = [(name, value) for name, value in parse_qsl(parts.query) if name != "options"]
-    query.append(("options", f"-csearch_path={schema}"))
-    return urlunsplit(parts._replace(query=urlencode(query)))
-
-
-@pytest.fixture
-def postgres_url() -> Iterator[str]:
-    base = os.environ.get(DATABASE_URL_VAR)
-    if not base:
-        pytest.skip(f"{DATABASE_URL_VAR} is unset: point it at a scratch PostgreSQL database "
-                    "(postgresql://user:password@127.0.0.1/db) to run the PostgreSQL variants")
-    psycopg = pytest.importorskip("psycopg", reason="psycopg 3 is not installed: pip install 'psycopg[binary]'")
-    schema = f"clarinav_test_{uuid.uuid4().hex[:12]}"
-    with psycopg.connect(base, autocommit=True) as connection:
-        connection.execute(f'CREATE SCHEMA "{schema}"')
-    try:
-        yield url_with_search_path(base, schema)
-    finally:
-        with psycopg.connect(base, autocommit=True) as connection:
-            connection.execute(f'DROP SCHEMA "{schema}" CASCADE')
 
 
 @pytest.fixture(params=BACKENDS)
