@@ -49,26 +49,22 @@ def install_error_handlers(app: FastAPI) -> None:
         message = "; ".join(f"{p['field']}: {p['message']}" for p in problems) or "invalid request"
         return JSONResponse({**error_body(422, message), "problems": problems}, status_code=422)
 
-    @app.exception_handler(UnknownWorldError)
-    async def unknown_world(_: Request, exc: UnknownWorldError) -> JSONResponse:
-        return JSONResponse(error_body(404, str(exc)), status_code=404)
-
-    @app.exception_handler(InputError)
-    async def input_error(_: Request, exc: InputError) -> JSONResponse:
-        return JSONResponse(error_body(422, str(exc)), status_code=422)
-
-    @app.exception_handler(InfeasibleError)
-    async def infeasible(_: Request, exc: InfeasibleError) -> JSONResponse:
-        return JSONResponse(error_body(422, str(exc)), status_code=422)
-
-    @app.exception_handler(ConflictError)
-    async def conflict(_: Request, exc: ConflictError) -> JSONResponse:
-        return JSONResponse(error_body(409, str(exc)), status_code=409)
+    for error_type, status in ((UnknownWorldError, 404), (InputError, 422), (InfeasibleError, 422),
+                               (ConflictError, 409)):
+        app.add_exception_handler(error_type, _answer_with(status))
 
     @app.exception_handler(StoreError)
     async def store_error(request: Request, exc: StoreError) -> JSONResponse:
         log.error("database error on %s %s: %s", request.method, request.url.path, exc)
         return JSONResponse(error_body(503, "the database is unavailable; try again later"), status_code=503)
+
+
+def _answer_with(status: int):
+    """A handler answering `status` with the error's own one-line message."""
+    async def handler(_: Request, exc: Exception) -> JSONResponse:
+        return JSONResponse(error_body(status, str(exc)), status_code=status)
+
+    return handler
 
 
 class CatchUnexpected:
