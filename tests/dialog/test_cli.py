@@ -10,11 +10,37 @@ import pytest
 from clarinav.cli.main import main
 
 
-def chat(monkeypatch, capsys, tmp_path, lines, *extra):
+def chat(monkeypatch, capsys, tmp_path, lines, *extra, world="paper"):
     monkeypatch.setattr("sys.stdin", io.StringIO("".join(f"{line}\n" for line in lines)))
-    code = main(["chat", "--world", "worlds/paper.yaml", "--user", "alice", "--memory",
+    code = main(["chat", "--world", f"worlds/{world}.yaml", "--user", "alice", "--memory",
                  str(tmp_path / "memory.sqlite3"), "--llm", "none", *extra])
     return code, capsys.readouterr()
+
+
+def test_chat_takes_errand_after_errand_from_where_the_robot_is(use_test_models, monkeypatch, capsys, tmp_path):
+    code, out = chat(monkeypatch, capsys, tmp_path, ["Go to the kitchen.", "Go to the lab.", "where are you?",
+                                                     "Go to the meeting room", "the big one", "now the other one",
+                                                     "go back to where you started"], "--yes", "--json",
+                     world="office")
+    events = [json.loads(line) for line in out.out.splitlines()]
+    plans = [e for e in events if e["type"] == "plan"]
+    assert code == 0 and len(plans) == 5
+    for before, after in zip(plans, plans[1:]):
+        assert after["regions"][0] == before["regions"][-1]
+    assert [p["ltl"] for p in plans] == ["F kitchen", "F lab", "F meeting_room_a", "F meeting_room_b", "F lobby"]
+    assert [e["kind"] for e in events if e["type"] == "question"] == ["clarify"]
+    assert [e["details"]["region"] for e in events if e["type"] == "info"] == ["lab"]
+
+
+def test_chat_ends_on_exit_and_starts_where_told(use_test_models, monkeypatch, capsys, tmp_path):
+    code, out = chat(monkeypatch, capsys, tmp_path, ["Go to the kitchen", "exit", "Go to the lab"], "--yes",
+                     "--json", "--at", "library", world="office")
+    events = [json.loads(line) for line in out.out.splitlines()]
+    assert code == 0 and [e["type"] for e in events] == ["spec", "plan", "info"]
+    assert events[1]["regions"][0] == "library" and events[2]["kind"] == "ended"
+    code, out = chat(monkeypatch, capsys, tmp_path, ["Go to the kitchen", "cancel"], "--at", "attic",
+                     world="office")
+    assert code == 2 and "attic" in out.err
 
 
 def test_chat_json_prints_one_event_per_line(use_test_models, monkeypatch, capsys, tmp_path):

@@ -8,12 +8,17 @@ import pytest
 
 from clarinav.dialog.clarifier import LLMClarifier, rewrite_problem
 from clarinav.dialog.issues import Issue
+from clarinav.dialog.understanding import Reader
 from clarinav.llm.stub import StubLLMServer
 
 pytest.importorskip("openai")
 
 ROOM = Issue("clarify", "the room", 6, 14, ("red_room", "green_room", "blue_room"), "ambiguous")
 TEXT = "Go to the room and then pass by the red room, but never enter the blue room"
+
+
+def understood(world):
+    return Reader(world).understand(TEXT)
 
 
 def answer(**fields):
@@ -23,7 +28,7 @@ def answer(**fields):
 def test_llm_question_is_used_when_it_names_the_options(worlds):
     question = "Which room should I go to first: the red room, the green room or the blue room?"
     with StubLLMServer([answer(question=question)]) as stub:
-        drafted = LLMClarifier(stub.chat_model()).question(TEXT, ROOM, worlds["paper"])
+        drafted = LLMClarifier(stub.chat_model()).question(understood(worlds["paper"]), ROOM, worlds["paper"])
         sent = stub.chat_requests[0]["messages"]
     assert drafted.question.text == question and drafted.question.options == ROOM.candidates
     assert drafted.warnings == ()
@@ -32,7 +37,7 @@ def test_llm_question_is_used_when_it_names_the_options(worlds):
 
 def test_llm_question_without_the_options_falls_back(worlds):
     with StubLLMServer([answer(question="Which one?"), answer(question="Where to?")]) as stub:
-        drafted = LLMClarifier(stub.chat_model()).question(TEXT, ROOM, worlds["paper"])
+        drafted = LLMClarifier(stub.chat_model()).question(understood(worlds["paper"]), ROOM, worlds["paper"])
     assert drafted.question.text == "Which room do you mean: the red room, the green room or the blue room?"
     assert drafted.warnings and "rejected" in drafted.warnings[0]
 
@@ -40,7 +45,8 @@ def test_llm_question_without_the_options_falls_back(worlds):
 def test_llm_rewrite_is_used_when_it_says_the_same_on_the_map(worlds):
     rewrite = "Go to the green room first and then pass by the red room, but never enter the blue room"
     with StubLLMServer([answer(rewrite=rewrite)]) as stub:
-        drafted = LLMClarifier(stub.chat_model()).rewrite(TEXT, ROOM, "green_room", "the green one", worlds["paper"])
+        drafted = LLMClarifier(stub.chat_model()).rewrite(understood(worlds["paper"]), ROOM, "green_room", "the green one",
+                                                          worlds["paper"])
     assert drafted.rewrite == rewrite and drafted.warnings == ()
 
 
@@ -54,7 +60,8 @@ def test_llm_rewrite_is_used_when_it_says_the_same_on_the_map(worlds):
 def test_bad_llm_rewrites_are_rejected_for_the_embedded_one(worlds, bad):
     reply = bad if bad == "not json at all" else answer(rewrite=bad)
     with StubLLMServer([reply, reply]) as stub:
-        drafted = LLMClarifier(stub.chat_model()).rewrite(TEXT, ROOM, "green_room", "the green one", worlds["paper"])
+        drafted = LLMClarifier(stub.chat_model()).rewrite(understood(worlds["paper"]), ROOM, "green_room", "the green one",
+                                                          worlds["paper"])
     assert drafted.rewrite == "Go to the green room and then pass by the red room, but never enter the blue room"
     assert drafted.warnings
 

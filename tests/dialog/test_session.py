@@ -1,4 +1,5 @@
-"""DialogSession: every state, the question budget, preference memory, confirmation, persistence."""
+"""DialogSession, one errand at a time: every state, the question budget, preference memory, confirmation,
+persistence. The conversation across errands is in test_conversation.py."""
 
 from __future__ import annotations
 
@@ -21,7 +22,7 @@ def test_clear_instruction_goes_straight_to_spec_and_plan(make_session):
     assert kinds(events) == ["spec", "plan"]
     assert events[0].ltl == "F(green_room & F red_room) & G !blue_room"
     assert events[1].to_json()["regions"][-1] == "red_room"
-    assert session.finished and session.state is State.DONE
+    assert session.state is State.AWAIT_INSTRUCTION and session.outcome == "plan" and not session.finished
 
 
 def test_ambiguous_reference_is_asked_with_the_map_options(make_session):
@@ -85,7 +86,10 @@ def test_gives_up_after_the_question_limit(make_session, limit):
         events = session.reply("I have no idea")
     [failure] = events
     assert isinstance(failure, Infeasible) and "the room" in failure.reason
-    assert session.state is State.FAILED and session.asked["clarify"] == limit
+    assert session.state is State.AWAIT_INSTRUCTION and session.asked["clarify"] == limit
+    assert session.outcome == "infeasible" and not session.finished
+    assert kinds(session.reply("Go to the red room")) == ["spec", "plan"]
+    session.end()
     with pytest.raises(InputError):
         session.reply("the red room")
 
@@ -168,7 +172,7 @@ def test_infeasible_specification_is_reported(make_session):
     events = session.start("Go to the server room")
     assert kinds(events) == ["spec", "infeasible"]
     assert "no path" in events[-1].reason
-    assert session.state is State.FAILED
+    assert session.state is State.AWAIT_INSTRUCTION and session.outcome == "infeasible"
 
 
 def test_untranslatable_instruction_gets_an_error_and_a_rephrase_question(make_session):
@@ -215,6 +219,16 @@ def test_state_round_trip_mid_dialog(make_session, store, detector, translator, 
     assert spec.ltl == "F(green_room & F red_room) & G !blue_room"
 
 
+def test_a_version_1_state_is_read(make_session, store, worlds):
+    state = make_session().to_state()
+    old = {k: v for k, v in state.items() if k not in ("trail", "errands", "choices", "errand_start", "fresh",
+                                                        "question")}
+    resumed = DialogSession.from_state({**old, "version": 1, "state": "done"}, worlds["paper"], store=store)
+    assert resumed.finished and resumed.position.region == worlds["paper"].start_region
+    waiting = DialogSession.from_state({**old, "version": 1}, worlds["paper"], store=store)
+    assert waiting.state is State.AWAIT_INSTRUCTION and not waiting.finished
+
+
 def test_state_for_another_world_or_garbage_is_refused(make_session, store, worlds):
     state = make_session().to_state()
     with pytest.raises(InputError):
@@ -246,6 +260,13 @@ def test_every_transition_is_exercised(make_session, store, monkeypatch):
         ("office", {}, ["Go to the server room"]),
         ("paper", {"max_questions": 1, "confirm": True}, ["Go to the red room", "hmm"]),
         ("paper", {"max_questions": 1, "translator": FailingTranslator()}, ["Go to the room", "the red room"]),
+        ("office", {}, ["you are in the meeting room", "where are you?", "A", "exit"]),
+        ("office", {}, ["Go to the meeting room", "bye"]),
+        ("office", {}, ["Go to my favourite room", "quit"]),
+        ("office", {"confirm": True}, ["Go to the kitchen", "exit"]),
+        ("office", {"confirm": True}, ["Go to the meeting room", "A", "no, the other one", "yes"]),
+        ("office", {"confirm": True}, ["Go to the kitchen", "not that one", "the lab"]),
+        ("office", {}, ["Go to the kitchen", "stop", "you are in the meeting room", "cancel"]),
     ]
     for world, options, turns in scripts:
         session = make_session(world, **{"confirm": False, **options})

@@ -83,7 +83,8 @@ def test_a_dialog_asks_then_plans_with_the_same_events_as_the_dialog_itself(api,
     body = second.json()
     assert [e["type"] for e in body["events"]] == ["spec", "plan"]
     assert body["events"][0]["ltl"] == "F(green_room & F red_room)"
-    assert body["session"]["finished"] is True and body["plan_id"]
+    assert body["session"]["finished"] is False and body["plan_id"]
+    assert body["session"]["position"]["region"] == "red_room" and body["session"]["state"] == "await_instruction"
 
     with open_store(tmp_path / "direct.sqlite3") as store:
         direct = DialogSession(load_world(WORLDS / "paper.yaml"), "someone", store=store, detector=detector,
@@ -105,8 +106,79 @@ def test_a_dialog_asks_then_plans_with_the_same_events_as_the_dialog_itself(api,
     assert svg.headers["content-type"].startswith("image/svg+xml") and b"<svg" in svg.content
     assert api.get(f"/api/plans/{body['plan_id']}/image.gif", headers=headers).status_code == 422
 
+    ended = api.post(f"/api/sessions/{session_id}/end", headers=headers)
+    assert ended.status_code == 200 and ended.json()["session"]["finished"] is True
+    assert [e["kind"] for e in ended.json()["events"]] == ["ended"]
     finished = api.post(f"/api/sessions/{session_id}/messages", headers=headers, json={"text": "again"})
-    assert finished.status_code == 409 and "finished" in finished.json()["message"]
+    assert finished.status_code == 409 and "ended" in finished.json()["message"]
+
+
+def _say(client, headers, session_id, text):
+    answer = client.post(f"/api/sessions/{session_id}/messages", headers=headers, json={"text": text})
+    assert answer.status_code == 200, answer.text
+    return answer.json()
+
+
+def test_a_conversation_plans_errand_after_errand_from_where_the_robot_is(api):
+    headers = api.user("alice")
+    created = api.post("/api/sessions", headers=headers,
+                       json={"world": "office", "instruction": "Go to the kitchen", "confirm": False}).json()
+    session_id = created["session"]["id"]
+    first = created["events"][-1]
+    assert first["type"] == "plan" and first["regions"][0] == "lobby"
+    second = _say(api, headers, session_id, "Now go to the lab")
+    [plan] = [e for e in second["events"] if e["type"] == "plan"]
+    assert plan["regions"][0] == created["session"]["position"]["region"] == first["regions"][-1]
+    where = _say(api, headers, session_id, "where are you?")
+    assert [(e["type"], e["kind"]) for e in where["events"]] == [("info", "position")]
+    assert where["events"][0]["details"]["region"] == plan["regions"][-1]
+    back = _say(api, headers, session_id, "go back to where you started")
+    assert [e for e in back["events"] if e["type"] == "plan"][0]["ltl"] == "F lobby"
+    stored = api.get(f"/api/sessions/{session_id}", headers=headers).json()
+    assert [p["errand"] for p in stored["plans"]] == [1, 2, 3]
+    assert [p["plan"]["ltl"] for p in stored["plans"]] == ["F kitchen", "F lab", "F lobby"]
+    assert stored["finished"] is False and stored["errands"] == 3
+    bye = _say(api, headers, session_id, "bye")
+    assert bye["session"]["finished"] is True
+
+
+def test_control_words_and_a_correction_over_http(api):
+    headers = api.user("alice")
+    session_id = api.post("/api/sessions", headers=headers, json={"world": "office", "confirm": False}
+                          ).json()["session"]["id"]
+    asked = _say(api, headers, session_id, "Go to the meeting room")
+    assert asked["events"][-1]["kind"] == "clarify"
+    cancelled = _say(api, headers, session_id, "never mind")
+    assert [(e["type"], e["kind"]) for e in cancelled["events"]] == [("info", "cancelled")]
+    assert cancelled["session"]["state"] == "await_instruction"
+    _say(api, headers, session_id, "Go to the meeting room")
+    planned = _say(api, headers, session_id, "the big one")
+    assert planned["events"][0]["ltl"] == "F meeting_room_a"
+    corrected = _say(api, headers, session_id, "no, I meant the small one")
+    kinds = [e["type"] for e in corrected["events"]]
+    assert kinds == ["info", "spec", "plan"] and corrected["events"][1]["ltl"] == "F meeting_room_b"
+    assert corrected["events"][2]["regions"][0] == "lobby"
+    plans = api.get(f"/api/sessions/{session_id}", headers=headers).json()["plans"]
+    assert [p["plan"]["ltl"] for p in plans] == ["F meeting_room_a", "F meeting_room_b"]
+
+
+def test_a_conversation_survives_a_server_restart(make_app):
+    from fastapi.testclient import TestClient
+
+    with TestClient(make_app()) as first:
+        _, token = first.app.state.services.database.add_user("alice")
+        headers = {"Authorization": f"Bearer {token}"}
+        created = first.post("/api/sessions", headers=headers,
+                             json={"world": "office", "instruction": "Go to the kitchen", "confirm": False}).json()
+        session_id = created["session"]["id"]
+        _say(first, headers, session_id, "you are in the library now")
+    with TestClient(make_app()) as restarted:
+        answer = _say(restarted, headers, session_id, "where are you?")
+        assert answer["events"][0]["details"]["region"] == "library"
+        plan = [e for e in _say(restarted, headers, session_id, "go to the lab")["events"] if e["type"] == "plan"]
+        assert plan[0]["regions"][0] == "library"
+        back = [e for e in _say(restarted, headers, session_id, "go back")["events"] if e["type"] == "plan"]
+        assert back[0]["ltl"] == "F library"
 
 
 def test_messages_stream_as_server_sent_events(api):

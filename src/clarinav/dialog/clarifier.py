@@ -13,14 +13,20 @@ import json
 import re
 from collections import Counter
 from dataclasses import dataclass
-from typing import Protocol
+from collections.abc import Callable
+from typing import TYPE_CHECKING, Protocol
 
 from clarinav.dialog.events import Question
 from clarinav.dialog.issues import Issue
 from clarinav.dialog.wording import clarify_question, embedded_rewrite, preference_question
-from clarinav.language import ground
 from clarinav.llm import ChatModel, LLMError, LLMOutputError, Message, complete_validated, parse_json_answer
 from clarinav.world import World
+
+if TYPE_CHECKING:
+    from clarinav.dialog.understanding import Understanding
+    from clarinav.language import Grounding
+
+Grounder = Callable[[str], "Grounding"]
 
 MAX_QUESTION_CHARACTERS = 240
 CONSTRAINT_CUES = ("then", "before", "after", "until", "unless", "never", "avoid", "not", "n't", "without",
@@ -48,11 +54,15 @@ class DraftedRewrite:
 
 
 class Clarifier(Protocol):
+    """Words the question about an issue of `understood` (one version of the instruction), and the rewrite
+    once the user chose `region`."""
+
     name: str
 
-    def question(self, instruction: str, issue: Issue, world: World) -> DraftedQuestion: ...
+    def question(self, understood: Understanding, issue: Issue, world: World) -> DraftedQuestion: ...
 
-    def rewrite(self, instruction: str, issue: Issue, region: str, answer: str, world: World) -> DraftedRewrite: ...
+    def rewrite(self, understood: Understanding, issue: Issue, region: str, answer: str, world: World
+                ) -> DraftedRewrite: ...
 
 
 def embedded_question(issue: Issue, world: World) -> Question:
@@ -65,11 +75,12 @@ class EmbeddedClarifier:
 
     name = "embedded"
 
-    def question(self, instruction: str, issue: Issue, world: World) -> DraftedQuestion:
+    def question(self, understood: Understanding, issue: Issue, world: World) -> DraftedQuestion:
         return DraftedQuestion(embedded_question(issue, world))
 
-    def rewrite(self, instruction: str, issue: Issue, region: str, answer: str, world: World) -> DraftedRewrite:
-        return DraftedRewrite(embedded_rewrite(instruction, issue, (region,), world))
+    def rewrite(self, understood: Understanding, issue: Issue, region: str, answer: str, world: World
+                ) -> DraftedRewrite:
+        return DraftedRewrite(embedded_rewrite(understood.text, issue, (region,), world))
 
 
 def _map_description(world: World) -> str:
@@ -88,17 +99,27 @@ def _cue_counts(text: str) -> Counter[str]:
     return Counter({cue: words[cue] for cue in CONSTRAINT_CUES if words[cue]})
 
 
-def _signature(text: str, world: World) -> Counter[tuple[str, tuple[str, ...], bool]]:
-    return Counter((m.status, tuple(sorted(m.candidates)), m.negated) for m in ground(text, world).mentions)
+def _signature(grounding: Grounding) -> Counter[tuple[str, tuple[str, ...], bool]]:
+    return Counter((m.status, tuple(sorted(m.candidates)), m.negated) for m in grounding.mentions)
 
 
-def rewrite_problem(original: str, embedded: str, rewrite: str, world: World) -> str | None:
-    """Why an LLM rewrite cannot replace the embedded one, or None when it says the same on this map."""
+def _grounder(world: World) -> Grounder:
+    from clarinav.language import ground
+
+    return lambda text: ground(text, world)
+
+
+def rewrite_problem(original: str, embedded: str, rewrite: str, world: World, ground: Grounder | None = None
+                    ) -> str | None:
+    """Why an LLM rewrite cannot replace the embedded one, or None when it says the same on this map.
+    `ground` grounds a text on `world` (the session passes its own, so no text is grounded twice)."""
     if not rewrite.strip() or "\n" in rewrite.strip():
         return "the rewrite must be one non-empty line"
-    expected, got = _signature(embedded, world), _signature(rewrite, world)
+    ground = ground or _grounder(world)
+    found = ground(rewrite)
+    expected, got = _signature(ground(embedded)), _signature(found)
     if got != expected:
-        unknown = [m.text for m in ground(rewrite, world).mentions if m.status == "unknown"]
+        unknown = [m.text for m in found.mentions if m.status == "unknown"]
         if unknown:
             return f"the rewrite names places that are not on the map: {', '.join(unknown)}"
         return "the rewrite does not name the same regions (with the same negations) as the instruction"
@@ -123,9 +144,10 @@ def question_problem(text: str, issue: Issue, world: World) -> str | None:
 class LLMClarifier:
     """The paper's GPT-4 step through `clarinav.llm`, with the embedded clarifier as the checked fallback."""
 
-    def __init__(self, model: ChatModel) -> None:
+    def __init__(self, model: ChatModel, ground: Grounder | None = None) -> None:
         self.model = model
         self.name = f"llm:{model.name}"
+        self.ground = ground
 
     def _ask(self, system: str, user: str, schema: dict, field: str, check) -> str:
         messages = [Message("system", system), Message("user", user)]
@@ -139,7 +161,8 @@ class LLMClarifier:
 
         return complete_validated(self.model, messages, parse, json_schema=schema, temperature=0.0, max_tokens=200)
 
-    def question(self, instruction: str, issue: Issue, world: World) -> DraftedQuestion:
+    def question(self, understood: Understanding, issue: Issue, world: World) -> DraftedQuestion:
+        instruction = understood.text
         fallback = embedded_question(issue, world)
         purpose = ("which of the options the user personally means" if issue.kind == "preference"
                    else "which of the options the phrase refers to")
@@ -156,7 +179,9 @@ class LLMClarifier:
                                                         "question instead"),))
         return DraftedQuestion(Question(text, fallback.kind, fallback.options))
 
-    def rewrite(self, instruction: str, issue: Issue, region: str, answer: str, world: World) -> DraftedRewrite:
+    def rewrite(self, understood: Understanding, issue: Issue, region: str, answer: str, world: World
+                ) -> DraftedRewrite:
+        instruction = understood.text
         embedded = embedded_rewrite(instruction, issue, (region,), world)
         name = world.region(region).name
         system = ("You rewrite a robot navigation instruction after the user answered a clarifying question. "
@@ -166,7 +191,7 @@ class LLMClarifier:
                 f"Unclear phrase: \"{issue.text}\"\nUser's answer: {answer}\nChosen place: {name} ({region})")
         try:
             text = self._ask(system, user, _REWRITE_SCHEMA, "rewrite",
-                             lambda value: rewrite_problem(instruction, embedded, value, world))
+                             lambda value: rewrite_problem(instruction, embedded, value, world, self.ground))
         except (LLMOutputError, LLMError) as error:
             return DraftedRewrite(embedded, warnings=(f"LLM rewrite rejected ({error}); used '{embedded}'",))
         return DraftedRewrite(text)

@@ -6,6 +6,7 @@ from dataclasses import dataclass, field
 from typing import Any, Literal
 
 QuestionKind = Literal["clarify", "preference", "confirm"]
+InfoKind = Literal["position", "memory", "forgotten", "cancelled", "correction", "ended"]
 
 
 @dataclass(frozen=True)
@@ -43,7 +44,8 @@ class PlanEvent:
 
 @dataclass(frozen=True)
 class Infeasible:
-    """The session ends without a plan: the request stayed unclear or no path satisfies it."""
+    """The errand ends without a plan: the request stayed unclear or no path satisfies it (the session
+    goes on and waits for the next instruction)."""
 
     reason: str
 
@@ -61,4 +63,17 @@ class Error:
         return {"type": "error", "message": self.message}
 
 
-Event = Question | Spec | PlanEvent | Infeasible | Error
+@dataclass(frozen=True)
+class Info:
+    """The robot tells something that is not a question or a plan: where it is, what it remembers, that an
+    errand was cancelled or corrected, that the session ended. `details` carries the data (region ids)."""
+
+    kind: InfoKind
+    text: str
+    details: dict[str, Any] = field(default_factory=dict)
+
+    def to_json(self) -> dict[str, Any]:
+        return {"type": "info", "kind": self.kind, "text": self.text, "details": dict(self.details)}
+
+
+Event = Question | Spec | PlanEvent | Infeasible | Error | Info

@@ -1,28 +1,43 @@
-"""The whole pipeline of the paper's framework figure as one explicit state machine.
+"""A conversation with the robot as one explicit state machine: errand after errand, from where it stands.
 
-instruction -> ambiguity check -> (clarifying questions, rewrite, check again) -> preference check
-(memory, else ask, rewrite, remember) -> translate -> say it back and confirm -> plan.
+One errand follows the paper's framework figure: instruction -> ambiguity check -> (clarifying questions,
+rewrite, check again) -> preference check (memory, else ask, rewrite, remember) -> translate -> say it
+back and confirm -> plan from where the robot is. After a plan, an infeasible answer or a cancelled
+request the session waits for the next instruction; it ends only when told to (`end()`, or "exit",
+"quit", "bye"), so `finished` means the conversation is over.
 
-States are `State`; every allowed move is listed in `TRANSITIONS` and made by `_go`, so the diagram in
+States are `State`; every allowed move is listed in `TRANSITIONS` and made by `_go`, so the table in
 docs/dialog.md is the code. Waiting states wait for `reply`; the others run at once. The session keeps
-only JSON-ready data, so `to_state()` / `from_state()` let a server store it between requests.
+only JSON-ready data (the robot's trail and the errands included), so `to_state()` / `from_state()` let a
+server store it between requests.
 """
 
 from __future__ import annotations
 
 import enum
-from typing import Any
+import weakref
+from dataclasses import replace
+from typing import TYPE_CHECKING, Any
 
 from clarinav.dialog.answers import Reading, read_region_answer, read_yes_no
 from clarinav.dialog.clarifier import Clarifier, EmbeddedClarifier, LLMClarifier
-from clarinav.dialog.events import Error, Event, Infeasible, PlanEvent, Question, Spec
-from clarinav.dialog.issues import Issue, clarification_issues, preference_issues
-from clarinav.dialog.wording import clarify_question, embedded_rewrite, head_phrase, preference_question
+from clarinav.dialog.control import EVERYTHING, Command, read_command, read_correction
+from clarinav.dialog.conversation import Choice, Errand, Place, plan_end
+from clarinav.dialog.events import Error, Event, Infeasible, Info, PlanEvent, Question, Spec
+from clarinav.dialog.issues import Issue
+from clarinav.dialog.references import follow_up, name_of, places_in_words, recall
+from clarinav.dialog.understanding import Detector, Reader, Understanding
+from clarinav.dialog.wording import clarify_question, embedded_rewrite, preference_question
 from clarinav.errors import InputError
 from clarinav.memory import PreferenceStore
 from clarinav.world import World
 
-STATE_VERSION = 1
+if TYPE_CHECKING:
+    from clarinav.language.translate import Translator
+    from clarinav.llm import ChatModel
+    from clarinav.planning import Plan
+
+STATE_VERSION = 2
 DEFAULT_MAX_QUESTIONS = 3
 
 
@@ -35,34 +50,42 @@ class State(enum.Enum):
     TRANSLATE = "translate"
     AWAIT_CONFIRMATION = "await_confirmation"
     PLAN = "plan"
-    DONE = "done"
-    FAILED = "failed"
+    ENDED = "ended"
 
 
+S = State
 TRANSITIONS: dict[State, frozenset[State]] = {
-    State.AWAIT_INSTRUCTION: frozenset({State.CHECK_AMBIGUITY, State.AWAIT_INSTRUCTION}),
-    State.CHECK_AMBIGUITY: frozenset({State.AWAIT_CLARIFICATION, State.CHECK_AMBIGUITY, State.CHECK_PREFERENCE,
-                                      State.FAILED}),
-    State.AWAIT_CLARIFICATION: frozenset({State.CHECK_AMBIGUITY, State.AWAIT_CLARIFICATION, State.FAILED}),
-    State.CHECK_PREFERENCE: frozenset({State.AWAIT_PREFERENCE, State.CHECK_PREFERENCE, State.TRANSLATE,
-                                       State.FAILED}),
-    State.AWAIT_PREFERENCE: frozenset({State.CHECK_PREFERENCE, State.AWAIT_PREFERENCE, State.FAILED}),
-    State.TRANSLATE: frozenset({State.AWAIT_CONFIRMATION, State.PLAN, State.AWAIT_INSTRUCTION, State.FAILED}),
-    State.AWAIT_CONFIRMATION: frozenset({State.PLAN, State.AWAIT_INSTRUCTION, State.AWAIT_CONFIRMATION,
-                                         State.FAILED}),
-    State.PLAN: frozenset({State.DONE, State.FAILED}),
-    State.DONE: frozenset(),
-    State.FAILED: frozenset(),
+    # instruction, correction -> check; info, bad text -> wait again; ambiguous position or correction -> ask;
+    # "exit" / end() -> over (an errand in progress is first dropped, through the cancel move to this state)
+    S.AWAIT_INSTRUCTION: frozenset({S.CHECK_AMBIGUITY, S.AWAIT_INSTRUCTION, S.AWAIT_CLARIFICATION, S.ENDED}),
+    # unclear phrase -> ask; settled by memory of the answer or the conversation -> check again; budget out
+    S.CHECK_AMBIGUITY: frozenset({S.AWAIT_CLARIFICATION, S.CHECK_AMBIGUITY, S.CHECK_PREFERENCE,
+                                  S.AWAIT_INSTRUCTION}),
+    # usable answer -> check again; unusable -> follow-up; position answered, cancel, budget out -> wait
+    S.AWAIT_CLARIFICATION: frozenset({S.CHECK_AMBIGUITY, S.AWAIT_CLARIFICATION, S.AWAIT_INSTRUCTION}),
+    S.CHECK_PREFERENCE: frozenset({S.AWAIT_PREFERENCE, S.CHECK_PREFERENCE, S.TRANSLATE, S.AWAIT_INSTRUCTION}),
+    S.AWAIT_PREFERENCE: frozenset({S.CHECK_PREFERENCE, S.AWAIT_PREFERENCE, S.AWAIT_INSTRUCTION}),
+    # spec -> confirm or plan; untranslatable -> "tell me again" or give up
+    S.TRANSLATE: frozenset({S.AWAIT_CONFIRMATION, S.PLAN, S.AWAIT_INSTRUCTION}),
+    # yes -> plan; no, cancel -> wait; a correction of the spec -> check the corrected text (or ask which)
+    S.AWAIT_CONFIRMATION: frozenset({S.PLAN, S.AWAIT_INSTRUCTION, S.AWAIT_CONFIRMATION, S.CHECK_AMBIGUITY,
+                                     S.AWAIT_CLARIFICATION}),
+    # plan or no path: the errand is over, the conversation goes on
+    S.PLAN: frozenset({S.AWAIT_INSTRUCTION}),
+    S.ENDED: frozenset(),
 }
+del S
 WAITING = frozenset({State.AWAIT_INSTRUCTION, State.AWAIT_CLARIFICATION, State.AWAIT_PREFERENCE,
                      State.AWAIT_CONFIRMATION})
-FINAL = frozenset({State.DONE, State.FAILED})
+MAX_LISTED = 6
 REPHRASE = "Please tell me again what I should do, in other words."
+NEXT = "What shall I do next?"
 
-_DEFAULT_DETECTOR: list[Any] = []
+_DEFAULT_DETECTOR: list[Detector] = []
+_MOVED: weakref.WeakKeyDictionary[World, dict[Place, World]] = weakref.WeakKeyDictionary()
 
 
-def default_detector() -> Any:
+def default_detector() -> Detector:
     """The project's ambiguity detector, loaded (or trained, with a progress bar) once per process."""
     if not _DEFAULT_DETECTOR:
         from clarinav.language.ambiguity import AmbiguityDetector
@@ -71,25 +94,41 @@ def default_detector() -> Any:
     return _DEFAULT_DETECTOR[0]
 
 
-class DialogSession:
-    """One user's conversation about one instruction on one world; see the module docstring."""
+def plan_from(world: World, ltl: str, place: Place) -> Plan:
+    """Plan `ltl` with the robot at `place` instead of the map's start (one moved copy of the map per
+    place, so the planner's per-map caches are reused by later errands from the same place)."""
+    from clarinav.planning import plan
 
-    def __init__(self, world: World, user: str, *, store: PreferenceStore, detector: Any = None,
-                 translator: Any = None, llm: Any = None, max_questions: int = DEFAULT_MAX_QUESTIONS,
-                 confirm: bool = True) -> None:
+    if place == Place.start_of(world):
+        return plan(world, ltl)
+    moved = _MOVED.setdefault(world, {})
+    if place not in moved:
+        moved[place] = replace(world, start_region=place.region, start_point=place.point)
+    return plan(moved[place], ltl)
+
+
+class DialogSession:
+    """One user's conversation with the robot on one world; see the module docstring."""
+
+    def __init__(self, world: World, user: str, *, store: PreferenceStore, detector: Detector | None = None,
+                 translator: Translator | None = None, llm: ChatModel | None = None,
+                 max_questions: int = DEFAULT_MAX_QUESTIONS, confirm: bool = True,
+                 position: str | None = None) -> None:
         if not isinstance(user, str) or not user.strip():
             raise InputError("a dialog needs a user name")
         if max_questions < 1:
             raise InputError(f"max_questions must be at least 1, got {max_questions}")
         self.world, self.user, self.store = world, user.strip(), store
         self._detector, self.translator = detector, translator
-        self.clarifier: Clarifier = LLMClarifier(llm) if llm is not None else EmbeddedClarifier()
+        self.reader = Reader(world)
+        self.clarifier: Clarifier = LLMClarifier(llm, self.reader.ground) if llm is not None else EmbeddedClarifier()
         self.max_questions, self.confirm = max_questions, confirm
         self.state = State.AWAIT_INSTRUCTION
-        self.instruction = ""        # what the user first said (or said again after a "no")
+        self.instruction = ""        # what the user said for the errand in progress (or the last one)
         self.text = ""               # the instruction as rewritten so far
         self.pending: Issue | None = None
         self.options: tuple[str, ...] = ()
+        self.question: Question | None = None   # the question the session waits on, said again after an info
         self.asked = {"clarify": 0, "preference": 0, "confirm": 0}
         self.carried = ""            # later parts of the last answer, for the next unclear phrase
         self.spec: dict[str, str] | None = None
@@ -97,36 +136,75 @@ class DialogSession:
         self.rewrites: list[str] = []
         self.remembered: list[dict[str, Any]] = []
         self.warnings: list[str] = []
-        self.plan: Any = None              # the last Plan (not part of the stored state)
+        self.trail: list[Place] = [Place.start_of(world) if position is None else Place.centre_of(world, position)]
+        self.errands: list[Errand] = []
+        self.choices: list[Choice] = []    # phrases settled in the errand in progress
+        self.errand_start: Place = self.trail[-1]
+        self.fresh = False                 # the last turn ended an errand: a correction may replace it
+        self.plan: Plan | None = None      # the last Plan (not part of the stored state)
+        self.plans: list[dict[str, Any]] = []   # this object's plans, in order (not stored: the server keeps them)
         self._events: list[Event] = []
 
     # ---- public API ---------------------------------------------------------------------------------
     @property
     def finished(self) -> bool:
-        return self.state in FINAL
+        """True once the conversation ended (`end()`, "exit", "quit", "bye"); errands do not end it."""
+        return self.state is State.ENDED
 
     @property
-    def detector(self) -> Any:
+    def position(self) -> Place:
+        """Where the robot is: the end of the last plan, or where the user said it is."""
+        return self.trail[-1]
+
+    @property
+    def outcome(self) -> str | None:
+        """How the last errand ended: "plan", "infeasible", "cancelled", "corrected", or None (none did)."""
+        return self.errands[-1].outcome if self.errands else None
+
+    @property
+    def busy(self) -> bool:
+        """An errand is in progress (the session waits on a question about it)."""
+        return self.state is not State.AWAIT_INSTRUCTION and not self.finished
+
+    @property
+    def detector(self) -> Detector:
         if self._detector is None:
             self._detector = default_detector()
         return self._detector
 
     def start(self, instruction: str) -> list[Event]:
-        """Take the instruction and run until the session needs the user (or ends)."""
-        if self.state is not State.AWAIT_INSTRUCTION or self.instruction:
+        """Take the first instruction and run until the session needs the user."""
+        if self.state is not State.AWAIT_INSTRUCTION or self.instruction or self.errands:
             raise InputError("this dialog has already started; send replies with reply()")
         return self.reply(instruction)
 
     def reply(self, text: str) -> list[Event]:
-        """Take the user's next turn (an instruction, an answer, yes/no) and run until the next wait."""
+        """Take the user's next turn (an instruction, an answer, yes/no, a control word) and run until the
+        next wait."""
         if self.finished:
-            raise InputError("this dialog is finished; start a new one")
+            raise InputError("this conversation has ended; start a new one")
         self._events = []
-        handler = {State.AWAIT_INSTRUCTION: self._on_instruction, State.AWAIT_CLARIFICATION: self._on_clarification,
-                   State.AWAIT_PREFERENCE: self._on_preference,
-                   State.AWAIT_CONFIRMATION: self._on_confirmation}[self.state]
-        handler(" ".join(str(text).split()))
+        said = " ".join(str(text).split())
+        fresh, self.fresh = self.fresh, False
+        command = read_command(said)
+        correction = read_correction(said) if fresh or self.state is State.AWAIT_CONFIRMATION else None
+        if command is not None:
+            self._on_command(command)
+        elif correction is not None:
+            self._on_correction(correction)
+        else:
+            {State.AWAIT_INSTRUCTION: self._on_instruction, State.AWAIT_CLARIFICATION: self._on_clarification,
+             State.AWAIT_PREFERENCE: self._on_preference,
+             State.AWAIT_CONFIRMATION: self._on_confirmation}[self.state](said)
         self._run()
+        return self._events
+
+    def end(self) -> list[Event]:
+        """End the conversation (an errand in progress is dropped); later replies raise InputError."""
+        if self.finished:
+            return []
+        self._events = []
+        self._on_command(Command("end"))
         return self._events
 
     # ---- the machine ----------------------------------------------------------------------------------
@@ -138,7 +216,7 @@ class DialogSession:
     def _run(self) -> None:
         steps = {State.CHECK_AMBIGUITY: self._check_ambiguity, State.CHECK_PREFERENCE: self._check_preference,
                  State.TRANSLATE: self._translate, State.PLAN: self._plan}
-        while self.state not in WAITING and self.state not in FINAL:
+        while self.state not in WAITING and not self.finished:
             steps[self.state]()
 
     def _say(self, event: Event) -> None:
@@ -146,17 +224,209 @@ class DialogSession:
 
     def _ask(self, question: Question, state: State, issue: Issue | None = None) -> None:
         self.asked[question.kind] += 1
-        self.pending, self.options = issue, question.options
+        self.pending, self.options, self.question = issue, question.options, question
         self._say(question)
         self._go(state)
 
+    def _close(self, outcome: str, end: Place | None = None, ongoing: bool = False) -> None:
+        """The errand in progress is over: record it and wait for the next instruction."""
+        self.errands.append(Errand(self.instruction, self.text, self.errand_start, outcome,  # type: ignore[arg-type]
+                                   self.spec["ltl"] if self.spec else None, end, self._goals(),
+                                   tuple(self.choices), ongoing))
+        self.pending, self.options, self.question, self.carried = None, (), None, ""
+        self._go(State.AWAIT_INSTRUCTION)
+
+    def _goals(self) -> tuple[str, ...]:
+        return self.reader.understand(self.text, self.errand_start.region).goals if self.text else ()
+
     def _fail(self, reason: str) -> None:
         self._say(Infeasible(reason))
-        self.pending = None
-        self._go(State.FAILED)
+        self._close("infeasible")
 
     def _out_of_questions(self, kind: str) -> bool:
         return self.asked[kind] >= self.max_questions
+
+    def _begin(self, instruction: str, text: str, start: Place, choices: tuple[Choice, ...] = ()) -> None:
+        """Start an errand from `start` with `text` (the instruction with the conversation's references
+        named); the question budget is per errand."""
+        self.instruction, self.text, self.errand_start = instruction, text, start
+        if text != instruction:
+            self.rewrites.append(text)
+        self.asked = {"clarify": 0, "preference": 0, "confirm": 0}
+        self.carried, self.spec, self.pending, self.options, self.question = "", None, None, (), None
+        self.choices = list(choices)
+        self._go(State.CHECK_AMBIGUITY)
+
+    # ---- control words ----------------------------------------------------------------------------------
+    def _on_command(self, command: Command) -> None:
+        handler = {"cancel": self._cancel, "end": self._end, "where": self._where, "memory": self._memory,
+                   "forget": self._forget, "set_position": self._set_position}[command.kind]
+        handler(command.phrase)
+
+    def _again(self) -> None:
+        """After an answer to a side question, the pending question is asked again (not counted)."""
+        if self.question is not None:
+            self._say(self.question)
+        self._go(self.state)
+
+    def _cancel(self, _: str) -> None:
+        if self.pending is not None and self.pending.kind == "position":
+            self.pending, self.options, self.question = None, (), None
+            self._say(Info("cancelled", f"OK, I stay in {name_of(self.position.region, self.world)}.",
+                           {"region": self.position.region}))
+            self._go(State.AWAIT_INSTRUCTION)
+            return
+        if self.busy:
+            self._say(Info("cancelled", f"OK, I dropped '{self.instruction}'. {NEXT}",
+                           {"instruction": self.instruction}))
+            self._close("cancelled")
+            return
+        last = self.errands[-1] if self.errands else None
+        if last is not None and last.outcome == "plan" and last.ongoing:
+            self._say(Info("cancelled", f"OK, I stopped '{last.instruction}'; I am in "
+                                        f"{name_of(self.position.region, self.world)}.",
+                           {"instruction": last.instruction, "region": self.position.region}))
+        else:
+            self._say(Info("cancelled", "There is nothing to cancel.", {}))
+        self._go(State.AWAIT_INSTRUCTION)
+
+    def _end(self, _: str) -> None:
+        if self.busy:
+            self._close("cancelled")
+        self._say(Info("ended", "Goodbye.", {"errands": len(self.errands), "region": self.position.region}))
+        self._go(State.ENDED)
+
+    def _where(self, _: str) -> None:
+        place = self.position
+        self._say(Info("position", f"I am in {name_of(place.region, self.world)}.",
+                       {"region": place.region, "point": list(place.point)}))
+        self._again()
+
+    def _memory(self, _: str) -> None:
+        remembered = self.store.list(self.user, self.world.name)
+        if not remembered:
+            text = f"I remember nothing about you on the map '{self.world.name}' yet."
+        else:
+            text = "I remember: " + "; ".join(
+                f"your {p.key} is {' or '.join(name_of(r, self.world) for r in p.regions if self.world.has(r))}"
+                for p in remembered) + "."
+        self._say(Info("memory", text, {"preferences": [{"key": p.key, "regions": list(p.regions)}
+                                                        for p in remembered]}))
+        self._again()
+
+    def _forget(self, phrase: str) -> None:
+        from clarinav.memory import normalise_key
+
+        if phrase.lower() in EVERYTHING:
+            removed = self.store.forget(self.user, world=self.world.name)
+            self._say(Info("forgotten", f"I forgot everything you told me on this map ({removed} preferences).",
+                           {"keys": [], "removed": removed}))
+            self._again()
+            return
+        mentions = self.reader.ground(phrase).preferences
+        try:
+            key = normalise_key(mentions[0].preference_key or mentions[0].text) if mentions \
+                else normalise_key(phrase)
+        except InputError:
+            key = ""
+        removed = self.store.forget(self.user, key, self.world.name) if key else 0
+        said = phrase.replace("my ", "your ", 1)
+        text = f"I forgot {said}." if removed else f"I did not remember {said}."
+        self._say(Info("forgotten", text, {"keys": [key] if key else [], "removed": removed}))
+        self._again()
+
+    def _set_position(self, phrase: str) -> None:
+        if self.busy:
+            self._say(Error("I am in the middle of an errand; say 'cancel' first to move me."))
+            self._again()
+            return
+        understood = self.reader.understand(phrase)
+        mentions = [m for m in understood.grounding.mentions if m.status in ("resolved", "ambiguous", "preference")]
+        if len(mentions) == 1 and mentions[0].status == "resolved":
+            self._moved_to(mentions[0].candidates[0])
+            self._go(State.AWAIT_INSTRUCTION)
+            return
+        if mentions and mentions[0].candidates:
+            m = mentions[0]
+            issue = Issue("position", m.text, 0, len(m.text), m.candidates, "ambiguous", head=m.text)
+            self._ask(clarify_question(issue, self.world), State.AWAIT_CLARIFICATION, issue)
+            return
+        self._say(Error(f"I don't know a place called '{phrase}' on this map."))
+        self._go(State.AWAIT_INSTRUCTION)
+
+    def _moved_to(self, region: str) -> None:
+        self.trail.append(Place.centre_of(self.world, region))
+        self._say(Info("position", f"OK, I am in {name_of(region, self.world)} now.",
+                       {"region": region, "point": list(self.position.point)}))
+
+    # ---- corrections ---------------------------------------------------------------------------------------
+    def _on_correction(self, correction: Command) -> None:
+        """Replace what was just specified or planned: re-planned from the same place."""
+        if self.state is State.AWAIT_CONFIRMATION:
+            self.pending, self.options, self.question = None, (), None
+            target = Errand(self.instruction, self.text, self.errand_start, "corrected", None, None,
+                            self._goals(), tuple(self.choices))
+        else:
+            target = self.errands[-1]
+            if target.outcome == "plan":
+                self.trail.pop()
+            self.errands[-1] = target.superseded()
+        if correction.phrase and not _names_a_place(correction.phrase):
+            self._say(Info("correction", f"OK, instead: {correction.phrase}", {"instruction": correction.phrase}))
+            self._begin_from(correction.phrase, target.start)
+            return
+        choice = target.choices[-1] if target.choices else _goal_choice(target, self.world)
+        mention = self._mention_of(target.text, choice.chosen) if choice else None
+        if choice is None or mention is None:
+            self._say(Error("I do not know which place to change; please say the whole instruction again."))
+            self._go(State.AWAIT_INSTRUCTION)
+            return
+        others = tuple(r for r in choice.options if r != choice.chosen)
+        issue = Issue("clarify", mention.text, mention.start, mention.end, choice.options, "ambiguous",
+                      head=choice.head, key=choice.key)
+        region = None
+        if correction.phrase and not _asks_for_other(correction.phrase):
+            reading = read_region_answer(correction.phrase, choice.options, self.world, choice.head)
+            region = reading.chosen
+            others = reading.narrowed or others
+            if region is None and not reading.narrowed:
+                named = [m for m in self.reader.ground(correction.phrase).mentions if m.candidates]
+                if named and named[0].status == "resolved":
+                    region = named[0].candidates[0]
+                elif named:
+                    others = tuple(r for r in named[0].candidates if r != choice.chosen) or others
+        elif len(others) == 1:
+            region = others[0]
+        kept = tuple(c for c in target.choices if c != choice)
+        self.instruction, self.text, self.errand_start, self.choices = target.instruction, target.text, \
+            target.start, list(kept)
+        self.asked = {"clarify": 0, "preference": 0, "confirm": 0}
+        self.spec, self.carried = None, ""
+        if region is None:
+            if not others:
+                self._say(Error(f"There is no other place for '{choice.phrase}' on this map."))
+                self._close("infeasible")
+                return
+            issue = replace(issue, candidates=others)
+            listed = " or ".join(name_of(r, self.world) for r in others[:MAX_LISTED])
+            more = f" or one of the other {len(others) - MAX_LISTED} places" if len(others) > MAX_LISTED else ""
+            self._ask(Question(f"Which one do you mean instead of {name_of(choice.chosen, self.world)}: "
+                               f"{listed}{more}?", "clarify", others), State.AWAIT_CLARIFICATION, issue)
+            return
+        if choice.kind == "preference" and choice.key:
+            self.store.set(self.user, choice.key, [region], self.world.name, correction.phrase)
+        self._say(Info("correction", f"OK, {name_of(region, self.world)} instead of "
+                                     f"{name_of(choice.chosen, self.world)}.",
+                       {"replaced": choice.chosen, "region": region}))
+        self.choices.append(replace(choice, chosen=region))
+        self.text = embedded_rewrite(self.text, issue, (region,), self.world)
+        self.rewrites.append(self.text)
+        self._go(State.CHECK_AMBIGUITY)
+
+    def _mention_of(self, text: str, region: str) -> Any:
+        found = [m for m in self.reader.ground(text).mentions
+                 if m.status == "resolved" and not m.negated and m.candidates == (region,)]
+        return found[-1] if found else None
 
     # ---- waiting states ---------------------------------------------------------------------------------
     def _on_instruction(self, text: str) -> None:
@@ -169,15 +439,17 @@ class DialogSession:
             self._say(Question(REPHRASE, "clarify"))
             self._go(State.AWAIT_INSTRUCTION)
             return
-        self.instruction = self.text = cleaned
-        self.asked = {"clarify": 0, "preference": 0, "confirm": 0}
-        self.carried, self.spec, self.pending, self.options = "", None, None, ()
-        self._go(State.CHECK_AMBIGUITY)
+        self._begin_from(cleaned, self.position)
+
+    def _begin_from(self, instruction: str, start: Place) -> None:
+        trail = [*self.trail[:-1], start] if start != self.position else self.trail
+        text = places_in_words(follow_up(instruction, self.errands, self.world), trail, self.world)
+        self._begin(instruction, text, start)
 
     def _on_clarification(self, answer: str) -> None:
         issue = self.pending
         assert issue is not None
-        reading = read_region_answer(answer, self.options, self.world, head_phrase(issue.text))
+        reading = read_region_answer(answer, self.options, self.world, issue.head)
         insisted = [r for r in reading.outside if r in issue.avoided]
         if reading.chosen is None and not reading.narrowed and len(insisted) == 1:
             reading = Reading(insisted[0])
@@ -190,6 +462,12 @@ class DialogSession:
                                         reading.outside)
             self._ask(question, State.AWAIT_CLARIFICATION, issue)
             return
+        if issue.kind == "position":
+            self.pending, self.options, self.question = None, (), None
+            self._moved_to(reading.chosen)
+            self._go(State.AWAIT_INSTRUCTION)
+            return
+        self.choices.append(Choice("clarify", issue.text, issue.head, issue.candidates, reading.chosen, issue.key))
         self._rewrite(issue, reading.chosen, answer)
         self.carried = reading.rest
         self._go(State.CHECK_AMBIGUITY)
@@ -197,7 +475,10 @@ class DialogSession:
     def _on_preference(self, answer: str) -> None:
         issue = self.pending
         assert issue is not None and issue.key is not None
-        reading = read_region_answer(answer, self.options, self.world, head_phrase(issue.text))
+        reading = read_region_answer(answer, self.options, self.world, issue.head)
+        insisted = [r for r in reading.outside if r in issue.avoided]
+        if reading.chosen is None and not reading.narrowed and len(insisted) == 1:
+            reading = Reading(insisted[0])
         if reading.chosen is None:
             if self._out_of_questions("preference"):
                 self._fail(f"I still do not know {issue.text} after {self.asked['preference']} questions")
@@ -208,6 +489,8 @@ class DialogSession:
             return
         stored = self.store.set(self.user, issue.key, [reading.chosen], self.world.name, answer)
         self.remembered.append(stored.to_dict())
+        self.choices.append(Choice("preference", issue.text, issue.head, (*issue.candidates, *issue.avoided),
+                                   reading.chosen, issue.key))
         self._rewrite(issue, reading.chosen, answer)
         self._go(State.CHECK_PREFERENCE)
 
@@ -216,8 +499,9 @@ class DialogSession:
         if verdict is True:
             self._go(State.PLAN)
         elif verdict is False:
-            self.instruction = ""
-            self._ask(Question(REPHRASE, "clarify"), State.AWAIT_INSTRUCTION)
+            self.pending, self.options, self.question = None, (), None
+            self._say(Question(REPHRASE, "clarify"))
+            self._close("cancelled")
         elif self._out_of_questions("confirm"):
             self._fail("I did not get a yes or a no to the specification")
         else:
@@ -225,41 +509,54 @@ class DialogSession:
                       State.AWAIT_CONFIRMATION)
 
     # ---- running states -------------------------------------------------------------------------------
-    def _check_ambiguity(self) -> None:
-        from clarinav.language import ground
+    def _understood(self) -> Understanding:
+        return self.reader.understand(self.text, self.errand_start.region)
 
-        self.ambiguity.append(self.detector.analyze(self.text, self.world).ambiguity)
-        issues = clarification_issues(ground(self.text, self.world), self.world)
-        if not issues:
+    def _check_ambiguity(self) -> None:
+        understood = self._understood()
+        self.ambiguity.append(self.reader.likelihood(self.detector, understood))
+        if not understood.clarifications:
             self.carried = ""
             self._go(State.CHECK_PREFERENCE)
             return
-        issue = issues[0]
-        carried = read_region_answer(self.carried, issue.candidates, self.world, head_phrase(issue.text)) \
+        issue = understood.clarifications[0]
+        carried = read_region_answer(self.carried, issue.candidates, self.world, issue.head) \
             if self.carried else None
         if carried is not None and carried.chosen is not None:
-            self._rewrite(issue, carried.chosen, self.carried)
+            self.choices.append(Choice("clarify", issue.text, issue.head, issue.candidates, carried.chosen))
+            self._rewrite(issue, carried.chosen, self.carried, understood)
             self.carried = carried.rest
             self._go(State.CHECK_AMBIGUITY)
             return
         self.carried = ""
+        recalled = recall(issue, self.errands, self.world)
+        if recalled is not None:
+            self.choices.append(recalled)
+            self.text = embedded_rewrite(self.text, issue, (recalled.chosen,), self.world)
+            self.rewrites.append(self.text)
+            self._go(State.CHECK_AMBIGUITY)
+            return
         if self._out_of_questions("clarify"):
             self._fail(f"'{issue.text}' is still unclear after {self.asked['clarify']} questions")
             return
-        drafted = self.clarifier.question(self.text, issue, self.world)
+        drafted = self.clarifier.question(understood, issue, self.world)
         self.warnings.extend(drafted.warnings)
         self._ask(drafted.question, State.AWAIT_CLARIFICATION, issue)
 
     def _check_preference(self) -> None:
-        from clarinav.language import ground
-
-        issues = preference_issues(ground(self.text, self.world), self.world)
-        if not issues:
+        understood = self._understood()
+        if not understood.preferences:
             self._go(State.TRANSLATE)
             return
-        issue = issues[0]
+        issue = understood.preferences[0]
         known = self._remembered_region(issue)
         if known is not None:
+            if known in understood.avoided and not issue.negated:
+                self._fail(f"{issue.text.replace('my ', 'your ', 1)} is {name_of(known, self.world)}, which this "
+                           "instruction says to avoid")
+                return
+            self.choices.append(Choice("preference", issue.text, issue.head, (*issue.candidates, *issue.avoided),
+                                       known, issue.key))
             self.text = embedded_rewrite(self.text, issue, (known,), self.world)
             self.rewrites.append(self.text)
             self._go(State.CHECK_PREFERENCE)
@@ -267,58 +564,63 @@ class DialogSession:
         if self._out_of_questions("preference"):
             self._fail(f"I still do not know {issue.text} after {self.asked['preference']} questions")
             return
-        drafted = self.clarifier.question(self.text, issue, self.world)
+        drafted = self.clarifier.question(understood, issue, self.world)
         self.warnings.extend(drafted.warnings)
         self._ask(drafted.question, State.AWAIT_PREFERENCE, issue)
 
     def _remembered_region(self, issue: Issue) -> str | None:
         """The region this user's memory gives for the issue on this world; the map's only option needs none."""
-        if len(issue.candidates) == 1:
+        if len(issue.candidates) == 1 and not issue.avoided:
             return issue.candidates[0]
         stored = self.store.get(self.user, issue.key or issue.text, self.world.name)
         if stored is None or len(stored.regions) != 1 or not self.world.has(stored.regions[0]):
             return None
         return stored.regions[0]
 
-    def _rewrite(self, issue: Issue, region: str, answer: str) -> None:
-        drafted = self.clarifier.rewrite(self.text, issue, region, answer, self.world)
+    def _rewrite(self, issue: Issue, region: str, answer: str, understood: Understanding | None = None) -> None:
+        drafted = self.clarifier.rewrite(understood or self._understood(), issue, region, answer, self.world)
         self.warnings.extend(drafted.warnings)
         self.text = drafted.rewrite
         self.rewrites.append(self.text)
 
     def _translate(self) -> None:
-        from clarinav.language.translate import TranslationError, translate
+        from clarinav.language.translate import TranslationError
 
         try:
-            translation = translate(self.text, self.world, translator=self.translator)
+            translation = self.reader.translate(self.translator, self._understood())
         except TranslationError as error:
             self._say(Error(f"I could not turn '{self.text}' into a task: {error.message}"))
             if self._out_of_questions("clarify"):
                 self._fail(f"I could not understand '{self.text}'")
                 return
-            self.instruction = ""
-            self._ask(Question(REPHRASE, "clarify"), State.AWAIT_INSTRUCTION)
+            self.pending, self.options = None, ()
+            self._say(Question(REPHRASE, "clarify"))
+            self.asked["clarify"] += 1
+            self._close("infeasible")
             return
         self.warnings.extend(translation.warnings)
         self.spec = {"ltl": translation.ltl, "english": translation.english}
         self._say(Spec(translation.ltl, translation.english))
         if self.confirm:
-            self._ask(Question("Shall I do that? (yes/no)", "confirm"),
-                      State.AWAIT_CONFIRMATION)
+            self._ask(Question("Shall I do that? (yes/no)", "confirm"), State.AWAIT_CONFIRMATION)
+            self.fresh = True
         else:
             self._go(State.PLAN)
 
     def _plan(self) -> None:
-        from clarinav.planning import plan
-
         assert self.spec is not None
-        self.plan = plan(self.world, self.spec["ltl"])
+        self.plan = plan_from(self.world, self.spec["ltl"], self.errand_start)
         self.warnings.extend(self.plan.warnings)
+        self.fresh = True
         if not self.plan.satisfiable:
             self._fail(f"no path satisfies {self.spec['ltl']}: {self.plan.reason}")
             return
-        self._say(PlanEvent(self.plan.to_json()))
-        self._go(State.DONE)
+        planned = self.plan.to_json()
+        self._say(PlanEvent(planned))
+        self.plans.append(planned)
+        end = plan_end(self.world, planned)
+        self.trail.append(end)
+        self._close("plan", end, ongoing=bool(planned.get("cycle")))
 
     # ---- persistence --------------------------------------------------------------------------------------
     def to_state(self) -> dict[str, Any]:
@@ -326,26 +628,34 @@ class DialogSession:
         return {"version": STATE_VERSION, "world": self.world.name, "user": self.user, "state": self.state.value,
                 "instruction": self.instruction, "text": self.text,
                 "pending": None if self.pending is None else self.pending.to_json(), "options": list(self.options),
+                "question": None if self.question is None else self.question.to_json(),
                 "asked": dict(self.asked), "carried": self.carried, "spec": self.spec,
                 "max_questions": self.max_questions, "confirm": self.confirm, "ambiguity": list(self.ambiguity),
                 "rewrites": list(self.rewrites), "remembered": list(self.remembered),
-                "warnings": list(self.warnings)}
+                "warnings": list(self.warnings), "trail": [p.to_json() for p in self.trail],
+                "errands": [e.to_json() for e in self.errands], "choices": [c.to_json() for c in self.choices],
+                "errand_start": self.errand_start.to_json(), "fresh": self.fresh}
 
     @classmethod
-    def from_state(cls, state: dict[str, Any], world: World, *, store: PreferenceStore, detector: Any = None,
-                   translator: Any = None, llm: Any = None) -> DialogSession:
-        """Resume a session saved by `to_state` (InputError when the state is not one, or for another world)."""
+    def from_state(cls, state: dict[str, Any], world: World, *, store: PreferenceStore,
+                   detector: Detector | None = None, translator: Translator | None = None,
+                   llm: ChatModel | None = None) -> DialogSession:
+        """Resume a session saved by `to_state` (InputError when the state is not one, or for another world).
+        A version-1 state (one instruction per session) is read too: its robot stands at the map's start."""
         try:
-            if state["version"] != STATE_VERSION:
+            if state["version"] not in (1, STATE_VERSION):
                 raise InputError(f"dialog state version {state['version']} is not {STATE_VERSION}")
             if state["world"] != world.name:
                 raise InputError(f"dialog state is for world '{state['world']}', not '{world.name}'")
             session = cls(world, state["user"], store=store, detector=detector, translator=translator, llm=llm,
                           max_questions=int(state["max_questions"]), confirm=bool(state["confirm"]))
-            session.state = State(state["state"])
+            session.state = State(_upgraded_state(state["state"]))
             session.instruction, session.text = str(state["instruction"]), str(state["text"])
             session.pending = None if state["pending"] is None else Issue.from_json(state["pending"])
             session.options = tuple(state["options"])
+            question = state.get("question")
+            session.question = None if question is None else Question(
+                question["text"], question["kind"], tuple(question["options"]))
             session.asked = {kind: int(state["asked"][kind]) for kind in ("clarify", "preference", "confirm")}
             session.carried = str(state["carried"])
             session.spec = None if state["spec"] is None else {"ltl": state["spec"]["ltl"],
@@ -354,9 +664,45 @@ class DialogSession:
             session.rewrites = [str(x) for x in state["rewrites"]]
             session.remembered = list(state["remembered"])
             session.warnings = [str(x) for x in state["warnings"]]
+            if state["version"] >= 2:
+                session.trail = [Place.from_json(p) for p in state["trail"]]
+                session.errands = [Errand.from_json(e) for e in state["errands"]]
+                session.choices = [Choice.from_json(c) for c in state["choices"]]
+                session.errand_start = Place.from_json(state["errand_start"])
+                session.fresh = bool(state["fresh"])
         except (KeyError, TypeError, ValueError) as error:
             raise InputError(f"not a dialog state: {error}") from error
-        unknown = [r for r in session.options if not world.has(r)]
-        if unknown:
+        named = {*session.options, *(p.region for p in session.trail), session.errand_start.region}
+        unknown = sorted(r for r in named if not world.has(r))
+        if unknown or not session.trail:
             raise InputError(f"dialog state names regions not in '{world.name}': {', '.join(unknown)}")
         return session
+
+
+def _upgraded_state(value: str) -> str:
+    """Version 1 ended a session with its one errand ("done", "failed"): such a session is over."""
+    return State.ENDED.value if value in ("done", "failed") else value
+
+
+def _names_a_place(phrase: str) -> bool:
+    """A correction's words are a place ("the small one", "meeting room B"), not a whole new instruction."""
+    first = phrase.split()[0].lower() if phrase.split() else ""
+    return first not in {"go", "come", "head", "drive", "visit", "move", "take", "bring", "walk", "return",
+                         "navigate", "get", "pass", "avoid", "stay", "patrol", "deliver", "fetch", "check"}
+
+
+def _asks_for_other(phrase: str) -> bool:
+    return bool(phrase) and any(w in phrase.lower().split() for w in ("other", "another", "different"))
+
+
+def _goal_choice(errand: Errand, world: World) -> Choice | None:
+    """When nothing was asked, a correction changes the errand's last goal among its alternatives."""
+    from clarinav.dialog.references import alternatives
+
+    if not errand.goals:
+        return None
+    goal = errand.goals[-1]
+    pool = alternatives(goal, world)
+    if len(pool) < 2:
+        pool = tuple(r.id for r in world.rooms if r.id in world.reachable(errand.start.region)) or pool
+    return Choice("clarify", world.region(goal).name, "", pool, goal)

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from clarinav.dialog.events import Error, Event, Infeasible, PlanEvent, Question, Spec
+from clarinav.dialog.events import Error, Event, Infeasible, Info, PlanEvent, Question, Spec
 
 ROBOT = "robot> "
 USER = "you>   "
@@ -22,6 +22,8 @@ def robot_lines(event: Event) -> list[str]:
         return [f"I cannot do this: {event.reason}"]
     if isinstance(event, Error):
         return [f"Sorry: {event.message}"]
+    if isinstance(event, Info):
+        return [event.text]
     raise TypeError(f"not a dialog event: {event!r}")
 
 

@@ -7,42 +7,21 @@ room and then pass by the red room" + "the green room" -> "Go to the green room 
 
 from __future__ import annotations
 
-import re
 from collections.abc import Sequence
 
 from clarinav.dialog.events import Question
 from clarinav.dialog.issues import Issue
+from clarinav.dialog.phrases import DEICTIC, head_phrase, words
 from clarinav.language import describe
 from clarinav.world import World
 
 MAX_NAMED_OPTIONS = 6
-_DETERMINERS = frozenset({"the", "a", "an", "this", "that", "these", "those", "my", "our", "your", "some", "any"})
-_CLAUSE_START = frozenset({"where", "that", "which", "who", "whose", "i", "we", "you", "they", "he", "she",
-                           "next", "near", "beside", "by", "with", "of", "from", "on", "in", "at", "for", "to"})
-_DEICTIC = frozenset({"there", "here", "where", "somewhere", "anywhere", "everywhere"})
 _PREPOSITIONS = frozenset({"to", "into", "through", "past", "by", "in", "at", "from", "via", "of", "near",
                            "towards", "toward", "inside", "onto", "around", "across", "beside", "avoid",
                            "enter", "visit", "reach", "leave", "out"})
 _PRONOUNS = {"i": "you", "me": "you", "my": "your", "mine": "yours", "we": "you", "us": "you", "our": "your",
              "i'm": "you're", "myself": "yourself", "am": "are", "was": "were"}
 _PREFERENCE_ADJECTIVES = frozenset({"favourite", "favorite", "preferred", "usual", "regular", "least"})
-
-
-def _words(text: str) -> list[str]:
-    return re.findall(r"[\w'’-]+", text)
-
-
-def head_phrase(span: str) -> str:
-    """The noun phrase a span is about: "the room where I forgot my keys" -> "room"; "there" -> ""."""
-    head: list[str] = []
-    for word in _words(span):
-        lower = word.lower()
-        if not head and lower in _DETERMINERS:
-            continue
-        if lower in _CLAUSE_START or lower in _DEICTIC:
-            break
-        head.append(word)
-    return " ".join(head)
 
 
 def _options_text(options: Sequence[str], world: World) -> str:
@@ -73,8 +52,8 @@ def clarify_question(issue: Issue, world: World, options: Sequence[str] | None =
     if issue.status == "unknown" and not follow_up:
         return Question(f"I don't know a place called '{issue.text}' here. Do you mean {listed}?", "clarify",
                         options)
-    head = head_phrase(issue.text)
-    plain = " ".join(_words(issue.text)).lower() in (f"the {head}".lower(), head.lower())
+    head = issue.head or head_phrase(issue.text)
+    plain = " ".join(words(issue.text)).lower() in (f"the {head}".lower(), head.lower())
     if follow_up:
         text = f"{_apology(world, named_outside)} Which one do you mean: {listed}?"
     elif not head:
@@ -113,9 +92,9 @@ def embedded_rewrite(text: str, issue: Issue, regions: Sequence[str], world: Wor
     """The instruction with the span replaced by the chosen region's name ("there" -> "to the kitchen")."""
     name = region_phrase(regions, world)
     before = text[:issue.start]
-    previous = _words(before)[-1].lower() if _words(before) else ""
-    first = _words(issue.text)[0].lower() if _words(issue.text) else ""
-    if first in _DEICTIC and previous not in _PREPOSITIONS:
+    previous = words(before)[-1].lower() if words(before) else ""
+    first = words(issue.text)[0].lower() if words(issue.text) else ""
+    if first in DEICTIC and previous not in _PREPOSITIONS:
         name = f"to {name}"
     if issue.text[:1].isupper() and not before.strip():
         name = name[:1].upper() + name[1:]

@@ -148,6 +148,20 @@ MIGRATIONS: tuple[Migration, ...] = (
             "CREATE INDEX plans_by_session ON plans (session_id)",
         ),
     ),
+    Migration(
+        version=3,
+        description="conversations: the robot's region per session, plans numbered in session order",
+        sqlite=(
+            "ALTER TABLE dialog_sessions ADD COLUMN position TEXT",
+            "ALTER TABLE plans ADD COLUMN errand INTEGER NOT NULL DEFAULT 1",
+            "CREATE INDEX plans_by_session_errand ON plans (session_id, errand)",
+        ),
+        postgresql=(
+            "ALTER TABLE dialog_sessions ADD COLUMN position text",
+            "ALTER TABLE plans ADD COLUMN errand integer NOT NULL DEFAULT 1",
+            "CREATE INDEX plans_by_session_errand ON plans (session_id, errand)",
+        ),
+    ),
 )
 
 SCHEMA_VERSION_TABLE = {

@@ -1,6 +1,7 @@
 """The server's own tables (users, uploaded worlds, dialog sessions, plans) on SQLite or PostgreSQL.
 
-The schema is step 2 of `clarinav.memory.migrations`; opening the preference store first runs every
+The schema is steps 2 and 3 of `clarinav.memory.migrations` (3: the robot's region per session, plans
+numbered in session order); opening the preference store first runs every
 pending step, so one location holds preferences and server data and migrates once. This class keeps its
 own connection (one per process, calls serialised by a lock, like the preference store): SQLite in WAL
 mode with a busy timeout, PostgreSQL in autocommit with explicit transactions. Several processes, on one
@@ -17,7 +18,7 @@ import threading
 import uuid
 from collections.abc import Iterator
 from contextlib import contextmanager
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
@@ -60,19 +61,29 @@ class SessionRecord:
     created_at: str
     updated_at: str
 
+    @property
+    def position(self) -> dict[str, Any] | None:
+        """Where the robot is in this conversation ({"region", "point"}), from the stored dialog state."""
+        trail = self.state.get("trail") or []
+        return trail[-1] if trail else None
+
     def summary(self) -> dict[str, Any]:
         return {"id": self.id, "world": self.world, "state": self.state.get("state"), "finished": self.finished,
+                "position": self.position, "errands": len(self.state.get("errands") or []),
                 "created_at": self.created_at, "updated_at": self.updated_at}
 
 
 @dataclass(frozen=True)
 class PlanRecord:
+    """A plan of a session; `errand` numbers a session's plans in the order they were made (1, 2, ...)."""
+
     id: str
     user_id: str
     session_id: str
     world: str
     plan: dict[str, Any]
     created_at: str
+    errand: int = 1
 
 
 @dataclass(frozen=True)
@@ -227,9 +238,10 @@ class ServerDatabase:
                                transcript=transcript, finished=finished, revision=0, created_at=now, updated_at=now)
         with self._transaction() as cursor:
             cursor.run("INSERT INTO dialog_sessions (id, user_id, world, state, transcript, finished, revision, "
-                       "created_at, updated_at) VALUES (?, ?, ?, ?, ?, ?, 0, ?, ?)",
+                       "position, created_at, updated_at) VALUES (?, ?, ?, ?, ?, ?, 0, ?, ?, ?)",
                        (record.id, user_id, world, cursor.json(state), cursor.json(transcript),
-                        cursor.flag(finished), _timestamp(now, self.backend), _timestamp(now, self.backend)))
+                        cursor.flag(finished), _region(record), _timestamp(now, self.backend),
+                        _timestamp(now, self.backend)))
             self._insert_plan(cursor, record, plan)
         return record
 
@@ -253,9 +265,10 @@ class ServerDatabase:
         with self._transaction() as cursor:
             changed = cursor.run(
                 "UPDATE dialog_sessions SET state = ?, transcript = ?, finished = ?, revision = revision + 1, "
-                "updated_at = ? WHERE id = ? AND user_id = ? AND revision = ?",
-                (cursor.json(state), cursor.json(transcript), cursor.flag(finished), _timestamp(now, self.backend),
-                 record.id, record.user_id, record.revision))
+                "position = ?, updated_at = ? WHERE id = ? AND user_id = ? AND revision = ?",
+                (cursor.json(state), cursor.json(transcript), cursor.flag(finished),
+                 _region(replace(record, state=state)), _timestamp(now, self.backend), record.id, record.user_id,
+                 record.revision))
             if changed != 1:
                 raise ConflictError(f"session {record.id} was changed by another request; send the message again")
             updated = SessionRecord(id=record.id, user_id=record.user_id, world=record.world, state=state,
@@ -266,18 +279,24 @@ class ServerDatabase:
 
     def _insert_plan(self, cursor: _Cursor, record: SessionRecord, plan: tuple[str, dict[str, Any]] | None) -> None:
         if plan is not None:
-            cursor.run("INSERT INTO plans (id, user_id, session_id, world, plan, created_at) "
-                       "VALUES (?, ?, ?, ?, ?, ?)", (plan[0], record.user_id, record.id, record.world,
-                                                     cursor.json(plan[1]), _timestamp(_now(), self.backend)))
+            row = cursor.one("SELECT COALESCE(MAX(errand), 0) FROM plans WHERE session_id = ?", (record.id,))
+            cursor.run("INSERT INTO plans (id, user_id, session_id, world, plan, created_at, errand) "
+                       "VALUES (?, ?, ?, ?, ?, ?, ?)", (plan[0], record.user_id, record.id, record.world,
+                                                        cursor.json(plan[1]), _timestamp(_now(), self.backend),
+                                                        int(row[0] if row else 0) + 1))
 
     def plan(self, user_id: str, plan_id: str) -> PlanRecord | None:
         """The plan if it belongs to `user_id`; None otherwise."""
         with self._transaction() as cursor:
-            row = cursor.one("SELECT id, user_id, session_id, world, plan, created_at FROM plans "
-                             "WHERE id = ? AND user_id = ?", (plan_id, user_id))
-        if row is None:
-            return None
-        return PlanRecord(row[0], row[1], row[2], row[3], _json(row[4]), _text_time(row[5]))
+            row = cursor.one(f"SELECT {_PLAN_COLUMNS} FROM plans WHERE id = ? AND user_id = ?", (plan_id, user_id))
+        return None if row is None else _plan(row)
+
+    def session_plans(self, user_id: str, session_id: str) -> list[PlanRecord]:
+        """The plans of the user's session in the order they were made."""
+        with self._transaction() as cursor:
+            rows = cursor.all(f"SELECT {_PLAN_COLUMNS} FROM plans WHERE session_id = ? AND user_id = ? "
+                              "ORDER BY errand, created_at", (session_id, user_id))
+        return [_plan(row) for row in rows]
 
 
 class _Cursor:
@@ -311,6 +330,7 @@ class _Cursor:
 
 MAX_USER_NAME = 64
 _SESSION_COLUMNS = "id, user_id, world, state, transcript, finished, revision, created_at, updated_at"
+_PLAN_COLUMNS = "id, user_id, session_id, world, plan, created_at, errand"
 
 
 def check_user_name(name: str) -> str:
@@ -349,6 +369,15 @@ def _text_time(value: Any) -> str:
 
 def _json(value: Any) -> Any:
     return json.loads(value) if isinstance(value, str) else value
+
+
+def _region(record: SessionRecord) -> str | None:
+    position = record.position
+    return None if position is None else str(position["region"])
+
+
+def _plan(row: tuple[Any, ...]) -> PlanRecord:
+    return PlanRecord(row[0], row[1], row[2], row[3], _json(row[4]), _text_time(row[5]), int(row[6]))
 
 
 def _session(row: tuple[Any, ...]) -> SessionRecord:

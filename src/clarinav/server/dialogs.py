@@ -1,5 +1,9 @@
 """Dialog sessions over HTTP: each request resumes the stored `DialogSession`, runs one turn, stores it back.
 
+A session is a conversation: it takes errand after errand (the robot's position, the errands and their
+plans are in the stored state and the `plans` table) until the user ends it ("exit", "quit", "bye" or
+`POST /api/sessions/{id}/end`); only then is it `finished` and further messages get 409.
+
 Nothing about a conversation lives in the process between requests (the state is `to_state()` JSON in
 the database), so any server process can answer any turn. The turn is written with optimistic
 concurrency: when two requests answer the same session at once, one wins and the other gets a conflict
@@ -30,7 +34,7 @@ from clarinav.server.database import ConflictError, ServerDatabase, SessionRecor
 from clarinav.server.worlds import WorldCatalogue
 
 T = TypeVar("T")
-MAX_TURNS = 40
+MAX_TURNS = 400
 """User messages per session; a conversation that needs more should start again."""
 
 
@@ -52,7 +56,7 @@ class Turn:
 
 
 class FinishedSessionError(ConflictError):
-    """The session already ended (with a plan or without), or is too long; the client starts a new one."""
+    """The conversation was ended by the user, or is too long; the client starts a new one."""
 
 
 class DialogService:
@@ -116,11 +120,20 @@ class DialogService:
 
     def post(self, user: User, record: SessionRecord, text: str) -> Turn:
         """Run the user's message as the session's next turn and store the result."""
-        if record.finished:
-            raise FinishedSessionError(f"session {record.id} is finished; create a new session")
         if sum(1 for entry in record.transcript if entry.get("role") == "user") >= MAX_TURNS:
             raise FinishedSessionError(f"session {record.id} has reached {MAX_TURNS} messages; create a new "
                                        "session")
+        return self._turn(user, record, lambda session, transcript: self._run(session, text, transcript))
+
+    def end(self, user: User, record: SessionRecord) -> Turn:
+        """End the conversation (an errand in progress is dropped); later messages get 409."""
+        return self._turn(user, record, self._end)
+
+    def _turn(self, user: User, record: SessionRecord,
+              work: Callable[[DialogSession, list[dict[str, Any]]],
+                             tuple[list[dict[str, Any]], tuple[str, dict[str, Any]] | None]]) -> Turn:
+        if record.finished:
+            raise FinishedSessionError(f"session {record.id} has ended; create a new session")
         world = self.worlds.get(record.world)
         with self._session_lock(record.id):
             current = self.database.session(user.id, record.id)
@@ -130,9 +143,16 @@ class DialogService:
             session = DialogSession.from_state(record.state, world, store=self.database.preferences,
                                                detector=self.detector, translator=self.translator)
             transcript = list(record.transcript)
-            events, plan = self.on_dialog_thread(lambda: self._run(session, text, transcript))
+            events, plan = self.on_dialog_thread(lambda: work(session, transcript))
             updated = self.database.save_turn(record, session.to_state(), transcript, session.finished, plan)
         return Turn(updated, events, plan[0] if plan else None)
+
+    @staticmethod
+    def _end(session: DialogSession, transcript: list[dict[str, Any]]
+             ) -> tuple[list[dict[str, Any]], tuple[str, dict[str, Any]] | None]:
+        events = [event.to_json() for event in session.end()]
+        transcript.extend({"role": "robot", "event": event} for event in events)
+        return events, None
 
     @staticmethod
     def _run(session: DialogSession, text: str, transcript: list[dict[str, Any]]

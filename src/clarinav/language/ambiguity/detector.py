@@ -225,17 +225,22 @@ class AmbiguityDetector:
                                 sign * float(fitted.estimator_.intercept_[0]))
 
     # ---- answering ------------------------------------------------------------------------------------
-    def analyze(self, text: str, world: World) -> Analysis:
-        """The verdict on one instruction; InputError for text that cannot be an instruction."""
-        return self.analyze_many([text], [world])[0]
+    def analyze(self, text: str, world: World, grounding: Any = None) -> Analysis:
+        """The verdict on one instruction; InputError for text that cannot be an instruction. `grounding`:
+        the caller's grounding of the text (the dialog grounds each version once), read instead of grounding
+        again when it is of the cleaned text."""
+        return self.analyze_many([text], [world], None if grounding is None else [grounding])[0]
 
-    def analyze_many(self, texts: Sequence[str], worlds: Sequence[World]) -> list[Analysis]:
+    def analyze_many(self, texts: Sequence[str], worlds: Sequence[World],
+                     groundings: Sequence[Any] | None = None) -> list[Analysis]:
         if self.ambiguity_stack is None:
             raise RuntimeError("AmbiguityDetector.analyze called before fit or load")
         cleaned = [clean_instruction(text) for text in texts]
         if not cleaned:
             return []
-        groundings = [self.grounder(text, world) for text, world in zip(cleaned, worlds)]
+        given = list(groundings) if groundings is not None else [None] * len(cleaned)
+        groundings = [g if g is not None and getattr(g, "text", None) == text else self.grounder(text, world)
+                      for text, world, g in zip(cleaned, worlds, given)]
         features = np.stack([grounding_features(g) for g in groundings])
         embeddings = self.embedder.embed(cleaned)
         text_ambiguity, ambiguity = self.ambiguity_stack.predict(embeddings, features)

@@ -9,6 +9,7 @@ from clarinav.language.translate.embedded import EmbeddedTranslator
 from clarinav.language.translate.types import Translation, TranslationError, Translator
 
 if TYPE_CHECKING:
+    from clarinav.language.grounding import Grounding
     from clarinav.world import World
 
 __all__ = ["EmbeddedTranslator", "Translation", "TranslationError", "Translator", "default_translator",
@@ -25,9 +26,11 @@ def default_translator() -> Translator:
     return _DEFAULT[0]
 
 
-def translate(text: str, world: World, *, translator: Translator | None = None) -> Translation:
+def translate(text: str, world: World, *, translator: Translator | None = None,
+              grounding: Grounding | None = None) -> Translation:
     """Translate one settled instruction; raises `TranslationError` naming words that do not ground and
-    `InputError` for an empty or overly long instruction."""
+    `InputError` for an empty or overly long instruction. `grounding` (the caller's grounding of `text`)
+    spares the embedded translator grounding it again."""
     from clarinav.errors import InputError, Location
 
     if not text.strip():
@@ -35,4 +38,7 @@ def translate(text: str, world: World, *, translator: Translator | None = None) 
     if len(text) > MAX_INSTRUCTION_CHARS:
         raise InputError(f"the instruction is too long ({len(text)} characters, at most {MAX_INSTRUCTION_CHARS})",
                          Location(field="TEXT"))
-    return (translator or default_translator()).translate(text, world)
+    chosen = translator or default_translator()
+    if grounding is not None and isinstance(chosen, EmbeddedTranslator):
+        return chosen.translate(text, world, grounding=grounding)
+    return chosen.translate(text, world)

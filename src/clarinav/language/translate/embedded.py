@@ -22,6 +22,7 @@ from clarinav.language.translate.roles import canonical, roles
 from clarinav.language.translate.types import Translation, TranslationError
 
 if TYPE_CHECKING:
+    from clarinav.language.grounding import Grounding
     from clarinav.language.translate.model import TemplateModel
     from clarinav.world import World
 
@@ -99,11 +100,12 @@ class EmbeddedTranslator:
             return LiftedAnswer(prediction.template, "model")
         return LiftedAnswer(reading, "grammar")
 
-    def translate(self, text: str, world: World) -> Translation:
+    def translate(self, text: str, world: World, grounding: Grounding | None = None) -> Translation:
+        """`grounding`: the caller's grounding of `text`, read instead of grounding it again."""
         from clarinav.language.verbalize import verbalize
         from clarinav.ltl import parse, to_spot
 
-        lifted = lift_instruction(text, world, skip_unknown=self.skip_unknown_places)
+        lifted = lift_instruction(text, world, skip_unknown=self.skip_unknown_places, grounding=grounding)
         if not lifted.slots:
             raise TranslationError(f"the instruction '{text}' names no place on the map '{world.name}'")
         answer = self.answer(lifted, world.name)

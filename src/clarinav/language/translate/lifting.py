@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING, Literal
 from clarinav.language.translate.types import TranslationError
 
 if TYPE_CHECKING:
+    from clarinav.language.grounding import Grounding
     from clarinav.world import World
 
 SlotMode = Literal["one", "all", "any"]
@@ -46,15 +47,18 @@ def placeholder(index: int) -> str:
     return f"ph{index}"
 
 
-def lift_instruction(text: str, world: World, skip_unknown: bool = False) -> LiftedInstruction:
+def lift_instruction(text: str, world: World, skip_unknown: bool = False,
+                     grounding: Grounding | None = None) -> LiftedInstruction:
     """Ground the instruction's referring expressions; raise `TranslationError` naming any that fail, or,
     with `skip_unknown`, leave their words in the sentence as scenery as long as another place grounds
     (the public sets' labels name only their map's atoms: "move through the hallway to the blue room" is
     labelled with the blue room alone). Mentions of one region share a placeholder, so "avoid ph0 ... once
-    there you may enter ph0" can relate the two."""
+    there you may enter ph0" can relate the two. `grounding` is the caller's grounding of this very text
+    (the dialog grounds each version of an instruction once), else it is grounded here."""
     from clarinav.language import ground
 
-    grounding = ground(text, world)
+    if grounding is None or grounding.text != text:
+        grounding = ground(text, world)
     problems: list[str] = []
     slots: list[Slot] = []
     pieces: list[str] = []

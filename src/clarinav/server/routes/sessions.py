@@ -1,4 +1,5 @@
-"""Dialog sessions: create, read, and post messages (JSON answer, or Server-Sent Events on request)."""
+"""Dialog sessions (conversations): create, read, post messages (JSON answer, or Server-Sent Events on
+request), end. A session takes errand after errand until it is ended."""
 
 from __future__ import annotations
 
@@ -32,11 +33,14 @@ def list_sessions(user: CurrentUser, found: Found) -> dict[str, Any]:
     return {"sessions": [record.summary() for record in found.database.sessions(user.id)]}
 
 
-@router.get("/{session_id}", summary="One of the caller's sessions with its transcript (404 for anyone else)")
+@router.get("/{session_id}", summary="One of the caller's sessions with its transcript and plans in order "
+                                     "(404 for anyone else)")
 def get_session(session_id: str, user: CurrentUser,
                 found: Found) -> dict[str, Any]:
     record = _own_session(found, user, session_id)
-    return {**record.summary(), "transcript": record.transcript}
+    plans = [{"id": plan.id, "errand": plan.errand, "created_at": plan.created_at, "plan": plan.plan}
+             for plan in found.database.session_plans(user.id, session_id)]
+    return {**record.summary(), "transcript": record.transcript, "plans": plans}
 
 
 @router.post("/{session_id}/messages",
@@ -47,6 +51,14 @@ def post_message(session_id: str, body: Message, request: Request, user: Current
                  found: Found) -> Any:
     record = _own_session(found, user, session_id)
     return _answer(found.dialogs.post(user, record, body.text), request, status=200)
+
+
+@router.post("/{session_id}/end", summary="End the conversation; later messages get 409",
+             description="An errand in progress is dropped. The answer is a turn whose events are the `info` "
+                         "event of kind `ended`.")
+def end_session(session_id: str, request: Request, user: CurrentUser, found: Found) -> Any:
+    record = _own_session(found, user, session_id)
+    return _answer(found.dialogs.end(user, record), request, status=200)
 
 
 def _own_session(found: Services, user: User, session_id: str) -> SessionRecord:
