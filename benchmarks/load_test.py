@@ -1,11 +1,13 @@
-"""Load test of `clarinav serve`: concurrent clients run scripted dialogs against a real uvicorn server.
+"""Load test of `clarinav serve`: concurrent clients hold conversations against a real uvicorn server.
 
 The script starts the server itself (`clarinav serve`, loopback only) on a fresh database, creates one
-user per client, and lets N clients (default 20) replay the dialogs of data/dialogs.jsonl (shuffled with a
-seed) until M messages (default 1,000) have been sent: each dialog's first turn creates the session
-(POST /api/sessions with the instruction), every later turn is POST /api/sessions/{id}/messages, until
-the session finishes. A message is one of those POSTs; its latency is measured by the client from request
-to complete response. Errors are transport failures and any status other than 200/201. Clients send their
+user per client, and lets N clients (default 20) hold conversations until M messages (default 1,000) have
+been sent. A conversation is one session on one world in which the client replays --errands (default 4)
+scripted dialogs of that world from data/dialogs.jsonl (seeded), one after another, so every errand after
+the first is planned from where the robot stopped: the first turn creates the session (POST /api/sessions
+with the instruction), every later turn is POST /api/sessions/{id}/messages; a dialog that leaves a
+question open is followed by "cancel", and the conversation ends with POST /api/sessions/{id}/end. A
+message is one of those POSTs; its latency is measured by the client from request to complete response. Errors are transport failures and any status other than 200/201. Clients send their
 next message as soon as the answer arrives unless --think-ms gives a mean pause (exponential, seeded), the
 time a person takes to read and type. Bounded: --messages in total, 30 s per request, --deadline overall.
 
@@ -58,13 +60,15 @@ class Results:
         return ordered[min(len(ordered) - 1, max(0, round(q / 100 * len(ordered)) - 1))] if ordered else float("nan")
 
 
-def scripted_dialogs() -> list[tuple[str, list[str]]]:
-    """(world, turns) of every scripted session in data/dialogs.jsonl."""
-    dialogs = []
+def scripted_dialogs() -> dict[str, list[list[str]]]:
+    """world -> the turns of every scripted session on it in data/dialogs.jsonl."""
+    dialogs: dict[str, list[list[str]]] = {}
     for line in DIALOGS.read_text(encoding="utf-8").splitlines():
         if line.strip():
             record = json.loads(line)
-            dialogs.extend((record["world"], session["turns"]) for session in record["sessions"] if session["turns"])
+            for session in record["sessions"]:
+                if session["turns"]:
+                    dialogs.setdefault(session.get("world", record["world"]), []).append(session["turns"])
     return dialogs
 
 
@@ -111,53 +115,68 @@ def start_server(location: str, port: int, workers: int, log: Path) -> subproces
     raise RuntimeError("the server did not answer /health in time")
 
 
-async def client(base: str, token: str, dialogs: list[tuple[str, list[str]]], budget: list[int], think_ms: float,
-                 rng: random.Random, results: Results, deadline: float) -> None:
+async def client(base: str, token: str, dialogs: dict[str, list[list[str]]], errands: int, budget: list[int],
+                 think_ms: float, rng: random.Random, results: Results, deadline: float) -> None:
     headers = {"Authorization": f"Bearer {token}"}
+    worlds = sorted(dialogs)
+
+    async def send(http: httpx.AsyncClient, path: str, body: dict | None) -> dict | None:
+        """One message; None when it failed (counted) or the budget or deadline is spent."""
+        if budget[0] <= 0 or time.monotonic() >= deadline:
+            return None
+        budget[0] -= 1
+        if think_ms > 0:
+            await asyncio.sleep(rng.expovariate(1000.0 / think_ms))
+        began = time.perf_counter()
+        try:
+            answer = await http.post(path, json=body)
+        except httpx.HTTPError as error:
+            results.errors.append(f"{type(error).__name__}: {error}")
+            return None
+        elapsed_ms = (time.perf_counter() - began) * 1000
+        results.latencies_ms.append(elapsed_ms)
+        if answer.status_code not in (200, 201):
+            results.errors.append(f"{answer.status_code}: {answer.text[:200]}")
+            return None
+        reply = answer.json()
+        outcome = reply["events"][-1]["type"] if reply["events"] else "none"
+        results.by_outcome.setdefault(outcome, []).append(elapsed_ms)
+        results.plans += reply["plan_id"] is not None
+        return reply
+
     async with httpx.AsyncClient(base_url=base, headers=headers, timeout=REQUEST_TIMEOUT_S) as http:
         while budget[0] > 0 and time.monotonic() < deadline:
-            world, turns = dialogs[rng.randrange(len(dialogs))]
-            session_id = None
-            for turn in turns:
-                if budget[0] <= 0 or time.monotonic() >= deadline:
-                    return
-                budget[0] -= 1
-                if think_ms > 0:
-                    await asyncio.sleep(rng.expovariate(1000.0 / think_ms))
-                if session_id is None:
-                    request = http.post("/api/sessions", json={"world": world, "instruction": turn, "confirm": False})
-                else:
-                    request = http.post(f"/api/sessions/{session_id}/messages", json={"text": turn})
-                began = time.perf_counter()
-                try:
-                    answer = await request
-                except httpx.HTTPError as error:
-                    results.errors.append(f"{type(error).__name__}: {error}")
-                    break
-                elapsed_ms = (time.perf_counter() - began) * 1000
-                results.latencies_ms.append(elapsed_ms)
-                if answer.status_code not in (200, 201):
-                    results.errors.append(f"{answer.status_code}: {answer.text[:200]}")
-                    break
-                body = answer.json()
-                outcome = body["events"][-1]["type"] if body["events"] else "none"
-                results.by_outcome.setdefault(outcome, []).append(elapsed_ms)
-                if session_id is None:
-                    results.sessions += 1
-                session_id = body["session"]["id"]
-                results.plans += body["plan_id"] is not None
-                if body["session"]["finished"]:
-                    break
+            world = worlds[rng.randrange(len(worlds))]
+            session_id, waiting = None, False
+            for _ in range(errands):
+                turns = dialogs[world][rng.randrange(len(dialogs[world]))]
+                if waiting:
+                    turns = ["cancel", *turns]
+                for turn in turns:
+                    if session_id is None:
+                        reply = await send(http, "/api/sessions", {"world": world, "instruction": turn,
+                                                                   "confirm": False})
+                        results.sessions += reply is not None
+                    else:
+                        reply = await send(http, f"/api/sessions/{session_id}/messages", {"text": turn})
+                    if reply is None:
+                        return
+                    session_id = None if reply["session"]["finished"] else reply["session"]["id"]
+                    waiting = bool(reply["events"]) and reply["events"][-1]["type"] == "question"
+                    if session_id is None:
+                        break
+            if session_id is not None and await send(http, f"/api/sessions/{session_id}/end", None) is None:
+                return
 
 
-async def drive(base: str, tokens: list[str], messages: int, think_ms: float, seed: int, results: Results,
-                deadline_s: float) -> None:
+async def drive(base: str, tokens: list[str], messages: int, errands: int, think_ms: float, seed: int,
+                results: Results, deadline_s: float) -> None:
     dialogs = scripted_dialogs()
     budget = [messages]
     deadline = time.monotonic() + deadline_s
     began = time.perf_counter()
-    await asyncio.gather(*(client(base, token, dialogs, budget, think_ms, random.Random(seed + i), results, deadline)
-                           for i, token in enumerate(tokens)))
+    await asyncio.gather(*(client(base, token, dialogs, errands, budget, think_ms, random.Random(seed + i), results,
+                                  deadline) for i, token in enumerate(tokens)))
     results.wall_s = time.perf_counter() - began
 
 
@@ -168,8 +187,8 @@ def run_store(store: str, location: str, args: argparse.Namespace) -> Results:
     server = start_server(location, port, args.workers, log)
     results = Results(store)
     try:
-        asyncio.run(drive(f"http://127.0.0.1:{port}", tokens, args.messages, args.think_ms, args.seed, results,
-                          args.deadline))
+        asyncio.run(drive(f"http://127.0.0.1:{port}", tokens, args.messages, args.errands, args.think_ms, args.seed,
+                          results, args.deadline))
     finally:
         server.terminate()
         try:
@@ -181,7 +200,8 @@ def run_store(store: str, location: str, args: argparse.Namespace) -> Results:
 
 def table(runs: list[Results], args: argparse.Namespace) -> str:
     baseline = runs[0]
-    lines = [(f"clients {args.clients}, workers {args.workers}, think time {args.think_ms:g} ms (mean), load "
+    lines = [(f"clients {args.clients}, {args.errands} scripted dialogs per conversation, workers {args.workers}, "
+              f"think time {args.think_ms:g} ms (mean), load "
               f"average {args.load_before:.1f} before and {os.getloadavg()[0]:.1f} after, {os.cpu_count()} cores"),
              ("| store | messages | errors | sessions | plans | p50 ms | p90 ms | p99 ms | max ms | msg/s "
               "| p50, p99 vs SQLite |"),
@@ -193,7 +213,8 @@ def table(runs: list[Results], args: argparse.Namespace) -> str:
                      f"| {run.percentile(50):.1f} | {run.percentile(90):.1f} | {run.percentile(99):.1f} "
                      f"| {max(run.latencies_ms, default=float('nan')):.1f} "
                      f"| {len(run.latencies_ms) / max(run.wall_s, 1e-9):.1f} | {ratio} |")
-    lines += ["", "By the last event of the answer (question: the robot asks; plan: translated and planned):",
+    lines += ["", "By the last event of the answer (question: the robot asks; plan: translated and planned; info: "
+              "cancel, end, where are you):",
               "| store | answer | messages | p50 ms | p90 ms | p99 ms |", "| --- | --- | --- | --- | --- | --- |"]
     for run in runs:
         for outcome in sorted(run.by_outcome):
@@ -228,6 +249,7 @@ def plot(runs: list[Results], path: Path) -> None:
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--clients", type=int, default=20)
+    parser.add_argument("--errands", type=int, default=4, help="scripted dialogs per conversation (default 4)")
     parser.add_argument("--messages", type=int, default=1000)
     parser.add_argument("--workers", type=int, default=1, help="server processes (default 1)")
     parser.add_argument("--think-ms", type=float, default=0.0, help="mean pause before each message (default 0)")
@@ -238,8 +260,8 @@ def main() -> int:
     parser.add_argument("--server-log", type=Path, default=ROOT / "out" / "artifacts" / "load_test_server.log",
                         help="where the server's stderr goes (one file per store and run, time-stamped)")
     args = parser.parse_args()
-    if not (0 < args.clients <= 200 and 0 < args.messages <= 100_000):
-        parser.error("--clients must be 1-200 and --messages 1-100000")
+    if not (0 < args.clients <= 200 and 0 < args.messages <= 100_000 and 0 < args.errands <= 50):
+        parser.error("--clients must be 1-200, --messages 1-100000 and --errands 1-50")
     args.load_before = os.getloadavg()[0]
     runs = []
     with tempfile.TemporaryDirectory(prefix="clarinav-load-") as directory:

@@ -1,4 +1,5 @@
-"""End to end in headless Chromium: token, world, a dialog with a clarification and a preference, the path drawn.
+"""End to end in headless Chromium: token, world, a two-errand conversation (a clarification and a preference,
+then a second errand from where the robot stopped), both paths drawn in order and the robot's marker moved.
 
 Needs /usr/bin/chromium, /usr/bin/chromedriver and selenium; skipped cleanly without them. The screenshot
 goes to out/artifacts/server_browser.png.
@@ -109,8 +110,26 @@ def test_the_page_runs_a_dialog_and_draws_the_path(server, browser):
     robot = browser.find_element(By.ID, "robot")
     end = [float(v) for v in points[-1].split(",")]
     assert abs(float(robot.get_attribute("cx")) - end[0]) < 1 and abs(float(robot.get_attribute("cy")) - end[1]) < 1
+    assert robot.get_attribute("data-region") == "red_room"
+    assert "red room" in browser.find_element(By.ID, "robot-place").text
     wait.until(until.text_to_be_present_in_element((By.ID, "preferences"), "red_room"))
     assert "Path:" in browser.find_element(By.ID, "plan-summary").text
+
+    browser.find_element(By.ID, "message").send_keys("Now go to the blue room")
+    browser.find_element(By.CSS_SELECTOR, "#say button").click()
+    answer("yes", "confirm")
+    wait.until(lambda b: b.find_element(By.ID, "map").get_attribute("data-plans") == "2"
+               and b.find_element(By.ID, "map").get_attribute("data-path") == "drawn")
+    second = browser.find_element(By.ID, "plan-path").get_attribute("points").split()
+    assert second[0] == points[-1], "the second errand starts where the first one ended"
+    assert len(browser.find_elements(By.CSS_SELECTOR, "#map polyline.plan")) == 2
+    assert len(browser.find_elements(By.CSS_SELECTOR, "#map polyline.plan.earlier")) == 1
+    moved = [float(robot.get_attribute("cx")), float(robot.get_attribute("cy"))]
+    assert abs(moved[0] - end[0]) + abs(moved[1] - end[1]) > 10, "the robot marker moved"
+    assert robot.get_attribute("data-region") == "blue_room"
+    listed = [item.text for item in browser.find_elements(By.CSS_SELECTOR, "#plans li")]
+    assert len(listed) == 2 and listed[0].endswith(" m") and "blue room" in listed[1]
+    assert "finished" not in browser.find_element(By.ID, "status").text
 
     ARTIFACTS.mkdir(parents=True, exist_ok=True)
     shot = ARTIFACTS / "server_browser.png"

@@ -1,9 +1,13 @@
-"""Scripted multi-session dialogs (data/dialogs.jsonl) and whether the dialog does what each expects.
+"""Scripted dialogs (data/dialogs.jsonl) and whether the dialog does what each expects.
 
 Each scenario runs with a fresh temporary preference memory shared by its sessions, so a preference
-answered in one session must be reused in the next and never leak to another user or world. A session
-passes when it ends with the expected outcome, its final formula is LTL-equivalent to the expected one over
-the world's region ids, and it asked no more clarifying or preference questions than allowed.
+answered in one session must be reused in the next and never leak to another user or world. A one-errand
+session passes when it ends with the expected outcome, its final formula is LTL-equivalent to the expected
+one over the world's region ids, and it asked no more clarifying or preference questions than allowed.
+A conversation session (one with `errands`) passes when its errands end as listed, in order: each with its
+outcome, formula, the region it started from (every plan starts where the robot is: where the previous
+plan ended or where the user put it) and, when given, the region it ended in; and with the `info` events
+listed, when given. Conversations are reported separately.
 """
 
 from __future__ import annotations
@@ -24,6 +28,14 @@ OUTCOMES = ("plan", "infeasible")
 
 
 @dataclass(frozen=True)
+class ExpectedErrand:
+    outcome: str
+    ltl: str | None = None
+    start: str | None = None
+    end: str | None = None
+
+
+@dataclass(frozen=True)
 class ScriptedSession:
     user: str
     world: str
@@ -32,6 +44,12 @@ class ScriptedSession:
     max_questions: int
     outcome: str
     confirm: bool = False
+    errands: tuple[ExpectedErrand, ...] = ()
+    infos: tuple[str, ...] | None = None
+
+    @property
+    def conversation(self) -> bool:
+        return bool(self.errands)
 
 
 @dataclass(frozen=True)
@@ -40,6 +58,10 @@ class Scenario:
     world: str
     description: str
     sessions: tuple[ScriptedSession, ...]
+
+    @property
+    def conversation(self) -> bool:
+        return any(s.conversation for s in self.sessions)
 
 
 @dataclass
@@ -60,17 +82,40 @@ class ScenarioResult:
     def passed(self) -> bool:
         return all(s.passed for s in self.sessions)
 
+    @property
+    def conversation(self) -> bool:
+        return self.scenario.conversation
+
+
+ERRAND_OUTCOMES = ("plan", "infeasible", "cancelled", "corrected")
+
+
+def _errand(data: Any, where: Location) -> ExpectedErrand:
+    if not isinstance(data, dict) or "outcome" not in data:
+        raise InputError("an errand needs an outcome", where)
+    if data["outcome"] not in ERRAND_OUTCOMES:
+        raise InputError(f"errand outcome must be one of {', '.join(ERRAND_OUTCOMES)}, not '{data['outcome']}'",
+                         where)
+    return ExpectedErrand(str(data["outcome"]), data.get("ltl"), data.get("start"), data.get("end"))
+
 
 def _session(data: Any, world: str, where: Location) -> ScriptedSession:
     if not isinstance(data, dict):
         raise InputError("a session must be an object", where)
     try:
         turns = tuple(str(t) for t in data["turns"])
-        outcome = str(data["outcome"])
-        session = ScriptedSession(str(data["user"]), str(data.get("world", world)), turns, data["expected_ltl"],
-                                  int(data["max_questions"]), outcome, bool(data.get("confirm", False)))
+        errands = tuple(_errand(e, Location(where.file, where.line, field=f"{where.field}.errands[{i}]"))
+                        for i, e in enumerate(data.get("errands", ())))
+        outcome = str(data["outcome"]) if not errands else errands[-1].outcome
+        infos = data.get("infos")
+        session = ScriptedSession(str(data["user"]), str(data.get("world", world)), turns,
+                                  data["expected_ltl"] if not errands else errands[-1].ltl,
+                                  int(data["max_questions"]), outcome, bool(data.get("confirm", False)), errands,
+                                  None if infos is None else tuple(str(i) for i in infos))
     except KeyError as error:
         raise InputError(f"a session needs the field {error}", where) from error
+    if errands:
+        return session
     if outcome not in OUTCOMES:
         raise InputError(f"outcome must be one of {', '.join(OUTCOMES)}, not '{outcome}'", where)
     if not turns:
@@ -110,6 +155,30 @@ def _equivalent(ltl: str, expected: str, world: World) -> bool:
     return bool(equivalent(parse(ltl), parse(expected), world.ids))
 
 
+def _conversation_problems(script: ScriptedSession, session: Any, events: list[Any], world: World) -> list[str]:
+    from clarinav.dialog.events import Info
+
+    problems = []
+    got = session.errands
+    if len(got) != len(script.errands):
+        problems.append(f"{len(got)} errands ({', '.join(e.outcome for e in got)}), expected {len(script.errands)}")
+    for number, (expected, errand) in enumerate(zip(script.errands, got), start=1):
+        if errand.outcome != expected.outcome:
+            problems.append(f"errand {number} ended {errand.outcome}, expected {expected.outcome}")
+        if expected.ltl is not None and (errand.ltl is None or not _equivalent(errand.ltl, expected.ltl, world)):
+            problems.append(f"errand {number}: formula {errand.ltl} is not equivalent to {expected.ltl}")
+        if expected.start is not None and errand.start.region != expected.start:
+            problems.append(f"errand {number} started in {errand.start.region}, expected {expected.start}")
+        if expected.end is not None and (errand.end is None or errand.end.region != expected.end):
+            problems.append(f"errand {number} ended in {errand.end.region if errand.end else None}, expected "
+                            f"{expected.end}")
+    if script.infos is not None:
+        infos = tuple(e.kind for e in events if isinstance(e, Info))
+        if infos != script.infos:
+            problems.append(f"info events {list(infos)}, expected {list(script.infos)}")
+    return problems
+
+
 def run_session(script: ScriptedSession, world: World, store: Any, make_session: Callable[..., Any]
                 ) -> SessionResult:
     from clarinav.dialog.events import Infeasible, PlanEvent, Question
@@ -122,6 +191,13 @@ def run_session(script: ScriptedSession, world: World, store: Any, make_session:
         events += session.reply(turn)
     questions = sum(1 for e in events if isinstance(e, Question) and e.kind in ("clarify", "preference")
                     and e.options)
+    if script.conversation:
+        problems = _conversation_problems(script, session, events, world)
+        if questions > script.max_questions:
+            problems.append(f"asked {questions} questions, at most {script.max_questions} allowed")
+        last = session.errands[-1] if session.errands else None
+        return SessionResult(not problems, last.ltl if last else None, questions,
+                             ", ".join(e.outcome for e in session.errands) or "none", problems)
     outcome = ("plan" if any(isinstance(e, PlanEvent) for e in events)
                else "infeasible" if any(isinstance(e, Infeasible) for e in events) else "unfinished")
     ltl = session.spec["ltl"] if session.spec else None
@@ -147,24 +223,47 @@ def run_scenario(scenario: Scenario, world_named: Callable[[str], World], make_s
     return ScenarioResult(scenario, results)
 
 
-def summary(results: list[ScenarioResult]) -> dict[str, Any]:
+def _counts(results: list[ScenarioResult]) -> dict[str, Any]:
     sessions = [s for r in results for s in r.sessions]
     return {"scenarios": len(results), "scenarios_passed": sum(r.passed for r in results),
             "pass_rate": sum(r.passed for r in results) / len(results) if results else 0.0,
-            "sessions": len(sessions), "sessions_passed": sum(s.passed for s in sessions),
+            "sessions": len(sessions), "sessions_passed": sum(s.passed for s in sessions)}
+
+
+def summary(results: list[ScenarioResult]) -> dict[str, Any]:
+    """Totals over every scenario, and separately for one-errand scenarios and conversations."""
+    return {**_counts(results),
+            "single_errand": _counts([r for r in results if not r.conversation]),
+            "conversations": _counts([r for r in results if r.conversation]),
             "failures": [{"id": r.scenario.id, "session": i, "problems": s.problems}
                          for r in results for i, s in enumerate(r.sessions) if not s.passed]}
 
 
 def markdown(results: list[ScenarioResult]) -> str:
+    """One table for the one-errand scenarios, one for the conversations, and the totals of each."""
+    single = [r for r in results if not r.conversation]
+    conversations = [r for r in results if r.conversation]
+    parts = []
+    for title, rows in (("One errand per session", single), ("Conversations (several errands per session)",
+                                                             conversations)):
+        if rows:
+            parts.append(f"## {title}\n\n{_table(rows)}")
+    stats = summary(results)
+    parts.append(f"**{stats['scenarios_passed']} / {stats['scenarios']} scenarios pass "
+                 f"({100 * stats['pass_rate']:.1f} %)** in all, {stats['sessions_passed']} / {stats['sessions']} "
+                 "sessions.")
+    return "\n\n".join(parts)
+
+
+def _table(results: list[ScenarioResult]) -> str:
     lines = ["| scenario | world | sessions | questions | outcome | result |", "|---|---|---:|---:|---|---|"]
     for r in results:
         questions = sum(s.questions for s in r.sessions)
         outcomes = ", ".join(s.outcome for s in r.sessions)
         lines.append(f"| {r.scenario.id} | {r.scenario.world} | {len(r.sessions)} | {questions} | {outcomes} | "
                      f"{'pass' if r.passed else 'FAIL: ' + '; '.join(p for s in r.sessions for p in s.problems)} |")
-    stats = summary(results)
+    stats = _counts(results)
     lines.append("")
-    lines.append(f"**{stats['scenarios_passed']} / {stats['scenarios']} scenarios pass "
-                 f"({100 * stats['pass_rate']:.1f} %)**, {stats['sessions_passed']} / {stats['sessions']} sessions.")
+    lines.append(f"{stats['scenarios_passed']} / {stats['scenarios']} scenarios pass "
+                 f"({100 * stats['pass_rate']:.1f} %), {stats['sessions_passed']} / {stats['sessions']} sessions.")
     return "\n".join(lines)

@@ -1,4 +1,5 @@
-// clarinav web page: token, world, conversation, map with the planned path, preferences.
+// clarinav web page: token, world, a conversation of errands, the map with the robot where it is and the
+// session's plans in order (each new one animated from the robot's place), preferences.
 // Plain browser JavaScript (no build step, no CDN); it talks only to this server's /api.
 "use strict";
 
@@ -7,7 +8,7 @@ const SCALE = 60;      // SVG units per world metre
 const PAD = 12;
 const ANIMATION_MS = 2500;
 
-const state = { token: "", world: null, sessionId: null, finished: false };
+const state = { token: "", world: null, sessionId: null, finished: false, robot: null, plans: [] };
 const $ = (id) => document.getElementById(id);
 
 // ---- HTTP ------------------------------------------------------------------------------------------
@@ -80,20 +81,72 @@ function drawWorld() {
     svg("text", { class: "label", x: cx, y: cy - 7 }, labels).textContent = region.name;
     svg("text", { class: "label id", x: cx, y: cy + 9 }, labels).textContent = region.id;
   }
-  const start = typeof state.world.start === "string"
-    ? centroid(state.world.regions.find((r) => r.id === state.world.start).shape.polygon) : state.world.start;
+  const start = startPoint();
   const [sx, sy] = toScreen(start);
   svg("circle", { class: "start", cx: sx, cy: sy, r: 7 }, map);
   svg("text", { class: "label start-label", x: sx + 12, y: sy }, map).textContent = "start";
+  svg("g", { id: "plans-drawn" }, map);
   map.dataset.world = state.world.name;
+  placeRobot(state.robot || start, regionAt(state.robot || start));
+}
+
+function startPoint() {
+  return typeof state.world.start === "string"
+    ? centroid(state.world.regions.find((r) => r.id === state.world.start).shape.polygon) : state.world.start;
+}
+
+function regionAt([x, y]) {
+  // The first region (file order) whose polygon holds the point: ray casting, boundary counted inside enough.
+  for (const region of state.world.regions) {
+    const points = region.shape.polygon;
+    let inside = false;
+    for (let i = 0, j = points.length - 1; i < points.length; j = i++) {
+      const [xi, yi] = points[i], [xj, yj] = points[j];
+      if ((yi > y) !== (yj > y) && x < ((xj - xi) * (y - yi)) / (yj - yi) + xi) inside = !inside;
+    }
+    if (inside) return region.id;
+  }
+  return typeof state.world.start === "string" ? state.world.start : "";
+}
+
+// ---- the robot --------------------------------------------------------------------------------------
+function placeRobot(point, region) {
+  const map = $("map");
+  let robot = $("robot");
+  if (!robot) robot = svg("circle", { id: "robot", r: 9 }, map);
+  else map.appendChild(robot);             // keep it on top of the paths
+  const [x, y] = toScreen(point);
+  robot.setAttribute("cx", x); robot.setAttribute("cy", y);
+  robot.dataset.region = region || "";
+  state.robot = point;
+  $("robot-place").textContent = region ? `Robot: in ${regionName(region)}` : "";
+}
+
+function listPlan(plan) {
+  const item = document.createElement("li");
+  item.textContent = `${plan.regions.map(regionName).join(" → ")} · ${plan.cost.toFixed(2)} m`;
+  $("plans").appendChild(item);
 }
 
 function drawPlan(plan) {
   const map = $("map");
-  for (const old of map.querySelectorAll("#plan-path, #robot")) old.remove();
+  const layer = map.querySelector("#plans-drawn");
+  for (const old of map.querySelectorAll("#plan-path, #plan-cycle")) {
+    old.removeAttribute("id");
+    old.classList.add("earlier");
+  }
+  state.plans.push(plan);
+  listPlan(plan);
   const points = plan.waypoints.map(toScreen);
-  const path = svg("polyline", { id: "plan-path", points: points.map((p) => p.join(",")).join(" ") }, map);
-  const robot = svg("circle", { id: "robot", r: 9, cx: points[0][0], cy: points[0][1] }, map);
+  const path = svg("polyline", { id: "plan-path", class: "plan", "data-errand": state.plans.length,
+                                 points: points.map((p) => p.join(",")).join(" ") }, layer);
+  if (plan.cycle && Array.isArray(plan.cycle.waypoints) && plan.cycle.waypoints.length > 1) {
+    // An ongoing task: the loop it repeats, drawn dashed over the path that reaches it.
+    svg("polyline", { id: "plan-cycle", class: "cycle",
+                      points: plan.cycle.waypoints.map(toScreen).map((p) => p.join(",")).join(" ") }, layer);
+  }
+  placeRobot(plan.waypoints[0], plan.regions[0]);
+  const robot = $("robot");
   const length = path.getTotalLength();
   path.style.strokeDasharray = `${length}`;
   path.style.strokeDashoffset = `${length}`;
@@ -104,7 +157,12 @@ function drawPlan(plan) {
     path.style.strokeDashoffset = `${length * (1 - t)}`;
     const at = path.getPointAtLength(length * t);
     robot.setAttribute("cx", at.x); robot.setAttribute("cy", at.y);
-    if (t < 1) requestAnimationFrame(step); else map.dataset.path = "drawn";
+    if (t < 1) requestAnimationFrame(step);
+    else {
+      placeRobot(plan.waypoints[plan.waypoints.length - 1], plan.regions[plan.regions.length - 1]);
+      map.dataset.path = "drawn";
+      map.dataset.plans = String(state.plans.length);
+    }
   }
   requestAnimationFrame(step);
   $("plan-summary").textContent =
@@ -152,6 +210,10 @@ function showEvent(event) {
     say("robot", `I cannot do this: ${event.reason}`, "error");
   } else if (event.type === "error") {
     say("robot", `Sorry: ${event.message}`, "error");
+  } else if (event.type === "info") {
+    say("robot", event.text, "info").dataset.kind = event.kind;
+    const details = event.details || {};
+    if (event.kind === "position" && Array.isArray(details.point)) placeRobot(details.point, details.region);
   }
 }
 
@@ -169,7 +231,8 @@ async function send(text) {
     state.sessionId = turn.session.id;
     state.finished = turn.session.finished;
     turn.events.forEach(showEvent);
-    if (state.finished) $("message").placeholder = "Give a new instruction to start again";
+    $("message").placeholder = state.finished ? "The conversation ended: a new instruction starts another"
+      : "Next errand, e.g. now go back to where you started";
     await loadPreferences();
   } catch (error) {
     showStatus(error.message);
@@ -177,10 +240,16 @@ async function send(text) {
 }
 
 function newConversation() {
+  if (state.sessionId && !state.finished) {
+    api("POST", `/api/sessions/${state.sessionId}/end`).catch(() => {});   // best effort: the old one ends
+  }
   state.sessionId = null;
   state.finished = false;
+  state.robot = null;
+  state.plans = [];
   $("transcript").replaceChildren();
   $("options").replaceChildren();
+  $("plans").replaceChildren();
   $("plan-summary").textContent = "";
   if (state.world) drawWorld();
 }
