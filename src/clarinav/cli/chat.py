@@ -29,7 +29,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                     "LTL formula back, and plans from where it stands. 'where are you?', 'you are in the lab "
                     "now', 'cancel', 'what do you remember about me?', 'forget my favourite room' and "
                     "corrections ('no, I meant the small one') work too. 'exit', 'quit' or the end of input "
-                    "end the conversation. With stdin not a terminal, each line is one user turn. Exit "
+                    "end the conversation. With stdin not a terminal, each line is one user turn (echoed after "
+                    "'you>' unless --json). Exit "
                     "status of the last errand: 0 planned (or cancelled), 3 cannot be done, 2 on bad input "
                     "or when the input ends while the robot waits for an answer.")
     add_world_option(parser)
@@ -74,7 +75,7 @@ def _turns(interactive: bool):
 
 def run(args: argparse.Namespace) -> int:
     from clarinav.dialog import DialogSession, Question
-    from clarinav.dialog.transcript import render
+    from clarinav.dialog.transcript import USER, render
     from clarinav.errors import InputError
     from clarinav.llm import chat_model_from_args
     from clarinav.memory import open_store
@@ -95,6 +96,8 @@ def run(args: argparse.Namespace) -> int:
                   "Ctrl-D ends.")
         shown_warnings = 0
         for turn in _turns(interactive):
+            if not interactive and not args.json:
+                print(f"{USER}{turn}")
             events = session.reply(turn)
             for message in session.warnings[shown_warnings:]:
                 report_warning(message)

@@ -15,12 +15,14 @@
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 from clarinav.dialog.conversation import Choice, Errand, Place, mentioned
 from clarinav.dialog.issues import Issue
-from clarinav.language import describe
+from clarinav.language import Grounding, describe
 from clarinav.world import World
+
+Grounder = Callable[[str], Grounding]
 
 _START = re.compile(r"\b(?:where (?:you|we|i) (?:first )?(?:started|began|set off|started off|were at first)"
                     r"(?: from)?|(?:your|our|the robot's) (?:starting|start) (?:point|place|position)|"
@@ -80,15 +82,16 @@ def _here_words(text: str, match: re.Match[str], here: str, world: World) -> str
     return f"{'to ' if needs_to else ''}{name_of(here, world)}"
 
 
-def follow_up(text: str, errands: Sequence[Errand], world: World) -> str:
-    """A turn that continues the conversation, as a whole instruction; the text itself otherwise."""
+def follow_up(text: str, errands: Sequence[Errand], world: World, ground: Grounder) -> str:
+    """A turn that continues the conversation, as a whole instruction; the text itself otherwise. `ground`
+    grounds a text on `world` (the session's, which grounds each text once)."""
     last = next((e for e in reversed(errands) if e.outcome in ("plan", "infeasible")), None)
     if last is not None:
         if _AGAIN.match(text):
             return last.text
         match = _SAME_FOR.match(text)
         if match:
-            return _same_for(last, match.group("place"), world)
+            return _same_for(last, match.group("place"), world, ground)
     match = _THEN.match(text)
     if match:
         rest = match.group("rest").strip()
@@ -96,15 +99,12 @@ def follow_up(text: str, errands: Sequence[Errand], world: World) -> str:
     return text
 
 
-def _same_for(errand: Errand, place: str, world: World) -> str:
+def _same_for(errand: Errand, place: str, world: World, ground: Grounder) -> str:
     """The errand's text with the goal most like `place` replaced by it (the last goal when none is)."""
-    from clarinav.language import ground
-
-    grounding = ground(errand.text, world)
-    goals = [m for m in grounding.mentions if m.status == "resolved" and not m.negated and m.candidates]
+    goals = [m for m in ground(errand.text).mentions if m.status == "resolved" and not m.negated and m.candidates]
     if not goals:
         return errand.text
-    wanted = ground(place, world)
+    wanted = ground(place)
     region = next((m.candidates[0] for m in wanted.mentions if m.status == "resolved" and m.candidates), None)
     similar = [m for m in goals if region is not None and m.candidates[0] in alternatives(region, world)]
     target = (similar or goals)[-1]

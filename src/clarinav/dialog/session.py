@@ -340,8 +340,7 @@ class DialogSession:
             self._say(Error("I am in the middle of an errand; say 'cancel' first to move me."))
             self._again()
             return
-        understood = self.reader.understand(phrase)
-        mentions = [m for m in understood.grounding.mentions if m.status in ("resolved", "ambiguous", "preference")]
+        mentions = [m for m in self.reader.ground(phrase).mentions if m.status in ("resolved", "ambiguous", "preference")]
         if len(mentions) == 1 and mentions[0].status == "resolved":
             self._moved_to(mentions[0].candidates[0])
             self._go(State.AWAIT_INSTRUCTION)
@@ -443,7 +442,8 @@ class DialogSession:
 
     def _begin_from(self, instruction: str, start: Place) -> None:
         trail = [*self.trail[:-1], start] if start != self.position else self.trail
-        text = places_in_words(follow_up(instruction, self.errands, self.world), trail, self.world)
+        text = places_in_words(follow_up(instruction, self.errands, self.world, self.reader.ground), trail,
+                               self.world)
         self._begin(instruction, text, start)
 
     def _on_clarification(self, answer: str) -> None:

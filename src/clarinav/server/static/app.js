@@ -140,10 +140,12 @@ function drawPlan(plan) {
   const points = plan.waypoints.map(toScreen);
   const path = svg("polyline", { id: "plan-path", class: "plan", "data-errand": state.plans.length,
                                  points: points.map((p) => p.join(",")).join(" ") }, layer);
-  if (plan.cycle && Array.isArray(plan.cycle.waypoints) && plan.cycle.waypoints.length > 1) {
-    // An ongoing task: the loop it repeats, drawn dashed over the path that reaches it.
-    svg("polyline", { id: "plan-cycle", class: "cycle",
-                      points: plan.cycle.waypoints.map(toScreen).map((p) => p.join(",")).join(" ") }, layer);
+  const loop = plan.cycle_waypoints || [];
+  if (Array.isArray(plan.cycle) && plan.cycle.length && loop.length > 1) {
+    // An ongoing task: the loop it repeats forever (`cycle` regions, `cycle_waypoints` one closed lap),
+    // drawn dashed over the path that reaches it.
+    svg("polyline", { id: "plan-cycle", class: "cycle", "data-regions": plan.cycle.join(" "),
+                      points: loop.map(toScreen).map((p) => p.join(",")).join(" ") }, layer);
   }
   placeRobot(plan.waypoints[0], plan.regions[0]);
   const robot = $("robot");
