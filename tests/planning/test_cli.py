@@ -12,7 +12,8 @@ from clarinav.cli.main import main
 WORLDS = Path(__file__).resolve().parents[2] / "worlds"
 PAPER = str(WORLDS / "paper.yaml")
 HOSPITAL = str(WORLDS / "hospital.yaml")
-KEYS = {"satisfiable", "ltl", "regions", "waypoints", "cost", "lower_bound", "planner", "dfa_states", "time_ms"}
+KEYS = {"satisfiable", "ltl", "regions", "waypoints", "cost", "lower_bound", "planner", "dfa_states", "time_ms",
+        "cycle", "cycle_waypoints", "cycle_cost"}
 
 
 def _run(capsys, *argv: str) -> tuple[int, str, str]:

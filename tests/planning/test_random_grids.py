@@ -2,7 +2,8 @@
 
 The brute force enumerates every trace the robot can drive (start cell first, moves between connected,
 allowed cells) up to a length that suffices for these formula shapes, and checks each with the trace
-evaluator, independently of the DFA the planner uses.
+evaluator (on `stop_formula`: the trace, then staying in its last cell), independently of the DFA the
+planner uses. These shapes all end whenever they can be satisfied, so no lasso is involved.
 """
 
 from __future__ import annotations
@@ -11,6 +12,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from clarinav.ltl import evaluate, parse
+from clarinav.ltl.omega import stop_formula
 from clarinav.planning import plan
 from clarinav.world import World, grid_world
 
@@ -69,7 +71,7 @@ def test_feasibility_matches_brute_force(problem, assert_valid_plan) -> None:
     rows, cols, forbidden, formula, goals = problem
     world = grid_world(rows, cols, forbidden=forbidden)
     bound = 1 + goals * (len(_component(world)) - 1)
-    expected = _brute_force(world, parse(formula), bound)
+    expected = _brute_force(world, stop_formula(parse(formula)), bound)
     result = plan(world, formula, smooth=False)
     assert result.satisfiable == expected, (formula, forbidden, result.reason)
     if expected:

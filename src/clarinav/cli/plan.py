@@ -21,8 +21,10 @@ METHOD_CHOICES = ("discrete", "gcs")
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser(
         "plan", help="plan a path that satisfies an LTL formula",
-        description="Plan a path through the map that satisfies an LTL formula (finite traces, Spot syntax) "
-                    "whose atoms are region ids. Exit 0 with a plan, 2 on bad input, 3 when no plan exists.")
+        description="Plan a path through the map that satisfies an LTL formula (Spot syntax) whose atoms are "
+                    "region ids. A task that can end is planned to stop inside its last goal; one that never "
+                    "ends (patrolling, trigger rules) gets a lasso: a prefix, then a cycle repeated forever. "
+                    "Exit 0 with a plan, 2 on bad input, 3 when no plan exists.")
     add_world_option(parser)
     parser.add_argument("--ltl", required=True, metavar="FORMULA",
                         help='e.g. "F(red_room & F green_room) & G !blue_room"')
@@ -31,9 +33,22 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                              "(default); gcs: full Graph-of-Convex-Sets solve, which also reports a lower bound")
     parser.add_argument("--no-smooth", action="store_true",
                         help="return the polyline through door midpoints instead of a smooth trajectory")
+    parser.add_argument("--start", metavar="REGION",
+                        help="start in this region (at its centre, or at --start-point) instead of the map's start")
+    parser.add_argument("--start-point", metavar="X,Y", type=_point,
+                        help="start at this point (in --start, or in the region containing it)")
     parser.add_argument("--plot", metavar="out.png", help="also draw the map and the path (.png or .svg)")
     add_json_flag(parser)
     parser.set_defaults(handler=_plan)
+
+
+def _point(text: str) -> tuple[float, float]:
+    parts = text.split(",")
+    try:
+        x, y = (float(part) for part in parts)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected X,Y (two numbers), got '{text}'") from None
+    return x, y
 
 
 def _plan(args: argparse.Namespace) -> int:
@@ -43,7 +58,8 @@ def _plan(args: argparse.Namespace) -> int:
     if args.plot and not args.plot.lower().endswith((".png", ".svg")):
         raise InputError(f"--plot must end in .png or .svg, got '{args.plot}'")
     world = load_world_arg(args.world, warn=False)   # map warnings are `clarinav world show`'s business
-    result = plan(world, args.ltl, method=args.method, smooth=not args.no_smooth)
+    result = plan(world, args.ltl, method=args.method, smooth=not args.no_smooth, start_region=args.start,
+                  start_point=args.start_point)
     for message in result.warnings:
         report_warning(message)
     if args.plot:
@@ -55,6 +71,9 @@ def _plan(args: argparse.Namespace) -> int:
         print(f"  regions: {' -> '.join(result.regions)}")
         bound = "" if result.lower_bound is None else f" (lower bound {result.lower_bound:.2f} m)"
         print(f"  cost: {result.cost:.2f} m{bound}, {len(result.waypoints)} waypoints")
+        if result.cycle:
+            print(f"  then forever: {' -> '.join(result.cycle)}")
+            print(f"  cycle cost: {result.cycle_cost:.2f} m per lap, {len(result.cycle_waypoints)} waypoints")
         print(f"  planner: {result.planner}, {result.dfa_states} DFA states, {result.time_ms['total']:.0f} ms")
         if args.plot:
             print(f"  wrote {args.plot}")

@@ -1,6 +1,6 @@
 """The world as a graph of "where the robot is and how it got there", for exact polyline costs.
 
-A node is either the start (in the start region, at the start point) or a directed door a -> b (in region
+A node is either the start (in the start region, at the start point: the world's, or any other) or a directed door a -> b (in region
 b, standing at the midpoint of the door it came through). From a node in region b the robot may move
 to any connected region c != b, at cost |position - midpoint(b, c)|; stopping costs |position - centre(b)|.
 So a path through this graph costs the length of the polyline start -> door midpoints -> centre of the
@@ -15,7 +15,9 @@ is planned on many times.
 
 from __future__ import annotations
 
+import threading
 import weakref
+from collections import OrderedDict
 from dataclasses import dataclass
 
 import numpy as np
@@ -24,6 +26,20 @@ from clarinav.planning.bezier import visit_depth
 from clarinav.world import World
 
 START_NODE = 0
+GRAPHS_PER_WORLD = 32            # remembered (blocked, start) variants per world, least recently used dropped
+
+
+@dataclass(frozen=True)
+class Start:
+    """Where a plan begins: a region and a point inside it."""
+
+    region: str
+    point: tuple[float, float]
+
+    @classmethod
+    def of(cls, world: World) -> Start:
+        """The world's own start."""
+        return cls(world.start_region, (float(world.start_point[0]), float(world.start_point[1])))
 
 
 @dataclass(frozen=True)
@@ -42,19 +58,29 @@ class EntryGraph:
         return len(self.node_region)
 
 
-_CACHE: weakref.WeakKeyDictionary[World, dict[frozenset[str], EntryGraph]] = weakref.WeakKeyDictionary()
+_CACHE: weakref.WeakKeyDictionary[World, OrderedDict[tuple[frozenset[str], Start], EntryGraph]] = (
+    weakref.WeakKeyDictionary())
+_CACHE_LOCK = threading.Lock()
 
 
-def entry_graph(world: World, blocked: frozenset[str] | None = None) -> EntryGraph:
-    """The entry graph of `world` avoiding `blocked` regions (default: the world's forbidden ones)."""
-    blocked = world.forbidden if blocked is None else blocked
-    per_world = _CACHE.setdefault(world, {})
-    if blocked not in per_world:
-        per_world[blocked] = _build(world, blocked)
-    return per_world[blocked]
+def entry_graph(world: World, blocked: frozenset[str] | None = None, start: Start | None = None) -> EntryGraph:
+    """The entry graph of `world` avoiding `blocked` regions (default: the world's forbidden ones), with
+    its start node at `start` (default: the world's start)."""
+    key = (world.forbidden if blocked is None else blocked, start or Start.of(world))
+    with _CACHE_LOCK:
+        per_world = _CACHE.setdefault(world, OrderedDict())
+        if key in per_world:
+            per_world.move_to_end(key)
+            return per_world[key]
+    graph = _build(world, *key)
+    with _CACHE_LOCK:
+        per_world[key] = graph
+        if len(per_world) > GRAPHS_PER_WORLD:
+            per_world.popitem(last=False)
+    return graph
 
 
-def _build(world: World, blocked: frozenset[str]) -> EntryGraph:
+def _build(world: World, blocked: frozenset[str], begin: Start) -> EntryGraph:
     ids = world.ids
     index = {region_id: i for i, region_id in enumerate(ids)}
     centres = np.array([world.region(r).center for r in ids], dtype=float)
@@ -73,9 +99,9 @@ def _build(world: World, blocked: frozenset[str]) -> EntryGraph:
     door_to = np.array(heads, dtype=np.int64)
     door_mid = np.array(midpoints, dtype=float).reshape(-1, 2)
 
-    start = index[world.start_region]
+    start = index[begin.region]
     node_region = np.concatenate([[start], door_to]).astype(np.int64)
-    node_position = np.vstack([np.asarray(world.start_point, dtype=float)[None, :], door_mid])
+    node_position = np.vstack([np.asarray(begin.point, dtype=float)[None, :], door_mid])
     stop_cost = np.linalg.norm(node_position - centres[node_region], axis=1)
 
     # Doors leaving each region, grouped by region: door nodes are 1 + position in the door arrays.

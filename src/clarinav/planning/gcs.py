@@ -28,6 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from clarinav.planning.bezier import DEGREE, bernstein, chord_weights, door_clearance, visit_depth
+from clarinav.planning.entry_graph import Start
 from clarinav.planning.product_search import LetterAutomaton
 from clarinav.world import Door, World
 
@@ -90,9 +91,10 @@ def _select(point: int) -> np.ndarray:
     return pick
 
 
-def solve_gcs(world: World, automaton: LetterAutomaton, *, max_rounded_paths: int = MAX_ROUNDED_PATHS,
-              seed: int = 0) -> GcsSolution | None:
-    """Solve the relaxation and round it; None when the product graph has no path to acceptance."""
+def solve_gcs(world: World, automaton: LetterAutomaton, start: Start | None = None, *,
+              max_rounded_paths: int = MAX_ROUNDED_PATHS, seed: int = 0) -> GcsSolution | None:
+    """Solve the relaxation and round it; None when the product graph has no path to acceptance.
+    Accepting vertices lead only to the target, as in the discrete search: plans stop when complete."""
     from pydrake.geometry.optimization import GraphOfConvexSets, GraphOfConvexSetsOptions, Point
     from pydrake.solvers import (
         Binding,
@@ -103,8 +105,8 @@ def solve_gcs(world: World, automaton: LetterAutomaton, *, max_rounded_paths: in
         LinearEqualityConstraint,
     )
 
-    start = world.start_region
-    q_start = automaton.after(automaton.initial, start)
+    begin = start or Start.of(world)
+    q_start = automaton.after(automaton.initial, begin.region)
     if not automaton.live[q_start]:
         return None
     gcs = GraphOfConvexSets()
@@ -120,10 +122,10 @@ def solve_gcs(world: World, automaton: LetterAutomaton, *, max_rounded_paths: in
         region_of[v.id()] = region_id
         return v
 
-    source = add_vertex(start, None, "source")
+    source = add_vertex(begin.region, None, "source")
     target = gcs.AddVertex(Point(np.zeros(0)), "target")
     source.AddConstraint(Binding[Constraint](
-        LinearEqualityConstraint(_select(0), np.asarray(world.start_point, dtype=float)), source.x()))
+        LinearEqualityConstraint(_select(0), np.asarray(begin.point, dtype=float)), source.x()))
 
     last, before_last = _select(DEGREE), _select(DEGREE - 1)
     first, second = _select(0), _select(1)
@@ -131,9 +133,14 @@ def solve_gcs(world: World, automaton: LetterAutomaton, *, max_rounded_paths: in
                                                      np.hstack([last - before_last, -(second - first)])]),
                                           np.zeros(4))
     vertex: dict[tuple[str, str, int], object] = {}
-    frontier = [(source, start, q_start)]
+    frontier = [(source, begin.region, q_start)]
     while frontier:
         tail, region_id, q = frontier.pop()
+        if automaton.accepting[q]:
+            centre = np.asarray(world.region(region_id).center, dtype=float)
+            edge = gcs.AddEdge(tail, target)
+            edge.AddConstraint(Binding[Constraint](LinearEqualityConstraint(last, centre), edge.xu()))
+            continue
         for other in world.neighbours(region_id):
             q_next = automaton.after(q, other)
             if other in world.forbidden or not automaton.live[q_next]:
@@ -144,10 +151,6 @@ def solve_gcs(world: World, automaton: LetterAutomaton, *, max_rounded_paths: in
                 frontier.append((vertex[key], other, q_next))
             edge = gcs.AddEdge(tail, vertex[key])
             edge.AddConstraint(Binding[Constraint](continuity, np.concatenate([edge.xu(), edge.xv()])))
-        if automaton.accepting[q]:
-            centre = np.asarray(world.region(region_id).center, dtype=float)
-            edge = gcs.AddEdge(tail, target)
-            edge.AddConstraint(Binding[Constraint](LinearEqualityConstraint(last, centre), edge.xu()))
 
     options = GraphOfConvexSetsOptions()
     options.convex_relaxation = True
@@ -165,7 +168,7 @@ def solve_gcs(world: World, automaton: LetterAutomaton, *, max_rounded_paths: in
         paths = gcs.SamplePaths(source, target, flows, options)
     candidates = []
     for path in paths:
-        regions = [start] + [region_of[edge.v().id()] for edge in path if edge.v().id() != target.id()]
+        regions = [begin.region] + [region_of[edge.v().id()] for edge in path if edge.v().id() != target.id()]
         candidates.append(tuple(regions))
     return GcsSolution(candidates=tuple(candidates), lower_bound=_certain_lower_bound(relaxation.get_optimal_cost()),
                        vertices=gcs.num_vertices(), edges=gcs.num_edges())

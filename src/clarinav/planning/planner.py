@@ -23,10 +23,13 @@ import numpy as np
 
 from clarinav.errors import InputError
 from clarinav.ltl import Formula, simplify, to_spot
+from clarinav.ltl.omega import ends_whenever_satisfiable, stop_formula, to_buchi
 from clarinav.planning.automaton import world_automaton
 from clarinav.planning.bezier import curve_length, polyline_length, sample_pieces
-from clarinav.planning.entry_graph import entry_graph
-from clarinav.planning.explain import explain_infeasible
+from clarinav.planning.entry_graph import EntryGraph, Start, entry_graph
+from clarinav.planning.explain import explain_infeasible, explain_no_lasso
+from clarinav.planning.labels import region_atoms
+from clarinav.planning.lasso import Lasso, lasso_candidates, region_classes
 from clarinav.planning.product_search import LetterAutomaton, ProductPath, candidate_paths
 from clarinav.planning.result import Plan
 from clarinav.planning.spec import resolve_formula
@@ -43,44 +46,93 @@ ROUTE_SLACK = 1.25               # candidates whose polyline is this much longer
 SMOOTHED_ROUTES = 5              # region sequences smoothed per plan, cheapest polyline first
 SMOOTHED_VISITS = 240            # restriction budget: visits smoothed over all candidates (the best always)
 SMOOTHED_PER_WORLD = 512         # remembered convex restrictions per world (least recently used dropped)
+LASSO_CANDIDATES = 4             # distinct lassos proposed for a task that never ends
+LASSO_SMOOTHED = 3               # of which at most this many (within ROUTE_SLACK of the best) are smoothed
 
 Waypoints = tuple[tuple[tuple[float, float], ...], tuple[int, ...]]
 Curve = tuple[tuple[str, ...], Waypoints, float]    # regions, waypoints, arc length
 
 
-def plan(world: World, formula: Formula | str, *, method: str = "discrete", smooth: bool = True) -> Plan:
-    """Plan a path for `formula` (text in Spot syntax, or a Formula) over `world`'s region ids."""
+def plan(world: World, formula: Formula | str, *, method: str = "discrete", smooth: bool = True,
+         start_region: str | None = None, start_point: Sequence[float] | None = None) -> Plan:
+    """Plan a path for `formula` (text in Spot syntax, or a Formula) over `world`'s region ids.
+
+    The plan starts at the world's start unless `start_region` and/or `start_point` say otherwise (a
+    robot that has moved: a region alone starts at its centre, a point alone in the region containing
+    it). A task that can end is planned to end (the robot stops in its last region the moment the task
+    is complete); otherwise the plan is a lasso whose `cycle` repeats forever (docs/planning.md).
+    """
     if method not in METHODS:
         raise InputError(f"unknown planning method '{method}' (use one of: {', '.join(METHODS)})")
     timer = _Timer()
+    begin = resolve_start(world, start_region, start_point)
     with timer("parse"):
         normalised = simplify(resolve_formula(world, formula))
         text = to_spot(normalised)
     with timer("dfa"):
-        dfa, automaton = world_automaton(normalised, world)
+        dfa, automaton = world_automaton(simplify(stop_formula(normalised)), world)
     with timer("search"):
-        graph = entry_graph(world)
+        graph = entry_graph(world, start=begin)
         found = candidate_paths(graph, automaton, _candidate_count(graph.num_nodes, automaton)
                                 if smooth or method == "gcs" else 1)
-    if not found:
-        with timer("explain"):
-            reason = explain_infeasible(world, normalised.atoms(), automaton)
-        return Plan(satisfiable=False, ltl=text, reason=reason, dfa_states=dfa.num_states,
-                    time_ms=timer.finish())
-    routes = _region_sequences(world, graph.node_region, found, automaton)
-    regions = routes[0]
+    if found:
+        return _finite_plan(world, begin, automaton, graph, found, method, smooth, text, dfa.num_states, timer)
+    buchi = None
+    if not ends_whenever_satisfiable(normalised):
+        with timer("buchi"):
+            buchi = to_buchi(normalised, region_atoms(world))
+        with timer("lasso"):
+            lassos = lasso_candidates(graph, buchi, region_classes(buchi, region_atoms(world)), LASSO_CANDIDATES)
+        if lassos:
+            return _lasso_plan(world, begin, graph, lassos, method, smooth, text, dfa.num_states, timer)
+    with timer("explain"):
+        if buchi is None or not dfa.is_empty():
+            reason = explain_infeasible(world, normalised.atoms(), automaton, begin)
+        else:
+            reason = explain_no_lasso(world, normalised.atoms(), buchi, begin)
+    return Plan(satisfiable=False, ltl=text, reason=reason, dfa_states=dfa.num_states, time_ms=timer.finish())
 
+
+def resolve_start(world: World, region: str | None = None, point: Sequence[float] | None = None) -> Start:
+    """The start of a plan: the world's, or the given region (at its centre) and/or point (in its region)."""
+    if region is None and point is None:
+        return Start.of(world)
+    if point is not None:
+        xy = tuple(float(v) for v in point)
+        if len(xy) != 2 or not all(np.isfinite(xy)):
+            raise InputError(f"the start point must be two finite numbers x, y, got {tuple(point)!r}")
+        if region is None:
+            found = world.region_at(xy)
+            if found is None:
+                raise InputError(f"the start point ({xy[0]:g}, {xy[1]:g}) is not inside any region of world "
+                                 f"'{world.name}'")
+            region = found.id
+        elif not world.region(region).contains(xy):
+            raise InputError(f"the start point ({xy[0]:g}, {xy[1]:g}) is not inside the start region '{region}'")
+    else:
+        xy = world.region(region).center  # type: ignore[arg-type]
+    if region in world.forbidden:
+        raise InputError(f"the start region '{region}' is forbidden in world '{world.name}'")
+    return Start(str(region), (float(xy[0]), float(xy[1])))
+
+
+def _finite_plan(world: World, begin: Start, automaton: LetterAutomaton, graph: EntryGraph,
+                 found: list[ProductPath], method: str, smooth: bool, text: str, dfa_states: int,
+                 timer: _Timer) -> Plan:
+    """A plan for a task that ends: the cheapest of the proposed traces, smoothed (or solved by GCS)."""
+    routes = _region_sequences(world, graph.node_region, found)
+    regions = routes[0]
     warnings: list[str] = []
     lower_bound = None
     planner = POLYLINE
-    waypoints = polyline_waypoints(world, regions)
+    waypoints = polyline_waypoints(world, regions, begin)
     cost = polyline_length(np.asarray(waypoints[0]))
     if (smooth or method == "gcs") and not _drake_available():
         warnings.append("pydrake is not installed: returning the door-midpoint polyline, not a smooth "
                         "trajectory" + (" or a GCS solve" if method == "gcs" else ""))
     elif method == "gcs":
         with timer("gcs"):
-            outcome = _gcs(world, automaton, smooth, routes)
+            outcome = _gcs(world, automaton, smooth, routes, begin)
         if outcome is None:
             warnings.append("the GCS solve failed; returning the discrete search's polyline")
         elif smooth:
@@ -92,7 +144,7 @@ def plan(world: World, formula: Formula | str, *, method: str = "discrete", smoo
             warnings.append("no lower bound with --no-smooth: the GCS bound holds for smooth trajectories only")
     elif smooth:
         with timer("smooth"):
-            curve = _smoothest(world, _within_budget(routes))
+            curve = _smoothest(world, _within_budget(routes), begin)
         if curve is None:
             warnings.append("the convex restriction failed; returning the door-midpoint polyline")
         else:
@@ -101,39 +153,88 @@ def plan(world: World, formula: Formula | str, *, method: str = "discrete", smoo
     points, _ = waypoints
     return Plan(satisfiable=True, ltl=text, regions=regions, waypoints=points,
                 cost=cost, lower_bound=lower_bound, planner=planner,
-                dfa_states=dfa.num_states, time_ms=timer.finish(), warnings=tuple(warnings),
+                dfa_states=dfa_states, time_ms=timer.finish(), warnings=tuple(warnings),
                 waypoint_visits=waypoints[1])
 
 
-def polyline_waypoints(world: World, regions: Sequence[str]) -> Waypoints:
-    """Start point, the midpoint of each door crossed, the centre of the final region."""
-    points = [tuple(map(float, world.start_point))]
+def _lasso_plan(world: World, begin: Start, graph: EntryGraph, lassos: list[Lasso], method: str, smooth: bool,
+                text: str, dfa_states: int, timer: _Timer) -> Plan:
+    """A plan for a task that never ends: the cheapest lasso (prefix + one lap), smoothed as one curve."""
+    ids = world.ids
+    routes = [(tuple(ids[graph.node_region[n]] for n in lasso.stem),
+               tuple(ids[graph.node_region[n]] for n in lasso.loop)) for lasso in lassos]
+    routes = [routes[i] for i, lasso in enumerate(lassos) if lasso.cost <= ROUTE_SLACK * lassos[0].cost + 1e-9]
+    warnings: list[str] = []
+    if method == "gcs":
+        warnings.append("GCS plans tasks that end; this task never ends, so its lasso is smoothed by the "
+                        "convex restriction and has no lower bound")
+    regions, cycle = routes[0]
+    planner = POLYLINE
+    prefix = polyline_waypoints(world, regions, begin, loop_into=cycle[0])
+    lap = loop_waypoints(world, cycle)
+    cost, cycle_cost = polyline_length(np.asarray(prefix[0])), polyline_length(np.asarray(lap[0]))
+    if smooth or method == "gcs":
+        if not _drake_available():
+            warnings.append("pydrake is not installed: returning the door-midpoint polyline, not a smooth trajectory")
+        else:
+            with timer("smooth"):
+                best = None
+                for route in routes[:LASSO_SMOOTHED]:
+                    curve = smooth_curve(world, route[0], begin, route[1])
+                    if curve is not None and (best is None or curve[1] + curve[3] < best[1][1] + best[1][3]):
+                        best = (route, curve)
+            if best is None:
+                warnings.append("the convex restriction failed; returning the door-midpoint polyline")
+            else:
+                (regions, cycle), (prefix, cost, lap, cycle_cost) = best
+                planner = RESTRICTION
+    return Plan(satisfiable=True, ltl=text, regions=regions, waypoints=prefix[0], cost=cost, planner=planner,
+                dfa_states=dfa_states, time_ms=timer.finish(), warnings=tuple(warnings),
+                waypoint_visits=prefix[1], cycle=cycle, cycle_waypoints=lap[0], cycle_cost=cycle_cost,
+                cycle_waypoint_visits=lap[1])
+
+
+def polyline_waypoints(world: World, regions: Sequence[str], start: Start | None = None,
+                       loop_into: str | None = None) -> Waypoints:
+    """Start point, the midpoint of each door crossed, then the centre of the final region (or, for a
+    lasso's prefix, the midpoint of the door into the loop's first region `loop_into`)."""
+    begin = start or Start.of(world)
+    points = [begin.point]
     points += [world.door(a, b).midpoint for a, b in pairwise(regions)]
-    points.append(world.region(regions[-1]).center)
+    points.append(world.region(regions[-1]).center if loop_into is None else world.door(regions[-1], loop_into).midpoint)
     visits = (0, *range(len(regions) - 1), len(regions) - 1)
     return tuple((float(x), float(y)) for x, y in points), visits
 
 
-SmoothCurve = tuple[Waypoints, float] | None
-_smoothed: weakref.WeakKeyDictionary[World, OrderedDict[tuple[str, ...], SmoothCurve]] = weakref.WeakKeyDictionary()
+def loop_waypoints(world: World, cycle: Sequence[str]) -> Waypoints:
+    """One lap as a closed polyline through door midpoints, from the door into `cycle[0]` back to it."""
+    closing = world.door(cycle[-1], cycle[0]).midpoint
+    points = [closing, *(world.door(a, b).midpoint for a, b in pairwise(cycle)), closing]
+    visits = (0, *range(len(cycle) - 1), len(cycle) - 1)
+    return tuple((float(x), float(y)) for x, y in points), visits
+
+
+SmoothCurve = tuple[Waypoints, float, Waypoints, float] | None     # prefix, its length, one lap, its length
+_smoothed: weakref.WeakKeyDictionary[World, OrderedDict[tuple, SmoothCurve]] = weakref.WeakKeyDictionary()
 _smoothed_lock = threading.Lock()
 
 
-def smooth_curve(world: World, regions: Sequence[str]) -> SmoothCurve:
-    """Dense samples of the convex restriction's curve and its arc length, or None if the solver fails
-    or drifts outside.
+def smooth_curve(world: World, regions: Sequence[str], start: Start | None = None,
+                 cycle: Sequence[str] = ()) -> SmoothCurve:
+    """Dense samples of the convex restriction's curve and its arc length (for a lasso also one lap's),
+    or None if the solver fails or drifts outside.
 
-    The restriction is a pure function of the (immutable) world and the region sequence, and the dearest
-    step of planning, so recent results are remembered per world: a server answering many users replans
-    the same routes often.
+    The restriction is a pure function of the (immutable) world, the start and the region sequence, and
+    the dearest step of planning, so recent results are remembered per world: a server answering many
+    users replans the same routes often.
     """
-    key = tuple(regions)
+    key = (start or Start.of(world), tuple(regions), tuple(cycle))
     with _smoothed_lock:
         remembered = _smoothed.setdefault(world, OrderedDict())
         if key in remembered:
             remembered.move_to_end(key)
             return remembered[key]
-    curve = _solve_smooth_curve(world, key)
+    curve = _solve_smooth_curve(world, *key)
     with _smoothed_lock:
         remembered[key] = curve
         if len(remembered) > SMOOTHED_PER_WORLD:
@@ -141,16 +242,26 @@ def smooth_curve(world: World, regions: Sequence[str]) -> SmoothCurve:
     return curve
 
 
-def _solve_smooth_curve(world: World, regions: tuple[str, ...]) -> SmoothCurve:
+def _solve_smooth_curve(world: World, start: Start, regions: tuple[str, ...], cycle: tuple[str, ...]) -> SmoothCurve:
     from clarinav.planning.restriction import convex_restriction
 
-    pieces = convex_restriction(world, regions, world.start_point, world.region(regions[-1]).center)
+    visits = regions + cycle
+    goal = None if cycle else world.region(regions[-1]).center
+    pieces = convex_restriction(world, visits, start.point, goal, loop_from=len(regions) if cycle else None)
     if pieces is None:
         return None
-    points, visits = sample_pieces(pieces)
-    if not all(world.region(regions[v]).contains(p) for p, v in zip(points, visits, strict=True)):
-        return None
-    return (tuple((float(x), float(y)) for x, y in points), tuple(visits)), curve_length(pieces)
+    parts = (pieces[:len(regions)], pieces[len(regions):]) if cycle else (pieces, ())
+    sampled = []
+    for part, names in zip(parts, (regions, cycle), strict=True):
+        if not part:
+            sampled.append((((), ()), 0.0))
+            continue
+        points, owners = sample_pieces(part)
+        if not all(world.region(names[v]).contains(p) for p, v in zip(points, owners, strict=True)):
+            return None
+        sampled.append(((tuple((float(x), float(y)) for x, y in points), tuple(owners)), curve_length(part)))
+    (prefix, length), (lap, lap_length) = sampled
+    return prefix, length, lap, lap_length
 
 
 def _candidate_count(entry_nodes: int, automaton: LetterAutomaton) -> int:
@@ -159,42 +270,16 @@ def _candidate_count(entry_nodes: int, automaton: LetterAutomaton) -> int:
     return max(2, min(ROUTE_CANDIDATES, PRODUCT_NODES_PER_SEARCH * ROUTE_CANDIDATES // max(product_nodes, 1)))
 
 
-def _region_sequences(world: World, node_region: np.ndarray, found: list[ProductPath],
-                      automaton: LetterAutomaton) -> list[tuple[str, ...]]:
-    """The candidates' region sequences, each followed by its shortest accepted prefix and its best
-    one-region extension, cheapest first, without repeats; candidates more than `ROUTE_SLACK` times the
-    best polyline are dropped."""
+def _region_sequences(world: World, node_region: np.ndarray, found: list[ProductPath]) -> list[tuple[str, ...]]:
+    """The candidates' region sequences, cheapest first, without repeats; candidates more than
+    `ROUTE_SLACK` times the best polyline are dropped."""
     ids = world.ids
     sequences: list[tuple[str, ...]] = []
     for path in found:
         if path.cost > ROUTE_SLACK * found[0].cost + 1e-9:
             break
-        regions = tuple(ids[node_region[n]] for n in path.nodes)
-        sequences += [regions, *_accepted_prefix(automaton, regions), *_accepted_extension(world, automaton, regions)]
+        sequences.append(tuple(ids[node_region[n]] for n in path.nodes))
     return list(dict.fromkeys(sequences))
-
-
-def _accepted_extension(world: World, automaton: LetterAutomaton, regions: tuple[str, ...]) -> list[tuple[str, ...]]:
-    """`regions` plus the neighbour that ends the polyline soonest while the DFA still accepts.
-
-    A curve must end at the final region's centre; dipping `visit_depth` into the goal and stopping at
-    the centre of the region it came from (or another neighbour) is often shorter, which the entry
-    graph's stop cost cannot see (it would have to pay the U-turn's depth and the neighbour's centre).
-    """
-    state = automaton.initial
-    for region in regions:
-        state = automaton.after(state, region)
-    last = regions[-1]
-    arrival = np.asarray(world.door(regions[-2], last).midpoint if len(regions) > 1 else world.start_point)
-    best: tuple[float, str] | None = None
-    for other in world.neighbours(last):
-        if other in world.forbidden or not automaton.accepting[automaton.after(state, other)]:
-            continue
-        door = np.asarray(world.door(last, other).midpoint)
-        length = float(np.linalg.norm(door - arrival) + np.linalg.norm(np.asarray(world.region(other).center) - door))
-        if best is None or length < best[0]:
-            best = (length, other)
-    return [] if best is None else [(*regions, best[1])]
 
 
 def _within_budget(sequences: list[tuple[str, ...]]) -> list[tuple[str, ...]]:
@@ -211,45 +296,30 @@ def _within_budget(sequences: list[tuple[str, ...]]) -> list[tuple[str, ...]]:
     return chosen
 
 
-def _accepted_prefix(automaton: LetterAutomaton, regions: tuple[str, ...]) -> list[tuple[str, ...]]:
-    """The shortest prefix of `regions` the DFA already accepts, if shorter than the whole trace.
-
-    The cheapest polyline sometimes ends one region past the goal (stopping at that region's centre is
-    nearer), which a curve that must reach into each region it visits may pay more for; the curve
-    through the prefix is then the better plan.
-    """
-    state = automaton.initial
-    for length, region in enumerate(regions[:-1], start=1):
-        state = automaton.after(state, region)
-        if automaton.accepting[state]:
-            return [regions[:length]]
-    return []
-
-
-def _smoothest(world: World, candidates: list[tuple[str, ...]]) -> Curve | None:
+def _smoothest(world: World, candidates: list[tuple[str, ...]], start: Start) -> Curve | None:
     """The candidate region sequence whose convex restriction gives the shortest curve."""
     best: Curve | None = None
     for regions in candidates:
-        curve = smooth_curve(world, regions)
+        curve = smooth_curve(world, regions, start)
         if curve is not None and (best is None or curve[1] < best[2]):
-            best = (regions, *curve)
+            best = (regions, curve[0], curve[1])
     return best
 
 
 def _gcs(world: World, automaton: LetterAutomaton, smooth: bool,
-         discrete: list[tuple[str, ...]]) -> tuple[Curve, float] | None:
+         discrete: list[tuple[str, ...]], start: Start) -> tuple[Curve, float] | None:
     """Relax, round, and keep the cheapest region sequence among the rounded ones and the discrete
     search's candidates (rounding samples paths at random and can miss them)."""
     from clarinav.planning.gcs import solve_gcs
 
-    solution = solve_gcs(world, automaton)
+    solution = solve_gcs(world, automaton, start)
     if solution is None:
         return None
     candidates = list(dict.fromkeys([*solution.candidates, *discrete]))
     if smooth:
-        best = _smoothest(world, candidates)
+        best = _smoothest(world, candidates, start)
     else:
-        polylines = [(r, polyline_waypoints(world, r)) for r in candidates]
+        polylines = [(r, polyline_waypoints(world, r, start)) for r in candidates]
         best = min(((r, w, polyline_length(np.asarray(w[0]))) for r, w in polylines), key=lambda c: c[2])
     return None if best is None else (best, solution.lower_bound)
 

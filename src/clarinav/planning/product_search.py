@@ -1,7 +1,9 @@
 """Shortest path in the product of a DFA with the entry graph: the cheapest trace the DFA accepts.
 
 A product node is (entry-graph node, DFA state after reading the region the robot is in). Only DFA
-states that can still reach acceptance (`live`) get nodes, so dead ends are never expanded. The product
+states that can still reach acceptance (`live`) get nodes, so dead ends are never expanded, and accepting
+nodes have no way out: the robot stops the moment the task is complete, so a trace never passes through
+a goal it could have stopped in (the plan ends inside the last place the task asks to reach). The product
 is built with NumPy and searched with SciPy's compiled Dijkstra (`scipy.sparse.csgraph`), which keeps a
 1,000-region map to a few milliseconds; a Python heap would be an order of magnitude slower.
 """
@@ -99,7 +101,7 @@ class _Product:
         live_states = np.flatnonzero(automaton.live)
         head_region = graph.node_region[graph.edge_head]
         next_state = automaton.table[live_states[:, None], head_region[None, :]]    # (L, E)
-        keep = automaton.live[next_state]
+        keep = automaton.live[next_state] & ~automaton.accepting[live_states][:, None]
         tails = (graph.edge_tail[None, :] * num_states + live_states[:, None])[keep]
         heads = (graph.edge_head[None, :] * num_states + next_state)[keep]
         costs = np.broadcast_to(graph.edge_cost[None, :], keep.shape)[keep]

@@ -8,6 +8,10 @@ and position and velocity are continuous where pieces meet. Each meeting point i
 and in both closed regions. Writing every control point as an affine map of the free variables removes
 the continuity equalities; the second-order cone program is assembled from sparse matrices and solved by
 Clarabel through Drake.
+
+A lasso (an ongoing task: a prefix, then a loop repeated forever) is one program over the prefix's
+pieces and one lap's: the lap ends where it began, on the door through which the prefix entered it,
+with the same velocity, so every lap joins the next as smoothly as the prefix joins the first.
 """
 
 from __future__ import annotations
@@ -32,14 +36,20 @@ MARGIN = 1e-6
 
 
 def convex_restriction(world: World, regions: Sequence[str], start: Sequence[float],
-                       goal: Sequence[float]) -> tuple[np.ndarray, ...] | None:
+                       goal: Sequence[float] | None, *, loop_from: int | None = None) -> tuple[np.ndarray, ...] | None:
     """Control points (each (DEGREE + 1, 2)) of the best smooth curve from `start` to `goal` visiting
-    `regions` in order, one piece per visit; None if Clarabel fails."""
+    `regions` in order, one piece per visit; None if Clarabel fails.
+
+    With `loop_from = k`, `regions[k:]` is one lap of a loop entered from `regions[k - 1]` (so the lap's
+    last region is `regions[k - 1]` again): there is no goal, the last piece ends on the door into
+    `regions[k]` at the point and with the velocity with which piece k - 1 crossed it, and the length
+    minimised is the prefix's plus one lap's.
+    """
     from pydrake.solvers import ClarabelSolver, MathematicalProgram
 
     visits = len(regions)
     doors = [world.door(regions[i], regions[i + 1]) for i in range(visits - 1)]
-    control, offset = _control_points(visits, doors, start, goal)
+    control, offset = _control_points(visits, doors, start, goal, loop_from)
     size = control.shape[1]
 
     program = MathematicalProgram()
@@ -82,13 +92,15 @@ def convex_restriction(world: World, regions: Sequence[str], start: Sequence[flo
     return tuple(points)
 
 
-def _control_points(visits: int, doors: Sequence[Door], start: Sequence[float],
-                    goal: Sequence[float]) -> tuple[sparse.csr_matrix, np.ndarray]:
+def _control_points(visits: int, doors: Sequence[Door], start: Sequence[float], goal: Sequence[float] | None,
+                    loop_from: int | None = None) -> tuple[sparse.csr_matrix, np.ndarray]:
     """(M, c) with the stacked control points [x, y of piece 0 point 0, ...] = M z + c.
 
     z holds the door parameters s_0 .. s_{n-2}, then two coordinates per free control point: P_0[1] and
     P_i[2 .. DEGREE-1]. P_i[0] and P_i[DEGREE] are door points (or the start and goal), and velocity
-    continuity fixes P_i[1] = 2 P_i[0] - P_{i-1}[DEGREE-1] for i > 0.
+    continuity fixes P_i[1] = 2 P_i[0] - P_{i-1}[DEGREE-1] for i > 0. A loop from k ends piece n-1 on
+    door k-1 (parameter s_{k-1}) and shares P_{k-1}[DEGREE-1] as its P_{n-1}[DEGREE-1], which makes the
+    lap's end continuous in position and velocity with the crossing into piece k.
     """
     points_per_piece = DEGREE + 1
     offset = np.zeros(2 * visits * points_per_piece)
@@ -113,10 +125,12 @@ def _control_points(visits: int, doors: Sequence[Door], start: Sequence[float],
 
     for i in range(visits):
         for k in range(1 if i == 0 else 2, DEGREE):
-            free[(i, k)] = column
-            put(row(i, k), column, (1.0, 0.0))
-            put(row(i, k), column + 1, (0.0, 1.0))
-            column += 2
+            tied = loop_from is not None and i == visits - 1 and k == DEGREE - 1
+            free[(i, k)] = free[(loop_from - 1, k)] if tied else column
+            put(row(i, k), free[(i, k)], (1.0, 0.0))
+            put(row(i, k), free[(i, k)] + 1, (0.0, 1.0))
+            if not tied:
+                column += 2
     for i in range(visits):
         if i == 0:
             offset[row(0, 0):row(0, 0) + 2] = start
@@ -126,7 +140,9 @@ def _control_points(visits: int, doors: Sequence[Door], start: Sequence[float],
             previous = free[(i - 1, DEGREE - 1)]
             put(row(i, 1), previous, (-1.0, 0.0))
             put(row(i, 1), previous + 1, (0.0, -1.0))
-        if i == visits - 1:
+        if i == visits - 1 and loop_from is not None:
+            door_point(i, DEGREE, loop_from - 1)
+        elif i == visits - 1:
             offset[row(i, DEGREE):row(i, DEGREE) + 2] = goal
         else:
             door_point(i, DEGREE, i)

@@ -7,13 +7,14 @@ import re
 
 from clarinav.errors import InputError
 from clarinav.ltl import Formula, parse
+from clarinav.planning.labels import region_atoms
 from clarinav.world import World
 
 
 def resolve_formula(world: World, formula: Formula | str) -> Formula:
-    """Parse `formula` if it is text and check that every atom is a region id of `world`."""
+    """Parse `formula` if it is text and check that every atom is one a region of `world` makes true."""
     parsed = parse(formula) if isinstance(formula, str) else formula
-    unknown = sorted(parsed.atoms() - set(world.ids))
+    unknown = sorted(parsed.atoms() - set(region_atoms(world)))
     if unknown:
         atom = unknown[0]
         suggestions = close_regions(world, atom)
