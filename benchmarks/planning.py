@@ -9,6 +9,15 @@ with the ratio to the discrete search; GCS runs once per case and only on small 
 
     .venv/bin/python benchmarks/planning.py [--quick] [--plot benchmarks/results/planning.png]
     .venv/bin/python benchmarks/planning.py --gaps     # optimality gaps on every map in worlds/
+    .venv/bin/python benchmarks/planning.py --patrol   # ongoing tasks and counting on the hospital map
+
+`--patrol` plans patrols of k = 2..5 seeded places on worlds/hospital.yaml (G F p1 & ... & G F pk, a
+lasso) and counted visits (exactly N visits of a room, N = 1..5, which end; and "patrol two places and
+enter a third at most N times", which does not). Per case: the first call in the process ("cold":
+includes importing Spot for the first lasso), the median of repeated calls ("warm": the smoothed curve
+comes from the per-world memo), the median with that memo cleared before each call ("fresh": every
+convex restriction solved again) and without smoothing; the ratio is against `F <room>` planned the same
+ways in the same process.
 """
 
 from __future__ import annotations
@@ -54,9 +63,14 @@ def main() -> None:
     parser.add_argument("--plot", default="benchmarks/results/planning.png", help="where to write the chart")
     parser.add_argument("--gaps", action="store_true",
                         help="instead: discrete + restriction vs the GCS lower bound on every map in worlds/")
+    parser.add_argument("--patrol", action="store_true",
+                        help="instead: patrols of 2-5 places and counted visits (N = 1..5) on the hospital map")
     args = parser.parse_args()
     if args.gaps:
         gaps()
+        return
+    if args.patrol:
+        patrols(repeats=3 if args.quick else 11)
         return
     grids = GRIDS[:-1] if args.quick else GRIDS
     repeats = 3 if args.quick else 7
@@ -102,6 +116,61 @@ def gaps(worlds: Path = Path("worlds")) -> None:
             gap = 100.0 * (ours.cost / full.lower_bound - 1.0)
             print(f"{world.name:<10} {formula:<58} {ours.cost:>8.3f} {full.cost:>8.3f} {full.lower_bound:>8.3f} "
                   f"{gap:>6.2f}% {seconds:>7.2f}", flush=True)
+
+
+def patrols(repeats: int, path: Path = Path("worlds/hospital.yaml")) -> None:
+    """Ongoing tasks and counting on the hospital map: cold, warm, fresh and polyline medians (ms)."""
+    from clarinav.planning import planner
+
+    world = load_world(path)
+    rooms = sorted(r.id for r in world.rooms if r.id in world.reachable() and r.id not in world.forbidden
+                   and r.id != world.start_region)
+    rng = random.Random("patrol")
+    places = rng.sample(rooms, 5)
+    counted, other = places[0], places[1:3]
+
+    def exactly(times: int) -> str:
+        at_least = [counted]
+        for _ in range(times):
+            at_least.append(f"{counted} & F(!{counted} & F({at_least[-1]}))")
+        return f"F({at_least[times - 1]}) & !F({at_least[times]})"
+
+    def at_most(times: int) -> str:
+        body = counted
+        for _ in range(times):
+            body = f"{counted} & F(!{counted} & F({body}))"
+        return f"G F {other[0]} & G F {other[1]} & !F({body})"
+
+    cases = [("one goal (baseline)", f"F {places[0]}")]
+    cases += [(f"patrol {k}", " & ".join(f"G F {p}" for p in places[:k])) for k in range(2, 6)]
+    cases += [(f"exactly {n} visits", exactly(n)) for n in range(1, 6)]
+    cases += [(f"patrol 2, at most {n} of a third", at_most(n)) for n in range(1, 6)]
+
+    def fresh() -> float:
+        planner._smoothed.clear()
+        return 0.0
+
+    print(f"{'case':<34} {'kind':<7} {'cold ms':>8} {'warm ms':>8} {'fresh ms':>9} {'polyline ms':>11} "
+          f"{'x base':>7} {'prefix m':>9} {'lap m':>7}")
+    base = None
+    for name, formula in cases:
+        began = time.perf_counter()
+        result = plan(world, formula)
+        cold = (time.perf_counter() - began) * 1000.0
+        warm, _ = timed(world, formula, repeats)
+        fresh_times = []
+        for _ in range(repeats):
+            fresh()
+            began = time.perf_counter()
+            plan(world, formula)
+            fresh_times.append((time.perf_counter() - began) * 1000.0)
+        rough, _ = timed(world, formula, repeats, smooth=False)
+        fresh_ms = statistics.median(fresh_times)
+        base = base or fresh_ms
+        kind = "lasso" if result.cycle else "ends"
+        print(f"{name:<34} {kind:<7} {cold:>8.1f} {warm:>8.1f} {fresh_ms:>9.1f} {rough:>11.1f} "
+              f"{fresh_ms / base:>7.2f} {result.cost:>9.2f} {result.cycle_cost:>7.2f}", flush=True)
+    print(f"patrol places: {', '.join(places)}; medians of {repeats}; 'x base' = fresh / fresh of the baseline")
 
 
 def _line(row: dict) -> str:

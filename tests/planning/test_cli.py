@@ -79,3 +79,45 @@ def test_bad_input_exit_2(capsys, argv: list[str]) -> None:
     assert code == 2 and out == ""
     assert len(err.strip().splitlines()) == 1 and err.startswith("clarinav: error:")
     assert "Traceback" not in err
+
+
+OFFICE = str(WORLDS / "office.yaml")
+
+
+def test_json_lasso_for_an_ongoing_task(capsys) -> None:
+    code, out, _ = _run(capsys, "plan", "-w", OFFICE, "--ltl", "G F kitchen & G F lab", "--json")
+    data = json.loads(out)
+    assert code == 0 and set(data) == KEYS
+    assert {"kitchen", "lab"} <= set(data["cycle"]) and data["cycle"][-1] == data["regions"][-1]
+    assert data["cycle_waypoints"][0] == data["cycle_waypoints"][-1] == data["waypoints"][-1]
+    assert data["cycle_cost"] > 0
+
+
+def test_json_task_that_ends_has_an_empty_cycle(capsys) -> None:
+    code, out, _ = _run(capsys, "plan", "-w", OFFICE, "--ltl", "F kitchen", "--json")
+    data = json.loads(out)
+    assert code == 0 and data["cycle"] == [] and data["cycle_waypoints"] == [] and data["cycle_cost"] == 0
+    assert data["regions"][-1] == "kitchen"
+
+
+def test_human_summary_of_a_lasso_and_its_plot(capsys, tmp_path: Path) -> None:
+    output = tmp_path / "loop.svg"
+    code, out, _ = _run(capsys, "plan", "-w", OFFICE, "--ltl", "G F kitchen & G F lab", "--plot", str(output))
+    assert code == 0 and "then forever:" in out and "per lap" in out
+    assert "repeated forever" in output.read_text()
+
+
+def test_infeasible_ongoing_task_exit_3(capsys) -> None:
+    code, out, err = _run(capsys, "plan", "-w", HOSPITAL, "--ltl", "G F sterile_supply & G F lobby")
+    assert code == 3 and out == ""
+    assert len(err.strip().splitlines()) == 1 and "operating_theatre" in err
+
+
+def test_start_flags(capsys) -> None:
+    code, out, _ = _run(capsys, "plan", "-w", OFFICE, "--ltl", "F kitchen", "--start", "lab", "--json")
+    data = json.loads(out)
+    assert code == 0 and data["regions"][0] == "lab" and data["regions"][-1] == "kitchen"
+    code, out, _ = _run(capsys, "plan", "-w", OFFICE, "--ltl", "F kitchen", "--start-point", "34,4", "--json")
+    assert code == 0 and json.loads(out)["waypoints"][0] == [34.0, 4.0]
+    code, out, err = _run(capsys, "plan", "-w", OFFICE, "--ltl", "F kitchen", "--start", "server_room")
+    assert code == 2 and len(err.strip().splitlines()) == 1 and "forbidden" in err

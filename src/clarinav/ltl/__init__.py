@@ -1,4 +1,5 @@
-"""clarinav.ltl: linear temporal logic on finite traces (LTLf), our own pure-Python engine.
+"""clarinav.ltl: linear temporal logic on finite traces (LTLf), our own pure-Python engine, and (in
+`clarinav.ltl.omega`) the infinite-trace reading the planner uses, with Spot for Büchi automata.
 
 What it offers: `parse` (Spot-style infix, CleanUp prefix notation, Drone infix), an immutable hashable
 AST (`Formula` and its node classes), `to_spot` (text that `parse` reads back), `simplify`, `evaluate`
@@ -9,7 +10,8 @@ Why hand-written rather than Spot or ltlf2dfa: the issue asks for a pure-Python 
 the alternatives fit the navigation problem badly.
 
 - Spot is a large C++ library; it reads LTLf only by encoding it into LTL with an extra "alive"
-  proposition and builds omega-automata. It stays a test-only oracle here (the tests compare both ways).
+  proposition and builds omega-automata. For finite traces it is a test-only oracle here (the tests
+  compare both ways); `clarinav.ltl.omega` uses it, lazily, for tasks that never end.
 - Spot and ltlf2dfa (which also needs the external MONA binary) model letters as sets of true
   propositions, i.e. 2^AP valuations. A robot is in exactly one region at a time, so a letter here is a
   region id, and a world can have 10,000 regions. Encoding that as 10,000 propositions plus a

@@ -26,8 +26,10 @@ Two tools, each where it fits:
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 
 from .automaton import nnf
 from .formula import (
@@ -140,16 +142,30 @@ class Buchi:
 
 def to_buchi(f: Formula, alphabet: Iterable[str]) -> Buchi:
     """A Büchi automaton (Spot) accepting the infinite traces over the region letters of `alphabet`
-    (exactly one true at a time) that satisfy `f`."""
-    import spot
-    import buddy  # installed by spottl; importable once spot is
+    (exactly one true at a time) that satisfy `f`.
 
-    letters = list(dict.fromkeys(alphabet))
-    atoms = [a for a in sorted(f.atoms()) if a in set(letters)]
+    It depends on the alphabet only through which of f's atoms it holds and whether it holds other
+    letters, so it is remembered by those (a server plans the same patrols on the same maps often).
+    """
+    letters = set(alphabet)
+    atoms = tuple(a for a in sorted(f.atoms()) if a in letters)
+    return _translate(f, atoms, len(atoms) < len(letters))
+
+
+@lru_cache(maxsize=256)
+def _translate(f: Formula, atoms: tuple[str, ...], others: bool) -> Buchi:
+    """Spot's translation, with its "low" optimisation level: on the mission patterns it gives automata
+    of the same size or one state larger than "high" at 1/10 to 1/100 of the time (a five-visit count
+    with two patrolled places: 33 states either way, about 1 ms against 120 ms)."""
+    with warnings.catch_warnings():     # Spot's SWIG bindings warn about their own types on import
+        warnings.simplefilter("ignore", DeprecationWarning)
+        import spot
+        import buddy  # installed by spottl; importable once spot is
+
     classes = [frozenset((a,)) for a in atoms]
-    if len(atoms) < len(letters):
+    if others:
         classes.append(frozenset())
-    automaton = spot.translate(spot.formula(infinite_text(f)), "buchi", "sbacc", "deterministic", "high")
+    automaton = spot.translate(spot.formula(infinite_text(f)), "buchi", "sbacc", "deterministic", "low")
     dictionary = automaton.get_dict()
     propositions = [str(p) for p in automaton.ap()]
     cubes = []

@@ -257,11 +257,21 @@ def _solve_smooth_curve(world: World, start: Start, regions: tuple[str, ...], cy
             sampled.append((((), ()), 0.0))
             continue
         points, owners = sample_pieces(part)
-        if not all(world.region(names[v]).contains(p) for p, v in zip(points, owners, strict=True)):
+        if not _inside(world, names, points, np.asarray(owners)):
             return None
         sampled.append(((tuple((float(x), float(y)) for x, y in points), tuple(owners)), curve_length(part)))
     (prefix, length), (lap, lap_length) = sampled
     return prefix, length, lap, lap_length
+
+
+def _inside(world: World, regions: Sequence[str], points: np.ndarray, owners: np.ndarray,
+            tolerance: float = 1e-7) -> bool:
+    """Whether every sampled point lies in the (closed) region of the visit it belongs to."""
+    for visit in np.unique(owners):
+        a, b = world.region(regions[visit]).halfspaces
+        if np.any(points[owners == visit] @ a.T > b + tolerance):
+            return False
+    return True
 
 
 def _candidate_count(entry_nodes: int, automaton: LetterAutomaton) -> int:

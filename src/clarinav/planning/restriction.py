@@ -30,7 +30,7 @@ from clarinav.planning.bezier import (
     energy_weight,
     visit_depth,
 )
-from clarinav.world import Door, World
+from clarinav.world import Door, Region, World
 
 MARGIN = 1e-6
 
@@ -70,7 +70,8 @@ def convex_restriction(world: World, regions: Sequence[str], start: Sequence[flo
     pointer, columns, values = chord_matrix.indptr, chord_matrix.indices, chord_matrix.data
     for k in range(len(slack)):
         begin, middle, end = pointer[2 * k], pointer[2 * k + 1], pointer[2 * k + 2]
-        used, position = np.unique(columns[begin:end], return_inverse=True)
+        used = sorted(set(columns[begin:end].tolist()))
+        position = np.searchsorted(used, columns[begin:end])
         cone = np.zeros((3, len(used) + 1))
         cone[0, -1] = 1.0
         cone[1, position[:middle - begin]] = values[begin:middle]
@@ -170,16 +171,17 @@ def _step_blocks(visits: int) -> sparse.csr_matrix:
 def _containment(world: World, regions: Sequence[str]) -> tuple[sparse.csr_matrix, np.ndarray]:
     """(H, h) with H C <= h saying: inner control points in their region (less MARGIN), and the middle of
     every piece after the first `visit_depth` inside it."""
-    middle = bernstein(DEGREE, np.array([0.5]))[0]
-    blocks, limits = [], []
-    for visit, region_id in enumerate(regions):
-        region = world.region(region_id)
-        a, b = region.halfspaces
-        weights = [np.eye(DEGREE + 1)[k] for k in range(1, DEGREE)]
-        bounds = [b - MARGIN] * len(weights)
-        if visit > 0:
-            weights.append(middle)
-            bounds.append(b - visit_depth(region))
-        blocks.append(np.vstack([np.kron(w[None, :], a) for w in weights]))
-        limits.extend(bounds)
-    return sparse.block_diag(blocks, format="csr"), np.concatenate(limits)
+    rows = [_region_rows(world.region(region_id), visit > 0) for visit, region_id in enumerate(regions)]
+    return sparse.block_diag([block for block, _ in rows], format="csr"), np.concatenate([limit for _, limit in rows])
+
+
+@lru_cache(maxsize=4096)
+def _region_rows(region: Region, deep: bool) -> tuple[np.ndarray, np.ndarray]:
+    """One visit's containment rows (the same for every visit of this region, so kept)."""
+    a, b = region.halfspaces
+    weights = [np.eye(DEGREE + 1)[k] for k in range(1, DEGREE)]
+    bounds = [b - MARGIN] * len(weights)
+    if deep:
+        weights.append(bernstein(DEGREE, np.array([0.5]))[0])
+        bounds.append(b - visit_depth(region))
+    return np.vstack([np.kron(w[None, :], a) for w in weights]), np.concatenate(bounds)
