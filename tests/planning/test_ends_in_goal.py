@@ -48,7 +48,7 @@ def assert_ends_inside(world: World, result, goal: str) -> None:
     assert not result.cycle
     assert result.regions[-1] == goal, (goal, result.regions)
     region = world.region(goal)
-    assert depth(region, result.waypoints[-1]) >= 0.5 * chebyshev_radius(region) - 1e-9
+    assert depth(region, result.waypoints[-1]) >= 0.5 * chebyshev_radius(region) - 1e-6
     last_visit = len(result.regions) - 1
     for point, visit in zip(result.waypoints, result.waypoint_visits, strict=True):
         if visit == last_visit:

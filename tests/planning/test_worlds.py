@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from clarinav.planning import plan
+from clarinav.planning.ending import end_point
 from clarinav.world import World, load_world
 
 WORLDS = sorted((Path(__file__).resolve().parents[2] / "worlds").glob("*.yaml"))
@@ -73,8 +74,8 @@ def test_polyline_plans_cost_exactly_the_door_midpoint_polyline(path: Path, asse
     assert feasible
     rough = plan(world, formula, smooth=False)
     assert_valid_plan(world, formula, rough)
-    expected = [world.start_point, *(world.door(x, y).midpoint for x, y in pairwise(rough.regions)),
-                world.region(rough.regions[-1]).center]
+    doors = [world.door(x, y).midpoint for x, y in pairwise(rough.regions)]
+    expected = [world.start_point, *doors, end_point(world, rough.regions[-1], (doors or [world.start_point])[-1])]
     assert np.allclose(rough.waypoints, expected)
     smooth = plan(world, formula)
     assert_valid_plan(world, formula, smooth)

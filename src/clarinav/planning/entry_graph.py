@@ -2,9 +2,10 @@
 
 A node is either the start (in the start region, at the start point: the world's, or any other) or a directed door a -> b (in region
 b, standing at the midpoint of the door it came through). From a node in region b the robot may move
-to any connected region c != b, at cost |position - midpoint(b, c)|; stopping costs |position - centre(b)|.
-So a path through this graph costs the length of the polyline start -> door midpoints -> centre of the
-final region, which a graph over regions alone cannot express. The one exception is leaving b through
+to any connected region c != b, at cost |position - midpoint(b, c)|; stopping costs the distance to the
+stop point of `clarinav.planning.ending` (well inside b, on the way from the arrival towards its centre).
+So a path through this graph costs the length of the polyline start -> door midpoints -> stop point in
+the final region, which a graph over regions alone cannot express. The one exception is leaving b through
 the door it came in by: the polyline pays nothing, but a smooth plan must reach `visit_depth(b)` into b
 and come back, so that step costs twice the depth. Without it, free out-and-back steps tie with the
 real alternatives and crowd them out of the candidate routes. Forbidden regions have no nodes.
@@ -23,6 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from clarinav.planning.bezier import visit_depth
+from clarinav.planning.ending import end_points
 from clarinav.world import World
 
 START_NODE = 0
@@ -48,7 +50,7 @@ class EntryGraph:
 
     node_region: np.ndarray      # (N,) region index the robot is in at each node
     node_position: np.ndarray    # (N, 2) where it stands on arrival
-    stop_cost: np.ndarray        # (N,) distance from the arrival point to the region centre
+    stop_cost: np.ndarray        # (N,) distance from the arrival point to where a plan ending here stops
     edge_tail: np.ndarray        # (E,) node indices
     edge_head: np.ndarray        # (E,) node indices
     edge_cost: np.ndarray        # (E,) metres (polyline length, plus the visit depth on U-turns)
@@ -83,7 +85,6 @@ def entry_graph(world: World, blocked: frozenset[str] | None = None, start: Star
 def _build(world: World, blocked: frozenset[str], begin: Start) -> EntryGraph:
     ids = world.ids
     index = {region_id: i for i, region_id in enumerate(ids)}
-    centres = np.array([world.region(r).center for r in ids], dtype=float)
     tails: list[int] = []
     heads: list[int] = []
     midpoints: list[tuple[float, float]] = []
@@ -102,7 +103,7 @@ def _build(world: World, blocked: frozenset[str], begin: Start) -> EntryGraph:
     start = index[begin.region]
     node_region = np.concatenate([[start], door_to]).astype(np.int64)
     node_position = np.vstack([np.asarray(begin.point, dtype=float)[None, :], door_mid])
-    stop_cost = np.linalg.norm(node_position - centres[node_region], axis=1)
+    stop_cost = np.linalg.norm(node_position - end_points(world, node_region, node_position), axis=1)
 
     # Doors leaving each region, grouped by region: door nodes are 1 + position in the door arrays.
     order = np.argsort(door_from, kind="stable")

@@ -3,7 +3,8 @@
 Vertices are the product nodes of `clarinav.planning.product_search` reachable from the start: "in
 region b, entered through door a -> b, DFA state q" (q live, b not forbidden), plus a source for the
 start visit (its curve begins at the start point) and a target reached from accepting vertices (the
-curve ends at the region centre). A vertex's variable is its Bezier piece's control points, its convex
+curve ends at the stop point of `clarinav.planning.ending` for the door the vertex was entered by,
+which is where the discrete plans end too). A vertex's variable is its Bezier piece's control points, its convex
 set the region polytope for every control point, the piece's middle `visit_depth` inside, and its first
 point on the entry door (less the door clearance); edges impose position and velocity continuity:
 exactly the constraints of `clarinav.planning.restriction`. Vertex costs are the sampled length of
@@ -28,6 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from clarinav.planning.bezier import DEGREE, bernstein, chord_weights, door_clearance, visit_depth
+from clarinav.planning.ending import end_point
 from clarinav.planning.entry_graph import Start
 from clarinav.planning.product_search import LetterAutomaton
 from clarinav.world import Door, World
@@ -133,13 +135,13 @@ def solve_gcs(world: World, automaton: LetterAutomaton, start: Start | None = No
                                                      np.hstack([last - before_last, -(second - first)])]),
                                           np.zeros(4))
     vertex: dict[tuple[str, str, int], object] = {}
-    frontier = [(source, begin.region, q_start)]
+    frontier = [(source, begin.region, q_start, begin.point)]
     while frontier:
-        tail, region_id, q = frontier.pop()
+        tail, region_id, q, arrival = frontier.pop()
         if automaton.accepting[q]:
-            centre = np.asarray(world.region(region_id).center, dtype=float)
+            stop = np.asarray(end_point(world, region_id, arrival), dtype=float)
             edge = gcs.AddEdge(tail, target)
-            edge.AddConstraint(Binding[Constraint](LinearEqualityConstraint(last, centre), edge.xu()))
+            edge.AddConstraint(Binding[Constraint](LinearEqualityConstraint(last, stop), edge.xu()))
             continue
         for other in world.neighbours(region_id):
             q_next = automaton.after(q, other)
@@ -148,7 +150,7 @@ def solve_gcs(world: World, automaton: LetterAutomaton, start: Start | None = No
             key = (region_id, other, q_next)
             if key not in vertex:
                 vertex[key] = add_vertex(other, world.door(region_id, other), f"{region_id}>{other}|{q_next}")
-                frontier.append((vertex[key], other, q_next))
+                frontier.append((vertex[key], other, q_next, world.door(region_id, other).midpoint))
             edge = gcs.AddEdge(tail, vertex[key])
             edge.AddConstraint(Binding[Constraint](continuity, np.concatenate([edge.xu(), edge.xv()])))
 

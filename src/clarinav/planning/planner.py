@@ -26,6 +26,7 @@ from clarinav.ltl import Formula, simplify, to_spot
 from clarinav.ltl.omega import ends_whenever_satisfiable, stop_formula, to_buchi
 from clarinav.planning.automaton import world_automaton
 from clarinav.planning.bezier import curve_length, polyline_length, sample_pieces
+from clarinav.planning.ending import end_point
 from clarinav.planning.entry_graph import EntryGraph, Start, entry_graph
 from clarinav.planning.explain import explain_infeasible, explain_no_lasso
 from clarinav.planning.labels import region_atoms
@@ -196,12 +197,13 @@ def _lasso_plan(world: World, begin: Start, graph: EntryGraph, lassos: list[Lass
 
 def polyline_waypoints(world: World, regions: Sequence[str], start: Start | None = None,
                        loop_into: str | None = None) -> Waypoints:
-    """Start point, the midpoint of each door crossed, then the centre of the final region (or, for a
+    """Start point, the midpoint of each door crossed, then the stop point in the final region (or, for a
     lasso's prefix, the midpoint of the door into the loop's first region `loop_into`)."""
     begin = start or Start.of(world)
     points = [begin.point]
     points += [world.door(a, b).midpoint for a, b in pairwise(regions)]
-    points.append(world.region(regions[-1]).center if loop_into is None else world.door(regions[-1], loop_into).midpoint)
+    points.append(end_point(world, regions[-1], points[-1]) if loop_into is None
+                  else world.door(regions[-1], loop_into).midpoint)
     visits = (0, *range(len(regions) - 1), len(regions) - 1)
     return tuple((float(x), float(y)) for x, y in points), visits
 
@@ -246,7 +248,8 @@ def _solve_smooth_curve(world: World, start: Start, regions: tuple[str, ...], cy
     from clarinav.planning.restriction import convex_restriction
 
     visits = regions + cycle
-    goal = None if cycle else world.region(regions[-1]).center
+    arrival = world.door(regions[-2], regions[-1]).midpoint if len(regions) > 1 else start.point
+    goal = None if cycle else end_point(world, regions[-1], arrival)
     pieces = convex_restriction(world, visits, start.point, goal, loop_from=len(regions) if cycle else None)
     if pieces is None:
         return None
