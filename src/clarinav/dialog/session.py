@@ -15,7 +15,6 @@ server store it between requests.
 from __future__ import annotations
 
 import enum
-import weakref
 from dataclasses import replace
 from typing import TYPE_CHECKING, Any
 
@@ -82,7 +81,6 @@ REPHRASE = "Please tell me again what I should do, in other words."
 NEXT = "What shall I do next?"
 
 _DEFAULT_DETECTOR: list[Detector] = []
-_MOVED: weakref.WeakKeyDictionary[World, dict[Place, World]] = weakref.WeakKeyDictionary()
 
 
 def default_detector() -> Detector:
@@ -95,16 +93,10 @@ def default_detector() -> Detector:
 
 
 def plan_from(world: World, ltl: str, place: Place) -> Plan:
-    """Plan `ltl` with the robot at `place` instead of the map's start (one moved copy of the map per
-    place, so the planner's per-map caches are reused by later errands from the same place)."""
+    """Plan `ltl` with the robot at `place` instead of the map's start."""
     from clarinav.planning import plan
 
-    if place == Place.start_of(world):
-        return plan(world, ltl)
-    moved = _MOVED.setdefault(world, {})
-    if place not in moved:
-        moved[place] = replace(world, start_region=place.region, start_point=place.point)
-    return plan(moved[place], ltl)
+    return plan(world, ltl, start_region=place.region, start_point=place.point)
 
 
 class DialogSession:
@@ -342,12 +334,17 @@ class DialogSession:
             return
         mentions = [m for m in self.reader.ground(phrase).mentions if m.status in ("resolved", "ambiguous", "preference")]
         if len(mentions) == 1 and mentions[0].status == "resolved":
-            self._moved_to(mentions[0].candidates[0])
+            region = mentions[0].candidates[0]
+            if region in self.world.forbidden:
+                self._say(Error(f"I cannot be in {name_of(region, self.world)}: it is forbidden on this map."))
+            else:
+                self._moved_to(region)
             self._go(State.AWAIT_INSTRUCTION)
             return
         if mentions and mentions[0].candidates:
             m = mentions[0]
-            issue = Issue("position", m.text, 0, len(m.text), m.candidates, "ambiguous", head=m.text)
+            allowed = tuple(r for r in m.candidates if r not in self.world.forbidden) or m.candidates
+            issue = Issue("position", m.text, 0, len(m.text), allowed, "ambiguous", head=m.text)
             self._ask(clarify_question(issue, self.world), State.AWAIT_CLARIFICATION, issue)
             return
         self._say(Error(f"I don't know a place called '{phrase}' on this map."))
