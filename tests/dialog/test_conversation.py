@@ -221,3 +221,34 @@ def test_each_version_of_the_instruction_is_grounded_once(make_session, monkeypa
     assert session.outcome == "plan"
     versions = [session.instruction, *session.rewrites]
     assert Counter(grounded) == Counter(dict.fromkeys(versions, 1)), grounded
+
+
+class PatrolTranslator:
+    """The grammar translator, except that "patrol" means visiting the lab and the kitchen forever."""
+
+    name = "patrol"
+
+    def __init__(self, inner):
+        self.inner = inner
+
+    def translate(self, text, world):
+        from clarinav.language.translate import Translation
+        from clarinav.ltl import parse
+
+        if "patrol" not in text:
+            return self.inner.translate(text, world)
+        ltl = "G F lab & G F kitchen"
+        return Translation(ltl, parse(ltl), "Visit the lab and the kitchen again and again.", self.name)
+
+
+def test_an_ongoing_task_leaves_the_robot_where_its_trace_ends(make_session, translator):
+    session = make_session("office", translator=PatrolTranslator(translator))
+    [_, patrol] = session.reply("patrol the lab and the kitchen")
+    assert patrol.plan["cycle"] and session.errands[-1].ongoing
+    assert session.position.region == patrol.plan["regions"][-1]
+    [stopped] = session.reply("stop")
+    assert stopped.kind == "cancelled" and "stopped" in stopped.text
+    assert stopped.details["region"] == patrol.plan["regions"][-1]
+    [_, plan] = session.reply("Go to the library")
+    assert plan.plan["regions"][0] == patrol.plan["regions"][-1]
+    assert plan.plan["waypoints"][0] == patrol.plan["waypoints"][-1]

@@ -238,3 +238,49 @@ def test_preferences_are_set_listed_and_forgotten(api):
     unknown = api.put("/api/preferences", headers=headers,
                       json={"world": "paper", "key": "favourite room", "regions": ["kitchen"]})
     assert unknown.status_code == 422 and "unknown region(s) 'kitchen'" in unknown.json()["message"]
+
+
+def test_a_version_2_database_is_migrated_and_its_sessions_go_on(tmp_path, detector, translator):
+    """Step 3 adds the robot's region and plan numbers to a database a previous clarinav wrote (schema 2,
+    one-errand sessions with a version-1 dialog state): old rows stay readable, a waiting session goes on."""
+    import sqlite3
+
+    from fastapi.testclient import TestClient
+
+    from clarinav.memory import migrations
+    from clarinav.server import ServerSettings, create_app
+    from clarinav.server.tokens import hash_token
+
+    path = tmp_path / "old.sqlite3"
+    with sqlite3.connect(path) as old:
+        old.execute(migrations.SCHEMA_VERSION_TABLE["sqlite"])
+        for step in migrations.MIGRATIONS[:2]:
+            for statement in step.sqlite:
+                old.execute(statement)
+            old.execute("INSERT INTO schema_version (version, description) VALUES (?, ?)",
+                        (step.version, step.description))
+        old.execute("INSERT INTO users VALUES ('u1', 'alice', ?, '2026-12-01T00:00:00+00:00')",
+                    (hash_token("old-token"),))
+        state = {"version": 1, "world": "paper", "user": "u1", "state": "await_clarification",
+                 "instruction": INSTRUCTION, "text": INSTRUCTION,
+                 "pending": {"kind": "clarify", "text": "the room", "start": 6, "end": 14,
+                             "candidates": ["red_room", "green_room", "blue_room"], "status": "ambiguous",
+                             "key": None, "negated": False},
+                 "options": ["red_room", "green_room", "blue_room"], "asked": {"clarify": 1, "preference": 0,
+                                                                             "confirm": 0},
+                 "carried": "", "spec": None, "max_questions": 3, "confirm": False, "ambiguity": [0.9],
+                 "rewrites": [], "remembered": [], "warnings": []}
+        old.execute("INSERT INTO dialog_sessions VALUES ('s1', 'u1', 'paper', ?, '[]', 0, 0, "
+                    "'2026-12-01T00:00:00+00:00', '2026-12-01T00:00:00+00:00')", (json.dumps(state),))
+    settings = ServerSettings(database=str(path), worlds=WORLDS, warm_up=False, durable=False)
+    with TestClient(create_app(settings, detector=detector, translator=translator)) as client:
+        headers = {"Authorization": "Bearer old-token"}
+        with sqlite3.connect(path) as migrated:
+            assert migrated.execute("SELECT MAX(version) FROM schema_version").fetchone()[0] == 3
+            assert migrated.execute("SELECT position FROM dialog_sessions").fetchone()[0] is None
+        answer = _say(client, headers, "s1", "the green room")
+        assert [e["type"] for e in answer["events"]] == ["spec", "plan"]
+        assert answer["session"]["position"]["region"] == "red_room" and not answer["session"]["finished"]
+        assert client.get("/api/sessions/s1", headers=headers).json()["plans"][0]["errand"] == 1
+        with sqlite3.connect(path) as migrated:
+            assert migrated.execute("SELECT position FROM dialog_sessions").fetchone()[0] == "red_room"
