@@ -127,3 +127,14 @@ def test_buchi_classes_and_quoted_atoms() -> None:
     assert set(buchi.letter_classes) == {frozenset({"room 1"}), frozenset({"b"}), frozenset()}
     assert buchi.class_of("hall") == buchi.letter_classes.index(frozenset())
     assert buchi.accepting
+
+    def moves(letter: str) -> set[tuple[int, int]]:
+        return {(s, t) for s, c, t in buchi.transitions if c == buchi.class_of(letter)}
+
+    assert moves("room 1") != moves("hall") and moves("b") != moves("hall")
+    only = to_buchi(parse('G "room 1"'), ["room 1", "hall"])
+    assert moves_of(only, "room 1") and not moves_of(only, "hall")
+
+
+def moves_of(buchi, letter: str) -> set[tuple[int, int]]:
+    return {(s, t) for s, c, t in buchi.transitions if c == buchi.class_of(letter)}

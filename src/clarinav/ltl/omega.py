@@ -167,7 +167,7 @@ def _translate(f: Formula, atoms: tuple[str, ...], others: bool) -> Buchi:
         classes.append(frozenset())
     automaton = spot.translate(spot.formula(infinite_text(f)), "buchi", "sbacc", "deterministic", "low")
     dictionary = automaton.get_dict()
-    propositions = [str(p) for p in automaton.ap()]
+    propositions = [p.ap_name() for p in automaton.ap()]
     cubes = []
     for true_atoms in classes:
         cube = " & ".join(_spot_literal(p, p in true_atoms) for p in propositions) or "1"
