@@ -3,24 +3,32 @@
 Every error names the file, line and field it is about. Checks: unknown keys, duplicate or malformed
 ids, non-convex or degenerate polygons, regions outside the bounds, overlapping regions, connections
 between regions that do not touch, a start outside every region or inside a forbidden one. Regions the
-start cannot reach are reported as warnings, not errors. A spatial index keeps this fast on maps with
-thousands of regions.
+start cannot reach are reported as warnings, not errors, and so are connections inferred from shared
+edges when the file lists none. Validation is near-linear in the size of the map: one bulk query of a
+spatial index (shapely's STRtree) finds the pairs of regions that touch, whose overlaps and shared edges
+are then computed in vectorised shapely calls, and reachability is one breadth-first search. Sizes are
+capped by `clarinav.world.limits`: a world with too many regions, vertices, connections or characters
+is refused with an error naming the limit.
 """
 
 from __future__ import annotations
 
+import math
 import re
+import reprlib
 from collections.abc import Mapping
 from pathlib import Path as FilePath
 from typing import Any
 
 import numpy as np
+import shapely
 from shapely import STRtree
 from shapely.geometry import LineString, MultiLineString, Polygon
 from shapely.geometry.base import BaseGeometry
 from shapely.ops import linemerge
 
 from clarinav.errors import InputError
+from clarinav.world.limits import LIMITS
 from clarinav.world.model import Door, Region, World
 from clarinav.world.yaml_source import Path, SourceMap, load_yaml
 
@@ -64,9 +72,10 @@ class _Builder:
         self.where = source_map
         self.default_name = default_name
         self.warnings: list[str] = []
+        self._pairs: np.ndarray | None = None
 
     def fail(self, message: str, path: Path) -> InputError:
-        return InputError(message, self.where.locate(path))
+        return InputError(" ".join(message.split()), self.where.locate(path))
 
     def build(self) -> World:
         data = self.data
@@ -74,10 +83,11 @@ class _Builder:
             raise self.fail("a world must be a YAML mapping with at least 'regions'", ())
         unknown = sorted(set(map(str, data)) - WORLD_KEYS)
         if unknown:
-            raise self.fail(f"unknown key '{unknown[0]}' (allowed: {', '.join(sorted(WORLD_KEYS))})",
+            raise self.fail(f"unknown key {_short(unknown[0])} (allowed: {', '.join(sorted(WORLD_KEYS))})",
                             (unknown[0],))
         name = self.text(data.get("name", self.default_name), ("name",))
-        description = self.text(data.get("description", ""), ("description",), allow_empty=True)
+        description = self.text(data.get("description", ""), ("description",), allow_empty=True,
+                                limit=LIMITS.description_chars)
         regions = self.regions(data.get("regions"))
         bounds = self.bounds(data.get("bounds"), regions)
         self.check_overlaps(regions)
@@ -88,7 +98,8 @@ class _Builder:
         world = World(name=name, description=description, bounds=bounds, regions=tuple(regions),
                       doors=doors, start_region=start_region, start_point=start_point,
                       forbidden=forbidden, source=self.where.file, warnings=())
-        unreachable = [r.id for r in regions if r.id not in world.reachable() and r.id not in forbidden]
+        reachable = world.reachable()
+        unreachable = [r.id for r in regions if r.id not in reachable and r.id not in forbidden]
         if unreachable:
             shown = ", ".join(unreachable[:10]) + (" ..." if len(unreachable) > 10 else "")
             self.warnings.append(f"{len(unreachable)} region(s) cannot be reached from the start: {shown}")
@@ -96,17 +107,20 @@ class _Builder:
         return world
 
     # -- scalar fields ---------------------------------------------------------------------------
-    def text(self, value: Any, path: Path, allow_empty: bool = False) -> str:
+    def text(self, value: Any, path: Path, allow_empty: bool = False, limit: int | None = None) -> str:
         if not isinstance(value, str) or (not allow_empty and not value.strip()):
             raise self.fail("expected a non-empty string", path)
+        limit = LIMITS.name_chars if limit is None else limit
+        if len(value.strip()) > limit:
+            raise self.fail(f"text is longer than the limit of {limit} characters", path)
         return value.strip()
 
     def number_pair(self, value: Any, path: Path) -> tuple[float, float]:
         if (not isinstance(value, list) or len(value) != 2
                 or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)):
-            raise self.fail(f"expected a point [x, y], got {value!r}", path)
+            raise self.fail(f"expected a point [x, y], got {_short(value)}", path)
         x, y = float(value[0]), float(value[1])
-        if not (np.isfinite(x) and np.isfinite(y)):
+        if not (math.isfinite(x) and math.isfinite(y)):
             raise self.fail("coordinates must be finite numbers", path)
         return (x, y)
 
@@ -126,6 +140,8 @@ class _Builder:
             raise self.fail("missing required key 'regions'", ())
         if not isinstance(value, list) or not value:
             raise self.fail("'regions' must be a non-empty list", ("regions",))
+        if len(value) > LIMITS.regions:
+            raise self.fail(f"{len(value)} regions is more than the limit of {LIMITS.regions}", ("regions",))
         regions: list[Region] = []
         seen: dict[str, int] = {}
         for index, item in enumerate(value):
@@ -142,21 +158,25 @@ class _Builder:
             raise self.fail("each region must be a mapping with 'id' and 'shape'", path)
         unknown = sorted(set(map(str, item)) - REGION_KEYS)
         if unknown:
-            raise self.fail(f"unknown key '{unknown[0]}' (allowed: {', '.join(sorted(REGION_KEYS))})",
+            raise self.fail(f"unknown key {_short(unknown[0])} (allowed: {', '.join(sorted(REGION_KEYS))})",
                             (*path, unknown[0]))
         if "id" not in item:
             raise self.fail("region is missing 'id'", path)
         region_id = item["id"]
         if not isinstance(region_id, str) or not REGION_ID.match(region_id) or region_id in RESERVED_IDS:
-            raise self.fail(f"bad region id {region_id!r}: use lowercase snake_case ([a-z][a-z0-9_]*), "
+            raise self.fail(f"bad region id {_short(region_id)}: use lowercase snake_case ([a-z][a-z0-9_]*), "
                             "not 'true', 'false' or 'xor'", (*path, "id"))
         name = self.text(item.get("name", region_id.replace("_", " ")), (*path, "name"))
         aliases = item.get("aliases", [])
         if not isinstance(aliases, list) or not all(isinstance(a, str) and a.strip() for a in aliases):
             raise self.fail("'aliases' must be a list of non-empty strings", (*path, "aliases"))
+        if len(aliases) > LIMITS.aliases:
+            raise self.fail(f"{len(aliases)} aliases is more than the limit of {LIMITS.aliases}", (*path, "aliases"))
+        for index, alias in enumerate(aliases):
+            self.text(alias, (*path, "aliases", index))
         kind = item.get("kind", "room")
         if kind not in KINDS:
-            raise self.fail(f"kind must be one of {', '.join(KINDS)}, got {kind!r}", (*path, "kind"))
+            raise self.fail(f"kind must be one of {', '.join(KINDS)}, got {_short(kind)}", (*path, "kind"))
         if "shape" not in item:
             raise self.fail(f"region '{region_id}' is missing 'shape'", path)
         polygon = self.shape(item["shape"], (*path, "shape"))
@@ -167,9 +187,14 @@ class _Builder:
     def attributes(self, value: Any, path: Path) -> dict[str, Any]:
         if not isinstance(value, dict):
             raise self.fail("'attributes' must be a mapping of names to values", path)
+        if len(value) > LIMITS.attributes:
+            raise self.fail(f"{len(value)} attributes is more than the limit of {LIMITS.attributes}", path)
         scalar = (str, int, float, bool)
         result: dict[str, Any] = {}
         for key, item in value.items():
+            if any(len(str(v)) > LIMITS.name_chars for v in (key, *(item if isinstance(item, list) else [item]))):
+                raise self.fail(f"attribute text is longer than the limit of {LIMITS.name_chars} characters",
+                                (*path, str(key)))
             if isinstance(item, list) and all(isinstance(v, scalar) for v in item):
                 result[str(key)] = tuple(item)
             elif isinstance(item, scalar):
@@ -192,30 +217,35 @@ class _Builder:
     def convex_polygon(self, spec: Any, path: Path) -> Polygon:
         if not isinstance(spec, list) or len(spec) < 3:
             raise self.fail("a polygon needs at least 3 vertices", path)
-        points = np.array([self.number_pair(p, (*path, i)) for i, p in enumerate(spec)])
-        if len(points) > 3 and np.allclose(points[0], points[-1]):
+        if len(spec) > LIMITS.vertices:
+            raise self.fail(f"{len(spec)} vertices is more than the limit of {LIMITS.vertices}", path)
+        # Plain floats, not numpy: polygons are small and numpy's per-call cost dominated loading.
+        points = [self.number_pair(p, (*path, i)) for i, p in enumerate(spec)]
+        (x0, y0), (xn, yn) = points[0], points[-1]
+        if len(points) > 3 and abs(x0 - xn) <= 1e-8 + 1e-5 * abs(xn) and abs(y0 - yn) <= 1e-8 + 1e-5 * abs(yn):
             points = points[:-1]
-        edges = np.roll(points, -1, axis=0) - points
-        if np.any(np.linalg.norm(edges, axis=1) < LENGTH_EPS):
+        count = len(points)
+        edges = [(points[(i + 1) % count][0] - x, points[(i + 1) % count][1] - y) for i, (x, y) in enumerate(points)]
+        if any(math.hypot(ex, ey) < LENGTH_EPS for ex, ey in edges):
             raise self.fail("polygon has repeated consecutive vertices", path)
-        cross = edges[:, 0] * np.roll(edges, -1, axis=0)[:, 1] - edges[:, 1] * np.roll(edges, -1, axis=0)[:, 0]
-        scale = np.max(np.abs(points)) + 1.0
-        turns = cross[np.abs(cross) > 1e-12 * scale * scale]
+        following = edges[1:] + edges[:1]
+        cross = [ax * by - ay * bx for (ax, ay), (bx, by) in zip(edges, following, strict=True)]
+        scale = max(abs(v) for point in points for v in point) + 1.0
+        straight = 1e-12 * scale * scale
+        turns = [c for c in cross if abs(c) > straight]
         if len(turns) < 3:
             raise self.fail("polygon is degenerate (zero area)", path)
-        polygon = Polygon(points)
-        if not (np.all(turns > 0) or np.all(turns < 0)) or not polygon.is_valid:
+        kept = [points[(i + 1) % count] for i in range(count) if abs(cross[i]) > straight]
+        polygon = Polygon(kept)
+        if not (all(t > 0 for t in turns) or all(t < 0 for t in turns)) or not polygon.is_valid:
             raise self.fail("polygon is not convex (split it into convex regions)", path)
         if polygon.area <= AREA_EPS:
             raise self.fail("polygon is degenerate (zero area)", path)
-        winding = sum(np.arctan2(c, d) for c, d in zip(cross, np.einsum(
-            "ij,ij->i", edges, np.roll(edges, -1, axis=0)), strict=True))
-        if abs(abs(winding) - 2 * np.pi) > 1e-6:
+        winding = sum(math.atan2(c, ax * bx + ay * by)
+                      for c, (ax, ay), (bx, by) in zip(cross, edges, following, strict=True))
+        if abs(abs(winding) - 2 * math.pi) > 1e-6:
             raise self.fail("polygon is not convex: its boundary winds around more than once", path)
-        kept = np.vstack([points[(i + 1) % len(points)] for i in range(len(points))
-                          if abs(cross[i]) > 1e-12 * scale * scale])
-        polygon = Polygon(kept)
-        return polygon if polygon.exterior.is_ccw else Polygon(kept[::-1])
+        return polygon if turns[0] > 0 else Polygon(kept[::-1])
 
     # -- relations between regions --------------------------------------------------------------
     def bounds(self, value: Any, regions: list[Region]) -> tuple[tuple[float, float], tuple[float, float]]:
@@ -224,51 +254,69 @@ class _Builder:
             return (float(xs[:, 0].min()), float(xs[:, 1].min())), (float(xs[:, 0].max()), float(xs[:, 1].max()))
         low, high = self.box(value, ("bounds",))
         frame = Polygon([low, (high[0], low[1]), high, (low[0], high[1])]).buffer(LENGTH_EPS)
-        for index, region in enumerate(regions):
-            if not frame.contains(region.polygon):
-                raise self.fail(f"region '{region.id}' extends outside the bounds {list(low)} to {list(high)}",
-                                ("regions", index, "shape"))
+        outside = np.flatnonzero(~shapely.contains(frame, np.array([r.polygon for r in regions], dtype=object)))
+        if outside.size:
+            index = int(outside[0])
+            raise self.fail(f"region '{regions[index].id}' extends outside the bounds {list(low)} to {list(high)}",
+                            ("regions", index, "shape"))
         return low, high
 
+    def touching_pairs(self, regions: list[Region]) -> np.ndarray:
+        """Index pairs (i < j, sorted) of regions whose closed shapes meet: one bulk spatial-index query."""
+        if self._pairs is None:
+            tree = STRtree([r.polygon for r in regions])
+            found = tree.query([r.polygon for r in regions], predicate="intersects").T
+            found = found[found[:, 0] < found[:, 1]]
+            self._pairs = found[np.lexsort((found[:, 1], found[:, 0]))]
+        return self._pairs
+
     def check_overlaps(self, regions: list[Region]) -> None:
-        tree = STRtree([r.polygon for r in regions])
-        for index, region in enumerate(regions):
-            for other in tree.query(region.polygon, predicate="intersects"):
-                if other <= index:
-                    continue
-                overlap = region.polygon.intersection(regions[other].polygon).area
-                if overlap > AREA_EPS * max(1.0, min(region.polygon.area, regions[other].polygon.area)):
-                    raise self.fail(f"region '{regions[other].id}' overlaps region '{region.id}' "
-                                    f"({overlap:.3g} m^2); regions must not overlap",
-                                    ("regions", int(other), "shape"))
+        pairs = self.touching_pairs(regions)
+        polygons = np.array([r.polygon for r in regions], dtype=object)
+        inside = shapely.relate_pattern(polygons[pairs[:, 0]], polygons[pairs[:, 1]], "T********")
+        for index, other in pairs[inside]:
+            region = regions[int(index)]
+            overlap = region.polygon.intersection(regions[other].polygon).area
+            if overlap > AREA_EPS * max(1.0, min(region.polygon.area, regions[other].polygon.area)):
+                raise self.fail(f"region '{regions[other].id}' overlaps region '{region.id}' "
+                                f"({overlap:.3g} m^2); regions must not overlap",
+                                ("regions", int(other), "shape"))
 
     def doors(self, value: Any, regions: list[Region], by_id: dict[str, Region]) -> dict[frozenset[str], Door]:
         doors: dict[frozenset[str], Door] = {}
         if value is None:
-            tree = STRtree([r.polygon for r in regions])
-            for index, region in enumerate(regions):
-                for other in tree.query(region.polygon, predicate="intersects"):
-                    if other > index:
-                        door = _door(region, regions[int(other)])
-                        if door is not None:
-                            doors[frozenset(door.regions)] = door
+            pairs = [(regions[int(i)], regions[int(j)]) for i, j in self.touching_pairs(regions)]
+            for door in _doors(pairs):
+                if door is not None:
+                    doors[frozenset(door.regions)] = door
+            if doors and len(regions) > 1:
+                shown = ", ".join("-".join(sorted(pair)) for pair in list(doors)[:5])
+                self.warnings.append(f"no 'connections' given: {len(doors)} connection{'s' * (len(doors) != 1)} inferred from shared "
+                                     f"edges ({shown}{' ...' if len(doors) > 5 else ''}), so every shared edge "
+                                     "is a doorway; list 'connections' to say which are doors")
             return doors
         if not isinstance(value, list):
             raise self.fail("'connections' must be a list of [region, region] pairs", ("connections",))
+        if len(value) > LIMITS.connections:
+            raise self.fail(f"{len(value)} connections is more than the limit of {LIMITS.connections}",
+                            ("connections",))
+        pairs: list[tuple[Region, Region]] = []
         for index, pair in enumerate(value):
             path: Path = ("connections", index)
             if not isinstance(pair, list) or len(pair) != 2 or not all(isinstance(p, str) for p in pair):
-                raise self.fail(f"a connection is a pair of region ids, got {pair!r}", path)
+                raise self.fail(f"a connection is a pair of region ids, got {_short(pair)}", path)
             for side, region_id in enumerate(pair):
                 if region_id not in by_id:
-                    raise self.fail(f"unknown region '{region_id}' in connection", (*path, side))
+                    raise self.fail(f"unknown region {_short(region_id)} in connection", (*path, side))
             if pair[0] == pair[1]:
-                raise self.fail(f"region '{pair[0]}' is connected to itself", path)
-            door = _door(by_id[pair[0]], by_id[pair[1]])
+                raise self.fail(f"region {_short(pair[0])} is connected to itself", path)
+            pairs.append((by_id[pair[0]], by_id[pair[1]]))
+        for index, door in enumerate(_doors(pairs)):
+            a, b = pairs[index][0].id, pairs[index][1].id
             if door is None:
-                raise self.fail(f"regions '{pair[0]}' and '{pair[1]}' do not share an edge, so they cannot be "
-                                "connected", path)
-            doors[frozenset(pair)] = door
+                raise self.fail(f"regions '{a}' and '{b}' do not share an edge, so they cannot be connected",
+                                ("connections", index))
+            doors[frozenset((a, b))] = door
         return doors
 
     def forbidden(self, value: Any, by_id: dict[str, Region]) -> frozenset[str]:
@@ -276,7 +324,7 @@ class _Builder:
             raise self.fail("'forbidden' must be a list of region ids", ("forbidden",))
         for index, region_id in enumerate(value):
             if region_id not in by_id:
-                raise self.fail(f"unknown region '{region_id}' in forbidden", ("forbidden", index))
+                raise self.fail(f"unknown region {_short(region_id)} in forbidden", ("forbidden", index))
         return frozenset(value)
 
     def start(self, value: Any, regions: list[Region], forbidden: frozenset[str]) -> tuple[str, tuple[float, float]]:
@@ -289,7 +337,7 @@ class _Builder:
         if isinstance(value, str):
             region = next((r for r in regions if r.id == value), None)
             if region is None:
-                raise self.fail(f"unknown start region '{value}'", ("start",))
+                raise self.fail(f"unknown start region {_short(value)}", ("start",))
             point = region.center
         else:
             point = self.number_pair(value, ("start",))
@@ -299,6 +347,39 @@ class _Builder:
         if region.id in forbidden:
             raise self.fail(f"the start region '{region.id}' is forbidden", ("start",))
         return region.id, point
+
+
+def _short(value: Any) -> str:
+    """A value quoted in an error message, cut to a readable length."""
+    return reprlib.repr(value)
+
+
+def _doors(pairs: list[tuple[Region, Region]]) -> list[Door | None]:
+    """`_door` of each pair, vectorised: two convex regions that touch without overlapping meet in one
+    segment, which one bulk shapely intersection finds; other results (slivers within the overlap
+    tolerance) take the general path."""
+    if not pairs:
+        return []
+    shared = shapely.intersection(np.array([a.polygon for a, _ in pairs], dtype=object),
+                                  np.array([b.polygon for _, b in pairs], dtype=object))
+    kinds = shapely.get_type_id(shared)
+    lines = np.flatnonzero(kinds == shapely.GeometryType.LINESTRING)
+    coords, owner = shapely.get_coordinates(shared[lines], return_index=True)
+    starts = np.searchsorted(owner, np.arange(len(lines)))
+    ends = np.searchsorted(owner, np.arange(len(lines)), side="right") - 1
+    segments = np.hstack([coords[starts], coords[ends]]) if len(lines) else np.empty((0, 4))
+    long_enough = np.hypot(segments[:, 2] - segments[:, 0], segments[:, 3] - segments[:, 1]) > LENGTH_EPS
+    result: list[Door | None] = [None] * len(pairs)
+    for index, segment, keep in zip(lines.tolist(), segments.tolist(), long_enough.tolist(), strict=True):
+        if keep:
+            ids = sorted((pairs[index][0].id, pairs[index][1].id))
+            result[index] = Door(regions=(ids[0], ids[1]), segment=((segment[0], segment[1]),
+                                                                    (segment[2], segment[3])))
+    others = (kinds != shapely.GeometryType.LINESTRING) & (kinds != shapely.GeometryType.POINT) \
+        & ~shapely.is_empty(shared)
+    for index in np.flatnonzero(others).tolist():
+        result[index] = _door(*pairs[index])
+    return result
 
 
 def _door(a: Region, b: Region) -> Door | None:
