@@ -59,7 +59,7 @@ def test_aliases_within_the_budget_are_expanded() -> None:
 
 
 @pytest.mark.parametrize(("text", "expected", "line"), [
-    ("name: !!python/name:os.system x\nregions: []\n", "tag 'tag:yaml.org,2002:python/name:os.system' is not allowed", 1),
+    ("name: !!python/name:os.system x\n", "tag 'tag:yaml.org,2002:python/name:os.system' is not allowed", 1),
     ("name: !foo x\nregions: []\n", "tag '!foo' is not allowed", 1),
     ("regions: !!set {a: null}\n", "is not allowed", 1),
     ("base: &b {id: a}\nregions:\n  - <<: *b\n", "merge keys", 3),

@@ -28,6 +28,7 @@ from shapely.geometry.base import BaseGeometry
 from shapely.ops import linemerge
 
 from clarinav.errors import InputError
+from clarinav.world.cache import cached_world
 from clarinav.world.limits import LIMITS
 from clarinav.world.model import Door, Region, World
 from clarinav.world.yaml_source import Path, SourceMap, load_yaml
@@ -45,20 +46,28 @@ def load_world(path: str | FilePath) -> World:
     """Load and validate a world YAML file."""
     file = str(path)
     try:
+        if FilePath(path).stat().st_size > LIMITS.file_bytes:
+            raise InputError(f"world file {file} is larger than the limit of {LIMITS.file_bytes} bytes")
         text = FilePath(path).read_text(encoding="utf-8")
     except FileNotFoundError:
         raise InputError(f"world file not found: {file}") from None
     except (OSError, UnicodeDecodeError) as exc:
         raise InputError(f"cannot read world file {file}: {exc}") from None
-    data, source_map = load_yaml(text, file=file)
-    default_name = FilePath(path).stem
-    return _Builder(data, source_map, default_name).build()
+    return _from_text(text, file, FilePath(path).stem)
 
 
-def world_from_yaml(text: str, source: str | None = None) -> World:
-    """Validate a world given as YAML text (for uploads); `source` names it in error messages."""
-    data, source_map = load_yaml(text, file=source)
-    return _Builder(data, source_map, "world").build()
+def world_from_yaml(text: str, source: str | None = None, default_name: str | None = "world") -> World:
+    """Validate a world given as YAML text (for uploads); `source` names it in error messages. With
+    `default_name=None` the text must give the world's `name`."""
+    return _from_text(text, source, default_name)
+
+
+def _from_text(text: str, source: str | None, default_name: str | None) -> World:
+    def build() -> World:
+        data, source_map = load_yaml(text, file=source)
+        return _Builder(data, source_map, default_name).build()
+
+    return cached_world(text, source, str(default_name), build)
 
 
 def world_from_dict(data: Mapping[str, Any], source: str | None = None) -> World:
@@ -67,7 +76,7 @@ def world_from_dict(data: Mapping[str, Any], source: str | None = None) -> World
 
 
 class _Builder:
-    def __init__(self, data: Any, source_map: SourceMap, default_name: str) -> None:
+    def __init__(self, data: Any, source_map: SourceMap, default_name: str | None) -> None:
         self.data = data
         self.where = source_map
         self.default_name = default_name
@@ -85,6 +94,8 @@ class _Builder:
         if unknown:
             raise self.fail(f"unknown key {_short(unknown[0])} (allowed: {', '.join(sorted(WORLD_KEYS))})",
                             (unknown[0],))
+        if "name" not in data and self.default_name is None:
+            raise self.fail("missing required key 'name'", ())
         name = self.text(data.get("name", self.default_name), ("name",))
         description = self.text(data.get("description", ""), ("description",), allow_empty=True,
                                 limit=LIMITS.description_chars)
@@ -290,10 +301,11 @@ class _Builder:
                 if door is not None:
                     doors[frozenset(door.regions)] = door
             if doors and len(regions) > 1:
-                shown = ", ".join("-".join(sorted(pair)) for pair in list(doors)[:5])
-                self.warnings.append(f"no 'connections' given: {len(doors)} connection{'s' * (len(doors) != 1)} inferred from shared "
-                                     f"edges ({shown}{' ...' if len(doors) > 5 else ''}), so every shared edge "
-                                     "is a doorway; list 'connections' to say which are doors")
+                count = len(doors)
+                shown = ", ".join("-".join(sorted(pair)) for pair in list(doors)[:5]) + (" ..." if count > 5 else "")
+                self.warnings.append(f"no 'connections' given: {count} connection{'s' * (count != 1)} inferred from "
+                                     f"shared edges ({shown}), so every shared edge is a doorway; list "
+                                     "'connections' to say which are doors")
             return doors
         if not isinstance(value, list):
             raise self.fail("'connections' must be a list of [region, region] pairs", ("connections",))
