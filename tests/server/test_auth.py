@@ -7,6 +7,7 @@ import pytest
 from clarinav.cli.main import main
 
 PROTECTED = [("GET", "/api/me"), ("GET", "/api/worlds"), ("GET", "/api/worlds/paper"), ("POST", "/api/worlds"),
+             ("DELETE", "/api/worlds/paper"),
              ("GET", "/api/sessions"), ("POST", "/api/sessions"), ("GET", "/api/sessions/x"),
              ("POST", "/api/sessions/x/messages"), ("GET", "/api/plans/x"), ("GET", "/api/plans/x/image.png"),
              ("GET", "/api/preferences"), ("PUT", "/api/preferences"), ("DELETE", "/api/preferences")]

@@ -1,8 +1,11 @@
-"""Request limits and error bodies: 413 for large bodies, 422 naming the field, generic 500s, 409 conflicts."""
+"""Request limits and error bodies: 413 for large bodies, 422 naming the field, generic 500s, 409 conflicts;
+on a real server on loopback: header and body timeouts (408), failed-login throttling (429), security headers."""
 
 from __future__ import annotations
 
 import logging
+
+import pytest
 
 from clarinav.server.database import ConflictError
 
@@ -78,3 +81,129 @@ def test_a_stale_turn_is_refused_as_a_conflict(api):
         assert "changed by another request" in str(error)
     else:
         raise AssertionError("a second write from the same revision must conflict")
+
+
+# ---- abuse limits on a real server on loopback ---------------------------------------------------------------
+@pytest.fixture
+def loopback(make_app, monkeypatch):
+    """(base URL, app) of a uvicorn server on 127.0.0.1 with `clarinav serve`'s protocol and short timeouts."""
+    import socket
+    import threading
+    import time
+
+    import uvicorn
+
+    from clarinav.server.protocol import HEADER_TIMEOUT_ENV, HeaderTimeoutProtocol
+
+    monkeypatch.setenv(HEADER_TIMEOUT_ENV, "1")
+    app = make_app(body_timeout_s=1.0, failed_logins=5, failed_login_window_s=60.0)
+    listener = socket.socket()
+    listener.bind(("127.0.0.1", 0))
+    server = uvicorn.Server(uvicorn.Config(app, http=HeaderTimeoutProtocol, log_level="warning"))
+    thread = threading.Thread(target=server.run, kwargs={"sockets": [listener]}, daemon=True)
+    thread.start()
+    deadline = time.monotonic() + 60
+    while not server.started and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert server.started
+    yield f"http://127.0.0.1:{listener.getsockname()[1]}", app
+    server.should_exit = True
+    thread.join(15)
+
+
+def raw_exchange(base: str, data: bytes, wait_s: float) -> tuple[bytes, float]:
+    """Send `data` on a fresh connection, then read until the server closes it (or `wait_s` passes)."""
+    import socket
+    import time
+    from urllib.parse import urlsplit
+
+    address = urlsplit(base)
+    started = time.monotonic()
+    with socket.create_connection((address.hostname, address.port), timeout=wait_s) as connection:
+        connection.sendall(data)
+        received = b""
+        try:
+            while chunk := connection.recv(65536):
+                received += chunk
+        except TimeoutError:
+            pass
+    return received, time.monotonic() - started
+
+
+def test_a_request_whose_headers_stop_half_way_is_cut_off(loopback):
+    base, _ = loopback
+    answer, elapsed = raw_exchange(base, b"GET /health HTTP/1.1\r\nHost: x\r\nX-Slow: ", wait_s=10)
+    assert answer.startswith(b"HTTP/1.1 408") and elapsed < 5
+    silent, elapsed = raw_exchange(base, b"", wait_s=10)
+    assert silent.startswith(b"HTTP/1.1 408") and elapsed < 5
+    whole, _ = raw_exchange(base, b"GET /health HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n", wait_s=10)
+    assert whole.startswith(b"HTTP/1.1 200")
+
+
+def test_a_body_that_stops_half_way_is_408(loopback):
+    base, app = loopback
+    _, token = app.state.services.database.add_user("slow")
+    head = (f"POST /api/worlds HTTP/1.1\r\nHost: x\r\nAuthorization: Bearer {token}\r\n"
+            "Content-Type: application/yaml\r\nContent-Length: 1000\r\n\r\nname: half").encode()
+    answer, elapsed = raw_exchange(base, head, wait_s=10)
+    assert answer.startswith(b"HTTP/1.1 408") and b"did not arrive within" in answer and elapsed < 5
+
+
+def test_repeated_wrong_tokens_are_throttled_with_429(loopback):
+    import httpx
+
+    base, app = loopback
+    _, token = app.state.services.database.add_user("alice")
+    with httpx.Client(base_url=base) as client:
+        statuses = [client.get("/api/me", headers={"Authorization": f"Bearer wrong-{i}"}).status_code
+                    for i in range(8)]
+        assert statuses[:5] == [401] * 5 and set(statuses[5:]) == {429}
+        throttled = client.get("/api/me", headers={"Authorization": f"Bearer {token}"})
+        assert throttled.status_code == 429 and int(throttled.headers["retry-after"]) >= 1
+        assert client.get("/health").status_code == 200
+
+
+def test_the_api_sends_security_headers(loopback):
+    import httpx
+
+    base, _ = loopback
+    with httpx.Client(base_url=base) as client:
+        for path in ("/api/me", "/health", "/api/worlds/x", "/openapi.json"):
+            headers = client.get(path).headers
+            assert headers["x-content-type-options"] == "nosniff", path
+            assert headers["content-security-policy"].startswith("default-src 'none'"), path
+        page = client.get("/").headers
+        assert page["x-content-type-options"] == "nosniff" and "script-src" not in page["content-security-policy"]
+        assert page["content-security-policy"].startswith("default-src 'self'")
+
+
+def test_an_alias_bomb_over_http_is_refused_in_a_second_without_memory_growth(loopback):
+    import resource
+
+    import httpx
+
+    base, app = loopback
+    _, token = app.state.services.database.add_user("mallory")
+    bomb = "a0: &a0 [lol]\n" + "".join(f"a{n}: &a{n} [" + ", ".join([f"*a{n - 1}"] * 10) + "]\n" for n in range(1, 8))
+    before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    with httpx.Client(base_url=base, timeout=30) as client:
+        answer = client.post("/api/worlds", content=bomb,
+                             headers={"Authorization": f"Bearer {token}", "Content-Type": "application/yaml"})
+    assert answer.status_code == 422 and "more values than the limit" in answer.json()["message"]
+    assert answer.elapsed.total_seconds() < 5
+    assert resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - before < 50_000   # KiB: under 50 MB
+
+
+def test_the_throttle_forgets_failures_after_its_window():
+    from clarinav.server.throttle import FailedLoginThrottle
+
+    now = [0.0]
+    throttle = FailedLoginThrottle(limit=3, window_s=10.0, clock=lambda: now[0])
+    for _ in range(3):
+        assert throttle.retry_after("10.0.0.1") is None
+        throttle.failed("10.0.0.1")
+    assert throttle.retry_after("10.0.0.1") == 10 and throttle.retry_after("10.0.0.2") is None
+    now[0] = 9.5
+    assert throttle.retry_after("10.0.0.1") == 1
+    now[0] = 10.5
+    assert throttle.retry_after("10.0.0.1") is None

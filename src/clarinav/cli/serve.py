@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import os
+from dataclasses import replace
 from pathlib import Path
 
 from clarinav.cli.common import EXIT_OK
@@ -18,7 +19,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser(
         "serve", help="run the web app and HTTP API",
         description="Serve the web page at / and the API under /api (OpenAPI at /docs and /openapi.json). "
-                    "Every API route needs a bearer token from `clarinav users add NAME`. Several processes "
+                    "Every /api route needs a bearer token from `clarinav users add NAME` (/health and the page "
+                    "do not). For the open internet put a TLS reverse proxy in front (docs/server.md). Several "
+                    "processes "
                     "(--workers, or servers on several machines sharing one postgresql:// database) share "
                     "users, sessions, plans and preferences.")
     parser.add_argument("--host", default="127.0.0.1", help="address to listen on (default: 127.0.0.1)")
@@ -31,6 +34,15 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--workers", type=int, default=1, metavar="N", help="server processes (default: 1)")
     parser.add_argument("--max-body-bytes", type=int, default=None, metavar="N",
                         help="largest request body accepted; larger ones get 413 (default: 1 MiB)")
+    parser.add_argument("--header-timeout", type=float, default=None, metavar="S",
+                        help="seconds a request's headers may take to arrive, else 408 (default: 10)")
+    parser.add_argument("--body-timeout", type=float, default=None, metavar="S",
+                        help="seconds a request's body may take to arrive, else 408 (default: 30)")
+    parser.add_argument("--upload-quota", type=int, default=None, metavar="N",
+                        help="uploaded worlds one user may keep (default: 20)")
+    parser.add_argument("--forwarded-allow-ips", default=None, metavar="IPS",
+                        help="addresses of trusted proxies whose X-Forwarded-For names the client (for "
+                             "throttling failed logins per client; default: none)")
     parser.add_argument("--log-level", default="info", choices=("critical", "error", "warning", "info", "debug"))
     parser.set_defaults(handler=run)
 
@@ -40,7 +52,7 @@ def run(args: argparse.Namespace) -> int:
 
     from clarinav.errors import InputError
     from clarinav.server.database import ServerDatabase
-    from clarinav.server.settings import DATABASE_ENV, DEFAULT_MAX_BODY_BYTES, WORLDS_ENV, ServerSettings
+    from clarinav.server.settings import DATABASE_ENV, WORLDS_ENV, settings_from_environment
 
     if not 0 < args.port < 65536:
         raise InputError(f"--port must be 1-65535, got {args.port}")
@@ -48,14 +60,22 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--workers must be at least 1, got {args.workers}")
     if args.worlds is not None and not args.worlds.is_dir():
         raise InputError(f"--worlds {args.worlds} is not a directory")
-    max_body = args.max_body_bytes or DEFAULT_MAX_BODY_BYTES
-    settings = ServerSettings(database=args.database, worlds=args.worlds, max_body_bytes=max_body)
+    for flag, value in (("--max-body-bytes", args.max_body_bytes), ("--header-timeout", args.header_timeout),
+                        ("--body-timeout", args.body_timeout), ("--upload-quota", args.upload_quota)):
+        if value is not None and not value > 0:
+            raise InputError(f"{flag} must be positive, got {value}")
+    chosen = {name: value for name, value in (("max_body_bytes", args.max_body_bytes),
+                                              ("header_timeout_s", args.header_timeout),
+                                              ("body_timeout_s", args.body_timeout),
+                                              ("upload_worlds", args.upload_quota)) if value is not None}
+    settings = replace(settings_from_environment(), database=args.database, worlds=args.worlds, **chosen)
     ServerDatabase(settings.database_location()).close()   # fail fast (exit 2/3) and migrate once, before workers
     os.environ[DATABASE_ENV] = settings.database_location()
     if args.worlds is not None:
         os.environ[WORLDS_ENV] = str(args.worlds.resolve())
-    os.environ["CLARINAV_MAX_BODY_BYTES"] = str(max_body)
+    os.environ.update(settings.to_environment())
     uvicorn.run("clarinav.server.app:app_from_environment", factory=True, host=args.host, port=args.port,
                 workers=args.workers, log_level=args.log_level, access_log=args.log_level == "debug",
-                timeout_worker_healthcheck=WORKER_HEALTHCHECK_S)
+                timeout_worker_healthcheck=WORKER_HEALTHCHECK_S, http="clarinav.server.protocol:HeaderTimeoutProtocol",
+                forwarded_allow_ips=args.forwarded_allow_ips or "", proxy_headers=args.forwarded_allow_ips is not None)
     return EXIT_OK

@@ -148,6 +148,29 @@ MIGRATIONS: tuple[Migration, ...] = (
             "CREATE INDEX plans_by_session ON plans (session_id)",
         ),
     ),
+    Migration(
+        version=3,
+        description="server: uploaded worlds keep their description, size and content hash (lists read no "
+                    "YAML), deletion marks, and an index by uploader for quotas",
+        sqlite=(
+            "ALTER TABLE worlds ADD COLUMN description TEXT NOT NULL DEFAULT ''",
+            "ALTER TABLE worlds ADD COLUMN region_count INTEGER NOT NULL DEFAULT 0",
+            "ALTER TABLE worlds ADD COLUMN size_bytes INTEGER NOT NULL DEFAULT 0",
+            "ALTER TABLE worlds ADD COLUMN content_hash TEXT NOT NULL DEFAULT ''",
+            "ALTER TABLE worlds ADD COLUMN deleted_at TEXT",
+            "UPDATE worlds SET size_bytes = length(CAST(yaml AS BLOB))",
+            "CREATE INDEX worlds_by_uploader ON worlds (uploaded_by)",
+        ),
+        postgresql=(
+            "ALTER TABLE worlds ADD COLUMN description text NOT NULL DEFAULT ''",
+            "ALTER TABLE worlds ADD COLUMN region_count integer NOT NULL DEFAULT 0",
+            "ALTER TABLE worlds ADD COLUMN size_bytes integer NOT NULL DEFAULT 0",
+            "ALTER TABLE worlds ADD COLUMN content_hash text NOT NULL DEFAULT ''",
+            "ALTER TABLE worlds ADD COLUMN deleted_at timestamptz",
+            "UPDATE worlds SET size_bytes = octet_length(yaml)",
+            "CREATE INDEX worlds_by_uploader ON worlds (uploaded_by)",
+        ),
+    ),
 )
 
 SCHEMA_VERSION_TABLE = {

@@ -19,10 +19,12 @@ from fastapi.staticfiles import StaticFiles
 from clarinav.memory import StoreError
 from clarinav.server.auth import CurrentUser, Found
 from clarinav.server.errors import CatchUnexpected, error_body, install_error_handlers
+from clarinav.server.headers import SecurityHeaders
 from clarinav.server.limits import BodySizeLimit
 from clarinav.server.routes import plans, preferences, sessions, worlds
 from clarinav.server.services import open_services
 from clarinav.server.settings import ServerSettings, settings_from_environment
+from clarinav.server.throttle import FailedLoginThrottle
 
 STATIC = resources.files("clarinav.server") / "static"
 PAGE_HEADERS = {"Content-Security-Policy": "default-src 'self'; img-src 'self' data: blob:; object-src 'none'; "
@@ -48,10 +50,13 @@ def create_app(settings: ServerSettings | None = None, *, detector: Any = None, 
     app = FastAPI(title="clarinav", version="1", lifespan=lifespan,
                   description="Tell a robot in plain English where to go: it asks what is unclear, remembers "
                               "your preferences, says the task back as LTL and plans a path. Every /api route "
-                              "needs `Authorization: Bearer <token>` (`clarinav users add NAME`).")
+                              "needs `Authorization: Bearer <token>` (`clarinav users add NAME`); too many wrong "
+                              "tokens from one address are answered 429 for a while.")
     install_error_handlers(app)
-    app.add_middleware(BodySizeLimit, max_bytes=chosen.max_body_bytes)
+    app.state.throttle = FailedLoginThrottle(chosen.failed_logins, chosen.failed_login_window_s)
+    app.add_middleware(BodySizeLimit, max_bytes=chosen.max_body_bytes, timeout_s=chosen.body_timeout_s)
     app.add_middleware(CatchUnexpected)
+    app.add_middleware(SecurityHeaders)
     for module in (worlds, sessions, plans, preferences):
         app.include_router(module.router)
 

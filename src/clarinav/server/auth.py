@@ -1,4 +1,5 @@
-"""Bearer-token authentication: every API route depends on `current_user`; a missing or wrong token is 401."""
+"""Bearer-token authentication: every API route depends on `current_user`; a missing or wrong token is 401,
+and an address that sent too many wrong tokens lately is 429 (`clarinav.server.throttle`)."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 
 from clarinav.server.database import User
 from clarinav.server.services import Services
+from clarinav.server.throttle import FailedLoginThrottle
 from clarinav.server.tokens import MAX_TOKEN_LENGTH
 
 bearer = HTTPBearer(auto_error=False, description="A token printed by `clarinav users add NAME`.")
@@ -24,13 +26,21 @@ Found = Annotated[Services, Depends(services)]
 """A route parameter of this type receives the app's services."""
 
 
-def current_user(credentials: Annotated[HTTPAuthorizationCredentials | None, Depends(bearer)], found: Found) -> User:
-    """The user whose token is in the Authorization header, else 401."""
+def current_user(request: Request, credentials: Annotated[HTTPAuthorizationCredentials | None, Depends(bearer)],
+                 found: Found) -> User:
+    """The user whose token is in the Authorization header, else 401 (429 while the address is throttled)."""
     if credentials is None:
         raise HTTPException(401, "missing bearer token: send 'Authorization: Bearer <token>'", headers=CHALLENGE)
+    throttle: FailedLoginThrottle = request.app.state.throttle
+    address = request.client.host if request.client else "unknown"
+    wait = throttle.retry_after(address)
+    if wait is not None:
+        raise HTTPException(429, f"too many wrong tokens from this address; try again in {wait} s",
+                            headers={"Retry-After": str(wait)})
     token = credentials.credentials
     user = found.database.user_for_token(token) if len(token) <= MAX_TOKEN_LENGTH else None
     if user is None:
+        throttle.failed(address)
         raise HTTPException(401, "invalid bearer token", headers=CHALLENGE)
     return user
 

@@ -81,6 +81,25 @@ class WorldRecord:
     yaml: str
     uploaded_by: str | None
     created_at: str
+    content_hash: str = ""
+
+
+@dataclass(frozen=True)
+class WorldSummary:
+    """What a list of uploaded worlds shows, read without the YAML."""
+
+    name: str
+    description: str
+    uploaded_by: str | None
+    region_count: int
+    size_bytes: int
+    created_at: str
+
+
+class QuotaError(ClarinavError):
+    """The user has uploaded as many worlds (or bytes) as one user may (the API answers 403)."""
+
+    exit_code = 2
 
 
 class ServerDatabase:
@@ -202,21 +221,88 @@ class ServerDatabase:
         return User(row[0], row[1], _text_time(row[2]))
 
     # ---- worlds ------------------------------------------------------------------------------------------
-    def add_world(self, name: str, yaml_text: str, user_id: str) -> WorldRecord:
-        record = WorldRecord(name=name, yaml=yaml_text, uploaded_by=user_id, created_at=_now())
+    def add_world(self, name: str, yaml_text: str, user_id: str, *, description: str, region_count: int,
+                  content_hash: str, max_worlds: int, max_bytes: int) -> WorldRecord:
+        """Store an upload unless the name was ever taken (ConflictError) or the user's quota of live
+        uploads would be passed (QuotaError); checked and written in one transaction."""
+        record = WorldRecord(name=name, yaml=yaml_text, uploaded_by=user_id, created_at=_now(),
+                             content_hash=content_hash)
+        size = len(yaml_text.encode("utf-8"))
         with self._transaction() as cursor:
-            cursor.run("INSERT INTO worlds (name, yaml, uploaded_by, created_at) VALUES (?, ?, ?, ?)",
-                       (name, yaml_text, user_id, _timestamp(record.created_at, self.backend)))
+            if self.backend == "postgresql":
+                cursor.run("SELECT id FROM users WHERE id = ? FOR UPDATE", (user_id,))   # one upload at a time
+            count, used = self._usage(cursor, user_id)
+            check_quota(count + 1, used + size, max_worlds, max_bytes)
+            cursor.run("INSERT INTO worlds (name, yaml, uploaded_by, created_at, description, region_count, "
+                       "size_bytes, content_hash) VALUES (?, ?, ?, ?, ?, ?, ?, ?)",
+                       (name, yaml_text, user_id, _timestamp(record.created_at, self.backend), description,
+                        region_count, size, content_hash))
         return record
 
-    def world(self, name: str) -> WorldRecord | None:
+    def world_usage(self, user_id: str) -> tuple[int, int]:
+        """(live uploads, their bytes) of `user_id`."""
         with self._transaction() as cursor:
-            row = cursor.one("SELECT name, yaml, uploaded_by, created_at FROM worlds WHERE name = ?", (name,))
-        return None if row is None else WorldRecord(row[0], row[1], row[2], _text_time(row[3]))
+            return self._usage(cursor, user_id)
 
-    def world_names(self) -> list[str]:
+    @staticmethod
+    def _usage(cursor: _Cursor, user_id: str) -> tuple[int, int]:
+        row = cursor.one("SELECT COUNT(*), COALESCE(SUM(size_bytes), 0) FROM worlds "
+                         "WHERE uploaded_by = ? AND deleted_at IS NULL", (user_id,))
+        return (int(row[0]), int(row[1])) if row else (0, 0)
+
+    def world(self, name: str) -> WorldRecord | None:
+        """The live upload called `name` (never a deleted one)."""
         with self._transaction() as cursor:
-            return [row[0] for row in cursor.all("SELECT name FROM worlds ORDER BY name")]
+            row = cursor.one("SELECT name, yaml, uploaded_by, created_at, content_hash FROM worlds "
+                             "WHERE name = ? AND deleted_at IS NULL", (name,))
+        return None if row is None else WorldRecord(row[0], row[1], row[2], _text_time(row[3]), row[4])
+
+    def world_hash(self, name: str) -> str | None:
+        """The content hash of the live upload `name` (a one-row read without the YAML), or None."""
+        with self._transaction() as cursor:
+            row = cursor.one("SELECT content_hash FROM worlds WHERE name = ? AND deleted_at IS NULL", (name,))
+        return None if row is None else str(row[0])
+
+    def world_name_taken(self, name: str) -> bool:
+        """True when an upload ever used `name` (deleted names stay taken, so a session's world never changes)."""
+        with self._transaction() as cursor:
+            return cursor.one("SELECT 1 FROM worlds WHERE name = ?", (name,)) is not None
+
+    def world_summaries(self, offset: int, limit: int, exclude: tuple[str, ...] = ()) -> tuple[list[WorldSummary], int]:
+        """One page of live uploads by name, and how many there are, leaving out the names in `exclude`."""
+        holes = ", ".join("?" * len(exclude))
+        where = "deleted_at IS NULL" + (f" AND name NOT IN ({holes})" if exclude else "")
+        with self._transaction() as cursor:
+            total = cursor.one(f"SELECT COUNT(*) FROM worlds WHERE {where}", exclude)
+            rows = cursor.all(f"SELECT name, description, uploaded_by, region_count, size_bytes, created_at "
+                              f"FROM worlds WHERE {where} ORDER BY name LIMIT ? OFFSET ?", (*exclude, limit, offset))
+        return ([WorldSummary(row[0], row[1], row[2], int(row[3]), int(row[4]), _text_time(row[5])) for row in rows],
+                int(total[0]) if total else 0)
+
+    def unindexed_worlds(self) -> list[WorldRecord]:
+        """Live uploads stored before their summary was (schema version 2): indexed once by the catalogue."""
+        with self._transaction() as cursor:
+            rows = cursor.all("SELECT name, yaml, uploaded_by, created_at, content_hash FROM worlds "
+                              "WHERE content_hash = '' AND deleted_at IS NULL")
+        return [WorldRecord(row[0], row[1], row[2], _text_time(row[3]), row[4]) for row in rows]
+
+    def index_world(self, name: str, description: str, region_count: int, content_hash: str) -> None:
+        with self._transaction() as cursor:
+            cursor.run("UPDATE worlds SET description = ?, region_count = ?, content_hash = ? WHERE name = ?",
+                       (description, region_count, content_hash, name))
+
+    def delete_world(self, name: str, user_id: str) -> str:
+        """Delete the upload `name` if `user_id` uploaded it: "deleted", "missing" or "not_owner". Its YAML
+        is removed; the name stays taken."""
+        with self._transaction() as cursor:
+            row = cursor.one("SELECT uploaded_by FROM worlds WHERE name = ? AND deleted_at IS NULL", (name,))
+            if row is None:
+                return "missing"
+            if row[0] != user_id:
+                return "not_owner"
+            cursor.run("UPDATE worlds SET yaml = '', description = '', deleted_at = ? WHERE name = ?",
+                       (_timestamp(_now(), self.backend), name))
+        return "deleted"
 
     # ---- sessions and plans ----------------------------------------------------------------------------
     def create_session(self, user_id: str, world: str, state: dict[str, Any], transcript: list[dict[str, Any]],
@@ -319,6 +405,16 @@ def check_user_name(name: str) -> str:
             and all(c.isalnum() or c in "._-@" for c in name)):
         raise InputError(f"invalid user name {name!r}: use 1-{MAX_USER_NAME} letters, digits, '.', '_', '-' or '@'")
     return name
+
+
+def check_quota(count: int, size: int, max_worlds: int, max_bytes: int) -> None:
+    """QuotaError when a user would keep `count` uploads of `size` bytes in all, over either limit."""
+    if count > max_worlds:
+        raise QuotaError(f"you may keep at most {max_worlds} uploaded worlds; delete one first "
+                         "(DELETE /api/worlds/NAME)")
+    if size > max_bytes:
+        raise QuotaError(f"your uploaded worlds may hold at most {max_bytes} bytes together; delete one first "
+                         "(DELETE /api/worlds/NAME)")
 
 
 def _psycopg() -> Any:

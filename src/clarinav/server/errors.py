@@ -1,8 +1,9 @@
 """Every error reaches the client as `{"error": code, "message": text}` with a fitting status, never a trace.
 
-Known errors map to statuses (bad input 422, unknown world 404, conflicts 409, database down 503); any
-other exception is logged here with its traceback and answered with a generic 500 body, so clients learn
-nothing about the code. Request validation errors name each bad field without echoing its value.
+Known errors map to statuses (bad input 422, unknown world 404, not the caller's world or over the quota
+403, conflicts 409, database down 503); any other exception is logged here with its traceback and
+answered with a generic 500 body, so clients learn nothing about the code. Request validation errors
+name each bad field without echoing its value.
 """
 
 from __future__ import annotations
@@ -19,14 +20,15 @@ from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from clarinav.errors import InfeasibleError, InputError
 from clarinav.memory import StoreError
-from clarinav.server.database import ConflictError
-from clarinav.server.worlds import UnknownWorldError
+from clarinav.server.database import ConflictError, QuotaError
+from clarinav.server.worlds import NotYourWorldError, UnknownWorldError
 
 log = logging.getLogger("clarinav.server")
 
 HTTP_CODES = {400: "bad_request", 401: "unauthorized", 403: "forbidden", 404: "not_found",
-              405: "method_not_allowed", 409: "conflict", 413: "too_large", 415: "unsupported_media_type",
-              422: "invalid", 500: "internal", 503: "unavailable"}
+              405: "method_not_allowed", 408: "timeout", 409: "conflict", 413: "too_large",
+              415: "unsupported_media_type", 422: "invalid", 429: "too_many_requests", 500: "internal",
+              503: "unavailable"}
 INTERNAL_ERROR = {"error": "internal", "message": "internal server error"}
 
 
@@ -49,8 +51,8 @@ def install_error_handlers(app: FastAPI) -> None:
         message = "; ".join(f"{p['field']}: {p['message']}" for p in problems) or "invalid request"
         return JSONResponse({**error_body(422, message), "problems": problems}, status_code=422)
 
-    for error_type, status in ((UnknownWorldError, 404), (InputError, 422), (InfeasibleError, 422),
-                               (ConflictError, 409)):
+    for error_type, status in ((UnknownWorldError, 404), (NotYourWorldError, 403), (InputError, 422),
+                               (InfeasibleError, 422), (ConflictError, 409), (QuotaError, 403)):
         app.add_exception_handler(error_type, _answer_with(status))
 
     @app.exception_handler(StoreError)

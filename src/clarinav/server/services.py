@@ -9,7 +9,7 @@ from typing import Any
 from clarinav.server.database import ServerDatabase
 from clarinav.server.dialogs import DialogService
 from clarinav.server.settings import ServerSettings
-from clarinav.server.worlds import WorldCatalogue
+from clarinav.server.worlds import UploadQuota, WorldCatalogue
 
 log = logging.getLogger("clarinav.server")
 
@@ -31,7 +31,8 @@ def open_services(settings: ServerSettings, *, detector: Any = None, translator:
     database = ServerDatabase(settings.database_location(), durable=settings.durable)
     dialogs = None
     try:
-        worlds = WorldCatalogue(settings.worlds_directory(), database)
+        worlds = WorldCatalogue(settings.worlds_directory(), database,
+                                UploadQuota(settings.upload_worlds, settings.upload_bytes))
         dialogs = DialogService(database, worlds, detector=detector, translator=translator)
         if settings.warm_up:
             dialogs.on_dialog_thread(lambda: _warm_up(dialogs))

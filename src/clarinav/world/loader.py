@@ -95,7 +95,8 @@ class _Builder:
             raise self.fail(f"unknown key {_short(unknown[0])} (allowed: {', '.join(sorted(WORLD_KEYS))})",
                             (unknown[0],))
         if "name" not in data and self.default_name is None:
-            raise self.fail("missing required key 'name'", ())
+            raise self.fail("missing required key 'name': an uploaded world needs a 'name' (it is how sessions "
+                            "and preferences refer to it)", ())
         name = self.text(data.get("name", self.default_name), ("name",))
         description = self.text(data.get("description", ""), ("description",), allow_empty=True,
                                 limit=LIMITS.description_chars)

@@ -1,4 +1,8 @@
-"""Draw a world and, optionally, a path through it, with matplotlib (headless Agg backend)."""
+"""Draw a world and, optionally, a path through it, with matplotlib (headless Agg backend).
+
+Every label is drawn as plain text (`parse_math=False`): names come from world files anyone may upload,
+and matplotlib would otherwise read `$...$` in them as maths, failing on names such as `cost $\\frac{1}{$`.
+"""
 
 from __future__ import annotations
 
@@ -39,13 +43,13 @@ def draw_world(world: World, ax: Axes, labels: bool = True) -> None:
         if labels and not many:
             x, y = region.center
             ax.text(x, y, region.name + (" (forbidden)" if forbidden else ""), ha="center", va="center",
-                    fontsize=7, color="#222222")
+                    fontsize=7, color="#222222", parse_math=False)
     ax.plot(*world.start_point, marker="o", color="black", markersize=6, zorder=5)
     (x0, y0), (x1, y1) = world.bounds
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
     ax.set_aspect("equal")
-    ax.set_title(world.name)
+    ax.set_title(world.name, parse_math=False)
 
 
 def draw_path(ax: Axes, waypoints: Sequence[Sequence[float]], label: str | None = None) -> None:
@@ -74,7 +78,7 @@ def save_world_plot(world: World, output: str | Path, waypoints: Sequence[Sequen
         if waypoints is not None:
             draw_path(ax, waypoints)
         if title:
-            ax.set_title(title, fontsize=9)
+            ax.set_title(title, fontsize=9, parse_math=False)
         fig.tight_layout()
         output = Path(output)
         output.parent.mkdir(parents=True, exist_ok=True)
