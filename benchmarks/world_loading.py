@@ -126,6 +126,12 @@ def processes(path: Path, runs: int, source: Path | None = None) -> list[tuple[s
     return rows
 
 
+def cpu_s(pid: int) -> float:
+    """CPU seconds (user + system) process `pid` has used so far."""
+    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
 def resident_mb(pid: int) -> float:
     for line in Path(f"/proc/{pid}/status").read_text().splitlines():
         if line.startswith("VmRSS:"):
@@ -148,10 +154,11 @@ def servers(regions: int, runs: int) -> list[tuple[str, str]]:
                     httpx.Client(base_url=f"http://127.0.0.1:{ports[1]}", headers=headers, timeout=600) as two:
                 side = int(regions ** 0.5)
                 text = grid_text(side, regions // side, f"grid-{regions}", shape="box")
-                started = time.perf_counter()
+                started, cpu = time.perf_counter(), cpu_s(first.pid)
                 answer = one.post("/api/worlds", content=text, headers={"Content-Type": "application/yaml"})
                 rows.append((f"POST {regions}-region world ({len(text) // 1024} KiB)",
-                             f"{answer.status_code} in {time.perf_counter() - started:.2f} s"))
+                             f"{answer.status_code} in {time.perf_counter() - started:.2f} s (server CPU "
+                             f"{cpu_s(first.pid) - cpu:.2f} s)"))
                 before = resident_mb(first.pid)
                 started = time.perf_counter()
                 bomb = one.post("/api/worlds", content=alias_bomb(), headers={"Content-Type": "application/yaml"})
@@ -161,10 +168,11 @@ def servers(regions: int, runs: int) -> list[tuple[str, str]]:
                 for label, client in (("first", one), ("second", two)):
                     listed = median_ms(lambda c=client: c.get("/api/worlds").raise_for_status(), runs)
                     rows.append((f"GET /api/worlds, {label} process", f"{listed:.0f} ms"))
-                started = time.perf_counter()
+                started, cpu = time.perf_counter(), cpu_s(second.pid)
                 two.get(f"/api/worlds/grid-{regions}").raise_for_status()
                 rows.append((f"GET /api/worlds/grid-{regions}, second process, first time",
-                             f"{(time.perf_counter() - started) * 1000:.0f} ms"))
+                             f"{(time.perf_counter() - started) * 1000:.0f} ms (server CPU "
+                             f"{(cpu_s(second.pid) - cpu) * 1000:.0f} ms)"))
                 again = median_ms(lambda: two.get(f"/api/worlds/grid-{regions}").raise_for_status(), runs)
                 rows.append((f"GET /api/worlds/grid-{regions}, second process, again", f"{again:.0f} ms"))
         finally:
@@ -174,11 +182,28 @@ def servers(regions: int, runs: int) -> list[tuple[str, str]]:
     return rows
 
 
+def report_processes(path: Path, args: argparse.Namespace, results: dict) -> None:
+    print(f"\n| new process (median of {args.runs}) | wall s | CPU s |\n|---|---|---|")
+    results["processes_s"] = {}
+    mine = processes(path, args.runs, ROOT / "src")
+    for label, wall, cpu in mine:
+        results["processes_s"][label] = {"wall": wall, "cpu": cpu}
+        print(f"| {label} | {wall:.2f} | {cpu:.2f} |")
+    if args.baseline_src:
+        print(f"\n| with {args.baseline_src} (median of {args.runs}) | wall s | CPU s | its CPU / ours |"
+              "\n|---|---|---|---|")
+        results["baseline_s"] = {}
+        theirs = processes(path, args.runs, args.baseline_src.resolve())
+        for (label, wall, cpu), (_, _, ours) in zip(theirs, mine, strict=True):
+            results["baseline_s"][label] = {"wall": wall, "cpu": cpu}
+            print(f"| {label} | {wall:.2f} | {cpu:.2f} | {cpu / ours:.1f}x |")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--runs", type=int, default=5, help="runs per figure (median; default 5)")
     parser.add_argument("--regions", type=int, default=5000, help="regions of the uploaded world (default 5000)")
-    parser.add_argument("--no-server", action="store_true", help="skip part 3")
+    parser.add_argument("--parts", default="123", help="the parts to run (default: 123)")
     parser.add_argument("--baseline-src", type=Path, default=None, metavar="DIR",
                         help="also run part 2 with this src directory first on PYTHONPATH, for a ratio")
     parser.add_argument("--json", type=Path, default=None, metavar="FILE", help="also write the figures as JSON")
@@ -189,26 +214,15 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as directory:
         path = Path(directory) / "grid32.yaml"
         path.write_text(grid_text(32, 32, "grid32"))
-        print(f"32 x 32 grid world, 1,024 regions, {path.stat().st_size // 1024} KiB, connections inferred\n")
-        print("| in this process (median of %d) | ms |\n|---|---|" % args.runs)
-        results["in_process_ms"] = dict(in_process(path, args.runs))
-        for label, value in results["in_process_ms"].items():
-            print(f"| {label} | {value:.0f} |")
-        print(f"\n| new process (median of {args.runs}) | wall s | CPU s |\n|---|---|---|")
-        results["processes_s"] = {}
-        mine = processes(path, args.runs, Path(__file__).resolve().parents[1] / "src")
-        for label, wall, cpu in mine:
-            results["processes_s"][label] = {"wall": wall, "cpu": cpu}
-            print(f"| {label} | {wall:.2f} | {cpu:.2f} |")
-        if args.baseline_src:
-            print(f"\n| with {args.baseline_src} (median of {args.runs}) | wall s | CPU s | its CPU / ours |"
-                  "\n|---|---|---|---|")
-            results["baseline_s"] = {}
-            for (label, wall, cpu), (_, _, ours) in zip(processes(path, args.runs, args.baseline_src.resolve()), mine,
-                                                        strict=True):
-                results["baseline_s"][label] = {"wall": wall, "cpu": cpu}
-                print(f"| {label} | {wall:.2f} | {cpu:.2f} | {cpu / ours:.1f}x |")
-    if not args.no_server:
+        print(f"32 x 32 grid world, 1,024 regions, {path.stat().st_size // 1024} KiB, connections inferred")
+        if "1" in args.parts:
+            print("\n| in this process (median of %d) | ms |\n|---|---|" % args.runs)
+            results["in_process_ms"] = dict(in_process(path, args.runs))
+            for label, value in results["in_process_ms"].items():
+                print(f"| {label} | {value:.0f} |")
+        if "2" in args.parts:
+            report_processes(path, args, results)
+    if "3" in args.parts:
         print("\n| two `clarinav serve` processes, one SQLite database | result |\n|---|---|")
         results["server"] = {}
         for label, value in servers(args.regions, 3):

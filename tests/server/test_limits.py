@@ -207,3 +207,31 @@ def test_the_throttle_forgets_failures_after_its_window():
     assert throttle.retry_after("10.0.0.1") == 1
     now[0] = 10.5
     assert throttle.retry_after("10.0.0.1") is None
+
+
+def test_each_hostile_upload_of_issue_15_is_a_4xx_over_http(loopback):
+    import httpx
+
+    base, app = loopback
+    database = app.state.services.database
+    user, token = database.add_user("mallory")
+    headers = {"Authorization": f"Bearer {token}", "Content-Type": "application/yaml"}
+    box = "{box: [[0, 0], [1, 1]]}"
+    hostile = ["name: x\nregions: !!python/name:os.system\n", "name: !foo x\n", "b: &b {id: a}\n<<: *b\n",
+               "? [a, b]\n: c\n", "name: " + "9" * 5000 + "\n", "regions: " + "[" * 5000 + "]" * 5000 + "\n",
+               f"name: x\ndescription: {'d' * 900_000}\nregions: [{{id: a, shape: {box}}}]\n"]
+    symbols = ("name: symbols\nregions:\n"
+               f"  - {{id: a, name: 'cost $\\frac{{1}}{{$ room', shape: {box}}}\n"
+               f"  - {{id: b, name: '100% <b> {{x}} \\ back', shape: {{box: [[1, 0], [2, 1]]}}}}\n")
+    with httpx.Client(base_url=base, headers=headers, timeout=30) as client:
+        for text in hostile:
+            answer = client.post("/api/worlds", content=text)
+            assert answer.status_code == 422 and answer.json()["message"].startswith("upload.yaml, line "), text[:40]
+        assert client.post("/api/worlds", content=symbols).status_code == 201
+        from clarinav.planning import plan
+
+        result = plan(app.state.services.worlds.get("symbols"), "F b", smooth=False)
+        database.create_session(user.id, "symbols", {}, [], True, plan=("sym", result.to_json()))
+        for image_format in ("png", "svg"):
+            assert client.get(f"/api/plans/sym/image.{image_format}").status_code == 200
+        assert client.get("/api/worlds").status_code == 200

@@ -15,6 +15,7 @@ import hashlib
 import logging
 import re
 import threading
+from collections import OrderedDict
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -28,6 +29,9 @@ log = logging.getLogger(__name__)
 WORLD_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]{0,63}", re.ASCII)
 UPLOAD_SOURCE = "upload.yaml"
 MAX_PAGE = 200
+KEPT_UPLOADS = 32
+"""Validated uploads a process keeps in memory (the least recently used beyond this are dropped; the
+machine's world cache still has them)."""
 
 
 class UnknownWorldError(InputError):
@@ -92,7 +96,7 @@ class WorldCatalogue:
         self.quota = quota or UploadQuota()
         self._lock = threading.Lock()
         self._files: dict[Path, tuple[float, World | None]] = {}
-        self._uploads: dict[str, World] = {}   # content hash -> world
+        self._uploads: OrderedDict[str, World] = OrderedDict()   # content hash -> world, least recent first
         self._indexed = False
 
     def _file_worlds(self) -> dict[str, World]:
@@ -142,7 +146,7 @@ class WorldCatalogue:
             return
         for record in self.database.unindexed_worlds():
             try:
-                world = world_from_yaml(record.yaml, source=f"world '{record.name}'")
+                world = world_from_yaml(record.yaml, source=UPLOAD_SOURCE, default_name=None)
             except InputError as error:
                 log.warning("uploaded world %s no longer loads: %s", record.name, error)
                 continue
@@ -160,14 +164,14 @@ class WorldCatalogue:
             raise UnknownWorldError(f"unknown world {name[:80]!r}")
         with self._lock:
             cached = self._uploads.get(digest) if digest else None
-        if cached is not None:
-            return cached
+            if cached is not None:
+                self._uploads.move_to_end(digest)
+                return cached
         record = self.database.world(name)
         if record is None:
             raise UnknownWorldError(f"unknown world {name[:80]!r}")
-        world = world_from_yaml(record.yaml, source=f"world '{name}'")
-        with self._lock:
-            self._uploads[content_hash(record.yaml)] = world
+        world = world_from_yaml(record.yaml, source=UPLOAD_SOURCE, default_name=None)
+        self._keep(content_hash(record.yaml), world)
         return world
 
     def upload(self, yaml_text: str, user_id: str) -> World:
@@ -187,9 +191,14 @@ class WorldCatalogue:
                                     max_worlds=self.quota.worlds, max_bytes=self.quota.bytes)
         except ConflictError:
             raise ConflictError(f"a world named '{world.name}' already exists") from None
+        self._keep(digest, world)
+        return world
+
+    def _keep(self, digest: str, world: World) -> None:
         with self._lock:
             self._uploads[digest] = world
-        return world
+            while len(self._uploads) > KEPT_UPLOADS:
+                self._uploads.popitem(last=False)
 
     def delete(self, name: str, user_id: str) -> None:
         """Delete an upload of `user_id`'s; UnknownWorldError or NotYourWorldError otherwise."""

@@ -6,6 +6,7 @@ from __future__ import annotations
 from typing import Annotated, Any
 
 from fastapi import APIRouter, HTTPException, Query, Request, Response
+from fastapi.responses import JSONResponse
 
 from clarinav.server.auth import CurrentUser, Found
 from clarinav.server.worlds import MAX_PAGE
@@ -21,8 +22,8 @@ def list_worlds(user: CurrentUser, found: Found, offset: Annotated[int, Query(ge
 
 
 @router.get("/{name}", summary="One world as JSON (regions with polygons, connections, start, forbidden)")
-def get_world(name: str, _: CurrentUser, found: Found) -> dict[str, Any]:
-    return found.worlds.get(name).to_dict()
+def get_world(name: str, _: CurrentUser, found: Found) -> JSONResponse:
+    return JSONResponse(found.worlds.get(name).to_dict())   # plain JSON data already: no per-value encoding
 
 
 @router.post("", status_code=201, summary="Upload a world YAML (422 with the loader's file/line/field message, "
