@@ -141,7 +141,7 @@ class WorldCatalogue:
                          mine=user_id is not None and summary.uploaded_by == user_id)
 
     def _index_old_uploads(self) -> None:
-        """Uploads stored before summaries were (schema version 2) get theirs, once per database."""
+        """Uploads stored before summaries were (schema version 4) get theirs, once per database."""
         if self._indexed:
             return
         for record in self.database.unindexed_worlds():
