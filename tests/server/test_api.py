@@ -276,7 +276,8 @@ def test_a_version_2_database_is_migrated_and_its_sessions_go_on(tmp_path, detec
     with TestClient(create_app(settings, detector=detector, translator=translator)) as client:
         headers = {"Authorization": "Bearer old-token"}
         with sqlite3.connect(path) as migrated:
-            assert migrated.execute("SELECT MAX(version) FROM schema_version").fetchone()[0] == 3
+            assert migrated.execute("SELECT MAX(version) FROM schema_version").fetchone()[0] == \
+                migrations.latest_version()
             assert migrated.execute("SELECT position FROM dialog_sessions").fetchone()[0] is None
         answer = _say(client, headers, "s1", "the green room")
         assert [e["type"] for e in answer["events"]] == ["spec", "plan"]
