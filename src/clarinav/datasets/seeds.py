@@ -241,7 +241,7 @@ def _resolve(spec: Any, world: World, file: str, field: str) -> _Reference:
     words = spec.split()
     head, rest = words[0], words[1:]
     if head in ("rooms", "places"):
-        pool = [r.id for r in (world.rooms if head == "rooms" else world.regions)]
+        pool = [r.id for r in (world.rooms if head == "rooms" else world.places)]
         excluded = {w[1:] for w in rest if w.startswith("-")}
         for region_id in excluded:
             if not world.has(region_id):
@@ -249,7 +249,7 @@ def _resolve(spec: Any, world: World, file: str, field: str) -> _Reference:
         return _Reference("open", None, tuple(r for r in pool if r not in excluded and r not in world.forbidden))
     if head in ("the", "any", "all") and rest:
         category = " ".join(rest)
-        return _Reference(head, category, tuple(r.id for r in world.regions if matches_category(r, category)))
+        return _Reference(head, category, tuple(r.id for r in world.places if matches_category(r, category)))
     raise InputError(f"bad span spec {spec!r}", _where(file, field))
 
 

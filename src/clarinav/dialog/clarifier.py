@@ -74,7 +74,7 @@ class EmbeddedClarifier:
 
 def _map_description(world: World) -> str:
     lines = []
-    for region in world.regions:
+    for region in world.places:
         aliases = f" (also: {', '.join(region.aliases)})" if region.aliases else ""
         attributes = f" {json.dumps(region.attributes)}" if region.attributes else ""
         lines.append(f"- {region.id}: {region.name}{aliases}{attributes}")

@@ -50,11 +50,11 @@ def _options(world: World, candidates: tuple[str, ...], negated: bool) -> tuple[
 
     A place to go to is offered only if the robot may enter and reach it; a place to avoid may be any.
     """
-    known = tuple(c for c in candidates if world.has(c)) or tuple(r.id for r in world.regions if r.kind == "room")
+    known = tuple(c for c in candidates if world.has(c)) or tuple(r.id for r in world.places if r.kind == "room")
     if negated:
-        return known or world.ids
+        return known or world.atoms
     reachable = world.reachable()
-    return tuple(c for c in known if c in reachable) or known or world.ids
+    return tuple(c for c in known if c in reachable) or known or world.atoms
 
 
 def _ungrounded_place(text: str, world: World) -> list[Issue]:
@@ -73,7 +73,7 @@ def _widened(world: World, mention: Mention) -> tuple[str, ...]:
 
     head = head_phrase(mention.text).lower().split()
     if mention.status == "ambiguous" and (not head or head[-1] in GENERIC_PLACE_WORDS):
-        return tuple(dict.fromkeys([*mention.candidates, *world.ids]))
+        return tuple(dict.fromkeys([*mention.candidates, *world.atoms]))
     return mention.candidates
 
 

@@ -107,7 +107,7 @@ def load_scenarios(path: Path | str = DEFAULT_SCENARIOS) -> list[Scenario]:
 def _equivalent(ltl: str, expected: str, world: World) -> bool:
     from clarinav.ltl import equivalent, parse
 
-    return bool(equivalent(parse(ltl), parse(expected), world.ids))
+    return bool(equivalent(parse(ltl), parse(expected), world.atoms))
 
 
 def run_session(script: ScriptedSession, world: World, store: Any, make_session: Callable[..., Any]

@@ -13,13 +13,13 @@ from clarinav.world import World
 def resolve_formula(world: World, formula: Formula | str) -> Formula:
     """Parse `formula` if it is text and check that every atom is a region id of `world`."""
     parsed = parse(formula) if isinstance(formula, str) else formula
-    unknown = sorted(parsed.atoms() - set(world.ids))
+    unknown = sorted(parsed.atoms() - set(world.atoms))
     if unknown:
         atom = unknown[0]
         suggestions = close_regions(world, atom)
         hint = f"; did you mean {', '.join(repr(s) for s in suggestions)}?" if suggestions else (
-            f"; region ids of world '{world.name}' include {', '.join(world.ids[:8])}"
-            + (" ..." if len(world.ids) > 8 else ""))
+            f"; region ids of world '{world.name}' include {', '.join(world.atoms[:8])}"
+            + (" ..." if len(world.atoms) > 8 else ""))
         raise InputError(f"unknown atom '{atom}' in the formula: it is not a region of world '{world.name}'"
                          + hint)
     return parsed
@@ -28,9 +28,9 @@ def resolve_formula(world: World, formula: Formula | str) -> Formula:
 def close_regions(world: World, atom: str, limit: int = 3) -> list[str]:
     """Region ids that look like `atom`, by id spelling and by the region's name and aliases."""
     wanted = _normalise(atom)
-    by_label = [r.id for r in world.regions if wanted in {_normalise(label) for label in r.labels}]
-    keys = {r.id: r.id for r in world.regions}
-    keys.update({_normalise(label): r.id for r in world.regions for label in r.labels})
+    by_label = [p.id for p in world.places if wanted in {_normalise(label) for label in p.labels}]
+    keys = {p.id: p.id for p in world.places}
+    keys.update({_normalise(label): p.id for p in world.places for label in p.labels})
     spelled = [keys[k] for k in difflib.get_close_matches(wanted, list(keys), n=limit * 2, cutoff=0.6)]
     return list(dict.fromkeys(by_label + spelled))[:limit]
 

@@ -1,7 +1,8 @@
 """Build a `World` from YAML or a dict, validating everything the rest of clarinav relies on.
 
-Every error names the file, line and field it is about. Checks: unknown keys, duplicate or malformed
-ids, non-convex or degenerate polygons, regions outside the bounds, overlapping regions, connections
+Every error names the file, line and field it is about. A region entry is a place: one `shape` (a box,
+or a polygon that is split into convex parts when it is not convex) or explicit convex `parts` (the first
+is the main part). Checks: unknown keys, duplicate or malformed ids, degenerate polygons, regions outside the bounds, overlapping regions, connections
 between regions that do not touch, a start outside every region or inside a forbidden one. Regions the
 start cannot reach are reported as warnings, not errors. A spatial index keeps this fast on maps with
 thousands of regions.
@@ -16,18 +17,20 @@ from typing import Any
 
 import numpy as np
 from shapely import STRtree
-from shapely.geometry import LineString, MultiLineString, Polygon
+from shapely.geometry import LineString, MultiLineString, Point, Polygon
 from shapely.geometry.base import BaseGeometry
 from shapely.ops import linemerge
 
 from clarinav.errors import InputError
-from clarinav.world.model import Door, Region, World
+from clarinav.world.convex import convex_parts
+from clarinav.world.model import PART_SEPARATOR, Door, MapGrid, Region, World
 from clarinav.world.yaml_source import Path, SourceMap, load_yaml
 
 REGION_ID = re.compile(r"^[a-z][a-z0-9_]*$")
 RESERVED_IDS = frozenset({"true", "false", "xor"})
-WORLD_KEYS = {"name", "description", "bounds", "start", "regions", "connections", "forbidden"}
-REGION_KEYS = {"id", "name", "aliases", "kind", "shape", "attributes"}
+WORLD_KEYS = {"name", "description", "bounds", "start", "regions", "connections", "forbidden", "map"}
+REGION_KEYS = {"id", "name", "aliases", "kind", "shape", "parts", "attributes"}
+MAP_KEYS = {"yaml", "resolution", "origin", "size", "robot_radius"}
 KINDS = ("room", "free")
 AREA_EPS = 1e-9
 LENGTH_EPS = 1e-6
@@ -85,9 +88,10 @@ class _Builder:
         doors = self.doors(data.get("connections"), regions, by_id)
         forbidden = self.forbidden(data.get("forbidden", []), by_id)
         start_region, start_point = self.start(data.get("start"), regions, forbidden)
+        grid = self.grid(data["map"]) if "map" in data else None
         world = World(name=name, description=description, bounds=bounds, regions=tuple(regions),
                       doors=doors, start_region=start_region, start_point=start_point,
-                      forbidden=forbidden, source=self.where.file, warnings=())
+                      forbidden=forbidden, source=self.where.file, warnings=(), grid=grid)
         unreachable = [r.id for r in regions if r.id not in world.reachable() and r.id not in forbidden]
         if unreachable:
             shown = ", ".join(unreachable[:10]) + (" ..." if len(unreachable) > 10 else "")
@@ -128,16 +132,19 @@ class _Builder:
             raise self.fail("'regions' must be a non-empty list", ("regions",))
         regions: list[Region] = []
         seen: dict[str, int] = {}
+        self.entry_of: dict[str, Path] = {}
         for index, item in enumerate(value):
-            region = self.region(item, ("regions", index))
-            if region.id in seen:
-                raise self.fail(f"duplicate region id '{region.id}' (first used by regions[{seen[region.id]}])",
-                                ("regions", index, "id"))
-            seen[region.id] = index
-            regions.append(region)
+            for region in self.region(item, ("regions", index)):
+                if region.id in seen:
+                    raise self.fail(f"duplicate region id '{region.id}' (first used by regions[{seen[region.id]}])",
+                                    ("regions", index, "id"))
+                seen[region.id] = index
+                self.entry_of[region.id] = ("regions", index, "shape" if "shape" in item else "parts")
+                regions.append(region)
         return regions
 
-    def region(self, item: Any, path: Path) -> Region:
+    def region(self, item: Any, path: Path) -> list[Region]:
+        """The convex regions of one place entry, its main part first (it keeps the place id)."""
         if not isinstance(item, dict):
             raise self.fail("each region must be a mapping with 'id' and 'shape'", path)
         unknown = sorted(set(map(str, item)) - REGION_KEYS)
@@ -147,9 +154,10 @@ class _Builder:
         if "id" not in item:
             raise self.fail("region is missing 'id'", path)
         region_id = item["id"]
-        if not isinstance(region_id, str) or not REGION_ID.match(region_id) or region_id in RESERVED_IDS:
-            raise self.fail(f"bad region id {region_id!r}: use lowercase snake_case ([a-z][a-z0-9_]*), "
-                            "not 'true', 'false' or 'xor'", (*path, "id"))
+        if (not isinstance(region_id, str) or not REGION_ID.match(region_id) or region_id in RESERVED_IDS
+                or PART_SEPARATOR in region_id):
+            raise self.fail(f"bad region id {region_id!r}: use lowercase snake_case ([a-z][a-z0-9_]*) without "
+                            f"'{PART_SEPARATOR}', not 'true', 'false' or 'xor'", (*path, "id"))
         name = self.text(item.get("name", region_id.replace("_", " ")), (*path, "name"))
         aliases = item.get("aliases", [])
         if not isinstance(aliases, list) or not all(isinstance(a, str) and a.strip() for a in aliases):
@@ -157,12 +165,25 @@ class _Builder:
         kind = item.get("kind", "room")
         if kind not in KINDS:
             raise self.fail(f"kind must be one of {', '.join(KINDS)}, got {kind!r}", (*path, "kind"))
-        if "shape" not in item:
-            raise self.fail(f"region '{region_id}' is missing 'shape'", path)
-        polygon = self.shape(item["shape"], (*path, "shape"))
+        if ("shape" in item) == ("parts" in item):
+            raise self.fail(f"region '{region_id}' needs exactly one of 'shape' or 'parts'", path)
+        if "shape" in item:
+            polygons = self.shape(item["shape"], (*path, "shape"), split=True)
+        else:
+            polygons = self.parts(item["parts"], (*path, "parts"))
         attributes = self.attributes(item.get("attributes", {}), (*path, "attributes"))
-        return Region(id=region_id, name=name, polygon=polygon, kind=kind,
-                      aliases=tuple(a.strip() for a in aliases), attributes=attributes)
+        ids = [region_id] + [f"{region_id}{PART_SEPARATOR}{k}" for k in range(2, len(polygons) + 1)]
+        return [Region(id=part_id, name=name, polygon=polygon, kind=kind, place=region_id,
+                       aliases=tuple(a.strip() for a in aliases), attributes=attributes)
+                for part_id, polygon in zip(ids, polygons, strict=True)]
+
+    def parts(self, value: Any, path: Path) -> list[Polygon]:
+        if not isinstance(value, list) or not value:
+            raise self.fail("'parts' must be a non-empty list of convex shapes", path)
+        polygons: list[Polygon] = []
+        for index, spec in enumerate(value):
+            polygons += self.shape(spec, (*path, index), split=False)
+        return polygons
 
     def attributes(self, value: Any, path: Path) -> dict[str, Any]:
         if not isinstance(value, dict):
@@ -179,15 +200,33 @@ class _Builder:
                                 (*path, str(key)))
         return result
 
-    def shape(self, value: Any, path: Path) -> Polygon:
+    def shape(self, value: Any, path: Path, split: bool) -> list[Polygon]:
+        """One convex polygon, or with `split` the convex parts of a simple non-convex polygon."""
+        if isinstance(value, list) and len(value) == 2 and all(isinstance(v, list) for v in value) \
+                and all(len(v) == 2 and not isinstance(v[0], list) for v in value):
+            value = {"box": value}
+        elif isinstance(value, list):
+            value = {"polygon": value}
         if not isinstance(value, dict) or len(value) != 1 or next(iter(value)) not in ("box", "polygon"):
             raise self.fail("shape must be {box: [[xmin, ymin], [xmax, ymax]]} or {polygon: [[x, y], ...]}",
                             path)
         kind, spec = next(iter(value.items()))
         if kind == "box":
             (x0, y0), (x1, y1) = self.box(spec, (*path, "box"))
-            return Polygon([(x0, y0), (x1, y0), (x1, y1), (x0, y1)])
-        return self.convex_polygon(spec, (*path, "polygon"))
+            return [Polygon([(x0, y0), (x1, y0), (x1, y1), (x0, y1)])]
+        try:
+            return [self.convex_polygon(spec, (*path, "polygon"))]
+        except InputError as error:
+            if not split or "not convex" not in error.message:
+                raise
+        return self.split_polygon(spec, (*path, "polygon"))
+
+    def split_polygon(self, spec: list[Any], path: Path) -> list[Polygon]:
+        polygon = Polygon([self.number_pair(p, (*path, i)) for i, p in enumerate(spec)])
+        if not polygon.is_valid:
+            raise self.fail("polygon is not convex and its edges cross (give the vertices in order around it)", path)
+        return [self.convex_polygon([list(c) for c in part.exterior.coords[:-1]], path)
+                for part in convex_parts(polygon)]
 
     def convex_polygon(self, spec: Any, path: Path) -> Polygon:
         if not isinstance(spec, list) or len(spec) < 3:
@@ -205,7 +244,8 @@ class _Builder:
             raise self.fail("polygon is degenerate (zero area)", path)
         polygon = Polygon(points)
         if not (np.all(turns > 0) or np.all(turns < 0)) or not polygon.is_valid:
-            raise self.fail("polygon is not convex (split it into convex regions)", path)
+            raise self.fail("polygon is not convex (give it as a region's 'shape' to split it, not as a part)",
+                            path)
         if polygon.area <= AREA_EPS:
             raise self.fail("polygon is degenerate (zero area)", path)
         winding = sum(np.arctan2(c, d) for c, d in zip(cross, np.einsum(
@@ -226,8 +266,8 @@ class _Builder:
         frame = Polygon([low, (high[0], low[1]), high, (low[0], high[1])]).buffer(LENGTH_EPS)
         for index, region in enumerate(regions):
             if not frame.contains(region.polygon):
-                raise self.fail(f"region '{region.id}' extends outside the bounds {list(low)} to {list(high)}",
-                                ("regions", index, "shape"))
+                raise self.fail(f"region '{region.place}' extends outside the bounds {list(low)} to {list(high)}",
+                                self.entry_of[region.id])
         return low, high
 
     def check_overlaps(self, regions: list[Region]) -> None:
@@ -238,21 +278,34 @@ class _Builder:
                     continue
                 overlap = region.polygon.intersection(regions[other].polygon).area
                 if overlap > AREA_EPS * max(1.0, min(region.polygon.area, regions[other].polygon.area)):
-                    raise self.fail(f"region '{regions[other].id}' overlaps region '{region.id}' "
+                    raise self.fail(f"region '{regions[other].place}' overlaps region '{region.place}' "
                                     f"({overlap:.3g} m^2); regions must not overlap",
-                                    ("regions", int(other), "shape"))
+                                    self.entry_of[regions[other].id])
 
     def doors(self, value: Any, regions: list[Region], by_id: dict[str, Region]) -> dict[frozenset[str], Door]:
         doors: dict[frozenset[str], Door] = {}
-        if value is None:
-            tree = STRtree([r.polygon for r in regions])
-            for index, region in enumerate(regions):
-                for other in tree.query(region.polygon, predicate="intersects"):
-                    if other > index:
-                        door = _door(region, regions[int(other)])
-                        if door is not None:
-                            doors[frozenset(door.regions)] = door
-            return doors
+        allowed: set[frozenset[str]] | None = None
+        if value is not None:
+            allowed = self.connections(value, by_id)
+        tree = STRtree([r.polygon for r in regions])
+        for index, region in enumerate(regions):
+            for other in tree.query(region.polygon, predicate="intersects"):
+                if other > index:
+                    neighbour = regions[int(other)]
+                    if allowed is not None and region.place != neighbour.place \
+                            and frozenset((region.place, neighbour.place)) not in allowed:
+                        continue
+                    door = _door(region, neighbour)
+                    if door is not None:
+                        doors[frozenset(door.regions)] = door
+        return doors
+
+    def connections(self, value: Any, by_id: dict[str, Region]) -> set[frozenset[str]]:
+        """Explicit connections: pairs of places whose touching parts get doors (checked to touch)."""
+        places: dict[str, list[Region]] = {}
+        for region in by_id.values():
+            places.setdefault(region.place, []).append(region)
+        pairs: set[frozenset[str]] = set()
         if not isinstance(value, list):
             raise self.fail("'connections' must be a list of [region, region] pairs", ("connections",))
         for index, pair in enumerate(value):
@@ -262,14 +315,15 @@ class _Builder:
             for side, region_id in enumerate(pair):
                 if region_id not in by_id:
                     raise self.fail(f"unknown region '{region_id}' in connection", (*path, side))
-            if pair[0] == pair[1]:
+            first, second = (by_id[p].place for p in pair)
+            if first == second:
                 raise self.fail(f"region '{pair[0]}' is connected to itself", path)
-            door = _door(by_id[pair[0]], by_id[pair[1]])
-            if door is None:
+            if not any(_door(a, b) is not None for a in places[first] for b in places[second]
+                       if a.polygon.intersects(b.polygon)):
                 raise self.fail(f"regions '{pair[0]}' and '{pair[1]}' do not share an edge, so they cannot be "
                                 "connected", path)
-            doors[frozenset(pair)] = door
-        return doors
+            pairs.add(frozenset((first, second)))
+        return pairs
 
     def forbidden(self, value: Any, by_id: dict[str, Region]) -> frozenset[str]:
         if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
@@ -277,7 +331,8 @@ class _Builder:
         for index, region_id in enumerate(value):
             if region_id not in by_id:
                 raise self.fail(f"unknown region '{region_id}' in forbidden", ("forbidden", index))
-        return frozenset(value)
+        places = {by_id[region_id].place for region_id in value}
+        return frozenset(r.id for r in by_id.values() if r.place in places)
 
     def start(self, value: Any, regions: list[Region], forbidden: frozenset[str]) -> tuple[str, tuple[float, float]]:
         if value is None:
@@ -293,12 +348,31 @@ class _Builder:
             point = region.center
         else:
             point = self.number_pair(value, ("start",))
-            region = next((r for r in regions if r.contains(point)), None)
+            region = next((r for r in regions if r.contains(point)), None) if len(regions) < 64 else \
+                next((regions[int(i)] for i in STRtree([r.polygon for r in regions]).query(
+                    Point(point), predicate="intersects")), None)
             if region is None:
                 raise self.fail(f"start {list(point)} is outside every region", ("start",))
         if region.id in forbidden:
-            raise self.fail(f"the start region '{region.id}' is forbidden", ("start",))
+            raise self.fail(f"the start region '{region.place}' is forbidden", ("start",))
         return region.id, point
+
+    def grid(self, value: Any) -> MapGrid:
+        """The `map` entry of an imported world: where its occupancy grid is and the grid's geometry."""
+        if not isinstance(value, dict) or set(map(str, value)) != MAP_KEYS:
+            raise self.fail(f"'map' must be a mapping with exactly {', '.join(sorted(MAP_KEYS))}", ("map",))
+        size = value["size"]
+        if (not isinstance(size, list) or len(size) != 2
+                or not all(isinstance(v, int) and not isinstance(v, bool) and v > 0 for v in size)):
+            raise self.fail("expected [width, height] in cells", ("map", "size"))
+        resolution, radius = value["resolution"], value["robot_radius"]
+        if not isinstance(resolution, (int, float)) or isinstance(resolution, bool) or not resolution > 0:
+            raise self.fail("expected a positive number of metres per cell", ("map", "resolution"))
+        if not isinstance(radius, (int, float)) or isinstance(radius, bool) or not radius >= 0:
+            raise self.fail("expected a non-negative number of metres", ("map", "robot_radius"))
+        return MapGrid(yaml=self.text(value["yaml"], ("map", "yaml")), resolution=float(resolution),
+                       origin=self.number_pair(value["origin"], ("map", "origin")),
+                       size=(int(size[0]), int(size[1])), robot_radius=float(radius))
 
 
 def _door(a: Region, b: Region) -> Door | None:

@@ -1,4 +1,10 @@
-"""The world a robot moves in: convex regions, the doors between them, a start and forbidden regions.
+"""The world a robot moves in: places made of convex regions, the doors between them, a start, forbidden places.
+
+A *place* is what people name and what an LTL atom stands for (the kitchen); a *region* is one convex part
+of a place, the unit the planner works with. Most hand-written places are one region whose id is the place
+id; an imported or non-convex place has several regions that touch where they connect. Its main part keeps
+the place id, the others are `<place>__2`, `<place>__3`, ... so `world.region(place_id)` is always the main
+part, and entering any part of a place is entering the place.
 
 A `World` is immutable once built; `clarinav.world.loader` builds it from YAML (or a dict) and is the only
 place that validates. Geometry is delegated to shapely, which is made for exactly these polygon queries.
@@ -14,9 +20,12 @@ from typing import Any, Literal
 
 import numpy as np
 from shapely.geometry import Point, Polygon
+from shapely.geometry.base import BaseGeometry
+from shapely.ops import unary_union
 
 from clarinav.errors import InputError
 
+PART_SEPARATOR = "__"
 RegionKind = Literal["room", "free"]
 AttributeValue = str | int | float | bool | tuple[str | int | float | bool, ...]
 Point2 = tuple[float, float]
@@ -24,7 +33,10 @@ Point2 = tuple[float, float]
 
 @dataclass(frozen=True, eq=False)
 class Region:
-    """One convex region. `id` is the atom used in LTL formulas; `name` and `aliases` are what people say."""
+    """One convex region, a part of the place `place` (default: its own id, the LTL atom it stands for).
+
+    `name`, `aliases`, `kind` and `attributes` are the place's: what people say about it.
+    """
 
     id: str
     name: str
@@ -32,6 +44,11 @@ class Region:
     kind: RegionKind = "room"
     aliases: tuple[str, ...] = ()
     attributes: Mapping[str, AttributeValue] = field(default_factory=dict)
+    place: str = ""
+
+    def __post_init__(self) -> None:
+        if not self.place:
+            object.__setattr__(self, "place", self.id)
 
     @cached_property
     def vertices(self) -> np.ndarray:
@@ -62,6 +79,59 @@ class Region:
         """True when `point` lies in the closed region, up to `tolerance` metres."""
         a, b = self.halfspaces
         return bool(np.all(a @ np.asarray(tuple(point), dtype=float) <= b + tolerance))
+
+
+@dataclass(frozen=True, eq=False)
+class Place:
+    """What people name and an LTL atom stands for: one or more convex regions, the main one first."""
+
+    id: str
+    name: str
+    kind: RegionKind
+    aliases: tuple[str, ...]
+    attributes: Mapping[str, AttributeValue]
+    parts: tuple[Region, ...]
+
+    @property
+    def labels(self) -> tuple[str, ...]:
+        """Every phrase that names this place: its name, then its aliases."""
+        return (self.name, *self.aliases)
+
+    @property
+    def main(self) -> Region:
+        """The part whose id is the place id: the largest, where a goal in this place is reached."""
+        return self.parts[0]
+
+    @property
+    def part_ids(self) -> tuple[str, ...]:
+        return tuple(part.id for part in self.parts)
+
+    @cached_property
+    def polygon(self) -> BaseGeometry:
+        """The whole place (a union of its parts, possibly non-convex)."""
+        if len(self.parts) == 1:
+            return self.parts[0].polygon
+        return unary_union([part.polygon for part in self.parts])
+
+    @property
+    def center(self) -> Point2:
+        """A point well inside the place: the centre of its main part."""
+        return self.main.center
+
+    def contains(self, point: Iterable[float], tolerance: float = 1e-7) -> bool:
+        coords = tuple(point)
+        return any(part.contains(coords, tolerance) for part in self.parts)
+
+
+@dataclass(frozen=True)
+class MapGrid:
+    """The occupancy grid a world was imported from: its map_server YAML and the grid's geometry."""
+
+    yaml: str                       # path of the map YAML (absolute, or relative to the world file)
+    resolution: float               # metres per cell
+    origin: Point2                  # map-frame position of the lower-left corner of the lower-left cell
+    size: tuple[int, int]           # (width, height) in cells
+    robot_radius: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -96,6 +166,48 @@ class World:
     description: str = ""
     source: str | None = None
     warnings: tuple[str, ...] = ()
+    grid: MapGrid | None = None
+
+    @cached_property
+    def places(self) -> tuple[Place, ...]:
+        """One entry per place (per LTL atom), in file order: what the language side names and asks about."""
+        grouped: dict[str, list[Region]] = {}
+        for region in self.regions:
+            grouped.setdefault(region.place, []).append(region)
+        places = []
+        for place_id, parts in grouped.items():
+            parts.sort(key=lambda part: part.id != place_id)
+            head = parts[0]
+            places.append(Place(id=place_id, name=head.name, kind=head.kind, aliases=head.aliases,
+                                attributes=head.attributes, parts=tuple(parts)))
+        return tuple(places)
+
+    @cached_property
+    def _places_by_id(self) -> dict[str, Place]:
+        return {place.id: place for place in self.places}
+
+    @property
+    def atoms(self) -> tuple[str, ...]:
+        """Place ids in file order: the alphabet of this world's LTL formulas."""
+        return tuple(place.id for place in self.places)
+
+    def place(self, place_id: str) -> Place:
+        """The place with this id (a region id names its place); InputError naming the known ids otherwise."""
+        found = self._places_by_id.get(place_id)
+        if found is None and place_id in self._by_id:
+            found = self._places_by_id[self._by_id[place_id].place]
+        if found is None:
+            known = ", ".join(self.atoms)
+            raise InputError(f"unknown place '{place_id}' in world '{self.name}' (known: {known})")
+        return found
+
+    def place_of(self, region_id: str) -> str:
+        """The place (LTL atom) the region `region_id` is a part of."""
+        return self.region(region_id).place
+
+    @property
+    def forbidden_places(self) -> frozenset[str]:
+        return frozenset(self.region(r).place for r in self.forbidden)
 
     @cached_property
     def _by_id(self) -> dict[str, Region]:
@@ -112,19 +224,20 @@ class World:
 
     @property
     def ids(self) -> tuple[str, ...]:
-        """Region ids in file order: the alphabet of this world's LTL formulas."""
+        """Region ids in file order: the convex units the planner moves through (see `atoms` for places)."""
         return tuple(region.id for region in self.regions)
 
     @property
-    def rooms(self) -> tuple[Region, ...]:
-        """Regions of kind 'room': the places instructions usually name as goals."""
-        return tuple(region for region in self.regions if region.kind == "room")
+    def rooms(self) -> tuple[Place, ...]:
+        """Places of kind 'room': the places instructions usually name as goals."""
+        return tuple(place for place in self.places if place.kind == "room")
 
     def has(self, region_id: str) -> bool:
+        """True for a place id (the id of its main part) and for the id of any part."""
         return region_id in self._by_id
 
     def region(self, region_id: str) -> Region:
-        """The region with this id; InputError naming the known ids otherwise."""
+        """The region with this id (a place id gives the place's main part); InputError otherwise."""
         try:
             return self._by_id[region_id]
         except KeyError:
@@ -155,7 +268,9 @@ class World:
         return None
 
     def reachable(self, source: str | None = None) -> frozenset[str]:
-        """Regions the robot can reach from `source` (default: the start) without entering a forbidden one."""
+        """Regions the robot can reach from `source` (default: the start) without entering a forbidden one.
+
+        A place is reachable when its main part is (its id is in the result)."""
         origin = source or self.start_region
         seen = {origin}
         queue = deque([origin])
@@ -168,24 +283,36 @@ class World:
         return frozenset(seen)
 
     def to_dict(self) -> dict[str, Any]:
-        """The world as plain data in the YAML contract's shape (every region as a polygon)."""
-        return {
+        """The world as plain data in the YAML contract's shape (one entry per place; parts as polygons)."""
+        data: dict[str, Any] = {
             "name": self.name,
             "description": self.description,
             "bounds": [list(self.bounds[0]), list(self.bounds[1])],
             "start": self.start_region if self.start_point == self.region(self.start_region).center
             else list(self.start_point),
-            "regions": [
-                {
-                    "id": r.id,
-                    "name": r.name,
-                    "aliases": list(r.aliases),
-                    "kind": r.kind,
-                    "shape": {"polygon": r.vertices.round(9).tolist()},
-                    "attributes": {k: list(v) if isinstance(v, tuple) else v for k, v in r.attributes.items()},
-                }
-                for r in self.regions
-            ],
-            "connections": sorted(sorted(pair) for pair in self.doors),
-            "forbidden": sorted(self.forbidden),
+            "regions": [_place_dict(place) for place in self.places],
+            "connections": sorted(map(list, {tuple(sorted({self.place_of(r) for r in pair}))
+                                             for pair in self.doors} - {(p,) for p in self.atoms})),
+            "forbidden": sorted(self.forbidden_places),
         }
+        if self.grid is not None:
+            grid = self.grid
+            data["map"] = {"yaml": grid.yaml, "resolution": grid.resolution, "origin": list(grid.origin),
+                           "size": list(grid.size), "robot_radius": grid.robot_radius}
+        return data
+
+
+def _place_dict(place: Place) -> dict[str, Any]:
+    entry: dict[str, Any] = {
+        "id": place.id,
+        "name": place.name,
+        "aliases": list(place.aliases),
+        "kind": place.kind,
+    }
+    shapes = [{"polygon": part.vertices.round(9).tolist()} for part in place.parts]
+    if len(shapes) == 1:
+        entry["shape"] = shapes[0]
+    else:
+        entry["parts"] = shapes
+    entry["attributes"] = {k: list(v) if isinstance(v, tuple) else v for k, v in place.attributes.items()}
+    return entry

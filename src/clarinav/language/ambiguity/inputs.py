@@ -54,5 +54,5 @@ def looks_english(text: str, map_words: frozenset[str] = frozenset()) -> bool:
 
 def map_words(world: World) -> frozenset[str]:
     """Lower-case words of the map's region ids, names and aliases."""
-    labels = [part for region in world.regions for part in (region.id, region.name, *region.aliases)]
+    labels = [part for region in world.places for part in (region.id, region.name, *region.aliases)]
     return frozenset(re.findall(r"[^\W\d_]+", " ".join(labels).lower().replace("_", " ")))

@@ -28,7 +28,7 @@ SYSTEM_PROMPT = (
 def describe_map(world: World) -> str:
     """The map as the model sees it: one line per region with its names and attributes."""
     lines = []
-    for region in world.regions:
+    for region in world.places:
         names = ", ".join((region.name, *region.aliases))
         attributes = ", ".join(f"{k}={v}" for k, v in region.attributes.items())
         lines.append(f"- {region.id}: {names}" + (f" ({attributes})" if attributes else ""))

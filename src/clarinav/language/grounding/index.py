@@ -32,7 +32,7 @@ from clarinav.language.grounding.vocabulary import (
     STOP_WORDS,
     SYNONYMS,
 )
-from clarinav.world import Region, World
+from clarinav.world import Place, World
 
 COLOUR_KEYS = ("color", "colour")
 SIZE_KEYS = ("size",)
@@ -87,7 +87,7 @@ class RegionWords:
     keyed: frozenset[str] = frozenset()
 
 
-def _region_words(region: Region) -> RegionWords:
+def _region_words(region: Place) -> RegionWords:
     labels = tuple(
         dict.fromkeys(words for words in (phrase_words(label) for label in (*region.labels, region.id)) if words)
     )
@@ -139,7 +139,7 @@ class WorldIndex:
 
     def __init__(self, world: World) -> None:
         self.world = world
-        self.entries = tuple(_region_words(region) for region in world.regions)
+        self.entries = tuple(_region_words(region) for region in world.places)
         self.by_id = {entry.id: entry for entry in self.entries}
         self.order = {entry.id: i for i, entry in enumerate(self.entries)}
         self.enterable = world.reachable() - world.forbidden

@@ -102,13 +102,13 @@ def score(translator: Translator, examples: Sequence[Example], setting: str,
         except ClarinavError:
             predicted = None
         times.append((time.perf_counter() - started) * 1000.0)
-        right = predicted is not None and same(predicted, example.gold, world.ids)
+        right = predicted is not None and same(predicted, example.gold, world.atoms)
         correct += right
         fixed = parse(corrected_template(to_spot(example.gold)))
         if fixed == example.gold:
             fixed_correct += right
         else:
-            fixed_correct += predicted is not None and same(predicted, fixed, world.ids)
+            fixed_correct += predicted is not None and same(predicted, fixed, world.atoms)
         if not known_noise(example):
             clean_correct, clean_total = clean_correct + right, clean_total + 1
     return Score(setting, translator.name, correct, len(examples), statistics.median(times) if times else 0.0,

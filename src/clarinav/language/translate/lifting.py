@@ -92,7 +92,7 @@ def _excluded_by_negation(words: str, status: str, ids: tuple[str, ...], world: 
         return ()
     if status == "resolved":
         return ids
-    rooms = [r.id for r in world.regions if r.kind == "room" and "with" not in r.attributes]
+    rooms = [r.id for r in world.places if r.kind == "room" and "with" not in r.attributes]
     excluded = tuple(r for r in rooms if r not in ids)
     return excluded if 0 < len(excluded) < len(rooms) else ()
 
@@ -105,7 +105,7 @@ def _names_movable_object(words: str, ids: tuple[str, ...], world: World) -> boo
 
 
 def object_variants(region_id: str, world: World) -> list[str]:
-    return [r.id for r in world.regions if "with" in r.attributes and world.neighbours(r.id) == (region_id,)]
+    return [r.id for r in world.places if "with" in r.attributes and world.neighbours(r.id) == (region_id,)]
 
 
 def _slot_mode(status: str, ids: tuple[str, ...]) -> SlotMode | None:

@@ -33,7 +33,7 @@ ANSWER_TOKENS = 200  # a formula and one English sentence; a model that rambles 
 
 def regions_prompt(world: World) -> str:
     lines = [f"- {r.id}: {r.name}" + (f" (also: {', '.join(r.aliases)})" if r.aliases else "")
-             for r in world.regions]
+             for r in world.places]
     return "Regions of the map:\n" + "\n".join(lines)
 
 
@@ -77,10 +77,10 @@ def parse_answer(text: str, world: World, instruction: str | None = None) -> For
         formula = parse(answer["ltl"])
     except Exception as error:  # the LTL parser's message is what the model needs to fix its answer
         raise ValueError(f"the formula does not parse: {error}") from error
-    invented = sorted(formula.atoms() - set(world.ids))
+    invented = sorted(formula.atoms() - set(world.atoms))
     if invented:
         raise ValueError(f"the formula names regions that are not on the map: {', '.join(invented)}; "
-                         f"use only {', '.join(world.ids)}")
+                         f"use only {', '.join(world.atoms)}")
     problem = grounding_problem(formula, instruction, world) if instruction is not None else None
     if problem:
         raise ValueError(problem)
@@ -110,7 +110,7 @@ class LLMTranslator:
                     Message("user", f"{regions_prompt(world)}\n\nInstruction: {json.dumps(text)}")]
         try:
             formula = complete_validated(self.model, messages, lambda answer: parse_answer(answer, world, text),
-                                         retries=1, grammar=ltl_answer_gbnf(world.ids),
+                                         retries=1, grammar=ltl_answer_gbnf(world.atoms),
                                          json_schema=ltl_answer_schema(), max_tokens=ANSWER_TOKENS)
         except LLMError as error:
             fallback = self.fallback.translate(text, world)

@@ -30,7 +30,7 @@ def set_preference(body: PreferenceSet, user: CurrentUser, found: Found) -> dict
     unknown = [region for region in body.regions if not world.has(region)]
     if unknown:
         raise InputError(f"unknown region(s) {', '.join(map(repr, unknown))} in world '{world.name}' "
-                         f"(known: {', '.join(world.ids)})")
+                         f"(known: {', '.join(world.atoms)})")
     return _public(found.database.preferences.set(user.id, body.key, body.regions, world.name, body.utterance))
 
 
