@@ -144,11 +144,17 @@ def _world_data(grid: OccupancyMap, labels: Labels, cells: np.ndarray, places: t
             map_ref = map_ref.relative_to(out_path.resolve().parent)
         except ValueError:
             pass
-    extent = grid.extent
+    known_rows, known_cols = np.nonzero(grid.data >= 0)
+    margin = 2
+    r0, r1 = max(known_rows.min() - margin, 0), min(known_rows.max() + 1 + margin, grid.height)
+    c0, c1 = max(known_cols.min() - margin, 0), min(known_cols.max() + 1 + margin, grid.width)
+    res = grid.resolution
+    low = [round(float(grid.origin[0] + c0 * res), 6), round(float(grid.origin[1] + (grid.height - r1) * res), 6)]
+    high = [round(float(grid.origin[0] + c1 * res), 6), round(float(grid.origin[1] + (grid.height - r0) * res), 6)]
     return {
         "name": labels.name,
         "description": labels.description or f"imported from the Nav2 map {map_path.name}",
-        "bounds": [[extent[0], extent[2]], [extent[1], extent[3]]],
+        "bounds": [low, high],             # the known part of the map
         "start": start,
         "map": {"yaml": str(map_ref), "resolution": grid.resolution, "origin": list(grid.origin),
                 "size": [grid.width, grid.height], "robot_radius": radius},
