@@ -127,3 +127,78 @@ def test_grid_world_is_connected_four_ways() -> None:
     assert len(world.regions) == 12
     assert world.neighbours("r1_c1") == ("r0_c1", "r1_c0", "r1_c2", "r2_c1")
     assert len(world.reachable()) == 12
+
+
+def test_a_non_convex_shape_becomes_one_place_of_convex_parts() -> None:
+    world = world_from_yaml("""
+name: l_shape
+start: hall
+regions:
+  - id: hall
+    shape: {box: [[0, 0], [2, 2]]}
+  - id: lounge
+    name: lounge
+    aliases: [sitting room]
+    shape: {polygon: [[2, 0], [6, 0], [6, 1], [3, 1], [3, 4], [2, 4]]}
+forbidden: []
+""", "l.yaml")
+    lounge = world.place("lounge")
+    assert len(lounge.parts) == 2 and lounge.main.id == "lounge"
+    assert {r.id for r in lounge.parts} == {"lounge", "lounge__2"}
+    assert all(r.place == "lounge" and r.name == "lounge" and r.aliases == ("sitting room",) for r in lounge.parts)
+    assert lounge.polygon.area == pytest.approx(7.0)
+    assert world.atoms == ("hall", "lounge")
+    assert [p.id for p in world.places] == ["hall", "lounge"]
+    assert world.connected("lounge", "lounge__2")
+    assert world_from_dict(world.to_dict()).atoms == world.atoms
+
+
+def test_explicit_parts_and_place_level_forbidden_and_connections() -> None:
+    world = world_from_yaml("""
+name: parts
+start: a
+regions:
+  - id: a
+    shape: {box: [[0, 0], [1, 1]]}
+  - id: b
+    parts: [{box: [[1, 0], [3, 1]]}, [[1, 1], [2, 3]]]
+  - id: c
+    shape: {box: [[2, 1], [3, 3]]}
+connections: [[a, b]]
+forbidden: [b]
+""", "parts.yaml")
+    assert world.region("b__2").place == "b"
+    assert world.forbidden == {"b", "b__2"} and world.forbidden_places == {"b"}
+    assert world.connected("b", "b__2")               # parts of one place always connect
+    assert not world.connected("b__2", "c")           # connections are listed: c is not connected to b
+    assert world.place("b__2") is world.place("b")
+
+
+def test_a_part_must_be_convex() -> None:
+    with pytest.raises(InputError, match="not convex"):
+        world_from_yaml("""
+name: bad
+regions:
+  - id: a
+    parts: [{polygon: [[0, 0], [4, 0], [4, 1], [1, 1], [1, 4], [0, 4]]}]
+""", "bad.yaml")
+
+
+def test_planning_on_parts_reaches_the_place_in_any_part() -> None:
+    from clarinav.planning import plan
+
+    world = world_from_yaml("""
+name: ring
+start: a
+regions:
+  - id: a
+    shape: {box: [[0, 0], [1, 1]]}
+  - id: b
+    parts: [{box: [[1, 0], [4, 1]]}, {box: [[3, 1], [4, 3]]}]
+  - id: c
+    shape: {box: [[0, 1], [3, 3]]}
+""", "ring.yaml")
+    result = plan(world, "F c & G !b")
+    assert result.satisfiable and "b" not in result.regions and "b__2" not in result.regions
+    result = plan(world, "F b")
+    assert result.satisfiable and "b" in {world.place_of(r) for r in result.regions}
