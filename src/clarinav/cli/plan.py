@@ -32,6 +32,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--no-smooth", action="store_true",
                         help="return the polyline through door midpoints instead of a smooth trajectory")
     parser.add_argument("--plot", metavar="out.png", help="also draw the map and the path (.png or .svg)")
+    parser.add_argument("--export", nargs=2, metavar=("FORMAT", "DIR"),
+                        help="also write the plan for a robot: 'nav2 DIR' writes path.yaml, waypoints.yaml, "
+                             "keepout.yaml and send_to_nav2.py into DIR (see docs/robot.md)")
+    parser.add_argument("--mcap", action="store_true", help="with --export nav2, also write DIR/plan.mcap")
     add_json_flag(parser)
     parser.set_defaults(handler=_plan)
 
@@ -42,12 +46,19 @@ def _plan(args: argparse.Namespace) -> int:
 
     if args.plot and not args.plot.lower().endswith((".png", ".svg")):
         raise InputError(f"--plot must end in .png or .svg, got '{args.plot}'")
+    if args.export and args.export[0] != "nav2":
+        raise InputError(f"--export supports 'nav2', got '{args.export[0]}'")
     world = load_world_arg(args.world, warn=False)   # map warnings are `clarinav world show`'s business
     result = plan(world, args.ltl, method=args.method, smooth=not args.no_smooth)
     for message in result.warnings:
         report_warning(message)
     if args.plot:
         plot_plan(world, result, args.plot)
+    exported = None
+    if args.export and result.satisfiable:
+        from clarinav.ros import export_nav2
+
+        exported = export_nav2(world, result, args.export[1], mcap=args.mcap)
     if args.json:
         print_json(result.to_json())
     elif result.satisfiable:
@@ -58,6 +69,9 @@ def _plan(args: argparse.Namespace) -> int:
         print(f"  planner: {result.planner}, {result.dfa_states} DFA states, {result.time_ms['total']:.0f} ms")
         if args.plot:
             print(f"  wrote {args.plot}")
+        if exported is not None:
+            print(f"  wrote {', '.join(exported.files)} to {exported.directory}"
+                  + (f" (keepout: {', '.join(exported.kept_out)})" if exported.kept_out else ""))
     if not result.satisfiable:
         if not args.json:
             report_error(f"no plan: {result.reason}")

@@ -1,6 +1,7 @@
+# An L-shaped polygon is split into convex parts now; a polygon whose edges cross is still an error.
 name: nonconvex
 regions:
   - id: dock
     shape: {box: [[0, 0], [10, 10]]}
   - id: l_shaped_hall
-    shape: {polygon: [[10, 0], [20, 0], [20, 10], [15, 10], [15, 5], [10, 5]]}
+    shape: {polygon: [[10, 0], [20, 10], [20, 0], [10, 10]]}
