@@ -1,4 +1,3 @@
-# An L-shaped polygon is split into convex parts now; a polygon whose edges cross is still an error.
 name: nonconvex
 regions:
   - id: dock
