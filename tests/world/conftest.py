@@ -11,7 +11,6 @@ sys.path.insert(0, str(Path(__file__).parent))
 
 from drawn_maps import save_house  # noqa: E402
 
-SHARED_MAPS = Path(__file__).resolve().parents[2] / ".." / "shared" / "maps"
 
 
 @pytest.fixture(scope="session")
@@ -28,10 +27,3 @@ def house_world(house_files: tuple[Path, Path], tmp_path_factory: pytest.TempPat
     out = map_path.parent / "house_world.yaml"
     out.write_text(world_yaml(import_map(map_path, labels, out_path=out).data), encoding="utf-8")
     return load_world(out)
-
-
-def shared_map(name: str) -> Path:
-    path = SHARED_MAPS / f"{name}.yaml"
-    if not path.exists():
-        pytest.skip(f"the shared Nav2 maps are not here ({path}); see worlds/README.md to fetch them")
-    return path

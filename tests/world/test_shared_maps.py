@@ -7,8 +7,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import shared_map
-from test_importer import clearance_on_grid, dense
+from grid_checks import clearance_on_grid, dense
+from nav2_maps import shared_map
 
 from clarinav.planning import plan
 from clarinav.world import load_world

@@ -121,5 +121,6 @@ def _one(roslibpy: Any, ros: Any, label: str, mode: str, directory: Path, file: 
     say(f"{label}: sent {name} ({action_type})")
     if not done.wait(timeout):
         raise InfeasibleError(f"no result from {name} within {timeout:g} s")
-    say(f"{label}: {'SUCCEEDED' if outcome['status'] == SUCCEEDED else f'status {outcome['status']}'}")
-    return SentTask(label=label, status=outcome["status"], feedback=outcome["feedback"])
+    status = outcome["status"]
+    say(f"{label}: " + ("SUCCEEDED" if status == SUCCEEDED else f"status {status}"))
+    return SentTask(label=label, status=status, feedback=outcome["feedback"])

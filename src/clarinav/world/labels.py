@@ -154,6 +154,11 @@ def _place(item: Any, path: FieldPath, fail: Any, index: int) -> PlaceLabel:
     attributes = item.get("attributes", {})
     if not isinstance(attributes, dict):
         raise fail("'attributes' must be a mapping of names to values", (*path, "attributes"))
+    scalar = (str, int, float, bool)
+    for key, value in attributes.items():
+        if not (isinstance(value, scalar) or (isinstance(value, list) and all(isinstance(v, scalar) for v in value))):
+            raise fail("attribute values must be strings, numbers, booleans or lists of them",
+                       (*path, "attributes", str(key)))
     if ("polygon" in item) == ("point" in item):
         raise fail(f"place '{place_id}' needs exactly one of 'polygon' (its area) or 'point' (a point inside it)",
                    path)

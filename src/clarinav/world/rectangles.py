@@ -14,6 +14,7 @@ from scipy import ndimage
 
 Rectangle = tuple[int, int, int, int, int]   # (label, row0, row1, col0, col1), half-open cell ranges
 MIN_SIDE = 3
+BATCH = 256                 # squares tried per distance transform
 
 
 def rectangles(labels: np.ndarray, min_side: int = MIN_SIDE) -> list[Rectangle]:
@@ -33,18 +34,31 @@ def rectangles(labels: np.ndarray, min_side: int = MIN_SIDE) -> list[Rectangle]:
 
 
 def _fat(mask: np.ndarray, min_side: int) -> list[tuple[int, int, int, int]]:
-    """Maximal rectangles grown from the largest squares of `mask` (which this consumes)."""
+    """Maximal rectangles grown from the largest squares of `mask` (which this consumes).
+
+    One distance transform serves a batch: squares are taken largest first while they are still wholly
+    free, each grown into a maximal rectangle, and the transform is recomputed only for the next batch.
+    """
     found = []
     while True:
         side = ndimage.distance_transform_cdt(np.pad(mask, 1), metric="chessboard")[1:-1, 1:-1]
-        best = int(side.max(initial=0))
-        if 2 * best - 1 < min_side:
+        half = (min_side + 2) // 2
+        top = int(side.max(initial=0))
+        if top < half:
             return found
-        row, col = np.unravel_index(int(np.argmax(side)), side.shape)
-        r0, r1, c0, c1 = row - best + 1, row + best, col - best + 1, col + best
-        r0, r1, c0, c1 = _grow(mask, r0, r1, c0, c1)
-        found.append((r0, r1, c0, c1))
-        mask[r0:r1, c0:c1] = False
+        rows, cols = np.nonzero(side >= max(half, (top + 1) // 2))
+        sizes = side[rows, cols]
+        order = np.argsort(-sizes, kind="stable")[:BATCH]
+        for k in order.tolist():
+            best, row, col = int(sizes[k]), int(rows[k]), int(cols[k])
+            if not mask[row, col]:
+                continue
+            r0, r1, c0, c1 = row - best + 1, row + best, col - best + 1, col + best
+            if not mask[r0:r1, c0:c1].all():
+                continue
+            r0, r1, c0, c1 = _grow(mask, r0, r1, c0, c1)
+            found.append((r0, r1, c0, c1))
+            mask[r0:r1, c0:c1] = False
 
 
 def _grow(mask: np.ndarray, r0: int, r1: int, c0: int, c1: int) -> tuple[int, int, int, int]:

@@ -243,6 +243,7 @@ def _join_narrow(cells: np.ndarray, narrow: np.ndarray, places: list[SegmentedPl
     sizes = np.bincount(cells.ravel(), minlength=len(places) + 1)
     objects = ndimage.find_objects(narrow)
     doorways = sum(p.id.startswith("door_") and p.label is None for p in places)
+    open_floor = sum(p.id.startswith("free_") and p.label is None for p in places)
     for component in range(1, count + 1):
         window = objects[component - 1]
         if window is None:
@@ -258,6 +259,6 @@ def _join_narrow(cells: np.ndarray, narrow: np.ndarray, places: list[SegmentedPl
         elif around:
             target = max(around, key=lambda p: sizes[p])
         else:
-            open_floor = sum(p.id.startswith("free_") for p in places) + 1
+            open_floor += 1
             target = add(SegmentedPlace(f"free_{open_floor}", f"open floor {open_floor}", "free"))
         cells[window][mask] = target
