@@ -8,6 +8,10 @@ and position and velocity are continuous where pieces meet. Each meeting point i
 and in both closed regions. Writing every control point as an affine map of the free variables removes
 the continuity equalities; the second-order cone program is assembled from sparse matrices and solved by
 Clarabel through Drake.
+
+A lasso (an ongoing task: a prefix, then a loop repeated forever) is one program over the prefix's
+pieces and one lap's: the lap ends where it began, on the door through which the prefix entered it,
+with the same velocity, so every lap joins the next as smoothly as the prefix joins the first.
 """
 
 from __future__ import annotations
@@ -26,20 +30,26 @@ from clarinav.planning.bezier import (
     energy_weight,
     visit_depth,
 )
-from clarinav.world import Door, World
+from clarinav.world import Door, Region, World
 
 MARGIN = 1e-6
 
 
 def convex_restriction(world: World, regions: Sequence[str], start: Sequence[float],
-                       goal: Sequence[float]) -> tuple[np.ndarray, ...] | None:
+                       goal: Sequence[float] | None, *, loop_from: int | None = None) -> tuple[np.ndarray, ...] | None:
     """Control points (each (DEGREE + 1, 2)) of the best smooth curve from `start` to `goal` visiting
-    `regions` in order, one piece per visit; None if Clarabel fails."""
+    `regions` in order, one piece per visit; None if Clarabel fails.
+
+    With `loop_from = k`, `regions[k:]` is one lap of a loop entered from `regions[k - 1]` (so the lap's
+    last region is `regions[k - 1]` again): there is no goal, the last piece ends on the door into
+    `regions[k]` at the point and with the velocity with which piece k - 1 crossed it, and the length
+    minimised is the prefix's plus one lap's.
+    """
     from pydrake.solvers import ClarabelSolver, MathematicalProgram
 
     visits = len(regions)
     doors = [world.door(regions[i], regions[i + 1]) for i in range(visits - 1)]
-    control, offset = _control_points(visits, doors, start, goal)
+    control, offset = _control_points(visits, doors, start, goal, loop_from)
     size = control.shape[1]
 
     program = MathematicalProgram()
@@ -60,7 +70,8 @@ def convex_restriction(world: World, regions: Sequence[str], start: Sequence[flo
     pointer, columns, values = chord_matrix.indptr, chord_matrix.indices, chord_matrix.data
     for k in range(len(slack)):
         begin, middle, end = pointer[2 * k], pointer[2 * k + 1], pointer[2 * k + 2]
-        used, position = np.unique(columns[begin:end], return_inverse=True)
+        used = sorted(set(columns[begin:end].tolist()))
+        position = np.searchsorted(used, columns[begin:end])
         cone = np.zeros((3, len(used) + 1))
         cone[0, -1] = 1.0
         cone[1, position[:middle - begin]] = values[begin:middle]
@@ -82,13 +93,15 @@ def convex_restriction(world: World, regions: Sequence[str], start: Sequence[flo
     return tuple(points)
 
 
-def _control_points(visits: int, doors: Sequence[Door], start: Sequence[float],
-                    goal: Sequence[float]) -> tuple[sparse.csr_matrix, np.ndarray]:
+def _control_points(visits: int, doors: Sequence[Door], start: Sequence[float], goal: Sequence[float] | None,
+                    loop_from: int | None = None) -> tuple[sparse.csr_matrix, np.ndarray]:
     """(M, c) with the stacked control points [x, y of piece 0 point 0, ...] = M z + c.
 
     z holds the door parameters s_0 .. s_{n-2}, then two coordinates per free control point: P_0[1] and
     P_i[2 .. DEGREE-1]. P_i[0] and P_i[DEGREE] are door points (or the start and goal), and velocity
-    continuity fixes P_i[1] = 2 P_i[0] - P_{i-1}[DEGREE-1] for i > 0.
+    continuity fixes P_i[1] = 2 P_i[0] - P_{i-1}[DEGREE-1] for i > 0. A loop from k ends piece n-1 on
+    door k-1 (parameter s_{k-1}) and shares P_{k-1}[DEGREE-1] as its P_{n-1}[DEGREE-1], which makes the
+    lap's end continuous in position and velocity with the crossing into piece k.
     """
     points_per_piece = DEGREE + 1
     offset = np.zeros(2 * visits * points_per_piece)
@@ -113,10 +126,12 @@ def _control_points(visits: int, doors: Sequence[Door], start: Sequence[float],
 
     for i in range(visits):
         for k in range(1 if i == 0 else 2, DEGREE):
-            free[(i, k)] = column
-            put(row(i, k), column, (1.0, 0.0))
-            put(row(i, k), column + 1, (0.0, 1.0))
-            column += 2
+            tied = loop_from is not None and i == visits - 1 and k == DEGREE - 1
+            free[(i, k)] = free[(loop_from - 1, k)] if tied else column
+            put(row(i, k), free[(i, k)], (1.0, 0.0))
+            put(row(i, k), free[(i, k)] + 1, (0.0, 1.0))
+            if not tied:
+                column += 2
     for i in range(visits):
         if i == 0:
             offset[row(0, 0):row(0, 0) + 2] = start
@@ -126,7 +141,9 @@ def _control_points(visits: int, doors: Sequence[Door], start: Sequence[float],
             previous = free[(i - 1, DEGREE - 1)]
             put(row(i, 1), previous, (-1.0, 0.0))
             put(row(i, 1), previous + 1, (0.0, -1.0))
-        if i == visits - 1:
+        if i == visits - 1 and loop_from is not None:
+            door_point(i, DEGREE, loop_from - 1)
+        elif i == visits - 1:
             offset[row(i, DEGREE):row(i, DEGREE) + 2] = goal
         else:
             door_point(i, DEGREE, i)
@@ -154,16 +171,17 @@ def _step_blocks(visits: int) -> sparse.csr_matrix:
 def _containment(world: World, regions: Sequence[str]) -> tuple[sparse.csr_matrix, np.ndarray]:
     """(H, h) with H C <= h saying: inner control points in their region (less MARGIN), and the middle of
     every piece after the first `visit_depth` inside it."""
-    middle = bernstein(DEGREE, np.array([0.5]))[0]
-    blocks, limits = [], []
-    for visit, region_id in enumerate(regions):
-        region = world.region(region_id)
-        a, b = region.halfspaces
-        weights = [np.eye(DEGREE + 1)[k] for k in range(1, DEGREE)]
-        bounds = [b - MARGIN] * len(weights)
-        if visit > 0:
-            weights.append(middle)
-            bounds.append(b - visit_depth(region))
-        blocks.append(np.vstack([np.kron(w[None, :], a) for w in weights]))
-        limits.extend(bounds)
-    return sparse.block_diag(blocks, format="csr"), np.concatenate(limits)
+    rows = [_region_rows(world.region(region_id), visit > 0) for visit, region_id in enumerate(regions)]
+    return sparse.block_diag([block for block, _ in rows], format="csr"), np.concatenate([limit for _, limit in rows])
+
+
+@lru_cache(maxsize=4096)
+def _region_rows(region: Region, deep: bool) -> tuple[np.ndarray, np.ndarray]:
+    """One visit's containment rows (the same for every visit of this region, so kept)."""
+    a, b = region.halfspaces
+    weights = [np.eye(DEGREE + 1)[k] for k in range(1, DEGREE)]
+    bounds = [b - MARGIN] * len(weights)
+    if deep:
+        weights.append(bernstein(DEGREE, np.array([0.5]))[0])
+        bounds.append(b - visit_depth(region))
+    return np.vstack([np.kron(w[None, :], a) for w in weights]), np.concatenate(bounds)
