@@ -100,3 +100,12 @@ def test_an_ongoing_task_exports_its_cycle_with_a_repeat_flag(exported, tmp_path
     assert out.repeat and "cycle.yaml" in out.files
     assert json.loads((tmp_path / "loop" / "plan.json").read_text())["repeat"] is True
     assert len(_read(tmp_path / "loop", "cycle.yaml")["poses"]) >= 2
+
+
+def test_an_ongoing_task_masks_its_always_avoided_places(exported, tmp_path) -> None:
+    world, result, _ = exported
+    lap = tuple(result.waypoints[-3:]) + (result.waypoints[-3],)
+    looped = LoopPlan(**{**result.__dict__, "ltl": "G F kitchen & G F bedroom & G !(bathroom | study)",
+                         "cycle": result.regions[-2:], "cycle_waypoints": lap})
+    out = export_nav2(world, looped, tmp_path / "patrol")
+    assert set(out.kept_out) == {"bathroom", "study", "storeroom"}

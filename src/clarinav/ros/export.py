@@ -67,7 +67,7 @@ def export_nav2(world: World, plan: Plan, directory: str | Path, *, mcap: bool =
     if cycle is not None:
         _write_message(directory / "cycle.yaml", cycle, "one lap of the ongoing task's loop, repeated forever")
         files.append("cycle.yaml")
-    kept = kept_out_places(world, plan.ltl)
+    kept = kept_out_places(world, plan.ltl, ongoing=cycle is not None)
     cells = keepout_cells(world, kept)
     resolution, origin, _, _ = grid_geometry(world)
     save_map(cells == OCCUPIED, directory / "keepout.yaml", resolution, origin, image_name="keepout.pgm")

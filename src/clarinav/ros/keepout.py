@@ -1,8 +1,9 @@
 """The Nav2 keepout filter mask of a plan: forbidden places and every place the formula keeps out of.
 
-A place is kept out of when entering it is fatal for the formula from every state the robot can be in
-(the formula's automaton goes dead on it from each reachable live state), which is what `G !p` says and
-what a static mask can express; a place avoided only for a while (`!p U q`) is not masked. The mask is
+A place is kept out of when the formula says so for all time: a conjunct `G !p` (or `G !(p | q)`,
+`G (!p & ...)`), or, for a task that ends, when entering the place is fatal from every state the robot can
+be in (the formula's automaton goes dead on it from each reachable live state). That is what a static
+mask can express; a place avoided only for a while (`!p U q`) is not masked. The mask is
 drawn on the map's own grid: the cells inside the place's convex parts, grown towards the walls across
 the strip the robot-radius inflation left out of every part (never into another place's part).
 """
@@ -15,15 +16,16 @@ import numpy as np
 import shapely
 from scipy import ndimage
 
-from clarinav.ltl import Formula
+from clarinav.ltl import Always, And, Atom, Formula, Not, Or
 from clarinav.world import World
 from clarinav.world.occupancy import OCCUPIED
 
 FALLBACK_RESOLUTION = 0.05
 
 
-def kept_out_places(world: World, formula: Formula | str | None) -> frozenset[str]:
-    """Forbidden places, and the places `formula` never lets the robot enter."""
+def kept_out_places(world: World, formula: Formula | str | None, ongoing: bool = False) -> frozenset[str]:
+    """Forbidden places, and the places `formula` never lets the robot enter (`ongoing`: the formula is
+    read over infinite traces, so only its `G !p` conjuncts count)."""
     kept = set(world.forbidden_places)
     if formula is None:
         return frozenset(kept)
@@ -31,7 +33,11 @@ def kept_out_places(world: World, formula: Formula | str | None) -> frozenset[st
     from clarinav.planning.automaton import world_automaton
     from clarinav.planning.spec import resolve_formula
 
-    _, automaton = world_automaton(simplify(resolve_formula(world, formula)), world)
+    resolved = simplify(resolve_formula(world, formula))
+    kept |= _always_avoided(resolved) & set(world.atoms)
+    if ongoing:
+        return frozenset(kept)
+    _, automaton = world_automaton(resolved, world)
     table, live = automaton.table, automaton.live
     seen = {automaton.initial}
     queue = deque([automaton.initial])
@@ -47,6 +53,30 @@ def kept_out_places(world: World, formula: Formula | str | None) -> frozenset[st
         if states.size and not live[table[states, column]].any():
             kept.add(place.id)
     return frozenset(kept)
+
+
+def _always_avoided(formula: Formula) -> set[str]:
+    """Atoms p with `formula` implying `G !p`, read off its top-level conjuncts."""
+    if isinstance(formula, And):
+        return set().union(*(_always_avoided(arg) for arg in formula.args))
+    if isinstance(formula, Always):
+        return _nowhere(formula.arg)
+    return set()
+
+
+def _nowhere(formula: Formula) -> set[str]:
+    """Atoms p with `formula` implying `!p` at every position it is required."""
+    if isinstance(formula, Always):
+        return _nowhere(formula.arg)
+    if isinstance(formula, And):
+        return set().union(*(_nowhere(arg) for arg in formula.args))
+    if isinstance(formula, Not):
+        inner = formula.arg
+        if isinstance(inner, Atom):
+            return {inner.name}
+        if isinstance(inner, Or):
+            return {arg.name for arg in inner.args if isinstance(arg, Atom)}
+    return set()
 
 
 def grid_geometry(world: World) -> tuple[float, tuple[float, float], tuple[int, int], float]:
