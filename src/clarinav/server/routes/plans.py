@@ -32,6 +32,21 @@ def plan_image(plan_id: str, image_format: Literal["png", "svg"], user: CurrentU
     return Response(image, media_type=MEDIA_TYPES[image_format], headers={"Cache-Control": "private, max-age=3600"})
 
 
+@router.get("/{plan_id}/nav2.zip", summary="The plan as Nav2 files (path, waypoints, keepout mask, sender script)",
+            responses={200: {"content": {"application/zip": {}}}})
+def plan_nav2(plan_id: str, user: CurrentUser, found: Found) -> Response:
+    from clarinav.planning.result import Plan
+    from clarinav.ros import nav2_zip
+
+    record = _own_plan(found, user, plan_id)
+    plan = Plan.from_json(record.plan)
+    if not plan.satisfiable:
+        raise HTTPException(409, f"plan {plan_id} has no path to export: {plan.reason}")
+    archive = nav2_zip(found.worlds.get(record.world), plan)
+    return Response(archive, media_type="application/zip",
+                    headers={"Content-Disposition": f'attachment; filename="plan-{plan_id}-nav2.zip"'})
+
+
 def _own_plan(found: Services, user: User, plan_id: str) -> PlanRecord:
     record = found.database.plan(user.id, plan_id)
     if record is None:
