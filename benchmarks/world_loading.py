@@ -152,8 +152,9 @@ def servers(regions: int, runs: int) -> list[tuple[str, str]]:
         try:
             with httpx.Client(base_url=f"http://127.0.0.1:{ports[0]}", headers=headers, timeout=600) as one, \
                     httpx.Client(base_url=f"http://127.0.0.1:{ports[1]}", headers=headers, timeout=600) as two:
-                side = int(regions ** 0.5)
-                text = grid_text(side, regions // side, f"grid-{regions}", shape="box")
+                side = max(d for d in range(1, int(regions ** 0.5) + 1) if regions % d == 0)
+                text = grid_text(side, regions // side, f"grid-{regions}", shape="box").replace(
+                    "description: ''", f"description: run {time.time_ns()}")   # new text: no world cache hit
                 started, cpu = time.perf_counter(), cpu_s(first.pid)
                 answer = one.post("/api/worlds", content=text, headers={"Content-Type": "application/yaml"})
                 rows.append((f"POST {regions}-region world ({len(text) // 1024} KiB)",
