@@ -121,3 +121,15 @@ def test_start_flags(capsys) -> None:
     assert code == 0 and json.loads(out)["waypoints"][0] == [34.0, 4.0]
     code, out, err = _run(capsys, "plan", "-w", OFFICE, "--ltl", "F kitchen", "--start", "server_room")
     assert code == 2 and len(err.strip().splitlines()) == 1 and "forbidden" in err
+
+
+def test_the_json_reads_back_into_a_plan() -> None:
+    from clarinav.planning import Plan, plan
+    from clarinav.world import load_world
+
+    world = load_world(OFFICE)
+    result = plan(world, "G F kitchen & G F lab")
+    again = Plan.from_json(result.to_json())
+    assert again.to_json() == result.to_json() and again.ongoing
+    infeasible = plan(world, "F server_room")
+    assert Plan.from_json(infeasible.to_json()).to_json() == infeasible.to_json()

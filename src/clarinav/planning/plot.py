@@ -41,7 +41,7 @@ def _save_lasso(world: World, plan: Plan, output: Path, title: str) -> Path:
         draw_path(ax, plan.waypoints, label="prefix (once)")
         _draw_loop(ax, plan.cycle_waypoints)
         ax.legend(loc="upper right", fontsize=7)
-        ax.set_title(title, fontsize=9)
+        ax.set_title(title, fontsize=9, parse_math=False)   # names and formulas are not maths
         fig.tight_layout()
         output.parent.mkdir(parents=True, exist_ok=True)
         fig.savefig(output, dpi=120)
