@@ -12,7 +12,15 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from clarinav.ltl import Formula, Next, WeakNext, evaluate, parse
-from clarinav.ltl.omega import ends_whenever_satisfiable, has_next, infinite_text, lasso_word, stop_formula, to_buchi
+from clarinav.ltl.omega import (
+    can_end,
+    ends_whenever_satisfiable,
+    has_next,
+    infinite_text,
+    lasso_word,
+    stop_formula,
+    to_buchi,
+)
 from clarinav.ltl.strategies import formulas
 
 spot = pytest.importorskip("spot")
@@ -138,3 +146,11 @@ def test_buchi_classes_and_quoted_atoms() -> None:
 
 def moves_of(buchi, letter: str) -> set[tuple[int, int]]:
     return {(s, t) for s, c, t in buchi.transitions if c == buchi.class_of(letter)}
+
+
+def test_which_tasks_can_end() -> None:
+    ends = ("F a", "G F a", "G(a -> F b)", "F a & G(a -> X b)", "F(a & F(!a & F a))",
+            "G(a -> X a) & F a")                           # stopping in a: the next region is a again
+    never = ("G F a & G F b", "F a & G(a -> X(!a U b)) & G(b -> X(!b U a))", "F a & G(a -> X b) & G(b -> X a)")
+    assert all(can_end(parse(text), REGIONS) for text in ends)
+    assert not any(can_end(parse(text), REGIONS) for text in never)

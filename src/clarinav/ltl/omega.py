@@ -69,6 +69,15 @@ def stop_formula(f: Formula) -> Formula:
     return go(f)
 
 
+def can_end(f: Formula, alphabet: Iterable[str]) -> bool:
+    """Whether some finite trace over the region letters of `alphabet`, followed by staying in its last
+    region, satisfies `f`: the task can end (on a map that lets the robot drive that trace). When False,
+    every plan for `f` is a lasso (patrolling, a rule that keeps demanding moves)."""
+    from .automaton import to_dfa
+
+    return not to_dfa(stop_formula(f), list(alphabet)).is_empty()
+
+
 def has_next(f: Formula) -> bool:
     """Whether `f` uses X or N anywhere (only then does `stop_formula` change it)."""
     return any(isinstance(node, Next | WeakNext) for node in f.subformulas())

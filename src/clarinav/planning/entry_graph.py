@@ -1,7 +1,7 @@
 """The world as a graph of "where the robot is and how it got there", for exact polyline costs.
 
-A node is either the start (in the start region, at the start point: the world's, or any other) or a directed door a -> b (in region
-b, standing at the midpoint of the door it came through). From a node in region b the robot may move
+A node is either the start (in the start region, at the start point: the world's, or any other) or a
+directed door a -> b (in region b, standing at the midpoint of the door it came through). From a node in region b the robot may move
 to any connected region c != b, at cost |position - midpoint(b, c)|; stopping costs the distance to the
 stop point of `clarinav.planning.ending` (well inside b, on the way from the arrival towards its centre).
 So a path through this graph costs the length of the polyline start -> door midpoints -> stop point in
