@@ -1,14 +1,19 @@
 """Formula -> English, using the map's region names, so the user can check what the robot understood.
 
 Common shapes get natural wording: a chain of F(a & F(b & ...)) becomes "Go to a, then b"; G !a "never
-enter a"; !a U b "do not enter a until you reach b"; G a "stay in a". The top-level conjunction is said
-clause by clause, visits first. Anything else is read literally, operator by operator, so every formula
-gets a faithful reading.
+enter a"; !a U b "do not enter a until you reach b"; G a "stay in a". Every mission pattern of the
+catalogue (translate/patterns.py) is recognised by rebuilding it over the formula's places and comparing:
+"Keep visiting a and b forever", "Visit a at most 3 times", "Whenever you reach a, go to b next". The
+top-level conjunction is said clause by clause, visits first. Anything else is read literally, operator by
+operator, so every formula gets a faithful reading.
 """
 
 from __future__ import annotations
 
+from itertools import permutations
+
 from clarinav.language.grounding import describe
+from clarinav.language.translate import patterns
 from clarinav.ltl import (
     Always,
     And,
@@ -23,6 +28,7 @@ from clarinav.ltl import (
     Until,
     WeakNext,
     WeakUntil,
+    conj,
 )
 from clarinav.world import World
 
@@ -30,9 +36,15 @@ from clarinav.world import World
 def verbalize(formula: Formula, world: World) -> str:
     """One or more English sentences saying what `formula` asks of the robot on `world`."""
     parts = list(formula.args) if isinstance(formula, And) else [formula]
+    clauses = []
+    avoided = [p for p in parts if isinstance(p, Always) and isinstance(p.arg, Not) and _name(p.arg.arg, world)]
+    core = [p for p in parts if p not in avoided]
+    said = _pattern(conj(*core), world) if core else None
+    if said is not None:
+        clauses.append(said)
+        parts = avoided
     visits = [p for p in parts if _is_visit(p)]
     others = [p for p in parts if not _is_visit(p)]
-    clauses = []
     if visits:
         clauses.append(_visits(visits, world))
     clauses.extend(_constraint(p, world) if _temporal(p) else f"at the start, {_literal(p, world)}"
@@ -134,3 +146,55 @@ def _literal(f: Formula, world: World) -> str:
         return f"{_literal(f.right, world)} until and including when {_literal(f.left, world)}"
     children = ", ".join(_literal(c, world) for c in f.children)
     return f"{type(f).__name__.lower()}({children})"
+
+
+_TIMES = {1: "once", 2: "twice"}
+_SAID: dict[str, str] = {
+    "ordered_visit": "visit {seq}, in that order (none before the one before it)",
+    "strictly_ordered_visit": "visit {seq}, in that order, each only once",
+    "fair_visit": "visit {all}, taking turns between them",
+    "patrolling": "keep visiting {all} forever",
+    "sequenced_patrolling": "keep visiting {seq}, round after round, forever",
+    "ordered_patrolling": "keep visiting {seq} in that order forever (none before the one before it)",
+    "strictly_ordered_patrolling": "keep visiting {seq} in that order forever, each once per round",
+    "fair_patrolling": "keep visiting {all} forever, taking turns between them",
+    "future_avoidance": "once you reach {0}, never enter {1} after that",
+    "lower_restricted_avoidance": "visit {0} at least {n}",
+    "upper_restricted_avoidance": "visit {0} at most {n}",
+    "exact_restricted_avoidance": "visit {0} exactly {n}",
+    "instantaneous_reaction": "whenever you are in {0}, be in {1} as well",
+    "delayed_reaction": "whenever you reach {0}, go to {1} afterwards",
+    "prompt_reaction": "whenever you reach {0}, go to {1} next",
+    "bound_reaction": "be in {1} exactly when you are in {0}",
+    "bound_delay": "go to {1} right after each visit to {0}, and at no other time",
+    "wait": "stay in {0} until you reach {1}",
+}
+MAX_PERMUTED_PLACES = 5
+
+
+def _pattern(core: Formula, world: World) -> str | None:
+    """The catalogue pattern `core` is, said in English, or None. Patterns are rebuilt over the formula's
+    places in each order (at most 5! orders of five places) and compared with `core`."""
+    named = [node for node in core.subformulas() if _name(node, world) is not None]
+    inner = {child for node in named if isinstance(node, Or) for child in node.children}
+    places = list(dict.fromkeys(node for node in named if node not in inner))
+    if not places or len(places) > MAX_PERMUTED_PLACES:
+        return None
+    for pattern in patterns.PATTERNS.values():
+        if pattern.name in _SAID and pattern.kind == "count" and len(places) == 1:
+            for n in range(1, patterns.MAX_COUNT + 1):
+                if pattern.build(places[0], n) == core:
+                    times = _TIMES.get(n, f"{n} times")
+                    return _SAID[pattern.name].format(_name(places[0], world), n=times)
+        elif pattern.name in _SAID and pattern.kind != "count":
+            if pattern.kind == "pair" and len(places) != 2:
+                continue
+            for order in permutations(places):
+                if (pattern.build(list(order)) if pattern.kind == "list" else pattern.build(*order)) == core:
+                    names = [_name(p, world) for p in order]
+                    return _SAID[pattern.name].format(*names, all=_and(names), seq=", then ".join(names))
+    return None
+
+
+def _and(names: list[str]) -> str:
+    return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]

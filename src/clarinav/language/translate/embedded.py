@@ -1,6 +1,12 @@
-"""The embedded translator: grounding, the lifted-English grammar, a learned template model, no network.
+"""The embedded translator: grounding, the mission-pattern recogniser, the lifted-English grammar, a learned
+template model, no network.
 
-The grammar answers when it parses the lifted sentence with one meaning; the model answers otherwise.
+Candidates are tried in this order, and the first one that passes the final check (validation.py: every
+grounded place kept, every negated place kept out of) answers: a mission pattern stated with its cues
+("keep visiting", "at most twice", "whenever", "only then"); the grammar, when it parses the lifted
+sentence with one meaning; a plain list or sequence read by the recogniser; the model, only when its
+margin reaches the threshold calibrated on held-out folds (`MODEL_MIN_MARGIN`, docs/translation.md). When
+none is left the translator refuses with the reasons, rather than guess.
 With `override_margin` set (the dataset evaluations, where each set's conventions are learned from its
 training data), a confident grammar reading may be replaced by the training set's convention for that
 grammar construction (`conventions.py`), or, on a map seen in training, by the model when it is that sure
@@ -13,26 +19,34 @@ without passing through X" is `!X U Y`), always wins when it is confident.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
-from clarinav.language.translate.lifting import LiftedInstruction, fill, fits, lift_instruction
+from clarinav.language.translate.lifting import LiftedInstruction, fill, fits, instantiate, lift_instruction
 from clarinav.language.translate.parser import avoided_places, construction, parse_lifted
+from clarinav.language.translate.recognise import recognise
 from clarinav.language.translate.roles import canonical, roles
 from clarinav.language.translate.types import Translation, TranslationError
+from clarinav.language.translate.validation import problem
 
 if TYPE_CHECKING:
     from clarinav.language.translate.model import TemplateModel
+    from clarinav.ltl import Formula
     from clarinav.world import World
 
 DATASET_OVERRIDE_MARGIN = 1.0
 SEEN_MAP_CONVENTION_SHARE = 0.9
+MODEL_MIN_MARGIN = 0.0  # calibrated on held-out folds: see docs/translation.md, "No confident guesses"
 
 
 @dataclass(frozen=True)
 class LiftedAnswer:
+    """A lifted formula as a template string (grammar, model) or as an object (mission patterns)."""
+
     template: str
-    source: str  # "grammar", "convention" (the grammar's construction, labelled as training did) or "model"
+    source: str  # "pattern", "grammar", "convention" (as training labelled the construction), "model"
+    formula: Formula | None = None
 
 
 class EmbeddedTranslator:
@@ -43,11 +57,13 @@ class EmbeddedTranslator:
     name = "embedded"
 
     def __init__(self, model: TemplateModel | None = None, use_model: bool = True,
-                 override_margin: float | None = None, skip_unknown_places: bool = False) -> None:
+                 override_margin: float | None = None, skip_unknown_places: bool = False,
+                 min_margin: float = MODEL_MIN_MARGIN) -> None:
         self._model = model
         self.skip_unknown_places = skip_unknown_places
         self.use_model = use_model
         self.override_margin = override_margin
+        self.min_margin = min_margin
 
     @property
     def model(self) -> TemplateModel:
@@ -64,19 +80,28 @@ class EmbeddedTranslator:
             _ = self.model
         return self
 
-    def answer(self, lifted: LiftedInstruction, world: str = "") -> LiftedAnswer:
-        """The lifted formula of a lifted sentence on the map named `world`, and which component produced it."""
+    def candidates(self, lifted: LiftedInstruction, world: str = "") -> Iterator[LiftedAnswer]:
+        """The readings of a lifted sentence on the map named `world`, best first (see the module doc)."""
+        reading = recognise(lifted.lifted)
+        if reading is not None and not reading.generic:
+            yield LiftedAnswer("", f"pattern:{reading.pattern}", reading.formula)
         parsed = parse_lifted(lifted.lifted)
-        if parsed.confident and (self.override_margin is None or not self.use_model):
-            return LiftedAnswer(parsed.formula, "grammar")
         if parsed.confident:
-            return self._reconsider(lifted, parsed.formula, world)
+            if self.override_margin is None or not self.use_model:
+                yield LiftedAnswer(parsed.formula, "grammar")
+            else:
+                yield self._reconsider(lifted, parsed.formula, world)
+        if reading is not None and reading.generic:
+            yield LiftedAnswer("", f"pattern:{reading.pattern}", reading.formula)
         prediction = (self.model.predict(lifted.lifted, len(lifted.slots), avoided_places(lifted.lifted))
                       if self.use_model else None)
-        if prediction is not None:
-            return LiftedAnswer(prediction.template, "model")
-        if parsed.readings:
-            return LiftedAnswer(parsed.readings[0], "grammar")
+        if prediction is not None and prediction.margin >= self.min_margin:
+            yield LiftedAnswer(prediction.template, "model")
+
+    def answer(self, lifted: LiftedInstruction, world: str = "") -> LiftedAnswer:
+        """The best reading of a lifted sentence, before the final check."""
+        for candidate in self.candidates(lifted, world):
+            return candidate
         raise TranslationError(f"could not understand the instruction '{lifted.text}'")
 
     def _reconsider(self, lifted: LiftedInstruction, reading: str, world: str) -> LiftedAnswer:
@@ -106,8 +131,18 @@ class EmbeddedTranslator:
         lifted = lift_instruction(text, world, skip_unknown=self.skip_unknown_places)
         if not lifted.slots:
             raise TranslationError(f"the instruction '{text}' names no place on the map '{world.name}'")
-        answer = self.answer(lifted, world.name)
-        ltl, warnings = fill(answer.template, lifted.slots, world)
-        formula = parse(ltl)
-        return Translation(ltl=to_spot(formula), formula=formula, english=verbalize(formula, world),
-                           translator=f"{self.name}:{answer.source}", warnings=warnings)
+        rejected: list[str] = []
+        for answer in self.candidates(lifted, world.name):
+            if answer.formula is not None:
+                formula, warnings = instantiate(answer.formula, lifted.slots, world), ()
+            else:
+                ltl, warnings = fill(answer.template, lifted.slots, world)
+                formula = parse(ltl)
+            reason = problem(formula, lifted, world)
+            if reason is not None:
+                rejected.append(reason)
+                continue
+            return Translation(ltl=to_spot(formula), formula=formula, english=verbalize(formula, world),
+                               translator=f"{self.name}:{answer.source}", warnings=warnings)
+        why = f" ({rejected[0]})" if rejected else " (no reading is sure enough)"
+        raise TranslationError(f"could not understand the instruction '{text}'{why}")

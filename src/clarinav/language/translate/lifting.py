@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING, Literal
 from clarinav.language.translate.types import TranslationError
 
 if TYPE_CHECKING:
+    from clarinav.ltl import Formula
     from clarinav.world import World
 
 SlotMode = Literal["one", "all", "any"]
@@ -185,3 +186,32 @@ def _with_object(region_id: str, world: World, warnings: list[str]) -> str:
     warnings.append(f"the map has no region for '{world.region(region_id).name}' with an object in it; "
                     f"reading it as '{world.region(region_id).name}'")
     return region_id
+
+
+def instantiate(formula: Formula, slots: tuple[Slot, ...], world: World) -> Formula:
+    """`fill` for a lifted formula built as an object (the mission patterns): atom p<i> becomes slot i's
+    region, a disjunction for an 'any' slot, and the formula is required for each region of an 'all' slot."""
+    from clarinav.ltl import Atom, conj, disj, rebuild
+
+    used = sorted(int(name[1:]) for name in formula.atoms() if TEMPLATE_ATOM.fullmatch(name) and name != "home")
+    if any(index >= len(slots) for index in used):
+        raise TranslationError("the lifted formula names a place the sentence does not mention")
+    collective = [i for i in used if slots[i].mode == "all"]
+    choices = [slots[i].ids for i in collective]
+    if _product_size(choices) > MAX_COLLECTIVE_EXPANSIONS:
+        raise TranslationError("the instruction names too many regions at once to expand")
+
+    def place(name: str, chosen: dict[int, str]) -> Formula:
+        if name == "home":
+            return Atom(world.start_region)
+        index = int(name[1:])
+        ids = (chosen[index],) if index in chosen else slots[index].ids
+        return disj(*(Atom(i) for i in ids))
+
+    def go(node: Formula, chosen: dict[int, str]) -> Formula:
+        if isinstance(node, Atom):
+            return place(node.name, chosen) if TEMPLATE_ATOM.fullmatch(node.name) else node
+        return rebuild(node, [go(child, chosen) for child in node.children])
+
+    instances = [go(formula, dict(zip(collective, picked))) for picked in itertools.product(*choices)]
+    return conj(*instances)

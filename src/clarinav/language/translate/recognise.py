@@ -1,0 +1,683 @@
+"""Mission-pattern recogniser: a lifted sentence ("keep visiting ph0 and ph1, never enter ph2") -> which
+pattern of the catalogue (patterns.py) it states, over which places, in which order.
+
+The lark grammar (lifted.lark) reads routes step by step; the mission patterns are said with cues that are
+not steps: how often ("at least twice", "no more than three times"), for how long ("keep visiting", "never
+stop"), how strictly ("only then", "each only once", "without returning"), and rules that hold all the
+time ("whenever", "as soon as", "do not leave ph0 until"). These cues are few and fixed, so rules over the
+normalised words are accurate and explainable; what they do not cover is left to the grammar and the
+model. A reading is `generic` when no such cue was found (a plain list or sequence): the translator then
+prefers the grammar's own reading when it has one.
+
+Places are ordered by first mention, corrected by the relations the sentence states ("go to ph1 only
+after ph0", "do not go to ph2 until ph1": the later place is named first).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from clarinav.language.translate import patterns
+from clarinav.language.translate.lexicon import normalise
+from clarinav.ltl import Atom, Formula, conj
+
+PLACE = re.compile(r"^ph(\d+)$")
+_NUMBERS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8,
+            "nine": 9, "ten": 10, "once": 1, "twice": 2, "thrice": 3, "single": 1, "a": 1}
+_ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6}
+NUM = r"(?:one|two|three|four|five|six|seven|eight|nine|ten|[1-9])"
+
+
+def _re(pattern: str) -> re.Pattern[str]:
+    return re.compile(rf"(?<![\w-])(?:{pattern})(?![\w-])")
+
+
+PH = r"ph\d+"
+_BE = r"(?:is|are|be|been|being|was|were|get|gets|got)"
+_VISIT = (r"(?:visit\w*|go(?:es|ing)?|went|gone|head\w*|mov\w*|travel\w*|walk\w*|driv\w*|fly\w*|run\w*|reach\w*"
+          r"|enter\w*|arriv\w*|get|getting|got|find\w*|pass\w*|see|seen|seeing|observ\w*|stop\w*|explor\w*"
+          r"|navigat\w*|proceed\w*|frequent\w*|return\w*|touch\w*|cross\w*|make (?:your|its|the) way)")
+
+# How long: tasks that never end.
+PATROL = _re(r"keep(?:s|ing)? (?:on )?\w+ing|never (?:ever )?stop|(?:do|does|should|must|will) not (?:ever )?stop(?! until)"
+             r"|not (?:ever )?stop(?! until)|without (?:ever )?stopping|continu\w*|infinite\w*|finite number|forever"
+             r"|indefinite\w*|endless\w*|perpetual\w*|repeated\w*|over and over|again and again|time after time"
+             r"|patrol\w*|with no limits?|cycle through|cycling through|back and forth|round and round|in a loop"
+             r"|on a loop|loop(?:ing)? (?:through|over|around)|periodical\w*|regularly|ceas\w*|non ?stop"
+             r"|(?:at|from) any (?:point|time|moment)(?: in time)?\b.*\bat least once|always (?:keep|be|come|return)\w*"
+             r"|without end|never (?:ever )?(?:cease|quit|end)|all the time|round the clock|day and night|eternal\w*"
+             r"|(?:again|repeat) and repeat|time and again|on repeat|unceasing\w*|ongoing|tirelessly|nonstop"
+             r"|each and every (?:time|moment)|constantly")
+
+# How strictly: no place twice before its successor.
+STRICT = _re(r"(?:only|exactly|just|precisely) (?:once|one time)|once (?:each|only|and only once)|one time only"
+             r"|each (?:\w+ )?(?:only |just |exactly )?(?:once|one time)|a single (?:time|visit)|single visit"
+             r"|(?:no|not|never|without|or|nor|cannot|can not|do not) (?:\w+ ){0,2}?re ?(?:visit|enter|turn|peat)\w*"
+             r"|re ?visit\w* (?:is|are) not|revisiting|repetitions?|repeated visits|without (?:going|coming) back"
+             r"|(?:never|not|cannot|can not|no) (?:\w+ ){0,2}?(?:go|come|head|get|going|coming) back"
+             r"|(?:never|not|without|cannot|can not) (?:\w+ ){0,3}?again|once you leave (?:\w+ ){0,2}?(?:cannot|can not|never)"
+             r"|no (?:second|repeat) visits?|not twice|never twice|at most once each|(?:exact|very) same"
+             r"|one visit (?:each|per)|visit (?:each|every) (?:\w+ ){0,2}?once")
+
+# Order constraints: no place before its predecessor.
+ORDERED = _re(r"only then|and only then|only (?:after|once|when|if)|not (?:until|before)|until|till|unless"
+              r"|(?:specific|strict|strictly|exact|particular|given|precise|fixed|right|correct|same) (?:order|sequence)"
+              r"|strict(?:ly)? (?:in )?(?:this |that |the )?(?:order|sequence)|out of (?:turn|order|sequence)"
+              r"|without skipping|skip\w*|in turn|successor|predecessor|preced\w*|do not (?:\w+ ){0,3}?before"
+              r"|(?:cannot|can not|not|never|must not|should not) (?:\w+ ){0,3}?before|prior to"
+              r"|(?:while|but|and|by|whilst) (?:\w+ )?(?:avoid\w*|staying away|stay away|keeping away|keep away"
+              r"|bypass\w*|steering clear|not (?:going |passing )?through|not visiting|without)"
+              r"|without (?:visit\w*|going|passing|entering|touching|reaching|stopping at|crossing)"
+              r"|not through|directly to|in the (?:order|sequence) (?:given|listed|stated|written|named)")
+
+SEQUENCE = _re(r"then|after|afterwards?|followed by|follow(?:ed)? up|next|later|subsequently|before|finally|lastly"
+               r"|first|second|third|in (?:this|that|the|some|a) ?(?:\w+ )?(?:order|sequence)|in order|in sequence"
+               r"|sequential\w*|consecutive\w*|one after (?:another|the other)|in succession|from " + PH + r" to"
+               r"|eventually|ultimately|begin\w*|start\w*|initiate\w*|conclude\w*|end (?:at|in|with|up)"
+               r"|thereafter|afterward|finish\w*|final destination|last stop|first stop|en route|on to|onwards?")
+
+ANY_ORDER = _re(r"(?:any|no|whatever|arbitrary|no particular|no specific|an arbitrary|random|either|whichever)"
+                r" (?:\w+ )?order|order (?:is not|does not|doesn t|isn t)|(?:not|no) (?:\w+ )?(?:important|matter)"
+                r"|regardless of (?:the )?order|order is up to you|you choose the order")
+
+FAIR = _re(r"alternat\w*|equally|the same number of times|as often as|fair\w*|evenly|in turns|take turns")
+
+NEG = (r"(?:never|not|no|cannot|avoid\w*|without|none of|neither|nor|stay\w* (?:away|out|clear)"
+       r"|keep\w* (?:away|out|clear|off)|steer\w* clear|bypass\w*|prohibit\w*|forbid\w*|exclud\w*|shun\w*"
+       r"|refrain\w*|skip\w*|ignore|evade|dodge)")
+_NEG_CUE = _re(NEG)
+# Words that follow a negation word without negating a place: "never stop visiting", "without returning".
+_NOT_PLACE_NEGATION = _re(r"(?:never|not|without|no) (?:ever )?(?:stop\w*|ceas\w*|skip\w*|quit\w*|limits?|end\w*"
+                          r"|re ?\w+|go\w* back|com\w* back|leav\w*|exit\w*|stay\w*|remain\w*|fewer|less|more"
+                          r"|finite|infinite\w*|only|once|twice|just|until|till|before|allowed to (?:cease|stop))"
+                          r"|prohibited from not|not allowed to (?:cease|stop|quit)|cannot (?:stop|cease)")
+_AFTER_NEG = _re(r"(?:should|must|can|could|may|might|will|would|is|are|has to|have to|need to|needs to)? ?"
+                 r"(?:never|not|no longer) (?:\w+ ){0,3}?(?:visit\w*|enter\w*|reach\w*|allow\w*|permitted|true"
+                 r"|hold|happen|occur|go\w*|touch\w*|approach\w*|set foot)|(?:is|are) (?:off limits|forbidden"
+                 r"|prohibited|banned|not allowed|out of bounds|closed|to be avoided)|can never")
+CLAUSE_END = {".", "then", "but", "while", "whilst", ";", "finally", "afterwards", "thereafter", "also"}
+
+STAY = _re(r"stay\w*|remain\w*|wait\w*|linger\w*|keep(?:ing)? (?:going on|being|standing|waiting)|hold\w*|sit"
+           r"|(?:not|never|cannot|can not) (?:\w+ ){0,2}?(?:leave|leaving|exit\w*|depart\w*|go (?:\w+ ){0,2}?from"
+           r"|move (?:\w+ ){0,2}?from)|releases|leave (?:\w+ )?(?:only )?(?:after|once|when)|feel free to leave"
+           r"|you (?:can|may) leave|(?:go|move) (?:to )?(?:anywhere|any ?where|elsewhere|other places?)"
+           r" (?:\w+ )?from")
+_STAY_NOT = _re(r"stay\w* (?:away|out|clear)|keep(?:ing)? (?:away|out|clear)|remain\w* (?:away|out|clear)")
+UNTILISH = _re(r"until|till|unless|before|as long as|otherwise|releases|if you do not|if (?:\w+ )?(?:is|has) not"
+               r"|after|once|when")
+
+COND_STRONG = _re(r"whenever|every time|each time|any ?time|at any (?:point|time|moment)(?: in time)?"
+                  r"|in response to|for all (?:times?|time steps)|every single time|each and every time|means"
+                  r"|each occasion|if ever|always (?:once|if|when|after)|upon every|on every")
+COND_WEAK = _re(r"once|after|if|when|as soon as|the moment|immediately after|right after|just after|directly after"
+                r"|upon|following|straight after|soon after|the instant")
+MODAL = _re(r"must|have to|has to|had to|need to|needs to|should|shall|required|ought to|got to|gotta|are to|is to"
+            r"|necessary|obliged|obligated|mandatory|expected to|means")
+LATER = _re(r"later|in the future|afterwards?|at some point|sometime|some time|eventually|at least once|after that"
+            r"|too|also|as well|ever|happen\w*|occur\w*|observ\w*|see|seen|sees|in turn|subsequently")
+PROMPT = _re(r"immediately|right after|right away|as soon as|next (?:time )?(?:step|instant|moment|time instant)"
+             r"|very next|nowhere (?:else )?but|anywhere (?:else )?but|no ?where (?:else )?(?:except|other than)"
+             r"|directly after|straight after|straight to|without delay|instantly|at once|right to|the moment"
+             r"|just after|right next|promptly|the instant|the very next|next move|directly afterwards|right then")
+BOUND = _re(r"any other time|at no other time|only then|only and only|if and only if|iff|otherwise"
+            r"|right before|just before|immediately before|independently|nowhere else except|only when"
+            r"|exclusively|separated by|previous (?:time )?step|in the past|and only if|never otherwise"
+            r"|not (?:\w+ ){0,2}?(?:at )?other times?|except (?:right )?after|only right after|only directly after")
+SAME_TIME = _re(r"at the same time|simultaneous\w*|same (?:time|moment|instant)|while (?:you are )?(?:in|at)")
+NOT_AFTER_CUE = _re(r"after (?:that|this|which|those|these|it|each|every)|afterwards?")
+ONLY_BEFORE = re.compile(r"(?:only|but only|not|but not|but never) $")
+PERMISSION = _re(r"you (?:can|may|could|are allowed to|are permitted to|are free to)|allowed to|permitted to"
+                 r"|free to|it is (?:ok|okay|fine|alright)|unlocks?|is allowed")
+NEGATED_CONDITION = _re(r"not|unseen|yet|remains|has not|have not|hasn t|haven t|unvisited|before")
+UNLOCKS = re.compile(rf"({PH}) (?:\w+ ){{0,2}}?unlocks? ({PH})")
+
+
+@dataclass(frozen=True)
+class Reading:
+    """A pattern over lifted atoms ('p0', ...) in mission order; `avoided` are places to keep out of for
+    the whole mission, beside the pattern; `generic` says no pattern cue was found."""
+
+    pattern: str
+    places: tuple[str, ...]
+    count: int | None = None
+    avoided: tuple[str, ...] = ()
+    generic: bool = False
+    parts: tuple[Formula, ...] = field(default=())
+
+    @property
+    def formula(self) -> Formula:
+        atoms = [Atom(p) for p in self.places]
+        main = patterns.build(self.pattern, atoms, self.count) if atoms else None
+        rest = [patterns.global_avoidance([Atom(p) for p in self.avoided])] if self.avoided else []
+        return conj(*([main] if main is not None else []), *rest, *self.parts)
+
+
+@dataclass
+class _Sentence:
+    """The normalised words of a lifted sentence and where its places occur."""
+
+    words: list[str]
+    text: str = ""
+    occurrences: list[int] = field(default_factory=list)  # word indices of placeholders
+
+    def __post_init__(self) -> None:
+        self.text = " ".join(self.words)
+        self.occurrences = [i for i, w in enumerate(self.words) if PLACE.match(w)]
+
+    def atom(self, index: int) -> str:
+        return "p" + self.words[index][2:]
+
+    @property
+    def places(self) -> list[str]:
+        return list(dict.fromkeys(self.atom(i) for i in self.occurrences))
+
+    def char_to_word(self, position: int) -> int:
+        return self.text.count(" ", 0, position)
+
+    def before(self, index: int) -> str:
+        return " ".join(self.words[:index])
+
+    def after(self, index: int) -> str:
+        return " ".join(self.words[index + 1:])
+
+
+def _sentence(lifted: str) -> _Sentence:
+    text = re.sub(r"\bcan ?n?'?t\b|\bca n't\b", "cannot", lifted.lower())
+    text = re.sub(r"\bwon'?t\b", "will not", text)
+    text = normalise(text).replace("ca not", "cannot").replace("wo not", "will not")
+    text = re.sub(r"\bdon t\b|\bdont\b", "do not", text)
+    text = re.sub(r"\b(\w+) - (\w+)\b", r"\1 \2", text)
+    text = re.sub(r"\bany more\b", "anymore", text) if " anymore " not in text else text
+    return _Sentence(text.replace(",", " , ").split())
+
+
+def negated_occurrences(sentence: _Sentence) -> set[int]:
+    """Word indices of places said to be kept out of: after a negation word in the same clause with no place
+    between ("never enter ph0 or ph1", "while avoiding ph1"), or before one ("ph0 should never be
+    visited"). "never stop visiting ph0" and "without returning to ph0" do not negate a place."""
+    words = sentence.words
+    negated: set[int] = set()
+    for match in _NEG_CUE.finditer(sentence.text):
+        if _NOT_PLACE_NEGATION.match(sentence.text, match.start()):
+            continue
+        start = sentence.char_to_word(match.end())
+        index, gap = start, 0
+        while index < len(words) and gap <= 5:
+            word = words[index]
+            if PLACE.match(word):
+                negated.add(index)
+                gap = 0
+                index += 1
+                while index < len(words) and (PLACE.match(words[index]) or words[index] in
+                                              (",", "and", "or", "nor", "either", "neither", "the")):
+                    if PLACE.match(words[index]):
+                        negated.add(index)
+                    index += 1
+                break
+            if word in CLAUSE_END or word in ("until", "till", "before", "unless", "after", "once", "if",
+                                              "when", "whenever", "as", "to") and gap > 0 and word != "to":
+                break
+            gap += 1
+            index += 1
+    for match in _AFTER_NEG.finditer(sentence.text):
+        if _places_after(sentence, sentence.char_to_word(match.end()) - 1)[:1] and any(
+                PLACE.match(w) for w in words[sentence.char_to_word(match.end()):sentence.char_to_word(match.end()) + 3]):
+            continue
+        end = sentence.char_to_word(match.start()) - 1
+        index = end
+        while index >= 0 and words[index] in ("ever", "and", "or", "nor", ",", "both", "all", "of", "either"):
+            index -= 1
+        while index >= 0 and (PLACE.match(words[index]) or words[index] in (",", "and", "or", "nor")):
+            if PLACE.match(words[index]):
+                negated.add(index)
+            index -= 1
+    return negated
+
+
+def _goals(sentence: _Sentence, negated: set[int]) -> tuple[list[str], list[str]]:
+    """Places said at least once without negation (goals), and places only ever negated."""
+    positive = [sentence.atom(i) for i in sentence.occurrences if i not in negated]
+    goals = list(dict.fromkeys(positive))
+    only_negated = [p for p in sentence.places if p not in goals]
+    return goals, only_negated
+
+
+# --- counting ------------------------------------------------------------------------------------------
+_COUNT = _re(rf"(?:{NUM}|a|single) (?:\w+ )?(?:times?|visits?|occasions?|instances?|passes|passings?|trips?)"
+             rf"|once|twice|thrice")
+_COUNT_IS = _re(rf"(?:number|maximum|minimum|max|min|limit|total)(?: \w+){{0,5}}? (?:is|are|of|=|at) (?:exactly )?"
+                rf"({NUM})")
+_ORDINAL = _re(r"for (?:the|a) (first|second|third|fourth|fifth|sixth) time|(first|second|third|fourth|fifth|sixth)"
+               r" (?:time|visit)")
+_REPEAT = _re(rf"repeat\w*(?: this| it| that| the (?:\w+ )?)?(?: exactly| at least| at most| only)? ({NUM}|once|twice"
+              rf"|thrice)( more)?(?: times?)?|({NUM}|once|twice|thrice) more times?|once (?:more|again)")
+_EXACT = _re(r"exactly|precisely|only and only|no more and no less|no more or less|more or less than|more nor less"
+             r"|any more or any fewer|any fewer or any more|greater or fewer|fewer or greater|more or fewer|fewer or more"
+             r"|exceed or fall short|at most and at least|at least and at most|neither more nor less|not more or less"
+             r"|no more no less|no less and no more|no fewer and no more|no fewer or greater|no fewer or more"
+             r"|no less or more|no more and no fewer|not more and not less|not fewer and not more|just")
+_UPPER = _re(r"at most|no more than|not more than|up to|(?:a )?maximum|max|or fewer|or less|equal (?:to )?or less"
+             r"|less than or equal|fewer than or equal|at the most|tops|no greater than|not exceed\w*|lock\w*"
+             r"|no longer|(?:never|not|cannot|can not) (?:\w+ ){0,4}?(?:again|re ?enter\w*|re ?visit\w*|come back"
+             r"|go back|return)|limit\w*")
+_LOWER = _re(r"at least|(?:a )?minimum|no fewer than|no less than|not less than|or more|equal (?:to )?or more"
+             r"|more than or equal|at minimum|or greater|not fewer than|as many as you (?:like|want)")
+_CAP = _re(r"lock\w*|no longer|(?:never|not|cannot|can not) (?:\w+ ){0,5}?(?:again|re ?enter\w*|re ?visit\w*"
+           r"|come back|go back|return\w*)")
+_NEGATED = _re(r"cannot|can not|not|never|no|prohibited|forbidden|must not|should not|may not|not allowed"
+               r"|not permitted|disallowed")
+_IMPERATIVE_EXACT = _re(r"(?:and|,) (?:then )?(?:never|do not|not|stop|no more|nothing more|don t|leave)"
+                        r"|never (?:\w+ ){0,3}?(?:again|anymore|back)|(?:and|then) leave")
+
+
+def _number(word: str) -> int | None:
+    if word.isdigit():
+        return int(word)
+    return _NUMBERS.get(word)
+
+
+def _is_conjunction_once(sentence: _Sentence, index: int) -> bool:
+    following = sentence.words[index + 1] if index + 1 < len(sentence.words) else ""
+    return bool(PLACE.match(following)) or following in {
+        "you", "the", "it", "there", "reached", "visited", "arrived", "having", "we", "they", "robot", "i",
+        "entering", "inside", "at", "in", "that", "this", "a", "an", "its", "your", "all", "every", "both"}
+
+
+def count_reading(sentence: _Sentence, place: str) -> Reading | None:
+    """Restricted avoidance: "at least twice", "no more than 3 times", "exactly three separate visits"."""
+    text = sentence.text
+    counts: list[tuple[int, int, int]] = []  # (n, start, end) in characters
+    for match in _COUNT.finditer(text):
+        first = match.group(0).split()[0]
+        if first == "once" and _is_conjunction_once(sentence, sentence.char_to_word(match.start())):
+            continue
+        if first in ("a", "single") and not re.search(r"\b(?:single|one)\b", match.group(0)) and \
+                not re.match(r"a (?:single )?(?:time|visit)", match.group(0)):
+            continue
+        if first == "a" and not re.match(r"a (?:single )?(?:visit|time)\b", match.group(0)):
+            continue
+        n = _number(first)
+        if n is not None:
+            counts.append((n, match.start(), match.end()))
+    for match in _COUNT_IS.finditer(text):
+        counts.append((_number(match.group(1)) or 0, match.start(), match.end()))
+    for match in _REPEAT.finditer(text):
+        word = match.group(1) or match.group(3) or "once"
+        more = bool(match.group(2)) or bool(match.group(3)) or match.group(0).startswith("once")
+        n = (_number(word) or 1) + (1 if more else 0)
+        counts = [c for c in counts if not (match.start() <= c[1] < match.end())]
+        counts.append((n, match.start(), match.end()))
+    ordinal = _ORDINAL.search(text)
+    if ordinal:
+        counts.append((_ORDINALS[ordinal.group(1) or ordinal.group(2)], ordinal.start(), ordinal.end()))
+    cap = _CAP.search(text)
+    if not counts and cap is None:
+        return None
+    low, high, exact = None, None, False
+    for n, start, end in counts:
+        window = text[max(0, start - 45):end + 25]
+        before = text[max(0, start - 60):start]
+        if _EXACT.search(window):
+            exact = True
+        negated = bool(_NEGATED.search(before))
+        phrase = text[start:end + 25]
+        if re.match(r"\S+(?: \w+){0,3}? or (?:more|greater|above)", phrase) or re.search(
+                r"(?:equal|equals) (?:to )?or more(?: than)?$", before) or re.search(r"or more than$", before):
+            low, high = (low, n - 1) if negated else (n, high)
+        elif re.match(r"\S+(?: \w+){0,3}? or (?:fewer|less|below)", phrase) or re.search(
+                r"(?:equal|equals) (?:to )?or less(?: than)?$", before):
+            low, high = (n + 1, high) if negated else (low, n)
+        elif re.search(r"more than (?:\w+ )?$", before) or re.search(r"more than$", before.strip()):
+            low, high = (low, n) if negated else (n + 1, high)
+        elif re.search(r"(?:less|fewer) than (?:\w+ )?$", before):
+            low, high = (n, high) if negated else (low, n - 1)
+        elif _LOWER.search(text[max(0, start - 30):end + 15]):
+            low = n
+        elif _UPPER.search(text[max(0, start - 30):end + 40]):
+            if _IMPERATIVE_EXACT.search(text[end:end + 40]) and _starts_with_visit(sentence):
+                exact = True
+            else:
+                high = n
+        elif cap is not None and not (_IMPERATIVE_EXACT.search(text[end:end + 40]) and _starts_with_visit(sentence)):
+            high = n
+        else:
+            exact = True
+    if not counts:
+        high = 1
+    if exact and low is None and high is None:
+        number = counts[-1][0]
+        low = high = number
+    if low is not None and high is not None:
+        if high < low:
+            return None
+        if high == low:
+            return _restricted("exact_restricted_avoidance", place, low)
+        return Reading("lower_restricted_avoidance", (place,), low,
+                       parts=(patterns.upper_restricted_avoidance(Atom(place), high),)) if low >= 1 else \
+            _restricted("upper_restricted_avoidance", place, high)
+    if low is not None:
+        return _restricted("lower_restricted_avoidance", place, low)
+    if high is not None:
+        if high == 0:
+            return Reading("global_avoidance", (place,))
+        return _restricted("upper_restricted_avoidance", place, high)
+    return None
+
+
+def _restricted(name: str, place: str, n: int) -> Reading | None:
+    if not 1 <= n <= patterns.MAX_COUNT:
+        return None
+    if name == "lower_restricted_avoidance" and n == 1:
+        return Reading("visit", (place,))
+    return Reading(name, (place,), n)
+
+
+def _starts_with_visit(sentence: _Sentence) -> bool:
+    return bool(re.match(rf"(?:please |you (?:must|have to|need to|should) |make sure (?:to |you )?)?{_VISIT}",
+                         sentence.text))
+
+
+# --- order ---------------------------------------------------------------------------------------------
+_REVERSING = re.compile(r"\b(?:only after|but only after|not until|but not until|after|until|till|unless|once"
+                        r"|only once|only when|only if)\b")
+
+
+def mission_order(sentence: _Sentence, goals: list[str]) -> list[str]:
+    """Goals in the order the sentence asks for: first mention, except where it says a place comes after
+    the ones named later ("go to ph1 only after ph0", "do not visit ph2 until ph1", "before ph1, visit ph0")."""
+    words = sentence.words
+    before_pairs: set[tuple[str, str]] = set()
+    for index, word in enumerate(words):
+        phrase = " ".join(words[index:index + 2])
+        is_after = word in ("after", "until", "till", "unless") or (
+            word == "once" and _is_conjunction_once(sentence, index))
+        if word == "after" and NOT_AFTER_CUE.match(phrase):
+            continue
+        if word in ("before", "prior") or is_after:
+            left = _nearest_place(sentence, index, -1)
+            right = _places_after(sentence, index)
+            if not right:
+                continue
+            if is_after:
+                if left is not None:
+                    before_pairs |= {(r, left) for r in right if r != left}
+            else:
+                clause = " ".join(words[_clause_start(sentence, index):index])
+                if left is None or left in right:
+                    following = _places_after(sentence, _index_of(sentence, right[-1], index))
+                    before_pairs |= {(f, right[0]) for f in following if f != right[0]}
+                elif _NEGATED.search(clause):
+                    before_pairs |= {(r, left) for r in right if r != left}
+                else:
+                    before_pairs |= {(left, r) for r in right if r != left}
+    return _topological(goals, {(a, b) for a, b in before_pairs if a in goals and b in goals})
+
+
+def _index_of(sentence: _Sentence, atom: str, start: int) -> int:
+    for i in sentence.occurrences:
+        if i > start and sentence.atom(i) == atom:
+            return i
+    return start
+
+
+def _clause_start(sentence: _Sentence, index: int) -> int:
+    for i in range(index - 1, -1, -1):
+        if sentence.words[i] in CLAUSE_END or PLACE.match(sentence.words[i]):
+            return i + 1
+    return 0
+
+
+def _nearest_place(sentence: _Sentence, index: int, step: int) -> str | None:
+    i = index + step
+    while 0 <= i < len(sentence.words):
+        if PLACE.match(sentence.words[i]):
+            return sentence.atom(i)
+        if sentence.words[i] in (".", ";"):
+            return None
+        i += step
+    return None
+
+
+def _places_after(sentence: _Sentence, index: int) -> list[str]:
+    """The list of places that starts within a few words after `index` ("after visiting ph0 and ph1")."""
+    words, found, i, gap = sentence.words, [], index + 1, 0
+    while i < len(words) and gap <= 5 and not found:
+        if PLACE.match(words[i]):
+            break
+        if words[i] in (".", ";", "then"):
+            return []
+        gap, i = gap + 1, i + 1
+    while i < len(words) and (PLACE.match(words[i]) or words[i] in (",", "and", "or", "both", "all")):
+        if PLACE.match(words[i]):
+            found.append(sentence.atom(i))
+        i += 1
+    return list(dict.fromkeys(found))
+
+
+def _topological(goals: list[str], pairs: set[tuple[str, str]]) -> list[str]:
+    remaining, order = list(goals), []
+    while remaining:
+        ready = [g for g in remaining if not any((p, g) in pairs for p in remaining if p != g)]
+        if not ready:
+            return list(goals)
+        order.append(ready[0])
+        remaining.remove(ready[0])
+    return order
+
+
+# --- the rules -------------------------------------------------------------------------------------------
+def _near(sentence: _Sentence, pattern: re.Pattern[str], atom: str, span: int = 5) -> bool:
+    """A cue within `span` words before an occurrence of `atom`."""
+    for i in sentence.occurrences:
+        if sentence.atom(i) == atom:
+            window = " ".join(sentence.words[max(0, i - span):i])
+            if pattern.search(window):
+                return True
+    return False
+
+
+def wait_reading(sentence: _Sentence, places: list[str]) -> Reading | None:
+    """"stay in ph0 until ph1", "do not leave ph0 until you reach ph1": ph0 U ph1."""
+    if len(places) != 2 or not UNTILISH.search(sentence.text):
+        return None
+    for match in STAY.finditer(sentence.text):
+        if _STAY_NOT.match(sentence.text, match.start()):
+            continue
+        word = sentence.char_to_word(match.end())
+        if match.group(0) == "releases":
+            held = _nearest_place(sentence, word - 1, 1)
+        else:
+            following = [sentence.atom(i) for i in sentence.occurrences if word <= i <= word + 3]
+            held = following[0] if following else None
+            if held is None:
+                previous = [sentence.atom(i) for i in sentence.occurrences if word - 4 <= i < word]
+                held = previous[-1] if previous and re.search(r"from$|from ph\d+$", sentence.text[:match.end()]) \
+                    else None
+        if held is not None:
+            other = next(p for p in places if p != held)
+            return Reading("wait", (held, other))
+    return None
+
+
+def _condition(sentence: _Sentence) -> tuple[str, re.Match[str]] | None:
+    """The place a rule is conditioned on ("whenever you reach ph0"), and the cue, or None."""
+    for pattern in (COND_STRONG, COND_WEAK):
+        for match in pattern.finditer(sentence.text):
+            cue = match.group(0)
+            if ONLY_BEFORE.search(sentence.text[:match.start()]):
+                continue
+            if cue == "after" and NOT_AFTER_CUE.match(sentence.text, match.start()):
+                continue
+            word = sentence.char_to_word(match.start())
+            if cue == "once" and not _is_conjunction_once(sentence, word):
+                continue
+            if cue == "means":
+                place = _nearest_place(sentence, word, -1)
+                if place is not None:
+                    return place, match
+                continue
+            following = _places_after(sentence, word + len(cue.split()) - 1)
+            if following:
+                clause = " ".join(sentence.words[word:word + 8])
+                if cue in ("if", "when", "once") and NEGATED_CONDITION.search(clause.split(" ph")[1]
+                                                                              if " ph" in clause else ""):
+                    continue
+                return following[0], match
+    return None
+
+
+def trigger_reading(sentence: _Sentence, places: list[str], negated: set[int]) -> Reading | None:
+    """Rules that hold all the time: "whenever ph0, go to ph1 next", "once ph0 is reached, never ph1"."""
+    if len(places) != 2:
+        return None
+    found = _condition(sentence)
+    if found is None:
+        return None
+    trigger, cue = found
+    if PERMISSION.search(sentence.text) and re.search(r"\bonly\b", sentence.text[:cue.start()]):
+        return None
+    response = next(p for p in places if p != trigger)
+    response_negated = any(sentence.atom(i) == response for i in negated)
+    strong = COND_STRONG.fullmatch(cue.group(0)) is not None
+    text = sentence.text
+    if not (strong or response_negated or MODAL.search(text) or PROMPT.search(text) or BOUND.search(text)
+            or LATER.search(text.replace(cue.group(0), "", 1))):
+        return None
+    bound = BOUND.search(text) or re.search(r"(?:cannot|not|never|avoid\w*) (?:\w+ ){0,4}?(?:any|at any|every) other",
+                                            text)
+    if response_negated and not bound:
+        return Reading("future_avoidance", (trigger, response))
+    if bound:
+        return Reading("bound_reaction" if SAME_TIME.search(text) and not PROMPT.search(text) else "bound_delay",
+                       (trigger, response))
+    if PROMPT.search(text) or re.search(r"\bnext\b(?! time)", text):
+        return Reading("prompt_reaction", (trigger, response))
+    if SAME_TIME.search(text):
+        return Reading("instantaneous_reaction", (trigger, response))
+    return Reading("delayed_reaction", (trigger, response))
+
+
+def past_reading(sentence: _Sentence, places: list[str], negated: set[int]) -> Reading | None:
+    """"do not go to ph0 until you reach ph1", "you can only enter ph0 after ph1": !ph0 U ph1; when the
+    gated place must also be visited ("visit ph1 only after ph0") it is an ordered visit."""
+    if len(places) != 2:
+        return None
+    text = sentence.text
+    unlocks = UNLOCKS.search(text)
+    gated: str | None = None
+    if unlocks:
+        gated = "p" + unlocks.group(2)[2:]
+    else:
+        permitted_only = bool(PERMISSION.search(text) and re.search(r"\bonly\b", text))
+        cues = r"|after|once|when|if" if permitted_only else ""
+        for match in re.finditer(r"\b(?:until|till|unless|before|prior to|only after|but only after|only once"
+                                 r"|only when|only if|not until" + cues + r")\b", text):
+            word = sentence.char_to_word(match.start())
+            left = _nearest_place(sentence, word, -1)
+            right = _places_after(sentence, word + len(match.group(0).split()) - 1)
+            if not right:
+                continue
+            clause = " ".join(sentence.words[_clause_start(sentence, word):word])
+            left_negated = left is not None and any(sentence.atom(i) == left for i in negated)
+            if match.group(0) in ("before", "prior to"):
+                if left is not None and left_negated:
+                    gated = left
+                elif left is not None and re.search(r"(?:see|seen|observ\w*)\b", clause + " " + text):
+                    gated = right[0]
+                elif left is None or left == right[0]:
+                    gated = right[0]
+                else:
+                    continue
+            elif match.group(0) in ("until", "till", "unless"):
+                if left is None:
+                    after = text[match.end():]
+                    later = [sentence.atom(i) for i in sentence.occurrences if i > word]
+                    if len(set(later)) == 2 and _NEG_CUE.search(after):
+                        gated = later[-1]
+                elif left_negated or PERMISSION.search(clause):
+                    gated = left
+                else:
+                    continue
+            else:
+                if left is None:
+                    continue
+                gated = left
+            break
+    if gated is None:
+        return None
+    enabler = next(p for p in places if p != gated)
+    if _required(sentence, gated, negated):
+        return Reading("ordered_visit", (enabler, gated))
+    return Reading("past_avoidance", (gated, enabler))
+
+
+def _required(sentence: _Sentence, atom: str, negated: set[int]) -> bool:
+    """The place is the object of an imperative or an obligation ("visit ph0", "you must go to ph0"), not
+    only of a permission ("you can go to ph0") or a negation."""
+    for i in sentence.occurrences:
+        if sentence.atom(i) != atom or i in negated:
+            continue
+        before = " ".join(sentence.words[max(0, i - 6):i])
+        if PERMISSION.search(before) or re.search(r"\b(?:see|seen|observ\w*|unlock\w*|sees)\b", before):
+            continue
+        if re.search(rf"(?:^|\b(?:and|but|then|must|to|please|,|first|also|should))\s*{_VISIT}(?: \w+){{0,2}}$",
+                     before) or re.search(rf"^{_VISIT}(?: \w+){{0,2}}$", before):
+            return True
+    return False
+
+
+def recognise(lifted: str) -> Reading | None:
+    """The mission pattern a lifted sentence states, or None when it names no place or no rule applies."""
+    sentence = _sentence(lifted)
+    places = sentence.places
+    if not places:
+        return None
+    negated = negated_occurrences(sentence)
+    goals, only_negated = _goals(sentence, negated)
+    if len(places) == 1:
+        counted = count_reading(sentence, places[0])
+        if counted is not None:
+            return counted
+    waited = wait_reading(sentence, places)
+    if waited is not None:
+        return waited
+    triggered = trigger_reading(sentence, places, negated)
+    if triggered is not None:
+        return triggered
+    past = past_reading(sentence, places, negated)
+    if past is not None and not PATROL.search(sentence.text):
+        return past
+    if not goals:
+        return Reading("global_avoidance", tuple(only_negated))
+    order = mission_order(sentence, goals)
+    text = sentence.text
+    if PATROL.search(text):
+        if FAIR.search(text):
+            name = "fair_patrolling"
+        elif len(goals) > 1 and STRICT.search(text):
+            name = "strictly_ordered_patrolling"
+        elif len(goals) > 1 and ORDERED.search(text) and not ANY_ORDER.search(text):
+            name = "ordered_patrolling"
+        else:
+            name = "patrolling"
+        return Reading(name, tuple(order if name != "patrolling" else goals), avoided=tuple(only_negated))
+    if len(goals) > 1 and FAIR.search(text):
+        return Reading("fair_visit", tuple(goals), avoided=tuple(only_negated))
+    ordered_by_avoidance = any(sentence.atom(i) in goals for i in negated)
+    if len(goals) > 1 and not ANY_ORDER.search(text):
+        if STRICT.search(text):
+            return Reading("strictly_ordered_visit", tuple(order), avoided=tuple(only_negated))
+        if ORDERED.search(text) or ordered_by_avoidance:
+            return Reading("ordered_visit", tuple(order), avoided=tuple(only_negated))
+    if len(goals) == 1 and STRICT.search(text) and not only_negated:
+        return _restricted("exact_restricted_avoidance", goals[0], 1)
+    sequenced = len(goals) > 1 and SEQUENCE.search(text) and not ANY_ORDER.search(text)
+    return Reading("sequenced_visit" if sequenced else "visit", tuple(order if sequenced else goals),
+                   avoided=tuple(only_negated), generic=True)
+
+
+def negated_places(lifted: str) -> frozenset[str]:
+    """Lifted atoms ('p0', ...) of the places a sentence says to keep out of somewhere."""
+    sentence = _sentence(lifted)
+    return frozenset(sentence.atom(i) for i in negated_occurrences(sentence))

@@ -1,0 +1,48 @@
+"""The last check every translator's answer passes: it keeps every place the grounding found and keeps out of
+every place the instruction negates.
+
+A translation that leaves out a place ("find ph0, ph1, ph2, ph3 and ph4" read as four of them) or turns a
+prohibition into a visit ("ph0 and ph1 should never be visited" read as a route through them) is worse
+than a refusal: the robot would do something nobody asked for. Negated places are read twice, by the
+grammar's avoid words (parser.avoided_places) and by the pattern recogniser's negation scopes, which also
+see a negation after the places ("... should never be visited"); "never stop visiting" negates no place.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from clarinav.language.translate.lifting import LiftedInstruction, object_variants
+from clarinav.language.translate.parser import avoided_places
+from clarinav.language.translate.recognise import negated_places
+from clarinav.ltl import Atom, Formula, Not, nnf
+
+if TYPE_CHECKING:
+    from clarinav.world import World
+
+
+def _kept_out(formula: Formula) -> frozenset[str]:
+    return frozenset(node.arg.name for node in nnf(formula).subformulas()
+                     if isinstance(node, Not) and isinstance(node.arg, Atom))
+
+
+def problem(formula: Formula, lifted: LiftedInstruction, world: World) -> str | None:
+    """Why `formula` does not say what the instruction says about its places, or None when it does."""
+    atoms = formula.atoms()
+    missing = []
+    for slot in lifted.slots:
+        names = set(slot.ids) | {v for region in slot.ids for v in object_variants(region, world)}
+        if not names & atoms:
+            missing.append(slot.text)
+    if missing:
+        return f"the reading leaves out places the instruction names: {', '.join(missing)}"
+    kept_out = _kept_out(formula)
+    negated = avoided_places(lifted.lifted) | negated_places(lifted.lifted)
+    for atom in sorted(negated):
+        index = int(atom[1:])
+        if index >= len(lifted.slots):
+            continue
+        slot = lifted.slots[index]
+        if not set(slot.ids) <= kept_out:
+            return f"the instruction says to keep out of {slot.text}, but the reading does not"
+    return None
