@@ -182,12 +182,12 @@ def _pattern(core: Formula, world: World) -> str | None:
         return None
     for pattern in patterns.PATTERNS.values():
         if pattern.name in _SAID and pattern.kind == "count" and len(places) == 1:
-            for n in range(1, patterns.MAX_COUNT + 1):
+            for n in range(2 if pattern.name == "lower_restricted_avoidance" else 1, patterns.MAX_COUNT + 1):
                 if pattern.build(places[0], n) == core:
                     times = _TIMES.get(n, f"{n} times")
                     return _SAID[pattern.name].format(_name(places[0], world), n=times)
         elif pattern.name in _SAID and pattern.kind != "count":
-            if pattern.kind == "pair" and len(places) != 2:
+            if (pattern.kind == "pair" and len(places) != 2) or (len(places) == 1 and pattern.name != "patrolling"):
                 continue
             for order in permutations(places):
                 if (pattern.build(list(order)) if pattern.kind == "list" else pattern.build(*order)) == core:

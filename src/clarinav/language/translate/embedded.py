@@ -4,8 +4,8 @@ template model, no network.
 Candidates are tried in this order, and the first one that passes the final check (validation.py: every
 grounded place kept, every negated place kept out of) answers: a mission pattern stated with its cues
 ("keep visiting", "at most twice", "whenever", "only then"); the grammar, when it parses the lifted
-sentence with one meaning; a plain list or sequence read by the recogniser; the model, only when its
-margin reaches the threshold calibrated on held-out folds (`MODEL_MIN_MARGIN`, docs/translation.md). When
+sentence with one meaning; a pattern read from cues the grammar reads too ("until", "before"); the model, only when its margin reaches the threshold calibrated on held-out
+folds (`MODEL_MIN_MARGIN`, docs/translation.md); a plain list or sequence read by the recogniser. When
 none is left the translator refuses with the reasons, rather than guess.
 With `override_margin` set (the dataset evaluations, where each set's conventions are learned from its
 training data), a confident grammar reading may be replaced by the training set's convention for that
@@ -83,20 +83,23 @@ class EmbeddedTranslator:
     def candidates(self, lifted: LiftedInstruction, world: str = "") -> Iterator[LiftedAnswer]:
         """The readings of a lifted sentence on the map named `world`, best first (see the module doc)."""
         reading = recognise(lifted.lifted)
-        if reading is not None and not reading.generic:
-            yield LiftedAnswer("", f"pattern:{reading.pattern}", reading.formula)
+        pattern = LiftedAnswer("", f"pattern:{reading.pattern}", reading.formula) if reading else None
+        if reading is not None and not reading.generic and not reading.weak:
+            yield pattern
         parsed = parse_lifted(lifted.lifted)
         if parsed.confident:
             if self.override_margin is None or not self.use_model:
                 yield LiftedAnswer(parsed.formula, "grammar")
             else:
                 yield self._reconsider(lifted, parsed.formula, world)
-        if reading is not None and reading.generic:
-            yield LiftedAnswer("", f"pattern:{reading.pattern}", reading.formula)
+        if reading is not None and reading.weak:
+            yield pattern
         prediction = (self.model.predict(lifted.lifted, len(lifted.slots), avoided_places(lifted.lifted))
                       if self.use_model else None)
         if prediction is not None and prediction.margin >= self.min_margin:
             yield LiftedAnswer(prediction.template, "model")
+        if reading is not None and reading.generic:
+            yield pattern
 
     def answer(self, lifted: LiftedInstruction, world: str = "") -> LiftedAnswer:
         """The best reading of a lifted sentence, before the final check."""

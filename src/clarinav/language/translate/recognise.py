@@ -41,7 +41,8 @@ _VISIT = (r"(?:visit\w*|go(?:es|ing)?|went|gone|head\w*|mov\w*|travel\w*|walk\w*
 
 # How long: tasks that never end.
 PATROL = _re(r"keep(?:s|ing)? (?:on )?\w+ing|never (?:ever )?stop|(?:do|does|should|must|will) not (?:ever )?stop(?! until)"
-             r"|not (?:ever )?stop(?! until)|without (?:ever )?stopping|continu\w*|infinite\w*|finite number|forever"
+             r"|not (?:ever )?stop(?! until)|without (?:ever )?stopping|infinite\w*|continuous\w*|continual\w*"
+             r"|continu\w* (?:to )?(?:visit|mov|go|stop|travel|patrol|head|walk|driv|fly|pass|check|explor|frequent|cycl)\w*|finite number|forever"
              r"|indefinite\w*|endless\w*|perpetual\w*|repeated\w*|over and over|again and again|time after time"
              r"|patrol\w*|with no limits?|cycle through|cycling through|back and forth|round and round|in a loop"
              r"|on a loop|loop(?:ing)? (?:through|over|around)|periodical\w*|regularly|ceas\w*|non ?stop"
@@ -66,10 +67,7 @@ ORDERED = _re(r"only then|and only then|only (?:after|once|when|if)|not (?:until
               r"|strict(?:ly)? (?:in )?(?:this |that |the )?(?:order|sequence)|out of (?:turn|order|sequence)"
               r"|without skipping|skip\w*|in turn|successor|predecessor|preced\w*|do not (?:\w+ ){0,3}?before"
               r"|(?:cannot|can not|not|never|must not|should not) (?:\w+ ){0,3}?before|prior to"
-              r"|(?:while|but|and|by|whilst) (?:\w+ )?(?:avoid\w*|staying away|stay away|keeping away|keep away"
-              r"|bypass\w*|steering clear|not (?:going |passing )?through|not visiting|without)"
-              r"|without (?:visit\w*|going|passing|entering|touching|reaching|stopping at|crossing)"
-              r"|not through|directly to|in the (?:order|sequence) (?:given|listed|stated|written|named)")
+              r"|in the (?:order|sequence) (?:given|listed|stated|written|named)")
 
 SEQUENCE = _re(r"then|after|afterwards?|followed by|follow(?:ed)? up|next|later|subsequently|before|finally|lastly"
                r"|first|second|third|in (?:this|that|the|some|a) ?(?:\w+ )?(?:order|sequence)|in order|in sequence"
@@ -91,6 +89,7 @@ _NEG_CUE = _re(NEG)
 _NOT_PLACE_NEGATION = _re(r"(?:never|not|without|no) (?:ever )?(?:stop\w*|ceas\w*|skip\w*|quit\w*|limits?|end\w*"
                           r"|re ?\w+|go\w* back|com\w* back|leav\w*|exit\w*|stay\w*|remain\w*|fewer|less|more"
                           r"|finite|infinite\w*|only|once|twice|just|until|till|before|allowed to (?:cease|stop))"
+                          r"|(?:never|not|no) (?:ever )?\w+ (?:away from|outside|out of|off of)"
                           r"|prohibited from not|not allowed to (?:cease|stop|quit)|cannot (?:stop|cease)")
 _AFTER_NEG = _re(r"(?:should|must|can|could|may|might|will|would|is|are|has to|have to|need to|needs to)? ?"
                  r"(?:never|not|no longer) (?:\w+ ){0,3}?(?:visit\w*|enter\w*|reach\w*|allow\w*|permitted|true"
@@ -128,7 +127,9 @@ SAME_TIME = _re(r"at the same time|simultaneous\w*|same (?:time|moment|instant)|
 NOT_AFTER_CUE = _re(r"after (?:that|this|which|those|these|it|each|every)|afterwards?")
 ONLY_BEFORE = re.compile(r"(?:only|but only|not|but not|but never) $")
 PERMISSION = _re(r"you (?:can|may|could|are allowed to|are permitted to|are free to)|allowed to|permitted to"
-                 r"|free to|it is (?:ok|okay|fine|alright)|unlocks?|is allowed")
+                 r"|free to|it is (?:ok|okay|fine|alright)|unlocks?|is allowed|or (?:just )?(?:stay|remain|wait)"
+                 r"|is fine|(?:can|may) (?:now |then |also )?(?:go|enter|visit|proceed|continue|travel|move)"
+                 r"|stay (?:\w+ ){0,4}?or (?:continue|go|proceed|move|travel|head)")
 NEGATED_CONDITION = _re(r"not|unseen|yet|remains|has not|have not|hasn t|haven t|unvisited|before")
 UNLOCKS = re.compile(rf"({PH}) (?:\w+ ){{0,2}}?unlocks? ({PH})")
 
@@ -136,13 +137,15 @@ UNLOCKS = re.compile(rf"({PH}) (?:\w+ ){{0,2}}?unlocks? ({PH})")
 @dataclass(frozen=True)
 class Reading:
     """A pattern over lifted atoms ('p0', ...) in mission order; `avoided` are places to keep out of for
-    the whole mission, beside the pattern; `generic` says no pattern cue was found."""
+    the whole mission, beside the pattern; `generic` says no pattern cue was found, `weak` that the cues
+    were ones the grammar reads too, so a confident grammar reading comes first."""
 
     pattern: str
     places: tuple[str, ...]
     count: int | None = None
     avoided: tuple[str, ...] = ()
     generic: bool = False
+    weak: bool = False  # read from cues the grammar also reads ("until", "before", "avoiding ... then")
     parts: tuple[Formula, ...] = field(default=())
 
     @property
@@ -192,13 +195,13 @@ def _sentence(lifted: str) -> _Sentence:
     return _Sentence(text.replace(",", " , ").split())
 
 
-def negated_occurrences(sentence: _Sentence) -> set[int]:
+def negated_occurrences(sentence: _Sentence, after_only: bool = False) -> set[int]:
     """Word indices of places said to be kept out of: after a negation word in the same clause with no place
     between ("never enter ph0 or ph1", "while avoiding ph1"), or before one ("ph0 should never be
     visited"). "never stop visiting ph0" and "without returning to ph0" do not negate a place."""
     words = sentence.words
     negated: set[int] = set()
-    for match in _NEG_CUE.finditer(sentence.text):
+    for match in _NEG_CUE.finditer(sentence.text if not after_only else ""):
         if _NOT_PLACE_NEGATION.match(sentence.text, match.start()):
             continue
         start = sentence.char_to_word(match.end())
@@ -206,6 +209,10 @@ def negated_occurrences(sentence: _Sentence) -> set[int]:
         while index < len(words) and gap <= 5:
             word = words[index]
             if PLACE.match(word):
+                through = words[index + 1:index + 3]
+                if through and through[0] in ("through", "via") and len(through) > 1 and PLACE.match(through[1]):
+                    negated.add(index + 2)
+                    break
                 negated.add(index)
                 gap = 0
                 index += 1
@@ -505,7 +512,7 @@ def _condition(sentence: _Sentence) -> tuple[str, re.Match[str]] | None:
     for pattern in (COND_STRONG, COND_WEAK):
         for match in pattern.finditer(sentence.text):
             cue = match.group(0)
-            if ONLY_BEFORE.search(sentence.text[:match.start()]):
+            if ONLY_BEFORE.search(sentence.text[:match.start()]) or sentence.text[:match.start()].endswith("until "):
                 continue
             if cue == "after" and NOT_AFTER_CUE.match(sentence.text, match.start()):
                 continue
@@ -544,6 +551,12 @@ def trigger_reading(sentence: _Sentence, places: list[str], negated: set[int]) -
     if not (strong or response_negated or MODAL.search(text) or PROMPT.search(text) or BOUND.search(text)
             or LATER.search(text.replace(cue.group(0), "", 1))):
         return None
+    reading = _trigger_kind(text, trigger, response, response_negated)
+    weak = reading.pattern == "delayed_reaction" and not (strong or MODAL.search(text))
+    return Reading(reading.pattern, reading.places, weak=True) if weak else reading
+
+
+def _trigger_kind(text: str, trigger: str, response: str, response_negated: bool) -> Reading:
     bound = BOUND.search(text) or re.search(r"(?:cannot|not|never|avoid\w*) (?:\w+ ){0,4}?(?:any|at any|every) other",
                                             text)
     if response_negated and not bound:
@@ -608,8 +621,22 @@ def past_reading(sentence: _Sentence, places: list[str], negated: set[int]) -> R
         return None
     enabler = next(p for p in places if p != gated)
     if _required(sentence, gated, negated):
-        return Reading("ordered_visit", (enabler, gated))
-    return Reading("past_avoidance", (gated, enabler))
+        return Reading("ordered_visit", (enabler, gated), weak=True)
+    return Reading("past_avoidance", (gated, enabler), weak=True)
+
+
+def permitted_reading(sentence: _Sentence, places: list[str], negated: set[int]) -> Reading | None:
+    """"go to ph0 avoiding ph1; once there you may enter ph1": a place kept out of until a goal, then
+    allowed (not required): !ph1 U ph0. Other sentences with a permission are left to the grammar."""
+    if len(places) != 2 or not PERMISSION.search(sentence.text):
+        return None
+    match = PERMISSION.search(sentence.text)
+    allowed = _places_after(sentence, sentence.char_to_word(match.end()) - 1)
+    kept_out = {sentence.atom(i) for i in negated if i < sentence.char_to_word(match.start())}
+    if len(allowed) == 1 and allowed[0] in kept_out:
+        goal = next(p for p in places if p != allowed[0])
+        return Reading("past_avoidance", (allowed[0], goal), weak=True)
+    return None
 
 
 def _required(sentence: _Sentence, atom: str, negated: set[int]) -> bool:
@@ -642,6 +669,13 @@ def recognise(lifted: str) -> Reading | None:
     waited = wait_reading(sentence, places)
     if waited is not None:
         return waited
+    permitted = permitted_reading(sentence, places, negated)
+    if permitted is not None or PERMISSION.search(sentence.text) and not re.search(r"\bonly\b", sentence.text):
+        return permitted
+    past = past_reading(sentence, places, negated) if re.search(r"\b(?:until|till|unless)\b", sentence.text) \
+        else None
+    if past is not None and not PATROL.search(sentence.text):
+        return past
     triggered = trigger_reading(sentence, places, negated)
     if triggered is not None:
         return triggered
@@ -668,8 +702,11 @@ def recognise(lifted: str) -> Reading | None:
     if len(goals) > 1 and not ANY_ORDER.search(text):
         if STRICT.search(text):
             return Reading("strictly_ordered_visit", tuple(order), avoided=tuple(only_negated))
-        if ORDERED.search(text) or ordered_by_avoidance:
-            return Reading("ordered_visit", tuple(order), avoided=tuple(only_negated))
+        cue = ORDERED.search(text)
+        if cue or ordered_by_avoidance:
+            weak = not cue or all(m.group(0) in ("until", "till", "unless") or "before" in m.group(0)
+                                  for m in ORDERED.finditer(text))
+            return Reading("ordered_visit", tuple(order), avoided=tuple(only_negated), weak=weak)
     if len(goals) == 1 and STRICT.search(text) and not only_negated:
         return _restricted("exact_restricted_avoidance", goals[0], 1)
     sequenced = len(goals) > 1 and SEQUENCE.search(text) and not ANY_ORDER.search(text)
@@ -677,7 +714,8 @@ def recognise(lifted: str) -> Reading | None:
                    avoided=tuple(only_negated), generic=True)
 
 
-def negated_places(lifted: str) -> frozenset[str]:
-    """Lifted atoms ('p0', ...) of the places a sentence says to keep out of somewhere."""
+def negated_places(lifted: str, after_only: bool = False) -> frozenset[str]:
+    """Lifted atoms ('p0', ...) of the places a sentence says to keep out of somewhere; with `after_only`,
+    only those negated after they are named ("ph0 and ph1 should never be visited")."""
     sentence = _sentence(lifted)
-    return frozenset(sentence.atom(i) for i in negated_occurrences(sentence))
+    return frozenset(sentence.atom(i) for i in negated_occurrences(sentence, after_only))

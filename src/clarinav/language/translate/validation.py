@@ -4,8 +4,8 @@ every place the instruction negates.
 A translation that leaves out a place ("find ph0, ph1, ph2, ph3 and ph4" read as four of them) or turns a
 prohibition into a visit ("ph0 and ph1 should never be visited" read as a route through them) is worse
 than a refusal: the robot would do something nobody asked for. Negated places are read twice, by the
-grammar's avoid words (parser.avoided_places) and by the pattern recogniser's negation scopes, which also
-see a negation after the places ("... should never be visited"); "never stop visiting" negates no place.
+grammar's avoid words (parser.avoided_places) and, for a negation said after the places ("... should never
+be visited"), by the pattern recogniser; "never stop visiting" negates no place.
 """
 
 from __future__ import annotations
@@ -37,7 +37,7 @@ def problem(formula: Formula, lifted: LiftedInstruction, world: World) -> str | 
     if missing:
         return f"the reading leaves out places the instruction names: {', '.join(missing)}"
     kept_out = _kept_out(formula)
-    negated = avoided_places(lifted.lifted) | negated_places(lifted.lifted)
+    negated = avoided_places(lifted.lifted) | negated_places(lifted.lifted, after_only=True)
     for atom in sorted(negated):
         index = int(atom[1:])
         if index >= len(lifted.slots):
