@@ -148,7 +148,7 @@ def _literal(f: Formula, world: World) -> str:
     return f"{type(f).__name__.lower()}({children})"
 
 
-_TIMES = {1: "once", 2: "twice"}
+_TIMES = {1: "once", 2: "twice", 3: "three times", 4: "four times", 5: "five times"}
 _SAID: dict[str, str] = {
     "ordered_visit": "visit {seq}, in that order (none before the one before it)",
     "strictly_ordered_visit": "visit {seq}, in that order, each only once",

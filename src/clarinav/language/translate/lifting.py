@@ -78,11 +78,23 @@ def lift_instruction(text: str, world: World, skip_unknown: bool = False) -> Lif
             slots.append(Slot(token=token, text=mention.text, ids=ids, mode=mode))
         pieces.append(text[cursor:mention.start])
         pieces.append(f" {words.format(token) if words else token} ")
-        cursor = mention.end
+        cursor = mention.end - _trailing_count(mention.text, ids, world)
     if problems and not (skip_unknown and slots):
         raise TranslationError("; ".join(problems))
     pieces.append(text[cursor:])
     return LiftedInstruction(text=text, lifted=" ".join("".join(pieces).split()), slots=tuple(slots))
+
+
+COUNT_WORD = re.compile(r"\s+(?:one|two|three|four|five|six|once|twice|thrice|\d+)$", re.IGNORECASE)
+
+
+def _trailing_count(words: str, ids: tuple[str, ...], world: World) -> int:
+    """How many characters at the end of a mention are a number of visits the grounding took into the
+    name ("Alumni Stadium four" in "reach Alumni Stadium four times"): they go back to the sentence."""
+    match = COUNT_WORD.search(words)
+    if not match or any(match.group(0).strip().lower() in world.region(i).name.lower().split() for i in ids):
+        return 0
+    return len(match.group(0))
 
 
 def _excluded_by_negation(words: str, status: str, ids: tuple[str, ...], world: World) -> tuple[str, ...]:

@@ -126,10 +126,11 @@ BOUND = _re(r"any other time|at no other time|only then|only and only|if and onl
 SAME_TIME = _re(r"at the same time|simultaneous\w*|same (?:time|moment|instant)|while (?:you are )?(?:in|at)")
 NOT_AFTER_CUE = _re(r"after (?:that|this|which|those|these|it|each|every)|afterwards?")
 ONLY_BEFORE = re.compile(r"(?:only|but only|not|but not|but never) $")
-PERMISSION = _re(r"you (?:can|may|could|are allowed to|are permitted to|are free to)|allowed to|permitted to"
+PERMISSION = _re(r"(?<!not )(?<!never )(?:you (?:can|may|could|are allowed to|are permitted to|are free to)"
+                 r"(?! (?:never|not|no longer))|(?<!not )(?:allowed|permitted) to(?! (?:never|not))"
                  r"|free to|it is (?:ok|okay|fine|alright)|unlocks?|is allowed|or (?:just )?(?:stay|remain|wait)"
                  r"|is fine|(?:can|may) (?:now |then |also )?(?:go|enter|visit|proceed|continue|travel|move)"
-                 r"|stay (?:\w+ ){0,4}?or (?:continue|go|proceed|move|travel|head)")
+                 r"|stay (?:\w+ ){0,4}?or (?:continue|go|proceed|move|travel|head))")
 NEGATED_CONDITION = _re(r"not|unseen|yet|remains|has not|have not|hasn t|haven t|unvisited|before")
 UNLOCKS = re.compile(rf"({PH}) (?:\w+ ){{0,2}}?unlocks? ({PH})")
 
@@ -146,6 +147,7 @@ class Reading:
     avoided: tuple[str, ...] = ()
     generic: bool = False
     weak: bool = False  # read from cues the grammar also reads ("until", "before", "avoiding ... then")
+    explained: bool = False  # every word is a place, a way of saying "go", a list or an order word
     parts: tuple[Formula, ...] = field(default=())
 
     @property
@@ -526,9 +528,13 @@ def _condition(sentence: _Sentence) -> tuple[str, re.Match[str]] | None:
                 continue
             following = _places_after(sentence, word + len(cue.split()) - 1)
             if following:
-                clause = " ".join(sentence.words[word:word + 8])
-                if cue in ("if", "when", "once") and NEGATED_CONDITION.search(clause.split(" ph")[1]
-                                                                              if " ph" in clause else ""):
+                at = _index_of(sentence, following[0], word)
+                rest = []
+                for w in sentence.words[at + 1:at + 6]:
+                    if w in (",", ".") or PLACE.match(w) or w == "you":
+                        break
+                    rest.append(w)
+                if cue in ("if", "when", "once") and NEGATED_CONDITION.search(" ".join(rest)):
                     continue
                 return following[0], match
     return None
@@ -579,6 +585,7 @@ def past_reading(sentence: _Sentence, places: list[str], negated: set[int]) -> R
     text = sentence.text
     unlocks = UNLOCKS.search(text)
     gated: str | None = None
+    weak = False
     if unlocks:
         gated = "p" + unlocks.group(2)[2:]
     else:
@@ -616,13 +623,14 @@ def past_reading(sentence: _Sentence, places: list[str], negated: set[int]) -> R
                 if left is None:
                     continue
                 gated = left
+            weak = match.group(0) in ("until", "till", "unless", "before", "prior to")
             break
     if gated is None:
         return None
     enabler = next(p for p in places if p != gated)
     if _required(sentence, gated, negated):
-        return Reading("ordered_visit", (enabler, gated), weak=True)
-    return Reading("past_avoidance", (gated, enabler), weak=True)
+        return Reading("ordered_visit", (enabler, gated), weak=weak)
+    return Reading("past_avoidance", (gated, enabler), weak=weak)
 
 
 def permitted_reading(sentence: _Sentence, places: list[str], negated: set[int]) -> Reading | None:
@@ -711,7 +719,27 @@ def recognise(lifted: str) -> Reading | None:
         return _restricted("exact_restricted_avoidance", goals[0], 1)
     sequenced = len(goals) > 1 and SEQUENCE.search(text) and not ANY_ORDER.search(text)
     return Reading("sequenced_visit" if sequenced else "visit", tuple(order if sequenced else goals),
-                   avoided=tuple(only_negated), generic=True)
+                   avoided=tuple(only_negated), generic=True, explained=len(goals) > 1 and _explained(text))
+
+
+_LIST_WORDS = _re(r"please|kindly|robot|you|i|we|must|should|shall|need|needs|want|would|like|to|have|has|can|could"
+                  r"|will|make|sure|ensure|that|the|a|an|and|or|both|all|each|every|of|following|these|those|them"
+                  r"|places?|locations?|landmarks?|spots?|sites?|stops?|destinations?|waypoints?|in|at|on|by|also"
+                  r"|as|well|is|are|be|it|visited|reached|seen|order|any|no|particular|specific|whatever|arbitrary"
+                  r"|random|sequence|one|other|another|others|then|after|afterwards?|that|next|later|finally|lastly"
+                  r"|first|second|third|eventually|way|your|its|fine|ok|okay|matter|important|does|not|up|doesn"
+                  r"|t|some|point|sometime|time|at least once|once|too|either|just|now|today|along|route|journey"
+                  r"|trip|tour|sequential\w*|consecutive\w*|in turn|successively|subsequently|followed|by|begin"
+                  r"|start|end|with|from|this|up to you|choose|same|there|here|over|round|around|via|stop by"
+                  r"|drop by|swing by|check out|call at|pass by|look in on|drop in|in on")
+
+
+def _explained(text: str) -> bool:
+    """True when the sentence says nothing but places, ways of going there, and list or order words."""
+    rest = re.sub(PH, " ", text)
+    rest = re.sub(rf"(?<![\w-]){_VISIT}(?![\w-])", " ", rest)
+    rest = _LIST_WORDS.sub(" ", rest)
+    return not rest.replace(",", " ").replace(".", " ").split()
 
 
 def negated_places(lifted: str, after_only: bool = False) -> frozenset[str]:
