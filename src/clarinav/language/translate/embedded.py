@@ -5,8 +5,8 @@ Candidates are tried in this order, and the first one that passes the final chec
 grounded place kept, every negated place kept out of) answers: a mission pattern stated with its cues
 ("keep visiting", "at most twice", "whenever", "only then"); the grammar, when it parses the lifted
 sentence with one meaning; a pattern read from cues the grammar reads too ("until", "before"); the model, only when its margin reaches the threshold calibrated on held-out
-folds (`MODEL_MIN_MARGIN`, docs/translation.md); a plain list or sequence read by the recogniser (before
-the model when the recogniser explained every word of the sentence). When
+folds (`MODEL_MIN_MARGIN`, docs/translation.md). A plain list or sequence read by the recogniser comes
+before the model when the recogniser explained every word of the sentence, and never otherwise. When
 none is left the translator refuses with the reasons, rather than guess.
 With `override_margin` set (the dataset evaluations, where each set's conventions are learned from its
 training data), a confident grammar reading may be replaced by the training set's convention for that
@@ -101,8 +101,6 @@ class EmbeddedTranslator:
                       if self.use_model else None)
         if prediction is not None and prediction.margin >= self.min_margin:
             yield LiftedAnswer(prediction.template, "model")
-        if reading is not None and reading.generic and not reading.explained:
-            yield pattern
 
     def answer(self, lifted: LiftedInstruction, world: str = "") -> LiftedAnswer:
         """The best reading of a lifted sentence, before the final check."""

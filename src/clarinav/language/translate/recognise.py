@@ -75,11 +75,13 @@ SEQUENCE = _re(r"then|after|afterwards?|followed by|follow(?:ed)? up|next|later|
                r"|eventually|ultimately|begin\w*|start\w*|initiate\w*|conclude\w*|end (?:at|in|with|up)"
                r"|thereafter|afterward|finish\w*|final destination|last stop|first stop|en route|on to|onwards?")
 
+IN_ORDER = _re(r"in (?:this|that|the (?:given|same|listed|following)) (?:\w+ )?(?:order|sequence)|in order|in sequence"
+               r"|one after (?:another|the other)|sequential\w*|consecutive\w*|in succession|successively")
 ANY_ORDER = _re(r"(?:any|no|whatever|arbitrary|no particular|no specific|an arbitrary|random|either|whichever)"
                 r" (?:\w+ )?order|order (?:is not|does not|doesn t|isn t)|(?:not|no) (?:\w+ )?(?:important|matter)"
                 r"|regardless of (?:the )?order|order is up to you|you choose the order")
 
-FAIR = _re(r"alternat\w*|equally|the same number of times|as often as|fair\w*|evenly|in turns|take turns")
+FAIR = _re(r"alternat\w*|equally|the same number of times|as often as|fair\w*|evenly|in turns|tak\w* turns")
 
 NEG = (r"(?:never|not|no|cannot|avoid\w*|without|none of|neither|nor|stay\w* (?:away|out|clear)"
        r"|keep\w* (?:away|out|clear|off)|steer\w* clear|bypass\w*|prohibit\w*|forbid\w*|exclud\w*|shun\w*"
@@ -432,7 +434,7 @@ def _index_of(sentence: _Sentence, atom: str, start: int) -> int:
 
 def _clause_start(sentence: _Sentence, index: int) -> int:
     for i in range(index - 1, -1, -1):
-        if sentence.words[i] in CLAUSE_END or PLACE.match(sentence.words[i]):
+        if sentence.words[i] in CLAUSE_END or sentence.words[i] == ",":
             return i + 1
     return 0
 
@@ -684,7 +686,7 @@ def recognise(lifted: str) -> Reading | None:
         else None
     if past is not None and not PATROL.search(sentence.text):
         return past
-    triggered = trigger_reading(sentence, places, negated)
+    triggered = trigger_reading(sentence, places, negated) if not PATROL.search(sentence.text) else None
     if triggered is not None:
         return triggered
     past = past_reading(sentence, places, negated)
@@ -717,9 +719,12 @@ def recognise(lifted: str) -> Reading | None:
             return Reading("ordered_visit", tuple(order), avoided=tuple(only_negated), weak=weak)
     if len(goals) == 1 and STRICT.search(text) and not only_negated:
         return _restricted("exact_restricted_avoidance", goals[0], 1)
-    sequenced = len(goals) > 1 and SEQUENCE.search(text) and not ANY_ORDER.search(text)
+    any_order = ANY_ORDER.search(text)
+    sequenced = len(goals) > 1 and SEQUENCE.search(text) and not any_order
+    said = bool(any_order) if not sequenced else bool(IN_ORDER.search(text))
     return Reading("sequenced_visit" if sequenced else "visit", tuple(order if sequenced else goals),
-                   avoided=tuple(only_negated), generic=True, explained=len(goals) > 1 and _explained(text))
+                   avoided=tuple(only_negated), generic=not (said and len(goals) > 1),
+                   explained=len(goals) > 1 and _explained(text))
 
 
 _LIST_WORDS = _re(r"please|kindly|robot|you|i|we|must|should|shall|need|needs|want|would|like|to|have|has|can|could"
@@ -731,7 +736,7 @@ _LIST_WORDS = _re(r"please|kindly|robot|you|i|we|must|should|shall|need|needs|wa
                   r"|t|some|point|sometime|time|at least once|once|too|either|just|now|today|along|route|journey"
                   r"|trip|tour|sequential\w*|consecutive\w*|in turn|successively|subsequently|followed|by|begin"
                   r"|start|end|with|from|this|up to you|choose|same|there|here|over|round|around|via|stop by"
-                  r"|drop by|swing by|check out|call at|pass by|look in on|drop in|in on")
+                  r"|drop by|swing by|check out|call at|pass by|look in on|drop in|in on|d|ll|m|re|ve|s")
 
 
 def _explained(text: str) -> bool:
