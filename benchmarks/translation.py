@@ -2,13 +2,15 @@
 
     .venv/bin/python benchmarks/translation.py [--repeat N]
 
-Prints one row per stage (median and 90th percentile in ms, and the ratio of medians to grounding alone).
+Prints one row per stage (median and 90th percentile in ms, and the ratio of medians to grounding alone);
+the last row times every fourth command of data/patterns.jsonl (mission patterns on maps with long names).
 The model is trained or loaded from the cache before timing starts, so every number is warm.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import statistics
 import time
 from pathlib import Path
@@ -19,7 +21,8 @@ from clarinav.language.translate import EmbeddedTranslator, default_translator
 from clarinav.language.translate.corpus import public_available, public_examples
 from clarinav.world import load_world
 
-WORLDS = Path(__file__).resolve().parents[1] / "worlds"
+ROOT = Path(__file__).resolve().parents[1]
+WORLDS = ROOT / "worlds"
 SENTENCES = {
     "paper": ["Go to the green room, then the red room, and never enter the blue room.",
               "Visit the red room and the green room in any order.",
@@ -51,6 +54,10 @@ def main() -> None:
         if public_available(name):
             world = load_world(WORLDS / f"{name}.yaml")
             items += [(e.text, world) for e in public_examples(name)[::50]]
+    pattern_worlds = {w.name: w for w in map(load_world, [*(ROOT / "data" / "patterns").glob("*.yaml"),
+                                                          *WORLDS.glob("*.yaml")])}
+    rows_of_patterns = [json.loads(line) for line in (ROOT / "data" / "patterns.jsonl").open(encoding="utf-8")]
+    patterns = [(row["text"], pattern_worlds[row["world"]]) for row in rows_of_patterns[::4]]
     embedded = default_translator()
     grammar_only = EmbeddedTranslator(use_model=False)
     embedded.translate(*items[0])
@@ -65,9 +72,11 @@ def main() -> None:
 
     rows = [("grounding only (baseline)", timed(ground, items, args.repeat)),
             ("embedded, grammar only", timed(attempt(grammar_only), items, args.repeat)),
-            ("embedded (grammar + model)", timed(attempt(embedded), items, args.repeat))]
+            ("embedded (grammar + model)", timed(attempt(embedded), items, args.repeat)),
+            ("embedded, pattern commands", timed(attempt(embedded), patterns, args.repeat))]
     baseline = statistics.median(rows[0][1])
-    print(f"{len(items)} instructions x {args.repeat} repeats, warm\n")
+    print(f"{len(items)} instructions (and {len(patterns)} mission-pattern commands) x {args.repeat} repeats, "
+          "warm\n")
     print(f"| {'stage':<28} | median ms | p90 ms | x baseline |")
     print(f"|{'-' * 30}|----------:|-------:|-----------:|")
     for name, samples in rows:

@@ -10,6 +10,8 @@ operator, so every formula gets a faithful reading.
 
 from __future__ import annotations
 
+from collections import Counter
+from functools import lru_cache
 from itertools import permutations
 
 from clarinav.language.grounding import describe
@@ -169,30 +171,72 @@ _SAID: dict[str, str] = {
     "bound_delay": "go to {1} right after each visit to {0}, and at no other time",
     "wait": "stay in {0} until you reach {1}",
 }
-MAX_PERMUTED_PLACES = 5
+MAX_PERMUTED_PLACES = 3
+
+
+def _shape(f: Formula) -> tuple:
+    return type(f), len(f.children), f.atoms()
+
+
+def _operators(f: Formula) -> tuple[tuple[str, int], ...]:
+    """How many nodes of each operator a formula has: equal for a pattern and any instance of it."""
+    counts = Counter(type(node).__name__ for node in f.subformulas() if not isinstance(node, (Atom, Or)))
+    return tuple(sorted(counts.items()))
+
+
+@lru_cache(maxsize=256)
+def _pattern_operators(name: str, places: int) -> tuple[tuple[str, int], ...]:
+    pattern = patterns.PATTERNS[name]
+    dummies = [Atom(f"_{i}") for i in range(places)]
+    return _operators(pattern.build(dummies) if pattern.kind == "list" else pattern.build(*dummies))
+
+
+def _orders(core: Formula, places: list[Formula]) -> list[tuple[Formula, ...]]:
+    """Place orders worth trying: every order of up to three places; for more, first mention and the
+    order the formula's "not b until a" parts state."""
+    if len(places) <= MAX_PERMUTED_PLACES:
+        return list(permutations(places))
+    before = {(node.right, node.left.arg) for node in core.subformulas()
+              if isinstance(node, Until) and isinstance(node.left, Not)}
+    remaining, stated = list(places), []
+    while remaining:
+        ready = [p for p in remaining if not any((q, p) in before for q in remaining if q != p)] or remaining
+        stated.append(ready[0])
+        remaining.remove(ready[0])
+    return list(dict.fromkeys([tuple(places), tuple(stated)]))
 
 
 def _pattern(core: Formula, world: World) -> str | None:
-    """The catalogue pattern `core` is, said in English, or None. Patterns are rebuilt over the formula's
-    places in each order (at most 5! orders of five places) and compared with `core`."""
+    """The catalogue pattern `core` is, said in English, or None: each pattern of the right shape is
+    rebuilt over the formula's places and compared with `core`."""
     named = [node for node in core.subformulas() if _name(node, world) is not None]
     inner = {child for node in named if isinstance(node, Or) for child in node.children}
     places = list(dict.fromkeys(node for node in named if node not in inner))
-    if not places or len(places) > MAX_PERMUTED_PLACES:
+    if not places:
         return None
+    shape, operators = _shape(core), _operators(core)
+    orders = _orders(core, places)
     for pattern in patterns.PATTERNS.values():
-        if pattern.name in _SAID and pattern.kind == "count" and len(places) == 1:
+        if pattern.name not in _SAID:
+            continue
+        if pattern.kind == "count":
+            if len(places) != 1:
+                continue
             for n in range(2 if pattern.name == "lower_restricted_avoidance" else 1, patterns.MAX_COUNT + 1):
                 if pattern.build(places[0], n) == core:
-                    times = _TIMES.get(n, f"{n} times")
-                    return _SAID[pattern.name].format(_name(places[0], world), n=times)
-        elif pattern.name in _SAID and pattern.kind != "count":
-            if (pattern.kind == "pair" and len(places) != 2) or (len(places) == 1 and pattern.name != "patrolling"):
-                continue
-            for order in permutations(places):
-                if (pattern.build(list(order)) if pattern.kind == "list" else pattern.build(*order)) == core:
-                    names = [_name(p, world) for p in order]
-                    return _SAID[pattern.name].format(*names, all=_and(names), seq=", then ".join(names))
+                    return _SAID[pattern.name].format(_name(places[0], world), n=_TIMES[n])
+            continue
+        if (pattern.kind == "pair" and len(places) != 2) or (len(places) == 1 and pattern.name != "patrolling"):
+            continue
+        if _pattern_operators(pattern.name, len(places)) != operators:
+            continue
+        for order in orders:
+            built = pattern.build(list(order)) if pattern.kind == "list" else pattern.build(*order)
+            if _shape(built) != shape:
+                break
+            if built == core:
+                names = [_name(p, world) for p in order]
+                return _SAID[pattern.name].format(*names, all=_and(names), seq=", then ".join(names))
     return None
 
 

@@ -38,7 +38,7 @@ if TYPE_CHECKING:
 
 DATASET_OVERRIDE_MARGIN = 1.0
 SEEN_MAP_CONVENTION_SHARE = 0.9
-MODEL_MIN_MARGIN = 0.0  # calibrated on held-out folds: see docs/translation.md, "No confident guesses"
+MODEL_MIN_MARGIN = 0.2  # calibrated on held-out folds: see docs/translation.md, "No confident guesses"
 
 
 @dataclass(frozen=True)

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 from clarinav.language.translate import patterns
 from clarinav.language.translate.lexicon import normalise
@@ -664,6 +665,7 @@ def _required(sentence: _Sentence, atom: str, negated: set[int]) -> bool:
     return False
 
 
+@lru_cache(maxsize=4096)
 def recognise(lifted: str) -> Reading | None:
     """The mission pattern a lifted sentence states, or None when it names no place or no rule applies."""
     sentence = _sentence(lifted)
@@ -747,6 +749,7 @@ def _explained(text: str) -> bool:
     return not rest.replace(",", " ").replace(".", " ").split()
 
 
+@lru_cache(maxsize=4096)
 def negated_places(lifted: str, after_only: bool = False) -> frozenset[str]:
     """Lifted atoms ('p0', ...) of the places a sentence says to keep out of somewhere; with `after_only`,
     only those negated after they are named ("ph0 and ph1 should never be visited")."""
