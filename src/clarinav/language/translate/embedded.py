@@ -4,10 +4,11 @@ template model, no network.
 Candidates are tried in this order, and the first one that passes the final check (validation.py: every
 grounded place kept, every negated place kept out of) answers: a mission pattern stated with its cues
 ("keep visiting", "at most twice", "whenever", "only then"); the grammar, when it parses the lifted
-sentence with one meaning; a pattern read from cues the grammar reads too ("until", "before"); the model, only when its margin reaches the threshold calibrated on held-out
-folds (`MODEL_MIN_MARGIN`, docs/translation.md). A plain list or sequence read by the recogniser comes
-before the model when the recogniser explained every word of the sentence, and never otherwise. When
-none is left the translator refuses with the reasons, rather than guess.
+sentence with one meaning; a pattern read from cues the grammar reads too ("until", "before"); the model,
+only when its margin reaches the threshold calibrated on held-out folds (`MODEL_MIN_MARGIN`,
+docs/translation.md); last, a plain list or sequence read by the recogniser, only when it explained every
+word of the sentence. When none is left the translator refuses with the reasons, rather than guess.
+
 With `override_margin` set (the dataset evaluations, where each set's conventions are learned from its
 training data), a confident grammar reading may be replaced by the training set's convention for that
 grammar construction (`conventions.py`), or, on a map seen in training, by the model when it is that sure
@@ -95,12 +96,12 @@ class EmbeddedTranslator:
                 yield self._reconsider(lifted, parsed.formula, world)
         if reading is not None and reading.weak:
             yield pattern
-        if reading is not None and reading.generic and reading.explained:
-            yield pattern
         prediction = (self.model.predict(lifted.lifted, len(lifted.slots), avoided_places(lifted.lifted))
                       if self.use_model else None)
         if prediction is not None and prediction.margin >= self.min_margin:
             yield LiftedAnswer(prediction.template, "model")
+        if reading is not None and reading.generic and reading.explained:
+            yield pattern
 
     def answer(self, lifted: LiftedInstruction, world: str = "") -> LiftedAnswer:
         """The best reading of a lifted sentence, before the final check."""

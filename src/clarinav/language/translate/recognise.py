@@ -41,10 +41,10 @@ _VISIT = (r"(?:visit\w*|go(?:es|ing)?|went|gone|head\w*|mov\w*|travel\w*|walk\w*
           r"|navigat\w*|proceed\w*|frequent\w*|return\w*|touch\w*|cross\w*|make (?:your|its|the) way)")
 
 # How long: tasks that never end.
-PATROL = _re(r"keep(?:s|ing)? (?:on )?\w+ing|never (?:ever )?stop|(?:do|does|should|must|will) not (?:ever )?stop(?! until)"
+PATROL = _re(r"keep(?:s|ing)? (?:on )?\w+ing(?= (?:\w+ ){0,2}?ph\d)|never (?:ever )?stop|(?:do|does|should|must|will) not (?:ever )?stop(?! until)"
              r"|not (?:ever )?stop(?! until)|without (?:ever )?stopping|infinite\w*|continuous\w*|continual\w*"
              r"|continu\w* (?:to )?(?:visit|mov|go|stop|travel|patrol|head|walk|driv|fly|pass|check|explor|frequent|cycl)\w*|finite number|forever"
-             r"|indefinite\w*|endless\w*|perpetual\w*|repeated\w*|over and over|again and again|time after time"
+             r"|indefinite\w*|endless\w*|perpetual\w*|repeatedly|over and over|again and again|time after time"
              r"|patrol\w*|with no limits?|cycle through|cycling through|back and forth|round and round|in a loop"
              r"|on a loop|loop(?:ing)? (?:through|over|around)|periodical\w*|regularly|ceas\w*|non ?stop"
              r"|(?:at|from) any (?:point|time|moment)(?: in time)?\b.*\bat least once|always (?:keep|be|come|return)\w*"
@@ -71,12 +71,14 @@ ORDERED = _re(r"only then|and only then|only (?:after|once|when|if)|not (?:until
               r"|in the (?:order|sequence) (?:given|listed|stated|written|named)")
 
 SEQUENCE = _re(r"then|after|afterwards?|followed by|follow(?:ed)? up|next|later|subsequently|before|finally|lastly"
-               r"|first|second|third|in (?:this|that|the|some|a) ?(?:\w+ )?(?:order|sequence)|in order|in sequence"
+               r"|first|second|third|in (?:\w+ )?(?:this|that|the|some|a|my) ?(?:\w+ )?(?:order|sequence)|in order"
+               r"|in sequence|the order (?:i|you|we|they) (?:\w+ )?(?:listed|gave|said|named|wrote|mentioned)"
                r"|sequential\w*|consecutive\w*|one after (?:another|the other)|in succession|from " + PH + r" to"
                r"|eventually|ultimately|begin\w*|start\w*|initiate\w*|conclude\w*|end (?:at|in|with|up)"
                r"|thereafter|afterward|finish\w*|final destination|last stop|first stop|en route|on to|onwards?")
 
-IN_ORDER = _re(r"in (?:this|that|the (?:given|same|listed|following)) (?:\w+ )?(?:order|sequence)|in order|in sequence"
+IN_ORDER = _re(r"in (?:\w+ )?(?:this|that|the (?:given|same|listed|following)|the|my) (?:\w+ )?(?:order|sequence)"
+               r"|in order|in sequence|the order (?:i|you|we|they) (?:\w+ )?(?:listed|gave|said|named|wrote|mentioned)"
                r"|one after (?:another|the other)|sequential\w*|consecutive\w*|in succession|successively")
 ANY_ORDER = _re(r"(?:any|no|whatever|arbitrary|no particular|no specific|an arbitrary|random|either|whichever)"
                 r" (?:\w+ )?order|order (?:is not|does not|doesn t|isn t)|(?:not|no) (?:\w+ )?(?:important|matter)"
@@ -84,7 +86,7 @@ ANY_ORDER = _re(r"(?:any|no|whatever|arbitrary|no particular|no specific|an arbi
 
 FAIR = _re(r"alternat\w*|equally|the same number of times|as often as|fair\w*|evenly|in turns|tak\w* turns")
 
-NEG = (r"(?:never|not|no|cannot|avoid\w*|without|none of|neither|nor|stay\w* (?:away|out|clear)"
+NEG = (r"(?:never|not|no|cannot|avoid\w*|without|none(?: of| among)?|neither|nor|stay\w* (?:away|out|clear)"
        r"|keep\w* (?:away|out|clear|off)|steer\w* clear|bypass\w*|prohibit\w*|forbid\w*|exclud\w*|shun\w*"
        r"|refrain\w*|skip\w*|ignore|evade|dodge)")
 _NEG_CUE = _re(NEG)
@@ -247,6 +249,17 @@ def negated_occurrences(sentence: _Sentence, after_only: bool = False) -> set[in
     return negated
 
 
+def _gated(sentence: _Sentence, negated: set[int]) -> set[int]:
+    """Negated occurrences that are only held back until another place ("do not visit ph2 until ph1"):
+    in a chain of three or more places these are the later goals of an ordered visit."""
+    gated = set()
+    for i in negated:
+        following = sentence.words[i + 1:i + 4]
+        if any(w in ("until", "till", "before", "unless") for w in following):
+            gated.add(i)
+    return gated
+
+
 def _goals(sentence: _Sentence, negated: set[int]) -> tuple[list[str], list[str]]:
     """Places said at least once without negation (goals), and places only ever negated."""
     positive = [sentence.atom(i) for i in sentence.occurrences if i not in negated]
@@ -332,6 +345,7 @@ def count_reading(sentence: _Sentence, place: str) -> Reading | None:
         before = text[max(0, start - 60):start]
         if _EXACT.search(window):
             exact = True
+            continue
         negated = bool(_NEGATED.search(before))
         phrase = text[start:end + 25]
         if re.match(r"\S+(?: \w+){0,3}? or (?:more|greater|above)", phrase) or re.search(
@@ -636,6 +650,12 @@ def past_reading(sentence: _Sentence, places: list[str], negated: set[int]) -> R
     return Reading("past_avoidance", (gated, enabler), weak=weak)
 
 
+def _permits_a_place(sentence: _Sentence) -> bool:
+    """A permission about a place ("you may enter ph1", "or stay in ph0"), not "any order is fine"."""
+    return any(_places_after(sentence, sentence.char_to_word(m.end()) - 1) or re.search(r"stay|remain|wait", m.group(0))
+               for m in PERMISSION.finditer(sentence.text))
+
+
 def permitted_reading(sentence: _Sentence, places: list[str], negated: set[int]) -> Reading | None:
     """"go to ph0 avoiding ph1; once there you may enter ph1": a place kept out of until a goal, then
     allowed (not required): !ph1 U ph0. Other sentences with a permission are left to the grammar."""
@@ -662,6 +682,8 @@ def _required(sentence: _Sentence, atom: str, negated: set[int]) -> bool:
         if re.search(rf"(?:^|\b(?:and|but|then|must|to|please|,|first|also|should))\s*{_VISIT}(?: \w+){{0,2}}$",
                      before) or re.search(rf"^{_VISIT}(?: \w+){{0,2}}$", before):
             return True
+        if re.search(r"\b(?:then|after that|finally|afterwards|next|and then)(?: \w+)?$", before):
+            return True
     return False
 
 
@@ -673,6 +695,8 @@ def recognise(lifted: str) -> Reading | None:
     if not places:
         return None
     negated = negated_occurrences(sentence)
+    if len(places) >= 3:
+        negated -= _gated(sentence, negated)
     goals, only_negated = _goals(sentence, negated)
     if len(places) == 1:
         counted = count_reading(sentence, places[0])
@@ -682,12 +706,14 @@ def recognise(lifted: str) -> Reading | None:
     if waited is not None:
         return waited
     permitted = permitted_reading(sentence, places, negated)
-    if permitted is not None or PERMISSION.search(sentence.text) and not re.search(r"\bonly\b", sentence.text):
+    if permitted is not None or _permits_a_place(sentence) and not re.search(r"\bonly\b", sentence.text):
         return permitted
     past = past_reading(sentence, places, negated) if re.search(r"\b(?:until|till|unless)\b", sentence.text) \
         else None
     if past is not None and not PATROL.search(sentence.text):
         return past
+    if len(places) == 2 and SAME_TIME.search(sentence.text) and BOUND.search(sentence.text):
+        return Reading("bound_reaction", tuple(places))
     triggered = trigger_reading(sentence, places, negated) if not PATROL.search(sentence.text) else None
     if triggered is not None:
         return triggered
@@ -724,9 +750,10 @@ def recognise(lifted: str) -> Reading | None:
     any_order = ANY_ORDER.search(text)
     sequenced = len(goals) > 1 and SEQUENCE.search(text) and not any_order
     said = bool(any_order) if not sequenced else bool(IN_ORDER.search(text))
+    late_first = re.search(r"\bph\d+\b.*\b(?:first|firstly|initially)\b", text)
     return Reading("sequenced_visit" if sequenced else "visit", tuple(order if sequenced else goals),
                    avoided=tuple(only_negated), generic=not (said and len(goals) > 1),
-                   explained=len(goals) > 1 and _explained(text))
+                   explained=len(goals) > 1 and _explained(text) and not late_first)
 
 
 _LIST_WORDS = _re(r"please|kindly|robot|you|i|we|must|should|shall|need|needs|want|would|like|to|have|has|can|could"
