@@ -7,7 +7,8 @@ grounded place kept, every negated place kept out of) answers: a mission pattern
 sentence with one meaning; a pattern read from cues the grammar reads too ("until", "before"); the model,
 only when its margin reaches the threshold calibrated on held-out folds (`MODEL_MIN_MARGIN`,
 docs/translation.md); last, a plain list or sequence read by the recogniser, only when it explained every
-word of the sentence. When none is left the translator refuses with the reasons, rather than guess.
+word of the sentence (a list of places with no order word comes before the model: it is visited in any
+order). When none is left the translator refuses with the reasons, rather than guess.
 
 With `override_margin` set (the dataset evaluations, where each set's conventions are learned from its
 training data), a confident grammar reading may be replaced by the training set's convention for that
@@ -96,11 +97,13 @@ class EmbeddedTranslator:
                 yield self._reconsider(lifted, parsed.formula, world)
         if reading is not None and reading.weak:
             yield pattern
+        if reading is not None and reading.listed:
+            yield pattern
         prediction = (self.model.predict(lifted.lifted, len(lifted.slots), avoided_places(lifted.lifted))
                       if self.use_model else None)
         if prediction is not None and prediction.margin >= self.min_margin:
             yield LiftedAnswer(prediction.template, "model")
-        if reading is not None and reading.generic and reading.explained:
+        if reading is not None and reading.generic and reading.explained and not reading.listed:
             yield pattern
 
     def answer(self, lifted: LiftedInstruction, world: str = "") -> LiftedAnswer:

@@ -153,6 +153,7 @@ class Reading:
     generic: bool = False
     weak: bool = False  # read from cues the grammar also reads ("until", "before", "avoiding ... then")
     explained: bool = False  # every word is a place, a way of saying "go", a list or an order word
+    listed: bool = False  # explained, and its places are one list with no order word ("ph0, ph1 and ph2")
     parts: tuple[Formula, ...] = field(default=())
 
     @property
@@ -751,9 +752,17 @@ def recognise(lifted: str) -> Reading | None:
     sequenced = len(goals) > 1 and SEQUENCE.search(text) and not any_order
     said = bool(any_order) if not sequenced else bool(IN_ORDER.search(text))
     late_first = re.search(r"\bph\d+\b.*\b(?:first|firstly|initially)\b", text)
+    explained = len(goals) > 1 and bool(_explained(text)) and not late_first
     return Reading("sequenced_visit" if sequenced else "visit", tuple(order if sequenced else goals),
-                   avoided=tuple(only_negated), generic=not (said and len(goals) > 1),
-                   explained=len(goals) > 1 and _explained(text) and not late_first)
+                   avoided=tuple(only_negated), generic=not (said and len(goals) > 1), explained=explained,
+                   listed=explained and not sequenced and not only_negated and _one_list(sentence))
+
+
+def _one_list(sentence: _Sentence) -> bool:
+    """The places form one list: only commas, "and", "as well as", "plus" between them."""
+    first, last = sentence.occurrences[0], sentence.occurrences[-1]
+    between = [w for w in sentence.words[first:last + 1] if not PLACE.match(w)]
+    return all(w in (",", "and", "plus", "as", "well", "also", "the", "both") for w in between)
 
 
 _LIST_WORDS = _re(r"please|kindly|robot|you|i|we|must|should|shall|need|needs|want|would|like|to|have|has|can|could"
