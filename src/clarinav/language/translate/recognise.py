@@ -429,6 +429,9 @@ def mission_order(sentence: _Sentence, goals: list[str]) -> list[str]:
             if is_after:
                 if left is not None:
                     before_pairs |= {(r, left) for r in right if r != left}
+            elif phrase in ("before that", "before this", "prior to"):
+                if left is not None and phrase != "prior to":
+                    before_pairs |= {(r, left) for r in right if r != left}
             else:
                 clause = " ".join(words[_clause_start(sentence, index):index])
                 if left is None or left in right:
@@ -774,7 +777,7 @@ _LIST_WORDS = _re(r"please|kindly|robot|you|i|we|must|should|shall|need|needs|wa
                   r"|t|some|point|sometime|time|at least once|once|too|either|just|now|today|along|route|journey"
                   r"|trip|tour|sequential\w*|consecutive\w*|in turn|successively|subsequently|followed|by|begin"
                   r"|start|end|with|from|this|up to you|choose|same|there|here|over|round|around|via|stop by"
-                  r"|drop by|swing by|check out|call at|pass by|look in on|drop in|in on|d|ll|m|re|ve|s")
+                  r"|drop by|swing by|check out|call at|pass by|look in on|drop in|in on|d|ll|m|re|ve|s|but|before")
 
 
 def _explained(text: str) -> bool:
