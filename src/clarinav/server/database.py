@@ -1,6 +1,7 @@
 """The server's own tables (users, uploaded worlds, dialog sessions, plans) on SQLite or PostgreSQL.
 
-The schema is step 2 of `clarinav.memory.migrations`; opening the preference store first runs every
+The schema is steps 2 and 3 of `clarinav.memory.migrations` (3: the robot's region per session, plans
+numbered in session order); opening the preference store first runs every
 pending step, so one location holds preferences and server data and migrates once. This class keeps its
 own connection (one per process, calls serialised by a lock, like the preference store): SQLite in WAL
 mode with a busy timeout, PostgreSQL in autocommit with explicit transactions. Several processes, on one
@@ -17,7 +18,7 @@ import threading
 import uuid
 from collections.abc import Iterator
 from contextlib import contextmanager
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
@@ -60,19 +61,29 @@ class SessionRecord:
     created_at: str
     updated_at: str
 
+    @property
+    def position(self) -> dict[str, Any] | None:
+        """Where the robot is in this conversation ({"region", "point"}), from the stored dialog state."""
+        trail = self.state.get("trail") or []
+        return trail[-1] if trail else None
+
     def summary(self) -> dict[str, Any]:
         return {"id": self.id, "world": self.world, "state": self.state.get("state"), "finished": self.finished,
+                "position": self.position, "errands": len(self.state.get("errands") or []),
                 "created_at": self.created_at, "updated_at": self.updated_at}
 
 
 @dataclass(frozen=True)
 class PlanRecord:
+    """A plan of a session; `errand` numbers a session's plans in the order they were made (1, 2, ...)."""
+
     id: str
     user_id: str
     session_id: str
     world: str
     plan: dict[str, Any]
     created_at: str
+    errand: int = 1
 
 
 @dataclass(frozen=True)
@@ -81,6 +92,25 @@ class WorldRecord:
     yaml: str
     uploaded_by: str | None
     created_at: str
+    content_hash: str = ""
+
+
+@dataclass(frozen=True)
+class WorldSummary:
+    """What a list of uploaded worlds shows, read without the YAML."""
+
+    name: str
+    description: str
+    uploaded_by: str | None
+    region_count: int
+    size_bytes: int
+    created_at: str
+
+
+class QuotaError(ClarinavError):
+    """The user has uploaded as many worlds (or bytes) as one user may (the API answers 403)."""
+
+    exit_code = 2
 
 
 class ServerDatabase:
@@ -202,21 +232,88 @@ class ServerDatabase:
         return User(row[0], row[1], _text_time(row[2]))
 
     # ---- worlds ------------------------------------------------------------------------------------------
-    def add_world(self, name: str, yaml_text: str, user_id: str) -> WorldRecord:
-        record = WorldRecord(name=name, yaml=yaml_text, uploaded_by=user_id, created_at=_now())
+    def add_world(self, name: str, yaml_text: str, user_id: str, *, description: str, region_count: int,
+                  content_hash: str, max_worlds: int, max_bytes: int) -> WorldRecord:
+        """Store an upload unless the name was ever taken (ConflictError) or the user's quota of live
+        uploads would be passed (QuotaError); checked and written in one transaction."""
+        record = WorldRecord(name=name, yaml=yaml_text, uploaded_by=user_id, created_at=_now(),
+                             content_hash=content_hash)
+        size = len(yaml_text.encode("utf-8"))
         with self._transaction() as cursor:
-            cursor.run("INSERT INTO worlds (name, yaml, uploaded_by, created_at) VALUES (?, ?, ?, ?)",
-                       (name, yaml_text, user_id, _timestamp(record.created_at, self.backend)))
+            if self.backend == "postgresql":
+                cursor.run("SELECT id FROM users WHERE id = ? FOR UPDATE", (user_id,))   # one upload at a time
+            count, used = self._usage(cursor, user_id)
+            check_quota(count + 1, used + size, max_worlds, max_bytes)
+            cursor.run("INSERT INTO worlds (name, yaml, uploaded_by, created_at, description, region_count, "
+                       "size_bytes, content_hash) VALUES (?, ?, ?, ?, ?, ?, ?, ?)",
+                       (name, yaml_text, user_id, _timestamp(record.created_at, self.backend), description,
+                        region_count, size, content_hash))
         return record
 
-    def world(self, name: str) -> WorldRecord | None:
+    def world_usage(self, user_id: str) -> tuple[int, int]:
+        """(live uploads, their bytes) of `user_id`."""
         with self._transaction() as cursor:
-            row = cursor.one("SELECT name, yaml, uploaded_by, created_at FROM worlds WHERE name = ?", (name,))
-        return None if row is None else WorldRecord(row[0], row[1], row[2], _text_time(row[3]))
+            return self._usage(cursor, user_id)
 
-    def world_names(self) -> list[str]:
+    @staticmethod
+    def _usage(cursor: _Cursor, user_id: str) -> tuple[int, int]:
+        row = cursor.one("SELECT COUNT(*), COALESCE(SUM(size_bytes), 0) FROM worlds "
+                         "WHERE uploaded_by = ? AND deleted_at IS NULL", (user_id,))
+        return (int(row[0]), int(row[1])) if row else (0, 0)
+
+    def world(self, name: str) -> WorldRecord | None:
+        """The live upload called `name` (never a deleted one)."""
         with self._transaction() as cursor:
-            return [row[0] for row in cursor.all("SELECT name FROM worlds ORDER BY name")]
+            row = cursor.one("SELECT name, yaml, uploaded_by, created_at, content_hash FROM worlds "
+                             "WHERE name = ? AND deleted_at IS NULL", (name,))
+        return None if row is None else WorldRecord(row[0], row[1], row[2], _text_time(row[3]), row[4])
+
+    def world_hash(self, name: str) -> str | None:
+        """The content hash of the live upload `name` (a one-row read without the YAML), or None."""
+        with self._transaction() as cursor:
+            row = cursor.one("SELECT content_hash FROM worlds WHERE name = ? AND deleted_at IS NULL", (name,))
+        return None if row is None else str(row[0])
+
+    def world_name_taken(self, name: str) -> bool:
+        """True when an upload ever used `name` (deleted names stay taken, so a session's world never changes)."""
+        with self._transaction() as cursor:
+            return cursor.one("SELECT 1 FROM worlds WHERE name = ?", (name,)) is not None
+
+    def world_summaries(self, offset: int, limit: int, exclude: tuple[str, ...] = ()) -> tuple[list[WorldSummary], int]:
+        """One page of live uploads by name, and how many there are, leaving out the names in `exclude`."""
+        holes = ", ".join("?" * len(exclude))
+        where = "deleted_at IS NULL" + (f" AND name NOT IN ({holes})" if exclude else "")
+        with self._transaction() as cursor:
+            total = cursor.one(f"SELECT COUNT(*) FROM worlds WHERE {where}", exclude)
+            rows = cursor.all(f"SELECT name, description, uploaded_by, region_count, size_bytes, created_at "
+                              f"FROM worlds WHERE {where} ORDER BY name LIMIT ? OFFSET ?", (*exclude, limit, offset))
+        return ([WorldSummary(row[0], row[1], row[2], int(row[3]), int(row[4]), _text_time(row[5])) for row in rows],
+                int(total[0]) if total else 0)
+
+    def unindexed_worlds(self) -> list[WorldRecord]:
+        """Live uploads stored before their summary was (schema version 4): indexed once by the catalogue."""
+        with self._transaction() as cursor:
+            rows = cursor.all("SELECT name, yaml, uploaded_by, created_at, content_hash FROM worlds "
+                              "WHERE content_hash = '' AND deleted_at IS NULL")
+        return [WorldRecord(row[0], row[1], row[2], _text_time(row[3]), row[4]) for row in rows]
+
+    def index_world(self, name: str, description: str, region_count: int, content_hash: str) -> None:
+        with self._transaction() as cursor:
+            cursor.run("UPDATE worlds SET description = ?, region_count = ?, content_hash = ? WHERE name = ?",
+                       (description, region_count, content_hash, name))
+
+    def delete_world(self, name: str, user_id: str) -> str:
+        """Delete the upload `name` if `user_id` uploaded it: "deleted", "missing" or "not_owner". Its YAML
+        is removed; the name stays taken."""
+        with self._transaction() as cursor:
+            row = cursor.one("SELECT uploaded_by FROM worlds WHERE name = ? AND deleted_at IS NULL", (name,))
+            if row is None:
+                return "missing"
+            if row[0] != user_id:
+                return "not_owner"
+            cursor.run("UPDATE worlds SET yaml = '', description = '', deleted_at = ? WHERE name = ?",
+                       (_timestamp(_now(), self.backend), name))
+        return "deleted"
 
     # ---- sessions and plans ----------------------------------------------------------------------------
     def create_session(self, user_id: str, world: str, state: dict[str, Any], transcript: list[dict[str, Any]],
@@ -227,9 +324,10 @@ class ServerDatabase:
                                transcript=transcript, finished=finished, revision=0, created_at=now, updated_at=now)
         with self._transaction() as cursor:
             cursor.run("INSERT INTO dialog_sessions (id, user_id, world, state, transcript, finished, revision, "
-                       "created_at, updated_at) VALUES (?, ?, ?, ?, ?, ?, 0, ?, ?)",
+                       "position, created_at, updated_at) VALUES (?, ?, ?, ?, ?, ?, 0, ?, ?, ?)",
                        (record.id, user_id, world, cursor.json(state), cursor.json(transcript),
-                        cursor.flag(finished), _timestamp(now, self.backend), _timestamp(now, self.backend)))
+                        cursor.flag(finished), _region(record), _timestamp(now, self.backend),
+                        _timestamp(now, self.backend)))
             self._insert_plan(cursor, record, plan)
         return record
 
@@ -253,9 +351,10 @@ class ServerDatabase:
         with self._transaction() as cursor:
             changed = cursor.run(
                 "UPDATE dialog_sessions SET state = ?, transcript = ?, finished = ?, revision = revision + 1, "
-                "updated_at = ? WHERE id = ? AND user_id = ? AND revision = ?",
-                (cursor.json(state), cursor.json(transcript), cursor.flag(finished), _timestamp(now, self.backend),
-                 record.id, record.user_id, record.revision))
+                "position = ?, updated_at = ? WHERE id = ? AND user_id = ? AND revision = ?",
+                (cursor.json(state), cursor.json(transcript), cursor.flag(finished),
+                 _region(replace(record, state=state)), _timestamp(now, self.backend), record.id, record.user_id,
+                 record.revision))
             if changed != 1:
                 raise ConflictError(f"session {record.id} was changed by another request; send the message again")
             updated = SessionRecord(id=record.id, user_id=record.user_id, world=record.world, state=state,
@@ -266,18 +365,24 @@ class ServerDatabase:
 
     def _insert_plan(self, cursor: _Cursor, record: SessionRecord, plan: tuple[str, dict[str, Any]] | None) -> None:
         if plan is not None:
-            cursor.run("INSERT INTO plans (id, user_id, session_id, world, plan, created_at) "
-                       "VALUES (?, ?, ?, ?, ?, ?)", (plan[0], record.user_id, record.id, record.world,
-                                                     cursor.json(plan[1]), _timestamp(_now(), self.backend)))
+            row = cursor.one("SELECT COALESCE(MAX(errand), 0) FROM plans WHERE session_id = ?", (record.id,))
+            cursor.run("INSERT INTO plans (id, user_id, session_id, world, plan, created_at, errand) "
+                       "VALUES (?, ?, ?, ?, ?, ?, ?)", (plan[0], record.user_id, record.id, record.world,
+                                                        cursor.json(plan[1]), _timestamp(_now(), self.backend),
+                                                        int(row[0] if row else 0) + 1))
 
     def plan(self, user_id: str, plan_id: str) -> PlanRecord | None:
         """The plan if it belongs to `user_id`; None otherwise."""
         with self._transaction() as cursor:
-            row = cursor.one("SELECT id, user_id, session_id, world, plan, created_at FROM plans "
-                             "WHERE id = ? AND user_id = ?", (plan_id, user_id))
-        if row is None:
-            return None
-        return PlanRecord(row[0], row[1], row[2], row[3], _json(row[4]), _text_time(row[5]))
+            row = cursor.one(f"SELECT {_PLAN_COLUMNS} FROM plans WHERE id = ? AND user_id = ?", (plan_id, user_id))
+        return None if row is None else _plan(row)
+
+    def session_plans(self, user_id: str, session_id: str) -> list[PlanRecord]:
+        """The plans of the user's session in the order they were made."""
+        with self._transaction() as cursor:
+            rows = cursor.all(f"SELECT {_PLAN_COLUMNS} FROM plans WHERE session_id = ? AND user_id = ? "
+                              "ORDER BY errand, created_at", (session_id, user_id))
+        return [_plan(row) for row in rows]
 
 
 class _Cursor:
@@ -311,6 +416,7 @@ class _Cursor:
 
 MAX_USER_NAME = 64
 _SESSION_COLUMNS = "id, user_id, world, state, transcript, finished, revision, created_at, updated_at"
+_PLAN_COLUMNS = "id, user_id, session_id, world, plan, created_at, errand"
 
 
 def check_user_name(name: str) -> str:
@@ -319,6 +425,16 @@ def check_user_name(name: str) -> str:
             and all(c.isalnum() or c in "._-@" for c in name)):
         raise InputError(f"invalid user name {name!r}: use 1-{MAX_USER_NAME} letters, digits, '.', '_', '-' or '@'")
     return name
+
+
+def check_quota(count: int, size: int, max_worlds: int, max_bytes: int) -> None:
+    """QuotaError when a user would keep `count` uploads of `size` bytes in all, over either limit."""
+    if count > max_worlds:
+        raise QuotaError(f"you may keep at most {max_worlds} uploaded worlds; delete one first "
+                         "(DELETE /api/worlds/NAME)")
+    if size > max_bytes:
+        raise QuotaError(f"your uploaded worlds may hold at most {max_bytes} bytes together; delete one first "
+                         "(DELETE /api/worlds/NAME)")
 
 
 def _psycopg() -> Any:
@@ -349,6 +465,15 @@ def _text_time(value: Any) -> str:
 
 def _json(value: Any) -> Any:
     return json.loads(value) if isinstance(value, str) else value
+
+
+def _region(record: SessionRecord) -> str | None:
+    position = record.position
+    return None if position is None else str(position["region"])
+
+
+def _plan(row: tuple[Any, ...]) -> PlanRecord:
+    return PlanRecord(row[0], row[1], row[2], row[3], _json(row[4]), _text_time(row[5]), int(row[6]))
 
 
 def _session(row: tuple[Any, ...]) -> SessionRecord:
