@@ -8,7 +8,10 @@ sentence with one meaning; a pattern read from cues the grammar reads too ("unti
 only when its margin reaches the threshold calibrated on held-out folds (`MODEL_MIN_MARGIN`,
 docs/translation.md); last, a plain list or sequence read by the recogniser, only when it explained every
 word of the sentence (a list of places with no order word comes before the model: it is visited in any
-order). When none is left the translator refuses with the reasons, rather than guess.
+order). In the dataset evaluations, which learn each set's labelling conventions from its training folds,
+the model comes before the weak and plain readings, answers at any margin, and may leave a place out
+as the set's labels do ("go from a to b" is `F b` in CleanUp); negations are checked there too. When none is left the translator refuses with the
+reasons, rather than guess.
 
 With `override_margin` set (the dataset evaluations, where each set's conventions are learned from its
 training data), a confident grammar reading may be replaced by the training set's convention for that
@@ -96,15 +99,14 @@ class EmbeddedTranslator:
                 yield LiftedAnswer(parsed.formula, "grammar")
             else:
                 yield self._reconsider(lifted, parsed.formula, world)
-        if reading is not None and reading.weak:
-            yield pattern
-        if reading is not None and reading.listed:
+        learned_first = self.override_margin is not None  # a data set's conventions, learned from its folds
+        if reading is not None and (reading.weak or reading.listed) and not learned_first:
             yield pattern
         prediction = (self.model.predict(lifted.lifted, len(lifted.slots), avoided_places(lifted.lifted))
                       if self.use_model else None)
-        if prediction is not None and prediction.margin >= self.min_margin:
+        if prediction is not None and (prediction.margin >= self.min_margin or learned_first):
             yield LiftedAnswer(prediction.template, "model")
-        if reading is not None and reading.generic and reading.explained and not reading.listed:
+        if reading is not None and (reading.weak or reading.explained) and (learned_first or not reading.listed):
             yield pattern
 
     def answer(self, lifted: LiftedInstruction, world: str = "") -> LiftedAnswer:
@@ -148,7 +150,7 @@ class EmbeddedTranslator:
             else:
                 ltl, warnings = fill(answer.template, lifted.slots, world)
                 formula = parse(ltl)
-            reason = problem(formula, lifted, world)
+            reason = problem(formula, lifted, world, keep_every_place=self.override_margin is None)
             if reason is not None:
                 rejected.append(reason)
                 continue

@@ -563,7 +563,7 @@ def _condition(sentence: _Sentence) -> tuple[str, re.Match[str]] | None:
 
 def trigger_reading(sentence: _Sentence, places: list[str], negated: set[int]) -> Reading | None:
     """Rules that hold all the time: "whenever ph0, go to ph1 next", "once ph0 is reached, never ph1"."""
-    if len(places) != 2:
+    if len(places) != 2 or _permits_a_place(sentence):
         return None
     found = _condition(sentence)
     if found is None:
@@ -656,8 +656,12 @@ def past_reading(sentence: _Sentence, places: list[str], negated: set[int]) -> R
 
 def _permits_a_place(sentence: _Sentence) -> bool:
     """A permission about a place ("you may enter ph1", "or stay in ph0"), not "any order is fine"."""
-    return any(_places_after(sentence, sentence.char_to_word(m.end()) - 1) or re.search(r"stay|remain|wait", m.group(0))
-               for m in PERMISSION.finditer(sentence.text))
+    for match in PERMISSION.finditer(sentence.text):
+        following = sentence.words[sentence.char_to_word(match.end()):][:7]
+        clause = following[:following.index(".")] if "." in following else following
+        if re.search(r"stay|remain|wait", match.group(0)) or any(PLACE.match(w) for w in clause):
+            return True
+    return False
 
 
 def permitted_reading(sentence: _Sentence, places: list[str], negated: set[int]) -> Reading | None:
@@ -666,7 +670,8 @@ def permitted_reading(sentence: _Sentence, places: list[str], negated: set[int])
     if len(places) != 2 or not PERMISSION.search(sentence.text):
         return None
     match = PERMISSION.search(sentence.text)
-    allowed = _places_after(sentence, sentence.char_to_word(match.end()) - 1)
+    following = sentence.words[sentence.char_to_word(match.end()):][:7]
+    allowed = list(dict.fromkeys("p" + w[2:] for w in following if PLACE.match(w)))[:1]
     kept_out = {sentence.atom(i) for i in negated if i < sentence.char_to_word(match.start())}
     if len(allowed) == 1 and allowed[0] in kept_out:
         goal = next(p for p in places if p != allowed[0])

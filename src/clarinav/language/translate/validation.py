@@ -26,11 +26,12 @@ def _kept_out(formula: Formula) -> frozenset[str]:
                      if isinstance(node, Not) and isinstance(node.arg, Atom))
 
 
-def problem(formula: Formula, lifted: LiftedInstruction, world: World) -> str | None:
-    """Why `formula` does not say what the instruction says about its places, or None when it does."""
+def problem(formula: Formula, lifted: LiftedInstruction, world: World, keep_every_place: bool = True) -> str | None:
+    """Why `formula` does not say what the instruction says about its places, or None when it does;
+    `keep_every_place` False (dataset evaluations only) lets a reading leave a place out."""
     atoms = formula.atoms()
     missing = []
-    for slot in lifted.slots:
+    for slot in lifted.slots if keep_every_place else ():
         names = set(slot.ids) | {v for region in slot.ids for v in object_variants(region, world)}
         if not names & atoms:
             missing.append(slot.text)
