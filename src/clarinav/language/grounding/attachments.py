@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+from clarinav.language.grounding.colours import COLOUR_NOUNS, colour_name, framed
 from clarinav.language.grounding.index import WorldIndex, keyed_value
 from clarinav.language.grounding.tokens import Token
 from clarinav.language.grounding.vocabulary import (
@@ -23,6 +24,12 @@ from clarinav.language.grounding.vocabulary import (
 )
 
 MAX_OWNER_WORDS = 3
+# "painted green", "done in yellow", "bathed in pink": participles that describe a place by its colour.
+_COLOUR_PARTICIPLES = frozenset({"painted", "colored", "coloured", "done", "decorated", "bathed", "washed",
+                                 "finished", "tinted", "dyed", "drenched", "swathed", "covered", "dressed",
+                                 "decked", "furnished", "styled", "themed", "kept"})
+_RELATIVE_COPULAS = frozenset({"that's", "that’s", "thats", "which's", "it's", "it’s"})
+_ARTICLES = frozenset({"a", "an", "the", "some"})
 _CLAUSE_JOINERS = frozenset({"or", "and", "nor", "not"})
 _SIDES = frozenset({"left", "right", "end", "far", "other", "back", "front", "top", "bottom", "corner"})
 _LEVELS = frozenset({"upstairs", "downstairs", "overhead", "below", "above"})
@@ -91,16 +98,26 @@ def copula_at(tokens: Sequence[Token], k: int) -> tuple[int, bool] | None:
     return None
 
 
+def relative_copula(tokens: Sequence[Token], start: int) -> tuple[int, bool] | None:
+    """(index after the copula, negated) for "that is (not)", "which are", "that's (not)" starting at `start`."""
+    if tokens[start].lower in _RELATIVE_COPULAS:
+        negated = start + 1 < len(tokens) and tokens[start + 1].norm == "not"
+        return start + 1 + negated, negated
+    return copula_at(tokens, start + 1) if tokens[start].lower in ("that", "which") else None
+
+
 def clause_end(index: WorldIndex, tokens: list[Token], start: int) -> int:
     """End of a relative clause: a copular one ("that is not red") stops after its describing words."""
-    copula = copula_at(tokens, start + 1) if tokens[start].lower in ("that", "which") else None
+    copula = relative_copula(tokens, start)
     if copula is not None:
         m = begin = stop = copula[0]
         while m < len(tokens) and (m == begin or not tokens[m].boundary_before or tokens[m].lower == "not"):
             word = tokens[m]
             if word.lower in _CLAUSE_JOINERS and m > begin:
                 m += 1
-            elif (word.norm in index.descriptors or word.norm in COLOURS) and word.lower not in STOP_WORDS:
+            elif (
+                word.norm in index.descriptors or word.norm in COLOURS or colour_name(word.norm) is not None
+            ) and word.lower not in STOP_WORDS:
                 m = stop = m + 1
             else:
                 break
@@ -136,7 +153,9 @@ def clause_starts(tokens: list[Token], end: int) -> bool:
         return any(t.lower in _TASTE_VERBS for t in tokens[end + 1 : end + 4])
     if word == "with" and end + 1 < len(tokens) and tokens[end + 1].lower in DEFINITE | SELF_POSSESSIVE | {"a", "an"}:
         return True
-    return word in RELATIVE_WORDS and end + 1 < len(tokens) and not tokens[end + 1].boundary_before
+    return (word in RELATIVE_WORDS or word in _RELATIVE_COPULAS) and end + 1 < len(tokens) and not tokens[
+        end + 1
+    ].boundary_before
 
 
 def possessor_end(index: WorldIndex, tokens: list[Token], end: int) -> tuple[int, tuple[str, ...]]:
@@ -171,6 +190,55 @@ def attribute_end(index: WorldIndex, tokens: list[Token], end: int) -> tuple[int
         if key.norm in index.attribute_keys and number.isdigit():
             return k + 2, (keyed_value(key.norm, number),)
     return end, ()
+
+
+def _colour_at(tokens: list[Token], k: int) -> str | None:
+    """The canonical colour word at k ("green", "lightpink", "sand-colored" after a frame), or None."""
+    if k >= len(tokens) or tokens[k].boundary_before or tokens[k].lower in STOP_WORDS:
+        return None
+    word = tokens[k].norm
+    if colour_name(word) is not None:
+        return word
+    return framed(word) if colour_name(word, framed=True) is not None else None
+
+
+def _frame_done(tokens: list[Token], k: int) -> bool:
+    """True when the colour frame ends at k: nothing more of the phrase follows, or a colour noun ("hue")."""
+    return k >= len(tokens) or tokens[k].boundary_before or tokens[k].lower in STOP_WORDS | _CLAUSE_JOINERS
+
+
+def described_end(tokens: list[Token], end: int) -> tuple[int, tuple[str, ...]]:
+    """ "painted green", "in green", "that's green", "which is pale pink", "with a green theme", "bathed in
+    yellow", "of a rosy hue", "in shades of blue": (end, the colour word) when a colour follows the noun."""
+    k = end
+    if k >= len(tokens) or tokens[k].boundary_before:
+        return end, ()
+    word = tokens[k].lower
+    if word in _RELATIVE_COPULAS:
+        k += 1
+    elif word in ("that", "which") and k + 1 < len(tokens) and tokens[k + 1].lower in ("is", "are", "was", "were"):
+        k += 2
+    if k > end and k < len(tokens) and tokens[k].lower in _COLOUR_PARTICIPLES:
+        k += 1
+    elif k == end and word in _COLOUR_PARTICIPLES:
+        k += 1
+    frame = tokens[k].lower if k < len(tokens) else ""
+    if frame in ("in", "with", "of") and k > end or (k == end and frame in ("in", "with", "of")):
+        k += 1
+        k += k < len(tokens) and tokens[k].lower in _ARTICLES
+        if k + 1 < len(tokens) and tokens[k].norm in ("shade", "tone", "hue", "color") and tokens[k + 1].lower == "of":
+            k += 2
+    colour = _colour_at(tokens, k)
+    if colour is None or k == end:
+        return end, ()
+    k += 1
+    if k < len(tokens) and not tokens[k].boundary_before and tokens[k].norm in COLOUR_NOUNS:
+        k += 1
+    elif frame in ("with", "of"):
+        return end, ()  # "with a green door", "of green glass": not the place's colour
+    if not _frame_done(tokens, k):
+        return end, ()
+    return k, (colour,)
 
 
 def count_words(tokens: list[Token], j: int, end: int) -> int:

@@ -19,9 +19,12 @@ from clarinav.language.grounding.index import WorldIndex
 from clarinav.language.grounding.matching import Reading, split_head
 from clarinav.language.grounding.phrases import Phrase
 from clarinav.language.grounding.tokens import Token
+from clarinav.language.grounding.vocabulary import ANAPHORIC_PLACE_NOUNS
 
 Settled = tuple[Phrase, Reading]
 _OPEN = ("preference", "ambiguous")
+_HOW_OFTEN = frozenset({"only", "once", "twice", "thrice", "exactly", "just", "at", "no", "not", "one", "1", "2",
+                       "3", "4", "5", "a", "precisely", "strictly"})
 _INTRODUCTIONS = (("i", "am"), ("this", "is"), ("it", "is"), ("my", "name", "is"))
 
 
@@ -51,6 +54,16 @@ def with_context(index: WorldIndex, phrase: Phrase, before: list[Settled], who: 
     return phrase
 
 
+def _restates(tokens: list[Token], phrase: Phrase, nxt: Phrase) -> bool:
+    """ "the bedroom, the big one": a "one" right after a mention, set off by a comma, says which it is."""
+    return (
+        nxt.first == phrase.stop
+        and tokens[nxt.first].boundary_before
+        and tokens[nxt.stop - 1].lower in ("one", "ones")
+        and nxt.stop - nxt.first >= 2
+    )
+
+
 def _settle_to(reading: Reading, region: str) -> Reading:
     return Reading((region,), "resolved", reading.preference_key)
 
@@ -75,6 +88,11 @@ def link(tokens: list[Token], settled: list[Settled]) -> list[Settled]:
     while k < len(settled):
         phrase, reading = settled[k]
         nxt = settled[k + 1] if k + 1 < len(settled) else None
+        if nxt is not None and _restates(tokens, phrase, nxt[0]):
+            said = nxt[1] if nxt[1].status != "resolved" else _settle_to(reading, nxt[1].candidates[0])
+            out.append((replace(phrase, stop=nxt[0].stop), said))  # "the bedroom, the big one"
+            k += 2
+            continue
         if (
             reading.status in _OPEN
             and nxt is not None
@@ -97,6 +115,26 @@ def link(tokens: list[Token], settled: list[Settled]) -> list[Settled]:
         k += 1
     named = {r.candidates[0] for _, r in out if r.status == "resolved"}
     return [(p, _without(r, named)) if r.excludes_others else (p, r) for p, r in out]
+
+
+def _refers_back(index: WorldIndex, tokens: list[Token], phrase: Phrase, earlier: list[Settled]) -> bool:
+    """ "visit A, B and C, each landmark only once": "each"/"every" + a generic noun the map does not use as a
+    name, followed by how often, after places the sentence names, is those places, not a new mention."""
+    words = phrase.words
+    return (
+        phrase.quantifier in ("universal", "collective")
+        and phrase.stop < len(tokens)
+        and tokens[phrase.stop].lower in _HOW_OFTEN
+        and len(words) == 1
+        and words[0] in ANAPHORIC_PLACE_NOUNS
+        and not index.endings.get(words)
+        and any(reading.status == "resolved" for _, reading in earlier)
+    )
+
+
+def drop_back_references(index: WorldIndex, tokens: list[Token], settled: list[Settled]) -> list[Settled]:
+    """The mentions without quantified generic nouns that only point back at places named before them."""
+    return [item for k, item in enumerate(settled) if not _refers_back(index, tokens, item[0], settled[:k])]
 
 
 def _without(reading: Reading, named: set[str]) -> Reading:

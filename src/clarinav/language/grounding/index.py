@@ -15,8 +15,9 @@ from collections.abc import Iterable
 from dataclasses import dataclass, replace
 from itertools import pairwise
 
+from clarinav.language.grounding.colours import COLOUR_NOUNS, COLOUR_SUFFIXES, colour_name, framed, joined_name, lab_of
 from clarinav.language.grounding.spelling import MIN_TYPO_LENGTH, TypoCorrector
-from clarinav.language.grounding.tokens import Token, phrase_words
+from clarinav.language.grounding.tokens import Token, phrase_words, tokenize
 from clarinav.language.grounding.vocabulary import (
     CLOSED_CLASS,
     COLOURS,
@@ -35,6 +36,7 @@ from clarinav.language.grounding.vocabulary import (
 from clarinav.world import Region, World
 
 COLOUR_KEYS = ("color", "colour")
+COLOUR_WORDS = COLOUR_NOUNS | COLOUR_SUFFIXES
 SIZE_KEYS = ("size",)
 _GLUED = ("and", "then")
 TYPE_KEYS = ("type", "category", "kind", "function", "use")
@@ -85,6 +87,7 @@ class RegionWords:
     colours: frozenset[str]
     size: str | None
     keyed: frozenset[str] = frozenset()
+    shades: tuple[str, ...] = ()  # colour-table names of its colours, for perceptual distance
 
 
 def _region_words(region: Region) -> RegionWords:
@@ -102,6 +105,9 @@ def _region_words(region: Region) -> RegionWords:
         descriptors.update(_attribute_words(value))
     colours = frozenset(w for key in COLOUR_KEYS for w in _attribute_words(region.attributes.get(key, ())))
     colours |= frozenset(w for w in descriptors if w in COLOURS)
+    shades = _shades(region)
+    colours |= frozenset(shades)
+    descriptors.update(shades)
     size = next(
         (SIZE_WORD[w] for key in SIZE_KEYS for w in _attribute_words(region.attributes.get(key, ())) if w in SIZE_WORD),
         None,
@@ -120,7 +126,38 @@ def _region_words(region: Region) -> RegionWords:
         colours=colours,
         size=size,
         keyed=keyed,
+        shades=shades,
     )
+
+
+def _shades(region: Region) -> tuple[str, ...]:
+    """The colour-table names of a region's colour attributes ("navy blue" -> "navyblue"; a "#rrggbb" value
+    as itself) and of colour words in its names ("Emerald Lounge" -> "emerald")."""
+    found: list[str] = []
+    for key in COLOUR_KEYS:
+        for value in _listify(region.attributes.get(key)):
+            text = str(value).strip().lower()
+            words = tuple(text.replace("-", " ").split())
+            name = text if lab_of(text) and text.startswith("#") else joined_name(words) or (
+                colour_name(words[0], framed=True) if len(words) == 1 else None)
+            if name is None:
+                name = next((n for n in (colour_name(w, framed=True) for w in reversed(words)) if n), None)
+            if name is not None:
+                found.append(name)
+    for label in region.labels:
+        found.extend(n for n in (colour_name(w) for w in phrase_words(label)) if n)
+    return tuple(dict.fromkeys(found))
+
+
+def _label_breaks(world: World) -> dict[tuple[str, ...], frozenset[int]]:
+    """Word positions where a label itself has punctuation ("Seabreeze Suites - Harbourside - Conv. Ctr."), so
+    the same punctuation in the text does not cut the name short."""
+    breaks: dict[tuple[str, ...], set[int]] = defaultdict(set)
+    for region in world.regions:
+        for label in region.labels:
+            tokens = tokenize(label.replace("_", " "))
+            breaks[tuple(t.norm for t in tokens)].update(k for k, t in enumerate(tokens) if t.boundary_before)
+    return {words: frozenset(positions) for words, positions in breaks.items() if positions}
 
 
 def keyed_value(key: str, value: str) -> str:
@@ -161,6 +198,7 @@ class WorldIndex:
             for word in entry.descriptors:
                 descriptors[word].add(entry.id)
         self.labels = {key: tuple(dict.fromkeys(ids)) for key, ids in labels.items()}
+        self.label_breaks = _label_breaks(world)
         self.longest_label = max((len(label) for label in self.labels), default=0)
         self.parts = {key: frozenset(ids) for key, ids in parts.items()}
         self.endings = {key: frozenset(ids) for key, ids in endings.items()}
@@ -227,7 +265,7 @@ class WorldIndex:
         "livingroom") and typos corrected ("kitchn"; four-letter words only before a place noun: "bule room")."""
         out: list[Token] = []
         i = 0
-        tokens = [part for token in tokens for part in self._unglue(token)]
+        tokens = self._colours([part for token in tokens for part in self._unglue(token)])
         while i < len(tokens):
             token = tokens[i]
             if i + 1 < len(tokens) and not tokens[i + 1].boundary_before:
@@ -252,6 +290,40 @@ class WorldIndex:
             else:
                 before_head = i + 1 < len(tokens) and self.is_head(tokens[i + 1].norm)
                 out.append(self._corrected(token, MIN_TYPO_LENGTH - 1 if before_head else MIN_TYPO_LENGTH))
+            i += 1
+        return out
+
+    def _colours(self, tokens: list[Token]) -> list[Token]:
+        """Colour phrases as one token: "light pink" -> "lightpink", "green-toned" -> "green", "sand-coloured"
+        -> "sand-colored" (a word that is a colour only in such a frame keeps the frame in its form)."""
+        out: list[Token] = []
+        i = 0
+        while i < len(tokens):
+            token = tokens[i]
+            for length in (3, 2):
+                span = tokens[i : i + length]
+                if len(span) < length or any(t.boundary_before for t in span[1:]):
+                    continue
+                words = tuple(t.norm for t in span)
+                name = joined_name(tuple(t.lower for t in span))
+                if name is not None and words not in self.parts:
+                    token = replace(token, raw=" ".join(t.raw for t in span), norm=name, end=span[-1].end,
+                                    plural=False, possessive=span[-1].possessive)
+                    i += length - 1
+                    break
+            following = tokens[i + 1] if i + 1 < len(tokens) else None
+            if (
+                following is not None
+                and not following.boundary_before
+                and following.lower in COLOUR_SUFFIXES
+                and following.start - token.end <= 1
+                and colour_name(token.norm, framed=True) is not None
+            ):
+                name = colour_name(token.norm, framed=True)
+                norm = token.norm if colour_name(token.norm) else framed(str(name))
+                token = replace(token, raw=token.raw + "-" + following.raw, norm=norm, end=following.end)
+                i += 1
+            out.append(token)
             i += 1
         return out
 
@@ -281,7 +353,12 @@ class WorldIndex:
         return [token]
 
     def _corrected(self, token: Token, min_length: int) -> Token:
-        if token.lower in CLOSED_CLASS or token.norm in self.vocabulary:
+        if (
+            token.lower in CLOSED_CLASS
+            or token.norm in self.vocabulary
+            or token.norm in COLOUR_WORDS
+            or colour_name(token.norm, framed=True)
+        ):
             return token
         fixed = self._typos.correct(token.norm, min_length)
         if fixed is None:

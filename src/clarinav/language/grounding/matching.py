@@ -14,7 +14,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
-from clarinav.language.grounding.attachments import copula_at
+from clarinav.language.grounding.attachments import relative_copula
+from clarinav.language.grounding.colours import colour_name, distance, family, framed
 from clarinav.language.grounding.index import COLOUR_KEYS, WorldIndex, is_designator, is_generic
 from clarinav.language.grounding.model import Status
 from clarinav.language.grounding.phrases import Phrase
@@ -32,6 +33,9 @@ from clarinav.language.grounding.vocabulary import (
     VAGUE_MODIFIERS,
 )
 
+GROUND_DISTANCE = 20.0  # CIEDE2000: a colour this close to the nearest region's colour means it ...
+TIE_MARGIN = 8.0  # ... unless another region's colour is within this much more (a near tie: ask)
+ASK_DISTANCE = 35.0  # up to here a colour is a near miss to ask about; beyond it contradicts the region
 _CHOICE = frozenset({"indefinite", "any", "universal", "collective"})
 _OWNERSHIP = ("belong", "owned", "used", "assigned", "reserved")
 
@@ -54,6 +58,7 @@ class Selection:
     candidates: frozenset[str]
     failed: bool
     vague: bool
+    soft: bool = False
 
 
 def split_head(index: WorldIndex, words: Sequence[str]) -> tuple[tuple[str, ...], tuple[str, ...]]:
@@ -73,8 +78,84 @@ def split_head(index: WorldIndex, words: Sequence[str]) -> tuple[tuple[str, ...]
     return (body[-1],), (*body[:-1], *trailing)
 
 
+@dataclass(frozen=True)
+class Fit:
+    """The regions a modifier holds for; `soft` when it only comes near them (the robot should ask)."""
+
+    regions: frozenset[str]
+    soft: bool = False
+    colour: bool = False
+
+
+def _nearest_shade(index: WorldIndex, name: str, region: str) -> float | None:
+    found = [d for shade in index.by_id[region].shades if (d := distance(name, shade)) is not None]
+    return min(found, default=None)
+
+
+def colour_fit(index: WorldIndex, word: str, among: frozenset[str], confirm: bool = False) -> Fit | None:
+    """Which regions of `among` a colour word means; None when `word` is no colour or no region has one.
+
+    The colour a region records by that word ("blue" for "navy blue") fits; else a colour of the same basic
+    family ("light blue" for "sky blue"), the nearest by CIEDE2000 when several; else the nearest colour when it
+    is within GROUND_DISTANCE and no other is within TIE_MARGIN of it; a near tie or a colour within
+    ASK_DISTANCE is a soft fit (the robot asks); farther colours contradict what was said. With `confirm`
+    (the colour is all that names the place: "the crimson chamber"), a colour that is not the recorded one or
+    of its family is always a soft fit, as in the paper's Table II.
+    """
+    name = colour_name(word)
+    if name is None:
+        return None
+    coloured = [r for r in among if index.by_id[r].colours]
+    if not coloured:
+        return None
+    exact = frozenset(r for r in coloured if word in index.by_id[r].colours or name in index.by_id[r].colours)
+    if exact:
+        return Fit(exact, colour=True)
+    hue = family(name)
+    kin = [r for r in coloured if hue is not None and hue in index.by_id[r].colours]
+    ranked = sorted((d, r) for r in (kin or coloured) if (d := _nearest_shade(index, name, r)) is not None)
+    if not ranked:
+        return Fit(frozenset(kin), colour=True)
+    best = ranked[0][0]
+    close = frozenset(r for d, r in ranked if d <= best + TIE_MARGIN)
+    if kin:
+        return Fit(close, colour=True)
+    if best <= GROUND_DISTANCE and len(close) == 1 and not confirm:
+        return Fit(close, colour=True)
+    if best <= ASK_DISTANCE:
+        return Fit(close, soft=True, colour=True)
+    return Fit(frozenset(), colour=True)
+
+
+def fit(index: WorldIndex, word: str, among: frozenset[str], confirm: bool = False) -> Fit | None:
+    """Regions of `among` that a modifier holds for; None when no attribute of `among` speaks about it.
+
+    A word that is a colour only in a frame ("plum", "sand") and that no region records otherwise is read as
+    a colour that must be confirmed ("the plum dining room" for an orange one: ask)."""
+    if word not in SIZE_WORD and not _names_other_than_colour(index, word):
+        found = None
+        if colour_name(word) is not None:
+            found = colour_fit(index, word, among, confirm)
+        elif colour_name(word, framed=True) is not None:
+            found = colour_fit(index, framed(word), among, confirm=True)
+        if found is not None:
+            return found
+    words = _word_holders(index, word, among)
+    return None if words is None else Fit(words)
+
+
 def holders(index: WorldIndex, word: str, among: frozenset[str]) -> frozenset[str] | None:
     """Regions of `among` that a modifier holds for; None when no attribute of `among` speaks about it."""
+    found = fit(index, word, among)
+    return None if found is None else found.regions
+
+
+def _names_other_than_colour(index: WorldIndex, word: str) -> bool:
+    """ "Rose's office" with an owner Rose: the word describes a region otherwise than by its colour."""
+    return any(word not in index.by_id[r].colours for r in index.descriptors.get(word, ()))
+
+
+def _word_holders(index: WorldIndex, word: str, among: frozenset[str]) -> frozenset[str] | None:
     if word in SIZE_WORD:
         sized = {r for r in among if index.by_id[r].size is not None}
         fits = frozenset(
@@ -93,22 +174,26 @@ def holders(index: WorldIndex, word: str, among: frozenset[str]) -> frozenset[st
 def select(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str]) -> Selection:
     """Filter the category of `head` by `modifiers`."""
     category = index.category(head, alone=not modifiers)
-    candidates, failed, vague, ignored = category, False, False, 0
+    candidates, failed, vague, soft, ignored = category, False, False, False, 0
+    generic = len(head) == 1 and is_generic(head[0])
     for word in modifiers:
         if word in VAGUE_MODIFIERS:
             vague = True
             continue
-        fits = holders(index, word, category)
-        if fits is None or (not fits and index.is_head(word)):
+        found = fit(index, word, category, confirm=generic)
+        fits = None if found is None else found.regions
+        if fits is None or (not fits and index.is_head(word) and not found.colour):
             ignored += 1
             continue
         candidates = candidates & fits
         failed = failed or not fits
+        soft = soft or (found is not None and found.soft)
     matched = len(modifiers) - ignored
-    specific = not (len(head) == 1 and is_generic(head[0]))
+    specific = not generic
     if ignored and matched == 0 and not vague and not (specific and len(category) == 1):
         failed = True
-    return Selection(category=category, candidates=frozenset() if failed else candidates, failed=failed, vague=vague)
+    return Selection(category=category, candidates=frozenset() if failed else candidates, failed=failed, vague=vague,
+                     soft=soft and not failed)
 
 
 def _clause_filter(index: WorldIndex, phrase: Phrase, among: frozenset[str]) -> frozenset[str] | None:
@@ -125,7 +210,7 @@ def _clause_filter(index: WorldIndex, phrase: Phrase, among: frozenset[str]) -> 
         ]
         kept = frozenset(r for r in among if all(w in index.by_id[r].descriptors for w in owners))
         return kept if owners and kept else None
-    copula = copula_at(phrase.clause, 1) if phrase.clause[0].lower in ("that", "which") else None
+    copula = relative_copula(phrase.clause, 0)
     if copula is None or copula[0] >= len(phrase.clause):
         return None
     rest, negated = [t.norm for t in phrase.clause[copula[0] :]], copula[1]
@@ -143,6 +228,32 @@ def _clause_filter(index: WorldIndex, phrase: Phrase, among: frozenset[str]) -> 
     if negated:
         return among.difference(*checked)
     return frozenset().union(*checked) if either else among.intersection(*checked)
+
+
+def _near_misses(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str],
+                 selection: Selection) -> tuple[str, ...]:
+    """What a question offers when no place has all that was said ("the pink master bedroom" with a green
+    master bedroom and a pink bedroom): the places of the category, and those of the head's last word that
+    have every stated attribute."""
+    near = set(selection.category)
+    if len(head) > 1:
+        wider = select(index, head[-1:], modifiers)
+        if not wider.failed:
+            near |= wider.candidates
+    return index.sort(near)
+
+
+def _by_distance(index: WorldIndex, modifiers: Sequence[str], candidates: tuple[str, ...],
+                 category: tuple[str, ...]) -> tuple[str, ...]:
+    """What a question about a soft colour match offers: the near matches nearest first, then the rest of the
+    category (the user may have meant another one)."""
+    names = [name for word in modifiers if (name := colour_name(word)) is not None]
+
+    def gap(region: str) -> float:
+        return sum(_nearest_shade(index, name, region) or 1000.0 for name in names)
+
+    rest = [r for r in category if r not in candidates]
+    return (*sorted(candidates, key=gap), *sorted(rest, key=gap))
 
 
 def _names_the_start(phrase: Phrase) -> bool:
@@ -218,6 +329,25 @@ def _read_favourite_attribute(index: WorldIndex, phrase: Phrase, attribute: str)
     return Reading(pool, "preference", f"favourite {spelled}")
 
 
+def _read_label(index: WorldIndex, phrase: Phrase, exact: tuple[str, ...], words: Sequence[str]) -> Reading:
+    """A phrase that is a region's exact name. Quantified or plural ("every bedroom", "either restroom") it
+    denotes every region of that kind, not only the one so named; a describing clause ("the bedroom that isn't
+    pink") filters that kind, so a named region that contradicts the clause is never the answer."""
+    quantified = phrase.plural or phrase.quantifier in _CHOICE
+    if not quantified and not phrase.clause:
+        return Reading(exact, _by_quantifier(phrase, exact))
+    head, _ = split_head(index, words)
+    pool = frozenset(exact) | (index.category(head) if len(head) == len(words) else frozenset())
+    if phrase.clause:
+        kept = _clause_filter(index, phrase, pool)
+        if kept is not None:
+            found = index.sort(kept)
+            return Reading(found, _by_quantifier(phrase, found))
+        pool = pool if phrase.quantifier in ("universal", "collective") else frozenset(exact)
+    found = index.sort(pool if quantified else exact)
+    return Reading(found, _by_quantifier(phrase, found))
+
+
 def read(index: WorldIndex, phrase: Phrase) -> Reading:
     """Ground one phrase."""
     if phrase.unlisted:
@@ -237,7 +367,7 @@ def read(index: WorldIndex, phrase: Phrase) -> Reading:
         words = [w for w in words[:-1] if w not in index.world_words] + words[-1:]
         exact = index.labels.get(tuple(words))
     if exact and preference is None:
-        return Reading(exact, _by_quantifier(phrase, exact))
+        return _read_label(index, phrase, exact, words)
     if any(w in START_WORDS for w in words) and words[-1] in START_HEADS:
         return Reading((index.world.start_region,), "resolved")
     head, modifiers = split_head(index, words)
@@ -252,7 +382,9 @@ def read(index: WorldIndex, phrase: Phrase) -> Reading:
     if selection.failed and phrase.quantifier == "self":
         return Reading(category or index.sort(index.rooms), "preference", "my " + " ".join(words))
     if selection.failed:
-        return Reading(category, "unknown")
+        return Reading(_near_misses(index, head, modifiers, selection), "unknown")
+    if selection.soft:
+        return Reading(_by_distance(index, modifiers, candidates, category), "unknown")
     if phrase.headless and _names_the_start(phrase):
         return Reading((index.world.start_region,), "resolved")
     if phrase.clause:
@@ -262,6 +394,8 @@ def read(index: WorldIndex, phrase: Phrase) -> Reading:
             return Reading(found, _by_quantifier(phrase, found))
         if phrase.quantifier in _CHOICE and leaves_the_choice(phrase.clause):
             return Reading(candidates, _by_quantifier(phrase, candidates))
+        if phrase.quantifier in ("universal", "collective"):
+            return Reading(candidates, _by_quantifier(phrase, candidates))  # "every room you come across"
         key = clause_preference(phrase.clause, "room" if phrase.headless else head_text)
         if key is not None and (len(candidates) != 1 or phrase.headless):
             return Reading(candidates, "preference", key)

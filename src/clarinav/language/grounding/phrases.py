@@ -22,10 +22,13 @@ from clarinav.language.grounding.attachments import (
     clause_end,
     clause_starts,
     count_words,
+    described_end,
     favourite_attribute_end,
     possessor_end,
+    relative_copula,
     side_end,
 )
+from clarinav.language.grounding.colours import colour_name
 from clarinav.language.grounding.index import WorldIndex, is_designator
 from clarinav.language.grounding.tokens import Token
 from clarinav.language.grounding.unlisted import unlisted_place_end
@@ -188,9 +191,11 @@ def _label_end(index: WorldIndex, tokens: list[Token], j: int) -> int:
     """End of the longest exact map label starting at token j (j itself when none)."""
     for length in range(min(index.longest_label, len(tokens) - j), 0, -1):
         span = tokens[j : j + length]
-        if any(t.boundary_before for t in span[1:]):
+        words = tuple(t.norm for t in span)
+        if words not in index.labels:
             continue
-        if tuple(t.norm for t in span) in index.labels:
+        allowed = index.label_breaks.get(words, frozenset())
+        if all(k in allowed for k, t in enumerate(span) if k and t.boundary_before):
             return j + length
     return j
 
@@ -212,7 +217,7 @@ def _content_end(index: WorldIndex, tokens: list[Token], j: int, determined: boo
             break
         if token.lower in STOP_WORDS:
             break
-        known = token.norm in index.vocabulary or token.possessive
+        known = token.norm in index.vocabulary or token.possessive or colour_name(token.norm) is not None
         if _anaphoric_one(index, tokens, m) and m > j:
             head_end = m + 1
             break
@@ -293,17 +298,19 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
         and _contains_a_place(index, tokens, end + 1, memo)
     ):
         return None
-    count = count_words(tokens, j, end)
+    count = 0 if is_label else count_words(tokens, j, end)
     if count:
         words = words[count:]
     plural = tokens[end - 1].plural
     end, owner = possessor_end(index, tokens, end)
     end, located = attribute_end(index, tokens, end)
+    end, described = described_end(tokens, end)
     end, side = side_end(tokens, end)
     end, favourite = favourite_attribute_end(tokens, end)
-    owner = (*owner, *located, *side)
+    owner = (*described, *owner, *located, *side)
     clause: tuple[Token, ...] = ()
-    one_region = is_label and not owner and len(index.labels[tuple(words)]) == 1
+    describing = end < len(tokens) and clause_starts(tokens, end) and relative_copula(tokens, end) is not None
+    one_region = is_label and not owner and not describing and len(index.labels[tuple(words)]) == 1
     anchor = None if one_region else _anchor(index, tokens, end, memo)
     if anchor is not None:
         end = anchor.stop
@@ -360,6 +367,7 @@ def _is_modifier(index: WorldIndex, token: Token) -> bool:
     word = token.norm
     return (
         word in COLOURS
+        or colour_name(word) is not None
         or word in SIZE_WORD
         or word in ORDINALS
         or (word in index.descriptors and not index.is_head(word) and not is_designator(word))

@@ -38,6 +38,9 @@ from clarinav.language.grounding.vocabulary import (
 )
 
 MAX_WORDS = 3
+_ABSTRACT_HEADS = frozenset({"order", "sequence", "way", "manner", "fashion", "point", "arrangement", "rotation",
+                             "succession", "extent", "degree", "pattern", "loop", "cycle"})
+_EVENT_OBJECT_PREPOSITIONS = frozenset({"with", "to", "for", "toward", "towards", "into", "onto"})
 _PLACE_OBJECT_CUES = frozenset(
     {
         "to",
@@ -150,6 +153,14 @@ def unlisted_place_end(index: WorldIndex, tokens: list[Token], i: int, j: int) -
     unknown = [w for w in words if w not in index.vocabulary and w not in _GRAMMAR]
     if not unknown or _PREFERENCE_WORDS & set(words) or any(index.looks_misspelt(w) for w in unknown):
         return j
-    if any(_handled(tokens, word) for word in words):
+    if any(_handled(tokens, word) for word in words) or _not_a_place_after(tokens, end):
         return j
     return end
+
+
+def _not_a_place_after(tokens: list[Token], end: int) -> bool:
+    """ "in that exact sequence", "any interaction with the lab", "a detour to the lab", "a beeline for it": the
+    words stop before a noun that is no place, or name an action whose object is the place that follows."""
+    if end >= len(tokens) or tokens[end].boundary_before:
+        return False
+    return tokens[end].norm in _ABSTRACT_HEADS or tokens[end].lower in _EVENT_OBJECT_PREPOSITIONS

@@ -20,8 +20,11 @@ PARTITIVE = {"one": "any", "any": "any", "either": "any", "some": "any",
 # Nouns that name a place without naming which one: they match every room of the map.
 GENERIC_PLACE_NOUNS = frozenset({
     "room", "place", "area", "space", "spot", "location", "chamber", "zone", "region", "section", "site",
-    "destination", "corner", "nook",
+    "destination", "corner", "nook", "landmark",
 })
+# "visit A, B and C, each landmark only once": a quantified generic noun after named places stands for them.
+ANAPHORIC_PLACE_NOUNS = frozenset({"landmark", "location", "place", "destination", "spot", "site", "stop",
+                                   "point", "target", "goal", "waypoint", "one", "region", "area"})
 
 # "the start", "your starting position", "the beginning": the robot's start region (unless the map names one).
 START_WORDS = frozenset({"start", "starting", "beginning", "origin"})
@@ -100,8 +103,8 @@ SUBJECT_PRONOUNS = frozenset({"i", "we", "you", "he", "she", "they"})
 RELATIVE_WORDS = frozenset({"where", "that", "which", "who", "whose"})
 
 NEGATION_TRIGGERS = frozenset({"avoid", "never", "not", "no", "without", "except", "excluding", "nor",
-                               "neither", "bypass", "skip", "dont", "cannot"})
-NEGATION_PHRASES = (("out", "of"), ("away", "from"), ("other", "than"), ("apart", "from"))
+                               "neither", "bypass", "skip", "dont", "cannot", "outta"})
+NEGATION_PHRASES = (("out", "of"), ("away", "from"), ("other", "than"), ("apart", "from"), ("clear", "of"))
 
 # Words that end a noun phrase: prepositions, conjunctions, pronouns, auxiliaries and common verbs.
 STOP_WORDS = frozenset({
