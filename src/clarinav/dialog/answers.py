@@ -16,13 +16,13 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from clarinav.language import match_answer
+from clarinav.language.text import read_yes_no
 from clarinav.world import World
 
 MAX_COMPLETING_WORDS = 3
 _PARTS = re.compile(r"\s*(?:[,;]\s*(?:and\s+)?(?:then\s+)?|\s+and\s+(?:then\s+)?|\s+then\s+)", re.IGNORECASE)
-_YES = frozenset({"yes", "y", "yeah", "yep", "yup", "sure", "ok", "okay", "correct", "right", "go", "confirm",
-                  "confirmed", "affirmative", "exactly", "please", "fine", "absolutely"})
-_NO = frozenset({"no", "n", "nope", "nah", "wrong", "incorrect", "not", "cancel", "stop", "don't", "dont"})
+
+__all__ = ["Reading", "read_region_answer", "read_yes_no"]  # read_yes_no: the one yes/no reader, language.text
 
 
 @dataclass(frozen=True)
@@ -59,12 +59,3 @@ def read_region_answer(answer: str, options: Sequence[str], world: World, head: 
     if chosen is None and first is not None:
         chosen, narrowed = first, ()
     return Reading(chosen, narrowed if len(narrowed) > 1 else (), ", ".join(parts[1:]) if chosen else "", outside)
-
-
-def read_yes_no(answer: str) -> bool | None:
-    """True for yes, False for no, None when the reply is neither (or both)."""
-    words = set(re.findall(r"[a-z']+", answer.lower()))
-    yes, no = bool(words & _YES), bool(words & _NO)
-    if yes == no:
-        return None
-    return yes

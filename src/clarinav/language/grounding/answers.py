@@ -22,12 +22,12 @@ from clarinav.language.grounding.matching import holders
 from clarinav.language.grounding.spatial import nearest
 from clarinav.language.grounding.tokens import Token, tokenize
 from clarinav.language.grounding.vocabulary import ORDINALS, STOP_WORDS
+from clarinav.language.text import read_yes_no
 from clarinav.world import World
 
 _ALL = frozenset({"both", "all", "either", "any", "whichever", "each", "every", "anywhere", "whatever", "whatsoever"})
 _FREE = ("matter", "care", "mind", "indifferent")
 _DECIDE = ("choose", "decide", "pick", "like", "want", "prefer")
-_YES = frozenset({"yes", "yeah", "yep", "yup", "correct", "right", "sure", "exactly", "indeed", "ok", "okay"})
 _NEAR = frozenset(
     {
         "near",
@@ -138,7 +138,7 @@ def match_answer(answer: str, candidates: Sequence[str], world: World) -> tuple[
         return tuple(c for c in options if c not in picked) if _rejects(tokens) else picked
     if _leaves_it_open(tokens):
         return options
-    if len(options) == 1 and {t.lower for t in tokens} & _YES:
+    if len(options) == 1 and read_yes_no(answer):
         return options
     return ()
 

@@ -21,8 +21,8 @@ from clarinav.language.grounding.model import Status
 from clarinav.language.grounding.phrases import Phrase
 from clarinav.language.grounding.preferences import clause_preference, leaves_the_choice, modifier_preference
 from clarinav.language.grounding.spatial import nearest
+from clarinav.language.text import british
 from clarinav.language.grounding.vocabulary import (
-    AMERICAN_TO_BRITISH,
     COLOURS,
     DEFINITE,
     SELF_POSSESSIVE,
@@ -325,7 +325,7 @@ def _read_favourite_attribute(index: WorldIndex, phrase: Phrase, attribute: str)
     pool = base.candidates
     if attribute in COLOUR_KEYS:
         pool = tuple(r for r in pool if index.by_id[r].colours) or pool
-    spelled = AMERICAN_TO_BRITISH.get(attribute, attribute)
+    spelled = british(attribute)
     return Reading(pool, "preference", f"favourite {spelled}")
 
 

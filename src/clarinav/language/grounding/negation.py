@@ -10,25 +10,24 @@ from __future__ import annotations
 from clarinav.language.grounding.attachments import CLAUSE_ENDS
 from clarinav.language.grounding.phrases import Phrase
 from clarinav.language.grounding.tokens import Token
-from clarinav.language.grounding.vocabulary import DEFINITE, NEGATION_PHRASES, NEGATION_TRIGGERS
+from clarinav.language.grounding.vocabulary import DEFINITE
+from clarinav.language.text import negation_at
 
 _CONNECTORS = frozenset({"and", "or", "nor", "either", "neither", "also"}) | DEFINITE
 
 
-def _is_cue(tokens: list[Token], m: int) -> bool:
-    token = tokens[m]
-    if token.lower in NEGATION_TRIGGERS or token.norm == "not" or token.lower.startswith("avoid"):
-        return True
-    return m + 1 < len(tokens) and (token.lower, tokens[m + 1].lower) in NEGATION_PHRASES
+def _is_cue(tokens: list[Token], words: list[str], m: int) -> bool:
+    return tokens[m].norm == "not" or negation_at(words, m)
 
 
 def negated_flags(tokens: list[Token], phrases: list[Phrase]) -> list[bool]:
     """For each phrase, whether a negation cue scopes over it."""
     flags: list[bool] = []
+    words = [t.lower for t in tokens]
     previous_stop = 0
     for phrase in phrases:
         gap = range(previous_stop, phrase.first)
-        cues = [m for m in gap if _is_cue(tokens, m)]
+        cues = [m for m in gap if _is_cue(tokens, words, m)]
         flag = False
         if cues:
             between = range(cues[-1] + 1, phrase.first)

@@ -7,6 +7,8 @@ They are small, fixed and easy to audit, which is why they are data here rather 
 
 from __future__ import annotations
 
+from clarinav.language.text import NEGATION_CUES, NUMBER_WORDS
+
 # fmt: off
 
 DEFINITE = frozenset({"the", "this", "that", "these", "those", "your", "his", "her", "their", "its"})
@@ -102,10 +104,6 @@ DISLIKE_VERBS = frozenset({"dislike", "hate", "detest", "loathe"})
 SUBJECT_PRONOUNS = frozenset({"i", "we", "you", "he", "she", "they"})
 RELATIVE_WORDS = frozenset({"where", "that", "which", "who", "whose"})
 
-NEGATION_TRIGGERS = frozenset({"avoid", "never", "not", "no", "without", "except", "excluding", "nor",
-                               "neither", "bypass", "skip", "dont", "cannot", "outta"})
-NEGATION_PHRASES = (("out", "of"), ("away", "from"), ("other", "than"), ("apart", "from"), ("clear", "of"))
-
 # Words that end a noun phrase: prepositions, conjunctions, pronouns, auxiliaries and common verbs.
 STOP_WORDS = frozenset({
     "to", "into", "onto", "through", "thru", "from", "in", "inside", "on", "at", "by", "of", "with", "without",
@@ -124,34 +122,8 @@ STOP_WORDS = frozenset({
     "my", "our", "your", "his", "her", "their", "its", "this", "these", "those", "dont", "cannot", "like",
 })
 
-# Colour adjectives in other forms, read as the colour ("the golden gallery" is the gold one).
-COLOUR_FORMS = {"golden": "gold", "reddish": "red", "bluish": "blue", "greenish": "green", "yellowish": "yellow",
-                "greyish": "gray", "grayish": "gray", "pinkish": "pink", "purplish": "purple", "silvery": "silver",
-                "whitish": "white", "blackish": "black", "brownish": "brown"}
-
-BRITISH_TO_AMERICAN = {
-    "colour": "color", "colours": "colors", "coloured": "colored", "favourite": "favorite",
-    "favourites": "favorites", "grey": "gray", "centre": "center", "theatre": "theater", "metre": "meter",
-    "neighbour": "neighbor", "neighbouring": "neighboring", "labour": "labor", "storey": "story",
-    "harbour": "harbor", "parlour": "parlor", "arbour": "arbor", "organise": "organize", "programme": "program",
-}
-
-AMERICAN_TO_BRITISH = {american: british for british, american in BRITISH_TO_AMERICAN.items()}
-
-NUMBER_WORDS = {
-    "zero": "0", "one": "1", "two": "2", "three": "3", "four": "4", "five": "5", "six": "6", "seven": "7",
-    "eight": "8", "nine": "9", "ten": "10", "eleven": "11", "twelve": "12", "thirteen": "13", "fourteen": "14",
-    "fifteen": "15", "sixteen": "16", "seventeen": "17", "eighteen": "18", "nineteen": "19", "twenty": "20",
-}
 ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7,
             "eighth": 8, "ninth": 9, "tenth": 10}
-ORDINAL_ABBREVIATIONS = {"1st": "first", "2nd": "second", "3rd": "third", "4th": "fourth", "5th": "fifth",
-                         "6th": "sixth", "7th": "seventh", "8th": "eighth", "9th": "ninth", "10th": "tenth"}
-
-IRREGULAR_SINGULARS = {"children": "child", "people": "person", "men": "man", "women": "woman",
-                       "feet": "foot", "geese": "goose", "mice": "mouse", "teeth": "tooth", "stairs": "stairs",
-                       "premises": "premises", "quarters": "quarters", "kids": "kid", "series": "series"}
-
 # Frequent English words that are one edit away from grammar or map words ("matter" / "latter", "hobby" /
 # "lobby"): never typos.
 COMMON_WORDS = frozenset({
@@ -172,7 +144,7 @@ COMMON_WORDS = frozenset({
 
 # Words the typo corrector must leave alone: they are English words the grounder already understands.
 CLOSED_CLASS = (STOP_WORDS | VAGUE_MODIFIERS | FAVOURITE_WORDS | HABIT_WORDS | HABIT_ADVERBS | LIKE_VERBS
-                | DISLIKE_VERBS | NEGATION_TRIGGERS | frozenset(SIZE_WORD) | frozenset(ORDINALS)
+                | DISLIKE_VERBS | NEGATION_CUES | frozenset(SIZE_WORD) | frozenset(ORDINALS)
                 | frozenset(NUMBER_WORDS) | DEFINITE | INDEFINITE | UNIVERSAL | RELATIVE_WORDS
                 | frozenset({"liked", "loved", "least", "most", "started", "start", "began", "closer", "nearer",
                              "further", "farther", "upstairs", "downstairs", "inside", "outside", "left", "right"})

@@ -1,0 +1,157 @@
+"""The one text layer of the language side: word forms, spelling, contractions, negation cues and yes/no.
+
+Every component that reads words goes through these functions, so that "isn't" and "isn t", "colour" and
+"color", "yep" and "yes" mean one thing everywhere:
+
+- `normalise_word`: one word's canonical form (lower case, no accents, American spelling, possessive
+  stripped, plural made singular, number words as digits), used by grounding for the map and the text alike;
+- `normalise_text`: a sentence in lower case with contractions expanded ("isn't" -> "is not", "dont" ->
+  "do not") and punctuation as separate words, the input of the translation lexicon;
+- `SPELLING` (British -> American) and `british`: one spelling table. Comparisons use the American form;
+  stored preference keys keep the British one (`clarinav.memory.keys`), so keys saved before stay valid;
+- `NEGATION_CUES`, `NEGATION_PAIRS`, `negation_at`, `has_negation`: the words that put what follows under a
+  negation ("avoid", "never", "not", "without", "stay out of", "steer clear of");
+- `YES_WORDS`, `NO_WORDS`, `read_yes_no`: replies to a yes/no question.
+
+Plain tables and a regex are enough: the words are closed classes of English, small and easy to audit.
+"""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+from collections.abc import Sequence
+
+# fmt: off
+_OR_OUR_STEMS = ("arbor", "armor", "behavior", "color", "favor", "flavor", "harbor", "honor", "humor", "labor",
+                 "neighbor", "odor", "parlor", "rumor", "savor", "vapor")
+_OR_OUR_SUFFIXES = ("", "s", "ed", "ing", "ite", "ites", "ful", "able", "hood", "hoods")
+# British -> American, word by word.
+SPELLING: dict[str, str] = {
+    **{stem[:-2] + "our" + suffix: stem + suffix for stem in _OR_OUR_STEMS for suffix in _OR_OUR_SUFFIXES},
+    "centre": "center", "centres": "centers", "centred": "centered", "theatre": "theater", "theatres": "theaters",
+    "grey": "gray", "greyish": "grayish", "metre": "meter", "metres": "meters", "storey": "story",
+    "storeys": "stories", "organise": "organize", "programme": "program", "neighbouring": "neighboring",
+}
+AMERICAN_TO_BRITISH = {american: british for british, american in SPELLING.items()}
+
+NUMBER_WORDS = {
+    "zero": "0", "one": "1", "two": "2", "three": "3", "four": "4", "five": "5", "six": "6", "seven": "7",
+    "eight": "8", "nine": "9", "ten": "10", "eleven": "11", "twelve": "12", "thirteen": "13", "fourteen": "14",
+    "fifteen": "15", "sixteen": "16", "seventeen": "17", "eighteen": "18", "nineteen": "19", "twenty": "20",
+}
+ORDINAL_ABBREVIATIONS = {"1st": "first", "2nd": "second", "3rd": "third", "4th": "fourth", "5th": "fifth",
+                         "6th": "sixth", "7th": "seventh", "8th": "eighth", "9th": "ninth", "10th": "tenth"}
+IRREGULAR_SINGULARS = {"children": "child", "people": "person", "men": "man", "women": "woman",
+                       "feet": "foot", "geese": "goose", "mice": "mouse", "teeth": "tooth", "stairs": "stairs",
+                       "premises": "premises", "quarters": "quarters", "kids": "kid", "series": "series"}
+# Colour adjectives in other forms, read as the colour ("the golden gallery" is the gold one).
+COLOUR_FORMS = {"golden": "gold", "reddish": "red", "bluish": "blue", "greenish": "green", "yellowish": "yellow",
+                "greyish": "gray", "grayish": "gray", "pinkish": "pink", "purplish": "purple", "silvery": "silver",
+                "whitish": "white", "blackish": "black", "brownish": "brown"}
+
+# The verb of a contraction whose apostrophe was lost ("isn t", "don t", "dont").
+SPLIT_NEGATIONS = {"isn": "is", "aren": "are", "wasn": "was", "weren": "were", "don": "do", "doesn": "does",
+                   "didn": "did", "can": "can", "won": "will", "shouldn": "should", "mustn": "must",
+                   "couldn": "could", "wouldn": "would", "hasn": "has", "haven": "have", "hadn": "had"}
+
+NEGATION_CUES = frozenset({"avoid", "never", "not", "no", "without", "except", "excluding", "nor", "neither",
+                           "bypass", "skip", "dont", "cannot", "outta"})
+NEGATION_PAIRS = frozenset({("out", "of"), ("away", "from"), ("other", "than"), ("apart", "from"), ("clear", "of")})
+
+YES_WORDS = frozenset({"yes", "y", "yeah", "yep", "yup", "sure", "ok", "okay", "correct", "right", "go", "confirm",
+                       "confirmed", "affirmative", "exactly", "please", "fine", "absolutely", "indeed",
+                       "definitely", "certainly", "aye"})
+NO_WORDS = frozenset({"no", "n", "nope", "nah", "wrong", "incorrect", "not", "cancel", "stop", "don't", "dont",
+                      "negative"})
+# fmt: on
+
+_PUNCTUATION = re.compile(r"[\"“”()\[\]{}:]")
+_REPLY_WORDS = re.compile(r"[a-z']+")
+
+
+def without_accents(word: str) -> str:
+    """ "café" -> "cafe", so a name typed without its accents still matches."""
+    if word.isascii():
+        return word
+    return "".join(c for c in unicodedata.normalize("NFKD", word) if not unicodedata.combining(c))
+
+
+def singular(word: str) -> str:
+    """A plural noun's singular by the regular English rules; other words come back unchanged."""
+    if word in IRREGULAR_SINGULARS:
+        return IRREGULAR_SINGULARS[word]
+    if len(word) <= 3 or not word.endswith("s") or word.endswith(("ss", "us", "is", "ous", "ics")):
+        return word
+    if word.endswith("ies") and len(word) > 4:
+        return word[:-3] + "y"
+    if word.endswith(("ches", "shes", "xes", "zes", "sses")):
+        return word[:-2]
+    return word[:-1]
+
+
+def american(word: str) -> str:
+    """The American spelling of a lower-case word ("colour" -> "color"); other words come back unchanged."""
+    return SPELLING.get(word, word)
+
+
+def british(word: str) -> str:
+    """The British spelling of a lower-case word ("favorite" -> "favourite"), for stored preference keys."""
+    return AMERICAN_TO_BRITISH.get(word, word)
+
+
+def normalise_word(word: str) -> tuple[str, bool, bool]:
+    """(canonical form, was plural, was possessive) of one word."""
+    lower = without_accents(word.lower().replace("’", "'"))
+    possessive = False
+    if lower.endswith("'s"):
+        lower, possessive = lower[:-2], True
+    elif lower.endswith("'"):
+        lower, possessive = lower[:-1], True
+    elif lower.endswith("n't"):
+        return "not", False, False
+    elif "'" in lower:
+        lower = lower.split("'")[0]
+    lower = american(lower)
+    lower = ORDINAL_ABBREVIATIONS.get(lower, COLOUR_FORMS.get(lower, lower))
+    if lower in NUMBER_WORDS:
+        return NUMBER_WORDS[lower], False, possessive
+    single = singular(lower)
+    return single, single != lower, possessive
+
+
+def normalise_text(text: str) -> str:
+    """Lower case, contractions expanded ("isn't", "isn t", "isnt" -> "is not"; "dont" -> "do not"),
+    punctuation ".;!?" as " . " and "," as " , ", other brackets and quotes dropped."""
+    text = text.lower().replace("’", "'").replace("won't", "will not").replace("can't", "can not")
+    text = text.replace("n't", " not")
+    verbs = "|".join(sorted(SPLIT_NEGATIONS, key=len, reverse=True))
+    text = re.sub(rf"\b({verbs}) ?t\b", lambda m: SPLIT_NEGATIONS[m.group(1)] + " not", text)
+    text = re.sub(r"\b(do|does|did|is|are|was|were|should|must|could|can|would) ?nt\b", r"\1 not", text)
+    text = _PUNCTUATION.sub(" ", text)
+    text = re.sub(r"[.;!?]+", " . ", text)
+    text = re.sub(r",", " , ", text)
+    return " ".join(text.split())
+
+
+def negation_at(words: Sequence[str], i: int) -> bool:
+    """True when a negation cue starts at words[i] (lower-case words: "never", "avoiding", "n't", "out of")."""
+    word = words[i]
+    if word in NEGATION_CUES or word.startswith("avoid") or word.endswith("n't") or word.endswith("n’t"):
+        return True
+    return i + 1 < len(words) and (word, words[i + 1]) in NEGATION_PAIRS
+
+
+def has_negation(text: str) -> bool:
+    """True when the text holds any negation cue."""
+    words = normalise_text(text).split()
+    return any(negation_at(words, i) for i in range(len(words)))
+
+
+def read_yes_no(answer: str) -> bool | None:
+    """True for yes, False for no, None when the reply is neither (or both)."""
+    words = set(_REPLY_WORDS.findall(answer.lower().replace("’", "'")))
+    yes, no = bool(words & YES_WORDS), bool(words & NO_WORDS)
+    if yes == no:
+        return None
+    return yes

@@ -1,0 +1,62 @@
+"""The one text layer: word forms, spelling, contractions, negation cues and yes/no."""
+
+from __future__ import annotations
+
+import pytest
+
+from clarinav.language.text import (
+    american,
+    british,
+    has_negation,
+    negation_at,
+    normalise_text,
+    normalise_word,
+    read_yes_no,
+)
+
+
+def test_word_forms():
+    assert normalise_word("Colours") == ("color", True, False)
+    assert normalise_word("Ana's") == ("ana", False, True)
+    assert normalise_word("kids'") == ("kid", True, True)
+    assert normalise_word("Café") == ("cafe", False, False)
+    assert normalise_word("two") == ("2", False, False)
+    assert normalise_word("isn't") == ("not", False, False)
+
+
+def test_one_spelling_table_both_ways():
+    assert american("favourite") == "favorite" and british("favorite") == "favourite"
+    assert american("neighbouring") == "neighboring" and american("grey") == "gray"
+    assert all(american(british(word)) == word for word in ("color", "colored", "harbor", "center", "gray"))
+
+
+@pytest.mark.parametrize("text", ["isn't", "isn t", "isnt", "is not"])
+def test_contractions_expand_the_same_way(text):
+    assert normalise_text(f"The lab {text} open.") == "the lab is not open ."
+
+
+def test_contractions_and_punctuation():
+    assert normalise_text("Don't go; dont stop, won't you?") == "do not go . do not stop , will not you ."
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [("avoid the lab", True), ("stay out of the lab", True), ("steer clear of it", True),
+     ("never enter", True), ("don't go there", True), ("go to the lab and out", False), ("go to the lab", False)],
+)
+def test_negation_cues(text, expected):
+    assert has_negation(text) is expected
+
+
+def test_negation_at_a_position():
+    words = ["keep", "away", "from", "the", "lab"]
+    assert negation_at(words, 1) and not negation_at(words, 0)
+
+
+@pytest.mark.parametrize(
+    ("answer", "expected"),
+    [("yes", True), ("Yep, go ahead", True), ("sure", True), ("no", False), ("nope", False),
+     ("no, not that, please", None), ("the kitchen", None), ("Don't", False)],
+)
+def test_yes_no(answer, expected):
+    assert read_yes_no(answer) is expected
