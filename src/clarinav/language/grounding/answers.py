@@ -17,7 +17,7 @@ from collections.abc import Sequence
 from itertools import pairwise
 
 from clarinav.language.grounding.ground import ground
-from clarinav.language.grounding.index import WorldIndex, index_of
+from clarinav.language.grounding.index import COLOUR_KEYS, WorldIndex, index_of
 from clarinav.language.grounding.matching import holders
 from clarinav.language.grounding.spatial import nearest
 from clarinav.language.grounding.tokens import Token, tokenize
@@ -152,9 +152,34 @@ def _with_article(name: str) -> str:
     return name if possessive or designated or proper else f"the {name}"
 
 
+def _colour_of(world: World, region_id: str) -> str | None:
+    """The colour that tells a region apart from others of its kind ("the green master bedroom" beside a pink
+    bedroom), or None when its name already says it, it is the only one of its kind, or it records none."""
+    region = world.region(region_id)
+    colour = next((str(region.attributes[k]) for k in COLOUR_KEYS if isinstance(region.attributes.get(k), str)), None)
+    if colour is None or colour.startswith("#") or any(w in region.name.lower().split() for w in colour.lower().split()):
+        return None
+    kind = str(region.attributes.get("type", region.name.split()[-1])).lower()
+    return colour if any(
+        other.id != region_id and str(other.attributes.get("type", other.name.split()[-1])).lower() == kind
+        for other in world.regions
+    ) else None
+
+
+def _name_with_colour(world: World, region_id: str) -> str:
+    """How a question or a read-back names one region: its name, with the colour that tells it apart."""
+    name = world.region(region_id).name
+    plain = _with_article(name)
+    colour = _colour_of(world, region_id)
+    if colour is None or not (plain.startswith("the ") or ("'" in name and name[:1].islower())):
+        return plain
+    return f"the {colour} {name}"
+
+
 def describe(region_ids: Sequence[str], world: World) -> str:
-    """The regions' names for a question: "meeting room A or meeting room B", "the red room, ... or ..."."""
-    names = [_with_article(world.region(r).name) for r in dict.fromkeys(region_ids)]
+    """The regions' names for a question or a read-back: "meeting room A or meeting room B", "the red room, ...
+    or ...", "the yellow restroom" (a colour that tells a region apart from others of its kind is named)."""
+    names = [_name_with_colour(world, r) for r in dict.fromkeys(region_ids)]
     if len(names) <= 1:
         return "".join(names)
     return f"{', '.join(names[:-1])} or {names[-1]}"
