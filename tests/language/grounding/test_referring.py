@@ -13,6 +13,7 @@ from pathlib import Path
 import pytest
 
 from clarinav.language import ground, match_answer
+from clarinav.language.grounding.synonyms import _embedder
 from clarinav.world import World, load_world
 
 DATA = Path(__file__).resolve().parents[3] / "data" / "referring"
@@ -27,6 +28,8 @@ def world(name: str) -> World:
 
 @pytest.mark.parametrize("record", RECORDS, ids=[r["id"] for r in RECORDS])
 def test_record(record):
+    if record.get("needs") == "minilm" and _embedder() is None:
+        pytest.skip("the MiniLM model package is not installed")
     place = world(record["world"])
     mentions = ground(record["text"], place).mentions
     got = [(m.text, m.status, m.candidates) for m in mentions]

@@ -31,6 +31,8 @@ from clarinav.language.grounding.vocabulary import (
     SIZE_SYNONYMS,
     SIZE_WORD,
     STOP_WORDS,
+    SYNONYM_HEADS,
+    SYNONYM_WORDS,
     SYNONYMS,
 )
 from clarinav.world import Region, World
@@ -211,6 +213,7 @@ class WorldIndex:
         self.head_words = frozenset(
             {_head_of(label) for label in (*self.labels, *(c for e in self.entries for c in e.categories))}
             | PLACE_NOUNS
+            | SYNONYM_HEADS
         ) - {""}
         self.vocabulary = (
             frozenset(self.descriptors)
@@ -220,6 +223,7 @@ class WorldIndex:
             | SHAPE_NOUNS
             | FAVOURITE_WORDS
             | HABIT_WORDS
+            | SYNONYM_WORDS
         )
         self.compounds = {
             a + b: (a, b) for label in self.labels for a, b in pairwise(label) if a.isalpha() and b.isalpha()
@@ -240,11 +244,15 @@ class WorldIndex:
         zones A and B).
         """
         found = self._named(head)
-        if not found and len(head) == 1:
-            found = frozenset().union(*(self._named((other,)) for other in SYNONYMS.get(head[0], ())))
+        if not found:
+            found = frozenset().union(*(self._named(other) for other in SYNONYMS.get(head, ())))
         if len(head) == 1 and is_generic(head[0]) and not (alone and head[0] != "room" and found & self.rooms):
             found |= self.rooms
         return found
+
+    def names(self, head: tuple[str, ...]) -> bool:
+        """True when the map's own labels or types use `head` (not only a synonym of it)."""
+        return bool(self._named(head))
 
     def _named(self, head: tuple[str, ...]) -> frozenset[str]:
         """Regions whose labels end with `head`, unless most regions use it only as a modifier ("ward" in

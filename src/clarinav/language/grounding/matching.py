@@ -15,7 +15,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
 from clarinav.language.grounding.attachments import relative_copula
-from clarinav.language.grounding.colours import colour_name, distance, family, framed
+from clarinav.language.grounding.colours import BASIC_COLOURS, colour_name, distance, family, framed
 from clarinav.language.grounding.index import COLOUR_KEYS, WorldIndex, is_designator, is_generic
 from clarinav.language.grounding.model import Status
 from clarinav.language.grounding.phrases import Phrase
@@ -23,6 +23,7 @@ from clarinav.language.grounding.preferences import clause_preference, leaves_th
 from clarinav.language.grounding.spatial import nearest
 from clarinav.language.text import british
 from clarinav.language.grounding.vocabulary import (
+    SYNONYMS,
     COLOURS,
     DEFINITE,
     SELF_POSSESSIVE,
@@ -72,6 +73,7 @@ def split_head(index: WorldIndex, words: Sequence[str]) -> tuple[tuple[str, ...]
         if (
             head in index.endings
             or head in index.parts
+            or (len(head) > 1 and head in SYNONYMS)
             or (len(head) == 1 and (index.is_head(head[0]) or is_generic(head[0])))
         ):
             return head, (*body[:k], *trailing)
@@ -92,13 +94,19 @@ def _nearest_shade(index: WorldIndex, name: str, region: str) -> float | None:
     return min(found, default=None)
 
 
+def _other_basic(index: WorldIndex, name: str, region: str) -> bool:
+    """ "purple" said, "blue" recorded: two basic colour terms are two categories, never one another's shade."""
+    return name in BASIC_COLOURS and any(family(shade) not in (None, family(name)) for shade in index.by_id[region].shades)
+
+
 def colour_fit(index: WorldIndex, word: str, among: frozenset[str], confirm: bool = False) -> Fit | None:
     """Which regions of `among` a colour word means; None when `word` is no colour or no region has one.
 
     The colour a region records by that word ("blue" for "navy blue") fits; else a colour of the same basic
     family ("light blue" for "sky blue"), the nearest by CIEDE2000 when several; else the nearest colour when it
     is within GROUND_DISTANCE and no other is within TIE_MARGIN of it; a near tie or a colour within
-    ASK_DISTANCE is a soft fit (the robot asks); farther colours contradict what was said. With `confirm`
+    ASK_DISTANCE is a soft fit (the robot asks); farther colours contradict what was said. A basic colour term
+    ("purple") never grounds to a region of another basic colour ("blue", "navy blue"): it is confirmed. With `confirm`
     (the colour is all that names the place: "the crimson chamber"), a colour that is not the recorded one or
     of its family is always a soft fit, as in the paper's Table II.
     """
@@ -120,23 +128,25 @@ def colour_fit(index: WorldIndex, word: str, among: frozenset[str], confirm: boo
     close = frozenset(r for d, r in ranked if d <= best + TIE_MARGIN)
     if kin:
         return Fit(close, colour=True)
-    if best <= GROUND_DISTANCE and len(close) == 1 and not confirm:
+    if best <= GROUND_DISTANCE and len(close) == 1 and not confirm and not _other_basic(index, name, ranked[0][1]):
         return Fit(close, colour=True)
     if best <= ASK_DISTANCE:
         return Fit(close, soft=True, colour=True)
     return Fit(frozenset(), colour=True)
 
 
-def fit(index: WorldIndex, word: str, among: frozenset[str], confirm: bool = False) -> Fit | None:
+def fit(index: WorldIndex, word: str, among: frozenset[str], confirm: bool = False, framed_too: bool = False
+        ) -> Fit | None:
     """Regions of `among` that a modifier holds for; None when no attribute of `among` speaks about it.
 
-    A word that is a colour only in a frame ("plum", "sand") and that no region records otherwise is read as
-    a colour that must be confirmed ("the plum dining room" for an orange one: ask)."""
+    With `framed_too` (a modifier before a place noun), a word that is a colour only in a frame ("plum",
+    "sand") and that no region records otherwise is read as a colour to confirm ("the plum dining room" for
+    an orange one: ask)."""
     if word not in SIZE_WORD and not _names_other_than_colour(index, word):
         found = None
         if colour_name(word) is not None:
             found = colour_fit(index, word, among, confirm)
-        elif colour_name(word, framed=True) is not None:
+        elif framed_too and colour_name(word, framed=True) is not None:
             found = colour_fit(index, framed(word), among, confirm=True)
         if found is not None:
             return found
@@ -145,9 +155,10 @@ def fit(index: WorldIndex, word: str, among: frozenset[str], confirm: bool = Fal
 
 
 def holders(index: WorldIndex, word: str, among: frozenset[str]) -> frozenset[str] | None:
-    """Regions of `among` that a modifier holds for; None when no attribute of `among` speaks about it."""
+    """Regions of `among` that a word surely holds for (soft colour matches excluded: an answer or a clause
+    must say it); None when no attribute of `among` speaks about it."""
     found = fit(index, word, among)
-    return None if found is None else found.regions
+    return None if found is None or found.soft else found.regions
 
 
 def _names_other_than_colour(index: WorldIndex, word: str) -> bool:
@@ -180,7 +191,7 @@ def select(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str]) -
         if word in VAGUE_MODIFIERS:
             vague = True
             continue
-        found = fit(index, word, category, confirm=generic)
+        found = fit(index, word, category, confirm=generic, framed_too=True)
         fits = None if found is None else found.regions
         if fits is None or (not fits and index.is_head(word) and not found.colour):
             ignored += 1
@@ -192,6 +203,8 @@ def select(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str]) -
     specific = not generic
     if ignored and matched == 0 and not vague and not (specific and len(category) == 1):
         failed = True
+    if ignored and category and not index.names(head) and not (len(head) == 1 and is_generic(head[0])):
+        soft = True  # "the noodle bar" for the only tavern: a synonym's head with words the map does not know
     return Selection(category=category, candidates=frozenset() if failed else candidates, failed=failed, vague=vague,
                      soft=soft and not failed)
 
@@ -304,11 +317,52 @@ def _read_anchored(index: WorldIndex, phrase: Phrase, anchor: Phrase) -> Reading
     return Reading(found, _by_quantifier(phrase, found))
 
 
+def _unknown_words(index: WorldIndex, words: Sequence[str]) -> list[str]:
+    """The words of a phrase that neither the map nor the grammar knows ("sleeping", "quarters")."""
+    return [
+        w for w in words
+        if w not in index.descriptors and w not in index.vocabulary and colour_name(w, framed=True) is None
+        and w not in STOP_WORDS and not is_designator(w)
+    ]
+
+
+def by_meaning(index: WorldIndex, phrase: Phrase, reading: Reading) -> Reading:
+    """An unknown phrase read by meaning (`synonyms`): "the sleeping quarters in green" is the green bedroom
+    when the phrase is close enough to a kind of place on the map; a close but not sure match asks, offering
+    the kinds it may be; otherwise the reading stays as it was."""
+    if reading.status != "unknown" or phrase.modifier_only or phrase.headless or phrase.alternatives:
+        return reading
+    if not _unknown_words(index, phrase.words):
+        return reading
+    from clarinav.language.grounding.synonyms import similar
+
+    described = [w for w in phrase.words if colour_name(w, framed=True) is not None or w in SIZE_WORD]
+    query = " ".join(w for w in phrase.words if w not in described and w != "one")
+    match = similar(index, query)
+    if match is None or not match.asks:
+        return reading
+    if not match.grounds:  # ask: the likely places first, then the rest (the user may mean another one)
+        rest = reading.candidates or index.sort(index.rooms)
+        return Reading((*match.regions, *(r for r in rest if r not in match.regions)), "unknown")
+    candidates, soft = frozenset(match.kind), False
+    for word in described:
+        found = fit(index, word, candidates)
+        if found is None:
+            continue
+        if not found.regions:
+            return Reading(index.sort(match.kind), "unknown")
+        candidates, soft = candidates & found.regions, soft or found.soft
+    found_ids = index.sort(candidates)
+    if soft:
+        return Reading(found_ids, "unknown")
+    return Reading(found_ids, _by_quantifier(phrase, found_ids))
+
+
 def settle(index: WorldIndex, phrase: Phrase) -> tuple[Phrase, Reading]:
     """The phrase as finally read: "the nurse station of ward A" is one mention when "ward A" narrows the
     nurse stations, else "the nurse station" and "ward A" are two."""
     base = replace(phrase, part_of=None)
-    reading = read(index, base)
+    reading = by_meaning(index, base, read(index, base))
     inner = phrase.part_of
     if inner is None or reading.status in ("resolved", "unknown") or len(reading.candidates) < 2:
         return base, reading

@@ -7,7 +7,7 @@ They are small, fixed and easy to audit, which is why they are data here rather 
 
 from __future__ import annotations
 
-from clarinav.language.text import NEGATION_CUES, NUMBER_WORDS
+from clarinav.language.text import NEGATION_CUES, NUMBER_WORDS, normalise_word
 
 # fmt: off
 
@@ -150,12 +150,41 @@ CLOSED_CLASS = (STOP_WORDS | VAGUE_MODIFIERS | FAVOURITE_WORDS | HABIT_WORDS | H
                              "further", "farther", "upstairs", "downstairs", "inside", "outside", "left", "right"})
                 | COMMON_WORDS)
 
-# Nouns people use for one another's places; a head the map lacks falls back to the others of its group.
+# Names people use for one another's places; a head the map lacks falls back to the others of its groups
+# (a phrase may be in several groups: "lounge" is a living room at home and a break room at work).
 SYNONYM_GROUPS = (
-    frozenset({"corridor", "hallway", "hall", "passage", "passageway", "walkway"}),
-    frozenset({"bathroom", "restroom", "toilet", "washroom", "lavatory", "wc", "loo"}),
-    frozenset({"kitchen", "kitchenette"}),
-    frozenset({"lab", "laboratory"}),
+    ("corridor", "hallway", "hall", "passage", "passageway", "walkway"),
+    ("bathroom", "restroom", "toilet", "washroom", "lavatory", "wc", "loo", "water closet", "powder room",
+     "bath room", "washrooms"),
+    ("kitchen", "kitchenette", "cooking area", "cookhouse"),
+    ("lab", "laboratory"),
+    ("bedroom", "sleeping quarters", "sleeping area", "sleeping room", "bedchamber", "bed chamber"),
+    ("dining room", "eating area", "dining area", "eating room", "dining hall", "dinner room"),
+    ("living room", "sitting room", "lounge", "family room", "tv room", "front room", "parlor", "drawing room"),
+    ("study", "home office", "workroom"),
+    ("laundry room", "utility room", "washing room", "laundry"),
+    ("meeting room", "conference room", "boardroom", "huddle room"),
+    ("break room", "staff room", "staff lounge", "lounge", "rest area"),
+    ("storage room", "storeroom", "store room", "stockroom", "storage"),
+    ("garage", "carport"),
+    ("garden", "yard", "backyard"),
+    ("server room", "data center", "computer room"),
+    ("stairwell", "staircase", "stairs", "stairway"),
+    ("cinema", "movie theater", "movie house"),
+    ("pub", "bar", "tavern", "saloon"),
 )
-SYNONYMS = {word: group - {word} for group in SYNONYM_GROUPS for word in group}
+
+
+def _words(phrase: str) -> tuple[str, ...]:
+    return tuple(normalise_word(word)[0] for word in phrase.split())
+
+
+SYNONYMS: dict[tuple[str, ...], frozenset[tuple[str, ...]]] = {}
+for _group in SYNONYM_GROUPS:
+    for _phrase in _group:
+        SYNONYMS[_words(_phrase)] = SYNONYMS.get(_words(_phrase), frozenset()) | {
+            _words(other) for other in _group if _words(other) != _words(_phrase)}
+# The last word of every synonym is a place noun: "the sleeping quarters" is a phrase about a place.
+SYNONYM_HEADS = frozenset(words[-1] for words in SYNONYMS)
+SYNONYM_WORDS = frozenset(word for words in SYNONYMS for word in words)
 # fmt: on

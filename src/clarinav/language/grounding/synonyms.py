@@ -1,0 +1,109 @@
+"""Places named by meaning: "the washroom" for a restroom, "the sleeping quarters" for the bedrooms.
+
+A phrase whose words the map does not know is compared with every region's names and type by the cosine of
+their all-MiniLM-L6-v2 embeddings (the embedder the project ships). Calibrated on
+data/referring/synonyms.jsonl (benchmarks/synonyms.py prints the table; docs/grounding.md quotes it):
+- at or above GROUND_SIMILARITY, with the next other kind of place at least MARGIN below, the phrase means
+  the regions of the best kind (every region whose best label scores within TIE of the best);
+- from ASK_SIMILARITY up, the robot asks, offering the best kinds first ("Do you mean the restroom?");
+- below, the phrase stays an unknown place.
+MiniLM is a sentence model: on single words it scores unrelated rooms high ("washroom" ~ "laundry room"), so
+the grounding band is narrow and most matches are asked about. Without the model installed the phrase stays
+unknown, as before.
+"""
+
+from __future__ import annotations
+
+import weakref
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from clarinav.language.grounding.index import TYPE_KEYS, WorldIndex
+from clarinav.world import World
+
+GROUND_SIMILARITY = 0.85
+ASK_SIMILARITY = 0.60
+MARGIN = 0.08
+TIE = 0.02
+
+
+@dataclass(frozen=True)
+class Match:
+    """Regions a phrase may mean by meaning, best first, with the best similarity and its lead."""
+
+    regions: tuple[str, ...]
+    similarity: float
+    lead: float
+    kind: tuple[str, ...] = ()  # the regions of the best-scoring kind (ties within TIE)
+
+    @property
+    def grounds(self) -> bool:
+        return self.similarity >= GROUND_SIMILARITY and self.lead >= MARGIN
+
+    @property
+    def asks(self) -> bool:
+        return bool(self.regions) and self.similarity >= ASK_SIMILARITY
+
+
+@lru_cache(maxsize=1)
+def _embedder():  # type: ignore[no-untyped-def]
+    """The shipped MiniLM embedder (disk-cached), or None when its model package is not installed."""
+    from clarinav.language.embedders import get_embedder
+    from clarinav.language.embedders.minilm import ModelUnavailableError
+
+    try:
+        embedder = get_embedder("minilm")
+        embedder.embed(["room"])
+    except (ModelUnavailableError, OSError, ImportError):
+        return None
+    return embedder
+
+
+class _RegionTexts:
+    """Each region's names and type as embedded texts, computed once per world."""
+
+    def __init__(self, world: World) -> None:
+        owners: list[str] = []
+        texts: list[str] = []
+        for region in world.regions:
+            values = [str(region.attributes[k]) for k in TYPE_KEYS if isinstance(region.attributes.get(k), str)]
+            for text in dict.fromkeys(t.lower() for t in (*region.labels, *values)):
+                owners.append(region.id)
+                texts.append(text)
+        self.owners = tuple(owners)
+        self.texts = tuple(texts)
+        self._vectors: np.ndarray | None = None
+
+    def vectors(self, embedder) -> np.ndarray:  # type: ignore[no-untyped-def]
+        if self._vectors is None:
+            self._vectors = embedder.embed(list(self.texts))
+        return self._vectors
+
+
+_TEXTS: weakref.WeakKeyDictionary[World, _RegionTexts] = weakref.WeakKeyDictionary()
+
+
+def similar(index: WorldIndex, phrase: str, among: frozenset[str] | None = None) -> Match | None:
+    """The regions `phrase` ("sleeping quarters") may mean by meaning, or None without the model."""
+    embedder = _embedder()
+    if embedder is None or not phrase.strip():
+        return None
+    texts = _TEXTS.get(index.world)
+    if texts is None:
+        texts = _TEXTS[index.world] = _RegionTexts(index.world)
+    scores = texts.vectors(embedder) @ embedder.embed([phrase])[0]
+    best: dict[str, float] = {}
+    for owner, score in zip(texts.owners, scores.tolist()):
+        if (among is None or owner in among) and score > best.get(owner, -1.0):
+            best[owner] = score
+    if not best:
+        return None
+    ranked = sorted(best.items(), key=lambda item: -item[1])
+    top = ranked[0][1]
+    kind = tuple(r for r, score in ranked if score >= top - TIE)
+    rest = [score for r, score in ranked if r not in kind]
+    lead = top - (rest[0] if rest else 0.0)
+    ordered = tuple(index.sort(kind)) + tuple(r for r, score in ranked if r not in kind and score >= ASK_SIMILARITY)
+    return Match(regions=ordered, similarity=top, lead=lead, kind=tuple(index.sort(kind)))
