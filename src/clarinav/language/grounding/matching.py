@@ -341,9 +341,9 @@ def by_meaning(index: WorldIndex, phrase: Phrase, reading: Reading) -> Reading:
     match = similar(index, query)
     if match is None or not match.asks:
         return reading
-    if not match.grounds:  # ask: the likely places first, then the rest (the user may mean another one)
-        rest = reading.candidates or index.sort(index.rooms)
-        return Reading((*match.regions, *(r for r in rest if r not in match.regions)), "unknown")
+    if not match.grounds:  # ask, the likely places of the category first (a place no list knows keeps none)
+        likely = [r for r in match.regions if r in reading.candidates]
+        return Reading((*likely, *(r for r in reading.candidates if r not in likely)), "unknown")
     candidates, soft = frozenset(match.kind), False
     for word in described:
         found = fit(index, word, candidates)
