@@ -27,7 +27,7 @@ def ground(text: str, world: World) -> Grounding:
     settled = drop_back_references(index, tokens, link(tokens, settled))
     phrases = [phrase for phrase, _ in settled]
     mentions = []
-    for (phrase, reading), negated in zip(settled, negated_flags(tokens, phrases)):
+    for (phrase, reading), negated in zip(settled, negated_flags(tokens, phrases, text)):
         start, end = tokens[phrase.first].start, tokens[phrase.stop - 1].end
         mention = Mention(
             text=text[start:end],

@@ -93,9 +93,10 @@ class RegionWords:
 
 
 def _region_words(region: Region) -> RegionWords:
-    labels = tuple(
-        dict.fromkeys(words for words in (phrase_words(label) for label in (*region.labels, region.id)) if words)
-    )
+    named = [words for words in (phrase_words(label) for label in (*region.labels, region.id)) if words]
+    # "The Lofts at Mill Creek" is also "Lofts at Mill Creek": the text's "the" is read as a determiner.
+    named += [words[1:] for words in named if len(words) > 2 and words[0] == "the"]
+    labels = tuple(dict.fromkeys(named))
     categories = tuple(
         phrase_words(str(v)) for key in TYPE_KEYS for v in _listify(region.attributes.get(key)) if phrase_words(str(v))
     )

@@ -1,4 +1,5 @@
-"""Mark mentions inside the scope of "avoid", "never", "don't enter", "without passing through", "stay out of".
+"""Mark mentions inside the scope of "avoid", "never", "don't enter", "without passing through", "stay out of",
+and of a prohibition after them ("X should be avoided", "A, B and C must never be visited").
 
 A cue scopes over the next mention when no clause boundary ("then", "and go", punctuation) lies between
 them, and over mentions coordinated with it ("avoid the lab and the kitchen"). Negation never changes what a
@@ -14,13 +15,20 @@ from clarinav.language.grounding.vocabulary import DEFINITE
 from clarinav.language.text import negation_at
 
 _CONNECTORS = frozenset({"and", "or", "nor", "either", "neither", "also"}) | DEFINITE
+_POSTPOSED_REACH = 5
+_PASSIVE_WORDS = frozenset({"should", "must", "is", "are", "be", "will", "shall", "has", "have", "to", "always",
+                            "remain", "remains", "stay", "stays", "strictly", "completely", "entirely", "can", "may"})
+_PROHIBITED = frozenset({"avoided", "excluded", "forbidden", "prohibited", "banned", "skipped", "bypassed",
+                         "off-limits", "disallowed"})
+_PASSIVE_AFTER_NOT = frozenset({"be", "visited", "entered", "reached", "approached", "crossed", "allowed",
+                                "permitted"})
 
 
 def _is_cue(tokens: list[Token], words: list[str], m: int) -> bool:
     return tokens[m].norm == "not" or negation_at(words, m)
 
 
-def negated_flags(tokens: list[Token], phrases: list[Phrase]) -> list[bool]:
+def negated_flags(tokens: list[Token], phrases: list[Phrase], text: str = "") -> list[bool]:
     """For each phrase, whether a negation cue scopes over it."""
     flags: list[bool] = []
     words = [t.lower for t in tokens]
@@ -39,4 +47,55 @@ def negated_flags(tokens: list[Token], phrases: list[Phrase]) -> list[bool]:
             flag = all(tokens[m].lower in _CONNECTORS for m in gap)
         flags.append(flag)
         previous_stop = phrase.stop
-    return flags
+    return _with_postposed(tokens, phrases, flags, text)
+
+
+def _postposed(tokens: list[Token], stop: int) -> bool:
+    """ "X should be avoided", "X is off limits", "X must never be entered", "a detour to X should be excluded":
+    a passive prohibition right after the mention, in the same clause."""
+    k = stop
+    while k < len(tokens) and k - stop < _POSTPOSED_REACH and not tokens[k].boundary_before:
+        word = tokens[k].lower
+        if word in _PROHIBITED or (word == "off" and k + 1 < len(tokens) and tokens[k + 1].lower == "limits"):
+            return True
+        if (word in ("not", "never") or tokens[k].norm == "not") and k + 1 < len(tokens) and (
+            tokens[k + 1].lower in _PASSIVE_AFTER_NOT
+        ):
+            return True
+        if word not in _PASSIVE_WORDS:
+            return False
+        k += 1
+    return False
+
+
+def _listed(tokens: list[Token], text: str, before: Phrase, after: Phrase) -> bool:
+    """True when only "and", "or" and commas separate two mentions: items of one list."""
+    words = all(tokens[m].lower in _CONNECTORS for m in range(before.stop, after.first))
+    gap = text[tokens[before.stop - 1].end : tokens[after.first].start]
+    return words and all(ch.isalnum() or ch.isspace() or ch == "," for ch in gap)
+
+
+def _with_postposed(tokens: list[Token], phrases: list[Phrase], flags: list[bool], text: str) -> list[bool]:
+    """The flags with postposed prohibitions, shared back over a list ("A, B and C should never be visited")."""
+    out = list(flags)
+    for n in range(len(phrases) - 1, -1, -1):
+        if out[n] or not _postposed(tokens, phrases[n].stop):
+            continue
+        out[n] = True
+        k = n
+        while k > 0 and _listed(tokens, text, phrases[k - 1], phrases[k]):
+            k -= 1
+        if _opens_clause(tokens, phrases[k]):
+            out[k:n] = [True] * (n - k)
+    return out
+
+
+def _opens_clause(tokens: list[Token], phrase: Phrase) -> bool:
+    """True when nothing but a determiner comes before the mention in its clause: the subject of what follows
+    ("A, B and C should never be visited"), not the object of a verb ("go to A, B is off limits")."""
+    m = phrase.first
+    while m > 0 and not tokens[m].boundary_before:
+        m -= 1
+        if tokens[m].lower not in _CONNECTORS and tokens[m].lower not in ("both", "all", "also", "but"):
+            return False
+    return True
