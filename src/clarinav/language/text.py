@@ -110,8 +110,9 @@ def normalise_word(word: str) -> tuple[str, bool, bool]:
         lower, possessive = lower[:-1], True
     elif lower.endswith("n't"):
         return "not", False, False
-    elif "'" in lower:
-        lower = lower.split("'")[0]
+    if "'" in lower:
+        head, _, tail = lower.partition("'")
+        lower = head + tail.replace("'", "") if len(head) == 1 and tail.isalpha() else head  # O'Toole; they're
     lower = american(lower)
     lower = ORDINAL_ABBREVIATIONS.get(lower, COLOUR_FORMS.get(lower, lower))
     if lower in NUMBER_WORDS:

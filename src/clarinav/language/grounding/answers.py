@@ -23,7 +23,7 @@ from clarinav.language.grounding.spatial import nearest
 from clarinav.language.grounding.tokens import Token, tokenize
 from clarinav.language.grounding.vocabulary import ORDINALS, STOP_WORDS
 from clarinav.language.text import read_yes_no
-from clarinav.world import World
+from clarinav.world import Region, World
 
 _ALL = frozenset({"both", "all", "either", "any", "whichever", "each", "every", "anywhere", "whatever", "whatsoever"})
 _FREE = ("matter", "care", "mind", "indifferent")
@@ -154,16 +154,21 @@ def _with_article(name: str) -> str:
 
 def _colour_of(world: World, region_id: str) -> str | None:
     """The colour that tells a region apart from others of its kind ("the green master bedroom" beside a pink
-    bedroom), or None when its name already says it, it is the only one of its kind, or it records none."""
+    bedroom), or None when its name already says it, it is the only one of its kind, or not every region of
+    its kind records a colour."""
     region = world.region(region_id)
     colour = next((str(region.attributes[k]) for k in COLOUR_KEYS if isinstance(region.attributes.get(k), str)), None)
     if colour is None or colour.startswith("#") or any(w in region.name.lower().split() for w in colour.lower().split()):
         return None
-    kind = str(region.attributes.get("type", region.name.split()[-1])).lower()
-    return colour if any(
-        other.id != region_id and str(other.attributes.get("type", other.name.split()[-1])).lower() == kind
-        for other in world.regions
-    ) else None
+    kind = _kind(region)
+    same = [other for other in world.regions if other.id != region_id and _kind(other) == kind]
+    if not same or not all(any(isinstance(o.attributes.get(k), str) for k in COLOUR_KEYS) for o in same):
+        return None
+    return colour
+
+
+def _kind(region: Region) -> str:
+    return str(region.attributes.get("type", region.name.split()[-1])).lower()
 
 
 def _name_with_colour(world: World, region_id: str) -> str:

@@ -93,7 +93,8 @@ class RegionWords:
 
 
 def _region_words(region: Region) -> RegionWords:
-    named = [words for words in (phrase_words(label) for label in (*region.labels, region.id)) if words]
+    spelled = (*region.labels, *(label.replace("'", "").replace("’", "") for label in region.labels), region.id)
+    named = [words for words in (phrase_words(label) for label in spelled) if words]
     # "The Lofts at Mill Creek" is also "Lofts at Mill Creek": the text's "the" is read as a determiner.
     named += [words[1:] for words in named if len(words) > 2 and words[0] == "the"]
     labels = tuple(dict.fromkeys(named))
@@ -250,6 +251,20 @@ class WorldIndex:
         if len(head) == 1 and is_generic(head[0]) and not (alone and head[0] != "room" and found & self.rooms):
             found |= self.rooms
         return found
+
+    def distinctive(self, word: str) -> bool:
+        """True when `word` names one region only and says something on its own ("olaf", "ruthie", "1887"),
+        unlike grammar, generic nouns, colours, sizes and common words."""
+        owners = self.descriptors.get(word, frozenset())
+        return (
+            len(owners) == 1
+            and (len(word) >= 3 or word.isdigit())
+            and word not in CLOSED_CLASS
+            and word not in NON_PLACE_NOUNS
+            and word not in GENERIC_PLACE_NOUNS
+            and word not in COLOURS
+            and word not in self.world_words
+        )
 
     def names(self, head: tuple[str, ...]) -> bool:
         """True when the map's own labels or types use `head` (not only a synonym of it)."""

@@ -334,6 +334,9 @@ def by_meaning(index: WorldIndex, phrase: Phrase, reading: Reading) -> Reading:
         return reading
     if not _unknown_words(index, phrase.words):
         return reading
+    head, _ = split_head(index, phrase.words)
+    if index.names(head) and not (len(head) == 1 and is_generic(head[0])):
+        return reading  # "the Greek gallery": the map names the kind, an unknown word does not change it
     from clarinav.language.grounding.synonyms import similar
 
     described = [w for w in phrase.words if colour_name(w, framed=True) is not None or w in SIZE_WORD]

@@ -271,6 +271,7 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
     if end == j:
         return (
             _modifier_phrase(index, tokens, i, j, kind)
+            or _name_part(index, tokens, i, j, kind)
             or _headless(index, tokens, i)
             or _unlisted(index, tokens, i, j, kind)
         )
@@ -406,6 +407,30 @@ def _coordination(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: 
     )
 
 
+def _name_part(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str) -> Phrase | None:
+    """ "go to O'Toole's" for "O'Toole's Tavern", "Quay Rd" for "Quay Rd @ Mill Ln": the longest run of words
+    from j that is part of the names of one region only and holds a word no other region's names hold, right
+    after a word that puts a place next ("to", "visit", "avoid", "then"...). It reads as that full name."""
+    if i == 0 or tokens[i - 1].lower not in _NAME_CUES or tokens[i].boundary_before:
+        return None
+    for length in range(min(index.longest_label, len(tokens) - j), 0, -1):
+        span = tokens[j : j + length]
+        if any(t.boundary_before for t in span[1:]):
+            continue
+        words = tuple(t.norm for t in span)
+        owners = index.parts.get(words, frozenset())
+        if len(owners) != 1 or not any(index.distinctive(word) for word in words):
+            continue
+        (region,) = owners
+        label = next(label for label in index.by_id[region].labels if _contains(label, words))
+        return Phrase(first=i, stop=j + length, quantifier=kind, words=label, plural=False)
+    return None
+
+
+def _contains(label: tuple[str, ...], words: tuple[str, ...]) -> bool:
+    return any(label[k : k + len(words)] == words for k in range(len(label) - len(words) + 1))
+
+
 def _modifier_phrase(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str) -> Phrase | None:
     """A colour or possessor standing for its region: "through blue", "the red or the yellow room", "Ana's"."""
     token = tokens[j]
@@ -418,6 +443,7 @@ def _modifier_phrase(index: WorldIndex, tokens: list[Token], i: int, j: int, kin
     return Phrase(first=i, stop=j + 1, quantifier=kind, words=(token.norm,), plural=False, modifier_only=True)
 
 
+_NAME_CUES = BARE_PLACE_CUES | {"and", "or", "then", "nor", "either", "neither", "go", "head", "walk", "drive"}
 SEQUENCE_CUES = frozenset({"then", "next", "finally", "lastly", "afterwards", "first"})
 
 

@@ -16,7 +16,7 @@ from clarinav.language.text import SPLIT_NEGATIONS, normalise_word, singular
 
 __all__ = ["Token", "normalise_word", "phrase_words", "singular", "tokenize"]
 
-_WORD = re.compile(r"[^\W_]+(?:['’][^\W\d_]+|(?<=[sS])['’](?![^\W_]))?")
+_WORD = re.compile(r"[^\W_]+(?:['’][^\W\d_]+)*(?:(?<=[sS])['’](?![^\W_]))?")
 _BREAK = re.compile(r"[.,;:!?()\[\]{}\"“”]")
 
 

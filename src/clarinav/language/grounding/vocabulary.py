@@ -159,7 +159,7 @@ SYNONYM_GROUPS = (
     ("kitchen", "kitchenette", "cooking area", "cookhouse"),
     ("lab", "laboratory"),
     ("bedroom", "sleeping quarters", "sleeping area", "sleeping room", "bedchamber", "bed chamber"),
-    ("dining room", "eating area", "dining area", "eating room", "dining hall", "dinner room"),
+    ("dining room", "eating area", "dining area", "eating room", "dining hall"),
     ("living room", "sitting room", "lounge", "family room", "tv room", "front room", "parlor", "drawing room"),
     ("study", "home office", "workroom"),
     ("laundry room", "utility room", "washing room", "laundry"),
