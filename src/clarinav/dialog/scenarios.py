@@ -152,7 +152,7 @@ def load_scenarios(path: Path | str = DEFAULT_SCENARIOS) -> list[Scenario]:
 def _equivalent(ltl: str, expected: str, world: World) -> bool:
     from clarinav.ltl import equivalent, parse
 
-    return bool(equivalent(parse(ltl), parse(expected), world.ids))
+    return bool(equivalent(parse(ltl), parse(expected), world.atoms))
 
 
 def _conversation_problems(script: ScriptedSession, session: Any, events: list[Any], world: World) -> list[str]:

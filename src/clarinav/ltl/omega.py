@@ -69,6 +69,15 @@ def stop_formula(f: Formula) -> Formula:
     return go(f)
 
 
+def can_end(f: Formula, alphabet: Iterable[str]) -> bool:
+    """Whether some finite trace over the region letters of `alphabet`, followed by staying in its last
+    region, satisfies `f`: the task can end (on a map that lets the robot drive that trace). When False,
+    every plan for `f` is a lasso (patrolling, a rule that keeps demanding moves)."""
+    from .automaton import to_dfa
+
+    return not to_dfa(stop_formula(f), list(alphabet)).is_empty()
+
+
 def has_next(f: Formula) -> bool:
     """Whether `f` uses X or N anywhere (only then does `stop_formula` change it)."""
     return any(isinstance(node, Next | WeakNext) for node in f.subformulas())
@@ -167,7 +176,7 @@ def _translate(f: Formula, atoms: tuple[str, ...], others: bool) -> Buchi:
         classes.append(frozenset())
     automaton = spot.translate(spot.formula(infinite_text(f)), "buchi", "sbacc", "deterministic", "low")
     dictionary = automaton.get_dict()
-    propositions = [str(p) for p in automaton.ap()]
+    propositions = [p.ap_name() for p in automaton.ap()]
     cubes = []
     for true_atoms in classes:
         cube = " & ".join(_spot_literal(p, p in true_atoms) for p in propositions) or "1"

@@ -35,7 +35,7 @@ from clarinav.language.grounding.vocabulary import (
     SYNONYM_WORDS,
     SYNONYMS,
 )
-from clarinav.world import Region, World
+from clarinav.world import Place, World
 
 COLOUR_KEYS = ("color", "colour")
 COLOUR_WORDS = COLOUR_NOUNS | COLOUR_SUFFIXES
@@ -92,7 +92,7 @@ class RegionWords:
     shades: tuple[str, ...] = ()  # colour-table names of its colours, for perceptual distance
 
 
-def _region_words(region: Region) -> RegionWords:
+def _region_words(region: Place) -> RegionWords:
     spelled = (*region.labels, *(label.replace("'", "").replace("’", "") for label in region.labels), region.id)
     named = [words for words in (phrase_words(label) for label in spelled) if words]
     # "The Lofts at Mill Creek" is also "Lofts at Mill Creek": the text's "the" is read as a determiner.
@@ -134,7 +134,7 @@ def _region_words(region: Region) -> RegionWords:
     )
 
 
-def _shades(region: Region) -> tuple[str, ...]:
+def _shades(region: Place) -> tuple[str, ...]:
     """The colour-table names of a region's colour attributes ("navy blue" -> "navyblue"; a "#rrggbb" value
     as itself) and of colour words in its names ("Emerald Lounge" -> "emerald")."""
     found: list[str] = []
@@ -157,7 +157,7 @@ def _label_breaks(world: World) -> dict[tuple[str, ...], frozenset[int]]:
     """Word positions where a label itself has punctuation ("Seabreeze Suites - Harbourside - Conv. Ctr."), so
     the same punctuation in the text does not cut the name short."""
     breaks: dict[tuple[str, ...], set[int]] = defaultdict(set)
-    for region in world.regions:
+    for region in world.places:
         for label in region.labels:
             tokens = tokenize(label.replace("_", " "))
             breaks[tuple(t.norm for t in tokens)].update(k for k, t in enumerate(tokens) if t.boundary_before)
@@ -180,7 +180,7 @@ class WorldIndex:
 
     def __init__(self, world: World) -> None:
         self.world = world
-        self.entries = tuple(_region_words(region) for region in world.regions)
+        self.entries = tuple(_region_words(region) for region in world.places)
         self.by_id = {entry.id: entry for entry in self.entries}
         self.order = {entry.id: i for i, entry in enumerate(self.entries)}
         self.enterable = world.reachable() - world.forbidden

@@ -67,7 +67,7 @@ class _RegionTexts:
     def __init__(self, world: World) -> None:
         owners: list[str] = []
         texts: list[str] = []
-        for region in world.regions:
+        for region in world.places:
             values = [str(region.attributes[k]) for k in TYPE_KEYS if isinstance(region.attributes.get(k), str)]
             for text in dict.fromkeys(t.lower() for t in (*region.labels, *values)):
                 owners.append(region.id)

@@ -18,6 +18,7 @@ from clarinav.language.translate.types import TranslationError
 
 if TYPE_CHECKING:
     from clarinav.language.grounding import Grounding
+    from clarinav.ltl import Formula
     from clarinav.world import World
 
 SlotMode = Literal["one", "all", "any"]
@@ -81,11 +82,23 @@ def lift_instruction(text: str, world: World, skip_unknown: bool = False,
             slots.append(Slot(token=token, text=mention.text, ids=ids, mode=mode))
         pieces.append(text[cursor:mention.start])
         pieces.append(f" {words.format(token) if words else token} ")
-        cursor = mention.end
+        cursor = mention.end - _trailing_count(mention.text, ids, world)
     if problems and not (skip_unknown and slots):
         raise TranslationError("; ".join(problems))
     pieces.append(text[cursor:])
     return LiftedInstruction(text=text, lifted=" ".join("".join(pieces).split()), slots=tuple(slots))
+
+
+COUNT_WORD = re.compile(r"\s+(?:one|two|three|four|five|six|once|twice|thrice|\d+)$", re.IGNORECASE)
+
+
+def _trailing_count(words: str, ids: tuple[str, ...], world: World) -> int:
+    """How many characters at the end of a mention are a number of visits the grounding took into the
+    name ("Alumni Stadium four" in "reach Alumni Stadium four times"): they go back to the sentence."""
+    match = COUNT_WORD.search(words)
+    if not match or any(match.group(0).strip().lower() in world.region(i).name.lower().split() for i in ids):
+        return 0
+    return len(match.group(0))
 
 
 def _excluded_by_negation(words: str, status: str, ids: tuple[str, ...], world: World) -> tuple[str, ...]:
@@ -96,7 +109,7 @@ def _excluded_by_negation(words: str, status: str, ids: tuple[str, ...], world: 
         return ()
     if status == "resolved":
         return ids
-    rooms = [r.id for r in world.regions if r.kind == "room" and "with" not in r.attributes]
+    rooms = [r.id for r in world.places if r.kind == "room" and "with" not in r.attributes]
     excluded = tuple(r for r in rooms if r not in ids)
     return excluded if 0 < len(excluded) < len(rooms) else ()
 
@@ -109,7 +122,7 @@ def _names_movable_object(words: str, ids: tuple[str, ...], world: World) -> boo
 
 
 def object_variants(region_id: str, world: World) -> list[str]:
-    return [r.id for r in world.regions if "with" in r.attributes and world.neighbours(r.id) == (region_id,)]
+    return [r.id for r in world.places if "with" in r.attributes and world.neighbours(r.id) == (region_id,)]
 
 
 def _slot_mode(status: str, ids: tuple[str, ...]) -> SlotMode | None:
@@ -189,3 +202,32 @@ def _with_object(region_id: str, world: World, warnings: list[str]) -> str:
     warnings.append(f"the map has no region for '{world.region(region_id).name}' with an object in it; "
                     f"reading it as '{world.region(region_id).name}'")
     return region_id
+
+
+def instantiate(formula: Formula, slots: tuple[Slot, ...], world: World) -> Formula:
+    """`fill` for a lifted formula built as an object (the mission patterns): atom p<i> becomes slot i's
+    region, a disjunction for an 'any' slot, and the formula is required for each region of an 'all' slot."""
+    from clarinav.ltl import Atom, conj, disj, rebuild
+
+    used = sorted(int(name[1:]) for name in formula.atoms() if TEMPLATE_ATOM.fullmatch(name) and name != "home")
+    if any(index >= len(slots) for index in used):
+        raise TranslationError("the lifted formula names a place the sentence does not mention")
+    collective = [i for i in used if slots[i].mode == "all"]
+    choices = [slots[i].ids for i in collective]
+    if _product_size(choices) > MAX_COLLECTIVE_EXPANSIONS:
+        raise TranslationError("the instruction names too many regions at once to expand")
+
+    def place(name: str, chosen: dict[int, str]) -> Formula:
+        if name == "home":
+            return Atom(world.start_region)
+        index = int(name[1:])
+        ids = (chosen[index],) if index in chosen else slots[index].ids
+        return disj(*(Atom(i) for i in ids))
+
+    def go(node: Formula, chosen: dict[int, str]) -> Formula:
+        if isinstance(node, Atom):
+            return place(node.name, chosen) if TEMPLATE_ATOM.fullmatch(node.name) else node
+        return rebuild(node, [go(child, chosen) for child in node.children])
+
+    instances = [go(formula, dict(zip(collective, picked))) for picked in itertools.product(*choices)]
+    return conj(*instances)
