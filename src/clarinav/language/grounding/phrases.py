@@ -419,8 +419,11 @@ def _name_part(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str
             continue
         words = tuple(t.norm for t in span)
         owners = index.parts.get(words, frozenset())
-        if len(owners) != 1 or not any(index.distinctive(word) for word in words):
+        if len(owners) != 1 or not any(index.distinctive(word) for word in words) or any(t.corrected for t in span):
             continue
+        after = j + length
+        if after < len(tokens) and not tokens[after].boundary_before and tokens[after].lower not in STOP_WORDS:
+            return None  # "the parking lot": the phrase goes on, so it names something else
         (region,) = owners
         label = next(label for label in index.by_id[region].labels if _contains(label, words))
         return Phrase(first=i, stop=j + length, quantifier=kind, words=label, plural=False)

@@ -162,7 +162,7 @@ SYNONYM_GROUPS = (
     ("dining room", "eating area", "dining area", "eating room", "dining hall"),
     ("living room", "sitting room", "lounge", "family room", "tv room", "front room", "parlor", "drawing room"),
     ("study", "home office", "workroom"),
-    ("laundry room", "utility room", "washing room", "laundry"),
+    ("laundry room", "utility room", "washing room"),
     ("meeting room", "conference room", "boardroom", "huddle room"),
     ("break room", "staff room", "staff lounge", "lounge", "rest area"),
     ("storage room", "storeroom", "store room", "stockroom", "storage"),
