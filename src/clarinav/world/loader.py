@@ -1,7 +1,8 @@
 """Build a `World` from YAML or a dict, validating everything the rest of clarinav relies on.
 
-Every error names the file, line and field it is about. Checks: unknown keys, duplicate or malformed
-ids, non-convex or degenerate polygons, regions outside the bounds, overlapping regions, connections
+Every error names the file, line and field it is about. A region entry is a place: one `shape` (a box,
+or a polygon that is split into convex parts when it is not convex) or explicit convex `parts` (the first
+is the main part). Checks: unknown keys, duplicate or malformed ids, degenerate or self-crossing polygons, regions outside the bounds, overlapping regions, connections
 between regions that do not touch, a start outside every region or inside a forbidden one. Regions the
 start cannot reach are reported as warnings, not errors, and so are connections inferred from shared
 edges when the file lists none. Validation is near-linear in the size of the map: one bulk query of a
@@ -23,20 +24,22 @@ from typing import Any
 import numpy as np
 import shapely
 from shapely import STRtree
-from shapely.geometry import LineString, MultiLineString, Polygon
+from shapely.geometry import LineString, MultiLineString, Point, Polygon
 from shapely.geometry.base import BaseGeometry
 from shapely.ops import linemerge
 
 from clarinav.errors import InputError
 from clarinav.world.cache import cached_world
 from clarinav.world.limits import LIMITS
-from clarinav.world.model import Door, Region, World
+from clarinav.world.convex import convex_parts
+from clarinav.world.model import PART_SEPARATOR, Door, MapGrid, Region, World
 from clarinav.world.yaml_source import Path, SourceMap, load_yaml
 
 REGION_ID = re.compile(r"^[a-z][a-z0-9_]*$")
 RESERVED_IDS = frozenset({"true", "false", "xor"})
-WORLD_KEYS = {"name", "description", "bounds", "start", "regions", "connections", "forbidden"}
-REGION_KEYS = {"id", "name", "aliases", "kind", "shape", "attributes"}
+WORLD_KEYS = {"name", "description", "bounds", "start", "regions", "connections", "forbidden", "map"}
+REGION_KEYS = {"id", "name", "aliases", "kind", "shape", "attributes", "parts"}
+MAP_KEYS = {"yaml", "resolution", "origin", "size", "robot_radius"}
 KINDS = ("room", "free")
 AREA_EPS = 1e-9
 LENGTH_EPS = 1e-6
@@ -107,9 +110,10 @@ class _Builder:
         doors = self.doors(data.get("connections"), regions, by_id)
         forbidden = self.forbidden(data.get("forbidden", []), by_id)
         start_region, start_point = self.start(data.get("start"), regions, forbidden)
+        grid = self.grid(data["map"]) if "map" in data else None
         world = World(name=name, description=description, bounds=bounds, regions=tuple(regions),
                       doors=doors, start_region=start_region, start_point=start_point,
-                      forbidden=forbidden, source=self.where.file, warnings=())
+                      forbidden=forbidden, source=self.where.file, warnings=(), grid=grid)
         reachable = world.reachable()
         unreachable = [r.id for r in regions if r.id not in reachable and r.id not in forbidden]
         if unreachable:
@@ -156,16 +160,22 @@ class _Builder:
             raise self.fail(f"{len(value)} regions is more than the limit of {LIMITS.regions}", ("regions",))
         regions: list[Region] = []
         seen: dict[str, int] = {}
+        self.entry_of: dict[str, Path] = {}
         for index, item in enumerate(value):
-            region = self.region(item, ("regions", index))
-            if region.id in seen:
-                raise self.fail(f"duplicate region id '{region.id}' (first used by regions[{seen[region.id]}])",
-                                ("regions", index, "id"))
-            seen[region.id] = index
-            regions.append(region)
+            for region in self.region(item, ("regions", index)):
+                if region.id in seen:
+                    raise self.fail(f"duplicate region id '{region.id}' (first used by regions[{seen[region.id]}])",
+                                    ("regions", index, "id"))
+                seen[region.id] = index
+                self.entry_of[region.id] = ("regions", index, "shape" if "shape" in item else "parts")
+                regions.append(region)
+        if len(regions) > LIMITS.regions:
+            raise self.fail(f"{len(regions)} regions (convex parts) is more than the limit of {LIMITS.regions}",
+                            ("regions",))
         return regions
 
-    def region(self, item: Any, path: Path) -> Region:
+    def region(self, item: Any, path: Path) -> list[Region]:
+        """The convex regions of one place entry, its main part first (it keeps the place id)."""
         if not isinstance(item, dict):
             raise self.fail("each region must be a mapping with 'id' and 'shape'", path)
         unknown = sorted(set(map(str, item)) - REGION_KEYS)
@@ -175,9 +185,10 @@ class _Builder:
         if "id" not in item:
             raise self.fail("region is missing 'id'", path)
         region_id = item["id"]
-        if not isinstance(region_id, str) or not REGION_ID.match(region_id) or region_id in RESERVED_IDS:
-            raise self.fail(f"bad region id {_short(region_id)}: use lowercase snake_case ([a-z][a-z0-9_]*), "
-                            "not 'true', 'false' or 'xor'", (*path, "id"))
+        if (not isinstance(region_id, str) or not REGION_ID.match(region_id) or region_id in RESERVED_IDS
+                or PART_SEPARATOR in region_id):
+            raise self.fail(f"bad region id {_short(region_id)}: use lowercase snake_case ([a-z][a-z0-9_]*) "
+                            f"without '{PART_SEPARATOR}', not 'true', 'false' or 'xor'", (*path, "id"))
         name = self.text(item.get("name", region_id.replace("_", " ")), (*path, "name"))
         aliases = item.get("aliases", [])
         if not isinstance(aliases, list) or not all(isinstance(a, str) and a.strip() for a in aliases):
@@ -189,12 +200,27 @@ class _Builder:
         kind = item.get("kind", "room")
         if kind not in KINDS:
             raise self.fail(f"kind must be one of {', '.join(KINDS)}, got {_short(kind)}", (*path, "kind"))
-        if "shape" not in item:
-            raise self.fail(f"region '{region_id}' is missing 'shape'", path)
-        polygon = self.shape(item["shape"], (*path, "shape"))
+        if ("shape" in item) == ("parts" in item):
+            raise self.fail(f"region '{region_id}' needs exactly one of 'shape' or 'parts'", path)
+        if "shape" in item:
+            polygons = self.shape(item["shape"], (*path, "shape"), split=True)
+        else:
+            polygons = self.parts(item["parts"], (*path, "parts"))
         attributes = self.attributes(item.get("attributes", {}), (*path, "attributes"))
-        return Region(id=region_id, name=name, polygon=polygon, kind=kind,
-                      aliases=tuple(a.strip() for a in aliases), attributes=attributes)
+        ids = [region_id] + [f"{region_id}{PART_SEPARATOR}{k}" for k in range(2, len(polygons) + 1)]
+        return [Region(id=part_id, name=name, polygon=polygon, kind=kind, place=region_id,
+                       aliases=tuple(a.strip() for a in aliases), attributes=attributes)
+                for part_id, polygon in zip(ids, polygons, strict=True)]
+
+    def parts(self, value: Any, path: Path) -> list[Polygon]:
+        if not isinstance(value, list) or not value:
+            raise self.fail("'parts' must be a non-empty list of convex shapes", path)
+        if len(value) > LIMITS.regions:
+            raise self.fail(f"{len(value)} parts is more than the limit of {LIMITS.regions}", path)
+        polygons: list[Polygon] = []
+        for index, spec in enumerate(value):
+            polygons += self.shape(spec, (*path, index), split=False)
+        return polygons
 
     def attributes(self, value: Any, path: Path) -> dict[str, Any]:
         if not isinstance(value, dict):
@@ -216,15 +242,34 @@ class _Builder:
                                 (*path, str(key)))
         return result
 
-    def shape(self, value: Any, path: Path) -> Polygon:
+    def shape(self, value: Any, path: Path, split: bool) -> list[Polygon]:
+        """One convex polygon, or with `split` the convex parts of a simple non-convex polygon. A part may
+        also be written as a bare box [[xmin, ymin], [xmax, ymax]] or a bare vertex list."""
+        if isinstance(value, list) and len(value) == 2 and all(isinstance(v, list) for v in value) \
+                and all(len(v) == 2 and not isinstance(v[0], list) for v in value):
+            value = {"box": value}
+        elif isinstance(value, list):
+            value = {"polygon": value}
         if not isinstance(value, dict) or len(value) != 1 or next(iter(value)) not in ("box", "polygon"):
             raise self.fail("shape must be {box: [[xmin, ymin], [xmax, ymax]]} or {polygon: [[x, y], ...]}",
                             path)
         kind, spec = next(iter(value.items()))
         if kind == "box":
             (x0, y0), (x1, y1) = self.box(spec, (*path, "box"))
-            return Polygon([(x0, y0), (x1, y0), (x1, y1), (x0, y1)])
-        return self.convex_polygon(spec, (*path, "polygon"))
+            return [Polygon([(x0, y0), (x1, y0), (x1, y1), (x0, y1)])]
+        try:
+            return [self.convex_polygon(spec, (*path, "polygon"))]
+        except InputError as error:
+            if not split or "not convex" not in error.message:
+                raise
+        return self.split_polygon(spec, (*path, "polygon"))
+
+    def split_polygon(self, spec: list[Any], path: Path) -> list[Polygon]:
+        polygon = Polygon([self.number_pair(p, (*path, i)) for i, p in enumerate(spec)])
+        if not polygon.is_valid:
+            raise self.fail("polygon is not convex and its edges cross (give the vertices in order around it)", path)
+        return [self.convex_polygon([list(c) for c in part.exterior.coords[:-1]], path)
+                for part in convex_parts(polygon)]
 
     def convex_polygon(self, spec: Any, path: Path) -> Polygon:
         if not isinstance(spec, list) or len(spec) < 3:
@@ -250,7 +295,8 @@ class _Builder:
         kept = [points[(i + 1) % count] for i in range(count) if abs(cross[i]) > straight]
         polygon = Polygon(kept)
         if not (all(t > 0 for t in turns) or all(t < 0 for t in turns)) or not polygon.is_valid:
-            raise self.fail("polygon is not convex (split it into convex regions)", path)
+            raise self.fail("polygon is not convex (give it as a region's 'shape' to split it, not as a part)",
+                            path)
         if polygon.area <= AREA_EPS:
             raise self.fail("polygon is degenerate (zero area)", path)
         winding = sum(math.atan2(c, ax * bx + ay * by)
@@ -269,8 +315,8 @@ class _Builder:
         outside = np.flatnonzero(~shapely.contains(frame, np.array([r.polygon for r in regions], dtype=object)))
         if outside.size:
             index = int(outside[0])
-            raise self.fail(f"region '{regions[index].id}' extends outside the bounds {list(low)} to {list(high)}",
-                            ("regions", index, "shape"))
+            raise self.fail(f"region '{regions[index].place}' extends outside the bounds {list(low)} to "
+                            f"{list(high)}", self.entry_of[regions[index].id])
         return low, high
 
     def touching_pairs(self, regions: list[Region]) -> np.ndarray:
@@ -290,9 +336,9 @@ class _Builder:
             region = regions[int(index)]
             overlap = region.polygon.intersection(regions[other].polygon).area
             if overlap > AREA_EPS * max(1.0, min(region.polygon.area, regions[other].polygon.area)):
-                raise self.fail(f"region '{regions[other].id}' overlaps region '{region.id}' "
+                raise self.fail(f"region '{regions[other].place}' overlaps region '{region.place}' "
                                 f"({overlap:.3g} m^2); regions must not overlap",
-                                ("regions", int(other), "shape"))
+                                self.entry_of[regions[other].id])
 
     def doors(self, value: Any, regions: list[Region], by_id: dict[str, Region]) -> dict[frozenset[str], Door]:
         doors: dict[frozenset[str], Door] = {}
@@ -301,9 +347,10 @@ class _Builder:
             for door in _doors(pairs):
                 if door is not None:
                     doors[frozenset(door.regions)] = door
-            if doors and len(regions) > 1:
-                count = len(doors)
-                shown = ", ".join("-".join(sorted(pair)) for pair in list(doors)[:5]) + (" ..." if count > 5 else "")
+            between = [pair for pair in doors if len({by_id[r].place for r in pair}) == 2]
+            if between and "map" not in self.data:
+                count = len(between)
+                shown = ", ".join("-".join(sorted(pair)) for pair in between[:5]) + (" ..." if count > 5 else "")
                 self.warnings.append(f"no 'connections' given: {count} connection{'s' * (count != 1)} inferred from "
                                      f"shared edges ({shown}), so every shared edge is a doorway; list "
                                      "'connections' to say which are doors")
@@ -321,15 +368,25 @@ class _Builder:
             for side, region_id in enumerate(pair):
                 if region_id not in by_id:
                     raise self.fail(f"unknown region {_short(region_id)} in connection", (*path, side))
-            if pair[0] == pair[1]:
+            if by_id[pair[0]].place == by_id[pair[1]].place:
                 raise self.fail(f"region {_short(pair[0])} is connected to itself", path)
             pairs.append((by_id[pair[0]], by_id[pair[1]]))
-        for index, door in enumerate(_doors(pairs)):
-            a, b = pairs[index][0].id, pairs[index][1].id
-            if door is None:
+        # A connection joins two places: every pair of their parts that shares an edge gets a door, and the
+        # parts of one place always connect.
+        wanted = {frozenset((a.place, b.place)): index for index, (a, b) in enumerate(pairs)}
+        candidates = [(regions[int(i)], regions[int(j)]) for i, j in self.touching_pairs(regions)]
+        candidates = [(a, b) for a, b in candidates
+                      if a.place == b.place or frozenset((a.place, b.place)) in wanted]
+        found: set[frozenset[str]] = set()
+        for door in _doors(candidates):
+            if door is not None:
+                doors[frozenset(door.regions)] = door
+                found.add(frozenset(by_id[r].place for r in door.regions))
+        for places, index in wanted.items():
+            if places not in found:
+                a, b = pairs[index][0].id, pairs[index][1].id
                 raise self.fail(f"regions '{a}' and '{b}' do not share an edge, so they cannot be connected",
                                 ("connections", index))
-            doors[frozenset((a, b))] = door
         return doors
 
     def forbidden(self, value: Any, by_id: dict[str, Region]) -> frozenset[str]:
@@ -338,7 +395,8 @@ class _Builder:
         for index, region_id in enumerate(value):
             if region_id not in by_id:
                 raise self.fail(f"unknown region {_short(region_id)} in forbidden", ("forbidden", index))
-        return frozenset(value)
+        places = {by_id[region_id].place for region_id in value}
+        return frozenset(r.id for r in by_id.values() if r.place in places)
 
     def start(self, value: Any, regions: list[Region], forbidden: frozenset[str]) -> tuple[str, tuple[float, float]]:
         if value is None:
@@ -354,12 +412,31 @@ class _Builder:
             point = region.center
         else:
             point = self.number_pair(value, ("start",))
-            region = next((r for r in regions if r.contains(point)), None)
+            region = next((r for r in regions if r.contains(point)), None) if len(regions) < 64 else \
+                next((regions[int(i)] for i in STRtree([r.polygon for r in regions]).query(
+                    Point(point), predicate="intersects")), None)
             if region is None:
                 raise self.fail(f"start {list(point)} is outside every region", ("start",))
         if region.id in forbidden:
-            raise self.fail(f"the start region '{region.id}' is forbidden", ("start",))
+            raise self.fail(f"the start region '{region.place}' is forbidden", ("start",))
         return region.id, point
+
+    def grid(self, value: Any) -> MapGrid:
+        """The `map` entry of an imported world: where its occupancy grid is and the grid's geometry."""
+        if not isinstance(value, dict) or set(map(str, value)) != MAP_KEYS:
+            raise self.fail(f"'map' must be a mapping with exactly {', '.join(sorted(MAP_KEYS))}", ("map",))
+        size = value["size"]
+        if (not isinstance(size, list) or len(size) != 2
+                or not all(isinstance(v, int) and not isinstance(v, bool) and v > 0 for v in size)):
+            raise self.fail("expected [width, height] in cells", ("map", "size"))
+        resolution, radius = value["resolution"], value["robot_radius"]
+        if not isinstance(resolution, (int, float)) or isinstance(resolution, bool) or not resolution > 0:
+            raise self.fail("expected a positive number of metres per cell", ("map", "resolution"))
+        if not isinstance(radius, (int, float)) or isinstance(radius, bool) or not radius >= 0:
+            raise self.fail("expected a non-negative number of metres", ("map", "robot_radius"))
+        return MapGrid(yaml=self.text(value["yaml"], ("map", "yaml"), limit=LIMITS.description_chars),
+                       resolution=float(resolution), origin=self.number_pair(value["origin"], ("map", "origin")),
+                       size=(int(size[0]), int(size[1])), robot_radius=float(radius))
 
 
 def _short(value: Any) -> str:

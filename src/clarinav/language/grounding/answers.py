@@ -17,17 +17,17 @@ from collections.abc import Sequence
 from itertools import pairwise
 
 from clarinav.language.grounding.ground import ground
-from clarinav.language.grounding.index import WorldIndex, index_of
+from clarinav.language.grounding.index import COLOUR_KEYS, WorldIndex, index_of
 from clarinav.language.grounding.matching import holders
 from clarinav.language.grounding.spatial import nearest
 from clarinav.language.grounding.tokens import Token, tokenize
 from clarinav.language.grounding.vocabulary import ORDINALS, STOP_WORDS
-from clarinav.world import World
+from clarinav.language.text import read_yes_no
+from clarinav.world import Place, World
 
 _ALL = frozenset({"both", "all", "either", "any", "whichever", "each", "every", "anywhere", "whatever", "whatsoever"})
 _FREE = ("matter", "care", "mind", "indifferent")
 _DECIDE = ("choose", "decide", "pick", "like", "want", "prefer")
-_YES = frozenset({"yes", "yeah", "yep", "yup", "correct", "right", "sure", "exactly", "indeed", "ok", "okay"})
 _NEAR = frozenset(
     {
         "near",
@@ -138,7 +138,7 @@ def match_answer(answer: str, candidates: Sequence[str], world: World) -> tuple[
         return tuple(c for c in options if c not in picked) if _rejects(tokens) else picked
     if _leaves_it_open(tokens):
         return options
-    if len(options) == 1 and {t.lower for t in tokens} & _YES:
+    if len(options) == 1 and read_yes_no(answer):
         return options
     return ()
 
@@ -152,9 +152,39 @@ def _with_article(name: str) -> str:
     return name if possessive or designated or proper else f"the {name}"
 
 
+def _colour_of(world: World, region_id: str) -> str | None:
+    """The colour that tells a region apart from others of its kind ("the green master bedroom" beside a pink
+    bedroom), or None when its name already says it, it is the only one of its kind, or not every region of
+    its kind records a colour."""
+    region = world.place(region_id)
+    colour = next((str(region.attributes[k]) for k in COLOUR_KEYS if isinstance(region.attributes.get(k), str)), None)
+    if colour is None or colour.startswith("#") or any(w in region.name.lower().split() for w in colour.lower().split()):
+        return None
+    kind = _kind(region)
+    same = [other for other in world.places if other.id != region_id and _kind(other) == kind]
+    if not same or not all(any(isinstance(o.attributes.get(k), str) for k in COLOUR_KEYS) for o in same):
+        return None
+    return colour
+
+
+def _kind(region: Place) -> str:
+    return str(region.attributes.get("type", region.name.split()[-1])).lower()
+
+
+def _name_with_colour(world: World, region_id: str) -> str:
+    """How a question or a read-back names one region: its name, with the colour that tells it apart."""
+    name = world.place(region_id).name
+    plain = _with_article(name)
+    colour = _colour_of(world, region_id)
+    if colour is None or not (plain.startswith("the ") or ("'" in name and name[:1].islower())):
+        return plain
+    return f"the {colour} {name}"
+
+
 def describe(region_ids: Sequence[str], world: World) -> str:
-    """The regions' names for a question: "meeting room A or meeting room B", "the red room, ... or ..."."""
-    names = [_with_article(world.region(r).name) for r in dict.fromkeys(region_ids)]
+    """The regions' names for a question or a read-back: "meeting room A or meeting room B", "the red room, ...
+    or ...", "the yellow restroom" (a colour that tells a region apart from others of its kind is named)."""
+    names = [_name_with_colour(world, r) for r in dict.fromkeys(region_ids)]
     if len(names) <= 1:
         return "".join(names)
     return f"{', '.join(names[:-1])} or {names[-1]}"

@@ -15,8 +15,9 @@ from collections.abc import Iterable
 from dataclasses import dataclass, replace
 from itertools import pairwise
 
+from clarinav.language.grounding.colours import COLOUR_NOUNS, COLOUR_SUFFIXES, colour_name, framed, joined_name, lab_of
 from clarinav.language.grounding.spelling import MIN_TYPO_LENGTH, TypoCorrector
-from clarinav.language.grounding.tokens import Token, phrase_words
+from clarinav.language.grounding.tokens import Token, phrase_words, tokenize
 from clarinav.language.grounding.vocabulary import (
     CLOSED_CLASS,
     COLOURS,
@@ -30,11 +31,14 @@ from clarinav.language.grounding.vocabulary import (
     SIZE_SYNONYMS,
     SIZE_WORD,
     STOP_WORDS,
+    SYNONYM_HEADS,
+    SYNONYM_WORDS,
     SYNONYMS,
 )
-from clarinav.world import Region, World
+from clarinav.world import Place, World
 
 COLOUR_KEYS = ("color", "colour")
+COLOUR_WORDS = COLOUR_NOUNS | COLOUR_SUFFIXES
 SIZE_KEYS = ("size",)
 _GLUED = ("and", "then")
 TYPE_KEYS = ("type", "category", "kind", "function", "use")
@@ -85,12 +89,15 @@ class RegionWords:
     colours: frozenset[str]
     size: str | None
     keyed: frozenset[str] = frozenset()
+    shades: tuple[str, ...] = ()  # colour-table names of its colours, for perceptual distance
 
 
-def _region_words(region: Region) -> RegionWords:
-    labels = tuple(
-        dict.fromkeys(words for words in (phrase_words(label) for label in (*region.labels, region.id)) if words)
-    )
+def _region_words(region: Place) -> RegionWords:
+    spelled = (*region.labels, *(label.replace("'", "").replace("’", "") for label in region.labels), region.id)
+    named = [words for words in (phrase_words(label) for label in spelled) if words]
+    # "The Lofts at Mill Creek" is also "Lofts at Mill Creek": the text's "the" is read as a determiner.
+    named += [words[1:] for words in named if len(words) > 2 and words[0] == "the"]
+    labels = tuple(dict.fromkeys(named))
     categories = tuple(
         phrase_words(str(v)) for key in TYPE_KEYS for v in _listify(region.attributes.get(key)) if phrase_words(str(v))
     )
@@ -102,6 +109,9 @@ def _region_words(region: Region) -> RegionWords:
         descriptors.update(_attribute_words(value))
     colours = frozenset(w for key in COLOUR_KEYS for w in _attribute_words(region.attributes.get(key, ())))
     colours |= frozenset(w for w in descriptors if w in COLOURS)
+    shades = _shades(region)
+    colours |= frozenset(shades)
+    descriptors.update(shades)
     size = next(
         (SIZE_WORD[w] for key in SIZE_KEYS for w in _attribute_words(region.attributes.get(key, ())) if w in SIZE_WORD),
         None,
@@ -120,7 +130,38 @@ def _region_words(region: Region) -> RegionWords:
         colours=colours,
         size=size,
         keyed=keyed,
+        shades=shades,
     )
+
+
+def _shades(region: Place) -> tuple[str, ...]:
+    """The colour-table names of a region's colour attributes ("navy blue" -> "navyblue"; a "#rrggbb" value
+    as itself) and of colour words in its names ("Emerald Lounge" -> "emerald")."""
+    found: list[str] = []
+    for key in COLOUR_KEYS:
+        for value in _listify(region.attributes.get(key)):
+            text = str(value).strip().lower()
+            words = tuple(text.replace("-", " ").split())
+            name = text if lab_of(text) and text.startswith("#") else joined_name(words) or (
+                colour_name(words[0], framed=True) if len(words) == 1 else None)
+            if name is None:
+                name = next((n for n in (colour_name(w, framed=True) for w in reversed(words)) if n), None)
+            if name is not None:
+                found.append(name)
+    for label in region.labels:
+        found.extend(n for n in (colour_name(w) for w in phrase_words(label)) if n)
+    return tuple(dict.fromkeys(found))
+
+
+def _label_breaks(world: World) -> dict[tuple[str, ...], frozenset[int]]:
+    """Word positions where a label itself has punctuation ("Seabreeze Suites - Harbourside - Conv. Ctr."), so
+    the same punctuation in the text does not cut the name short."""
+    breaks: dict[tuple[str, ...], set[int]] = defaultdict(set)
+    for region in world.places:
+        for label in region.labels:
+            tokens = tokenize(label.replace("_", " "))
+            breaks[tuple(t.norm for t in tokens)].update(k for k, t in enumerate(tokens) if t.boundary_before)
+    return {words: frozenset(positions) for words, positions in breaks.items() if positions}
 
 
 def keyed_value(key: str, value: str) -> str:
@@ -139,7 +180,7 @@ class WorldIndex:
 
     def __init__(self, world: World) -> None:
         self.world = world
-        self.entries = tuple(_region_words(region) for region in world.regions)
+        self.entries = tuple(_region_words(region) for region in world.places)
         self.by_id = {entry.id: entry for entry in self.entries}
         self.order = {entry.id: i for i, entry in enumerate(self.entries)}
         self.enterable = world.reachable() - world.forbidden
@@ -161,6 +202,7 @@ class WorldIndex:
             for word in entry.descriptors:
                 descriptors[word].add(entry.id)
         self.labels = {key: tuple(dict.fromkeys(ids)) for key, ids in labels.items()}
+        self.label_breaks = _label_breaks(world)
         self.longest_label = max((len(label) for label in self.labels), default=0)
         self.parts = {key: frozenset(ids) for key, ids in parts.items()}
         self.endings = {key: frozenset(ids) for key, ids in endings.items()}
@@ -173,6 +215,7 @@ class WorldIndex:
         self.head_words = frozenset(
             {_head_of(label) for label in (*self.labels, *(c for e in self.entries for c in e.categories))}
             | PLACE_NOUNS
+            | SYNONYM_HEADS
         ) - {""}
         self.vocabulary = (
             frozenset(self.descriptors)
@@ -182,6 +225,7 @@ class WorldIndex:
             | SHAPE_NOUNS
             | FAVOURITE_WORDS
             | HABIT_WORDS
+            | SYNONYM_WORDS
         )
         self.compounds = {
             a + b: (a, b) for label in self.labels for a, b in pairwise(label) if a.isalpha() and b.isalpha()
@@ -202,11 +246,29 @@ class WorldIndex:
         zones A and B).
         """
         found = self._named(head)
-        if not found and len(head) == 1:
-            found = frozenset().union(*(self._named((other,)) for other in SYNONYMS.get(head[0], ())))
+        if not found:
+            found = frozenset().union(*(self._named(other) for other in SYNONYMS.get(head, ())))
         if len(head) == 1 and is_generic(head[0]) and not (alone and head[0] != "room" and found & self.rooms):
             found |= self.rooms
         return found
+
+    def distinctive(self, word: str) -> bool:
+        """True when `word` names one region only and says something on its own ("olaf", "ruthie", "1887"),
+        unlike grammar, generic nouns, colours, sizes and common words."""
+        owners = self.descriptors.get(word, frozenset())
+        return (
+            len(owners) == 1
+            and (len(word) >= 3 or word.isdigit())
+            and word not in CLOSED_CLASS
+            and word not in NON_PLACE_NOUNS
+            and word not in GENERIC_PLACE_NOUNS
+            and word not in COLOURS
+            and word not in self.world_words
+        )
+
+    def names(self, head: tuple[str, ...]) -> bool:
+        """True when the map's own labels or types use `head` (not only a synonym of it)."""
+        return bool(self._named(head))
 
     def _named(self, head: tuple[str, ...]) -> frozenset[str]:
         """Regions whose labels end with `head`, unless most regions use it only as a modifier ("ward" in
@@ -227,7 +289,7 @@ class WorldIndex:
         "livingroom") and typos corrected ("kitchn"; four-letter words only before a place noun: "bule room")."""
         out: list[Token] = []
         i = 0
-        tokens = [part for token in tokens for part in self._unglue(token)]
+        tokens = self._colours([part for token in tokens for part in self._unglue(token)])
         while i < len(tokens):
             token = tokens[i]
             if i + 1 < len(tokens) and not tokens[i + 1].boundary_before:
@@ -252,6 +314,40 @@ class WorldIndex:
             else:
                 before_head = i + 1 < len(tokens) and self.is_head(tokens[i + 1].norm)
                 out.append(self._corrected(token, MIN_TYPO_LENGTH - 1 if before_head else MIN_TYPO_LENGTH))
+            i += 1
+        return out
+
+    def _colours(self, tokens: list[Token]) -> list[Token]:
+        """Colour phrases as one token: "light pink" -> "lightpink", "green-toned" -> "green", "sand-coloured"
+        -> "sand-colored" (a word that is a colour only in such a frame keeps the frame in its form)."""
+        out: list[Token] = []
+        i = 0
+        while i < len(tokens):
+            token = tokens[i]
+            for length in (3, 2):
+                span = tokens[i : i + length]
+                if len(span) < length or any(t.boundary_before for t in span[1:]):
+                    continue
+                words = tuple(t.norm for t in span)
+                name = joined_name(tuple(t.lower for t in span))
+                if name is not None and words not in self.parts:
+                    token = replace(token, raw=" ".join(t.raw for t in span), norm=name, end=span[-1].end,
+                                    plural=False, possessive=span[-1].possessive)
+                    i += length - 1
+                    break
+            following = tokens[i + 1] if i + 1 < len(tokens) else None
+            if (
+                following is not None
+                and not following.boundary_before
+                and following.lower in COLOUR_SUFFIXES
+                and following.start - token.end <= 1
+                and colour_name(token.norm, framed=True) is not None
+            ):
+                name = colour_name(token.norm, framed=True)
+                norm = token.norm if colour_name(token.norm) else framed(str(name))
+                token = replace(token, raw=token.raw + "-" + following.raw, norm=norm, end=following.end)
+                i += 1
+            out.append(token)
             i += 1
         return out
 
@@ -281,7 +377,12 @@ class WorldIndex:
         return [token]
 
     def _corrected(self, token: Token, min_length: int) -> Token:
-        if token.lower in CLOSED_CLASS or token.norm in self.vocabulary:
+        if (
+            token.lower in CLOSED_CLASS
+            or token.norm in self.vocabulary
+            or token.norm in COLOUR_WORDS
+            or colour_name(token.norm, framed=True)
+        ):
             return token
         fixed = self._typos.correct(token.norm, min_length)
         if fixed is None:
