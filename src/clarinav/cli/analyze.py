@@ -24,12 +24,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         description="Classify each instruction as ambiguous or clear on the given map, with a calibrated "
                     "ambiguity in [0, 1], the phrases at fault and the regions they could mean, and whether "
                     "it depends on a personal preference. Reads one instruction per line from stdin when no "
-                    "TEXT is given. The model is trained on first use and cached.")
+                    "TEXT is given. The model is trained once (`clarinav models build`) and cached.")
     add_world_option(parser)
     add_json_flag(parser)
-    parser.add_argument("--embedder", choices=EMBEDDERS, default="minilm",
-                        help="sentence embedder: minilm (offline, default), tfidf (no model), openai "
-                             "(needs OPENAI_API_KEY)")
+    parser.add_argument("--embedder", choices=EMBEDDERS, default=None,
+                        help="sentence embedder: minilm (offline; the default when its model package is "
+                             "installed), tfidf (no model; the default otherwise), openai (needs "
+                             "OPENAI_API_KEY)")
     parser.add_argument("--retrain", action="store_true", help="train the model again even if it is cached")
     parser.add_argument("text", nargs="*", metavar="TEXT", help="instructions (default: lines of stdin)")
     parser.set_defaults(handler=_analyze)

@@ -32,14 +32,17 @@ def add_json_flag(parser: argparse.ArgumentParser) -> None:
 
 def add_world_option(parser: argparse.ArgumentParser, required: bool = True) -> None:
     parser.add_argument("--world", "-w", required=required, metavar="W.yaml",
-                        help="world map file (see worlds/ for examples)")
+                        help="world map file, or the name of an example world such as 'office' "
+                             "(`clarinav world list`; $CLARINAV_WORLDS is searched first)")
 
 
 def load_world_arg(path: str, warn: bool = True):  # -> clarinav.world.World
-    """Load the world named on the command line, printing its warnings to stderr."""
+    """Load the world named on the command line (a file, or a name: see clarinav.resources.find_world),
+    printing its warnings to stderr."""
+    from clarinav.resources import find_world
     from clarinav.world import load_world
 
-    world = load_world(path)
+    world = load_world(find_world(path))
     if warn:
         for message in world.warnings:
             report_warning(f"{path}: {message}")

@@ -33,9 +33,9 @@ def run(args: argparse.Namespace) -> int:
     from clarinav.dialog import DialogSession, State
     from clarinav.dialog.session import default_detector
     from clarinav.dialog.transcript import USER, render
-    from clarinav.language.ambiguity.data import worlds_dir
     from clarinav.memory import open_store
     from clarinav.planning import plot_plan
+    from clarinav.resources import worlds_dir
     from clarinav.world import load_world
 
     world = load_world(worlds_dir() / WORLD)

@@ -18,16 +18,17 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser(
         "serve", help="run the web app and HTTP API",
         description="Serve the web page at / and the API under /api (OpenAPI at /docs and /openapi.json). "
-                    "Every API route needs a bearer token from `clarinav users add NAME`. Several processes "
-                    "(--workers, or servers on several machines sharing one postgresql:// database) share "
-                    "users, sessions, plans and preferences.")
+                    "Every API route except /health needs a bearer token from `clarinav users add NAME`. "
+                    "Several processes (--workers, or servers on several machines sharing one postgresql:// "
+                    "database) share users, sessions, plans and preferences.")
     parser.add_argument("--host", default="127.0.0.1", help="address to listen on (default: 127.0.0.1)")
     parser.add_argument("--port", type=int, default=8000, help="port (default: 8000)")
     parser.add_argument("--database", metavar="URL", default=None,
                         help="SQLite file or postgresql:// URL (default $CLARINAV_DATABASE_URL, else the "
                              "preference memory's location)")
     parser.add_argument("--worlds", metavar="DIR", type=Path, default=None,
-                        help="directory of world YAML files to offer (default $CLARINAV_WORLDS, else ./worlds)")
+                        help="directory of world YAML files to offer (default $CLARINAV_WORLDS, else ./worlds, else "
+                             "the example worlds installed with clarinav)")
     parser.add_argument("--workers", type=int, default=1, metavar="N", help="server processes (default: 1)")
     parser.add_argument("--max-body-bytes", type=int, default=None, metavar="N",
                         help="largest request body accepted; larger ones get 413 (default: 1 MiB)")

@@ -13,12 +13,15 @@ DATABASE_HELP = ("server database: SQLite file or postgresql:// URL (default $CL
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser("users", help="manage the web server's users and their tokens",
                                    description="Users of `clarinav serve`. Only a SHA-256 hash of each token is "
-                                               "stored: a lost token cannot be shown again; remove and re-add.")
+                                               "stored: a lost token cannot be shown again; remove and re-add. "
+                                               "A web user's preferences are stored under their id, not their "
+                                               "name (a removed and re-added name starts afresh): `clarinav "
+                                               "prefs list --web-user NAME` shows them.")
     commands = parser.add_subparsers(dest="users_command", required=True, metavar="COMMAND")
     add = commands.add_parser("add", help="create a user and print its bearer token",
                               description="Create a user; prints its bearer token (shown only this once).")
     add.add_argument("name", help="user name: letters, digits, '.', '_', '-' or '@' (at most 64)")
-    listing = commands.add_parser("list", help="list users (never their tokens)")
+    listing = commands.add_parser("list", help="list users: name, id, creation time (never their tokens)")
     remove = commands.add_parser("remove", help="delete a user with their sessions, plans and preferences")
     remove.add_argument("name")
     for sub, handler in ((add, _add), (listing, _list), (remove, _remove)):
@@ -54,7 +57,7 @@ def _list(args: argparse.Namespace) -> int:
     finally:
         database.close()
     for user in users:
-        print_json(user.to_json()) if args.json else print(f"{user.name}\t{user.created_at}")
+        print_json(user.to_json()) if args.json else print(f"{user.name}\t{user.id}\t{user.created_at}")
     return EXIT_OK
 
 

@@ -7,9 +7,9 @@ from pathlib import Path
 
 from clarinav.datasets.schema import Instruction, instruction_from_dict
 from clarinav.errors import InputError, Location
+from clarinav.resources import data_file
 
-REPO_ROOT = Path(__file__).resolve().parents[3]
-DEFAULT_INSTRUCTIONS = REPO_ROOT / "data" / "instructions.jsonl"
+DEFAULT_INSTRUCTIONS = data_file("instructions.jsonl")
 
 
 def load_instructions(path: str | Path | None = None) -> list[Instruction]:

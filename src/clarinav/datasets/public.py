@@ -12,9 +12,9 @@ from pathlib import Path
 from typing import NamedTuple
 
 from clarinav.errors import InputError, Location
+from clarinav.resources import CHECKOUT_ROOT
 
 ENV_VAR = "CLARINAV_DATASETS"
-REPO_ROOT = Path(__file__).resolve().parents[3]
 CLEANUP_DIR = "cleanup_gopalan2018"
 DRONE_DIR = "drone_oh2019"
 
@@ -38,7 +38,7 @@ def datasets_root() -> Path:
     configured = os.environ.get(ENV_VAR)
     if configured:
         return Path(configured).expanduser()
-    shared = REPO_ROOT.parent / "shared" / "datasets"
+    shared = CHECKOUT_ROOT.parent / "shared" / "datasets"
     if shared.is_dir():
         return shared
     return cache_root()

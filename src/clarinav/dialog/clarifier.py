@@ -19,7 +19,7 @@ from clarinav.dialog.events import Question
 from clarinav.dialog.issues import Issue
 from clarinav.dialog.wording import clarify_question, embedded_rewrite, preference_question
 from clarinav.language import ground
-from clarinav.llm import ChatModel, LLMError, LLMOutputError, Message, complete_validated, parse_json_answer
+from clarinav.llm import ChatModel, LLMError, Message, complete_validated, may_fall_back, parse_json_answer
 from clarinav.world import World
 
 MAX_QUESTION_CHARACTERS = 240
@@ -151,7 +151,9 @@ class LLMClarifier:
         try:
             text = self._ask(system, user, _QUESTION_SCHEMA, "question",
                              lambda value: question_problem(value, issue, world))
-        except (LLMOutputError, LLMError) as error:
+        except LLMError as error:
+            if not may_fall_back(error, self.model):
+                raise
             return DraftedQuestion(fallback, warnings=((f"LLM question rejected ({error}); asked the embedded "
                                                         "question instead"),))
         return DraftedQuestion(Question(text, fallback.kind, fallback.options))
@@ -167,6 +169,8 @@ class LLMClarifier:
         try:
             text = self._ask(system, user, _REWRITE_SCHEMA, "rewrite",
                              lambda value: rewrite_problem(instruction, embedded, value, world))
-        except (LLMOutputError, LLMError) as error:
+        except LLMError as error:
+            if not may_fall_back(error, self.model):
+                raise
             return DraftedRewrite(embedded, warnings=(f"LLM rewrite rejected ({error}); used '{embedded}'",))
         return DraftedRewrite(text)

@@ -15,11 +15,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import clarinav
 from clarinav.errors import InputError, Location
+from clarinav.resources import data_file
 from clarinav.world import World
 
-DEFAULT_SCENARIOS = Path(clarinav.__file__).resolve().parents[2] / "data" / "dialogs.jsonl"
+DEFAULT_SCENARIOS = data_file("dialogs.jsonl")
 OUTCOMES = ("plan", "infeasible")
 
 

@@ -3,14 +3,21 @@
 clarinav works offline without any model; `get_chat_model(spec)` returns None then. Everything a model says
 is untrusted input: backends check grammar- and schema-constrained answers, and callers parse answers
 through `complete_validated`, which gives the model one chance to fix a bad answer and then raises
-`LLMOutputError` so the caller can fall back to the embedded default. See docs/llm.md.
+`LLMOutputError` so the caller can fall back to the embedded default; a model that cannot be used at all is
+an `LLMError` (exit 3) unless the user asked for the fallback (`may_fall_back`). See docs/llm.md.
 """
 
 from clarinav.llm.base import ChatModel, Message
-from clarinav.llm.errors import LLMError, LLMOutputError
+from clarinav.llm.errors import LLMError, LLMOutputError, may_fall_back
 from clarinav.llm.gbnf import GbnfChecker, GbnfSyntaxError, gbnf_checker, gbnf_to_lark
 from clarinav.llm.grammar import ltl_answer_gbnf, ltl_answer_schema, ltl_formula_rules, ltl_gbnf
-from clarinav.llm.spec import LLM_ENV_VAR, add_llm_option, chat_model_from_args, get_chat_model
+from clarinav.llm.spec import (
+    LLM_ENV_VAR,
+    add_llm_fallback_option,
+    add_llm_option,
+    chat_model_from_args,
+    get_chat_model,
+)
 from clarinav.llm.validation import complete_validated, parse_json_answer
 
 __all__ = [
@@ -21,6 +28,7 @@ __all__ = [
     "LLMError",
     "LLMOutputError",
     "Message",
+    "add_llm_fallback_option",
     "add_llm_option",
     "chat_model_from_args",
     "complete_validated",
@@ -31,5 +39,6 @@ __all__ = [
     "ltl_answer_schema",
     "ltl_formula_rules",
     "ltl_gbnf",
+    "may_fall_back",
     "parse_json_answer",
 ]

@@ -17,8 +17,10 @@ from typing import Any
 
 from clarinav.errors import InputError, Location
 from clarinav.llm.base import ChatModel
+from clarinav.llm.errors import FALLBACK_ATTRIBUTE
 
 LLM_ENV_VAR = "CLARINAV_LLM"
+FALLBACK_ENV_VAR = "CLARINAV_LLM_FALLBACK"
 DISABLED_SPECS = frozenset({"", "none", "off"})
 ENV_OPTIONS: dict[str, tuple[str, Callable[[str], Any]]] = {
     "CLARINAV_LLM_TIMEOUT": ("timeout", float),
@@ -77,12 +79,24 @@ def resolve_spec(spec: str | None, environ: Mapping[str, str] | None = None) -> 
     return environ.get(LLM_ENV_VAR, "").strip() or None, LLM_ENV_VAR
 
 
-def get_chat_model(spec: str | None = None, **options: Any) -> ChatModel | None:
+def get_chat_model(spec: str | None = None, *, fallback_when_unavailable: bool | None = None,
+                   **options: Any) -> ChatModel | None:
     """The chat model a spec names, or None for the embedded default (no LLM).
 
     `spec=None` falls back to $CLARINAV_LLM; an explicit "" or "none" means no LLM even when it is set.
     Bad specs and options raise InputError (exit 2). Backends import their libraries only here.
+    `fallback_when_unavailable` (None: $CLARINAV_LLM_FALLBACK is 1/true/yes) lets callers answer with the
+    embedded default when the model cannot be used; otherwise that is an LLMError (exit 3).
     """
+    model = _chat_model(spec, options)
+    if model is not None:
+        if fallback_when_unavailable is None:
+            fallback_when_unavailable = os.environ.get(FALLBACK_ENV_VAR, "").strip().lower() in {"1", "true", "yes"}
+        setattr(model, FALLBACK_ATTRIBUTE, fallback_when_unavailable)
+    return model
+
+
+def _chat_model(spec: str | None, options: dict[str, Any]) -> ChatModel | None:
     text, source = resolve_spec(spec)
     if text is None or text.lower() in DISABLED_SPECS:
         return None
@@ -102,7 +116,17 @@ def add_llm_option(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--llm", metavar="SPEC", default=None,
                         help=f"language model to use: {SPEC_HELP}; default: ${LLM_ENV_VAR}, else none "
                              "(embedded, offline)")
+    add_llm_fallback_option(parser)
+
+
+def add_llm_fallback_option(parser: argparse.ArgumentParser) -> None:
+    """`--llm-fallback`: answer with the embedded default when the LLM cannot be used, instead of exit 3."""
+    parser.add_argument("--llm-fallback", action="store_true", default=None,
+                        help="if the LLM cannot be used (unreachable, key refused, time-outs), answer with the "
+                             f"embedded default and a warning instead of failing with exit 3 (default: "
+                             f"${FALLBACK_ENV_VAR})")
 
 
 def chat_model_from_args(args: argparse.Namespace, **options: Any) -> ChatModel | None:
-    return get_chat_model(getattr(args, "llm", None), **options)
+    return get_chat_model(getattr(args, "llm", None), fallback_when_unavailable=getattr(args, "llm_fallback", None),
+                          **options)

@@ -30,7 +30,12 @@ class ServerSettings:
         return resolve_location(self.database or os.environ.get(DATABASE_ENV) or None)
 
     def worlds_directory(self) -> Path | None:
-        chosen = self.worlds or (Path(os.environ[WORLDS_ENV]) if os.environ.get(WORLDS_ENV) else Path("worlds"))
+        """`worlds`, else $CLARINAV_WORLDS, else ./worlds, else the example worlds installed with clarinav."""
+        from clarinav.resources import worlds_dir
+
+        chosen = self.worlds or (Path(os.environ[WORLDS_ENV]) if os.environ.get(WORLDS_ENV) else None)
+        if chosen is None:
+            chosen = Path("worlds") if Path("worlds").is_dir() else worlds_dir()
         return chosen if chosen.is_dir() else None
 
 

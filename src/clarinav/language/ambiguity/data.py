@@ -16,7 +16,6 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
-import clarinav
 from clarinav.errors import InputError
 from clarinav.world import World, load_world
 
@@ -82,8 +81,10 @@ def public_clear_texts(per_set: int = PUBLIC_CLEAR_PER_SET, seed: int = 0) -> li
 
 
 def worlds_dir() -> Path:
-    """The repository's worlds/ directory, where an example's `world` stem names a map."""
-    return Path(clarinav.__file__).resolve().parents[2] / "worlds"
+    """The example worlds (clarinav.resources), where an example's `world` stem names a map."""
+    from clarinav.resources import worlds_dir as example_worlds_dir
+
+    return example_worlds_dir()
 
 
 @lru_cache(maxsize=64)
@@ -96,13 +97,9 @@ def world_named(stem: str) -> World:
 
 def _code_digest() -> str:
     """A hash of the grounding, embedding and ambiguity code: changing any of them retrains the model."""
-    root = Path(clarinav.__file__).resolve().parent
-    digest = hashlib.sha256(clarinav.__version__.encode())
-    for package in CODE_PACKAGES:
-        for path in sorted((root / package).rglob("*.py")):
-            digest.update(path.relative_to(root).as_posix().encode())
-            digest.update(path.read_bytes())
-    return digest.hexdigest()
+    from clarinav.resources import source_digest
+
+    return source_digest(CODE_PACKAGES).hexdigest()
 
 
 def fingerprint(embedder: str, settings: dict[str, Any]) -> str:

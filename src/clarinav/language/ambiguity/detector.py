@@ -32,7 +32,7 @@ from clarinav.language.ambiguity.features import (
     uncertain_spans,
 )
 from clarinav.language.ambiguity.inputs import clean_instruction, looks_english, map_words
-from clarinav.language.embedders import Embedder, cache_dir, get_embedder
+from clarinav.language.embedders import Embedder, cache_dir, default_embedder, get_embedder
 from clarinav.world import World
 
 Grounder = Callable[[str, World], Any]
@@ -289,25 +289,34 @@ class AmbiguityDetector:
         return detector
 
     @classmethod
-    def load_default(cls, embedder: str = "minilm", progress: bool = True, retrain: bool = False
-                     ) -> AmbiguityDetector:
-        """The detector trained on the project's data; trained once, then loaded from the user cache."""
-        from clarinav.language.ambiguity.data import (
-            fingerprint,
-            load_examples,
-            public_clear_texts,
-            world_named,
-        )
+    def default_path(cls, embedder: str | None = None) -> Path:
+        """Where the default detector for `embedder` (None: `default_embedder()`) is cached; the name holds
+        the fingerprint of its data, maps, settings and code, so a stale file is never loaded."""
+        from clarinav.language.ambiguity.data import fingerprint
 
+        embedder = embedder or default_embedder()
+        key = fingerprint(embedder, cls(embedder).settings())
+        return cache_dir() / "models" / f"ambiguity-{embedder.replace(':', '_')}-{key}.pkl"
+
+    @classmethod
+    def load_default(cls, embedder: str | None = None, progress: bool = True, retrain: bool = False
+                     ) -> AmbiguityDetector:
+        """The detector trained on the project's data; trained once, then loaded from the user cache.
+        `embedder` None is `default_embedder()`: MiniLM when its package is installed, else TF-IDF."""
+        from clarinav.language.ambiguity.data import load_examples, public_clear_texts, world_named
+        from clarinav.language.training_notice import announce_training
+
+        embedder = embedder or default_embedder()
         detector = cls(embedder)
-        key = fingerprint(embedder, detector.settings())
-        path = cache_dir() / "models" / f"ambiguity-{embedder.replace(':', '_')}-{key}.pkl"
+        path = cls.default_path(embedder)
         if path.is_file() and not retrain:
             try:
                 return cls.load(path)
             except (OSError, ValueError, EOFError, pickle.UnpicklingError, AttributeError, KeyError):
                 pass  # an unreadable cache entry is rebuilt below
         detector.embedder  # noqa: B018 - fail now (no model, no API key), not after grounding the data
+        if progress:
+            announce_training(f"ambiguity detector ({embedder})", "about a minute")
         examples = load_examples()
         extra = public_clear_texts()
         detector.fit([e.text for e in examples], [world_named(e.world) for e in examples],

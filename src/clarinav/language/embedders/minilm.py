@@ -50,6 +50,15 @@ class ModelUnavailableError(ClarinavError):
     exit_code = 3
 
 
+def minilm_installed() -> bool:
+    """Whether the model package's files are there (their hashes are checked when they are read)."""
+    try:
+        model_dir()
+    except ModelUnavailableError:
+        return False
+    return True
+
+
 def model_dir() -> Path:
     """The packaged model directory, found without importing the package (its __init__ imports torch)."""
     spec = importlib.util.find_spec(MODEL_PACKAGE)

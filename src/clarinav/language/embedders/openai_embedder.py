@@ -1,17 +1,18 @@
 """OpenAI embeddings (the paper used text-embedding-ada-002) through the official `openai` SDK.
 
-The SDK reads OPENAI_API_KEY and OPENAI_BASE_URL itself. The response is untrusted input: its length,
+OPENAI_API_KEY and OPENAI_BASE_URL configure it as they do the SDK; with neither, the error says so in one line. The response is untrusted input: its length,
 order, dimension and values are checked before any vector is used.
 """
 
 from __future__ import annotations
 
 import math
+import os
 from collections.abc import Sequence
 
 import numpy as np
 
-from clarinav.errors import ClarinavError
+from clarinav.errors import ClarinavError, InputError
 from clarinav.language.embedders.base import l2_normalise
 
 DEFAULT_MODEL = "text-embedding-3-small"
@@ -32,10 +33,18 @@ class OpenAIEmbedder:
                  timeout: float = 30.0) -> None:
         import openai
 
+        from clarinav.llm.openai_backend import PLACEHOLDER_API_KEY
+
+        base_url = base_url or os.environ.get("OPENAI_BASE_URL") or None
+        api_key = api_key or os.environ.get("OPENAI_API_KEY") or None
+        if api_key is None and base_url is None:
+            raise InputError("OpenAI embeddings need OPENAI_API_KEY (or OPENAI_BASE_URL for a local "
+                             "OpenAI-compatible server); without either, use --embedder minilm or tfidf")
         try:
-            self.client = openai.OpenAI(api_key=api_key, base_url=base_url, timeout=timeout, max_retries=2)
+            self.client = openai.OpenAI(api_key=api_key or PLACEHOLDER_API_KEY, base_url=base_url,
+                                        timeout=timeout, max_retries=2)
         except openai.OpenAIError as error:
-            raise EmbeddingServiceError(f"cannot use OpenAI embeddings: {error}") from error
+            raise EmbeddingServiceError(f"cannot use OpenAI embeddings: {' '.join(str(error).split())}") from error
         self.model = model
         url = str(self.client.base_url).rstrip("/")
         # Vectors from a different endpoint (a local server, a stub) must never share cache entries.
@@ -65,8 +74,18 @@ class OpenAIEmbedder:
         inputs = [text if text.strip() else " " for text in batch]
         try:
             response = self.client.embeddings.create(model=self.model, input=inputs)
+        except openai.APIConnectionError as error:
+            raise EmbeddingServiceError(f"embedding request to {self.name} failed: cannot reach "
+                                        f"{self.client.base_url} (check OPENAI_BASE_URL)") from error
+        except (openai.AuthenticationError, openai.PermissionDeniedError) as error:
+            raise EmbeddingServiceError(f"embedding request to {self.name} failed: the key was refused "
+                                        f"(HTTP {error.status_code}; check OPENAI_API_KEY)") from error
+        except openai.APIStatusError as error:
+            raise EmbeddingServiceError(f"embedding request to {self.name} failed: HTTP "
+                                        f"{error.status_code}") from error
         except openai.OpenAIError as error:
-            raise EmbeddingServiceError(f"embedding request to {self.name} failed: {error}") from error
+            raise EmbeddingServiceError(f"embedding request to {self.name} failed: "
+                                        f"{' '.join(str(error).split())}") from error
         data = sorted(response.data, key=lambda item: item.index)
         if [item.index for item in data] != list(range(len(batch))):
             raise EmbeddingServiceError(f"{self.name} returned {len(data)} embeddings for {len(batch)} texts")

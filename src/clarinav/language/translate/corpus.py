@@ -17,10 +17,10 @@ from pathlib import Path
 from clarinav.errors import ClarinavError
 from clarinav.language.translate.lifting import LiftedInstruction, Slot, lift_instruction, object_variants
 from clarinav.ltl import Always, And, Atom, Eventually, Formula, Not, parse, rename_atoms, to_spot
+from clarinav.resources import CHECKOUT_ROOT, data_file, worlds_dir
 from clarinav.world import World, load_world
 
-REPOSITORY = Path(__file__).resolve().parents[4]
-WORLDS = REPOSITORY / "worlds"
+WORLDS = worlds_dir()
 CLEANUP_ATOMS = {"B": "blue_room", "C": "green_room", "R": "red_room", "Y": "yellow_room",
                  "X": "chair_alcove_east", "Z": "chair_alcove_north"}
 PUBLIC_SETS = ("cleanup", "drone")
@@ -45,7 +45,7 @@ class LiftedExample:
 
 
 def datasets_dir() -> Path:
-    return Path(os.environ.get("CLARINAV_DATASETS", REPOSITORY.parent / "shared" / "datasets"))
+    return Path(os.environ.get("CLARINAV_DATASETS", CHECKOUT_ROOT.parent / "shared" / "datasets"))
 
 
 def public_available(name: str) -> bool:
@@ -53,7 +53,7 @@ def public_available(name: str) -> bool:
 
 
 _FOLDERS = {"cleanup": "cleanup_gopalan2018", "drone": "drone_oh2019"}
-PROJECT_INSTRUCTIONS = REPOSITORY / "data" / "instructions.jsonl"
+PROJECT_INSTRUCTIONS = data_file("instructions.jsonl")
 
 
 def source_files() -> list[Path]:

@@ -3,8 +3,9 @@
 The answer is untrusted: decoding is constrained by a GBNF grammar over the world's ids where the backend
 supports it (a JSON schema otherwise), then the formula is parsed and checked to name only regions of the
 map, every place the grounding found in the instruction, and to keep out of every place named after an
-avoid word. A bad answer gets one retry with the error; after that, or on a transport failure, the embedded
-translator answers instead and the translation carries a warning saying so.
+avoid word. A bad answer gets one retry with the error; after that (or on a transport failure, when the user
+asked for the fallback: `clarinav.llm.may_fall_back`) the embedded translator answers instead and the
+translation carries a warning saying so.
 """
 
 from __future__ import annotations
@@ -103,7 +104,14 @@ class LLMTranslator:
 
     def translate(self, text: str, world: World) -> Translation:
         from clarinav.language.verbalize import verbalize
-        from clarinav.llm import LLMError, Message, complete_validated, ltl_answer_gbnf, ltl_answer_schema
+        from clarinav.llm import (
+            LLMError,
+            Message,
+            complete_validated,
+            ltl_answer_gbnf,
+            ltl_answer_schema,
+            may_fall_back,
+        )
         from clarinav.ltl import to_spot
 
         messages = [Message("system", SYSTEM_PROMPT),
@@ -113,6 +121,8 @@ class LLMTranslator:
                                          retries=1, grammar=ltl_answer_gbnf(world.ids),
                                          json_schema=ltl_answer_schema(), max_tokens=ANSWER_TOKENS)
         except LLMError as error:
+            if not may_fall_back(error, self.model):
+                raise
             fallback = self.fallback.translate(text, world)
             warning = f"{self.name} gave no usable answer ({error}); using the {fallback.translator} translator"
             return Translation(ltl=fallback.ltl, formula=fallback.formula, english=fallback.english,

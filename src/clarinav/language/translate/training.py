@@ -7,7 +7,6 @@ published results do.
 
 from __future__ import annotations
 
-import hashlib
 import pickle
 from collections.abc import Iterable, Sequence
 from functools import lru_cache
@@ -59,25 +58,46 @@ def available_examples() -> list[Example]:
     return examples
 
 
-@lru_cache(maxsize=1)
-def default_model() -> TemplateModel:
-    """The model trained on every labelled sentence available, loaded from the user cache when it exists."""
+CODE_PACKAGES = ("language/translate", "language/grounding", "ltl", "world")
+
+
+def default_model_path() -> Path:
+    """Where the default model is cached: the name hashes the model version, the training files (sentences,
+    labels, maps) and the code that lifts and learns them (clarinav.resources.source_digest), so a change to
+    any of them trains once and a stale model is never loaded."""
     from platformdirs import user_cache_dir
 
-    digest = hashlib.sha256(MODEL_VERSION.encode())
+    from clarinav.resources import source_digest
+
+    digest = source_digest(CODE_PACKAGES)
+    digest.update(MODEL_VERSION.encode())
     for source in source_files():
         digest.update(f"{source.name}\n".encode() + source.read_bytes())
-    path = Path(user_cache_dir("clarinav")) / f"translation-{digest.hexdigest()[:16]}.pkl"
+    return Path(user_cache_dir("clarinav")) / f"translation-{digest.hexdigest()[:16]}.pkl"
+
+
+@lru_cache(maxsize=1)
+def default_model(progress: bool = True) -> TemplateModel:
+    """The model trained on every labelled sentence available, loaded from the user cache when it exists."""
+    import tempfile
+
+    from clarinav.language.training_notice import announce_training
+
+    path = default_model_path()
     if path.is_file():
-        with path.open("rb") as handle:
-            return pickle.load(handle)
+        try:
+            with path.open("rb") as handle:
+                return pickle.load(handle)
+        except (OSError, EOFError, pickle.UnpicklingError, AttributeError, ImportError):
+            pass  # an unreadable cache entry is rebuilt below
     examples = available_examples()
     if not examples:
         raise RuntimeError("no training sentences: data/instructions.jsonl and the public sets are missing")
-    model = train(lifted_examples(examples, progress="training the translation model (once per data change)"))
+    if progress:
+        announce_training("translation model", "about half a minute")
+    model = train(lifted_examples(examples, progress="lifting the training sentences" if progress else None))
     path.parent.mkdir(parents=True, exist_ok=True)
-    temporary = path.with_suffix(".tmp")
-    with temporary.open("wb") as handle:
+    with tempfile.NamedTemporaryFile(dir=path.parent, suffix=".tmp", delete=False) as handle:
         pickle.dump(model, handle)
-    temporary.replace(path)
+    Path(handle.name).replace(path)
     return model
