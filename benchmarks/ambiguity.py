@@ -19,6 +19,8 @@ import sys
 import time
 from pathlib import Path
 
+from recording import record
+
 ROOT = Path(__file__).resolve().parents[1]
 WORLD = ROOT / "worlds" / "office.yaml"
 SENTENCES = [
@@ -109,6 +111,18 @@ def main() -> int:
     print(f"{'measurement (median of ' + str(args.repeats) + ' repeats)':<{width}}  {'wall ms':>9}  {'CPU ms':>9}  notes")
     for name, wall, cpu, note in rows:
         print(f"{name:<{width}}  {wall:>9.1f}  {cpu:>9.1f}  {note}")
+    figures = {row[0]: row for row in rows}
+    samples = args.repeats * len(SENTENCES)
+    for name, key, unit, scale, state, runs in (
+            ("training from scratch (embeddings cached)", "ambiguity.retrain_s", "s", 1e-3, "cold", 1),
+            ("cold start: clarinav analyze, 1 instruction", "ambiguity.cold_start_s", "s", 1e-3, "cold", args.repeats),
+            ("warm analyze, new instruction", "ambiguity.warm_new_ms", "ms", 1.0, "warm", samples),
+            ("warm analyze, repeated instruction (cache hit)", "ambiguity.warm_repeated_ms", "ms", 1.0, "warm",
+             samples)):
+        if name in figures:
+            record(key, figures[name][1] * scale, unit, f"{name} ({args.embedder}), wall", runs=runs, state=state)
+            record(key.rsplit("_", 1)[0] + "_cpu_" + unit, figures[name][2] * scale, unit,
+                   f"{name} ({args.embedder}), CPU time", runs=runs, state=state)
     return 0
 
 

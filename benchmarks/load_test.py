@@ -35,6 +35,7 @@ from pathlib import Path
 from urllib.parse import parse_qsl, urlencode, urlsplit, urlunsplit
 
 import httpx
+from recording import record
 
 ROOT = Path(__file__).resolve().parents[1]
 DIALOGS = ROOT / "data" / "dialogs.jsonl"
@@ -256,6 +257,15 @@ def main() -> int:
             with psycopg.connect(args.postgres, autocommit=True) as connection:
                 connection.execute(f'DROP SCHEMA "{schema}" CASCADE')
     print(table(runs, args))
+    for run in runs:
+        store = run.store.lower()
+        setup = f"{args.clients} clients, {args.workers} workers, {args.think_ms:g} ms mean think time"
+        for percentile in (50, 99):
+            record(f"load_test.{store}.p{percentile}_ms", run.percentile(percentile), "ms",
+                   f"HTTP API message latency, {setup}, {run.store}", statistic=f"p{percentile}",
+                   runs=len(run.latencies_ms))
+        record(f"load_test.{store}.errors", len(run.errors), "", f"failed messages, {setup}, {run.store}",
+               statistic="count", runs=len(run.latencies_ms))
     for run in runs:
         for error in sorted(set(run.errors))[:5]:
             print(f"{run.store} error: {error}")

@@ -26,6 +26,8 @@ import sys
 import time
 from collections.abc import Callable
 
+from recording import record
+
 from clarinav.ltl import parse, to_dfa, to_spot
 
 FORMULAS = [
@@ -107,7 +109,7 @@ def main(argv: list[str] | None = None) -> int:
     print(header)
     print("|" + "---|" * (header.count("|") - 1))
     world = [f"region_{i}" for i in range(args.regions)]
-    totals: dict[str, list[float]] = {"ours": [], "spot": [], "mona": []}
+    totals: dict[str, list[float]] = {"ours": [], "spot": [], "mona": [], "big": []}
     for family, text in FORMULAS:
         f = parse(text)
         atoms = sorted(f.atoms())
@@ -119,6 +121,7 @@ def main(argv: list[str] | None = None) -> int:
         ours_sets = median_time(args.repeats, to_dfa, f, sets)
         ours_big = median_time(max(5, args.repeats // 3), to_dfa, f, big_world)
         totals["ours"].append(ours)
+        totals["big"].append(ours_big)
         cells = [
             family,
             f"`{text}`",
@@ -149,12 +152,22 @@ def main(argv: list[str] | None = None) -> int:
     print()
     geo = lambda xs: statistics.geometric_mean(xs)
     print(f"clarinav (regions): median over formulas {statistics.median(totals['ours']) * 1e3:.3f} ms")
+    record("ltl_to_dfa.median_ms", statistics.median(totals["ours"]) * 1e3, "ms",
+           f"LTLf -> DFA over region letters, median over {len(FORMULAS)} formulas of each one's median",
+           runs=args.repeats, state="warm")
+    record(f"ltl_to_dfa.regions_{args.regions}.max_ms", max(totals["big"]) * 1e3, "ms",
+           f"LTLf -> DFA over a {args.regions:,}-region alphabet, slowest of the {len(FORMULAS)} formulas",
+           statistic="max of medians", runs=max(5, args.repeats // 3), state="warm")
     if totals["spot"]:
         ratios = [s / o for s, o in zip(totals["spot"], totals["ours"])]
         print(f"Spot / clarinav: geometric mean {geo(ratios):.1f}x (min {min(ratios):.1f}x, max {max(ratios):.1f}x)")
+        record("ltl_to_dfa.spot_ratio", geo(ratios), "x", "Spot's DFA construction time / clarinav's, same "
+               "process", statistic="geometric mean of per-formula median ratios", runs=args.repeats)
     if totals["mona"]:
         ratios = [m / o for m, o in zip(totals["mona"], totals["ours"])]
         print(f"ltlf2dfa+MONA / clarinav: geometric mean {geo(ratios):.0f}x")
+        record("ltl_to_dfa.mona_ratio", geo(ratios), "x", "ltlf2dfa+MONA's DFA construction time / clarinav's, "
+               "same process", statistic="geometric mean of per-formula median ratios")
 
     # Stepping a 10,000-region DFA: what the planner pays per move.
     f = parse(FORMULAS[-3][1])

@@ -1,12 +1,14 @@
 """Write throughput of the preference store: one process (median latency) and 8 processes x 1000 writes.
 
-Usage: python benchmarks/memory_writes.py [POSTGRES_URL]   (PostgreSQL rows need a scratch database URL;
-each run uses a fresh schema there and drops it afterwards)
-Prints medians over REPEATS runs and each row's ratio against durable SQLite measured in the same run.
+    python benchmarks/memory_writes.py [POSTGRES_URL] [--repeats 3]
+
+PostgreSQL rows need a scratch database URL; each run uses a fresh schema there and drops it afterwards.
+Prints medians over the repeats and each row's ratio against durable SQLite measured in the same run.
 """
 
 from __future__ import annotations
 
+import argparse
 import os
 import statistics
 import subprocess
@@ -15,6 +17,8 @@ import tempfile
 import time
 import uuid
 from pathlib import Path
+
+from recording import record
 
 from clarinav.memory import open_store
 
@@ -76,7 +80,12 @@ def eight_writers_seconds(location: str, durable: bool) -> float:
 
 
 def main() -> None:
-    base_url = sys.argv[1] if len(sys.argv) > 1 else None
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("postgres_url", nargs="?", metavar="POSTGRES_URL",
+                        help="scratch PostgreSQL database for the PostgreSQL rows (default: SQLite only)")
+    parser.add_argument("--repeats", type=int, default=REPEATS, help=f"runs per row (default: {REPEATS})")
+    args = parser.parse_args()
+    repeats, base_url = args.repeats, args.postgres_url
     backends = ["sqlite"] + (["postgresql"] if base_url else [])
     rows = []
     try:
@@ -84,20 +93,25 @@ def main() -> None:
             for backend in backends:
                 for durable in (True, False):
                     single = [single_latency_ms(fresh_location(backend, base_url, Path(scratch)), durable)
-                              for _ in range(REPEATS)]
+                              for _ in range(repeats)]
                     eight = [eight_writers_seconds(fresh_location(backend, base_url, Path(scratch)), durable)
-                             for _ in range(REPEATS)]
+                             for _ in range(repeats)]
                     rows.append((backend, durable, statistics.median(single), statistics.median(eight)))
     finally:
         if base_url:
             drop_schemas(base_url)
     base_single, base_eight = rows[0][2], rows[0][3]
-    print(f"load average at end: {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; medians of {REPEATS} runs")
+    print(f"load average at end: {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; medians of {repeats} runs")
     print(f"{'backend':<11} {'durable':<8} {'1 writer ms/set':>16} {'ratio':>6} {'8x1000 s':>9} {'ratio':>6} "
           f"{'sets/s':>7}")
     for backend, durable, single, eight in rows:
         print(f"{backend:<11} {durable!s:<8} {single:>16.2f} {single / base_single:>6.2f} {eight:>9.2f} "
               f"{eight / base_eight:>6.2f} {8000 / eight:>7.0f}")
+        mode = "durable" if durable else "non_durable"
+        record(f"memory.{backend}.{mode}.write_ms", single, "ms", f"one {mode.replace('_', '-')} {backend} write "
+               "(set) by one process", runs=repeats)
+        record(f"memory.{backend}.{mode}.eight_writers_s", eight, "s", f"8 processes x 1,000 {mode.replace('_', '-')} "
+               f"{backend} writes, wall time", runs=repeats)
 
 
 if __name__ == "__main__":

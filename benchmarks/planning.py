@@ -19,6 +19,8 @@ import statistics
 import time
 from pathlib import Path
 
+from recording import record
+
 from clarinav.planning import plan
 from clarinav.world import World, grid_world, load_world
 
@@ -80,9 +82,21 @@ def main() -> None:
                 row["gcs_m"], row["bound_m"] = full.cost, full.lower_bound
             rows.append(row)
             print(_line(row), flush=True)
+            record(f"planning.grid_{r * c}.k{goals}.discrete_ms", discrete_ms, "ms",
+                   f"discrete plan (DFA construction included), {r * c}-room grid, {goals} goals in order and "
+                   "one region avoided", runs=repeats, state="warm")
     if any(row["gcs_ms"] is None for row in rows):
         print(f"GCS skipped where rooms x (goals + 1) > {GCS_MAX_PRODUCT} (a single solve takes minutes there)"
               if not args.quick else "GCS skipped (--quick)")
+    solved = [row for row in rows if row["bound_m"] is not None]
+    if solved:
+        record("planning.grids.worst_gap_pct", max(100.0 * (row["smooth_m"] / row["bound_m"] - 1.0) for row in solved),
+               "%", f"default plan's worst gap to the GCS lower bound on grids of {min(r['rooms'] for r in solved)} "
+               f"to {max(r['rooms'] for r in solved)} rooms", statistic="max", runs=len(solved))
+        record("planning.grids.gcs_min_s", min(row["gcs_ms"] for row in solved) / 1000, "s",
+               "fastest full GCS solve on those grids", statistic="min", runs=len(solved))
+        record("planning.grids.gcs_max_s", max(row["gcs_ms"] for row in solved) / 1000, "s",
+               "slowest full GCS solve on those grids", statistic="max", runs=len(solved))
     _plot(rows, Path(args.plot))
     print(f"wrote {args.plot}")
 
@@ -90,6 +104,7 @@ def main() -> None:
 def gaps(worlds: Path = Path("worlds")) -> None:
     """Per map: three seeded goals visited (1) alone, (2) in order, (3) in any order; cost against the bound."""
     print(f"{'world':<10} {'formula':<58} {'ours m':>8} {'GCS m':>8} {'bound m':>8} {'gap':>7} {'GCS s':>7}")
+    worst, cases, equal = 0.0, 0, 0
     for path in sorted(worlds.glob("*.yaml")):
         world = load_world(path)
         allowed = sorted(r for r in world.reachable() if r not in world.forbidden and r != world.start_region)
@@ -102,6 +117,14 @@ def gaps(worlds: Path = Path("worlds")) -> None:
             gap = 100.0 * (ours.cost / full.lower_bound - 1.0)
             print(f"{world.name:<10} {formula:<58} {ours.cost:>8.3f} {full.cost:>8.3f} {full.lower_bound:>8.3f} "
                   f"{gap:>6.2f}% {seconds:>7.2f}", flush=True)
+            worst, cases = max(worst, gap), cases + 1
+            equal += ours.cost <= full.cost * (1 + 1e-6)
+    maps = len(list(worlds.glob("*.yaml")))
+    record("planning.gaps.worst_pct", worst, "%", f"default plan's worst gap to the GCS lower bound, {cases} cases "
+           f"on the {maps} example maps", statistic="max", runs=cases)
+    record("planning.gaps.cases", cases, "", "cases of the gap table", statistic="count")
+    record("planning.gaps.equal_to_gcs", equal, "", "cases where the default plan is no longer than GCS's best",
+           statistic="count", runs=cases)
 
 
 def _line(row: dict) -> str:

@@ -13,6 +13,8 @@ import statistics
 import time
 from pathlib import Path
 
+from recording import record
+
 from clarinav.errors import ClarinavError
 from clarinav.language import ground
 from clarinav.language.translate import EmbeddedTranslator, default_translator
@@ -74,6 +76,11 @@ def main() -> None:
         median = statistics.median(samples)
         p90 = statistics.quantiles(samples, n=10)[-1]
         print(f"| {name:<28} | {median:9.2f} | {p90:6.2f} | {median / baseline:10.1f} |")
+    keys = {"grounding only (baseline)": "grounding", "embedded, grammar only": "grammar",
+            "embedded (grammar + model)": "embedded"}
+    for name, samples in rows:
+        record(f"translation.{keys[name]}_ms", statistics.median(samples), "ms",
+               f"translation latency per instruction, {name}", runs=len(samples), state="warm")
 
 
 if __name__ == "__main__":

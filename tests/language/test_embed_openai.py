@@ -26,3 +26,13 @@ def test_unreachable_service_is_a_clear_error():
     embedder = OpenAIEmbedder(api_key="test", base_url=url, timeout=1.0)
     with pytest.raises(EmbeddingServiceError, match="embedding request"):
         embedder.embed(["go to the kitchen"])
+
+
+def test_no_key_and_no_server_is_one_project_line(monkeypatch, capsys):
+    from clarinav.cli.main import main
+
+    monkeypatch.delenv("OPENAI_API_KEY", raising=False)
+    monkeypatch.delenv("OPENAI_BASE_URL", raising=False)
+    assert main(["analyze", "--world", "office", "--embedder", "openai", "go to the kitchen"]) == 2
+    error = capsys.readouterr().err
+    assert error.count("\n") == 1 and "OPENAI_API_KEY" in error and "api_key client option" not in error

@@ -135,16 +135,26 @@ class Evaluation:
 
         protocols = {"holdout": [holdout_split(self.examples, self.per_class, self.seed)],
                      "cv": grouped_folds(self.examples, self.folds, self.seed)}
-        total = sum(len(splits) for splits in protocols.values())
-        with tqdm(total=total, desc="ambiguity evaluation", file=sys.stderr, disable=not self.progress) as bar:
+        # One bar step per method and split (and the latency run), so that its time estimate appears after the
+        # first few seconds rather than after the first whole split.
+        steps = len(self.method_names) - (2 if self.chat_model is not None else 0)
+        total = sum(len(splits) for splits in protocols.values()) * steps + 2 * (self.chat_model is not None) + 1
+        with tqdm(total=total, desc="ambiguity evaluation", unit="step", file=sys.stderr,
+                  disable=not self.progress) as bar:
             for protocol, splits in protocols.items():
                 self.results[protocol] = {name: Predictions() for name in self.method_names}
-                for train, test in splits:
-                    self._run_split(protocol, train, test, measure_latency=protocol == "holdout")
-                    bar.update()
+                for number, (train, test) in enumerate(splits, 1):
+                    where = "hold-out" if protocol == "holdout" else f"fold {number}/{len(splits)}"
+
+                    def step(what: str, where: str = where) -> None:
+                        bar.set_postfix_str(f"{where}: {what}", refresh=False)
+                        bar.update()
+
+                    self._run_split(protocol, train, test, measure_latency=protocol == "holdout", step=step)
         return self
 
-    def _run_split(self, protocol: str, train: np.ndarray, test: np.ndarray, measure_latency: bool) -> None:
+    def _run_split(self, protocol: str, train: np.ndarray, test: np.ndarray, measure_latency: bool,
+                   step: Callable[[str], None] = lambda what: None) -> None:
         from clarinav.language import ground
         from clarinav.language.ambiguity.classifiers import EmbeddingClassifier
         from clarinav.language.ambiguity.detector import AmbiguityDetector
@@ -165,6 +175,8 @@ class Evaluation:
         table[names[0]].add(truth, [a.ambiguous for a in analyses])
         groundings = [ground(t, w) for t, w in zip(test_texts, test_worlds)]
         table[names[1]].add(truth, [g.is_ambiguous for g in groundings])
+        step("map-aware detector")
+        step("map rules")
         if protocol == "cv":
             self._add_preference(test_ex, analyses, groundings)
 
@@ -175,8 +187,10 @@ class Evaluation:
         forest = EmbeddingClassifier("forest", random_state=self.seed, n_jobs=FOREST_JOBS).fit(
             train_embeddings, y_train, groups=groups)
         table[names[2]].add(truth, forest.predict_proba(embeddings)[:, 1] >= 0.5)
+        step("random forest")
         svm = EmbeddingClassifier("svm", random_state=self.seed).fit(train_embeddings, y_train, groups=groups)
         table[names[3]].add(truth, svm.predict_proba(embeddings)[:, 1] >= 0.5)
+        step("SVM")
         tfidf_model = None
         if self.embedder != "tfidf":
             tfidf = get_embedder("tfidf").fit(train_texts)
@@ -185,13 +199,16 @@ class Evaluation:
             table["TF-IDF + Random Forest (text only)"].add(
                 truth, tfidf_forest.predict_proba(tfidf.embed_sparse(test_texts))[:, 1] >= 0.5)
             tfidf_model = (tfidf, tfidf_forest)
+            step("TF-IDF + random forest")
         llms = self._llm_classifiers(train_ex) if protocol == "holdout" else {}
         for name, classifier in llms.items():
             table[name].add(truth, [classifier.classify(t, w) for t, w in zip(test_texts, test_worlds)])
             self.llm_failures[name] = classifier.failures
+            step(name)
 
         if measure_latency:
             self._measure_latency(table, detector, forest, svm, tfidf_model, test_ex, llms)
+            step("latency")
 
     def _add_preference(self, test_ex: list[Example], analyses: list, groundings: list) -> None:
         truth = [e.preference for e in test_ex]

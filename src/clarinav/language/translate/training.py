@@ -65,15 +65,14 @@ def default_model_path() -> Path:
     """Where the default model is cached: the name hashes the model version, the training files (sentences,
     labels, maps) and the code that lifts and learns them (clarinav.resources.source_digest), so a change to
     any of them trains once and a stale model is never loaded."""
-    from platformdirs import user_cache_dir
-
+    from clarinav.language.embedders import cache_dir
     from clarinav.resources import source_digest
 
     digest = source_digest(CODE_PACKAGES)
     digest.update(MODEL_VERSION.encode())
     for source in source_files():
         digest.update(f"{source.name}\n".encode() + source.read_bytes())
-    return Path(user_cache_dir("clarinav")) / f"translation-{digest.hexdigest()[:16]}.pkl"
+    return cache_dir() / "models" / f"translation-{digest.hexdigest()[:16]}.pkl"
 
 
 @lru_cache(maxsize=1)
