@@ -3,6 +3,7 @@
     .venv/bin/python benchmarks/run.py                    # every benchmark (about 20-30 min on 2 cores)
     .venv/bin/python benchmarks/run.py --only planning    # re-run some; the other figures are kept
     .venv/bin/python benchmarks/run.py --show [PREFIX]    # print the recorded figures, nothing is run
+    .venv/bin/python benchmarks/run.py --update-readme    # rewrite each README figure from the results file
     .venv/bin/python benchmarks/run.py --postgres URL     # also the PostgreSQL rows (scratch database)
 
 Each script runs in its own process from the repository root, its table goes to benchmarks/results/NAME.txt,
@@ -18,6 +19,7 @@ import datetime
 import json
 import os
 import platform
+import re
 import subprocess
 import sys
 import tempfile
@@ -124,17 +126,48 @@ def show(results: dict[str, object], prefix: str) -> None:
               f"[{runs.get(figure['run'], {}).get('command', figure['run'])}]")
 
 
+README = ROOT / "README.md"
+README_FIGURE = re.compile(r"(?P<number>\d[\d,]*(?:\.\d+)?)(?P<between>\s*(?:ns|µs|us|ms|s|min|×|x|%)?[*_]*\s*)"
+                           r"(?P<marker><!--\s*bench:\s*(?P<key>[\w.\-]+)\s*-->)")
+
+
+def update_readme(results: dict[str, object], path: Path = README) -> list[str]:
+    """Rewrite the number before each `<!-- bench: KEY -->` with the recorded value, keeping the decimals and
+    thousands separators the README shows; returns the keys the results file lacks."""
+    figures, missing = results.get("figures", {}), []
+
+    def replace(match: re.Match[str]) -> str:
+        figure = figures.get(match["key"])
+        if figure is None:
+            missing.append(match["key"])
+            return match.group()
+        text = match["number"]
+        decimals = len(text.split(".")[1]) if "." in text else 0
+        number = f"{figure['value']:,.{decimals}f}" if "," in text else f"{figure['value']:.{decimals}f}"
+        return number + match["between"] + match["marker"]
+
+    path.write_text(README_FIGURE.sub(replace, path.read_text(encoding="utf-8")), encoding="utf-8")
+    return missing
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--only", nargs="+", choices=sorted(BENCHMARKS), metavar="NAME",
                         help=f"run only these ({', '.join(BENCHMARKS)}), keeping the other figures")
     parser.add_argument("--show", nargs="?", const="", metavar="PREFIX", help="print the recorded figures and stop")
     parser.add_argument("--postgres", metavar="URL", help="scratch PostgreSQL database for the PostgreSQL rows")
+    parser.add_argument("--update-readme", action="store_true",
+                        help="only rewrite the README's marked figures from the results file")
     args = parser.parse_args()
     results = read_results()
     if args.show is not None:
         show(results, args.show)
         return 0
+    if args.update_readme:
+        missing = update_readme(results)
+        for key in missing:
+            print(f"bench: README quotes '{key}', which the results file does not have", file=sys.stderr)
+        return 1 if missing else 0
     RESULTS.mkdir(parents=True, exist_ok=True)
     failed = []
     for name in args.only or list(BENCHMARKS):

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -64,16 +65,25 @@ def _env(work: Path) -> dict[str, str]:
 
 
 def _run(command: list[str], block: Block, work: Path, stdin: str | None = None) -> str:
+    """Run in its own process group, so that a block that starts a server leaves nothing behind on time-out."""
+    process = subprocess.Popen(command, cwd=work, env=_env(work), stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                               stderr=subprocess.PIPE, text=True, start_new_session=True)
     try:
-        done = subprocess.run(command, cwd=work, env=_env(work), input=stdin, capture_output=True, text=True,
-                              timeout=TIMEOUT_S)
+        stdout, stderr = process.communicate(stdin, timeout=TIMEOUT_S)
     except subprocess.TimeoutExpired:
+        os.killpg(process.pid, signal.SIGKILL)
+        process.communicate()
         pytest.fail(f"{block.where}: the {block.lang} block did not finish in {TIMEOUT_S} s (a server? mark it "
                     "<!-- skip: reason -->)", pytrace=False)
-    if done.returncode != 0:
-        pytest.fail(f"{block.where}: the {block.lang} block exited {done.returncode}\n--- block ---\n{block.code}"
-                    f"--- stderr ---\n{done.stderr[-3000:]}--- stdout ---\n{done.stdout[-2000:]}", pytrace=False)
-    return done.stdout + done.stderr
+    finally:
+        try:
+            os.killpg(process.pid, signal.SIGKILL)   # whatever the block left running in the background
+        except ProcessLookupError:
+            pass
+    if process.returncode != 0:
+        pytest.fail(f"{block.where}: the {block.lang} block exited {process.returncode}\n--- block ---\n"
+                    f"{block.code}--- stderr ---\n{stderr[-3000:]}--- stdout ---\n{stdout[-2000:]}", pytrace=False)
+    return stdout + stderr
 
 
 @pytest.mark.parametrize("block", _runnable())
