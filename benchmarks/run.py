@@ -146,7 +146,15 @@ def update_readme(results: dict[str, object], path: Path = README) -> list[str]:
         number = f"{figure['value']:,.{decimals}f}" if "," in text else f"{figure['value']:.{decimals}f}"
         return number + match["between"] + match["marker"]
 
-    path.write_text(README_FIGURE.sub(replace, path.read_text(encoding="utf-8")), encoding="utf-8")
+    lines, fenced = [], False
+    for line in path.read_text(encoding="utf-8").split("\n"):
+        if re.match(r"^ {0,3}(```|~~~)", line):
+            fenced = not fenced
+        elif not fenced:   # prose only: a figure's example in a code span or block stays as written
+            parts = line.split("`")
+            line = "`".join(README_FIGURE.sub(replace, part) if i % 2 == 0 else part for i, part in enumerate(parts))
+        lines.append(line)
+    path.write_text("\n".join(lines), encoding="utf-8")
     return missing
 
 
