@@ -59,7 +59,7 @@ def test_llm_rewrite_is_used_when_it_says_the_same_on_the_map(worlds):
 ])
 def test_bad_llm_rewrites_are_rejected_for_the_embedded_one(worlds, bad):
     reply = bad if bad == "not json at all" else answer(rewrite=bad)
-    with StubLLMServer([reply, reply]) as stub:
+    with StubLLMServer([reply] * 4) as stub:   # every request the clarifier may make gets the bad answer
         drafted = LLMClarifier(stub.chat_model()).rewrite(understood(worlds["paper"]), ROOM, "green_room", "the green one",
                                                           worlds["paper"])
     assert drafted.rewrite == "Go to the green room and then pass by the red room, but never enter the blue room"

@@ -64,10 +64,12 @@ def _env(work: Path) -> dict[str, str]:
     return env
 
 
-def _run(command: list[str], block: Block, work: Path, stdin: str | None = None) -> str:
-    """Run in its own process group, so that a block that starts a server leaves nothing behind on time-out."""
+def _run(command: list[str], block: Block, work: Path, stdin: str | None = None, merged: bool = False) -> str:
+    """Run in its own process group, so that a block that starts a server leaves nothing behind on time-out;
+    `merged` interleaves stderr with stdout as a terminal shows them (transcripts)."""
     process = subprocess.Popen(command, cwd=work, env=_env(work), stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                               stderr=subprocess.PIPE, text=True, start_new_session=True)
+                               stderr=subprocess.STDOUT if merged else subprocess.PIPE, text=True,
+                               start_new_session=True)
     try:
         stdout, stderr = process.communicate(stdin, timeout=TIMEOUT_S)
     except subprocess.TimeoutExpired:
@@ -80,6 +82,7 @@ def _run(command: list[str], block: Block, work: Path, stdin: str | None = None)
             os.killpg(process.pid, signal.SIGKILL)   # whatever the block left running in the background
         except ProcessLookupError:
             pass
+    stderr = stderr or ""
     if process.returncode != 0:
         pytest.fail(f"{block.where}: the {block.lang} block exited {process.returncode}\n--- block ---\n"
                     f"{block.code}--- stderr ---\n{stderr[-3000:]}--- stdout ---\n{stdout[-2000:]}", pytrace=False)
@@ -100,7 +103,7 @@ def test_block(block: Block) -> None:
         _run([sys.executable, "-c", block.code], block, work)
     else:
         for command, expected in transcript(block.code):
-            output = _run(["bash", "-e", "-o", "pipefail", "-c", command], block, work)
+            output = _run(["bash", "-e", "-o", "pipefail", "-c", command], block, work, merged=True)
             missing = missing_lines(expected, output)
             if missing:
                 pytest.fail(f"{block.where}: `{command}` did not print, in this order:\n  "

@@ -49,7 +49,9 @@ def test_answers_naming_other_regions_are_rejected_even_without_a_grammar() -> N
 
 
 def test_two_bad_answers_fall_back_to_the_embedded_translator() -> None:
-    with StubLLMServer([answer("F kitchen"), "not json at all"]) as server:
+    # Every request gets a bad answer (the stub answers 400 to requests it has no script for: a server that
+    # refuses the request is an unusable model, exit 3, not a bad answer).
+    with StubLLMServer([answer("F kitchen"), "not json at all"] * 2) as server:
         result = LLMTranslator(server.chat_model(), fallback=GRAMMAR_ONLY).translate(SENTENCE, PAPER)
     assert result.translator.startswith("embedded")
     assert result.formula == parse("F(green_room & F red_room)")
@@ -61,8 +63,13 @@ def test_two_bad_answers_fall_back_to_the_embedded_translator() -> None:
                                                          answer("F(x & F y)"), "{}", answer("F red_room")]),
                 min_size=2, max_size=2))
 def test_no_translator_names_a_region_outside_the_world(replies: list[str]) -> None:
-    with StubLLMServer(list(replies)) as server:
-        result = LLMTranslator(server.chat_model(), fallback=GRAMMAR_ONLY).translate(SENTENCE, PAPER)
+    from clarinav.llm import LLMError
+
+    with StubLLMServer(list(replies) * 2) as server:   # one reply per request the translator may make
+        try:
+            result = LLMTranslator(server.chat_model(), fallback=GRAMMAR_ONLY).translate(SENTENCE, PAPER)
+        except LLMError:   # empty answers exhaust the retries: an unusable model is exit 3, never a formula
+            return
     assert result.formula.atoms() <= set(PAPER.ids)
 
 

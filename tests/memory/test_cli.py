@@ -29,7 +29,7 @@ def test_set_list_forget_round_trip(capsys, location):
     code, out, _ = run(capsys, "prefs", "set", "--user", "alice", "--key", "My Favorite room", "--regions",
                        "red_room", "--world", str(PAPER), "--utterance", "the red one", "--memory", location)
     assert code == 0 and "favourite room -> red_room" in out
-    run(capsys, "prefs", "set", "--user", "alice", "--key", "quiet rooms", "--regions", "blue_room,green_room",
+    run(capsys, "prefs", "set", "--user", "alice", "--key", "reading room", "--regions", "blue_room,green_room",
         "--world", "paper", "--memory", location)
     run(capsys, "prefs", "set", "--user", "bob", "--key", "favourite room", "--regions", "hall", "--memory", location)
 
@@ -38,7 +38,7 @@ def test_set_list_forget_round_trip(capsys, location):
     rows = json_lines(out)
     assert [(r["key"], r["regions"], r["world"], r["utterance"]) for r in rows] == [
         ("favourite room", ["red_room"], "paper", "the red one"),
-        ("quiet rooms", ["blue_room", "green_room"], "paper", "")]
+        ("reading room", ["blue_room", "green_room"], "paper", "")]
 
     code, out, _ = run(capsys, "prefs", "list", "--user", "alice", "--memory", location)
     lines = out.splitlines()
@@ -70,19 +70,19 @@ def test_world_file_filters_by_its_name(capsys, tmp_path):
 
 def test_memory_location_comes_from_the_environment(capsys, tmp_path, monkeypatch):
     monkeypatch.setenv(ENV_VAR, str(tmp_path / "env.sqlite3"))
-    assert run(capsys, "prefs", "set", "--user", "alice", "--key", "k", "--regions", "hall")[0] == 0
+    assert run(capsys, "prefs", "set", "--user", "alice", "--key", "usual spot", "--regions", "hall")[0] == 0
     assert (tmp_path / "env.sqlite3").is_file()
     code, out, _ = run(capsys, "prefs", "list", "--user", "alice", "--json")
-    assert code == 0 and [r["key"] for r in json_lines(out)] == ["k"]
+    assert code == 0 and [r["key"] for r in json_lines(out)] == ["usual spot"]
 
 
 @pytest.mark.parametrize(("argv", "message"), [
     (["set", "--user", "alice", "--key", "favourite room", "--regions", "purple_room", "--world", str(PAPER)],
-     "unknown region 'purple_room'"),
-    (["set", "--user", "alice", "--key", "favourite room", "--regions", "Red Room"], "invalid region id"),
+     "has no region 'purple_room'"),
+    (["set", "--user", "alice", "--key", "favourite room", "--regions", "Red Room"], "has no region 'Red'"),
     (["set", "--user", "alice", "--key", "the", "--regions", "red_room"], "no words left"),
     (["set", "--user", "", "--key", "favourite room", "--regions", "red_room"], "user id"),
-    (["set", "--user", "alice", "--key", "k", "--regions", "hall", "--world", "missing.yaml"], "not found"),
+    (["set", "--user", "alice", "--key", "usual spot", "--regions", "hall", "--world", "missing.yaml"], "not found"),
     (["list", "--user", "alice", "--memory", "mysql://db/x"], "unsupported memory location"),
 ])
 def test_bad_input_exits_2_with_one_line(capsys, tmp_path, argv, message):
