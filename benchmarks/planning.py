@@ -193,6 +193,11 @@ def patrols(repeats: int, path: Path = Path("worlds/hospital.yaml")) -> None:
         kind = "lasso" if result.cycle else "ends"
         print(f"{name:<34} {kind:<7} {cold:>8.1f} {warm:>8.1f} {fresh_ms:>9.1f} {rough:>11.1f} "
               f"{fresh_ms / base:>7.2f} {result.cost:>9.2f} {result.cycle_cost:>7.2f}", flush=True)
+        if name.startswith("patrol ") and name[7:].isdigit():
+            key, what = f"planning.patrol_{name[7:]}", f"a patrol of {name[7:]} places on {world.name}"
+            record(f"{key}.warm_ms", warm, "ms", f"{what}, smoothing cached", runs=repeats, state="warm")
+            record(f"{key}.fresh_ms", fresh_ms, "ms", f"{what}, every smoothing solved afresh", runs=repeats)
+            record(f"{key}.polyline_ms", rough, "ms", f"{what}, without smoothing", runs=repeats, state="warm")
     print(f"patrol places: {', '.join(places)}; medians of {repeats}; 'x base' = fresh / fresh of the baseline")
 
 

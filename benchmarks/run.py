@@ -36,6 +36,7 @@ BENCHMARKS: dict[str, list[str]] = {
     "ltl_to_dfa": ["benchmarks/ltl_to_dfa.py"],
     "planning": ["benchmarks/planning.py"],
     "planning_gaps": ["benchmarks/planning.py", "--gaps"],
+    "planning_patrol": ["benchmarks/planning.py", "--patrol"],
     "ambiguity": ["benchmarks/ambiguity.py", "--retrain", "--repeats", "5"],
     "translation": ["benchmarks/translation.py"],
     "memory_writes": ["benchmarks/memory_writes.py"],

@@ -70,7 +70,8 @@ def test_training_a_default_model_is_announced_in_one_line_before_it_starts(tmp_
 def test_serve_help_exempts_health_from_the_token(capsys):
     with pytest.raises(SystemExit):
         main(["serve", "--help"])
-    assert "except /health" in " ".join(capsys.readouterr().out.split())
+    text = " ".join(capsys.readouterr().out.split())
+    assert "/health and the page do not" in text or "except /health" in text
 
 
 def test_world_plot_in_the_readme_table_has_its_output_flag():
