@@ -31,7 +31,7 @@ def test_a_phrase_is_stored_under_the_key_the_dialog_uses(memory, capsys):
 
 
 def test_the_dialog_uses_a_preference_set_on_the_command_line(memory, detector):
-    from clarinav.dialog import DialogSession, State
+    from clarinav.dialog import DialogSession
     from clarinav.resources import find_world
     from clarinav.world import load_world
 
@@ -41,7 +41,7 @@ def test_the_dialog_uses_a_preference_set_on_the_command_line(memory, detector):
         session = DialogSession(load_world(find_world("paper")), "bob", store=store, detector=detector,
                                 confirm=False)
         session.start("go to my favourite room")
-        assert session.state is State.DONE and session.plan.regions[-1] == "green_room"
+        assert not session.asked.get("preference") and session.plan.regions[-1] == "green_room"
 
 
 @pytest.mark.parametrize(("flags", "problem"), [
