@@ -22,10 +22,13 @@ from clarinav.language.grounding.attachments import (
     clause_end,
     clause_starts,
     count_words,
+    described_end,
     favourite_attribute_end,
     possessor_end,
+    relative_copula,
     side_end,
 )
+from clarinav.language.grounding.colours import colour_name
 from clarinav.language.grounding.index import WorldIndex, is_designator
 from clarinav.language.grounding.tokens import Token
 from clarinav.language.grounding.unlisted import unlisted_place_end
@@ -188,9 +191,11 @@ def _label_end(index: WorldIndex, tokens: list[Token], j: int) -> int:
     """End of the longest exact map label starting at token j (j itself when none)."""
     for length in range(min(index.longest_label, len(tokens) - j), 0, -1):
         span = tokens[j : j + length]
-        if any(t.boundary_before for t in span[1:]):
+        words = tuple(t.norm for t in span)
+        if words not in index.labels:
             continue
-        if tuple(t.norm for t in span) in index.labels:
+        allowed = index.label_breaks.get(words, frozenset())
+        if all(k in allowed for k, t in enumerate(span) if k and t.boundary_before):
             return j + length
     return j
 
@@ -212,7 +217,7 @@ def _content_end(index: WorldIndex, tokens: list[Token], j: int, determined: boo
             break
         if token.lower in STOP_WORDS:
             break
-        known = token.norm in index.vocabulary or token.possessive
+        known = token.norm in index.vocabulary or token.possessive or colour_name(token.norm) is not None
         if _anaphoric_one(index, tokens, m) and m > j:
             head_end = m + 1
             break
@@ -266,6 +271,7 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
     if end == j:
         return (
             _modifier_phrase(index, tokens, i, j, kind)
+            or _name_part(index, tokens, i, j, kind)
             or _headless(index, tokens, i)
             or _unlisted(index, tokens, i, j, kind)
         )
@@ -293,17 +299,19 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
         and _contains_a_place(index, tokens, end + 1, memo)
     ):
         return None
-    count = count_words(tokens, j, end)
+    count = 0 if is_label else count_words(tokens, j, end)
     if count:
         words = words[count:]
     plural = tokens[end - 1].plural
     end, owner = possessor_end(index, tokens, end)
     end, located = attribute_end(index, tokens, end)
+    end, described = described_end(tokens, end)
     end, side = side_end(tokens, end)
     end, favourite = favourite_attribute_end(tokens, end)
-    owner = (*owner, *located, *side)
+    owner = (*described, *owner, *located, *side)
     clause: tuple[Token, ...] = ()
-    one_region = is_label and not owner and len(index.labels[tuple(words)]) == 1
+    describing = end < len(tokens) and clause_starts(tokens, end) and relative_copula(tokens, end) is not None
+    one_region = is_label and not owner and not describing and len(index.labels[tuple(words)]) == 1
     anchor = None if one_region else _anchor(index, tokens, end, memo)
     if anchor is not None:
         end = anchor.stop
@@ -360,6 +368,7 @@ def _is_modifier(index: WorldIndex, token: Token) -> bool:
     word = token.norm
     return (
         word in COLOURS
+        or colour_name(word) is not None
         or word in SIZE_WORD
         or word in ORDINALS
         or (word in index.descriptors and not index.is_head(word) and not is_designator(word))
@@ -398,6 +407,33 @@ def _coordination(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: 
     )
 
 
+def _name_part(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str) -> Phrase | None:
+    """ "go to O'Toole's" for "O'Toole's Tavern", "Quay Rd" for "Quay Rd @ Mill Ln": the longest run of words
+    from j that is part of the names of one region only and holds a word no other region's names hold, right
+    after a word that puts a place next ("to", "visit", "avoid", "then"...). It reads as that full name."""
+    if i == 0 or tokens[i - 1].lower not in _NAME_CUES or tokens[i].boundary_before:
+        return None
+    for length in range(min(index.longest_label, len(tokens) - j), 0, -1):
+        span = tokens[j : j + length]
+        if any(t.boundary_before for t in span[1:]):
+            continue
+        words = tuple(t.norm for t in span)
+        owners = index.parts.get(words, frozenset())
+        if len(owners) != 1 or not any(index.distinctive(word) for word in words) or any(t.corrected for t in span):
+            continue
+        after = j + length
+        if after < len(tokens) and not tokens[after].boundary_before and tokens[after].lower not in STOP_WORDS:
+            return None  # "the parking lot": the phrase goes on, so it names something else
+        (region,) = owners
+        label = next(label for label in index.by_id[region].labels if _contains(label, words))
+        return Phrase(first=i, stop=j + length, quantifier=kind, words=label, plural=False)
+    return None
+
+
+def _contains(label: tuple[str, ...], words: tuple[str, ...]) -> bool:
+    return any(label[k : k + len(words)] == words for k in range(len(label) - len(words) + 1))
+
+
 def _modifier_phrase(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str) -> Phrase | None:
     """A colour or possessor standing for its region: "through blue", "the red or the yellow room", "Ana's"."""
     token = tokens[j]
@@ -410,6 +446,7 @@ def _modifier_phrase(index: WorldIndex, tokens: list[Token], i: int, j: int, kin
     return Phrase(first=i, stop=j + 1, quantifier=kind, words=(token.norm,), plural=False, modifier_only=True)
 
 
+_NAME_CUES = BARE_PLACE_CUES | {"and", "or", "then", "nor", "either", "neither", "go", "head", "walk", "drive"}
 SEQUENCE_CUES = frozenset({"then", "next", "finally", "lastly", "afterwards", "first"})
 
 
