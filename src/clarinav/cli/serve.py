@@ -30,7 +30,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="SQLite file or postgresql:// URL (default $CLARINAV_DATABASE_URL, else the "
                              "preference memory's location)")
     parser.add_argument("--worlds", metavar="DIR", type=Path, default=None,
-                        help="directory of world YAML files to offer (default $CLARINAV_WORLDS, else ./worlds)")
+                        help="directory of world YAML files to offer (default $CLARINAV_WORLDS, else ./worlds, else "
+                             "the example worlds installed with clarinav)")
     parser.add_argument("--workers", type=int, default=1, metavar="N", help="server processes (default: 1)")
     parser.add_argument("--max-body-bytes", type=int, default=None, metavar="N",
                         help="largest request body accepted; larger ones get 413 (default: 1 MiB)")
