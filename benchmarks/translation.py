@@ -86,7 +86,7 @@ def main() -> None:
         p90 = statistics.quantiles(samples, n=10)[-1]
         print(f"| {name:<28} | {median:9.2f} | {p90:6.2f} | {median / baseline:10.1f} |")
     keys = {"grounding only (baseline)": "grounding", "embedded, grammar only": "grammar",
-            "embedded (grammar + model)": "embedded"}
+            "embedded (grammar + model)": "embedded", "embedded, pattern commands": "patterns"}
     for name, samples in rows:
         record(f"translation.{keys[name]}_ms", statistics.median(samples), "ms",
                f"translation latency per instruction, {name}", runs=len(samples), state="warm")
