@@ -28,6 +28,8 @@ import statistics
 import time
 from pathlib import Path
 
+from recording import record
+
 from clarinav.planning import plan
 from clarinav.world import World, grid_world, load_world
 
@@ -94,9 +96,21 @@ def main() -> None:
                 row["gcs_m"], row["bound_m"] = full.cost, full.lower_bound
             rows.append(row)
             print(_line(row), flush=True)
+            record(f"planning.grid_{r * c}.k{goals}.discrete_ms", discrete_ms, "ms",
+                   f"discrete plan (DFA construction included), {r * c}-room grid, {goals} goals in order and "
+                   "one region avoided", runs=repeats, state="warm")
     if any(row["gcs_ms"] is None for row in rows):
         print(f"GCS skipped where rooms x (goals + 1) > {GCS_MAX_PRODUCT} (a single solve takes minutes there)"
               if not args.quick else "GCS skipped (--quick)")
+    solved = [row for row in rows if row["bound_m"] is not None]
+    if solved:
+        record("planning.grids.worst_gap_pct", max(100.0 * (row["smooth_m"] / row["bound_m"] - 1.0) for row in solved),
+               "%", f"default plan's worst gap to the GCS lower bound on grids of {min(r['rooms'] for r in solved)} "
+               f"to {max(r['rooms'] for r in solved)} rooms", statistic="max", runs=len(solved))
+        record("planning.grids.gcs_min_s", min(row["gcs_ms"] for row in solved) / 1000, "s",
+               "fastest full GCS solve on those grids", statistic="min", runs=len(solved))
+        record("planning.grids.gcs_max_s", max(row["gcs_ms"] for row in solved) / 1000, "s",
+               "slowest full GCS solve on those grids", statistic="max", runs=len(solved))
     _plot(rows, Path(args.plot))
     print(f"wrote {args.plot}")
 
@@ -104,6 +118,7 @@ def main() -> None:
 def gaps(worlds: Path = Path("worlds")) -> None:
     """Per map: three seeded goals visited (1) alone, (2) in order, (3) in any order; cost against the bound."""
     print(f"{'world':<10} {'formula':<58} {'ours m':>8} {'GCS m':>8} {'bound m':>8} {'gap':>7} {'GCS s':>7}")
+    worst, cases, equal = 0.0, 0, 0
     for path in sorted(worlds.glob("*.yaml")):
         world = load_world(path)
         allowed = sorted(r for r in world.reachable() if r not in world.forbidden and r != world.start_region)
@@ -116,6 +131,14 @@ def gaps(worlds: Path = Path("worlds")) -> None:
             gap = 100.0 * (ours.cost / full.lower_bound - 1.0)
             print(f"{world.name:<10} {formula:<58} {ours.cost:>8.3f} {full.cost:>8.3f} {full.lower_bound:>8.3f} "
                   f"{gap:>6.2f}% {seconds:>7.2f}", flush=True)
+            worst, cases = max(worst, gap), cases + 1
+            equal += ours.cost <= full.cost * (1 + 1e-6)
+    maps = len(list(worlds.glob("*.yaml")))
+    record("planning.gaps.worst_pct", worst, "%", f"default plan's worst gap to the GCS lower bound, {cases} cases "
+           f"on the {maps} example maps", statistic="max", runs=cases)
+    record("planning.gaps.cases", cases, "", "cases of the gap table", statistic="count")
+    record("planning.gaps.equal_to_gcs", equal, "", "cases where the default plan is no longer than GCS's best",
+           statistic="count", runs=cases)
 
 
 def patrols(repeats: int, path: Path = Path("worlds/hospital.yaml")) -> None:
@@ -170,6 +193,11 @@ def patrols(repeats: int, path: Path = Path("worlds/hospital.yaml")) -> None:
         kind = "lasso" if result.cycle else "ends"
         print(f"{name:<34} {kind:<7} {cold:>8.1f} {warm:>8.1f} {fresh_ms:>9.1f} {rough:>11.1f} "
               f"{fresh_ms / base:>7.2f} {result.cost:>9.2f} {result.cycle_cost:>7.2f}", flush=True)
+        if name.startswith("patrol ") and name[7:].isdigit():
+            key, what = f"planning.patrol_{name[7:]}", f"a patrol of {name[7:]} places on {world.name}"
+            record(f"{key}.warm_ms", warm, "ms", f"{what}, smoothing cached", runs=repeats, state="warm")
+            record(f"{key}.fresh_ms", fresh_ms, "ms", f"{what}, every smoothing solved afresh", runs=repeats)
+            record(f"{key}.polyline_ms", rough, "ms", f"{what}, without smoothing", runs=repeats, state="warm")
     print(f"patrol places: {', '.join(places)}; medians of {repeats}; 'x base' = fresh / fresh of the baseline")
 
 

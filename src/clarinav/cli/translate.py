@@ -17,6 +17,8 @@ from clarinav.cli.common import (
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
+    from clarinav.llm import add_llm_fallback_option
+
     parser = subparsers.add_parser("translate", help="translate an instruction into LTL",
                                    description="Translate a navigation instruction into LTL over the map's "
                                                "region ids and say it back in English. Reads one instruction "
@@ -28,6 +30,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--llm", metavar="SPEC", default=None,
                         help="translate with an LLM ('openai:MODEL' or 'gguf:PATH'; default $CLARINAV_LLM); "
                              "without it, the embedded translator (no network)")
+    add_llm_fallback_option(parser)
     parser.add_argument("text", nargs="*", metavar="TEXT", help="the instruction (default: lines of stdin)")
     parser.set_defaults(handler=run)
 
@@ -38,7 +41,7 @@ def run(args: argparse.Namespace) -> int:
     from clarinav.language.translate.choice import translator_for
 
     world = load_world_arg(args.world, warn=not args.json)
-    translator = translator_for(args.llm)
+    translator = translator_for(args.llm, args.llm_fallback)
     if args.text:
         _print(translate(" ".join(args.text), world, translator=translator), args.json)
         return 0
