@@ -26,12 +26,12 @@ without passing through X" is `!X U Y`), always wins when it is confident.
 from __future__ import annotations
 
 from collections.abc import Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
 from clarinav.language.translate.lifting import LiftedInstruction, fill, fits, instantiate, lift_instruction
 from clarinav.language.translate.parser import avoided_places, construction, parse_lifted
-from clarinav.language.translate.recognise import recognise
+from clarinav.language.translate.recognise import recognise, without_permissions
 from clarinav.language.translate.roles import canonical, roles
 from clarinav.language.translate.types import Translation, TranslationError
 from clarinav.language.translate.validation import problem
@@ -144,7 +144,9 @@ class EmbeddedTranslator:
         if not lifted.slots:
             raise TranslationError(f"the instruction '{text}' names no place on the map '{world.name}'")
         rejected: list[str] = []
-        for answer in self.candidates(lifted, world.name):
+        task = without_permissions(lifted.lifted) if self.override_margin is None else None
+        readings = [lifted] if task is None else [lifted, replace(lifted, lifted=task)]
+        for answer in (answer for reading in readings for answer in self.candidates(reading, world.name)):
             if answer.formula is not None:
                 formula, warnings = instantiate(answer.formula, lifted.slots, world), ()
             else:

@@ -794,6 +794,63 @@ def _explained(text: str) -> bool:
 
 
 @lru_cache(maxsize=4096)
+def permitted_places(lifted: str) -> frozenset[str]:
+    """Lifted atoms of the places a sentence only allows ("feel free to pass through ph1", "you may pop into
+    ph1"): named in a permission clause, never as an obligation and never negated. A reading may leave them
+    out, since being allowed somewhere asks for nothing."""
+    sentence = _sentence(lifted)
+    negated = negated_occurrences(sentence)
+    allowed: set[str] = set()
+    for match in PERMISSION.finditer(sentence.text):
+        start = sentence.char_to_word(match.end())
+        for i in range(start, min(start + 7, len(sentence.words))):
+            if sentence.words[i] in {".", ";", "but", "and", "just"}:
+                break
+            if PLACE.match(sentence.words[i]) and i not in negated:
+                allowed.add(sentence.atom(i))
+    negated_atoms = {sentence.atom(i) for i in negated}
+    return frozenset(atom for atom in allowed
+                     if atom not in negated_atoms and not _required(sentence, atom, negated))
+
+
+CLAUSE_END = {".", ";", ",", "but", "just"}
+
+
+def without_permissions(lifted: str) -> str | None:
+    """The sentence with its permission clauses about places left out ("head to ph0, and feel free to cut
+    through ph1" is "head to ph0"), or None when it has none: what is only allowed asks for nothing, so the
+    rest of the sentence is the task."""
+    sentence = _sentence(lifted)
+    permitted = permitted_places(lifted)
+    if not permitted:
+        return None
+    words = sentence.words
+    drop: set[int] = set()
+    for match in PERMISSION.finditer(sentence.text):
+        at = sentence.char_to_word(match.start())
+        start = at
+        while start > 0 and words[start - 1] not in CLAUSE_END | {"and"}:
+            start -= 1
+        end = at
+        while end < len(words) and words[end] not in CLAUSE_END:
+            end += 1
+        span = range(start, end)
+        if any(PLACE.match(words[i]) and sentence.atom(i) in permitted for i in span):
+            drop.update(span)
+            if start > 0 and words[start - 1] == "and":
+                drop.add(start - 1)
+    kept: list[str] = []
+    for i, word in enumerate(words):
+        if i in drop:
+            continue
+        if word in {".", ",", ";"} and (not kept or kept[-1] in {".", ",", ";"}):
+            if kept:
+                kept[-1] = word  # a run of punctuation left by the cut keeps its last mark
+            continue
+        kept.append(word)
+    return " ".join(kept) if any(PLACE.match(w) for w in kept) else None
+
+
 def negated_places(lifted: str, after_only: bool = False) -> frozenset[str]:
     """Lifted atoms ('p0', ...) of the places a sentence says to keep out of somewhere; with `after_only`,
     only those negated after they are named ("ph0 and ph1 should never be visited")."""

@@ -1,5 +1,6 @@
 """The last check every translator's answer passes: it keeps every place the grounding found and keeps out of
-every place the instruction negates.
+every place the instruction negates. A place named only in a permission ("feel free to pass through ph1")
+is allowed, not required: a reading may leave it out, and may not ask to go there.
 
 A translation that leaves out a place ("find ph0, ph1, ph2, ph3 and ph4" read as four of them) or turns a
 prohibition into a visit ("ph0 and ph1 should never be visited" read as a route through them) is worse
@@ -14,7 +15,7 @@ from typing import TYPE_CHECKING
 
 from clarinav.language.translate.lifting import LiftedInstruction, object_variants
 from clarinav.language.translate.parser import avoided_places
-from clarinav.language.translate.recognise import negated_places
+from clarinav.language.translate.recognise import negated_places, permitted_places
 from clarinav.ltl import Atom, Formula, Not, nnf
 
 if TYPE_CHECKING:
@@ -26,17 +27,37 @@ def _kept_out(formula: Formula) -> frozenset[str]:
                      if isinstance(node, Not) and isinstance(node.arg, Atom))
 
 
+def _required_somewhere(formula: Formula) -> frozenset[str]:
+    """Atoms that occur un-negated in the formula's negation normal form."""
+    required: set[str] = set()
+    stack = [nnf(formula)]
+    while stack:
+        node = stack.pop()
+        if isinstance(node, Atom):
+            required.add(node.name)
+        elif not (isinstance(node, Not) and isinstance(node.arg, Atom)):
+            stack.extend(node.children)
+    return frozenset(required)
+
+
 def problem(formula: Formula, lifted: LiftedInstruction, world: World, keep_every_place: bool = True) -> str | None:
     """Why `formula` does not say what the instruction says about its places, or None when it does;
     `keep_every_place` False (dataset evaluations only) lets a reading leave a place out."""
     atoms = formula.atoms()
     missing = []
-    for slot in lifted.slots if keep_every_place else ():
+    permitted = permitted_places(lifted.lifted)
+    for index, slot in enumerate(lifted.slots if keep_every_place else ()):
+        if f"p{index}" in permitted:
+            continue
         names = set(slot.ids) | {v for region in slot.ids for v in object_variants(region, world)}
         if not names & atoms:
             missing.append(slot.text)
     if missing:
         return f"the reading leaves out places the instruction names: {', '.join(missing)}"
+    required = _required_somewhere(formula) if keep_every_place else frozenset()
+    for index in sorted(int(atom[1:]) for atom in permitted):
+        if index < len(lifted.slots) and set(lifted.slots[index].ids) & required:
+            return f"the instruction only allows {lifted.slots[index].text}, but the reading asks to go there"
     kept_out = _kept_out(formula)
     negated = avoided_places(lifted.lifted) | negated_places(lifted.lifted, after_only=True)
     for atom in sorted(negated):
