@@ -100,6 +100,7 @@ _AFTER_NEG = _re(r"(?:should|must|can|could|may|might|will|would|is|are|has to|h
                  r"(?:never|not|no longer) (?:\w+ ){0,3}?(?:visit\w*|enter\w*|reach\w*|allow\w*|permitted|true"
                  r"|hold|happen|occur|go\w*|touch\w*|approach\w*|set foot)|(?:is|are) (?:off limits|forbidden"
                  r"|prohibited|banned|not allowed|out of bounds|closed|to be avoided)|can never")
+CONDITION_BEFORE = re.compile(r"\b(?:until|till|before|when|whenever|once|if|as soon as)\s*$")
 CLAUSE_END = {".", "then", "but", "while", "whilst", ";", "finally", "afterwards", "thereafter", "also"}
 
 STAY = _re(r"stay\w*|remain\w*|wait\w*|linger\w*|keep(?:ing)? (?:going on|being|standing|waiting)|hold\w*|sit"
@@ -802,6 +803,8 @@ def permitted_places(lifted: str) -> frozenset[str]:
     negated = negated_occurrences(sentence)
     allowed: set[str] = set()
     for match in PERMISSION.finditer(sentence.text):
+        if CONDITION_BEFORE.search(sentence.text[:match.start()]):
+            continue  # "wait in ph0 until you can go to ph1": the place is a condition, not a permission
         start = sentence.char_to_word(match.end())
         for i in range(start, min(start + 7, len(sentence.words))):
             if sentence.words[i] in {".", ";", "but", "and", "just"}:

@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING
 from clarinav.language.translate.lifting import LiftedInstruction, object_variants
 from clarinav.language.translate.parser import avoided_places
 from clarinav.language.translate.recognise import negated_places, permitted_places
-from clarinav.ltl import Atom, Formula, Not, nnf
+from clarinav.ltl import Always, And, Atom, Formula, FormulaTooComplexError, Not, conj, nnf, to_dfa
 
 if TYPE_CHECKING:
     from clarinav.world import World
@@ -27,17 +27,14 @@ def _kept_out(formula: Formula) -> frozenset[str]:
                      if isinstance(node, Not) and isinstance(node.arg, Atom))
 
 
-def _required_somewhere(formula: Formula) -> frozenset[str]:
-    """Atoms that occur un-negated in the formula's negation normal form."""
-    required: set[str] = set()
-    stack = [nnf(formula)]
-    while stack:
-        node = stack.pop()
-        if isinstance(node, Atom):
-            required.add(node.name)
-        elif not (isinstance(node, Not) and isinstance(node.arg, Atom)):
-            stack.extend(node.children)
-    return frozenset(required)
+def _requires(formula: Formula, places: tuple[str, ...], world: World) -> bool:
+    """Whether every trace over the map's regions that satisfies `formula` enters one of `places`: the
+    formula with "never enter them" added has no trace. "At most once" does not require a place; "F(a & F b)"
+    requires both."""
+    try:
+        return to_dfa(And(formula, conj(*(Always(Not(Atom(p))) for p in places))), world.atoms).witness() is None
+    except FormulaTooComplexError:
+        return False
 
 
 def problem(formula: Formula, lifted: LiftedInstruction, world: World, keep_every_place: bool = True) -> str | None:
@@ -54,9 +51,8 @@ def problem(formula: Formula, lifted: LiftedInstruction, world: World, keep_ever
             missing.append(slot.text)
     if missing:
         return f"the reading leaves out places the instruction names: {', '.join(missing)}"
-    required = _required_somewhere(formula) if keep_every_place else frozenset()
-    for index in sorted(int(atom[1:]) for atom in permitted):
-        if index < len(lifted.slots) and set(lifted.slots[index].ids) & required:
+    for index in sorted(int(atom[1:]) for atom in permitted) if keep_every_place else ():
+        if index < len(lifted.slots) and _requires(formula, lifted.slots[index].ids, world):
             return f"the instruction only allows {lifted.slots[index].text}, but the reading asks to go there"
     kept_out = _kept_out(formula)
     negated = avoided_places(lifted.lifted) | negated_places(lifted.lifted, after_only=True)
