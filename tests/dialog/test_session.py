@@ -333,3 +333,33 @@ def test_a_generic_place_may_be_free_space(make_session):
     [question] = session.start("Go to the place where we keep the bikes")
     assert "hallway" in question.options and "garage" not in question.options
     assert session.reply("the hallway")[0].ltl == "F hallway"
+
+
+class _UnsureTranslator:
+    """A translator that is never sure: it refuses, offering its best reading."""
+
+    name = "unsure"
+
+    def translate(self, text, world):
+        from clarinav.language.translate import Translation
+        from clarinav.ltl import parse
+
+        guess = Translation(ltl="G F red_room", formula=parse("G F red_room"),
+                            english="Keep visiting the red room.", translator="unsure")
+        raise TranslationError(f"could not understand the instruction '{text}'", best_guess=guess)
+
+
+def test_an_unsure_reading_is_offered_for_confirmation_and_yes_plans_it(make_session):
+    session = make_session(translator=_UnsureTranslator())
+    spec, question = session.start("Do the rounds of the red room")
+    assert isinstance(spec, Spec) and spec.ltl == "G F red_room"
+    assert question.kind == "confirm" and "not sure" in question.text
+    assert session.state is State.AWAIT_CONFIRMATION
+    assert kinds(session.reply("yes")) == ["plan"]
+
+
+def test_an_unsure_reading_the_user_rejects_asks_to_rephrase(make_session):
+    session = make_session(translator=_UnsureTranslator())
+    session.start("Do the rounds of the red room")
+    [rephrase] = session.reply("no")
+    assert rephrase.kind == "clarify" and session.state is State.AWAIT_INSTRUCTION

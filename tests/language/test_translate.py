@@ -177,7 +177,7 @@ def test_the_shipped_translator_keeps_a_confident_grammar_reading(paper) -> None
     templates = ["F p0 & G !p1", "F p0"] * 3
     translator = EmbeddedTranslator(model=TemplateModel().fit(lifted, templates))
     result = translator.translate("reach the red room without passing through the blue room", paper)
-    assert result.translator == "embedded:grammar"
+    assert result.translator != "embedded:model"  # the grammar's reading, or the mission model's same one
     assert equivalent(result.formula, parse("!blue_room U red_room"), paper.ids).equivalent
 
 

@@ -32,7 +32,7 @@ from clarinav.memory import PreferenceStore
 from clarinav.world import World
 
 if TYPE_CHECKING:
-    from clarinav.language.translate import Translator
+    from clarinav.language.translate import Translation, Translator
     from clarinav.llm import ChatModel
     from clarinav.planning import Plan
 
@@ -79,6 +79,7 @@ WAITING = frozenset({State.AWAIT_INSTRUCTION, State.AWAIT_CLARIFICATION, State.A
 MAX_LISTED = 6
 REPHRASE = "Please tell me again what I should do, in other words."
 NEXT = "What shall I do next?"
+UNSURE = "I am not sure I understood. Is this what you mean? (yes/no)"
 
 _DEFAULT_DETECTOR: list[Detector] = []
 
@@ -586,6 +587,9 @@ class DialogSession:
         try:
             translation = self.reader.translate(self.translator, self._understood())
         except TranslationError as error:
+            if error.best_guess is not None and not self._out_of_questions("confirm"):
+                self._offer(error.best_guess)
+                return
             self._say(Error(f"I could not turn '{self.text}' into a task: {error.message}"))
             if self._out_of_questions("clarify"):
                 self._fail(f"I could not understand '{self.text}'")
@@ -603,6 +607,15 @@ class DialogSession:
             self.fresh = True
         else:
             self._go(State.PLAN)
+
+    def _offer(self, guess: Translation) -> None:
+        """Ask the user to confirm a reading the translator was not sure of: yes plans it, no asks again."""
+        self.warnings.extend(guess.warnings)
+        self.spec = {"ltl": guess.ltl, "english": guess.english}
+        self._say(Spec(guess.ltl, guess.english))
+        self.asked["confirm"] += 1
+        self._ask(Question(UNSURE, "confirm"), State.AWAIT_CONFIRMATION)
+        self.fresh = True
 
     def _plan(self) -> None:
         assert self.spec is not None

@@ -31,8 +31,8 @@ EXPECTED = [
     ("lower_restricted_avoidance", [A], 1, "F a"),
     ("lower_restricted_avoidance", [A], 2, "F(a & (a U (!a & (!a U F a))))"),
     ("upper_restricted_avoidance", [A], 1, "!F(a & (a U (!a & (!a U F a))))"),
-    ("exact_restricted_avoidance", [A], 1, "a M (!a | G(a | G !a))"),
-    ("exact_restricted_avoidance", [A], 2, "(a & F(!a & F a)) M (!a | G(a | G(!a | G(a | G !a))))"),
+    ("exact_restricted_avoidance", [A], 1, "!a U (a & (a U G !a))"),
+    ("exact_restricted_avoidance", [A], 2, "!a U (a & (a U (!a & (!a U (a & (a U G !a))))))"),
     ("instantaneous_reaction", [A, B], None, "G(a -> b)"),
     ("delayed_reaction", [A, B], None, "G(a -> F b)"),
     ("prompt_reaction", [A, B], None, "G(a -> X b)"),
@@ -57,7 +57,8 @@ def test_counts_nest_as_at_least_and_at_most(n: int) -> None:
     at_least = spot.formula(to_spot(patterns.lower_restricted_avoidance(A, n)))
     at_most = spot.formula(to_spot(patterns.upper_restricted_avoidance(A, n)))
     exact = spot.formula(to_spot(patterns.exact_restricted_avoidance(A, n)))
-    assert spot.are_equivalent(exact, spot.formula_And([at_least, at_most]))
+    leaves = spot.formula("F G !a")
+    assert spot.are_equivalent(exact, spot.formula_And([at_least, at_most, leaves]))
     if n < patterns.MAX_COUNT:
         more = spot.formula(to_spot(patterns.lower_restricted_avoidance(A, n + 1)))
         assert spot.are_equivalent(at_most, spot.formula_Not(more))

@@ -38,6 +38,7 @@ from clarinav.language.translate.validation import problem
 
 if TYPE_CHECKING:
     from clarinav.language.grounding import Grounding
+    from clarinav.language.translate.mission_model import MissionModel
     from clarinav.language.translate.model import TemplateModel
     from clarinav.ltl import Formula
     from clarinav.world import World
@@ -45,6 +46,8 @@ if TYPE_CHECKING:
 DATASET_OVERRIDE_MARGIN = 1.0
 SEEN_MAP_CONVENTION_SHARE = 0.9
 MODEL_MIN_MARGIN = 0.2  # calibrated on held-out folds: see docs/translation.md, "No confident guesses"
+MISSION_MIN_PROBABILITY = 0.4  # calibrated on held-out writers: see docs/translation.md
+MISSION_OVER_CUES = 0.4  # from this probability the mission model is preferred to the cue rules' reading
 
 
 @dataclass(frozen=True)
@@ -65,8 +68,13 @@ class EmbeddedTranslator:
 
     def __init__(self, model: TemplateModel | None = None, use_model: bool = True,
                  override_margin: float | None = None, skip_unknown_places: bool = False,
-                 min_margin: float = MODEL_MIN_MARGIN) -> None:
+                 min_margin: float = MODEL_MIN_MARGIN, mission: MissionModel | None = None,
+                 mission_min_probability: float = MISSION_MIN_PROBABILITY,
+                 mission_over_cues: float = MISSION_OVER_CUES) -> None:
         self._model = model
+        self._mission = mission
+        self.mission_min_probability = mission_min_probability
+        self.mission_over_cues = mission_over_cues
         self.skip_unknown_places = skip_unknown_places
         self.use_model = use_model
         self.override_margin = override_margin
@@ -80,19 +88,36 @@ class EmbeddedTranslator:
             self._model = default_model()
         return self._model
 
+    @property
+    def mission(self) -> MissionModel:
+        if self._mission is None:
+            from clarinav.language.translate.mission_training import default_mission_model
+
+            self._mission = default_mission_model()
+        return self._mission
+
     def load(self) -> EmbeddedTranslator:
         """Train or load the model now rather than on the first sentence the grammar cannot read (about a
         second from the cache): servers call this at start, before threads share the translator."""
         if self.use_model:
-            _ = self.model
+            _ = self.model, self.mission
         return self
 
     def candidates(self, lifted: LiftedInstruction, world: str = "") -> Iterator[LiftedAnswer]:
         """The readings of a lifted sentence on the map named `world`, best first (see the module doc)."""
         reading = recognise(lifted.lifted)
         pattern = LiftedAnswer("", f"pattern:{reading.pattern}", reading.formula) if reading else None
+        mission = (self.mission.read(lifted.lifted) if self.use_model and self.override_margin is None
+                   and without_permissions(lifted.lifted) is None else None)  # read without the permission
+        sure = mission is not None and mission.probability >= self.mission_min_probability
+        learned = LiftedAnswer("", f"mission:{mission.pattern}", mission.formula) if sure else None
+        first = learned is not None and mission.probability >= self.mission_over_cues
+        if first:
+            yield learned
         if reading is not None and not reading.generic and not reading.weak:
             yield pattern
+        if learned is not None and not first:
+            yield learned
         parsed = parse_lifted(lifted.lifted)
         if parsed.confident:
             if self.override_margin is None or not self.use_model:
@@ -137,9 +162,6 @@ class EmbeddedTranslator:
 
     def translate(self, text: str, world: World, grounding: Grounding | None = None) -> Translation:
         """`grounding`: the caller's grounding of `text`, read instead of grounding it again."""
-        from clarinav.language.verbalize import verbalize
-        from clarinav.ltl import parse, to_spot
-
         lifted = lift_instruction(text, world, skip_unknown=self.skip_unknown_places, grounding=grounding)
         if not lifted.slots:
             raise TranslationError(f"the instruction '{text}' names no place on the map '{world.name}'")
@@ -147,16 +169,37 @@ class EmbeddedTranslator:
         task = without_permissions(lifted.lifted) if self.override_margin is None else None
         readings = [lifted] if task is None else [lifted, replace(lifted, lifted=task)]
         for answer in (answer for reading in readings for answer in self.candidates(reading, world.name)):
-            if answer.formula is not None:
-                formula, warnings = instantiate(answer.formula, lifted.slots, world), ()
-            else:
-                ltl, warnings = fill(answer.template, lifted.slots, world)
-                formula = parse(ltl)
-            reason = problem(formula, lifted, world, keep_every_place=self.override_margin is None)
-            if reason is not None:
-                rejected.append(reason)
-                continue
-            return Translation(ltl=to_spot(formula), formula=formula, english=verbalize(formula, world),
-                               translator=f"{self.name}:{answer.source}", warnings=warnings)
+            translation, reason = self._checked(answer, lifted, world)
+            if translation is not None:
+                return translation
+            rejected.append(reason)
         why = f" ({rejected[0]})" if rejected else " (no reading is sure enough)"
-        raise TranslationError(f"could not understand the instruction '{text}'{why}")
+        raise TranslationError(f"could not understand the instruction '{text}'{why}", self._best_guess(lifted, world))
+
+    def _checked(self, answer: LiftedAnswer, lifted: LiftedInstruction, world: World) -> tuple[Translation | None, str]:
+        """The answer as a translation over the map when it passes the final check, else why it does not."""
+        from clarinav.language.verbalize import verbalize
+        from clarinav.ltl import parse, to_spot
+
+        if answer.formula is not None:
+            formula, warnings = instantiate(answer.formula, lifted.slots, world), ()
+        else:
+            ltl, warnings = fill(answer.template, lifted.slots, world)
+            formula = parse(ltl)
+        reason = problem(formula, lifted, world, keep_every_place=self.override_margin is None)
+        if reason is not None:
+            return None, reason
+        return Translation(ltl=to_spot(formula), formula=formula, english=verbalize(formula, world),
+                           translator=f"{self.name}:{answer.source}", warnings=warnings), ""
+
+    def _best_guess(self, lifted: LiftedInstruction, world: World) -> Translation | None:
+        """The mission model's reading below its threshold, when it passes the final check: what a dialog
+        asks the user to confirm."""
+        if not self.use_model or self.override_margin is not None:
+            return None
+        reading = self.mission.read(lifted.lifted)
+        if reading is None:
+            return None
+        answer = LiftedAnswer("", f"mission:{reading.pattern} (unsure, p={reading.probability:.2f})",
+                              reading.formula)
+        return self._checked(answer, lifted, world)[0]

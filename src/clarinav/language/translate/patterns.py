@@ -4,8 +4,9 @@
 Each builder takes the places (atoms, or a disjunction for "either ... or") in mission order and returns
 the pattern's LTL template, in the variant peer NL-to-LTL work labels its data with (the "fixed" templates
 of Lang2LTL's sampler: after a visit the robot need not leave at the very next step; "exactly N" is
-"at least N and at most N"). The templates are read over infinite traces; docs/translation.md gives each
-one's English wordings and read-back. `PATTERNS` lists them with their arity for the recogniser, the
+"at least N and at most N", then out of the place for good, as the template's `a U G !a` ends). The
+templates are read over infinite traces; docs/translation.md gives each one's English wordings and
+read-back. `PATTERNS` lists them with their arity for the recogniser, the
 read-back and the tests.
 """
 
@@ -148,8 +149,9 @@ def upper_restricted_avoidance(place: Formula, n: int) -> Formula:
 
 
 def exact_restricted_avoidance(place: Formula, n: int) -> Formula:
-    """Exactly n separate visits."""
-    return conj(lower_restricted_avoidance(place, n), upper_restricted_avoidance(place, n))
+    """Exactly n separate visits, then out for good (F G !a), as the published template ends in `a U G !a`."""
+    return conj(lower_restricted_avoidance(place, n), upper_restricted_avoidance(place, n),
+                Eventually(Always(Not(place))))
 
 
 # --- triggers: rules that hold all the time ------------------------------------------------------------

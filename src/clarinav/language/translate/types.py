@@ -13,7 +13,15 @@ if TYPE_CHECKING:
 
 
 class TranslationError(InfeasibleError):
-    """The instruction cannot be turned into a formula over this map; the message names the failing words."""
+    """The instruction cannot be turned into a formula over this map; the message names the failing words.
+
+    `best_guess` is the translator's most likely reading when it had one it was not sure enough of to answer
+    with (it passed the final check): a dialog offers it for a yes/no confirmation instead of asking to
+    rephrase; the CLI and the API still refuse with exit code 3."""
+
+    def __init__(self, message: str, best_guess: Translation | None = None) -> None:
+        super().__init__(message)
+        self.best_guess = best_guess
 
 
 @dataclass(frozen=True)

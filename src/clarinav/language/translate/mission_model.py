@@ -1,0 +1,219 @@
+"""A learned reader of mission patterns: lifted sentence -> pattern, mission order of its places, count.
+
+Why learned: the cue rules of `recognise.py` were written from their authors' own wordings, and read fewer than
+half of the commands another writer produced for the same patterns (benchmarks/heldout). This model learns
+the catalogue's patterns from wordings by several writers in different styles (data/pattern_wordings.jsonl),
+so what one writer says differently another has usually said too. It is a multinomial logistic regression
+(scikit-learn) over TF-IDF word 1-3-grams and character 2-5-grams of the normalised sentence, with the places
+written as role tokens (`pha` the first named, `phz` the last, `phm` between): the words around a role token
+tell which place triggers and which responds. When the MiniLM model is installed, the sentence's embedding
+(places as x, y, z) joins the features: in leave-one-writer-out cross-validation it added 2-4 points, as it
+knows that "swing by" and "stop at" mean much the same. Its probability decides whether it answers at all; the
+threshold is calibrated on held-out writers (docs/translation.md, "No confident guesses").
+
+The label is the pattern and whether the mission order is the order of mention ("visit ph0, then ph1") or
+its reverse ("visit ph1, but only after ph0"); the count of restricted avoidance is not learned but read
+from the number the sentence says (`read_count`), with "more than" / "fewer than" moving it by one.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from clarinav.language.translate import patterns
+from clarinav.language.translate.lexicon import normalise
+from clarinav.ltl import Atom, Formula
+
+PLACEHOLDER = re.compile(r"\bph(\d+)\b")
+REVERSED = ":reversed"
+_NUMBERS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9,
+            "ten": 10, "once": 1, "twice": 2, "thrice": 3, "single": 1}
+_COUNT = re.compile(r"\b(?:(\d+)|(one|two|three|four|five|six|seven|eight|nine|ten)|(once|twice|thrice)"
+                    r"|(?:a|one) (single) (?:time|visit|occasion|trip))\b")
+_TIMES_AFTER = re.compile(r"^\s*(?:\w+ ){0,2}?(?:times?|visits?|occasions?|trips?|rounds?|stops?|x)\b")
+_NOT = r"(?<!\bno )(?<!\bnot )(?<!\bnever )"  # "no more than 3" is "at most 3"
+_MORE_THAN = re.compile(rf"\b{_NOT}(?:more than|over|above|exceed\w*|greater than)\s*$")
+_FEWER_THAN = re.compile(rf"\b{_NOT}(?:fewer than|less than|under|below)\s*$")
+
+
+@dataclass(frozen=True)
+class MissionReading:
+    """A pattern over lifted atoms ("p0", ...) in mission order, with the model's probability."""
+
+    pattern: str
+    places: tuple[str, ...]
+    count: int | None
+    probability: float
+
+    @property
+    def formula(self) -> Formula:
+        return patterns.build(self.pattern, [Atom(p) for p in self.places], self.count)
+
+
+def role_text(lifted: str) -> str:
+    """The normalised sentence with each place as its role token: pha (named first), phz (last), phm."""
+    text = normalise(lifted)
+    order = list(dict.fromkeys(PLACEHOLDER.findall(text)))
+    if not order:
+        return text
+
+    def role(match: re.Match[str]) -> str:
+        index = order.index(match.group(1))
+        return "pha" if index == 0 else "phz" if index == len(order) - 1 else "phm"
+
+    return PLACEHOLDER.sub(role, text)
+
+
+def read_count(lifted: str, pattern: str = "exact_restricted_avoidance") -> int | None:
+    """The number of visits the sentence states for a counting `pattern` ("at least 3 times", "twice"); a
+    comparison in the pattern's own direction moves it by one ("visit more than twice" is at least 3, "fewer
+    than 3 times" at most 2; "do not enter more than twice" is at most 2). None when the sentence states no
+    number or several different ones."""
+    text = PLACEHOLDER.sub("place", normalise(lifted))
+    found: set[int] = set()
+    for match in _COUNT.finditer(text):
+        digits, word, adverb, single = match.groups()
+        if (digits or word) and not _TIMES_AFTER.match(text[match.end():]):
+            continue
+        n = int(digits) if digits else _NUMBERS[word or adverb or single]
+        before = text[:match.start()]
+        if pattern == "lower_restricted_avoidance" and _MORE_THAN.search(before):
+            n += 1
+        elif pattern == "upper_restricted_avoidance" and _FEWER_THAN.search(before):
+            n -= 1
+        found.add(n)
+    if len(found) != 1:
+        return None
+    (n,) = found
+    return n if 1 <= n <= patterns.MAX_COUNT else None
+
+
+def label(pattern: str, order: Sequence[str]) -> str | None:
+    """The class of a pattern whose places, in mission order, are `order` (placeholders "ph<i>" numbered by
+    first mention); None when the order is neither the order of mention nor its reverse."""
+    mentioned = sorted(order, key=lambda p: int(p[2:]))
+    if list(order) == mentioned:
+        return pattern
+    if list(order) == mentioned[::-1]:
+        return pattern + REVERSED
+    return None
+
+
+@lru_cache(maxsize=2)
+def _embedder(cached: bool):  # type: ignore[no-untyped-def]
+    """MiniLM, loaded once; training goes through the disk cache of embeddings, one sentence does not."""
+    from clarinav.language.embedders import get_embedder
+
+    return get_embedder("minilm", cached=cached)
+
+
+class SentenceEmbedding:
+    """A scikit-learn transformer: the MiniLM embedding of each role text, times `weight` (sparse, so it
+    joins the n-gram features). The embedder is looked up at use, so a pickled model holds no weights."""
+
+    def __init__(self, weight: float = 1.0) -> None:
+        self.weight = weight
+
+    def fit(self, texts: Sequence[str], labels: object = None) -> SentenceEmbedding:
+        return self
+
+    def transform(self, texts: Sequence[str]):
+        import scipy.sparse
+
+        plain = [re.sub(r"\bph([amz])\b", lambda m: {"a": "x", "m": "y", "z": "z"}[m.group(1)], t) for t in texts]
+        return scipy.sparse.csr_matrix(_embedder(cached=len(plain) > 1).embed(plain) * self.weight)
+
+    def get_params(self, deep: bool = True) -> dict[str, float]:
+        return {"weight": self.weight}
+
+    def set_params(self, **params: float) -> SentenceEmbedding:
+        self.weight = params.get("weight", self.weight)
+        return self
+
+
+class MissionModel:
+    """`C`: the logistic regression's inverse regularisation; `min_probability`: below it `predict` gives
+    None; `embeddings`: add the MiniLM sentence embedding to the n-gram features (needs the model package)."""
+
+    def __init__(self, C: float = 10.0, min_probability: float = 0.5, embeddings: bool = False,
+                 seed: int = 0) -> None:
+        self.C = C
+        self.min_probability = min_probability
+        self.embeddings = embeddings
+        self.seed = seed
+
+    def _pipeline(self):
+        from sklearn.feature_extraction.text import TfidfVectorizer
+        from sklearn.linear_model import LogisticRegression
+        from sklearn.pipeline import FeatureUnion, make_pipeline
+
+        parts = [
+            ("words", TfidfVectorizer(ngram_range=(1, 3), token_pattern=r"[a-z0-9]+|[,.]", sublinear_tf=True)),
+            ("chars", TfidfVectorizer(analyzer="char_wb", ngram_range=(2, 5), sublinear_tf=True, min_df=2)),
+        ]
+        if self.embeddings:
+            parts.append(("meaning", SentenceEmbedding()))
+        return make_pipeline(FeatureUnion(parts), LogisticRegression(C=self.C, max_iter=3000,
+                                                                     random_state=self.seed))
+
+    def fit(self, lifted: Sequence[str], labels: Sequence[str]) -> MissionModel:
+        self.pipeline_ = self._pipeline().fit([role_text(t) for t in lifted], list(labels))
+        self.classes_ = tuple(str(c) for c in self.pipeline_.classes_)
+        return self
+
+    def probabilities(self, lifted: str) -> dict[str, float]:
+        """Each class's probability, over the classes that fit the sentence's places and count."""
+        places = list(dict.fromkeys(PLACEHOLDER.findall(lifted)))
+        proba = self.pipeline_.predict_proba([role_text(lifted)])[0]
+        fitting = {c: float(p) for c, p in zip(self.classes_, proba) if _fits(c, len(places), lifted)}
+        total = sum(fitting.values())
+        return {c: p / total for c, p in fitting.items()} if total > 0 else {}
+
+    def read(self, lifted: str) -> MissionReading | None:
+        """The most probable reading that fits the sentence, whatever its probability."""
+        ranked = sorted(self.probabilities(lifted).items(), key=lambda item: -item[1])
+        if not ranked:
+            return None
+        best, probability = ranked[0]
+        pattern = best.removesuffix(REVERSED)
+        places = [f"p{i}" for i in dict.fromkeys(PLACEHOLDER.findall(lifted))]
+        if best.endswith(REVERSED):
+            places.reverse()
+        count = read_count(lifted, pattern) if patterns.PATTERNS[pattern].kind == "count" else None
+        return MissionReading(pattern, tuple(places), count, probability)
+
+    def predict(self, lifted: str) -> MissionReading | None:
+        """The best reading when its probability reaches `min_probability`, else None."""
+        reading = self.read(lifted)
+        return reading if reading is not None and reading.probability >= self.min_probability else None
+
+
+def _fits(label: str, place_count: int, lifted: str) -> bool:
+    pattern = patterns.PATTERNS[label.removesuffix(REVERSED)]
+    if label.endswith(REVERSED) and place_count < 2:
+        return False
+    if pattern.kind == "pair":
+        return place_count == 2
+    if pattern.kind == "count":
+        return place_count == 1 and read_count(lifted, pattern.name) is not None
+    return place_count >= 1
+
+
+def accuracy(model: MissionModel, lifted: Sequence[str], labels: Sequence[str]) -> float:
+    """Share of sentences whose best fitting reading has the right label."""
+    hits = []
+    for text, gold in zip(lifted, labels):
+        reading = model.read(text)
+        hits.append(reading is not None and label_of(reading, text) == gold)
+    return float(np.mean(hits)) if hits else 0.0
+
+
+def label_of(reading: MissionReading, lifted: str) -> str:
+    first = list(dict.fromkeys(PLACEHOLDER.findall(lifted)))
+    reversed_order = len(first) > 1 and reading.places[0] != f"p{first[0]}"
+    return reading.pattern + (REVERSED if reversed_order else "")

@@ -1,0 +1,69 @@
+"""Training the mission-pattern model (mission_model.py) on the wordings of data/pattern_wordings.jsonl, cached.
+
+The shipped model learns every wording whose split is not "test" (those are scored by benchmarks/patterns.py
+and never learned), each rendered `PER_WORDING` times with different list lengths and counts. The cache file's
+name hashes the wordings, the code that renders and learns them and whether the MiniLM embedding is used, so
+a change to any of them trains once (about 20 s; the first MiniLM training embeds ~6,000 sentences, a minute).
+"""
+
+from __future__ import annotations
+
+import pickle
+from collections.abc import Iterable
+from functools import lru_cache
+from pathlib import Path
+
+from clarinav.language.translate.mission_model import MissionModel, label
+from clarinav.language.translate.wordings import WORDINGS_FILE, Wording, load_wordings, rendered_examples
+
+MODEL_VERSION = "mission-1"
+PER_WORDING = 3
+CODE_PACKAGES = ("language/translate",)
+
+
+def train_mission_model(wordings: Iterable[Wording], embeddings: bool, seed: int = 0) -> MissionModel:
+    """A model fitted on renderings of `wordings` (those whose places come in mention order or its reverse)."""
+    pairs = [(r.lifted, label(r.pattern, r.order)) for r in rendered_examples(wordings, PER_WORDING, seed)]
+    pairs = [(text, gold) for text, gold in pairs if gold is not None]
+    return MissionModel(embeddings=embeddings, seed=seed).fit([t for t, _ in pairs], [g for _, g in pairs])
+
+
+def uses_embeddings() -> bool:
+    from clarinav.language.embedders import default_embedder
+
+    return default_embedder() == "minilm"
+
+
+def default_mission_model_path() -> Path:
+    from clarinav.language.embedders import cache_dir
+    from clarinav.resources import data_file, source_digest
+
+    digest = source_digest(CODE_PACKAGES)
+    digest.update(f"{MODEL_VERSION}:{uses_embeddings()}\n".encode())
+    digest.update(data_file(WORDINGS_FILE).read_bytes())
+    return cache_dir() / "models" / f"mission-{digest.hexdigest()[:16]}.pkl"
+
+
+@lru_cache(maxsize=1)
+def default_mission_model(progress: bool = True) -> MissionModel:
+    """The model trained on the shipped wordings, loaded from the user cache when it is there."""
+    import tempfile
+
+    from clarinav.language.training_notice import announce_training
+
+    path = default_mission_model_path()
+    if path.is_file():
+        try:
+            with path.open("rb") as handle:
+                return pickle.load(handle)
+        except (OSError, EOFError, pickle.UnpicklingError, AttributeError, ImportError):
+            pass  # an unreadable cache entry is rebuilt below
+    if progress:
+        announce_training("mission-pattern model", "about half a minute")
+    wordings = [w for w in load_wordings() if w.split != "test"]
+    model = train_mission_model(wordings, embeddings=uses_embeddings())
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.NamedTemporaryFile(dir=path.parent, suffix=".tmp", delete=False) as handle:
+        pickle.dump(model, handle)
+    Path(handle.name).replace(path)
+    return model
