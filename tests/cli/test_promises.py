@@ -44,7 +44,7 @@ def test_an_unknown_world_is_one_line_that_points_at_world_list(capsys):
 def test_models_status_says_whether_each_default_model_is_built(capsys):
     assert main(["models", "status", "--json"]) == 0
     rows = json.loads(capsys.readouterr().out)["models"]
-    assert [row["model"] for row in rows] == ["ambiguity detector", "translation model"]
+    assert [row["model"] for row in rows] == ["ambiguity detector", "translation model", "mission-pattern model"]
     assert all(isinstance(row["ready"], bool) and row["path"] for row in rows)
 
 

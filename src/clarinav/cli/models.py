@@ -37,12 +37,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def _models() -> list[dict[str, object]]:
     from clarinav.language.ambiguity import AmbiguityDetector
     from clarinav.language.embedders import default_embedder
+    from clarinav.language.translate.mission_training import default_mission_model_path
     from clarinav.language.translate.training import default_model_path
 
     embedder = default_embedder()
     rows: list[dict[str, object]] = [
         {"model": "ambiguity detector", "embedder": embedder, "path": AmbiguityDetector.default_path(embedder)},
         {"model": "translation model", "path": default_model_path()},
+        {"model": "mission-pattern model", "path": default_mission_model_path()},
     ]
     for row in rows:
         row["ready"] = row["path"].is_file()  # type: ignore[union-attr]
@@ -68,6 +70,7 @@ def _status(args: argparse.Namespace) -> int:
 
 def _build(args: argparse.Namespace) -> int:
     from clarinav.language.ambiguity import AmbiguityDetector
+    from clarinav.language.translate.mission_training import default_mission_model, default_mission_model_path
     from clarinav.language.translate.training import default_model, default_model_path
 
     timings = {}
@@ -79,6 +82,11 @@ def _build(args: argparse.Namespace) -> int:
         default_model_path().unlink(missing_ok=True)
     default_model()
     timings["translation model"] = time.perf_counter() - start
+    start = time.perf_counter()
+    if args.retrain:
+        default_mission_model_path().unlink(missing_ok=True)
+    default_mission_model()
+    timings["mission-pattern model"] = time.perf_counter() - start
     rows = _models()
     if args.json:
         print_json({"models": [{**row, "seconds": round(timings[str(row["model"])], 2)} for row in rows]})
