@@ -18,7 +18,8 @@ COLOURS = ("red", "green", "blue", "pink", "yellow", "white", "orange", "purple"
            "turquoise", "lavender", "gold", "black", "plum", "coral")
 FRAMES = ("go to the {c} {n}", "go to the {n} painted {c}", "go to the {n} that's {c}", "go to the {n} in {c}",
           "visit the {n} with a {c} theme", "avoid the {c}-coloured {n}", "please head to the {n} which is {c}")
-SIZES = {"big": "large", "large": "large", "bigger": "large", "small": "small", "tiny": "small", "smaller": "small"}
+SIZES = {"big": "large", "large": "large", "bigger": "large", "small": "small", "tiny": "small", "smaller": "small",
+         "roomy": "large", "sizeable": "large", "petite": "small", "cozy": "small", "wee": "small"}
 
 
 def _fits_colour(said: str, region_colours: frozenset[str], shades: tuple[str, ...]) -> bool:

@@ -19,7 +19,12 @@ from clarinav.language.grounding.index import WorldIndex
 from clarinav.language.grounding.matching import Reading, split_head
 from clarinav.language.grounding.phrases import Phrase
 from clarinav.language.grounding.tokens import Token
-from clarinav.language.grounding.vocabulary import ANAPHORIC_PLACE_NOUNS
+from clarinav.language.grounding.vocabulary import (
+    ANAPHORIC_PLACE_NOUNS,
+    LIST_ORDER_WORDS,
+    LIST_PLACE_NOUNS,
+    STOP_WORDS,
+)
 
 Settled = tuple[Phrase, Reading]
 _OPEN = ("preference", "ambiguous")
@@ -130,6 +135,37 @@ def _refers_back(index: WorldIndex, tokens: list[Token], phrase: Phrase, earlier
         and not index.endings.get(words)
         and any(reading.status == "resolved" for _, reading in earlier)
     )
+
+
+def _points_into_list(index: WorldIndex, phrase: Phrase, reading: Reading, others: list[Settled]) -> bool:
+    """ "the next place", "your first destination", "the place that follows it in this list", "each landmark":
+    a generic noun for a stop of the route, with only order words before it and no describing clause, in a
+    sentence that names its places otherwise. It points at those places; it is no place of its own."""
+    words = phrase.words
+    if reading.status == "resolved" or not words or words[-1] not in LIST_PLACE_NOUNS or index.endings.get(words[-1:]):
+        return False
+    if not all(w in LIST_ORDER_WORDS for w in words[:-1]):
+        return False
+    if phrase.quantifier not in ("definite", "self", "universal", "collective", "bare"):
+        return False
+    if phrase.clause and not _about_the_list(index, phrase.clause):
+        return False
+    return any(r.status == "resolved" and p is not phrase for p, r in others)
+
+
+def _about_the_list(index: WorldIndex, clause: tuple[Token, ...]) -> bool:
+    """A clause that speaks of the order of the route ("that follows it in this list", "you reach next"),
+    not of the place ("where I read", "that is blue", "where you started")."""
+    words = [t.norm for t in clause]
+    if any(w in ("i", "we", "my", "our") or w.startswith(("start", "began", "begin")) for w in words):
+        return False
+    describing = [w for w in words if w in index.descriptors and w not in STOP_WORDS]
+    return not describing
+
+
+def drop_list_references(index: WorldIndex, settled: list[Settled]) -> list[Settled]:
+    """The mentions without those that only point at stops of the route the sentence names otherwise."""
+    return [item for item in settled if not _points_into_list(index, item[0], item[1], settled)]
 
 
 def drop_back_references(index: WorldIndex, tokens: list[Token], settled: list[Settled]) -> list[Settled]:

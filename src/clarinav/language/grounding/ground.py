@@ -4,8 +4,9 @@ from __future__ import annotations
 
 from clarinav.language.grounding.access import enterable_only
 from clarinav.language.grounding.designators import distribute
-from clarinav.language.grounding.discourse import drop_back_references, link, speaker, with_context
+from clarinav.language.grounding.discourse import drop_back_references, drop_list_references, link, speaker, with_context
 from clarinav.language.grounding.index import index_of
+from clarinav.language.grounding.located import merge_located
 from clarinav.language.grounding.matching import Reading, settle
 from clarinav.language.grounding.model import Grounding, Mention
 from clarinav.language.grounding.negation import negated_flags
@@ -24,6 +25,7 @@ def ground(text: str, world: World) -> Grounding:
         if settled and phrase.first < settled[-1][0].stop:
             continue
         settled.append(settle(index, with_context(index, phrase, settled, who)))
+    settled = drop_list_references(index, merge_located(index, tokens, text, settled))
     settled = drop_back_references(index, tokens, link(tokens, settled))
     phrases = [phrase for phrase, _ in settled]
     mentions = []

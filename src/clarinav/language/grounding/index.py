@@ -91,6 +91,10 @@ class RegionWords:
     keyed: frozenset[str] = frozenset()
     shades: tuple[str, ...] = ()  # colour-table names of its colours, for perceptual distance
 
+    @property
+    def categories_words(self) -> frozenset[str]:
+        return frozenset(word for category in self.categories for word in category)
+
 
 def _region_words(region: Place) -> RegionWords:
     spelled = (*region.labels, *(label.replace("'", "").replace("’", "") for label in region.labels), region.id)
@@ -264,6 +268,23 @@ class WorldIndex:
             and word not in GENERIC_PLACE_NOUNS
             and word not in COLOURS
             and word not in self.world_words
+        )
+
+    def name_word(self, word: str) -> bool:
+        """True when `word` is a proper-name part of a few regions' names ("peet" in "Peet's Coffee @ Elm St" and
+        "Peet's Coffee @ Oak Ave"): what `distinctive` asks, except that several regions may share it."""
+        owners = self.descriptors.get(word, frozenset())
+        return (
+            0 < len(owners) <= max(2, len(self.entries) // 3)
+            and len(word) >= 3
+            and not word.isdigit()
+            and word not in CLOSED_CLASS
+            and word not in NON_PLACE_NOUNS
+            and word not in GENERIC_PLACE_NOUNS
+            and word not in PLACE_NOUNS
+            and word not in COLOURS
+            and word not in self.world_words
+            and not any(word in self.by_id[r].categories_words for r in owners)
         )
 
     def names(self, head: tuple[str, ...]) -> bool:

@@ -26,6 +26,8 @@ from clarinav.language.grounding.vocabulary import (
     SYNONYMS,
     COLOURS,
     DEFINITE,
+    LOOSE_HEADS,
+    PLACE_NOUNS,
     SELF_POSSESSIVE,
     SIZE_WORD,
     START_HEADS,
@@ -37,6 +39,8 @@ from clarinav.language.grounding.vocabulary import (
 GROUND_DISTANCE = 20.0  # CIEDE2000: a colour this close to the nearest region's colour means it ...
 TIE_MARGIN = 8.0  # ... unless another region's colour is within this much more (a near tie: ask)
 ASK_DISTANCE = 35.0  # up to here a colour is a near miss to ask about; beyond it contradicts the region
+LEAD_DISTANCE = 26.0  # a colour a little past GROUND_DISTANCE still means the nearest region ...
+CLEAR_LEAD = 20.0  # ... when every other coloured candidate is at least this much farther ("salmon": pink, not green)
 _CHOICE = frozenset({"indefinite", "any", "universal", "collective"})
 _OWNERSHIP = ("belong", "owned", "used", "assigned", "reserved")
 
@@ -104,7 +108,8 @@ def colour_fit(index: WorldIndex, word: str, among: frozenset[str], confirm: boo
 
     The colour a region records by that word ("blue" for "navy blue") fits; else a colour of the same basic
     family ("light blue" for "sky blue"), the nearest by CIEDE2000 when several; else the nearest colour when it
-    is within GROUND_DISTANCE and no other is within TIE_MARGIN of it; a near tie or a colour within
+    is within GROUND_DISTANCE and no other is within TIE_MARGIN of it (or within LEAD_DISTANCE with every other
+    colour at least CLEAR_LEAD farther: "salmon" for a pink bedroom beside a green one); a near tie or a colour within
     ASK_DISTANCE is a soft fit (the robot asks); farther colours contradict what was said. A basic colour term
     ("purple") never grounds to a region of another basic colour ("blue", "navy blue"): it is confirmed. With `confirm`
     (the colour is all that names the place: "the crimson chamber"), a colour that is not the recorded one or
@@ -128,7 +133,13 @@ def colour_fit(index: WorldIndex, word: str, among: frozenset[str], confirm: boo
     close = frozenset(r for d, r in ranked if d <= best + TIE_MARGIN)
     if kin:
         return Fit(close, colour=True)
-    if best <= GROUND_DISTANCE and len(close) == 1 and not confirm and not _other_basic(index, name, ranked[0][1]):
+    clear = len(ranked) > 1 and best <= LEAD_DISTANCE and ranked[1][0] >= best + CLEAR_LEAD
+    if (
+        (best <= GROUND_DISTANCE or clear)
+        and len(close) == 1
+        and not confirm
+        and not _other_basic(index, name, ranked[0][1])
+    ):
         return Fit(close, colour=True)
     if best <= ASK_DISTANCE:
         return Fit(close, soft=True, colour=True)
@@ -405,6 +416,37 @@ def _read_label(index: WorldIndex, phrase: Phrase, exact: tuple[str, ...], words
     return Reading(found, _by_quantifier(phrase, found))
 
 
+def _by_name_words(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str]) -> Reading | None:
+    """ "the hardware store" for "Two Brothers Hardware", "the Kowalski shop": a place noun the map does not
+    use, after words of a place's name, is that place (those places, ambiguous, when several names hold the
+    words). The other modifiers (colour, size) must still fit. A head that says what kind of place it is
+    ("the Kowalski museum") only makes the robot ask, offering the places so named."""
+    if len(head) != 1 or head[0] not in PLACE_NOUNS | LOOSE_HEADS:
+        return None
+    few = max(2, len(index.entries) // 3)
+    named = [
+        w for w in modifiers
+        if 0 < len(index.descriptors.get(w, ())) <= few and w not in STOP_WORDS and w not in SIZE_WORD
+        and not is_generic(w) and colour_name(w) is None and not is_designator(w)
+    ]
+    if not named:
+        return None
+    pool = frozenset.intersection(*(index.descriptors[w] for w in named))
+    for word in modifiers:
+        if word in named:
+            continue
+        found = fit(index, word, pool)
+        if found is None:
+            continue  # a word no attribute of these places speaks about
+        if found.soft or not found.regions:
+            return Reading(index.sort(pool), "unknown")
+        pool &= found.regions
+    found_ids = index.sort(pool)
+    if not found_ids or head[0] not in LOOSE_HEADS:
+        return Reading(found_ids, "unknown")
+    return Reading(found_ids, "resolved" if len(found_ids) == 1 else "ambiguous")
+
+
 def read(index: WorldIndex, phrase: Phrase) -> Reading:
     """Ground one phrase."""
     if phrase.unlisted:
@@ -429,6 +471,10 @@ def read(index: WorldIndex, phrase: Phrase) -> Reading:
         return Reading((index.world.start_region,), "resolved")
     head, modifiers = split_head(index, words)
     selection = select(index, head, modifiers)
+    if not selection.category:
+        by_name = _by_name_words(index, head, modifiers)
+        if by_name is not None:
+            return by_name
     category = index.sort(selection.category)
     candidates = index.sort(selection.candidates)
     head_text = " ".join(head) if head != ("one",) else "place"
@@ -442,7 +488,7 @@ def read(index: WorldIndex, phrase: Phrase) -> Reading:
         return Reading(_near_misses(index, head, modifiers, selection), "unknown")
     if selection.soft:
         return Reading(_by_distance(index, modifiers, candidates, category), "unknown")
-    if phrase.headless and _names_the_start(phrase):
+    if (phrase.headless or (len(head) == 1 and is_generic(head[0]))) and phrase.clause and _names_the_start(phrase):
         return Reading((index.world.start_region,), "resolved")
     if phrase.clause:
         kept = _clause_filter(index, phrase, selection.candidates)

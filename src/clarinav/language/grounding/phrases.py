@@ -410,23 +410,29 @@ def _coordination(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: 
 def _name_part(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str) -> Phrase | None:
     """ "go to O'Toole's" for "O'Toole's Tavern", "Quay Rd" for "Quay Rd @ Mill Ln": the longest run of words
     from j that is part of the names of one region only and holds a word no other region's names hold, right
-    after a word that puts a place next ("to", "visit", "avoid", "then"...). It reads as that full name."""
+    after a word that puts a place next ("to", "visit", "avoid", "then"...). It reads as that full name. A run that is a proper-name part of a few regions' names ("peets"
+    for "Peet's Coffee @ Elm St" and "Peet's Coffee @ Oak Ave") is a mention of those regions: ambiguous, so
+    the robot asks, unless what follows it ("on Elm") tells them apart (`located`)."""
     if i == 0 or tokens[i - 1].lower not in _NAME_CUES or tokens[i].boundary_before:
         return None
     for length in range(min(index.longest_label, len(tokens) - j), 0, -1):
         span = tokens[j : j + length]
-        if any(t.boundary_before for t in span[1:]):
+        if any(t.boundary_before for t in span[1:]) or any(t.corrected for t in span):
             continue
         words = tuple(t.norm for t in span)
         owners = index.parts.get(words, frozenset())
-        if len(owners) != 1 or not any(index.distinctive(word) for word in words) or any(t.corrected for t in span):
+        unique = len(owners) == 1 and any(index.distinctive(word) for word in words)
+        shared = len(owners) > 1 and index.name_word(words[0])
+        if not (unique or shared):
             continue
         after = j + length
         if after < len(tokens) and not tokens[after].boundary_before and tokens[after].lower not in STOP_WORDS:
             return None  # "the parking lot": the phrase goes on, so it names something else
+        if shared:
+            return Phrase(first=i, stop=after, quantifier=kind, words=words, plural=False)
         (region,) = owners
         label = next(label for label in index.by_id[region].labels if _contains(label, words))
-        return Phrase(first=i, stop=j + length, quantifier=kind, words=label, plural=False)
+        return Phrase(first=i, stop=after, quantifier=kind, words=label, plural=False)
     return None
 
 

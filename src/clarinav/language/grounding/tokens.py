@@ -17,7 +17,7 @@ from clarinav.language.text import SPLIT_NEGATIONS, normalise_word, singular
 __all__ = ["Token", "normalise_word", "phrase_words", "singular", "tokenize"]
 
 _WORD = re.compile(r"[^\W_]+(?:['’][^\W\d_]+)*(?:(?<=[sS])['’](?![^\W_]))?")
-_BREAK = re.compile(r"[.,;:!?()\[\]{}\"“”]")
+_BREAK = re.compile(r"[.,;:!?()\[\]{}\"“”>→⇒➔]")  # ">" ends "->" and "=>": "A -> B -> C" is a list
 
 
 @dataclass(frozen=True)

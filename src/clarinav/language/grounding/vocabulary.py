@@ -28,6 +28,16 @@ GENERIC_PLACE_NOUNS = frozenset({
 ANAPHORIC_PLACE_NOUNS = frozenset({"landmark", "location", "place", "destination", "spot", "site", "stop",
                                    "point", "target", "goal", "waypoint", "one", "region", "area"})
 
+# "the next place", "your first destination", "each landmark": a stop of the route, named elsewhere in the
+# sentence, when only order words come before the noun (`discourse`).
+LIST_PLACE_NOUNS = ANAPHORIC_PLACE_NOUNS - {"one", "area", "region", "point"}
+LIST_ORDER_WORDS = frozenset({
+    "next", "first", "second", "third", "fourth", "fifth", "sixth", "last", "final", "initial", "following",
+    "subsequent", "previous", "preceding", "prior", "former", "latter", "same", "current", "intermediate",
+    "ultimate", "eventual", "listed", "mentioned", "named", "given", "above", "chosen", "upcoming", "new",
+    "original", "remaining", "particular", "specific", "certain", "said", "aforementioned", "every", "each",
+})
+
 # "the start", "your starting position", "the beginning": the robot's start region (unless the map names one).
 START_WORDS = frozenset({"start", "starting", "beginning", "origin"})
 START_HEADS = frozenset({"start", "beginning", "origin", "point", "position", "location", "place", "spot"})
@@ -51,6 +61,15 @@ PLACE_NOUNS = GENERIC_PLACE_NOUNS | frozenset({
     "annex", "tower", "ballroom",
     "workspace", "workstation", "exhibition", "conservatory", "observatory", "infirmary", "surgery", "theatre",
 })
+
+# Street-type words: "the Peet's on Elm Street" is the Peet's whose name holds "Elm" ("Peet's @ Elm St").
+STREET_WORDS = frozenset({"st", "street", "ave", "avenue", "av", "rd", "road", "blvd", "boulevard", "ln", "lane",
+                          "dr", "drive", "way", "pl", "place", "sq", "square", "ct", "court", "pkwy", "parkway",
+                          "hwy", "highway", "ter", "terrace", "cir", "circle"})
+# Heads that say only "a business of some kind": "the hardware store" is the one place whose name holds
+# "hardware" ("Two Brothers Hardware") when the map names no store.
+LOOSE_HEADS = frozenset({"store", "shop", "place", "spot", "joint", "outlet", "building", "business",
+                         "establishment", "venue", "location", "site"})
 
 # Nouns that follow "in the" / "to the" without naming a place: times, directions, order and amounts.
 NON_PLACE_NOUNS = frozenset({
@@ -82,9 +101,12 @@ COLOURS = frozenset({
 # Size words grouped by the attribute value they mean; comparatives and superlatives included.
 SIZE_SYNONYMS = {
     "large": frozenset({"large", "big", "huge", "bigger", "larger", "biggest", "largest", "great", "spacious",
-                        "vast", "giant", "enormous"}),
-    "small": frozenset({"small", "little", "tiny", "smaller", "smallest", "compact", "mini", "cramped"}),
-    "medium": frozenset({"medium", "mid", "middle", "average"}),
+                        "vast", "giant", "enormous", "roomy", "roomier", "roomiest", "sizeable", "sizable", "ample",
+                        "generous", "massive", "immense", "expansive", "oversized"}),
+    "small": frozenset({"small", "little", "tiny", "smaller", "smallest", "compact", "mini", "cramped", "petite",
+                        "wee", "teeny", "snug", "cozy", "cosy", "littler", "littlest", "tinier",
+                        "tiniest", "poky", "pokey", "undersized", "miniature", "diminutive"}),
+    "medium": frozenset({"medium", "mid", "middle", "average", "midsize", "midsized", "moderate"}),
 }
 SIZE_WORD = {word: canon for canon, words in SIZE_SYNONYMS.items() for word in words}
 
@@ -155,14 +177,22 @@ CLOSED_CLASS = (STOP_WORDS | VAGUE_MODIFIERS | FAVOURITE_WORDS | HABIT_WORDS | H
 SYNONYM_GROUPS = (
     ("corridor", "hallway", "hall", "passage", "passageway", "walkway"),
     ("bathroom", "restroom", "toilet", "washroom", "lavatory", "wc", "loo", "water closet", "powder room",
-     "bath room", "washrooms"),
-    ("kitchen", "kitchenette", "cooking area", "cookhouse"),
+     "bath room", "washrooms", "comfort room", "latrine", "privy", "potty", "little boys room",
+     "little girls room", "ladies room", "mens room", "gents", "bathroom area"),
+    ("kitchen", "kitchenette", "cooking area", "cookhouse", "cooking room", "galley", "cookery", "kitchen area"),
     ("lab", "laboratory"),
-    ("bedroom", "sleeping quarters", "sleeping area", "sleeping room", "bedchamber", "bed chamber"),
-    ("dining room", "eating area", "dining area", "eating room", "dining hall"),
-    ("living room", "sitting room", "lounge", "family room", "tv room", "front room", "parlor", "drawing room"),
-    ("study", "home office", "workroom"),
-    ("laundry room", "utility room", "washing room"),
+    ("bedroom", "sleeping quarters", "sleeping area", "sleeping room", "bedchamber", "bed chamber", "bunk room",
+     "sleeping chamber", "sleeping space", "boudoir", "nap room", "bed area", "sleep room", "sleeping spot"),
+    ("dining room", "eating area", "dining area", "eating room", "dining hall", "dinette", "dining space",
+     "eating space", "mess hall", "meal room", "breakfast room", "dining nook"),
+    ("living room", "sitting room", "lounge", "family room", "tv room", "front room", "parlor", "drawing room",
+     "living area", "sitting area", "lounge room", "great room", "living space", "den", "rec room",
+     "television room"),
+    ("study", "home office", "workroom", "den", "reading room", "writing room", "work room"),
+    ("laundry room", "utility room", "washing room", "laundry", "laundry area", "wash house", "washhouse",
+     "laundromat"),
+    ("closet", "wardrobe", "cupboard", "walk in closet"),
+    ("entrance", "entryway", "foyer", "vestibule", "entrance hall", "mudroom", "front entrance"),
     ("meeting room", "conference room", "boardroom", "huddle room"),
     ("break room", "staff room", "staff lounge", "lounge", "rest area"),
     ("storage room", "storeroom", "store room", "stockroom", "storage"),
