@@ -40,3 +40,12 @@ def test_perceptual_neighbours():
     assert distance("emerald", "green") < distance("emerald", "blue")
     assert distance("mustard", "yellow") < distance("mustard", "orange")
     assert distance("rose", "pink") < distance("rose", "red")
+
+
+def test_a_colour_belongs_to_a_basic_family_only_when_it_lies_clearly_in_it():
+    from clarinav.language.grounding.colours import nearest_family
+
+    assert [nearest_family(n) for n in ("tangerine", "lemon", "emerald", "navyblue")] == [
+        "orange", "yellow", "green", "blue"]
+    # between two basic colours: no family, so a bare "the crimson room" is confirmed, never guessed
+    assert [nearest_family(n) for n in ("crimson", "lavender", "teal", "salmon")] == [None] * 4

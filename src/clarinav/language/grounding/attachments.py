@@ -16,6 +16,7 @@ from clarinav.language.grounding.vocabulary import (
     COLOURS,
     DEFINITE,
     FAVOURITE_WORDS,
+    LEVEL_KEYS,
     ORDINALS,
     RELATIVE_WORDS,
     SELF_POSSESSIVE,
@@ -178,13 +179,20 @@ def possessor_end(index: WorldIndex, tokens: list[Token], end: int) -> tuple[int
 
 
 def attribute_end(index: WorldIndex, tokens: list[Token], end: int) -> tuple[int, tuple[str, ...]]:
-    """ "on floor 2", "on the second floor", "at level three": an attribute of the map named with its value."""
+    """ "on floor 2", "on the second floor", "at level three": an attribute of the map named with its value;
+    "upstairs", "on the ground floor", "on the upper level": the highest or lowest storey (`WorldIndex.level`)."""
+    if end < len(tokens) and not tokens[end].boundary_before and index.level(tokens[end].lower) is not None:
+        if tokens[end].lower in ("upstairs", "downstairs"):
+            return end + 1, (str(index.level(tokens[end].lower)),)
     if end >= len(tokens) or tokens[end].lower not in ("on", "at", "in") or not index.attribute_keys:
         return end, ()
     k = end + 1 + (end + 1 < len(tokens) and tokens[end + 1].lower in DEFINITE)
     pair = tokens[k : k + 2]
     if len(pair) < 2 or pair[1].boundary_before:
         return end, ()
+    storey = index.level(pair[0].norm)
+    if storey is not None and pair[1].norm in LEVEL_KEYS:
+        return k + 2, (storey,)
     for key, value in ((pair[0], pair[1]), (pair[1], pair[0])):
         number = str(ORDINALS[value.norm]) if value.norm in ORDINALS else value.norm
         if key.norm in index.attribute_keys and number.isdigit():

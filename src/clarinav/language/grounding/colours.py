@@ -142,6 +142,33 @@ def family(name: str) -> str | None:
     return None
 
 
+FAMILY_DISTANCE = 20.0  # a colour this close to one basic colour's table value ...
+FAMILY_LEAD = 15.0  # ... and this much closer to it than to any other basic colour belongs to its family
+
+
+@lru_cache(maxsize=4096)
+def nearest_family(name: str) -> str | None:
+    """The basic colour a name clearly belongs to by where it lies ("tangerine" -> orange, "lemon" -> yellow,
+    "emerald" -> green), or None when it lies between two ("crimson": red or brown; "lavender": pink or
+    purple; "teal": green or grey): the family by name first, else the nearest basic colour by CIEDE2000
+    when within FAMILY_DISTANCE and FAMILY_LEAD nearer than the next."""
+    named = family(name)
+    if named is not None:
+        return named
+    said = lab_of(name)
+    if said is None:
+        return None
+    ranked = sorted((ciede2000(said, lab), basic) for basic, lab in _basic_labs())
+    (best, basic), (second, _) = ranked[0], ranked[1]
+    return basic if best <= FAMILY_DISTANCE and second - best >= FAMILY_LEAD else None
+
+
+@lru_cache(maxsize=1)
+def _basic_labs() -> tuple[tuple[str, Lab], ...]:
+    found = ((basic, lab_of(basic)) for basic in sorted(BASIC_COLOURS - {"grey"}))
+    return tuple((basic, lab) for basic, lab in found if lab is not None)
+
+
 def ciede2000(first: Lab, second: Lab) -> float:
     """The CIEDE2000 colour difference (kL = kC = kH = 1)."""
     l1, a1, b1 = first

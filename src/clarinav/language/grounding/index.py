@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import weakref
 from collections import defaultdict
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, replace
 from itertools import pairwise
 
@@ -25,6 +25,8 @@ from clarinav.language.grounding.vocabulary import (
     FAVOURITE_WORDS,
     GENERIC_PLACE_NOUNS,
     HABIT_WORDS,
+    LEVEL_KEYS,
+    LOWER_LEVEL_WORDS,
     NON_PLACE_NOUNS,
     PLACE_NOUNS,
     SHAPE_NOUNS,
@@ -34,6 +36,7 @@ from clarinav.language.grounding.vocabulary import (
     SYNONYM_HEADS,
     SYNONYM_WORDS,
     SYNONYMS,
+    UPPER_LEVEL_WORDS,
 )
 from clarinav.world import Place, World
 
@@ -96,9 +99,40 @@ class RegionWords:
         return frozenset(word for category in self.categories for word in category)
 
 
+# Abbreviations in place names and the words they stand for; "st" and "dr" first in a name are "saint" and
+# "doctor" ("St. Olaf's Church", "Dr. Ng's office"), as they are after "and" or "at" ("St. Anne and St.
+# Joachim"); elsewhere "street" and "drive" ("Stuart St").
+_ABBREVIATED = {"ave": "avenue", "av": "avenue", "rd": "road", "blvd": "boulevard", "ln": "lane", "mt": "mount",
+                "ctr": "center", "pkwy": "parkway", "hwy": "highway", "sq": "square", "ft": "fort",
+                "bros": "brother", "bro": "brother", "univ": "university", "hosp": "hospital", "med": "medical", "natl": "national",
+                "intl": "international", "apts": "apartment", "apt": "apartment", "pl": "place", "ct": "court", "hts": "height",
+                "mkt": "market", "jct": "junction", "sta": "station", "bldg": "building", "ste": "suite"}
+_FIRST_ABBREVIATED = {"st": "saint", "dr": "doctor"}
+_LATER_ABBREVIATED = {"st": "street", "dr": "drive"}
+_SPELLED_OUT = {full: short for short, full in (*_ABBREVIATED.items(), *_FIRST_ABBREVIATED.items(),
+                                                 *_LATER_ABBREVIATED.items())}
+
+
+def _spellings(words: tuple[str, ...]) -> tuple[tuple[str, ...], ...]:
+    """Other ways to say a name: abbreviations spelled out ("Stuart St" -> stuart street, "St. Anne" -> saint
+    anne) and full words abbreviated ("Mount Vernon Avenue" -> mt vernon ave)."""
+    long = tuple(
+        (_FIRST_ABBREVIATED if k == 0 or words[k - 1] in ("and", "at") else _LATER_ABBREVIATED).get(
+            w, _ABBREVIATED.get(w, w))
+        for k, w in enumerate(words)
+    )
+    short = tuple(_SPELLED_OUT.get(w, w) for w in words)
+    return tuple(dict.fromkeys(v for v in (long, short) if v != words))
+
+
 def _region_words(region: Place) -> RegionWords:
     spelled = (*region.labels, *(label.replace("'", "").replace("’", "") for label in region.labels), region.id)
+    # "Salt & Pine" is also said "Salt and Pine", "Quay Rd @ Mill Ln" "Quay Rd at Mill Ln".
+    spelled += tuple(
+        label.replace("&", " and ").replace("@", " at ") for label in region.labels if "&" in label or "@" in label
+    )
     named = [words for words in (phrase_words(label) for label in spelled) if words]
+    named += [variant for words in named for variant in _spellings(words)]
     # "The Lofts at Mill Creek" is also "Lofts at Mill Creek": the text's "the" is read as a determiner.
     named += [words[1:] for words in named if len(words) > 2 and words[0] == "the"]
     labels = tuple(dict.fromkeys(named))
@@ -168,6 +202,16 @@ def _label_breaks(world: World) -> dict[tuple[str, ...], frozenset[int]]:
     return {words: frozenset(positions) for words, positions in breaks.items() if positions}
 
 
+def _storeys(entries: Iterable[RegionWords]) -> tuple[str, str] | None:
+    """The keyed descriptors of the lowest and highest storey, when the map has two storeys or more."""
+    for key in LEVEL_KEYS:
+        values = sorted({int(w.split("=")[1]) for e in entries for w in e.keyed
+                         if w.split("=")[0] == key and w.split("=")[1].isdigit()})
+        if len(values) >= 2:
+            return keyed_value(key, str(values[0])), keyed_value(key, str(values[-1]))
+    return None
+
+
 def keyed_value(key: str, value: str) -> str:
     """One attribute as a single descriptor, "floor=2", for phrases that name the key ("on floor 2")."""
     return f"{' '.join(phrase_words(key))}={value}"
@@ -216,6 +260,7 @@ class WorldIndex:
         self.descriptors = {key: frozenset(ids) for key, ids in descriptors.items()}
         self.world_words = phrase_words(world.name)
         self.attribute_keys = frozenset(word.split("=")[0] for e in self.entries for word in e.keyed)
+        self._levels = _storeys(self.entries)
         self.head_words = frozenset(
             {_head_of(label) for label in (*self.labels, *(c for e in self.entries for c in e.categories))}
             | PLACE_NOUNS
@@ -269,6 +314,32 @@ class WorldIndex:
             and word not in COLOURS
             and word not in self.world_words
         )
+
+    def level(self, word: str) -> str | None:
+        """The storey a word names on this map as a keyed descriptor ("upstairs" -> "floor=2" on a map whose
+        rooms are on floors 1 and 2), or None when the map records no storeys or the word names none."""
+        if word in UPPER_LEVEL_WORDS:
+            found = self._levels[1] if self._levels else None
+        elif word in LOWER_LEVEL_WORDS:
+            found = self._levels[0] if self._levels else None
+        else:
+            return None
+        return found
+
+    def levels(self, words: Sequence[str]) -> tuple[str, ...]:
+        """`words` with storey words read as the storey ("ground floor" -> "floor=1", "upstairs" -> "floor=2");
+        "floor" after such a word goes with it."""
+        out: list[str] = []
+        k = 0
+        while k < len(words):
+            found = self.level(words[k])
+            if found is None:
+                out.append(words[k])
+                k += 1
+                continue
+            out.append(found)
+            k += 1 + (k + 1 < len(words) and words[k + 1] in LEVEL_KEYS)
+        return tuple(out)
 
     def name_word(self, word: str) -> bool:
         """True when `word` is a proper-name part of a few regions' names ("peet" in "Peet's Coffee @ Elm St" and

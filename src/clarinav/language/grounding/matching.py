@@ -15,7 +15,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
 from clarinav.language.grounding.attachments import relative_copula
-from clarinav.language.grounding.colours import BASIC_COLOURS, colour_name, distance, family, framed
+from clarinav.language.grounding.colours import BASIC_COLOURS, colour_name, distance, family, framed, nearest_family
 from clarinav.language.grounding.index import COLOUR_KEYS, WorldIndex, is_designator, is_generic
 from clarinav.language.grounding.model import Status
 from clarinav.language.grounding.phrases import Phrase
@@ -107,7 +107,8 @@ def colour_fit(index: WorldIndex, word: str, among: frozenset[str], confirm: boo
     """Which regions of `among` a colour word means; None when `word` is no colour or no region has one.
 
     The colour a region records by that word ("blue" for "navy blue") fits; else a colour of the same basic
-    family ("light blue" for "sky blue"), the nearest by CIEDE2000 when several; else the nearest colour when it
+    family ("light blue" for "sky blue", `nearest_family`: "tangerine" for orange), the nearest by CIEDE2000
+    when several; else the nearest colour when it
     is within GROUND_DISTANCE and no other is within TIE_MARGIN of it (or within LEAD_DISTANCE with every other
     colour at least CLEAR_LEAD farther: "salmon" for a pink bedroom beside a green one); a near tie or a colour within
     ASK_DISTANCE is a soft fit (the robot asks); farther colours contradict what was said. A basic colour term
@@ -124,7 +125,7 @@ def colour_fit(index: WorldIndex, word: str, among: frozenset[str], confirm: boo
     exact = frozenset(r for r in coloured if word in index.by_id[r].colours or name in index.by_id[r].colours)
     if exact:
         return Fit(exact, colour=True)
-    hue = family(name)
+    hue = nearest_family(name)
     kin = [r for r in coloured if hue is not None and hue in index.by_id[r].colours]
     ranked = sorted((d, r) for r in (kin or coloured) if (d := _nearest_shade(index, name, r)) is not None)
     if not ranked:
@@ -210,6 +211,7 @@ def select(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str]) -
         candidates = candidates & fits
         failed = failed or not fits
         soft = soft or (found is not None and found.soft)
+    failed = failed or (bool(category) and not candidates)  # each word fits some place, none fits all
     matched = len(modifiers) - ignored
     specific = not generic
     if ignored and matched == 0 and not vague and not (specific and len(category) == 1):
@@ -422,7 +424,7 @@ def _by_name_words(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence
     words). The other modifiers (colour, size) must still fit. A head that says what kind of place it is
     ("the Kowalski museum") only makes the robot ask, offering the places so named."""
     if len(head) != 1 or head[0] not in PLACE_NOUNS | LOOSE_HEADS:
-        return None
+        return None  # "the hardware store", not "the hardware store room"
     few = max(2, len(index.entries) // 3)
     named = [
         w for w in modifiers
@@ -470,8 +472,9 @@ def read(index: WorldIndex, phrase: Phrase) -> Reading:
     if any(w in START_WORDS for w in words) and words[-1] in START_HEADS:
         return Reading((index.world.start_region,), "resolved")
     head, modifiers = split_head(index, words)
+    modifiers = index.levels(modifiers)
     selection = select(index, head, modifiers)
-    if not selection.category:
+    if not selection.category or (selection.failed and head[-1] in LOOSE_HEADS):
         by_name = _by_name_words(index, head, modifiers)
         if by_name is not None:
             return by_name

@@ -1,7 +1,8 @@
 """Places named by meaning: "the washroom" for a restroom, "the sleeping quarters" for the bedrooms.
 
-A phrase whose words the map does not know is compared with every region's names and type by the cosine of
-their all-MiniLM-L6-v2 embeddings (the embedder the project ships). Calibrated on
+A phrase whose words the map does not know is compared with every region's names and type, and with the
+synonym-table names of those ("toilet", "loo", "powder room" for a restroom), by the cosine of their
+all-MiniLM-L6-v2 embeddings (the embedder the project ships). Calibrated on
 data/referring/synonyms.jsonl (benchmarks/synonyms.py prints the table; docs/grounding.md quotes it):
 - at or above GROUND_SIMILARITY, with the next other kind of place at least MARGIN below, the phrase means
   the regions of the best kind (every region whose best label scores within TIE of the best);
@@ -21,6 +22,8 @@ from functools import lru_cache
 import numpy as np
 
 from clarinav.language.grounding.index import TYPE_KEYS, WorldIndex
+from clarinav.language.grounding.tokens import phrase_words
+from clarinav.language.grounding.vocabulary import SYNONYM_GROUPS
 from clarinav.world import World
 
 GROUND_SIMILARITY = 0.85
@@ -61,15 +64,28 @@ def _embedder():  # type: ignore[no-untyped-def]
     return embedder
 
 
+def _other_names(text: str) -> tuple[str, ...]:
+    """The synonym-table names of a region name or type that ends with one of a group's names ("guest
+    restroom" -> "toilet", "washroom", "loo"...): a paraphrase is nearer to one of them than to the name."""
+    words = phrase_words(text)
+    found: list[str] = []
+    for group in SYNONYM_GROUPS:
+        if any(words[-len(name) :] == name for name in (phrase_words(member) for member in group) if name):
+            found.extend(group)
+    return tuple(found)
+
+
 class _RegionTexts:
-    """Each region's names and type as embedded texts, computed once per world."""
+    """Each region's names and type, and the synonym-table names of those, as embedded texts, computed once
+    per world."""
 
     def __init__(self, world: World) -> None:
         owners: list[str] = []
         texts: list[str] = []
         for region in world.places:
             values = [str(region.attributes[k]) for k in TYPE_KEYS if isinstance(region.attributes.get(k), str)]
-            for text in dict.fromkeys(t.lower() for t in (*region.labels, *values)):
+            names = [t.lower() for t in (*region.labels, *values)]
+            for text in dict.fromkeys((*names, *(other for name in names for other in _other_names(name)))):
                 owners.append(region.id)
                 texts.append(text)
         self.owners = tuple(owners)

@@ -62,6 +62,12 @@ PLACE_NOUNS = GENERIC_PLACE_NOUNS | frozenset({
     "workspace", "workstation", "exhibition", "conservatory", "observatory", "infirmary", "surgery", "theatre",
 })
 
+# Storeys: an attribute under one of these keys with numbers, and the words for its highest and lowest value
+# ("the upstairs kitchenette", "the office on the ground floor", "the meeting room downstairs").
+LEVEL_KEYS = ("floor", "level", "storey", "story", "deck")
+UPPER_LEVEL_WORDS = frozenset({"upstairs", "upstair", "upper", "top", "uppermost", "topmost", "higher", "highest"})
+LOWER_LEVEL_WORDS = frozenset({"downstairs", "downstair", "ground", "lower", "bottom", "lowest", "lowermost"})
+
 # Street-type words: "the Peet's on Elm Street" is the Peet's whose name holds "Elm" ("Peet's @ Elm St").
 STREET_WORDS = frozenset({"st", "street", "ave", "avenue", "av", "rd", "road", "blvd", "boulevard", "ln", "lane",
                           "dr", "drive", "way", "pl", "place", "sq", "square", "ct", "court", "pkwy", "parkway",
@@ -184,7 +190,7 @@ SYNONYM_GROUPS = (
     ("bedroom", "sleeping quarters", "sleeping area", "sleeping room", "bedchamber", "bed chamber", "bunk room",
      "sleeping chamber", "sleeping space", "boudoir", "nap room", "bed area", "sleep room", "sleeping spot"),
     ("dining room", "eating area", "dining area", "eating room", "dining hall", "dinette", "dining space",
-     "eating space", "mess hall", "meal room", "breakfast room", "dining nook"),
+     "eating space", "mess hall", "meal room", "breakfast room"),
     ("living room", "sitting room", "lounge", "family room", "tv room", "front room", "parlor", "drawing room",
      "living area", "sitting area", "lounge room", "great room", "living space", "den", "rec room",
      "television room"),
