@@ -189,6 +189,8 @@ SYNONYM_GROUPS = (
     ("lab", "laboratory"),
     ("bedroom", "sleeping quarters", "sleeping area", "sleeping room", "bedchamber", "bed chamber", "bunk room",
      "sleeping chamber", "sleeping space", "boudoir", "nap room", "bed area", "sleep room", "sleeping spot"),
+    ("master bedroom", "main bedroom", "primary bedroom", "principal bedroom", "master suite", "primary suite",
+     "main suite", "master bed room"),
     ("dining room", "eating area", "dining area", "eating room", "dining hall", "dinette", "dining space",
      "eating space", "mess hall", "meal room", "breakfast room"),
     ("living room", "sitting room", "lounge", "family room", "tv room", "front room", "parlor", "drawing room",
