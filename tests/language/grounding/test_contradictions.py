@@ -64,3 +64,26 @@ def test_no_resolved_place_contradicts_a_stated_size(world_name):
                     if mention.status == "resolved":
                         recorded = index.by_id[mention.candidates[0]].size
                         assert recorded in (None, size), (text, mention)
+
+
+STOREYS = {"upstairs {n}": "top", "{n} upstairs": "top", "{n} on the top floor": "top", "upper {n}": "top",
+           "downstairs {n}": "bottom", "ground-floor {n}": "bottom", "{n} on the ground floor": "bottom",
+           "lower {n}": "bottom", "first floor {n}": "bottom", "{n} on the second floor": "top"}
+
+
+@pytest.mark.parametrize("world_name", ["two_storey_cottage", "loft_office"])
+def test_no_resolved_place_contradicts_a_stated_storey(world_name):
+    world = load_world(WORLDS / f"{world_name}.yaml")
+    index = index_of(world)
+    floors = {e.id: int(w.split("=")[1]) for e in index.entries for w in e.keyed if w.startswith("floor=")}
+    nouns = {" ".join(c) for e in index.entries for c in e.categories} | {"room"}
+    checked = 0
+    for noun in sorted(nouns):
+        for frame, storey in STOREYS.items():
+            text = "go to the " + frame.format(n=noun)
+            for mention in ground(text, world).mentions:
+                if mention.status == "resolved":
+                    checked += 1
+                    wanted = max(floors.values()) if storey == "top" else min(floors.values())
+                    assert floors[mention.candidates[0]] == wanted, (text, mention)
+    assert checked > 10

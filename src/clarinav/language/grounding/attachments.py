@@ -63,6 +63,7 @@ CLAUSE_ENDS = frozenset(
         "because",
     }
 )
+_OWNED = frozenset({"belonging", "owned", "used", "assigned", "reserved", "occupied"})
 _CLAUSE_EXITS = frozenset({"to", "into", "through", "towards", "toward", "via", "for"})
 _PERSONAL_DETERMINERS = frozenset({"my", "our", "his", "her", "their", "your"})
 _TASTE_VERBS = frozenset(
@@ -154,6 +155,8 @@ def clause_starts(tokens: list[Token], end: int) -> bool:
         return any(t.lower in _TASTE_VERBS for t in tokens[end + 1 : end + 4])
     if word == "with" and end + 1 < len(tokens) and tokens[end + 1].lower in DEFINITE | SELF_POSSESSIVE | {"a", "an"}:
         return True
+    if word in _OWNED and end + 1 < len(tokens) and tokens[end + 1].lower in ("to", "by"):
+        return True  # "the bedroom belonging to Kai", "the office used by June"
     return (word in RELATIVE_WORDS or word in _RELATIVE_COPULAS) and end + 1 < len(tokens) and not tokens[
         end + 1
     ].boundary_before

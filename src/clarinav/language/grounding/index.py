@@ -28,6 +28,7 @@ from clarinav.language.grounding.vocabulary import (
     LEVEL_KEYS,
     LOWER_LEVEL_WORDS,
     NON_PLACE_NOUNS,
+    ORDINALS,
     PLACE_NOUNS,
     SHAPE_NOUNS,
     SIZE_SYNONYMS,
@@ -275,6 +276,9 @@ class WorldIndex:
             | FAVOURITE_WORDS
             | HABIT_WORDS
             | SYNONYM_WORDS
+            | UPPER_LEVEL_WORDS
+            | LOWER_LEVEL_WORDS
+            | (frozenset(LEVEL_KEYS) & self.attribute_keys)
         )
         self.compounds = {
             a + b: (a, b) for label in self.labels for a, b in pairwise(label) if a.isalpha() and b.isalpha()
@@ -318,21 +322,24 @@ class WorldIndex:
     def level(self, word: str) -> str | None:
         """The storey a word names on this map as a keyed descriptor ("upstairs" -> "floor=2" on a map whose
         rooms are on floors 1 and 2), or None when the map records no storeys or the word names none."""
-        if word in UPPER_LEVEL_WORDS:
-            found = self._levels[1] if self._levels else None
-        elif word in LOWER_LEVEL_WORDS:
-            found = self._levels[0] if self._levels else None
-        else:
+        if self._levels is None:
             return None
-        return found
+        if word in UPPER_LEVEL_WORDS:
+            return self._levels[1]
+        if word in LOWER_LEVEL_WORDS:
+            return self._levels[0]
+        return None
 
     def levels(self, words: Sequence[str]) -> tuple[str, ...]:
-        """`words` with storey words read as the storey ("ground floor" -> "floor=1", "upstairs" -> "floor=2");
-        "floor" after such a word goes with it."""
+        """`words` with storey words read as the storey ("ground floor" -> "floor=1", "upstairs" -> "floor=2",
+        "second floor" -> "floor=2"); "floor" after such a word goes with it."""
         out: list[str] = []
         k = 0
         while k < len(words):
             found = self.level(words[k])
+            following = words[k + 1] if k + 1 < len(words) else ""
+            if words[k] in ORDINALS and following in LEVEL_KEYS and following in self.attribute_keys:
+                found = keyed_value(following, str(ORDINALS[words[k]]))
             if found is None:
                 out.append(words[k])
                 k += 1

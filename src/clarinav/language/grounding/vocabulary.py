@@ -189,6 +189,7 @@ SYNONYM_GROUPS = (
     ("lab", "laboratory"),
     ("bedroom", "sleeping quarters", "sleeping area", "sleeping room", "bedchamber", "bed chamber", "bunk room",
      "sleeping chamber", "sleeping space", "boudoir", "nap room", "bed area", "sleep room", "sleeping spot"),
+    ("sunroom", "sun room", "conservatory", "solarium", "sun porch", "garden room"),
     ("master bedroom", "main bedroom", "primary bedroom", "principal bedroom", "master suite", "primary suite",
      "main suite", "master bed room"),
     ("dining room", "eating area", "dining area", "eating room", "dining hall", "dinette", "dining space",
