@@ -163,6 +163,56 @@ def _about_the_list(index: WorldIndex, clause: tuple[Token, ...]) -> bool:
     return not describing
 
 
+_LIST_JOINERS = frozenset({"and", "or", "nor"})
+_EXCEPTIONS = (("except", "for"), ("except",), ("but", "not"), ("excluding",), ("other", "than"), ("apart", "from"),
+               ("aside", "from"), ("not", "including"), ("save", "for"), ("with", "the", "exception", "of"),
+               ("minus",))
+
+
+def _exception_cue(tokens: list[Token], start: int, stop: int) -> bool:
+    words = tuple(t.lower for t in tokens[start:stop])
+    return any(words == cue for cue in _EXCEPTIONS)
+
+
+def _left_out(reading: Reading, pool: set[str]) -> set[str] | None:
+    """The places of `pool` an excepted mention leaves out: all it denotes when they are in the pool, the one
+    of an ambiguous mention that is ("every room upstairs except the bathroom"), else None."""
+    inside = set(reading.candidates) & pool
+    if reading.status in ("resolved", "collective") and inside == set(reading.candidates) and inside:
+        return inside
+    if reading.status == "ambiguous" and len(inside) == 1:
+        return inside
+    return None
+
+
+def subtract_exceptions(tokens: list[Token], settled: list[Settled]) -> list[Settled]:
+    """ "all the bedrooms except the main bedroom", "every room but not the kitchen or the den": a set of places
+    without the places it leaves out is a mention of the rest; the places left out are no mention (the
+    sentence neither sends the robot there nor forbids them)."""
+    out: list[Settled] = []
+    k = 0
+    while k < len(settled):
+        phrase, reading = settled[k]
+        m, pool = k + 1, set(reading.candidates)
+        if reading.status == "collective" and m < len(settled) and _exception_cue(tokens, phrase.stop, settled[m][0].first):
+            while m < len(settled):
+                gone = _left_out(settled[m][1], pool)
+                if gone is None or gone == pool:
+                    break
+                pool -= gone
+                m += 1
+                if m < len(settled) and not all(t.lower in _LIST_JOINERS for t in tokens[settled[m - 1][0].stop : settled[m][0].first]):
+                    break
+        if m > k + 1 and pool != set(reading.candidates):
+            rest = tuple(r for r in reading.candidates if r in pool)
+            out.append((phrase, Reading(rest, "resolved" if len(rest) == 1 else "collective", reading.preference_key)))
+            k = m
+            continue
+        out.append((phrase, reading))
+        k += 1
+    return out
+
+
 def drop_list_references(index: WorldIndex, settled: list[Settled]) -> list[Settled]:
     """The mentions without those that only point at stops of the route the sentence names otherwise."""
     return [item for item in settled if not _points_into_list(index, item[0], item[1], settled)]

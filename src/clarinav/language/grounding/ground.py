@@ -4,7 +4,14 @@ from __future__ import annotations
 
 from clarinav.language.grounding.access import enterable_only
 from clarinav.language.grounding.designators import distribute
-from clarinav.language.grounding.discourse import drop_back_references, drop_list_references, link, speaker, with_context
+from clarinav.language.grounding.discourse import (
+    drop_back_references,
+    drop_list_references,
+    link,
+    speaker,
+    subtract_exceptions,
+    with_context,
+)
 from clarinav.language.grounding.index import index_of
 from clarinav.language.grounding.located import merge_located
 from clarinav.language.grounding.matching import Reading, settle
@@ -26,7 +33,7 @@ def ground(text: str, world: World) -> Grounding:
             continue
         settled.append(settle(index, with_context(index, phrase, settled, who)))
     settled = drop_list_references(index, merge_located(index, tokens, text, settled))
-    settled = drop_back_references(index, tokens, link(tokens, settled))
+    settled = drop_back_references(index, tokens, subtract_exceptions(tokens, link(tokens, settled)))
     phrases = [phrase for phrase, _ in settled]
     mentions = []
     for (phrase, reading), negated in zip(settled, negated_flags(tokens, phrases, text)):

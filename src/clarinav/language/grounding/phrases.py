@@ -122,6 +122,8 @@ BARE_PLACE_CUES = frozenset(
     }
 )
 BARE_COLOUR_CUES = BARE_PLACE_CUES | {
+    "except",
+    "excluding",
     "and",
     "or",
     "then",
@@ -452,7 +454,8 @@ def _modifier_phrase(index: WorldIndex, tokens: list[Token], i: int, j: int, kin
     return Phrase(first=i, stop=j + 1, quantifier=kind, words=(token.norm,), plural=False, modifier_only=True)
 
 
-_NAME_CUES = BARE_PLACE_CUES | {"and", "or", "then", "nor", "either", "neither", "go", "head", "walk", "drive"}
+_NAME_CUES = BARE_PLACE_CUES | {"and", "or", "then", "nor", "either", "neither", "go", "head", "walk", "drive", "except",
+                                 "excluding"}
 SEQUENCE_CUES = frozenset({"then", "next", "finally", "lastly", "afterwards", "first"})
 
 

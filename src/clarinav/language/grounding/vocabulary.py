@@ -148,6 +148,7 @@ STOP_WORDS = frozenset({
     "away", "over", "under", "let", "make", "find", "check", "look", "see", "keep", "follow", "way",
     "too", "very", "really", "either", "neither", "any", "all", "both", "every", "each", "a", "an", "the",
     "my", "our", "your", "his", "her", "their", "its", "this", "these", "those", "dont", "cannot", "like",
+    "except", "excluding", "besides",
 })
 
 ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7,
