@@ -23,7 +23,7 @@ def directory(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
 def test_a_world_is_built_once_and_read_back(directory: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     first = world_from_yaml(TEXT, "a.yaml")
     [entry] = directory.glob("*.pickle")
-    monkeypatch.setattr("clarinav.world.loader._Builder.build", lambda self: pytest.fail("built again"))
+    monkeypatch.setattr("clarinav.world.validate._Builder.build", lambda self: pytest.fail("built again"))
     again = world_from_yaml(TEXT, "a.yaml")
     assert again.ids == first.ids and set(again.doors) == set(first.doors) and again.warnings == first.warnings
     assert entry.exists()

@@ -84,9 +84,9 @@ def test_hostile_yaml_names_line_column_and_limit(text: str, expected: str, line
 
 
 def test_world_size_limits_say_which_limit(monkeypatch: pytest.MonkeyPatch) -> None:
-    import clarinav.world.loader as loader
+    import clarinav.world.validate as validate
 
-    monkeypatch.setattr(loader, "LIMITS", WorldLimits(regions=1, name_chars=12, vertices=3, description_chars=5))
+    monkeypatch.setattr(validate, "LIMITS", WorldLimits(regions=1, name_chars=12, vertices=3, description_chars=5))
     assert "2 regions is more than the limit of 1" in refusal(TINY.replace("name: tiny", "name: t")).message
     one = "name: tiny\nregions:\n  - id: a\n    shape: {box: [[0, 0], [4, 4]]}\n"
     assert "longer than the limit of 12" in refusal(one.replace("id: a", "id: a\n    name: a very long name")).message

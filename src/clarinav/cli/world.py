@@ -91,12 +91,13 @@ def _show(args: argparse.Namespace) -> int:
     (x0, y0), (x1, y1) = world.bounds
     places = world.places
     parts = "" if len(places) == len(world.regions) else f" ({len(world.regions)} convex parts)"
-    print(f"world {world.name}: {len(places)} regions{parts}, {len(world.doors)} connections, "
-          f"bounds {x1 - x0:g} x {y1 - y0:g} m")
+    lines = [f"world {world.name}: {len(places)} regions{parts}, {len(world.doors)} connections, "
+             f"bounds {x1 - x0:g} x {y1 - y0:g} m"]
     if world.description:
-        print(f"  {world.description}")
-    print(f"start: {world.place_of(world.start_region)} at ({world.start_point[0]:g}, {world.start_point[1]:g})")
-    print(f"forbidden: {', '.join(sorted(world.forbidden_places)) or 'none'}")
+        lines.append(f"  {world.description}")
+    lines.append(f"start: {world.place_of(world.start_region)} at ({world.start_point[0]:g}, "
+                 f"{world.start_point[1]:g})")
+    lines.append(f"forbidden: {', '.join(sorted(world.forbidden_places)) or 'none'}")
     width = max(len(p.id) for p in places)
     for place in places:
         extras = []
@@ -107,11 +108,12 @@ def _show(args: argparse.Namespace) -> int:
         if len(place.parts) > 1:
             extras.append(f"{len(place.parts)} parts")
         flag = " FORBIDDEN" if place.id in world.forbidden else ""
-        print(f"  {place.id:<{width}}  {place.kind:<4}  {place.name}{flag}"
-              + (f"  ({'; '.join(extras)})" if extras else ""))
+        lines.append(f"  {place.id:<{width}}  {place.kind:<4}  {place.name}{flag}"
+                     + (f"  ({'; '.join(extras)})" if extras else ""))
         around = dict.fromkeys(world.place_of(other) for part in place.parts for other in world.neighbours(part.id))
         around.pop(place.id, None)
-        print(f"  {'':<{width}}        -> {', '.join(around) or 'no connections'}")
+        lines.append(f"  {'':<{width}}        -> {', '.join(around) or 'no connections'}")
+    print("\n".join(lines))   # one write: a map of thousands of places is not thousands of system calls
     return 0
 
 

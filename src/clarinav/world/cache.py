@@ -15,7 +15,6 @@ import functools
 import hashlib
 import os
 import pickle
-import tempfile
 from collections.abc import Callable
 from pathlib import Path
 
@@ -70,6 +69,8 @@ def cached_world(text: str, source: str | None, default_name: str, build: Callab
 
 def _store(directory: Path, path: Path, world: World) -> None:
     """Write one entry atomically and prune the oldest; a cache that cannot be written is skipped."""
+    import tempfile
+
     try:
         directory.mkdir(mode=0o700, parents=True, exist_ok=True)
         handle, temporary = tempfile.mkstemp(dir=directory, prefix=path.name, suffix=".tmp")

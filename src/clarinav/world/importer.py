@@ -6,7 +6,7 @@ point of a kept cell is at least the robot radius from every occupied or unknown
 grid; pool cells into blocks of about `block` metres (a block is kept only if all its cells are; a block
 straddling places goes to the forbidden one, then to a labelled one); cover each place's blocks with
 rectangles (its convex parts, the largest first, which keeps the place id); drop open floor the start
-cannot reach. The result is the data of a world file (`clarinav.world.loader` validates it).
+cannot reach. The result is the data of a world file (`clarinav.world.validate` validates it).
 """
 
 from __future__ import annotations

@@ -6,24 +6,29 @@ id; an imported or non-convex place has several regions that touch where they co
 the place id, the others are `<place>__2`, `<place>__3`, ... so `world.region(place_id)` is always the main
 part, and entering any part of a place is entering the place.
 
-A `World` is immutable once built; `clarinav.world.loader` builds it from YAML (or a dict) and is the only
-place that validates. Geometry is delegated to shapely, which is made for exactly these polygon queries.
+A `World` is immutable once built; `clarinav.world.loader` builds it from YAML (or a dict), and
+`clarinav.world.validate` is the only place that validates. Geometry is delegated to shapely, which is made for exactly these polygon queries.
+
+A region holds its vertices as plain floats; its shapely polygon and NumPy half-spaces are made on first use
+and never pickled. So a world read back from the cache (`clarinav.world.cache`) is plain Python objects, and
+a command that only reads the map (`clarinav world show`) imports neither NumPy nor shapely.
 """
 
 from __future__ import annotations
 
+import math
 from collections import deque
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Any, Literal
-
-import numpy as np
-from shapely.geometry import Point, Polygon
-from shapely.geometry.base import BaseGeometry
-from shapely.ops import unary_union
+from typing import TYPE_CHECKING, Any, Literal
 
 from clarinav.errors import InputError
+
+if TYPE_CHECKING:
+    import numpy as np
+    from shapely.geometry import Polygon
+    from shapely.geometry.base import BaseGeometry
 
 PART_SEPARATOR = "__"
 RegionKind = Literal["room", "free"]
@@ -31,33 +36,63 @@ AttributeValue = str | int | float | bool | tuple[str | int | float | bool, ...]
 Point2 = tuple[float, float]
 
 
+class _DerivedGeometry:
+    """Drops the geometry objects cached on an instance when it is pickled: they are rebuilt on demand."""
+
+    _DERIVED: tuple[str, ...] = ()
+
+    def __getstate__(self) -> dict[str, Any]:
+        return {key: value for key, value in self.__dict__.items() if key not in self._DERIVED}
+
+
 @dataclass(frozen=True, eq=False)
-class Region:
+class Region(_DerivedGeometry):
     """One convex region, a part of the place `place` (default: its own id, the LTL atom it stands for).
 
-    `name`, `aliases`, `kind` and `attributes` are the place's: what people say about it.
+    `coords` are its vertices counter-clockwise, the first not repeated at the end. `name`, `aliases`,
+    `kind` and `attributes` are the place's: what people say about it.
     """
 
     id: str
     name: str
-    polygon: Polygon
+    coords: tuple[Point2, ...]
     kind: RegionKind = "room"
     aliases: tuple[str, ...] = ()
     attributes: Mapping[str, AttributeValue] = field(default_factory=dict)
     place: str = ""
 
+    _DERIVED = ("polygon", "vertices", "halfspaces")
+
     def __post_init__(self) -> None:
         if not self.place:
             object.__setattr__(self, "place", self.id)
 
+    @classmethod
+    def of_polygon(cls, polygon: Polygon, **fields: Any) -> Region:
+        """The region of a counter-clockwise convex shapely polygon, which it keeps (no second copy made)."""
+        region = cls(coords=tuple((float(x), float(y)) for x, y in polygon.exterior.coords[:-1]), **fields)
+        region.__dict__["polygon"] = polygon
+        return region
+
+    @cached_property
+    def polygon(self) -> Polygon:
+        """The region as a shapely polygon (made on first use)."""
+        from shapely.geometry import Polygon
+
+        return Polygon(self.coords)
+
     @cached_property
     def vertices(self) -> np.ndarray:
         """Counter-clockwise vertices, shape (n, 2), the first not repeated at the end."""
-        return np.asarray(self.polygon.exterior.coords[:-1], dtype=float)
+        import numpy as np
+
+        return np.asarray(self.coords, dtype=float)
 
     @cached_property
     def halfspaces(self) -> tuple[np.ndarray, np.ndarray]:
         """(A, b) with the region equal to {x : A x <= b}; rows are unit outward normals."""
+        import numpy as np
+
         v = self.vertices
         edges = np.roll(v, -1, axis=0) - v
         normals = np.column_stack([edges[:, 1], -edges[:, 0]])
@@ -65,10 +100,24 @@ class Region:
         return normals, np.einsum("ij,ij->i", normals, v)
 
     @cached_property
+    def area(self) -> float:
+        """The area in square metres (the shoelace formula; GEOS's ring area)."""
+        (x0, _), count = self.coords[0], len(self.coords)
+        total = sum((self.coords[i][0] - x0) * (self.coords[i - 1][1] - self.coords[(i + 1) % count][1])
+                    for i in range(1, count))
+        return abs(total) / 2.0
+
+    @cached_property
     def center(self) -> Point2:
-        """A representative interior point (the centroid: regions are convex)."""
-        c = self.polygon.centroid
-        return (float(c.x), float(c.y))
+        """A representative interior point: the centroid (regions are convex), by GEOS's triangle fan from
+        the first vertex, so it is the point shapely's `centroid` gives."""
+        (bx, by), sx, sy, twice_area = self.coords[0], 0.0, 0.0, 0.0
+        for (x1, y1), (x2, y2) in zip(self.coords[1:], self.coords[2:], strict=False):
+            doubled = (x1 - bx) * (y2 - by) - (x2 - bx) * (y1 - by)
+            sx += doubled * (bx + x1 + x2)
+            sy += doubled * (by + y1 + y2)
+            twice_area += doubled
+        return (sx / 3.0 / twice_area, sy / 3.0 / twice_area)
 
     @property
     def labels(self) -> tuple[str, ...]:
@@ -77,12 +126,14 @@ class Region:
 
     def contains(self, point: Iterable[float], tolerance: float = 1e-7) -> bool:
         """True when `point` lies in the closed region, up to `tolerance` metres."""
+        import numpy as np
+
         a, b = self.halfspaces
         return bool(np.all(a @ np.asarray(tuple(point), dtype=float) <= b + tolerance))
 
 
 @dataclass(frozen=True, eq=False)
-class Place:
+class Place(_DerivedGeometry):
     """What people name and an LTL atom stands for: one or more convex regions, the main one first."""
 
     id: str
@@ -91,6 +142,8 @@ class Place:
     aliases: tuple[str, ...]
     attributes: Mapping[str, AttributeValue]
     parts: tuple[Region, ...]
+
+    _DERIVED = ("polygon",)
 
     @property
     def labels(self) -> tuple[str, ...]:
@@ -111,6 +164,8 @@ class Place:
         """The whole place (a union of its parts, possibly non-convex)."""
         if len(self.parts) == 1:
             return self.parts[0].polygon
+        from shapely.ops import unary_union
+
         return unary_union([part.polygon for part in self.parts])
 
     @property
@@ -149,7 +204,7 @@ class Door:
     @property
     def width(self) -> float:
         (x1, y1), (x2, y2) = self.segment
-        return float(np.hypot(x2 - x1, y2 - y1))
+        return math.hypot(x2 - x1, y2 - y1)
 
 
 @dataclass(frozen=True, eq=False)
@@ -260,6 +315,8 @@ class World:
 
     def region_at(self, point: Iterable[float]) -> Region | None:
         """The region containing `point` (the first in file order on a shared boundary), or None."""
+        from shapely.geometry import Point
+
         xy = tuple(float(v) for v in point)
         probe = Point(xy)
         for region in self.regions:
@@ -309,7 +366,7 @@ def _place_dict(place: Place) -> dict[str, Any]:
         "aliases": list(place.aliases),
         "kind": place.kind,
     }
-    shapes = [{"polygon": part.vertices.round(9).tolist()} for part in place.parts]
+    shapes = [{"polygon": [[round(x, 9), round(y, 9)] for x, y in part.coords]} for part in place.parts]
     if len(shapes) == 1:
         entry["shape"] = shapes[0]
     else:
