@@ -39,5 +39,5 @@ def test_the_memory_is_bounded(monkeypatch) -> None:
     for route in [("start_area",), ("start_area", "hall"), ("start_area", "hall", "red_room")]:
         planner.smooth_curve(world, route)
     start = Start.of(world)
-    assert list(planner._smoothed[world]) == [(start, ("start_area", "hall"), ()),
+    assert planner._smoothed.keys(world) == [(start, ("start_area", "hall"), ()),
                                               (start, ("start_area", "hall", "red_room"), ())]

@@ -165,7 +165,30 @@ class _EmptyAtom(Exception):
 @cache
 def _lark(syntax: str) -> Lark:
     grammar = Path(__file__).with_name(f"{syntax}_syntax.lark").read_text(encoding="utf-8")
-    return Lark(grammar, parser="lalr", lexer="basic", transformer=_Build(), maybe_placeholders=False)
+    return Lark(grammar, parser="lalr", lexer="basic", transformer=_Build(), maybe_placeholders=False,
+                cache=_parser_cache(syntax))
+
+
+def _parser_cache(syntax: str) -> str | bool:
+    """Where Lark keeps its analysed grammar (building the LALR tables is most of a cold `clarinav plan`'s
+    parsing): clarinav's own cache directory, never a shared temporary one, since the entry is a pickle.
+    Lark checks the grammar's hash before using it; False (no cache) when the directory cannot be made."""
+    import os
+
+    import lark
+
+    override = os.environ.get("CLARINAV_CACHE_DIR")
+    if override:
+        root = Path(override)
+    else:
+        import platformdirs
+
+        root = Path(platformdirs.user_cache_dir("clarinav", appauthor=False))
+    try:
+        (root / "ltl").mkdir(mode=0o700, parents=True, exist_ok=True)
+    except OSError:
+        return False
+    return str(root / "ltl" / f"{syntax}-lark-{lark.__version__}.cache")
 
 
 def _where(text: str, line: int | None, column: int | None) -> tuple[str, int]:

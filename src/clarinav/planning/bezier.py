@@ -50,7 +50,7 @@ def door_clearance(width: float) -> float:
 
 def energy_weight(world: World) -> float:
     """Weight of the squared-difference term, scaled by the map's typical region size (same on any map)."""
-    size = float(np.sqrt(np.median([region.polygon.area for region in world.regions])))
+    size = float(np.sqrt(np.median([region.area for region in world.regions])))
     return ENERGY_SCALE / max(size, 1e-9)
 
 

@@ -44,18 +44,11 @@ def end_point(world: World, region: str, arrival) -> tuple[float, float]:
 
 
 def _padded(world: World) -> tuple[np.ndarray, ...]:
-    """Every region's half-spaces in one (R, m_max, 2) / (R, m_max) pair (padding: 0 . x <= 1e300), the
-    centroids and their depths; kept per world."""
+    """Every region's half-spaces padded into one array (`World.halfspace_table`), the centroids and their
+    depths; kept per world."""
     if world not in _PADDED:
-        regions = world.regions
-        rows = max(len(r.halfspaces[1]) for r in regions)
-        normals = np.zeros((len(regions), rows, 2))
-        offsets = np.full((len(regions), rows), 1e300)
-        for i, region in enumerate(regions):
-            a, b = region.halfspaces
-            normals[i, :len(b)] = a
-            offsets[i, :len(b)] = b
-        centres = np.array([r.center for r in regions], dtype=float)
+        normals, offsets = world.halfspace_table
+        centres = np.array([r.center for r in world.regions], dtype=float)
         depth = np.min(offsets - np.einsum("rmk,rk->rm", normals, centres), axis=1)
         _PADDED[world] = (normals, offsets, centres, depth)
     return _PADDED[world]

@@ -16,15 +16,13 @@ is planned on many times.
 
 from __future__ import annotations
 
-import threading
-import weakref
-from collections import OrderedDict
 from dataclasses import dataclass
 
 import numpy as np
 
 from clarinav.planning.bezier import visit_depth
 from clarinav.planning.ending import end_points
+from clarinav.planning.memo import WorldMemo
 from clarinav.world import World
 
 START_NODE = 0
@@ -60,26 +58,14 @@ class EntryGraph:
         return len(self.node_region)
 
 
-_CACHE: weakref.WeakKeyDictionary[World, OrderedDict[tuple[frozenset[str], Start], EntryGraph]] = (
-    weakref.WeakKeyDictionary())
-_CACHE_LOCK = threading.Lock()
+_GRAPHS: WorldMemo[EntryGraph] = WorldMemo(lambda: GRAPHS_PER_WORLD)
 
 
 def entry_graph(world: World, blocked: frozenset[str] | None = None, start: Start | None = None) -> EntryGraph:
     """The entry graph of `world` avoiding `blocked` regions (default: the world's forbidden ones), with
     its start node at `start` (default: the world's start)."""
     key = (world.forbidden if blocked is None else blocked, start or Start.of(world))
-    with _CACHE_LOCK:
-        per_world = _CACHE.setdefault(world, OrderedDict())
-        if key in per_world:
-            per_world.move_to_end(key)
-            return per_world[key]
-    graph = _build(world, *key)
-    with _CACHE_LOCK:
-        per_world[key] = graph
-        if len(per_world) > GRAPHS_PER_WORLD:
-            per_world.popitem(last=False)
-    return graph
+    return _GRAPHS.get(world, key, lambda: _build(world, *key))
 
 
 def _build(world: World, blocked: frozenset[str], begin: Start) -> EntryGraph:

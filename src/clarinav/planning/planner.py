@@ -11,10 +11,7 @@ lower bound on the cost any plan can have. Without pydrake both fall back to the
 
 from __future__ import annotations
 
-import threading
 import time
-import weakref
-from collections import OrderedDict
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from itertools import pairwise
@@ -31,6 +28,7 @@ from clarinav.planning.entry_graph import EntryGraph, Start, entry_graph
 from clarinav.planning.explain import explain_infeasible, explain_no_lasso
 from clarinav.planning.labels import region_atoms
 from clarinav.planning.lasso import Lasso, lasso_candidates, region_classes
+from clarinav.planning.memo import WorldMemo
 from clarinav.planning.product_search import LetterAutomaton, ProductPath, candidate_paths
 from clarinav.planning.result import Plan
 from clarinav.planning.spec import resolve_formula
@@ -217,8 +215,7 @@ def loop_waypoints(world: World, cycle: Sequence[str]) -> Waypoints:
 
 
 SmoothCurve = tuple[Waypoints, float, Waypoints, float] | None     # prefix, its length, one lap, its length
-_smoothed: weakref.WeakKeyDictionary[World, OrderedDict[tuple, SmoothCurve]] = weakref.WeakKeyDictionary()
-_smoothed_lock = threading.Lock()
+_smoothed: WorldMemo[SmoothCurve] = WorldMemo(lambda: SMOOTHED_PER_WORLD)
 
 
 def smooth_curve(world: World, regions: Sequence[str], start: Start | None = None,
@@ -231,17 +228,7 @@ def smooth_curve(world: World, regions: Sequence[str], start: Start | None = Non
     users replans the same routes often.
     """
     key = (start or Start.of(world), tuple(regions), tuple(cycle))
-    with _smoothed_lock:
-        remembered = _smoothed.setdefault(world, OrderedDict())
-        if key in remembered:
-            remembered.move_to_end(key)
-            return remembered[key]
-    curve = _solve_smooth_curve(world, *key)
-    with _smoothed_lock:
-        remembered[key] = curve
-        if len(remembered) > SMOOTHED_PER_WORLD:
-            remembered.popitem(last=False)
-    return curve
+    return _smoothed.get(world, key, lambda: _solve_smooth_curve(world, *key))
 
 
 def _solve_smooth_curve(world: World, start: Start, regions: tuple[str, ...], cycle: tuple[str, ...]) -> SmoothCurve:

@@ -24,6 +24,7 @@ from scipy import sparse
 
 from clarinav.planning.bezier import (
     DEGREE,
+    LENGTH_SAMPLES,
     bernstein,
     chord_weights,
     door_clearance,
@@ -67,17 +68,19 @@ def convex_restriction(world: World, regions: Sequence[str], start: Sequence[flo
     chord_offset = chords @ offset
     slack = program.NewContinuousVariables(len(chord_offset) // 2, "t")
     program.AddLinearCost(np.ones(len(slack)), 0.0, slack)
-    pointer, columns, values = chord_matrix.indptr, chord_matrix.indices, chord_matrix.data
-    for k in range(len(slack)):
-        begin, middle, end = pointer[2 * k], pointer[2 * k + 1], pointer[2 * k + 2]
-        used = sorted(set(columns[begin:end].tolist()))
-        position = np.searchsorted(used, columns[begin:end])
-        cone = np.zeros((3, len(used) + 1))
-        cone[0, -1] = 1.0
-        cone[1, position[:middle - begin]] = values[begin:middle]
-        cone[2, position[middle - begin:]] = values[middle:end]
-        program.AddLorentzConeConstraint(cone, np.concatenate([[0.0], chord_offset[2 * k:2 * k + 2]]),
-                                         np.append(z[used], slack[k]))
+    rows = 2 * LENGTH_SAMPLES     # the chords of one piece: every one weighs all of its control points
+    cone_offsets = np.column_stack([np.zeros(len(slack)), chord_offset.reshape(-1, 2)])
+    for piece in range(visits):
+        block = chord_matrix[piece * rows:(piece + 1) * rows]
+        used = np.unique(block.indices)
+        cones = np.zeros((LENGTH_SAMPLES, 3, len(used) + 1))     # |(x, y) of chord k| <= slack k
+        cones[:, 0, -1] = 1.0
+        cones[:, 1:, :-1] = block.toarray()[:, used].reshape(LENGTH_SAMPLES, 2, len(used))
+        variables = np.append(z[used], slack[piece * LENGTH_SAMPLES])
+        for chord in range(LENGTH_SAMPLES):
+            k = piece * LENGTH_SAMPLES + chord
+            variables[-1] = slack[k]
+            program.AddLorentzConeConstraint(cones[chord], cone_offsets[k], variables)
     steps = _step_blocks(visits)
     step_matrix = (steps @ control).toarray()
     weight = 2.0 * energy_weight(world)
@@ -184,4 +187,5 @@ def _region_rows(region: Region, deep: bool) -> tuple[np.ndarray, np.ndarray]:
     if deep:
         weights.append(bernstein(DEGREE, np.array([0.5]))[0])
         bounds.append(b - visit_depth(region))
-    return np.vstack([np.kron(w[None, :], a) for w in weights]), np.concatenate(bounds)
+    return np.vstack([(w[None, :, None] * a[:, None, :]).reshape(len(a), -1) for w in weights]), \
+        np.concatenate(bounds)   # each block is np.kron(w[None, :], a), without kron's overhead

@@ -208,7 +208,7 @@ class Door:
 
 
 @dataclass(frozen=True, eq=False)
-class World:
+class World(_DerivedGeometry):
     """A validated map. Build it with `load_world` or `world_from_dict`, not directly."""
 
     name: str
@@ -222,6 +222,38 @@ class World:
     source: str | None = None
     warnings: tuple[str, ...] = ()
     grid: MapGrid | None = None
+
+    _DERIVED = ("halfspace_table",)
+
+    @cached_property
+    def halfspace_table(self) -> tuple[np.ndarray, np.ndarray]:
+        """Every region's half-spaces in one padded pair: normals (R, m, 2) and offsets (R, m), where m is
+        the most vertices of any region and the padding rows read 0 . x <= 1e300.
+
+        Computed for all regions with the same number of vertices at once, by the same operations as
+        `Region.halfspaces`, whose cache each region's rows then fill: on a map of thousands of regions
+        the per-region NumPy calls cost more than the planning that needs them.
+        """
+        import numpy as np
+
+        rows = max(len(region.coords) for region in self.regions)
+        normals = np.zeros((len(self.regions), rows, 2))
+        offsets = np.full((len(self.regions), rows), 1e300)
+        by_count: dict[int, list[int]] = {}
+        for index, region in enumerate(self.regions):
+            by_count.setdefault(len(region.coords), []).append(index)
+        for count, indices in by_count.items():
+            v = np.array([self.regions[i].coords for i in indices], dtype=float)       # (G, count, 2)
+            edges = np.roll(v, -1, axis=1) - v
+            group = np.stack([edges[..., 1], -edges[..., 0]], axis=-1)
+            group /= np.linalg.norm(group, axis=2, keepdims=True)
+            normals[indices, :count] = group
+            offsets[indices, :count] = np.einsum("gij,gij->gi", group, v)
+        for index, region in enumerate(self.regions):
+            if "halfspaces" not in region.__dict__:
+                count = len(region.coords)
+                region.__dict__["halfspaces"] = (normals[index, :count], offsets[index, :count])
+        return normals, offsets
 
     @cached_property
     def places(self) -> tuple[Place, ...]:
