@@ -3,8 +3,11 @@
 The schema is steps 2 and 3 of `clarinav.memory.migrations` (3: the robot's region per session, plans
 numbered in session order); opening the preference store first runs every
 pending step, so one location holds preferences and server data and migrates once. This class keeps its
-own connection (one per process, calls serialised by a lock, like the preference store): SQLite in WAL
-mode with a busy timeout, PostgreSQL in autocommit with explicit transactions. Several processes, on one
+own connections, each with a lock: one for transactions (writes, and reads of several rows that must agree)
+and one for single-statement reads, which a request makes several of (its user, its session) and which
+must not queue behind another request's durable commit: SQLite in WAL mode lets a reader run beside the
+writer (each read sees every commit made before it), PostgreSQL in autocommit does too. SQLite has a busy
+timeout; PostgreSQL transactions are explicit. Several processes, on one
 machine (SQLite) or many (PostgreSQL), share the data; a session is updated with optimistic concurrency
 (`revision`), so two processes answering the same session at once cannot both win: the second gets
 `ConflictError` and nothing of its turn is written.
@@ -129,6 +132,8 @@ class ServerDatabase:
         self._target = target if self.backend == "postgresql" else self.location
         self._durable = durable
         self._connection: Any = None
+        self._reader: Any = None
+        self._read_lock = threading.Lock()
         try:
             self._connection = self._connect()
         except BaseException:
@@ -160,6 +165,10 @@ class ServerDatabase:
             if self._connection is not None:
                 self._connection.close()
                 self._connection = None
+        with self._read_lock:
+            if self._reader is not None:
+                self._reader.close()
+                self._reader = None
         self.preferences.close()
 
     @contextmanager
@@ -186,6 +195,20 @@ class ServerDatabase:
             except self._driver_errors as exc:
                 if _is_unique_violation(exc):
                     raise ConflictError(" ".join(str(exc).split())) from exc
+                raise StoreError(f"server database {self.location}: {' '.join(str(exc).split())}") from exc
+
+    @contextmanager
+    def _read(self) -> Iterator[Any]:
+        """One single-statement read on the reading connection (opened on first use; no transaction, so no
+        lock on the database and no wait for a writer); driver errors become StoreError."""
+        with self._read_lock:
+            if self._connection is None:
+                raise StoreError(f"server database {self.location} is closed")
+            try:
+                if self._reader is None or (self.backend == "postgresql" and self._reader.closed):
+                    self._reader = self._connect()
+                yield _Cursor(self._reader, self.backend)
+            except self._driver_errors as exc:
                 raise StoreError(f"server database {self.location}: {' '.join(str(exc).split())}") from exc
 
     def ping(self) -> None:
@@ -225,7 +248,7 @@ class ServerDatabase:
     def user_for_token(self, token: str) -> User | None:
         """The user this bearer token belongs to, or None."""
         presented = hash_token(token)
-        with self._transaction() as cursor:
+        with self._read() as cursor:
             row = cursor.one("SELECT id, name, created_at, token_hash FROM users WHERE token_hash = ?", (presented,))
         if row is None or not same_hash(presented, row[3]):
             return None
@@ -263,14 +286,14 @@ class ServerDatabase:
 
     def world(self, name: str) -> WorldRecord | None:
         """The live upload called `name` (never a deleted one)."""
-        with self._transaction() as cursor:
+        with self._read() as cursor:
             row = cursor.one("SELECT name, yaml, uploaded_by, created_at, content_hash FROM worlds "
                              "WHERE name = ? AND deleted_at IS NULL", (name,))
         return None if row is None else WorldRecord(row[0], row[1], row[2], _text_time(row[3]), row[4])
 
     def world_hash(self, name: str) -> str | None:
         """The content hash of the live upload `name` (a one-row read without the YAML), or None."""
-        with self._transaction() as cursor:
+        with self._read() as cursor:
             row = cursor.one("SELECT content_hash FROM worlds WHERE name = ? AND deleted_at IS NULL", (name,))
         return None if row is None else str(row[0])
 
@@ -333,7 +356,7 @@ class ServerDatabase:
 
     def session(self, user_id: str, session_id: str) -> SessionRecord | None:
         """The session if it exists and belongs to `user_id`; None otherwise (never another user's)."""
-        with self._transaction() as cursor:
+        with self._read() as cursor:
             row = cursor.one(f"SELECT {_SESSION_COLUMNS} FROM dialog_sessions WHERE id = ? AND user_id = ?",
                              (session_id, user_id))
         return None if row is None else _session(row)
@@ -373,13 +396,13 @@ class ServerDatabase:
 
     def plan(self, user_id: str, plan_id: str) -> PlanRecord | None:
         """The plan if it belongs to `user_id`; None otherwise."""
-        with self._transaction() as cursor:
+        with self._read() as cursor:
             row = cursor.one(f"SELECT {_PLAN_COLUMNS} FROM plans WHERE id = ? AND user_id = ?", (plan_id, user_id))
         return None if row is None else _plan(row)
 
     def session_plans(self, user_id: str, session_id: str) -> list[PlanRecord]:
         """The plans of the user's session in the order they were made."""
-        with self._transaction() as cursor:
+        with self._read() as cursor:
             rows = cursor.all(f"SELECT {_PLAN_COLUMNS} FROM plans WHERE session_id = ? AND user_id = ? "
                               "ORDER BY errand, created_at", (session_id, user_id))
         return [_plan(row) for row in rows]

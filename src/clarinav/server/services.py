@@ -46,14 +46,29 @@ def open_services(settings: ServerSettings, *, detector: Any = None, translator:
     return Services(settings, database, worlds, dialogs)
 
 
+WARMED_WORLDS = 32
+"""Directory worlds whose grounding and planning structures the warm-up builds (the first, by name)."""
+
+
 def _warm_up(dialogs: DialogService) -> None:
     """Load the models and plan once on a two-cell grid (on a dialog thread), so the first user does not
-    wait for training, imports and caches."""
+    wait for training, imports and caches; then ground a phrase no map names on each directory world, which
+    loads the embedder that grounds places by meaning and embeds the map's names, and build its planning
+    graph. A world that fails here is left for its first request to report."""
+    from clarinav.language.grounding import ground
     from clarinav.language.translate import translate
     from clarinav.planning import plan
+    from clarinav.planning.entry_graph import entry_graph
     from clarinav.world import grid_world
 
     dialogs.load_models()
     world = grid_world(1, 2)
     dialogs.detector.analyze("go to cell 0 1", world)
     plan(world, translate("go to cell 0 1", world, translator=dialogs.translator).ltl)
+    for name in dialogs.worlds.file_names()[:WARMED_WORLDS]:
+        try:
+            served = dialogs.worlds.get(name)
+            ground("go to the sleeping quarters", served)
+            entry_graph(served)
+        except Exception:   # noqa: BLE001 - a warm-up never stops the server; the request reports the problem
+            log.warning("warm-up skipped world %s", name, exc_info=True)

@@ -6,7 +6,9 @@ under it. An upload is parsed and validated once, within the loader's limits: it
 content hash are stored beside the YAML, so listing worlds reads no YAML at all, and the validated world
 is kept by content hash in this process and in the machine's world cache (`clarinav.world.cache`), so
 another process opening it does not validate it again. Each user may keep a bounded number of uploads
-(`UploadQuota`) and delete their own.
+(`UploadQuota`) and delete their own. The directory is looked at again at most every `RESCAN_S` seconds
+(every request names a world, and listing and stating the files cost more than the rest of a short turn),
+so a file added or edited there is served within that time.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ import hashlib
 import logging
 import re
 import threading
+import time
 from collections import OrderedDict
 from dataclasses import dataclass
 from pathlib import Path
@@ -30,6 +33,7 @@ WORLD_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]{0,63}", re.ASCII)
 UPLOAD_SOURCE = "upload.yaml"
 MAX_PAGE = 200
 KEPT_UPLOADS = 32
+RESCAN_S = 2.0
 """Validated uploads a process keeps in memory (the least recently used beyond this are dropped; the
 machine's world cache still has them)."""
 
@@ -98,8 +102,21 @@ class WorldCatalogue:
         self._files: dict[Path, tuple[float, World | None]] = {}
         self._uploads: OrderedDict[str, World] = OrderedDict()   # content hash -> world, least recent first
         self._indexed = False
+        self._scanned: tuple[float, dict[str, World]] | None = None
 
     def _file_worlds(self) -> dict[str, World]:
+        """Name -> world for the directory's valid files, as of at most `RESCAN_S` seconds ago."""
+        now = time.monotonic()
+        with self._lock:
+            scanned = self._scanned
+        if scanned is not None and now - scanned[0] < RESCAN_S:
+            return scanned[1]
+        found = self._scan()
+        with self._lock:
+            self._scanned = (now, found)
+        return found
+
+    def _scan(self) -> dict[str, World]:
         """Name -> world for the directory's valid files (an invalid file is skipped, and logged once)."""
         if self.directory is None or not self.directory.is_dir():
             return {}
@@ -120,6 +137,10 @@ class WorldCatalogue:
             if cached[1] is not None:
                 found.setdefault(cached[1].name, cached[1])
         return found
+
+    def file_names(self) -> list[str]:
+        """The names of the directory's valid worlds, sorted."""
+        return sorted(self._file_worlds())
 
     def list(self, offset: int = 0, limit: int = 100, user_id: str | None = None) -> WorldPage:
         """One page of the worlds: the directory's first, then the uploads, each by name."""
