@@ -41,6 +41,7 @@ BENCHMARKS: dict[str, list[str]] = {
     "translation": ["benchmarks/translation.py"],
     "memory_writes": ["benchmarks/memory_writes.py"],
     "load_test": ["benchmarks/load_test.py", "--workers", "2", "--think-ms", "3000"],
+    "world_loading": ["benchmarks/world_loading.py", "--parts", "2", "--runs", "5"],
 }
 POSTGRES_ARGUMENT = {"memory_writes": [], "load_test": ["--postgres"]}
 PACKAGES = ("numpy", "scipy", "scikit-learn", "drake", "spottl", "fastapi", "uvicorn", "psycopg", "ltlf2dfa")

@@ -4,13 +4,16 @@ Part 1, in this process: `load_world` on a 32 x 32 grid world (1,024 regions, no
 are inferred), with the world cache off, against PyYAML's own `safe_load` of the same text as a baseline
 (pure Python, and with libyaml) in the same process. Part 2, new processes: `clarinav world show` and a
 cold `clarinav plan` on that file, with an empty world cache (first sight of the file) and with the
-cache filled by an earlier run; `python -c "import clarinav.world"` is the import floor. Wall time and
-CPU time (user + system, from the child's rusage) are both reported, since the machine may be shared.
+cache filled by an earlier run; `python -c "import clarinav.world"` is the import floor of loading, and
+importing what a plan needs (NumPy, SciPy's sparse graphs, pydrake.solvers, Lark) that of planning. Wall
+time and CPU time (user + system, from the child's rusage) are both reported, since the machine may be
+shared. Every command runs once before it is measured, with Python's bytecode cache on (in a private
+directory), as an installed clarinav would: the figures are not the compiling of clarinav's sources.
 Part 3, two `clarinav serve` processes on one SQLite database on loopback: a 5,000-region upload to the
 first, the alias bomb of issue 15 (with the first server's resident memory before and after), then the
 world list from both processes, and the uploaded world read from the second.
 
-    .venv/bin/python benchmarks/world_loading.py [--runs 5] [--regions 5000] [--json out.json]
+    .venv/bin/python benchmarks/world_loading.py [--runs 5] [--regions 5000] [--json out.json] [--parts 123]
     .venv/bin/python benchmarks/world_loading.py --baseline-src ../main/src   # part 2 also with other code
 
 --baseline-src runs the part-2 commands a second time with another checkout's `src` first on the path
@@ -39,6 +42,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from load_test import start_server  # noqa: E402  (the load test's way of starting `clarinav serve`)
+from recording import record  # noqa: E402
 
 from clarinav.world import grid_world, load_world  # noqa: E402
 
@@ -98,23 +102,29 @@ def timed_process(command: list[str], env: dict[str, str]) -> tuple[float, float
     return wall, usage.ru_utime + usage.ru_stime
 
 
-def processes(path: Path, runs: int, source: Path | None = None) -> list[tuple[str, float, float]]:
-    """(label, median wall s, median CPU s) of each command, with `source` first on PYTHONPATH if given."""
+PLAN_IMPORTS = "import numpy, scipy.sparse.csgraph, pydrake.solvers, lark"
+CASES = ("import_floor", "plan_imports", "show_first", "show_cached", "plan_first", "plan_cached")
+
+
+def processes(path: Path, runs: int, source: Path | None = None) -> list[tuple[str, str, float, float]]:
+    """(key, label, median wall s, median CPU s) of each command, with `source` first on PYTHONPATH if given."""
     rows = []
     path_env = {"PYTHONPATH": str(source)} if source else {}
     plan = [*CLARINAV, "plan", "-w", str(path), "--ltl", "F r31_c31 & G !r16_c16", "--json"]
     cases = [("python -c 'import clarinav.world' (import floor)", [sys.executable, "-c", "import clarinav.world"],
-              False),
+              True),
+             (f"python -c '{PLAN_IMPORTS}' (what a plan imports)", [sys.executable, "-c", PLAN_IMPORTS], True),
              ("clarinav world show, first sight (empty world cache)", [*CLARINAV, "world", "show", str(path)], False),
              ("clarinav world show, world cached", [*CLARINAV, "world", "show", str(path)], True),
              ("clarinav plan (cold process), first sight", plan, False),
              ("clarinav plan (cold process), world cached", plan, True)]
-    for label, command, warm in cases:
+    for key, (label, command, warm) in zip(CASES, cases, strict=True):
         walls, cpus = [], []
         with tempfile.TemporaryDirectory() as directory:
-            env = {**os.environ, "CLARINAV_CACHE_DIR": directory, **path_env}
-            if warm:
-                timed_process(command, env)
+            env = {name: value for name, value in os.environ.items() if name != "PYTHONDONTWRITEBYTECODE"}
+            env.update(CLARINAV_CACHE_DIR=directory, PYTHONPYCACHEPREFIX=str(Path(directory) / "bytecode"),
+                       **path_env)
+            timed_process(command, env)   # bytecode compiled, grammar and models cached, world cached
             for _ in range(runs):
                 if not warm:
                     for entry in Path(directory, "worlds").glob("*.pickle"):
@@ -122,7 +132,7 @@ def processes(path: Path, runs: int, source: Path | None = None) -> list[tuple[s
                 wall, cpu = timed_process(command, env)
                 walls.append(wall)
                 cpus.append(cpu)
-        rows.append((label, statistics.median(walls), statistics.median(cpus)))
+        rows.append((key, label, statistics.median(walls), statistics.median(cpus)))
     return rows
 
 
@@ -187,17 +197,24 @@ def report_processes(path: Path, args: argparse.Namespace, results: dict) -> Non
     print(f"\n| new process (median of {args.runs}) | wall s | CPU s |\n|---|---|---|")
     results["processes_s"] = {}
     mine = processes(path, args.runs, ROOT / "src")
-    for label, wall, cpu in mine:
+    for key, label, wall, cpu in mine:
         results["processes_s"][label] = {"wall": wall, "cpu": cpu}
         print(f"| {label} | {wall:.2f} | {cpu:.2f} |")
+        for unit_key, value in (("wall_s", wall), ("cpu_s", cpu)):
+            record(f"world_loading.grid32.{key}.{unit_key}", value, "s",
+                   f"{label}, 32 x 32 grid world, {'wall-clock' if unit_key == 'wall_s' else 'CPU (user + system)'}",
+                   runs=args.runs, state="cold process")
     if args.baseline_src:
         print(f"\n| with {args.baseline_src} (median of {args.runs}) | wall s | CPU s | its CPU / ours |"
               "\n|---|---|---|---|")
         results["baseline_s"] = {}
         theirs = processes(path, args.runs, args.baseline_src.resolve())
-        for (label, wall, cpu), (_, _, ours) in zip(theirs, mine, strict=True):
+        for (key, label, wall, cpu), (_, _, _, ours) in zip(theirs, mine, strict=True):
             results["baseline_s"][label] = {"wall": wall, "cpu": cpu}
             print(f"| {label} | {wall:.2f} | {cpu:.2f} | {cpu / ours:.1f}x |")
+            record(f"world_loading.grid32.{key}.baseline_cpu_ratio", cpu / ours, "x",
+                   f"{label}: CPU of {args.baseline_src.name or args.baseline_src} over this code's, same run",
+                   statistic="ratio", runs=args.runs)
 
 
 def main() -> None:
