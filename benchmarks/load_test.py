@@ -43,6 +43,10 @@ ROOT = Path(__file__).resolve().parents[1]
 DIALOGS = ROOT / "data" / "dialogs.jsonl"
 WORLDS = ROOT / "worlds"
 REQUEST_TIMEOUT_S = 30.0
+CLIENT_KEEPALIVE_S = 2.0
+"""How long a client keeps an idle connection: below uvicorn's 5 s keep-alive timeout. With httpx's default
+(also 5 s) a client could send on a connection the server was closing that instant and see a ReadError, a
+race between the two timers (the 1 error of 1,000 in some runs), not a failure of the server."""
 START_TIMEOUT_S = 300.0
 
 
@@ -145,7 +149,8 @@ async def client(base: str, token: str, dialogs: dict[str, list[list[str]]], err
         results.plans += reply["plan_id"] is not None
         return reply
 
-    async with httpx.AsyncClient(base_url=base, headers=headers, timeout=REQUEST_TIMEOUT_S) as http:
+    async with httpx.AsyncClient(base_url=base, headers=headers, timeout=REQUEST_TIMEOUT_S,
+                                 limits=httpx.Limits(keepalive_expiry=CLIENT_KEEPALIVE_S)) as http:
         while budget[0] > 0 and time.monotonic() < deadline:
             world = worlds[rng.randrange(len(worlds))]
             session_id, waiting = None, False

@@ -11,7 +11,6 @@ is built with NumPy and searched with SciPy's compiled Dijkstra (`scipy.sparse.c
 from __future__ import annotations
 
 from dataclasses import dataclass
-from itertools import pairwise
 
 import numpy as np
 from scipy.sparse import csr_matrix
@@ -91,6 +90,7 @@ class _Product:
     num_states: int
     final_cost: np.ndarray      # stop cost at accepting product nodes, inf elsewhere
     chain_of: dict[int, tuple[int, ...]]
+    edge_keys: np.ndarray | None = None   # row * size + column of each stored edge, ascending (CSR, sorted)
 
     @classmethod
     def build(cls, graph: EntryGraph, automaton: LetterAutomaton) -> _Product | None:
@@ -130,10 +130,12 @@ class _Product:
         return ProductPath(nodes=nodes, cost=float(total[best]))
 
     def _entries(self, path: ProductPath) -> np.ndarray:
-        chain = self.chain_of[path.nodes]
-        pointer, columns = self.matrix.indptr, self.matrix.indices
-        return np.array([pointer[t] + np.searchsorted(columns[pointer[t]:pointer[t + 1]], h)
-                         for t, h in pairwise(chain)], dtype=np.int64)
+        """Positions in `matrix.data` of the path's edges: one search of the sorted (row, column) keys."""
+        chain = np.asarray(self.chain_of[path.nodes], dtype=np.int64)
+        if self.edge_keys is None:
+            rows = np.repeat(np.arange(self.matrix.shape[0], dtype=np.int64), np.diff(self.matrix.indptr))
+            self.edge_keys = rows * self.matrix.shape[1] + self.matrix.indices
+        return np.searchsorted(self.edge_keys, chain[:-1] * self.matrix.shape[1] + chain[1:])
 
     def true_cost(self, path: ProductPath) -> ProductPath:
         entries = self._entries(path)
