@@ -331,11 +331,12 @@ def _read_anchored(index: WorldIndex, phrase: Phrase, anchor: Phrase) -> Reading
 
 
 def _unknown_words(index: WorldIndex, words: Sequence[str]) -> list[str]:
-    """The words of a phrase that neither the map nor the grammar knows ("sleeping", "quarters")."""
+    """The words of a phrase that neither the map nor the grammar knows ("sleeping", "quarters"), and place
+    nouns this map does not use ("shower" in "the shower room")."""
     return [
         w for w in words
-        if w not in index.descriptors and w not in index.vocabulary and colour_name(w, framed=True) is None
-        and w not in STOP_WORDS and not is_designator(w)
+        if w not in index.descriptors and (w not in index.vocabulary or (w in PLACE_NOUNS and not is_generic(w)))
+        and colour_name(w, framed=True) is None and w not in STOP_WORDS and not is_designator(w)
     ]
 
 
