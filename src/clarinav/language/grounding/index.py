@@ -103,11 +103,13 @@ class RegionWords:
 # Abbreviations in place names and the words they stand for; "st" and "dr" first in a name are "saint" and
 # "doctor" ("St. Olaf's Church", "Dr. Ng's office"), as they are after "and" or "at" ("St. Anne and St.
 # Joachim"); elsewhere "street" and "drive" ("Stuart St").
-_ABBREVIATED = {"ave": "avenue", "av": "avenue", "rd": "road", "blvd": "boulevard", "ln": "lane", "mt": "mount",
-                "ctr": "center", "pkwy": "parkway", "hwy": "highway", "sq": "square", "ft": "fort",
-                "bros": "brother", "bro": "brother", "univ": "university", "hosp": "hospital", "med": "medical", "natl": "national",
-                "intl": "international", "apts": "apartment", "apt": "apartment", "pl": "place", "ct": "court", "hts": "height",
-                "mkt": "market", "jct": "junction", "sta": "station", "bldg": "building", "ste": "suite"}
+_ABBREVIATED = {
+    "ave": "avenue", "av": "avenue", "rd": "road", "blvd": "boulevard", "ln": "lane", "mt": "mount",
+    "ctr": "center", "pkwy": "parkway", "hwy": "highway", "sq": "square", "ft": "fort", "bros": "brother",
+    "bro": "brother", "univ": "university", "hosp": "hospital", "med": "medical", "natl": "national",
+    "intl": "international", "apts": "apartment", "apt": "apartment", "pl": "place", "ct": "court",
+    "hts": "height", "mkt": "market", "jct": "junction", "sta": "station", "bldg": "building", "ste": "suite",
+}
 _FIRST_ABBREVIATED = {"st": "saint", "dr": "doctor"}
 _LATER_ABBREVIATED = {"st": "street", "dr": "drive"}
 _SPELLED_OUT = {full: short for short, full in (*_ABBREVIATED.items(), *_FIRST_ABBREVIATED.items(),

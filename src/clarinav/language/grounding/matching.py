@@ -108,10 +108,9 @@ def colour_fit(index: WorldIndex, word: str, among: frozenset[str], confirm: boo
 
     The colour a region records by that word ("blue" for "navy blue") fits; else a colour of the same basic
     family ("light blue" for "sky blue", `nearest_family`: "tangerine" for orange), the nearest by CIEDE2000
-    when several; else the nearest colour when it
-    is within GROUND_DISTANCE and no other is within TIE_MARGIN of it (or within LEAD_DISTANCE with every other
-    colour at least CLEAR_LEAD farther: "salmon" for a pink bedroom beside a green one); a near tie or a colour within
-    ASK_DISTANCE is a soft fit (the robot asks); farther colours contradict what was said. A basic colour term
+    when several; else the nearest colour when it is within GROUND_DISTANCE and no other is within TIE_MARGIN
+    of it (or within LEAD_DISTANCE with every other colour at least CLEAR_LEAD farther: "salmon" for a pink
+    bedroom beside a green one); a near tie or a colour within ASK_DISTANCE is a soft fit (the robot asks); farther colours contradict what was said. A basic colour term
     ("purple") never grounds to a region of another basic colour ("blue", "navy blue"): it is confirmed. With `confirm`
     (the colour is all that names the place: "the crimson chamber"), a colour that is not the recorded one or
     of its family is always a soft fit, as in the paper's Table II.
