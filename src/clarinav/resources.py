@@ -69,8 +69,9 @@ def find_world(name_or_path: str | os.PathLike[str]) -> Path:
 
 def source_digest(packages: tuple[str, ...]) -> hashlib._Hash:
     """A running hash of clarinav's version, the library versions a pickled model depends on, and the code of
-    `packages` (folders of clarinav, e.g. "language/grounding"): a model cache keyed by it is rebuilt exactly
-    when that code, scikit-learn or NumPy changes, and a pickle from another version is never loaded."""
+    `packages` (folders or modules of clarinav, e.g. "language/grounding", "language/text.py"): a model cache
+    keyed by it is rebuilt exactly when that code, scikit-learn or NumPy changes, and a pickle from another
+    version is never loaded."""
     import numpy
     import sklearn
 
@@ -79,7 +80,8 @@ def source_digest(packages: tuple[str, ...]) -> hashlib._Hash:
     digest = hashlib.sha256(__version__.encode())
     digest.update(f"sklearn {sklearn.__version__} numpy {numpy.__version__}".encode())
     for package in packages:
-        for path in sorted((PACKAGE_ROOT / package).rglob("*.py")):
+        root = PACKAGE_ROOT / package
+        for path in [root] if root.is_file() else sorted(root.rglob("*.py")):
             digest.update(path.relative_to(PACKAGE_ROOT).as_posix().encode())
             digest.update(path.read_bytes())
     return digest

@@ -1,7 +1,16 @@
 """Training and test data: our labelled instructions (data/instructions.jsonl) and the public NL-to-LTL sets."""
 
 from clarinav.datasets.instructions import DEFAULT_INSTRUCTIONS, load_instructions
-from clarinav.datasets.public import Pair, cache_root, datasets_root, load_cleanup, load_drone, read_pairs
+from clarinav.datasets.public import (
+    SET_FOLDERS,
+    Pair,
+    cache_root,
+    datasets_root,
+    load_cleanup,
+    load_drone,
+    read_pairs,
+    set_files,
+)
 from clarinav.datasets.schema import LABELS, Answer, Instruction, Label, Span, instruction_from_dict
 
 __all__ = [
@@ -11,6 +20,7 @@ __all__ = [
     "Instruction",
     "Label",
     "Pair",
+    "SET_FOLDERS",
     "Span",
     "cache_root",
     "datasets_root",
@@ -19,4 +29,5 @@ __all__ = [
     "load_drone",
     "load_instructions",
     "read_pairs",
+    "set_files",
 ]

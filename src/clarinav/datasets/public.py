@@ -44,21 +44,31 @@ def datasets_root() -> Path:
     return cache_root()
 
 
+SET_FOLDERS = {"cleanup": CLEANUP_DIR, "drone": DRONE_DIR}
+"""Folder of each public set under `datasets_root()`."""
+
+
+def set_files(name: str, root: str | Path | None = None) -> tuple[Path, Path]:
+    """The (English, formula) files of the public set `name` ('cleanup' or 'drone'; the augmented Drone set),
+    which may not exist yet: what a trainer reads, and what a cache of its model is keyed by."""
+    folder = _set_folder(root, SET_FOLDERS[name])
+    return folder / "eng.txt", folder / "ltl.txt"
+
+
 def load_cleanup(root: str | Path | None = None) -> list[Pair]:
     """The 3382 CleanUp pairs; formulas are in prefix notation (``F & B F C``; ``X`` is an atom).
 
     `root` is the folder holding cleanup_gopalan2018/ (default `datasets_root()`), or that folder itself.
     """
-    folder = _set_folder(root, CLEANUP_DIR)
-    return read_pairs(folder / "eng.txt", folder / "ltl.txt")
+    return read_pairs(*set_files("cleanup", root))
 
 
 def load_drone(root: str | Path | None = None, original: bool = False) -> list[Pair]:
     """The 6185 augmented Drone pairs, or with `original` the 809 commands collected on Mechanical Turk."""
-    folder = _set_folder(root, DRONE_DIR)
     if original:
+        folder = _set_folder(root, DRONE_DIR)
         return read_pairs(folder / "original_lang.tsv", folder / "original_ltl.tsv")
-    return read_pairs(folder / "eng.txt", folder / "ltl.txt")
+    return read_pairs(*set_files("drone", root))
 
 
 def _set_folder(root: str | Path | None, name: str) -> Path:

@@ -5,8 +5,10 @@ Every component that reads words goes through these functions, so that "isn't" a
 
 - `normalise_word`: one word's canonical form (lower case, no accents, American spelling, possessive
   stripped, plural made singular, number words as digits), used by grounding for the map and the text alike;
-- `normalise_text`: a sentence in lower case with contractions expanded ("isn't" -> "is not", "dont" ->
-  "do not") and punctuation as separate words, the input of the translation lexicon;
+- `normalise_text`: the one tokeniser of sentences: lower case, contractions expanded by one rule ("isn't",
+  "isn t", "isnt" -> "is not"; "dont" -> "do not"; "can't" -> "cannot"; "won't" -> "will not"), ".;!?" and
+  "," as words of their own, every other mark a word break; the input of the translation lexicon, the
+  template model, the pattern recogniser and `has_negation`;
 - `SPELLING` (British -> American) and `british`: one spelling table. Comparisons use the American form;
   stored preference keys keep the British one (`clarinav.memory.keys`), so keys saved before stay valid;
 - `NEGATION_CUES`, `NEGATION_PAIRS`, `negation_at`, `has_negation`: the words that put what follows under a
@@ -66,7 +68,9 @@ NO_WORDS = frozenset({"no", "n", "nope", "nah", "wrong", "incorrect", "not", "ca
                       "negative"})
 # fmt: on
 
-_PUNCTUATION = re.compile(r"[\"“”()\[\]{}:]")
+_WORD_BREAKS = re.compile(r"[^\w\s,.;!?]")
+_SPLIT_NEGATION = re.compile(rf"\b({'|'.join(sorted(SPLIT_NEGATIONS, key=len, reverse=True))}) ?t\b")
+_GLUED_NEGATION = re.compile(r"\b(do|does|did|is|are|was|were|should|must|could|can|would) ?nt\b")
 _REPLY_WORDS = re.compile(r"[a-z']+")
 
 
@@ -122,17 +126,22 @@ def normalise_word(word: str) -> tuple[str, bool, bool]:
 
 
 def normalise_text(text: str) -> str:
-    """Lower case, contractions expanded ("isn't", "isn t", "isnt" -> "is not"; "dont" -> "do not"),
-    punctuation ".;!?" as " . " and "," as " , ", other brackets and quotes dropped."""
-    text = text.lower().replace("’", "'").replace("won't", "will not").replace("can't", "can not")
+    """Lower case, contractions expanded ("isn't", "isn t", "isnt" -> "is not"; "dont" -> "do not"; "can't",
+    "cant" -> "cannot"; "won't" -> "will not"), ".;!?" as " . " and "," as " , ", every other mark (quotes,
+    brackets, apostrophes, hyphens) a word break."""
+    text = text.lower().replace("’", "'").replace("won't", "will not").replace("can't", "cannot")
     text = text.replace("n't", " not")
-    verbs = "|".join(sorted(SPLIT_NEGATIONS, key=len, reverse=True))
-    text = re.sub(rf"\b({verbs}) ?t\b", lambda m: SPLIT_NEGATIONS[m.group(1)] + " not", text)
-    text = re.sub(r"\b(do|does|did|is|are|was|were|should|must|could|can|would) ?nt\b", r"\1 not", text)
-    text = _PUNCTUATION.sub(" ", text)
+    text = _SPLIT_NEGATION.sub(lambda m: _negated(m.group(1)), text)
+    text = _GLUED_NEGATION.sub(r"\1 not", text)
+    text = _WORD_BREAKS.sub(" ", text)
     text = re.sub(r"[.;!?]+", " . ", text)
     text = re.sub(r",", " , ", text)
     return " ".join(text.split())
+
+
+def _negated(verb: str) -> str:
+    """ "isn" -> "is not", "can" -> "cannot": the expansion of a contraction that lost its apostrophe."""
+    return "cannot" if verb == "can" else f"{SPLIT_NEGATIONS[verb]} not"
 
 
 def negation_at(words: Sequence[str], i: int) -> bool:

@@ -40,7 +40,8 @@ def run(args: argparse.Namespace) -> int:
     import sys
 
     from clarinav.errors import InfeasibleError, InputError, Location
-    from clarinav.language.translate.corpus import datasets_dir, public_available, public_examples
+    from clarinav.datasets import datasets_root
+    from clarinav.language.translate.corpus import public_available, public_examples
     from clarinav.language.translate.evaluation import across, cross_validate
 
     if args.limit is not None and args.limit < 10:
@@ -51,7 +52,7 @@ def run(args: argparse.Namespace) -> int:
     needed = set(args.sets) | ({"cleanup", "drone"} if "across" in args.protocols else set())
     missing = [name for name in sorted(needed) if not public_available(name)]
     if missing:
-        raise InfeasibleError(f"the public data sets {', '.join(missing)} are not in {datasets_dir()} "
+        raise InfeasibleError(f"the public data sets {', '.join(missing)} are not in {datasets_root()} "
                               "(run 'clarinav data fetch' or set CLARINAV_DATASETS)")
     sets = {}
     for name in sorted(needed):

@@ -21,7 +21,7 @@ from clarinav.world import World, load_world
 
 LABELS = ("ambiguous", "clear", "preference")
 PUBLIC_CLEAR_PER_SET = 300
-CODE_PACKAGES = ("language/grounding", "language/ambiguity", "language/embedders")
+CODE_PACKAGES = ("language/text.py", "language/grounding", "language/ambiguity", "language/embedders")
 
 
 @dataclass(frozen=True)
@@ -107,12 +107,11 @@ def fingerprint(embedder: str, settings: dict[str, Any]) -> str:
 
     Files are hashed rather than parsed so that a cache hit costs milliseconds, not a full data load.
     """
-    from clarinav.datasets import DEFAULT_INSTRUCTIONS, datasets_root
-    from clarinav.datasets.public import CLEANUP_DIR, DRONE_DIR
+    from clarinav.datasets import DEFAULT_INSTRUCTIONS, SET_FOLDERS, set_files
 
     digest = hashlib.sha256(json.dumps({"embedder": embedder, "settings": settings, "code": _code_digest(),
                                         "public_per_set": PUBLIC_CLEAR_PER_SET}, sort_keys=True).encode())
-    public = [datasets_root() / folder / "eng.txt" for folder in (CLEANUP_DIR, DRONE_DIR)]
+    public = [set_files(name)[0] for name in SET_FOLDERS]
     for path in [Path(DEFAULT_INSTRUCTIONS), *public, *sorted(worlds_dir().glob("*.yaml"))]:
         digest.update(str(path.name).encode())
         digest.update(path.read_bytes() if path.is_file() else b"missing")

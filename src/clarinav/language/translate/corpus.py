@@ -1,23 +1,24 @@
 """Training and evaluation sentences: the public CleanUp and Drone sets, and the project's own instructions.
 
-The public sets are read from the shared data directory (``CLARINAV_DATASETS``, default
-``../shared/datasets`` next to the repository), never from the repository itself. Each dataset's atoms are
-the region ids of its map in worlds/, so its sentences are grounded and lifted like any other instruction.
+Every file is read through `clarinav.datasets`, the one data layer: the public sets where `datasets_root`
+finds them (CLARINAV_DATASETS, ``../shared/datasets``, or the user cache `clarinav data fetch` fills), line
+by line as `read_pairs` aligns them, and data/instructions.jsonl validated by `load_instructions`. Each
+dataset's atoms are the region ids of its map in worlds/, so its sentences are grounded and lifted like any
+other instruction.
 """
 
 from __future__ import annotations
 
-import json
-import os
 import re
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
+from clarinav.datasets import DEFAULT_INSTRUCTIONS, load_cleanup, load_drone, load_instructions, set_files
 from clarinav.errors import ClarinavError
 from clarinav.language.translate.lifting import LiftedInstruction, Slot, lift_instruction, object_variants
 from clarinav.ltl import Always, And, Atom, Eventually, Formula, Not, parse, rename_atoms, to_spot
-from clarinav.resources import CHECKOUT_ROOT, data_file, worlds_dir
+from clarinav.resources import worlds_dir
 from clarinav.world import World, load_world
 
 WORLDS = worlds_dir()
@@ -44,24 +45,17 @@ class LiftedExample:
     template: str
 
 
-def datasets_dir() -> Path:
-    return Path(os.environ.get("CLARINAV_DATASETS", CHECKOUT_ROOT.parent / "shared" / "datasets"))
-
-
 def public_available(name: str) -> bool:
-    return (datasets_dir() / _FOLDERS[name] / "eng.txt").is_file()
-
-
-_FOLDERS = {"cleanup": "cleanup_gopalan2018", "drone": "drone_oh2019"}
-PROJECT_INSTRUCTIONS = data_file("instructions.jsonl")
+    """True when the public set `name` ('cleanup' or 'drone') is where `clarinav.datasets` looks for it."""
+    return all(path.is_file() for path in set_files(name))
 
 
 def source_files() -> list[Path]:
     """Every file the training sentences and their lifting come from (sentences, labels, maps), so a cache
     keyed by their bytes is rebuilt exactly when the data change."""
-    files = [PROJECT_INSTRUCTIONS, *sorted(WORLDS.glob("*.yaml"))]
+    files = [DEFAULT_INSTRUCTIONS, *sorted(WORLDS.glob("*.yaml"))]
     for name in PUBLIC_SETS:
-        files += [datasets_dir() / _FOLDERS[name] / "eng.txt", datasets_dir() / _FOLDERS[name] / "ltl.txt"]
+        files += set_files(name)
     return [path for path in files if path.is_file()]
 
 
@@ -72,35 +66,21 @@ def world_named(name: str) -> World:
 
 def public_examples(name: str) -> list[Example]:
     """The public set `name` ('cleanup' or 'drone') as examples on worlds/<name>.yaml."""
-    folder = datasets_dir() / _FOLDERS[name]
-    english = (folder / "eng.txt").read_text(encoding="latin-1").splitlines()
-    formulas = (folder / "ltl.txt").read_text(encoding="latin-1").splitlines()
-    examples = []
-    for index, (text, formula) in enumerate(zip(english, formulas)):
-        if name == "cleanup":
-            gold = parse(formula, syntax="cleanup", atoms=CLEANUP_ATOMS)
-        else:
-            gold = parse(formula, syntax="drone")
-        examples.append(Example(text=text.strip(), gold=gold, world=name, group=f"{name}:{index}"))
-    return examples
+    if name == "cleanup":
+        return [Example(text=pair.english, gold=parse(pair.formula, syntax="cleanup", atoms=CLEANUP_ATOMS),
+                        world=name, group=f"{name}:{index}") for index, pair in enumerate(load_cleanup())]
+    return [Example(text=pair.english, gold=parse(pair.formula, syntax="drone"), world=name, group=f"{name}:{index}")
+            for index, pair in enumerate(load_drone())]
 
 
 def project_examples(path: Path | None = None) -> list[Example]:
     """Labelled records of data/instructions.jsonl (those with an `ltl` field on a map in worlds/)."""
-    path = path or PROJECT_INSTRUCTIONS
+    path = path or DEFAULT_INSTRUCTIONS
     if not path.is_file():
         return []
-    examples = []
-    for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
-        if not line.strip():
-            continue
-        record = json.loads(line)
-        ltl, world = record.get("ltl"), record.get("world")
-        if not ltl or not world or not (WORLDS / f"{world}.yaml").is_file():
-            continue
-        examples.append(Example(text=record["text"], gold=parse(ltl), world=world,
-                                group=f"project:{record.get('group', number)}"))
-    return examples
+    return [Example(text=record.text, gold=parse(record.ltl), world=record.world, group=f"project:{record.group}")
+            for record in load_instructions(path)
+            if record.ltl and record.world and (WORLDS / f"{record.world}.yaml").is_file()]
 
 
 def lift_example(example: Example) -> LiftedExample | None:

@@ -8,6 +8,11 @@ from __future__ import annotations
 
 import re
 
+from clarinav.language.text import normalise_text
+
+normalise = normalise_text
+"""The one sentence normaliser of `clarinav.language.text`, under the name recognise.py imports."""
+
 _GO = r"(?:go(?:es|ing)?|got|went|gone|move(?:s|d)?|moving|head(?:s|ed|ing)?|navigate(?:s|d)?|navigating|travel(?:s|led|ling|ing)?" \
       r"|proceed(?:s|ed|ing)?|walk(?:s|ed|ing)?|drive(?:s|ing)?|fly(?:ing)?|run(?:ning)?|get(?:ting)?|(?:make|find) (?:your|its|the|a) way|continue)" \
       r"(?: up| down)?"
@@ -81,24 +86,12 @@ LEXICON: tuple[tuple[str, str], ...] = (
 
 _COMPILED = tuple((re.compile(rf"\b(?:{pattern})\b"), token) for pattern, token in LEXICON)
 _PLACEHOLDER = re.compile(r"\bph\d+\b")
-_PUNCTUATION = re.compile(r"[^\w\s,.;!?]")
-
-
-def normalise(lifted: str) -> str:
-    """Lower-case, expand contractions, make punctuation separate words."""
-    text = lifted.lower().replace("n't", " not").replace("’", "'")
-    text = re.sub(r"\b(do|does|did|is|are|was|were|should|must|could|can|would) ?nt\b", r"\1 not", text)
-    text = re.sub(r"\bdon t\b|\bdont\b", "do not", text)
-    text = _PUNCTUATION.sub(" ", text)
-    text = re.sub(r"[.;!?]+", " . ", text)
-    text = re.sub(r",", " , ", text)
-    return " ".join(text.split())
 
 
 def tokens(lifted: str, skip_unknown: bool = False) -> list[str] | None:
     """The token sequence of a lifted sentence, or None when a word is not in the lexicon (with
     `skip_unknown`, each such word becomes the token UNKNOWN instead)."""
-    text = normalise(lifted)
+    text = normalise_text(lifted)
     out: list[str] = []
     position = 0
     while position < len(text):

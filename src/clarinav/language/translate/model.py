@@ -12,8 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from clarinav.language.text import normalise_text
 from clarinav.language.translate.conventions import Conventions
-from clarinav.language.translate.lexicon import normalise
 from clarinav.language.translate.lifting import TEMPLATE_ATOM
 from clarinav.language.translate.roles import roles
 
@@ -43,7 +43,7 @@ class TemplateModel:
     def fit(self, lifted: Sequence[str], templates: Sequence[str]) -> TemplateModel:
         if len(set(templates)) < 2:
             raise ValueError("the template model needs examples of at least two formula shapes")
-        self.pipeline.fit([normalise(t) for t in lifted], list(templates))
+        self.pipeline.fit([normalise_text(t) for t in lifted], list(templates))
         self.templates = tuple(str(c) for c in self.pipeline.classes_)
         self._needs = np.array([_placeholders_needed(t) for t in self.templates])
         return self
@@ -52,7 +52,7 @@ class TemplateModel:
         """The best template whose placeholders all occur in the sentence and that keeps out of every
         lifted atom in `avoided` (a place the sentence names right after an avoid word); None if none does."""
         features, svm = self.pipeline[0], self.pipeline[-1]
-        scores = np.ravel(features.transform([normalise(lifted)]) @ svm.coef_.T + svm.intercept_)
+        scores = np.ravel(features.transform([normalise_text(lifted)]) @ svm.coef_.T + svm.intercept_)
         if len(self.templates) == 2:
             scores = np.array([-scores[0], scores[0]])
         scores = np.where(self._needs <= slot_count, scores, -np.inf)

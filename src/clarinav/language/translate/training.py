@@ -58,7 +58,7 @@ def available_examples() -> list[Example]:
     return examples
 
 
-CODE_PACKAGES = ("language/translate", "language/grounding", "ltl", "world")
+CODE_PACKAGES = ("language/text.py", "language/translate", "language/grounding", "ltl", "world", "datasets")
 
 
 def default_model_path() -> Path:
