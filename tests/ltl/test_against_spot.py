@@ -34,7 +34,7 @@ from clarinav.ltl import (
     to_dfa,
     to_spot,
 )
-from clarinav.ltl.strategies import formulas, traces
+from formula_strategies import formulas, traces
 
 spot = pytest.importorskip("spot")
 

@@ -11,7 +11,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from clarinav.ltl import DFA, Formula, FormulaTooComplexError, equivalent, evaluate, parse, to_dfa
-from clarinav.ltl.strategies import formulas
+from formula_strategies import formulas
 
 SETTINGS = {"derandomize": True, "deadline": None, "suppress_health_check": [HealthCheck.too_slow]}
 SETS = tuple(frozenset(s) for r in range(3) for s in itertools.combinations("ab", r))

@@ -21,7 +21,7 @@ from clarinav.ltl.omega import (
     stop_formula,
     to_buchi,
 )
-from clarinav.ltl.strategies import formulas
+from formula_strategies import formulas
 
 spot = pytest.importorskip("spot")
 

@@ -34,7 +34,7 @@ from clarinav.ltl import (
     parse,
     to_spot,
 )
-from clarinav.ltl.strategies import formulas
+from formula_strategies import formulas
 
 a, b, c, d = (Atom(n) for n in "abcd")
 SETTINGS = {"derandomize": True, "deadline": None, "suppress_health_check": [HealthCheck.too_slow]}

@@ -9,7 +9,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 
 from clarinav.ltl import equivalent, parse, simplify
-from clarinav.ltl.strategies import formulas
+from formula_strategies import formulas
 
 SETTINGS = {"derandomize": True, "deadline": None, "suppress_health_check": [HealthCheck.too_slow]}
 SETS = tuple(frozenset(s) for r in range(3) for s in itertools.combinations("ab", r))

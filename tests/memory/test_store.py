@@ -8,7 +8,7 @@ from datetime import timedelta
 import pytest
 
 from clarinav.errors import InputError
-from clarinav.memory import Preference, StoreError, open_store
+from clarinav.memory import Preference, StoreError, normalise_key, open_store
 
 
 def test_preference_survives_reopening(location):
@@ -165,3 +165,32 @@ def test_a_failed_write_changes_nothing_and_leaves_the_store_usable(location, ra
             store.set("alice", "refused", ["hall"], "paper")
         store.set("alice", "quiet room", ["blue_room"], "paper")
         assert [p.key for p in store.list("alice")] == ["favourite room", "quiet room"]
+
+
+# Keys as the earlier rule (its own American -> British table) stored them, with what a person typed then.
+STORED_BEFORE = [("My favorite color", "favourite colour"), ("the favourite room", "favourite room"),
+                 ("Gray room", "grey room"), ("the robot's charging center", "robot charging centre"),
+                 ("metre room", "metre room"), ("meter hall", "meter hall"), ("my storey", "storey"),
+                 ("the programme room", "programme room"), ("reading room", "reading room")]
+
+
+@pytest.mark.parametrize(("typed", "stored"), STORED_BEFORE)
+def test_keys_stored_by_the_earlier_spelling_rule_still_match(location, typed, stored):
+    with open_store(location) as store:
+        store._upsert("alice", "paper", stored, ("red_room",), typed)  # the row exactly as that version wrote it
+        for spoken in (typed, stored):
+            assert store.get("alice", spoken, "paper").regions == ("red_room",)
+        [listed] = store.list("alice")
+        assert listed.key == normalise_key(typed) and listed.utterance == typed
+        store.set("alice", typed, ["blue_room"], "paper")
+        assert [(p.key, p.regions) for p in store.list("alice")] == [(normalise_key(typed), ("blue_room",))]
+        assert store.forget("alice", key=stored) == 1 and store.list("alice") == []
+
+
+def test_a_key_stored_in_both_spellings_reads_as_the_newest(location):
+    with open_store(location) as store:
+        store._upsert("alice", "paper", "metre room", ("red_room",), "")
+        store._upsert("alice", "paper", "meter room", ("blue_room",), "")
+        assert store.get("alice", "the Metre room", "paper").regions == ("blue_room",)
+        assert [(p.key, p.regions) for p in store.list("alice")] == [("meter room", ("blue_room",))]
+        assert store.forget("alice", key="meter room", world="paper") == 2

@@ -115,13 +115,15 @@ def _checked_regions(world, regions: list[str]) -> list[str]:  # world: clarinav
 
 
 def dialog_keys() -> dict[str, str]:
-    """Key -> an instruction that uses it, for every preference key of the project's labelled data."""
+    """Key (normalised, as stored) -> an instruction that uses it, for every preference key of the project's
+    labelled data."""
     from clarinav.datasets import load_instructions
+    from clarinav.memory import normalise_key
 
     examples: dict[str, str] = {}
     for record in load_instructions():
         if record.preference_key:
-            examples.setdefault(record.preference_key, record.text)
+            examples.setdefault(normalise_key(record.preference_key), record.text)
     return dict(sorted(examples.items()))
 
 
@@ -137,7 +139,7 @@ def _dialog_key(phrase: str, world) -> str:  # world: clarinav.world.World
     for text in (f"go to {phrase}", f"go to my {phrase}"):
         keys = [m.preference_key for m in ground(text, world).mentions if m.status == "preference"]
         if len(keys) == 1 and keys[0]:
-            return keys[0]
+            return normalise_key(keys[0])
     raise InputError(f"--key '{phrase}' is not a preference the dialog asks about on '{world.name}' (keys: "
                      f"{', '.join(known)}; or the words a person says, e.g. 'where I usually read'; "
                      "`clarinav prefs keys` lists them)")

@@ -10,7 +10,6 @@ Anything else is rejected and the embedded wording used, with a warning.
 from __future__ import annotations
 
 import json
-import re
 from collections import Counter
 from dataclasses import dataclass
 from collections.abc import Callable
@@ -19,6 +18,7 @@ from typing import TYPE_CHECKING, Protocol
 from clarinav.dialog.events import Question
 from clarinav.dialog.issues import Issue
 from clarinav.dialog.wording import clarify_question, embedded_rewrite, preference_question
+from clarinav.language.text import negation_at, normalise_text
 from clarinav.llm import ChatModel, LLMError, Message, complete_validated, may_fall_back, parse_json_answer
 from clarinav.world import World
 
@@ -29,8 +29,9 @@ if TYPE_CHECKING:
 Grounder = Callable[[str], "Grounding"]
 
 MAX_QUESTION_CHARACTERS = 240
-CONSTRAINT_CUES = ("then", "before", "after", "until", "unless", "never", "avoid", "not", "n't", "without",
-                   "or", "first", "finally", "always", "only", "back", "return", "stay", "while", "except")
+TEMPORAL_CUES = frozenset({"then", "before", "after", "until", "unless", "or", "first", "finally", "always", "only",
+                           "back", "return", "stay", "while"})
+"""Words that carry an order or a condition; a rewrite must keep each of them, and each negation."""
 _QUESTION_SCHEMA = {"type": "object", "properties": {"question": {"type": "string"}}, "required": ["question"],
                     "additionalProperties": False}
 _REWRITE_SCHEMA = {"type": "object", "properties": {"rewrite": {"type": "string"}}, "required": ["rewrite"],
@@ -93,10 +94,13 @@ def _map_description(world: World) -> str:
 
 
 def _cue_counts(text: str) -> Counter[str]:
-    lower = text.lower()
-    words = Counter(re.findall(r"[a-z]+", lower.replace("n't", " n't ")))
-    words["n't"] = lower.count("n't")
-    return Counter({cue: words[cue] for cue in CONSTRAINT_CUES if words[cue]})
+    """How often each temporal cue occurs, and (as "a negation") how many negation cues the text layer reads."""
+    words = normalise_text(text).split()
+    counts = Counter(word for word in words if word in TEMPORAL_CUES)
+    negations = sum(negation_at(words, i) for i in range(len(words)))
+    if negations:
+        counts["a negation"] = negations
+    return counts
 
 
 def _signature(grounding: Grounding) -> Counter[tuple[str, tuple[str, ...], bool]]:

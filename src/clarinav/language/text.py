@@ -9,8 +9,9 @@ Every component that reads words goes through these functions, so that "isn't" a
   "isn t", "isnt" -> "is not"; "dont" -> "do not"; "can't" -> "cannot"; "won't" -> "will not"), ".;!?" and
   "," as words of their own, every other mark a word break; the input of the translation lexicon, the
   template model, the pattern recogniser and `has_negation`;
-- `SPELLING` (British -> American) and `british`: one spelling table. Comparisons use the American form;
-  stored preference keys keep the British one (`clarinav.memory.keys`), so keys saved before stay valid;
+- `SPELLING` (British -> American) and `american`, from `clarinav.spelling`: the one spelling table and its
+  one direction, in which grounding and preference keys (`clarinav.memory.keys`) compare words; `british`
+  reads the table backwards only to write words ("favourite colour", a stored key);
 - `NEGATION_CUES`, `NEGATION_PAIRS`, `negation_at`, `has_negation`: the words that put what follows under a
   negation ("avoid", "never", "not", "without", "stay out of", "steer clear of");
 - `YES_WORDS`, `NO_WORDS`, `read_yes_no`: replies to a yes/no question.
@@ -24,18 +25,9 @@ import re
 import unicodedata
 from collections.abc import Sequence
 
+from clarinav.spelling import SPELLING, american, british  # re-exported: the text layer's spelling
+
 # fmt: off
-_OR_OUR_STEMS = ("arbor", "armor", "behavior", "color", "favor", "flavor", "harbor", "honor", "humor", "labor",
-                 "neighbor", "odor", "parlor", "rumor", "savor", "vapor")
-_OR_OUR_SUFFIXES = ("", "s", "ed", "ing", "ite", "ites", "ful", "able", "hood", "hoods")
-# British -> American, word by word.
-SPELLING: dict[str, str] = {
-    **{stem[:-2] + "our" + suffix: stem + suffix for stem in _OR_OUR_STEMS for suffix in _OR_OUR_SUFFIXES},
-    "centre": "center", "centres": "centers", "centred": "centered", "theatre": "theater", "theatres": "theaters",
-    "grey": "gray", "greyish": "grayish", "metre": "meter", "metres": "meters", "storey": "story",
-    "storeys": "stories", "organise": "organize", "programme": "program", "neighbouring": "neighboring",
-}
-AMERICAN_TO_BRITISH = {american: british for british, american in SPELLING.items()}
 
 NUMBER_WORDS = {
     "zero": "0", "one": "1", "two": "2", "three": "3", "four": "4", "five": "5", "six": "6", "seven": "7",
@@ -92,16 +84,6 @@ def singular(word: str) -> str:
     if word.endswith(("ches", "shes", "xes", "zes", "sses")):
         return word[:-2]
     return word[:-1]
-
-
-def american(word: str) -> str:
-    """The American spelling of a lower-case word ("colour" -> "color"); other words come back unchanged."""
-    return SPELLING.get(word, word)
-
-
-def british(word: str) -> str:
-    """The British spelling of a lower-case word ("favorite" -> "favourite"), for stored preference keys."""
-    return AMERICAN_TO_BRITISH.get(word, word)
 
 
 def normalise_word(word: str) -> tuple[str, bool, bool]:

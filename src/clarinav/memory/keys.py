@@ -8,38 +8,33 @@ The rule, applied in this order:
    ("favourite-room", "favourite_room" -> "favourite room").
 3. Articles and possessive determiners are removed wherever they stand: a, an, the, my, your, our, his,
    her, their, its.
-4. American spellings become British ones, word by word (favorite -> favourite, color -> colour, gray ->
-   grey, center -> centre, theater -> theatre, and the other -or/-our words in `_OR_OUR_STEMS`).
+4. Spelling: words are compared as grounding compares them, by the one table of `clarinav.spelling` read
+   in its one direction (British -> American: favourite and favorite, colour and color, grey and gray,
+   centre and center are one word each), and written in British, the spelling of the keys the dialog asks
+   about ("favourite room"), by the same table read backwards; the words of `AMERICAN_KEPT`, whose British
+   forms are not always the same word (a meter is not a metre, a story not a storey), stay American.
 5. Words are joined with single spaces.
 
-Synonyms and paraphrases ("the room I like the most") are the caller's job: this only removes
-differences of form. The spelling table is written here because no maintained library maps British and
-American spellings word by word without pulling in a large dictionary; the table covers words people use
-when naming places and preferences.
+Keys stored by the earlier rule, which had its own American -> British table and kept metre, storey,
+organise and programme as typed, keep matching without a migration: the store looks a key up under each
+of its `stored_spellings` and normalises what it reads. Synonyms and paraphrases ("the room I like the
+most") are the caller's job: this only removes differences of form.
 """
 
 from __future__ import annotations
 
 import re
 import unicodedata
+from itertools import islice, product
 
 from clarinav.errors import InputError
+from clarinav.spelling import american, british
 
 DROPPED_WORDS = frozenset({"a", "an", "the", "my", "your", "our", "his", "her", "their", "its"})
-
-_OR_OUR_STEMS = ("arbor", "armor", "behavior", "color", "favor", "flavor", "harbor", "honor", "humor",
-                 "labor", "neighbor", "odor", "parlor", "rumor", "savor", "vapor")
-_OR_OUR_SUFFIXES = ("", "s", "ed", "ing", "ite", "ites", "ful", "able", "hood", "hoods")
-_OTHER_SPELLINGS = {
-    "center": "centre", "centers": "centres", "centered": "centred",
-    "theater": "theatre", "theaters": "theatres",
-    "gray": "grey", "grayish": "greyish",
-}
-
-BRITISH_SPELLING: dict[str, str] = {
-    **{stem + suffix: stem[:-2] + "our" + suffix for stem in _OR_OUR_STEMS for suffix in _OR_OUR_SUFFIXES},
-    **_OTHER_SPELLINGS,
-}
+AMERICAN_KEPT = frozenset({"meter", "meters", "story", "stories", "organize", "program"})
+"""Words of the table written in American; the earlier rule kept their British forms as typed, so a stored key
+may hold either."""
+MAX_SPELLINGS = 16
 
 _POSSESSIVE = re.compile(r"['\u2019]s\b")
 _APOSTROPHE = re.compile(r"['\u2019]")
@@ -55,8 +50,19 @@ def normalise_key(text: str) -> str:
         raise InputError(f"a preference key must be text, got {type(text).__name__}")
     folded = unicodedata.normalize("NFKC", text).casefold()
     folded = _APOSTROPHE.sub("", _POSSESSIVE.sub("", folded))
-    words = [BRITISH_SPELLING.get(word, word) for word in _SEPARATOR.sub(" ", folded).split()
-             if word not in DROPPED_WORDS]
+    words = [_written(american(word)) for word in _SEPARATOR.sub(" ", folded).split() if word not in DROPPED_WORDS]
     if not words:
         raise InputError(f"preference key {text!r} has no words left after normalisation")
     return " ".join(words)
+
+
+def stored_spellings(key: str) -> list[str]:
+    """The forms under which the normalised `key` may be stored: itself first, then as the earlier rule may
+    have stored it ("meter room" -> ["meter room", "metre room"]); at most `MAX_SPELLINGS` of them."""
+    options = [(word, british(word)) if word in AMERICAN_KEPT else (word,) for word in key.split(" ")]
+    return list(islice((" ".join(words) for words in product(*options)), MAX_SPELLINGS))
+
+
+def _written(word: str) -> str:
+    """How a word, already in its American comparison form, is written in a key."""
+    return word if word in AMERICAN_KEPT else british(word)

@@ -1,8 +1,10 @@
 """`PreferenceStore`: the interface both backends share, with the input checks done once, here.
 
 Backends (SQLite, PostgreSQL) implement five primitives on already validated, normalised arguments; this
-class owns the rules: keys are normalised, a preference is scoped by (user, world, key) and a lookup
-never falls back to another user or another world. Calls are serialised by a lock, so one store may be
+class owns the rules: keys are normalised on write and again on read, where a key is also found under the
+spelling an earlier version of the rule stored it in (the British "favourite room"), so stored keys keep
+matching without a migration; a preference is scoped by (user, world, key) and a lookup never falls back
+to another user or another world. Calls are serialised by a lock, so one store may be
 shared by the threads of one process; processes share the database, never a store object.
 """
 
@@ -15,12 +17,13 @@ import unicodedata
 from abc import ABC, abstractmethod
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
+from dataclasses import replace
 from types import TracebackType
 from typing import Self
 
 from clarinav.errors import InputError
 from clarinav.memory.errors import StoreError
-from clarinav.memory.keys import normalise_key
+from clarinav.memory.keys import normalise_key, stored_spellings
 from clarinav.memory.model import Preference
 
 MAX_NAME_LENGTH = 256
@@ -46,7 +49,8 @@ class PreferenceStore(ABC):
         """The user's preference for `key` in `world`, or None (never another world's or user's)."""
         user, world, key = _check_name(user, "user id"), _check_name(world, "world name"), normalise_key(key)
         with self._session():
-            return self._fetch(user, world, key)
+            found = [p for spelling in stored_spellings(key) if (p := self._fetch(user, world, spelling))]
+        return replace(max(found, key=lambda p: p.updated_at), key=key) if found else None
 
     def set(self, user: str, key: str, regions: Sequence[str], world: str, utterance: str = "") -> Preference:
         """Remember (or replace) the user's preference for `key` in `world`; committed when this returns."""
@@ -54,22 +58,31 @@ class PreferenceStore(ABC):
         checked_regions = _check_regions(regions)
         checked_utterance = _check_utterance(utterance)
         with self._session():
-            return self._upsert(user, world, key, checked_regions, checked_utterance)
+            saved = self._upsert(user, world, key, checked_regions, checked_utterance)
+            for earlier in stored_spellings(key)[1:]:  # the same key as the earlier rule stored it, now replaced
+                self._delete(user, world, earlier)
+            return saved
 
     def forget(self, user: str, key: str | None = None, world: str | None = None) -> int:
         """Remove the user's preferences, narrowed to `key` and/or `world` when given; returns how many."""
         user = _check_name(user, "user id")
         checked_world = None if world is None else _check_name(world, "world name")
         checked_key = None if key is None else normalise_key(key)
+        spellings = [None] if checked_key is None else stored_spellings(checked_key)
         with self._session():
-            return self._delete(user, checked_world, checked_key)
+            return sum(self._delete(user, checked_world, spelling) for spelling in spellings)
 
     def list(self, user: str, world: str | None = None) -> builtins.list[Preference]:
         """The user's preferences (in `world` only, when given), ordered by world then key."""
         user = _check_name(user, "user id")
         checked_world = None if world is None else _check_name(world, "world name")
         with self._session():
-            return self._select(user, checked_world)
+            stored = self._select(user, checked_world)
+        newest: dict[tuple[str, str], Preference] = {}  # per key the newest row, on a tie the current spelling
+        for preference in sorted(stored, key=lambda p: (p.updated_at, _read_key(p.key) == p.key)):
+            key = _read_key(preference.key)
+            newest[(preference.world, key)] = replace(preference, key=key)
+        return [newest[world_key] for world_key in sorted(newest)]
 
     def close(self) -> None:
         """Release the connection; further calls raise StoreError. Closing twice is harmless."""
@@ -113,6 +126,14 @@ class PreferenceStore(ABC):
 
     @abstractmethod
     def _disconnect(self) -> None: ...
+
+
+def _read_key(stored: str) -> str:
+    """A key as stored, in the current rule's form ("favourite room" from an earlier version -> "favorite room")."""
+    try:
+        return normalise_key(stored)
+    except InputError:
+        return stored
 
 
 def _one_line(exc: BaseException) -> str:

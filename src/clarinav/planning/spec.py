@@ -1,14 +1,22 @@
-"""Turn the user's formula into one over this world's region ids, or say precisely what is wrong with it."""
+"""Turn the user's formula into one over this world's region ids, or say precisely what is wrong with it.
+
+Suggestions for a misspelt atom use rapidfuzz, the fuzzy matcher grounding uses for names in text.
+"""
 
 from __future__ import annotations
 
-import difflib
 import re
+
+from rapidfuzz import fuzz, process
 
 from clarinav.errors import InputError
 from clarinav.ltl import Formula, parse
 from clarinav.planning.labels import region_atoms
 from clarinav.world import World
+
+SIMILARITY = 0.6
+"""How alike (rapidfuzz's normalised ratio, 0 to 1) a region's id or name must be to an unknown atom to be
+suggested."""
 
 
 def resolve_formula(world: World, formula: Formula | str) -> Formula:
@@ -32,7 +40,8 @@ def close_regions(world: World, atom: str, limit: int = 3) -> list[str]:
     by_label = [p.id for p in world.places if wanted in {_normalise(label) for label in p.labels}]
     keys = {p.id: p.id for p in world.places}
     keys.update({_normalise(label): p.id for p in world.places for label in p.labels})
-    spelled = [keys[k] for k in difflib.get_close_matches(wanted, list(keys), n=limit * 2, cutoff=0.6)]
+    close = process.extract(wanted, list(keys), scorer=fuzz.ratio, limit=limit * 2, score_cutoff=SIMILARITY * 100)
+    spelled = [keys[label] for label, _, _ in close]
     return list(dict.fromkeys(by_label + spelled))[:limit]
 
 

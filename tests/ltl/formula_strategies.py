@@ -1,7 +1,7 @@
-"""Hypothesis strategies for random LTL formulas and traces (test support: importing this needs hypothesis).
+"""Hypothesis strategies for random LTL formulas and traces: test support, kept out of the runtime package.
 
-Other modules' tests can use them too, e.g. a planner test that draws formulas over a world's regions:
-``formulas(atoms=("kitchen", "hall"))``.
+Tests of other packages can draw from them too (``formulas(atoms=("kitchen", "hall"))``) after putting this
+folder on the path, as conftest.py here does.
 """
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ from functools import cache
 
 from hypothesis import strategies as st
 
-from .formula import (
+from clarinav.ltl.formula import (
     FALSE,
     TRUE,
     Always,
@@ -31,7 +31,7 @@ from .formula import (
     WeakUntil,
     Xor,
 )
-from .semantics import Letter
+from clarinav.ltl.semantics import Letter
 
 __all__ = ["BINARY", "NAVIGATION_BINARY", "NAVIGATION_UNARY", "UNARY", "formulas", "traces"]
 
