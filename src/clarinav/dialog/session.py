@@ -32,6 +32,7 @@ from clarinav.memory import PreferenceStore
 from clarinav.world import World
 
 if TYPE_CHECKING:
+    from clarinav.language import Mention
     from clarinav.language.translate import Translator
     from clarinav.llm import ChatModel
     from clarinav.planning import Plan
@@ -419,7 +420,7 @@ class DialogSession:
         self.rewrites.append(self.text)
         self._go(State.CHECK_AMBIGUITY)
 
-    def _mention_of(self, text: str, region: str) -> Any:
+    def _mention_of(self, text: str, region: str) -> Mention | None:
         found = [m for m in self.reader.ground(text).mentions
                  if m.status == "resolved" and not m.negated and m.candidates == (region,)]
         return found[-1] if found else None
