@@ -148,6 +148,7 @@ STOP_WORDS = frozenset({
     "away", "over", "under", "let", "make", "find", "check", "look", "see", "keep", "follow", "way",
     "too", "very", "really", "either", "neither", "any", "all", "both", "every", "each", "a", "an", "the",
     "my", "our", "your", "his", "her", "their", "its", "this", "these", "those", "dont", "cannot", "like",
+    "except", "excluding", "besides",
 })
 
 ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7,
@@ -189,6 +190,9 @@ SYNONYM_GROUPS = (
     ("lab", "laboratory"),
     ("bedroom", "sleeping quarters", "sleeping area", "sleeping room", "bedchamber", "bed chamber", "bunk room",
      "sleeping chamber", "sleeping space", "boudoir", "nap room", "bed area", "sleep room", "sleeping spot"),
+    ("sunroom", "sun room", "conservatory", "solarium", "sun porch", "garden room"),
+    ("master bedroom", "main bedroom", "primary bedroom", "principal bedroom", "master suite", "primary suite",
+     "main suite", "master bed room"),
     ("dining room", "eating area", "dining area", "eating room", "dining hall", "dinette", "dining space",
      "eating space", "mess hall", "meal room", "breakfast room"),
     ("living room", "sitting room", "lounge", "family room", "tv room", "front room", "parlor", "drawing room",
