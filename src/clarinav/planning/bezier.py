@@ -19,6 +19,7 @@ that must visit a room goes into it instead of grazing the corner of its doorway
 from __future__ import annotations
 
 from collections.abc import Sequence
+from functools import lru_cache
 from math import comb
 
 import numpy as np
@@ -96,16 +97,22 @@ def curve_length(pieces: Sequence[np.ndarray]) -> float:
     under 2e-4 even on random pieces with cusps (tests compare with adaptive quadrature), far less on
     the planner's smooth pieces.
     """
-    nodes, weights = np.polynomial.legendre.leggauss(QUADRATURE_NODES)
-    panels = np.arange(QUADRATURE_INTERVALS)[:, None]
-    ts = ((panels + 0.5 * (nodes[None, :] + 1.0)) / QUADRATURE_INTERVALS).ravel()
-    weights = np.tile(weights, QUADRATURE_INTERVALS) / (2.0 * QUADRATURE_INTERVALS)
+    ts, weights = _quadrature()
     total = 0.0
     for control in pieces:
         degree = len(control) - 1
         velocity = degree * bernstein(degree - 1, ts) @ np.diff(control, axis=0)
         total += float(weights @ np.linalg.norm(velocity, axis=1))
     return total
+
+
+@lru_cache(maxsize=1)
+def _quadrature() -> tuple[np.ndarray, np.ndarray]:
+    """The composite Gauss-Legendre nodes on [0, 1] and their weights (the same for every curve, so kept)."""
+    nodes, weights = np.polynomial.legendre.leggauss(QUADRATURE_NODES)
+    panels = np.arange(QUADRATURE_INTERVALS)[:, None]
+    ts = ((panels + 0.5 * (nodes[None, :] + 1.0)) / QUADRATURE_INTERVALS).ravel()
+    return ts, np.tile(weights, QUADRATURE_INTERVALS) / (2.0 * QUADRATURE_INTERVALS)
 
 
 def polyline_length(points: np.ndarray) -> float:

@@ -249,7 +249,7 @@ def _solve_smooth_curve(world: World, start: Start, regions: tuple[str, ...], cy
         points, owners = sample_pieces(part)
         if not _inside(world, names, points, np.asarray(owners)):
             return None
-        sampled.append(((tuple((float(x), float(y)) for x, y in points), tuple(owners)), curve_length(part)))
+        sampled.append(((tuple(map(tuple, points.tolist())), tuple(owners)), curve_length(part)))
     (prefix, length), (lap, lap_length) = sampled
     return prefix, length, lap, lap_length
 

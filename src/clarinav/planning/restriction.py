@@ -70,12 +70,16 @@ def convex_restriction(world: World, regions: Sequence[str], start: Sequence[flo
     program.AddLinearCost(np.ones(len(slack)), 0.0, slack)
     rows = 2 * LENGTH_SAMPLES     # the chords of one piece: every one weighs all of its control points
     cone_offsets = np.column_stack([np.zeros(len(slack)), chord_offset.reshape(-1, 2)])
+    pointer, columns, values = chord_matrix.indptr, chord_matrix.indices, chord_matrix.data
     for piece in range(visits):
-        block = chord_matrix[piece * rows:(piece + 1) * rows]
-        used = np.unique(block.indices)
+        lo, hi = pointer[piece * rows], pointer[(piece + 1) * rows]
+        used = np.unique(columns[lo:hi])
+        block = np.zeros((rows, len(used)))      # the piece's rows of chord_matrix, on its columns only
+        block[np.repeat(np.arange(rows), np.diff(pointer[piece * rows:(piece + 1) * rows + 1])),
+              np.searchsorted(used, columns[lo:hi])] = values[lo:hi]
         cones = np.zeros((LENGTH_SAMPLES, 3, len(used) + 1))     # |(x, y) of chord k| <= slack k
         cones[:, 0, -1] = 1.0
-        cones[:, 1:, :-1] = block.toarray()[:, used].reshape(LENGTH_SAMPLES, 2, len(used))
+        cones[:, 1:, :-1] = block.reshape(LENGTH_SAMPLES, 2, len(used))
         variables = np.append(z[used], slack[piece * LENGTH_SAMPLES])
         for chord in range(LENGTH_SAMPLES):
             k = piece * LENGTH_SAMPLES + chord
