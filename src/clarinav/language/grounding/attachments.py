@@ -16,6 +16,7 @@ from clarinav.language.grounding.vocabulary import (
     COLOURS,
     DEFINITE,
     FAVOURITE_WORDS,
+    LEVEL_KEYS,
     ORDINALS,
     RELATIVE_WORDS,
     SELF_POSSESSIVE,
@@ -62,6 +63,7 @@ CLAUSE_ENDS = frozenset(
         "because",
     }
 )
+_OWNED = frozenset({"belonging", "owned", "used", "assigned", "reserved", "occupied"})
 _CLAUSE_EXITS = frozenset({"to", "into", "through", "towards", "toward", "via", "for"})
 _PERSONAL_DETERMINERS = frozenset({"my", "our", "his", "her", "their", "your"})
 _TASTE_VERBS = frozenset(
@@ -153,6 +155,8 @@ def clause_starts(tokens: list[Token], end: int) -> bool:
         return any(t.lower in _TASTE_VERBS for t in tokens[end + 1 : end + 4])
     if word == "with" and end + 1 < len(tokens) and tokens[end + 1].lower in DEFINITE | SELF_POSSESSIVE | {"a", "an"}:
         return True
+    if word in _OWNED and end + 1 < len(tokens) and tokens[end + 1].lower in ("to", "by"):
+        return True  # "the bedroom belonging to Kai", "the office used by June"
     return (word in RELATIVE_WORDS or word in _RELATIVE_COPULAS) and end + 1 < len(tokens) and not tokens[
         end + 1
     ].boundary_before
@@ -178,13 +182,20 @@ def possessor_end(index: WorldIndex, tokens: list[Token], end: int) -> tuple[int
 
 
 def attribute_end(index: WorldIndex, tokens: list[Token], end: int) -> tuple[int, tuple[str, ...]]:
-    """ "on floor 2", "on the second floor", "at level three": an attribute of the map named with its value."""
+    """ "on floor 2", "on the second floor", "at level three": an attribute of the map named with its value;
+    "upstairs", "on the ground floor", "on the upper level": the highest or lowest storey (`WorldIndex.level`)."""
+    if end < len(tokens) and not tokens[end].boundary_before and index.level(tokens[end].lower) is not None:
+        if tokens[end].lower in ("upstairs", "downstairs"):
+            return end + 1, (str(index.level(tokens[end].lower)),)
     if end >= len(tokens) or tokens[end].lower not in ("on", "at", "in") or not index.attribute_keys:
         return end, ()
     k = end + 1 + (end + 1 < len(tokens) and tokens[end + 1].lower in DEFINITE)
     pair = tokens[k : k + 2]
     if len(pair) < 2 or pair[1].boundary_before:
         return end, ()
+    storey = index.level(pair[0].norm)
+    if storey is not None and pair[1].norm in LEVEL_KEYS:
+        return k + 2, (storey,)
     for key, value in ((pair[0], pair[1]), (pair[1], pair[0])):
         number = str(ORDINALS[value.norm]) if value.norm in ORDINALS else value.norm
         if key.norm in index.attribute_keys and number.isdigit():
