@@ -22,6 +22,18 @@ def test_word_forms():
     assert normalise_word("Café") == ("cafe", False, False)
     assert normalise_word("two") == ("2", False, False)
     assert normalise_word("isn't") == ("not", False, False)
+    assert normalise_word("doesnt") == ("not", False, False)
+
+
+@pytest.mark.parametrize("contraction", ["isn't", "isn t", "isnt", "doesn’t", "doesnt", "don't", "dont", "can't",
+                                         "cant", "can t", "won't", "wont", "shouldn't", "shouldnt"])
+def test_both_tokenisers_read_a_contraction_as_a_negation(contraction):
+    from clarinav.language.grounding.tokens import tokenize
+
+    text = f"you {contraction} enter the lab"
+    words, norms = normalise_text(text).split(), [token.norm for token in tokenize(text)]
+    assert any(negation_at(words, i) for i in range(len(words)))
+    assert any(negation_at(norms, i) for i in range(len(norms)))
 
 
 def test_one_spelling_table_both_ways():

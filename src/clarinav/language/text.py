@@ -94,7 +94,7 @@ def normalise_word(word: str) -> tuple[str, bool, bool]:
         lower, possessive = lower[:-2], True
     elif lower.endswith("'"):
         lower, possessive = lower[:-1], True
-    elif lower.endswith("n't"):
+    elif lower.endswith("n't") or (lower.endswith("t") and lower[:-1] in SPLIT_NEGATIONS):  # "isn't", "isnt"
         return "not", False, False
     if "'" in lower:
         head, _, tail = lower.partition("'")
