@@ -108,10 +108,9 @@ def colour_fit(index: WorldIndex, word: str, among: frozenset[str], confirm: boo
 
     The colour a region records by that word ("blue" for "navy blue") fits; else a colour of the same basic
     family ("light blue" for "sky blue", `nearest_family`: "tangerine" for orange), the nearest by CIEDE2000
-    when several; else the nearest colour when it
-    is within GROUND_DISTANCE and no other is within TIE_MARGIN of it (or within LEAD_DISTANCE with every other
-    colour at least CLEAR_LEAD farther: "salmon" for a pink bedroom beside a green one); a near tie or a colour within
-    ASK_DISTANCE is a soft fit (the robot asks); farther colours contradict what was said. A basic colour term
+    when several; else the nearest colour when it is within GROUND_DISTANCE and no other is within TIE_MARGIN
+    of it (or within LEAD_DISTANCE with every other colour at least CLEAR_LEAD farther: "salmon" for a pink
+    bedroom beside a green one); a near tie or a colour within ASK_DISTANCE is a soft fit (the robot asks); farther colours contradict what was said. A basic colour term
     ("purple") never grounds to a region of another basic colour ("blue", "navy blue"): it is confirmed. With `confirm`
     (the colour is all that names the place: "the crimson chamber"), a colour that is not the recorded one or
     of its family is always a soft fit, as in the paper's Table II.
@@ -331,11 +330,12 @@ def _read_anchored(index: WorldIndex, phrase: Phrase, anchor: Phrase) -> Reading
 
 
 def _unknown_words(index: WorldIndex, words: Sequence[str]) -> list[str]:
-    """The words of a phrase that neither the map nor the grammar knows ("sleeping", "quarters")."""
+    """The words of a phrase that neither the map nor the grammar knows ("sleeping", "quarters"), and place
+    nouns this map does not use ("shower" in "the shower room")."""
     return [
         w for w in words
-        if w not in index.descriptors and w not in index.vocabulary and colour_name(w, framed=True) is None
-        and w not in STOP_WORDS and not is_designator(w)
+        if w not in index.descriptors and (w not in index.vocabulary or (w in PLACE_NOUNS and not is_generic(w)))
+        and colour_name(w, framed=True) is None and w not in STOP_WORDS and not is_designator(w)
     ]
 
 
