@@ -31,6 +31,7 @@ from clarinav.ltl import Atom, Formula
 
 PLACEHOLDER = re.compile(r"\bph(\d+)\b")
 REVERSED = ":reversed"
+OTHER = "other"  # a sentence that states no single pattern (several constraints at once)
 _NUMBERS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9,
             "ten": 10, "once": 1, "twice": 2, "thrice": 3, "single": 1}
 _COUNT = re.compile(r"\b(?:(\d+)|(one|two|three|four|five|six|seven|eight|nine|ten)|(once|twice|thrice)"
@@ -175,11 +176,14 @@ class MissionModel:
         return {c: p / total for c, p in fitting.items()} if total > 0 else {}
 
     def read(self, lifted: str) -> MissionReading | None:
-        """The most probable reading that fits the sentence, whatever its probability."""
+        """The most probable reading that fits the sentence, whatever its probability; None when that is
+    "other" (no single pattern) or nothing fits."""
         ranked = sorted(self.probabilities(lifted).items(), key=lambda item: -item[1])
         if not ranked:
             return None
         best, probability = ranked[0]
+        if best == OTHER:
+            return None
         pattern = best.removesuffix(REVERSED)
         places = [f"p{i}" for i in dict.fromkeys(PLACEHOLDER.findall(lifted))]
         if best.endswith(REVERSED):
@@ -194,6 +198,8 @@ class MissionModel:
 
 
 def _fits(label: str, place_count: int, lifted: str) -> bool:
+    if label == OTHER:
+        return True
     pattern = patterns.PATTERNS[label.removesuffix(REVERSED)]
     if label.endswith(REVERSED) and place_count < 2:
         return False

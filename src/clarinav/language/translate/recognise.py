@@ -854,6 +854,27 @@ def without_permissions(lifted: str) -> str | None:
     return " ".join(kept) if any(PLACE.match(w) for w in kept) else None
 
 
+_GOAL = re.compile(rf"\b(?:{_VISIT}) (?:(?:to|at|into|by|in|on|over to|for) )?(?:the )?({PH})\b")
+
+
+def stated_goals(lifted: str) -> frozenset[str]:
+    """Lifted atoms of places named right after a verb of going ("go to ph0", "visit ph1", "head to ph2")
+    with no negation earlier in the clause: places the sentence plainly asks to reach."""
+    sentence = _sentence(lifted)
+    goals = set()
+    for match in _GOAL.finditer(sentence.text):
+        clause = re.split(r"[,.;]| but | and then | then ", sentence.text[:match.start()])[-1]
+        if not _NEG_CUE.search(clause) and not _NEG_CUE.search(match.group(0)):
+            goals.add("p" + match.group(1)[2:])
+    return frozenset(goals) - negated_places(lifted)
+
+
+def only_negated_places(lifted: str) -> frozenset[str]:
+    """Lifted atoms of the places every mention of which is negated ("visit ph0, never enter ph1": p1)."""
+    sentence = _sentence(lifted)
+    return frozenset(_goals(sentence, negated_occurrences(sentence))[1])
+
+
 def negated_places(lifted: str, after_only: bool = False) -> frozenset[str]:
     """Lifted atoms ('p0', ...) of the places a sentence says to keep out of somewhere; with `after_only`,
     only those negated after they are named ("ph0 and ph1 should never be visited")."""

@@ -6,7 +6,8 @@ A translation that leaves out a place ("find ph0, ph1, ph2, ph3 and ph4" read as
 prohibition into a visit ("ph0 and ph1 should never be visited" read as a route through them) is worse
 than a refusal: the robot would do something nobody asked for. Negated places are read twice, by the
 grammar's avoid words (parser.avoided_places) and, for a negation said after the places ("... should never
-be visited"), by the pattern recogniser; "never stop visiting" negates no place.
+be visited"), by the pattern recogniser; "never stop visiting" negates no place. The reverse holds too: a
+place the sentence plainly asks to reach ("go to ph0") may not be forbidden by the reading.
 """
 
 from __future__ import annotations
@@ -15,8 +16,13 @@ from typing import TYPE_CHECKING
 
 from clarinav.language.translate.lifting import LiftedInstruction, object_variants
 from clarinav.language.translate.parser import avoided_places
-from clarinav.language.translate.recognise import negated_places, permitted_places
-from clarinav.ltl import Always, And, Atom, Formula, FormulaTooComplexError, Not, conj, nnf, to_dfa
+from clarinav.language.translate.recognise import (
+    negated_places,
+    only_negated_places,
+    permitted_places,
+    stated_goals,
+)
+from clarinav.ltl import Always, And, Atom, Eventually, Formula, FormulaTooComplexError, Not, conj, nnf, to_dfa
 
 if TYPE_CHECKING:
     from clarinav.world import World
@@ -35,6 +41,41 @@ def _requires(formula: Formula, places: tuple[str, ...], world: World) -> bool:
         return to_dfa(And(formula, conj(*(Always(Not(Atom(p))) for p in places))), world.atoms).witness() is None
     except FormulaTooComplexError:
         return False
+
+
+def _positive(formula: Formula) -> frozenset[str]:
+    """Atoms that occur somewhere not negated (negation normal form)."""
+    negated = {id(node.arg) for node in nnf(formula).subformulas() if isinstance(node, Not)}
+    return frozenset(node.name for node in nnf(formula).subformulas()
+                     if isinstance(node, Atom) and id(node) not in negated)
+
+
+def _ends(formula: Formula, world: World) -> bool:
+    """Whether `formula` has a finite trace: the DFA checks below mean something only then (an ongoing task,
+    G F a & G F b, has none, as two places cannot both hold at the last step)."""
+    try:
+        return to_dfa(formula, world.atoms).witness() is not None
+    except FormulaTooComplexError:
+        return False
+
+
+def _forbids(formula: Formula, places: tuple[str, ...], world: World) -> bool:
+    """Whether no trace that satisfies `formula` ever enters any of `places` (for an ongoing task: whether
+    they occur only negated)."""
+    if not _ends(formula, world):
+        return not set(places) & _positive(formula)
+    try:
+        return all(to_dfa(And(formula, Eventually(Atom(p))), world.atoms).witness() is None for p in places)
+    except FormulaTooComplexError:
+        return False
+
+
+def _goes_to(formula: Formula, places: tuple[str, ...], world: World) -> bool:
+    """Whether the reading requires entering one of `places` (for an ongoing task: whether one occurs
+    not negated)."""
+    if not _ends(formula, world):
+        return bool(set(places) & _positive(formula))
+    return _requires(formula, places, world)
 
 
 def problem(formula: Formula, lifted: LiftedInstruction, world: World, keep_every_place: bool = True) -> str | None:
@@ -63,4 +104,13 @@ def problem(formula: Formula, lifted: LiftedInstruction, world: World, keep_ever
         slot = lifted.slots[index]
         if not set(slot.ids) <= kept_out:
             return f"the instruction says to keep out of {slot.text}, but the reading does not"
+    for atom in sorted(only_negated_places(lifted.lifted)) if keep_every_place else ():
+        index = int(atom[1:])
+        if index < len(lifted.slots) and _goes_to(formula, lifted.slots[index].ids, world):
+            return f"the instruction only says to keep out of {lifted.slots[index].text}, but the reading goes there"
+    for atom in sorted(stated_goals(lifted.lifted) - negated) if keep_every_place else ():
+        index = int(atom[1:])
+        slot = lifted.slots[index] if index < len(lifted.slots) else None
+        if slot is not None and set(slot.ids) & kept_out and _forbids(formula, slot.ids, world):
+            return f"the instruction asks to go to {slot.text}, but the reading forbids it"
     return None
