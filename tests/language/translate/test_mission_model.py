@@ -118,3 +118,16 @@ def test_a_reading_below_the_threshold_is_refused_with_it_as_the_best_guess() ->
         never_sure.translate("blorp the kitchen and the garden, zibble wabble", world)
     guess = refused.value.best_guess
     assert guess is not None and {"kitchen", "garden"} <= set(guess.formula.atoms())
+
+
+@pytest.mark.parametrize("lifted, expected", [
+    ("visit ph0 before ph1", ("ph0", "ph1")),
+    ("please go to ph1 before you visit ph0", ("ph1", "ph0")),
+    ("never reach ph0 before ph1", None),
+    ("visit ph0 before ph1 and ph2", None),
+    ("before ph0 , visit ph1", None),
+])
+def test_a_plain_before_states_the_order(lifted: str, expected: tuple[str, str] | None) -> None:
+    from clarinav.language.translate.mission_model import stated_order
+
+    assert stated_order(lifted) == expected

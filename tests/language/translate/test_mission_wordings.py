@@ -40,9 +40,8 @@ CASES = [
     (f"keep checking on {K} and {G}", "patrolling", [K, G], None),
     (f"do not ever stop going round {LIB}, {CAT} and {MKT}", "patrolling", [LIB, CAT, MKT], None),
     (f"patrol {K} and then {G}, again and again", "sequenced_patrolling", [K, G], None),
-    pytest.param(f"keep visiting {K} and then {G} forever, and never go to {G} before {K}", "ordered_patrolling",
-                 [K, G], None, marks=pytest.mark.xfail(strict=True, reason="the mission model reads it as fair "
-                                                       "patrolling (ordered and fair patrols are its weakest pair)")),
+    (f"keep visiting {K} and then {G} forever, and never go to {G} before {K}", "ordered_patrolling",
+     [K, G], None),
     (f"keep visiting {K} and {G} in that order forever, each once per round", "strictly_ordered_patrolling",
      [K, G], None),
     (f"keep visiting {K} and {G} forever, taking turns", "fair_patrolling", [K, G], None),
@@ -90,7 +89,16 @@ def test_every_pattern_has_wordings_here() -> None:
     assert {pattern for _, pattern, *_ in CASES} == set(catalogue.PATTERNS)
 
 
-@pytest.mark.parametrize("sentence, pattern, places, count", CASES, ids=[c[0][:50] for c in CASES])
+KNOWN_MISSES = {  # read wrong today, kept so that the day they are read right is seen (strict xfail)
+    f"keep visiting {K} and then {G} forever, and never go to {G} before {K}":
+        "the mission model reads it as fair patrolling (ordered and fair patrols are its weakest pair)",
+}
+PARAMS = [pytest.param(*case, id=case[0][:50],
+                       marks=[pytest.mark.xfail(strict=True, reason=KNOWN_MISSES[case[0]])] if case[0] in KNOWN_MISSES
+                       else []) for case in CASES]
+
+
+@pytest.mark.parametrize("sentence, pattern, places, count", PARAMS)
 def test_pattern_wording_translates_to_the_pattern(translator, sentence, pattern, places, count) -> None:
     world = _world(places)
     result = translate(sentence, world, translator=translator)

@@ -94,6 +94,22 @@ def read_count(lifted: str, pattern: str = "exact_restricted_avoidance") -> int 
     return n if 1 <= n <= patterns.MAX_COUNT else None
 
 
+ORDERS_BY_BEFORE = frozenset({"sequenced_visit", "ordered_visit", "strictly_ordered_visit"})
+_BEFORE = re.compile(r"^(?:please )?(?:\w+ ){0,3}?(?:visit|go to|reach|see|stop by|head to|get to|check) (ph\d+) "
+                     r"(?:\w+ )?before (?:(?:you )?(?:\w+ ){0,2}?)?(ph\d+)\b")
+_NEGATION = re.compile(r"\b(?:not|never|no|without|avoid\w*)\b")
+
+
+def stated_order(lifted: str) -> tuple[str, str] | None:
+    """The order a plain "visit ph0 before ph1" states (ph0 first), for a two-place sequence: English fixes
+    it, while the model, which has seen "never reach ph1 before ph0" too, can swap it. None otherwise."""
+    text = normalise(lifted)
+    match = _BEFORE.match(text)
+    if match is None or _NEGATION.search(text) or len(set(PLACEHOLDER.findall(text))) != 2:
+        return None
+    return match.group(1), match.group(2)
+
+
 def label(pattern: str, order: Sequence[str]) -> str | None:
     """The class of a pattern whose places, in mission order, are `order` (placeholders "ph<i>" numbered by
     first mention); None when the order is neither the order of mention nor its reverse."""
@@ -186,7 +202,10 @@ class MissionModel:
             return None
         pattern = best.removesuffix(REVERSED)
         places = [f"p{i}" for i in dict.fromkeys(PLACEHOLDER.findall(lifted))]
-        if best.endswith(REVERSED):
+        stated = stated_order(lifted) if pattern in ORDERS_BY_BEFORE else None
+        if stated is not None:
+            places = [f"p{i[2:]}" for i in stated]
+        elif best.endswith(REVERSED):
             places.reverse()
         count = read_count(lifted, pattern) if patterns.PATTERNS[pattern].kind == "count" else None
         return MissionReading(pattern, tuple(places), count, probability)
