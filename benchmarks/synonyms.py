@@ -4,7 +4,10 @@ For each candidate grounding threshold (with the module's MARGIN and ASK_SIMILAR
 phrases would be grounded right, grounded wrong (a place it does not mean, or any place for a phrase the map
 lacks), asked about with the right place among the offers, or left unknown. Usage:
 
-    python benchmarks/synonyms.py [--margin M] [--ask A]
+    python benchmarks/synonyms.py [--margin M] [--ask A] [--data data/referring/synonyms_check.jsonl]
+
+data/referring/synonyms.jsonl is what the thresholds and the synonym table were written with;
+data/referring/synonyms_check.jsonl was written afterwards, to check them.
 """
 
 from __future__ import annotations
@@ -25,8 +28,9 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--margin", type=float, default=synonyms.MARGIN)
     parser.add_argument("--ask", type=float, default=synonyms.ASK_SIMILARITY)
+    parser.add_argument("--data", type=Path, default=DATA / "synonyms.jsonl", help="phrases to score (jsonl)")
     args = parser.parse_args()
-    records = [json.loads(line) for line in (DATA / "synonyms.jsonl").read_text().splitlines() if line]
+    records = [json.loads(line) for line in args.data.read_text().splitlines() if line]
     worlds = {name: load_world(DATA / "worlds" / f"{name}.yaml") for name in {r["world"] for r in records}}
     scored = []
     for record in records:
