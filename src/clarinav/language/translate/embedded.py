@@ -97,10 +97,12 @@ class EmbeddedTranslator:
         return self._mission
 
     def load(self) -> EmbeddedTranslator:
-        """Train or load the model now rather than on the first sentence the grammar cannot read (about a
-        second from the cache): servers call this at start, before threads share the translator."""
+        """Train or load the models now rather than on the first sentences (about a second from the cache;
+        reading one sentence also loads the MiniLM weights the mission model embeds with): servers call this
+        at start, before threads share the translator."""
         if self.use_model:
-            _ = self.model, self.mission
+            _ = self.model
+            self.mission.read("go to ph0 and then ph1")
         return self
 
     def candidates(self, lifted: LiftedInstruction, world: str = "") -> Iterator[LiftedAnswer]:
