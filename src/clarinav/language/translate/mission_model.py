@@ -129,28 +129,19 @@ def _embedder(cached: bool):  # type: ignore[no-untyped-def]
     return get_embedder("minilm", cached=cached)
 
 
-class SentenceEmbedding:
+def _sentence_embedding(weight: float = 1.0):  # type: ignore[no-untyped-def]
     """A scikit-learn transformer: the MiniLM embedding of each role text, times `weight` (sparse, so it
     joins the n-gram features). The embedder is looked up at use, so a pickled model holds no weights."""
+    from sklearn.preprocessing import FunctionTransformer
 
-    def __init__(self, weight: float = 1.0) -> None:
-        self.weight = weight
+    return FunctionTransformer(_embed, kw_args={"weight": weight}, accept_sparse=True)
 
-    def fit(self, texts: Sequence[str], labels: object = None) -> SentenceEmbedding:
-        return self
 
-    def transform(self, texts: Sequence[str]):
-        import scipy.sparse
+def _embed(texts: Sequence[str], weight: float):  # type: ignore[no-untyped-def]
+    import scipy.sparse
 
-        plain = [re.sub(r"\bph([amz])\b", lambda m: {"a": "x", "m": "y", "z": "z"}[m.group(1)], t) for t in texts]
-        return scipy.sparse.csr_matrix(_embedder(cached=len(plain) > 1).embed(plain) * self.weight)
-
-    def get_params(self, deep: bool = True) -> dict[str, float]:
-        return {"weight": self.weight}
-
-    def set_params(self, **params: float) -> SentenceEmbedding:
-        self.weight = params.get("weight", self.weight)
-        return self
+    plain = [re.sub(r"\bph([amz])\b", lambda m: {"a": "x", "m": "y", "z": "z"}[m.group(1)], t) for t in texts]
+    return scipy.sparse.csr_matrix(_embedder(cached=len(plain) > 1).embed(plain) * weight)
 
 
 class MissionModel:
@@ -174,7 +165,7 @@ class MissionModel:
             ("chars", TfidfVectorizer(analyzer="char_wb", ngram_range=(2, 5), sublinear_tf=True, min_df=2)),
         ]
         if self.embeddings:
-            parts.append(("meaning", SentenceEmbedding()))
+            parts.append(("meaning", _sentence_embedding()))
         return make_pipeline(FeatureUnion(parts), LogisticRegression(C=self.C, max_iter=3000,
                                                                      random_state=self.seed))
 
