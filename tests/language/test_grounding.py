@@ -163,7 +163,9 @@ def test_my_office_candidates_are_the_offices():
     [
         ("go to the kitchen but never enter the lab", [("the kitchen", False), ("the lab", True)]),
         ("avoid the red room and go to the blue room", [("the red room", True), ("the blue room", False)]),
-        ("do n't leave the green room and go to the blue room", [("the green room", True), ("the blue room", False)]),
+        ("do n't enter the green room and go to the blue room", [("the green room", True), ("the blue room", False)]),
+        ("do n't leave the green room until the blue room is free", [("the green room", False), ("the blue room", False)]),
+        ("never stop visiting the green room", [("the green room", False)]),
         ("stay out of the red room, then go to the green room", [("the red room", True), ("the green room", False)]),
         (
             "go to the blue room without passing through the red room or the green room",

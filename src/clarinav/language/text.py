@@ -13,7 +13,9 @@ Every component that reads words goes through these functions, so that "isn't" a
   one direction, in which grounding and preference keys (`clarinav.memory.keys`) compare words; `british`
   reads the table backwards only to write words ("favourite colour", a stored key);
 - `NEGATION_CUES`, `NEGATION_PAIRS`, `negation_at`, `has_negation`: the words that put what follows under a
-  negation ("avoid", "never", "not", "without", "stay out of", "steer clear of");
+  negation ("avoid", "never", "not", "without", "stay out of", "steer clear of"); grounding reads them into
+  each mention's `negated` flag, which the translator uses; `negates_description`: a phrase that describes
+  its place by what it is not ("the room that isn't red");
 - `YES_WORDS`, `NO_WORDS`, `read_yes_no`: replies to a yes/no question.
 
 Plain tables and a regex are enough: the words are closed classes of English, small and easy to audit.
@@ -52,6 +54,16 @@ SPLIT_NEGATIONS = {"isn": "is", "aren": "are", "wasn": "was", "weren": "were", "
 NEGATION_CUES = frozenset({"avoid", "never", "not", "no", "without", "except", "excluding", "nor", "neither",
                            "bypass", "skip", "dont", "cannot", "outta"})
 NEGATION_PAIRS = frozenset({("out", "of"), ("away", "from"), ("other", "than"), ("apart", "from"), ("clear", "of")})
+# The cues that negate a description rather than an action ("the room that is not red", "any room other
+# than the lab", "the non-smoking room"): what a place is not, so the place is every other one.
+DESCRIPTION_NEGATIONS = frozenset({"not", "non", "except", "excluding"})
+DESCRIPTION_NEGATION_PAIRS = frozenset({("other", "than"), ("apart", "from")})
+
+# After "never" / "don't" / "without": verbs whose negation asks to go on, not to keep out ("never stop
+# visiting ph0", "don't forget the kitchen", "never leave the lab" is staying there).
+_NOT_A_PROHIBITION = ("stop", "cease", "quit", "forget", "fail", "hesitate", "miss", "leav", "exit", "stay",
+                      "remain")
+_NEGATION_FILLERS = frozenset({"ever", "even", "to", "you", "do", "does", "will", "ll"})
 
 YES_WORDS = frozenset({"yes", "y", "yeah", "yep", "yup", "sure", "ok", "okay", "correct", "right", "go", "confirm",
                        "confirmed", "affirmative", "exactly", "please", "fine", "absolutely", "indeed",
@@ -127,11 +139,28 @@ def _negated(verb: str) -> str:
 
 
 def negation_at(words: Sequence[str], i: int) -> bool:
-    """True when a negation cue starts at words[i] (lower-case words: "never", "avoiding", "n't", "out of")."""
+    """True when a negation cue starts at words[i] (lower-case words: "never", "avoiding", "n't", "out of"),
+    except a "not" that negates no place: "never stop visiting", "don't forget to", "never leave"."""
     word = words[i]
-    if word in NEGATION_CUES or word.startswith("avoid") or word.endswith("n't") or word.endswith("n’t"):
+    if word.startswith("avoid") or (i + 1 < len(words) and (word, words[i + 1]) in NEGATION_PAIRS):
         return True
-    return i + 1 < len(words) and (word, words[i + 1]) in NEGATION_PAIRS
+    if word in NEGATION_CUES or word.endswith("n't") or word.endswith("n’t"):
+        return not _cancelled(words, i + 1)
+    return False
+
+
+def _cancelled(words: Sequence[str], j: int) -> bool:
+    """Whether the words from j turn a "not" into something else than keeping out of a place."""
+    while j < len(words) and words[j] in _NEGATION_FILLERS:
+        j += 1
+    return j < len(words) and words[j].startswith(_NOT_A_PROHIBITION)
+
+
+def negates_description(text: str) -> bool:
+    """True when a referring phrase describes its place by what it is not ("the room that isn't red")."""
+    words = normalise_text(text).split()
+    return any(w in DESCRIPTION_NEGATIONS or (w, nxt) in DESCRIPTION_NEGATION_PAIRS
+               for w, nxt in zip(words, [*words[1:], ""]))
 
 
 def has_negation(text: str) -> bool:

@@ -25,13 +25,13 @@ _PASSIVE_AFTER_NOT = frozenset({"be", "visited", "entered", "reached", "approach
 
 
 def _is_cue(tokens: list[Token], words: list[str], m: int) -> bool:
-    return tokens[m].norm == "not" or negation_at(words, m)
+    return negation_at(words, m)
 
 
 def negated_flags(tokens: list[Token], phrases: list[Phrase], text: str = "") -> list[bool]:
     """For each phrase, whether a negation cue scopes over it."""
     flags: list[bool] = []
-    words = [t.lower for t in tokens]
+    words = ["not" if t.norm == "not" else t.lower for t in tokens]  # "isn t", "dont" read as "not"
     previous_stop = 0
     for phrase in phrases:
         gap = range(previous_stop, phrase.first)

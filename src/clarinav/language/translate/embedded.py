@@ -30,8 +30,9 @@ from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
 from clarinav.language.translate.lifting import LiftedInstruction, fill, fits, instantiate, lift_instruction
+from clarinav.language.translate.negation import as_avoidance, negated_slots, unread_negations
 from clarinav.language.translate.parser import avoided_places, construction, parse_lifted
-from clarinav.language.translate.recognise import recognise, without_permissions
+from clarinav.language.translate.recognise import negated_places, recognise, without_permissions
 from clarinav.language.translate.roles import canonical, roles
 from clarinav.language.translate.types import Translation, TranslationError
 from clarinav.language.translate.validation import problem
@@ -170,6 +171,13 @@ class EmbeddedTranslator:
         rejected: list[str] = []
         task = without_permissions(lifted.lifted) if self.override_margin is None else None
         readings = [lifted] if task is None else [lifted, replace(lifted, lifted=task)]
+        unread = unread_negations(lifted, avoided_places(lifted.lifted) | negated_places(lifted.lifted))
+        plain = as_avoidance(lifted, unread) if unread else None
+        if plain is not None:  # the translator's phrasebook missed a negation grounding read: say it plainly
+            readings.insert(0, replace(lifted, lifted=plain))
+        plain = as_avoidance(lifted, negated_slots(lifted))
+        if plain is not None and plain not in (r.lifted for r in readings):  # a negation said in other words
+            readings.append(replace(lifted, lifted=plain))
         for answer in (answer for reading in readings for answer in self.candidates(reading, world.name)):
             translation, reason = self._checked(answer, lifted, world)
             if translation is not None:

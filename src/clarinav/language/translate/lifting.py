@@ -11,9 +11,10 @@ from __future__ import annotations
 
 import itertools
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING, Literal
 
+from clarinav.language.text import negates_description
 from clarinav.language.translate.types import TranslationError
 
 if TYPE_CHECKING:
@@ -24,17 +25,19 @@ if TYPE_CHECKING:
 SlotMode = Literal["one", "all", "any"]
 TEMPLATE_ATOM = re.compile(r"\b(?:([pw])(\d+)|home)\b")
 MAX_COLLECTIVE_EXPANSIONS = 256
-NEGATED_DESCRIPTION = re.compile(r"\b(?:not|isn ?t|isnt|aren ?t|arent|non|other than|except)\b")
+ARROW = re.compile(r"\s*(?:-+>|=+>|[→⇒➔➜⟶])\s*")  # "A -> B -> C" is a route: the translator reads "then"
 
 
 @dataclass(frozen=True)
 class Slot:
-    """One placeholder: the words it replaced and the regions they denote (all of them, or any one)."""
+    """One placeholder: the words it replaced and the regions they denote (all of them, or any one);
+    `negated` when grounding put every mention of it under a negation (grounding/negation.py)."""
 
     token: str
     text: str
     ids: tuple[str, ...]
     mode: SlotMode
+    negated: bool = False
 
 
 @dataclass(frozen=True)
@@ -79,14 +82,17 @@ def lift_instruction(text: str, world: World, skip_unknown: bool = False,
         same = next((s for s in slots if s.mode == mode == "one" and s.ids == ids), None)
         token = same.token if same else placeholder(len(slots))
         if same is None:
-            slots.append(Slot(token=token, text=mention.text, ids=ids, mode=mode))
+            slots.append(Slot(token=token, text=mention.text, ids=ids, mode=mode, negated=mention.negated))
+        elif same.negated and not mention.negated:
+            slots[slots.index(same)] = replace(same, negated=False)
         pieces.append(text[cursor:mention.start])
         pieces.append(f" {words.format(token) if words else token} ")
         cursor = mention.end - _trailing_count(mention.text, ids, world)
     if problems and not (skip_unknown and slots):
         raise TranslationError("; ".join(problems))
     pieces.append(text[cursor:])
-    return LiftedInstruction(text=text, lifted=" ".join("".join(pieces).split()), slots=tuple(slots))
+    lifted = ARROW.sub(" then ", "".join(pieces))
+    return LiftedInstruction(text=text, lifted=" ".join(lifted.split()), slots=tuple(slots))
 
 
 COUNT_WORD = re.compile(r"\s+(?:one|two|three|four|five|six|once|twice|thrice|\d+)$", re.IGNORECASE)
@@ -105,7 +111,7 @@ def _excluded_by_negation(words: str, status: str, ids: tuple[str, ...], world: 
     """"the room that isn't red" is defined by the room it excludes: lift it as "the room that is not ph0"
     with ph0 the excluded red room, so the translator can say G !red_room. The grounder gives either the
     complement (the rooms it could be) or, when it reads the colour alone, the excluded room itself."""
-    if not NEGATED_DESCRIPTION.search(words.lower()) or not ids:
+    if not negates_description(words) or not ids:
         return ()
     if status == "resolved":
         return ids

@@ -132,11 +132,14 @@ BOUND = _re(r"any other time|at no other time|only then|only and only|if and onl
 SAME_TIME = _re(r"at the same time|simultaneous\w*|same (?:time|moment|instant)|while (?:you are )?(?:in|at)")
 NOT_AFTER_CUE = _re(r"after (?:that|this|which|those|these|it|each|every)|afterwards?")
 ONLY_BEFORE = re.compile(r"(?:only|but only|not|but not|but never) $")
-PERMISSION = _re(r"(?<!not )(?<!never )(?:you (?:can|may|could|are allowed to|are permitted to|are free to)"
+PERMISSION = _re(r"(?<!not )(?<!never )(?:you (?:can|may|could|are allowed to|are permitted to|are free to|re allowed to|re free to)"
                  r"(?! (?:never|not|no longer))|(?<!not )(?:allowed|permitted) to(?! (?:never|not))"
-                 r"|free to|it is (?:ok|okay|fine|alright)|unlocks?|is allowed|or (?:just )?(?:stay|remain|wait)"
+                 r"|free to|it (?:is|s) (?:ok|okay|fine|alright|all right)|unlocks?|is allowed|or (?:just )?(?:stay|remain|wait)"
                  r"|is fine|(?:can|may) (?:now |then |also )?(?:go|enter|visit|proceed|continue|travel|move)"
                  r"|stay (?:\w+ ){0,4}?or (?:continue|go|proceed|move|travel|head))")
+# A permission said after its place ("passing through ph1 is fine", "ph1 is allowed too").
+PERMITTED_AFTER = _re(r"(?:is|are|would be|will be) (?:also |totally |perfectly |absolutely |quite )?"
+                      r"(?:fine|ok|okay|alright|all right|allowed|permitted|acceptable|no problem|not a problem)")
 NEGATED_CONDITION = _re(r"not|unseen|yet|remains|has not|have not|hasn t|haven t|unvisited|before")
 UNLOCKS = re.compile(rf"({PH}) (?:\w+ ){{0,2}}?unlocks? ({PH})")
 
@@ -686,6 +689,8 @@ def _required(sentence: _Sentence, atom: str, negated: set[int]) -> bool:
     for i in sentence.occurrences:
         if sentence.atom(i) != atom or i in negated:
             continue
+        if i in _postposed_permission(sentence):
+            continue
         before = " ".join(sentence.words[max(0, i - 6):i])
         if PERMISSION.search(before) or re.search(r"\b(?:see|seen|observ\w*|unlock\w*|sees)\b", before):
             continue
@@ -811,9 +816,28 @@ def permitted_places(lifted: str) -> frozenset[str]:
                 break
             if PLACE.match(sentence.words[i]) and i not in negated:
                 allowed.add(sentence.atom(i))
+    allowed.update(sentence.atom(i) for i in _postposed_permission(sentence) if i not in negated)
     negated_atoms = {sentence.atom(i) for i in negated}
     return frozenset(atom for atom in allowed
                      if atom not in negated_atoms and not _required(sentence, atom, negated))
+
+
+def _postposed_spans(sentence: _Sentence) -> list[range]:
+    """Word spans of permissions said after their place, from the clause start to the permission's end
+    ("going through ph1 is fine")."""
+    spans = []
+    for match in PERMITTED_AFTER.finditer(sentence.text):
+        at = sentence.char_to_word(match.start())
+        start = at
+        while start > 0 and sentence.words[start - 1] not in CLAUSE_END:
+            start -= 1
+        spans.append(range(start, sentence.char_to_word(match.end())))
+    return spans
+
+
+def _postposed_permission(sentence: _Sentence) -> set[int]:
+    """Word indices of the places a postposed permission is about."""
+    return {i for span in _postposed_spans(sentence) for i in span if PLACE.match(sentence.words[i])}
 
 
 CLAUSE_END = {".", ";", ",", "but", "just"}
@@ -838,10 +862,17 @@ def without_permissions(lifted: str) -> str | None:
         while end < len(words) and words[end] not in CLAUSE_END:
             end += 1
         span = range(start, end)
+        allowed = [i for i in span if PLACE.match(words[i]) and sentence.atom(i) in permitted]
+        goals = [i for i in span if PLACE.match(words[i]) and sentence.atom(i) not in permitted]
+        if allowed and goals and max(allowed) < min(goals):  # "it's fine to cross ph1 on the way to ph0"
+            span = range(start, max(allowed) + 1)
         if any(PLACE.match(words[i]) and sentence.atom(i) in permitted for i in span):
             drop.update(span)
             if start > 0 and words[start - 1] == "and":
                 drop.add(start - 1)
+    for span in _postposed_spans(sentence):
+        if any(PLACE.match(words[i]) and sentence.atom(i) in permitted for i in span):
+            drop.update(span)
     kept: list[str] = []
     for i, word in enumerate(words):
         if i in drop:
@@ -851,7 +882,15 @@ def without_permissions(lifted: str) -> str | None:
                 kept[-1] = word  # a run of punctuation left by the cut keeps its last mark
             continue
         kept.append(word)
-    return " ".join(kept) if any(PLACE.match(w) for w in kept) else None
+    while kept and kept[0] in _LEFT_OVER:
+        kept.pop(0)
+    task = _ON_THE_WAY.sub("go to", " ".join(kept))
+    return task if any(PLACE.match(w) for w in kept) else None
+
+
+_LEFT_OVER = frozenset({",", ".", ";", "but", "and", "though", "however", "yet", "so"})
+_ON_THE_WAY = _re(r"^(?:on (?:your|its|the) way|en route|while (?:going|heading|you go|you head)"
+                  r"|as you (?:go|head)|when (?:going|heading)) (?:to|towards?|for)")
 
 
 _GOAL = re.compile(rf"\b(?:{_VISIT}) (?:(?:to|at|into|by|in|on|over to|for) )?(?:the )?({PH})\b")

@@ -15,6 +15,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from clarinav.language.translate.lifting import LiftedInstruction, object_variants
+from clarinav.language.translate.negation import negated_slots
 from clarinav.language.translate.parser import avoided_places
 from clarinav.language.translate.recognise import (
     negated_places,
@@ -96,7 +97,7 @@ def problem(formula: Formula, lifted: LiftedInstruction, world: World, keep_ever
         if index < len(lifted.slots) and _requires(formula, lifted.slots[index].ids, world):
             return f"the instruction only allows {lifted.slots[index].text}, but the reading asks to go there"
     kept_out = _kept_out(formula)
-    negated = avoided_places(lifted.lifted) | negated_places(lifted.lifted, after_only=True)
+    negated = avoided_places(lifted.lifted) | negated_places(lifted.lifted, after_only=True) | negated_slots(lifted)
     for atom in sorted(negated):
         index = int(atom[1:])
         if index >= len(lifted.slots):
