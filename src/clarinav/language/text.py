@@ -62,7 +62,9 @@ DESCRIPTION_NEGATION_PAIRS = frozenset({("other", "than"), ("apart", "from")})
 # After "never" / "don't" / "without": verbs whose negation asks to go on, not to keep out ("never stop
 # visiting ph0", "don't forget the kitchen", "never leave the lab" is staying there).
 _NOT_A_PROHIBITION = ("stop", "cease", "quit", "forget", "fail", "hesitate", "miss", "leav", "exit", "stay",
-                      "remain")
+                      "remain", "chang", "switch")
+_WAYS_OUT = frozenset({("out", "of"), ("away", "from")})
+_DOUBLE_REACH = 3  # words between a "not" and the way out it negates ("never move outside of")
 _NEGATION_FILLERS = frozenset({"ever", "even", "to", "you", "do", "does", "will", "ll"})
 
 YES_WORDS = frozenset({"yes", "y", "yeah", "yep", "yup", "sure", "ok", "okay", "correct", "right", "go", "confirm",
@@ -142,18 +144,29 @@ def negation_at(words: Sequence[str], i: int) -> bool:
     """True when a negation cue starts at words[i] (lower-case words: "never", "avoiding", "n't", "out of"),
     except a "not" that negates no place: "never stop visiting", "don't forget to", "never leave"."""
     word = words[i]
-    if word.startswith("avoid") or (i + 1 < len(words) and (word, words[i + 1]) in NEGATION_PAIRS):
+    if i + 1 < len(words) and (word, words[i + 1]) in NEGATION_PAIRS:  # "never step out of": stay in
+        return not any(_plain_negation(words[k]) for k in range(max(0, i - _DOUBLE_REACH), i))
+    if word.startswith("avoid"):
         return True
-    if word in NEGATION_CUES or word.endswith("n't") or word.endswith("n’t"):
+    if _plain_negation(word):
         return not _cancelled(words, i + 1)
     return False
 
 
+def _plain_negation(word: str) -> bool:
+    return word in NEGATION_CUES or word.endswith("n't") or word.endswith("n’t")
+
+
 def _cancelled(words: Sequence[str], j: int) -> bool:
-    """Whether the words from j turn a "not" into something else than keeping out of a place."""
+    """Whether the words from j turn a "not" into something else than keeping out of a place: a verb of
+    going on or staying ("never stop visiting", "don't leave"), or a way out ("never move outside of X",
+    "do not navigate away from X" is staying in X)."""
     while j < len(words) and words[j] in _NEGATION_FILLERS:
         j += 1
-    return j < len(words) and words[j].startswith(_NOT_A_PROHIBITION)
+    if j < len(words) and words[j].startswith(_NOT_A_PROHIBITION):
+        return True
+    ahead = words[j:j + _DOUBLE_REACH + 1]
+    return "outside" in ahead or any((a, b) in _WAYS_OUT for a, b in zip(ahead, ahead[1:]))
 
 
 def negates_description(text: str) -> bool:

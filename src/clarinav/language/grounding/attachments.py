@@ -31,6 +31,10 @@ _COLOUR_PARTICIPLES = frozenset({"painted", "colored", "coloured", "done", "deco
                                  "decked", "furnished", "styled", "themed", "kept"})
 _RELATIVE_COPULAS = frozenset({"that's", "that’s", "thats", "which's", "it's", "it’s"})
 _ARTICLES = frozenset({"a", "an", "the", "some"})
+_PARTICLES = frozenset({"up", "out", "all", "entirely", "fully", "mostly", "completely", "throughout"})
+_SHADES = frozenset({"shade", "tone", "hue", "color", "tint"})
+_SHADE_WORDS = frozenset({"soft", "warm", "cool", "lovely", "nice", "gentle", "rich", "muted", "subtle",
+                          "bold", "vivid", "strong", "calm", "cheerful", "peaceful", "bright", "deep"})
 _CLAUSE_JOINERS = frozenset({"or", "and", "nor", "not"})
 _SIDES = frozenset({"left", "right", "end", "far", "other", "back", "front", "top", "bottom", "corner"})
 _LEVELS = frozenset({"upstairs", "downstairs", "overhead", "below", "above"})
@@ -229,15 +233,17 @@ def described_end(tokens: list[Token], end: int) -> tuple[int, tuple[str, ...]]:
         k += 1
     elif word in ("that", "which") and k + 1 < len(tokens) and tokens[k + 1].lower in ("is", "are", "was", "were"):
         k += 2
-    if k > end and k < len(tokens) and tokens[k].lower in _COLOUR_PARTICIPLES:
+    participle = k < len(tokens) and tokens[k].lower in _COLOUR_PARTICIPLES
+    if participle:
         k += 1
-    elif k == end and word in _COLOUR_PARTICIPLES:
-        k += 1
+        while k < len(tokens) and tokens[k].lower in _PARTICLES:  # "done up in cream", "painted all in red"
+            k += 1
     frame = tokens[k].lower if k < len(tokens) else ""
-    if frame in ("in", "with", "of") and k > end or (k == end and frame in ("in", "with", "of")):
-        k += 1
+    if frame in ("in", "with", "of") or (participle and frame in _ARTICLES):
+        k += frame not in _ARTICLES
         k += k < len(tokens) and tokens[k].lower in _ARTICLES
-        if k + 1 < len(tokens) and tokens[k].norm in ("shade", "tone", "hue", "color") and tokens[k + 1].lower == "of":
+        k += k + 1 < len(tokens) and tokens[k].lower in _SHADE_WORDS and tokens[k + 1].norm in _SHADES
+        if k + 1 < len(tokens) and tokens[k].norm in _SHADES and tokens[k + 1].lower == "of":
             k += 2
     colour = _colour_at(tokens, k)
     if colour is None or k == end:

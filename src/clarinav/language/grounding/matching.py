@@ -339,13 +339,19 @@ def _unknown_words(index: WorldIndex, words: Sequence[str]) -> list[str]:
     ]
 
 
+def _absent_synonym(index: WorldIndex, words: Sequence[str]) -> bool:
+    """True when the phrase ends with a synonym-table name of a kind the map lacks ("the guest room" with no
+    guest room): its words are known to the table, not to the map, so it is read by meaning too."""
+    return any(tuple(words[k:]) in SYNONYMS and not index.category(tuple(words[k:])) for k in range(len(words)))
+
+
 def by_meaning(index: WorldIndex, phrase: Phrase, reading: Reading) -> Reading:
     """An unknown phrase read by meaning (`synonyms`): "the sleeping quarters in green" is the green bedroom
     when the phrase is close enough to a kind of place on the map; a close but not sure match asks, offering
     the kinds it may be; otherwise the reading stays as it was."""
     if reading.status != "unknown" or phrase.modifier_only or phrase.headless or phrase.alternatives:
         return reading
-    if not _unknown_words(index, phrase.words):
+    if not _unknown_words(index, phrase.words) and not _absent_synonym(index, phrase.words):
         return reading
     head, _ = split_head(index, phrase.words)
     if index.names(head) and not (len(head) == 1 and is_generic(head[0])):
@@ -358,8 +364,9 @@ def by_meaning(index: WorldIndex, phrase: Phrase, reading: Reading) -> Reading:
     if match is None or not match.asks:
         return reading
     if not match.grounds:  # ask, the likely places of the category first (a place no list knows keeps none)
-        likely = [r for r in match.regions if r in reading.candidates]
-        return Reading((*likely, *(r for r in reading.candidates if r not in likely)), "unknown")
+        pool = reading.candidates or (match.regions if _absent_synonym(index, phrase.words) else ())
+        likely = [r for r in match.regions if r in pool]
+        return Reading((*likely, *(r for r in pool if r not in likely)), "unknown")
     candidates, soft = frozenset(match.kind), False
     for word in described:
         found = fit(index, word, candidates)

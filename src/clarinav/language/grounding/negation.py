@@ -32,7 +32,7 @@ def negated_flags(tokens: list[Token], phrases: list[Phrase], text: str = "") ->
     """For each phrase, whether a negation cue scopes over it."""
     flags: list[bool] = []
     words = ["not" if t.norm == "not" else t.lower for t in tokens]  # "isn t", "dont" read as "not"
-    previous_stop = 0
+    previous_stop, previous_cue = 0, -1
     for phrase in phrases:
         gap = range(previous_stop, phrase.first)
         cues = [m for m in gap if _is_cue(tokens, words, m)]
@@ -45,9 +45,25 @@ def negated_flags(tokens: list[Token], phrases: list[Phrase], text: str = "") ->
             )
         elif flags and flags[-1]:
             flag = all(tokens[m].lower in _CONNECTORS for m in gap)
+        if not cues and flags and flags[-1] and _avoided_way(tokens, phrases[len(flags) - 1], phrase, previous_cue):
+            flags[-1], flag = False, True  # "avoid going to A through B": B is what is avoided
         flags.append(flag)
+        if cues:
+            previous_cue = cues[-1]
         previous_stop = phrase.stop
     return _with_postposed(tokens, phrases, flags, text)
+
+
+_WAYS = frozenset({"through", "via", "thru", "across"})
+_GOING = frozenset({"going", "travelling", "traveling", "moving", "heading", "getting", "driving", "walking",
+                    "flying", "navigating", "reaching", "to"})
+
+
+def _avoided_way(tokens: list[Token], goal: Phrase, way: Phrase, cue: int) -> bool:
+    """True for "avoid going to <goal> through <way>": the negation is about the way, not the goal."""
+    gap = [tokens[m].lower for m in range(goal.stop, way.first)]
+    return gap in (["through"], ["via"], ["thru"], ["across"]) and any(
+        tokens[m].lower in _GOING for m in range(cue + 1, goal.first))
 
 
 def _postposed(tokens: list[Token], stop: int) -> bool:

@@ -212,6 +212,18 @@ SYNONYM_GROUPS = (
     ("stairwell", "staircase", "stairs", "stairway"),
     ("cinema", "movie theater", "movie house"),
     ("pub", "bar", "tavern", "saloon"),
+    ("pantry", "larder", "food store", "food storage", "buttery", "provisions room"),
+    ("guest room", "guest bedroom", "spare room", "spare bedroom", "guestroom", "visitor room", "visitors room",
+     "spare bed room"),
+    ("nursery", "baby room", "babys room", "infant room", "baby nursery"),
+    ("playroom", "play room", "games room", "game room", "rumpus room", "play area", "toy room"),
+    ("gym", "home gym", "gymnasium", "fitness room", "workout room", "exercise room", "weight room",
+     "fitness studio", "training room"),
+    ("terrace", "patio", "deck", "veranda", "verandah"),
+    ("attic", "loft", "garret"),
+    ("basement", "cellar"),
+    ("library", "book room"),
+    ("office", "workroom", "work room", "home office"),
 )
 
 

@@ -17,7 +17,8 @@ _GO = r"(?:go(?:es|ing)?|got|went|gone|move(?:s|d)?|moving|head(?:s|ed|ing)?|nav
       r"|proceed(?:s|ed|ing)?|walk(?:s|ed|ing)?|drive(?:s|ing)?|fly(?:ing)?|run(?:ning)?|get(?:ting)?|(?:make|find) (?:your|its|the|a) way|continue)" \
       r"(?: up| down)?"
 _ENTER = r"(?:enter(?:s|ed|ing)?|visit(?:s|ed|ing)?|check(?:s|ed|ing)?(?: on| in on)?|reach(?:es|ed|ing)?|arrive(?:s|d)? (?:at|in)|arriving (?:at|in)" \
-         r"|stop(?:ping)? (?:by|at)|check(?:ing)? out|pass(?:ing)? by|touch(?:ing)?|step(?:ping)? (?:in|into|on))"
+         r"|stop(?:ping)? (?:by|at)|check(?:ing)? out|pass(?:ing)? by|touch(?:ing)?|step(?:ping)? (?:in|into|on)" \
+         r"|(?:pop|drop|swing|stop|call)(?:s|ping|ed|ing)? (?:by|in at|into|in on|over to|over by|round to)|make a beeline for)"
 _INTO = r"(?:to|into|in|inside|towards?|over to|on to|onto|up to|down to|at)"
 _THROUGH = r"(?:through|thru|via|across|by way of)"
 _TRAVERSE = rf"(?:(?:{_GO}|pass(?:es|ed|ing)?|cross(?:es|ed|ing)?|cut(?:ting)?) {_THROUGH}|cross(?:es|ed|ing)?|pass(?:es|ed|ing)?)"
@@ -61,7 +62,17 @@ LEXICON: tuple[tuple[str, str], ...] = (
     (r"(?:stay(?:s|ing)?|remain(?:s|ing)?|keep(?:ing)?|be) (?:with)?in(?:side)?(?: of)?|(?:stay(?:s|ing)?|remain(?:s|ing)?) on", "STAY"),
     (rf"(?:{_GO}) {_THROUGH}|{_TRAVERSE}|{_THROUGH}", "THROUGH"),
     (r"until|till|unless", "UNTIL"),
-    (r"and then|, then|then|after that|afterwards|next|subsequently|followed by|and later|later", "THEN"),
+    # Framing a route by its ends ("start off in ph0 and finish up in ph1", "your final destination is ph1"):
+    # each end is a step, in the order said; "first" / "then" / "after" words order them as usual.
+    ((r"(?:(?:your |the )?(?:trip|journey|route|tour|day|mission|run) )?(?:start|begin|initiate|commence|kick)"
+      r"(?:s|ed|ning|ing)?(?: off| out| things off| it off| your (?:trip|journey|route|tour|day|mission))?"
+      r" (?:in|at|with|from|by (?:visiting|going to|heading to))"
+      r"|(?:your |the )?(?:very )?first (?:stop|destination|port of call) (?:is|should be|will be|being|:)"), "VISIT"),
+    ((r"(?:(?:your |the )?(?:trip|journey|route|tour|day|mission|run) )?(?:finish|end|conclude|wrap|round)"
+      r"(?:es|s|ed|ing)?(?: up| off| things(?: up| off)?| it(?: up| off)?| your (?:trip|journey|route|tour|day|mission))?"
+      r" (?:in|at|with|by (?:visiting|going to|heading to))"
+      r"|(?:your |the )?(?:final|last|ultimate) (?:stop|destination|port of call) (?:is|should be|will be|being|:)"), "VISIT"),
+    (r"and then|, then|then|thereafter|after that|afterwards|next|subsequently|followed by|and later|later", "THEN"),
     (r"finally|lastly|at last|in the end|at the end", "FINALLY"),
     (r"first of all|firstly|first|to start(?: with)?|start by|begin by|initially", "FIRST"),
     (r"before|prior to|ahead of", "BEFORE"),

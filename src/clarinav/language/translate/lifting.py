@@ -14,13 +14,13 @@ import re
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING, Literal
 
-from clarinav.language.text import negates_description
+from clarinav.language.text import negates_description, normalise_text
 from clarinav.language.translate.types import TranslationError
 
 if TYPE_CHECKING:
     from clarinav.language.grounding import Grounding
     from clarinav.ltl import Formula
-    from clarinav.world import World
+    from clarinav.world import Region, World
 
 SlotMode = Literal["one", "all", "any"]
 TEMPLATE_ATOM = re.compile(r"\b(?:([pw])(\d+)|home)\b")
@@ -74,16 +74,18 @@ def lift_instruction(text: str, world: World, skip_unknown: bool = False,
         mode = _slot_mode(mention.status, ids)
         words = None
         excluded = _excluded_by_negation(mention.text, mention.status, ids, world)
+        negated = mention.negated
         if excluded:
             ids, mode, words = excluded, ("one" if len(excluded) == 1 else "all"), "the room that is not {}"
+            negated = True
         if mode is None:
             problems.append(_failure(mention.text, mention.status, ids))
             continue
         same = next((s for s in slots if s.mode == mode == "one" and s.ids == ids), None)
         token = same.token if same else placeholder(len(slots))
         if same is None:
-            slots.append(Slot(token=token, text=mention.text, ids=ids, mode=mode, negated=mention.negated))
-        elif same.negated and not mention.negated:
+            slots.append(Slot(token=token, text=mention.text, ids=ids, mode=mode, negated=negated))
+        elif same.negated and not negated:
             slots[slots.index(same)] = replace(same, negated=False)
         pieces.append(text[cursor:mention.start])
         pieces.append(f" {words.format(token) if words else token} ")
@@ -110,14 +112,36 @@ def _trailing_count(words: str, ids: tuple[str, ...], world: World) -> int:
 def _excluded_by_negation(words: str, status: str, ids: tuple[str, ...], world: World) -> tuple[str, ...]:
     """"the room that isn't red" is defined by the room it excludes: lift it as "the room that is not ph0"
     with ph0 the excluded red room, so the translator can say G !red_room. The grounder gives either the
-    complement (the rooms it could be) or, when it reads the colour alone, the excluded room itself."""
+    complement (the rooms it could be) or, when it reads the colour alone, the excluded room itself: a
+    resolved region is the excluded one only when it has what the phrase says the place is not ("the
+    non-red room" grounded to the red room), else it is the complement ("the bedroom that isn't pink or
+    blue" is the cream one, to go to)."""
     if not negates_description(words) or not ids:
         return ()
     if status == "resolved":
-        return ids
-    rooms = [r.id for r in world.places if r.kind == "room" and "with" not in r.attributes]
+        return ids if _denied_words(words) & _region_words(world.region(ids[0])) else ()
+    kinds = {world.region(i).attributes.get("type") for i in ids}  # the bedrooms that aren't Mia's: bedrooms
+    rooms = [r.id for r in world.places if r.kind == "room" and "with" not in r.attributes
+             and (None in kinds or r.attributes.get("type") in kinds)]
     excluded = tuple(r for r in rooms if r not in ids)
     return excluded if 0 < len(excluded) < len(rooms) else ()
+
+
+_NOT_DESCRIBING = frozenset({"and", "or", "nor", "not", "non", "the", "a", "an", "one", "room", "rooms", "is",
+                             "are", "be", "that", "which", "any", "other", "than", "except", "excluding"})
+
+
+def _denied_words(words: str) -> set[str]:
+    """The describing words said after the first negation of a phrase ("red", "green" in "that isn't red or
+    green")."""
+    said = normalise_text(words).split()
+    cue = next((i for i, w in enumerate(said) if negates_description(w) or w == "other"), len(said))
+    return set(said[cue + 1:]) - _NOT_DESCRIBING
+
+
+def _region_words(region: Region) -> set[str]:
+    values = [region.name, *(str(v) for v in region.attributes.values() if isinstance(v, (str, int)))]
+    return set(normalise_text(" ".join(values)).split())
 
 
 def _names_movable_object(words: str, ids: tuple[str, ...], world: World) -> bool:

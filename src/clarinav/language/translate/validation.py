@@ -7,7 +7,9 @@ prohibition into a visit ("ph0 and ph1 should never be visited" read as a route 
 than a refusal: the robot would do something nobody asked for. Negated places are read twice, by the
 grammar's avoid words (parser.avoided_places) and, for a negation said after the places ("... should never
 be visited"), by the pattern recogniser; "never stop visiting" negates no place. The reverse holds too: a
-place the sentence plainly asks to reach ("go to ph0") may not be forbidden by the reading.
+place the sentence plainly asks to reach ("go to ph0") may not be forbidden by the reading, and no reading
+may forbid a place that nothing in the sentence negates (grounding's `Slot.negated`, the grammar's avoid words
+and the recogniser's negations): "begin at ph0 and end at ph1" is never "G !ph0".
 """
 
 from __future__ import annotations
@@ -23,7 +25,7 @@ from clarinav.language.translate.recognise import (
     permitted_places,
     stated_goals,
 )
-from clarinav.ltl import Always, And, Atom, Eventually, Formula, FormulaTooComplexError, Not, conj, nnf, to_dfa
+from clarinav.ltl import Always, And, Atom, Eventually, Formula, FormulaTooComplexError, Not, Or, conj, nnf, to_dfa
 
 if TYPE_CHECKING:
     from clarinav.world import World
@@ -32,6 +34,18 @@ if TYPE_CHECKING:
 def _kept_out(formula: Formula) -> frozenset[str]:
     return frozenset(node.arg.name for node in nnf(formula).subformulas()
                      if isinstance(node, Not) and isinstance(node.arg, Atom))
+
+
+def _globally_avoided(formula: Formula) -> frozenset[str]:
+    """Atoms a top-level conjunct "G !a" (or "G !(a | b)") keeps out of for ever."""
+    parts = formula.args if isinstance(formula, And) else (formula,)
+    found: set[str] = set()
+    for part in parts:
+        if isinstance(part, Always) and isinstance(part.arg, Not):
+            inner = part.arg.arg
+            atoms = inner.args if isinstance(inner, Or) else (inner,)
+            found |= {a.name for a in atoms if isinstance(a, Atom)}
+    return frozenset(found)
 
 
 def _requires(formula: Formula, places: tuple[str, ...], world: World) -> bool:
@@ -109,6 +123,12 @@ def problem(formula: Formula, lifted: LiftedInstruction, world: World, keep_ever
         index = int(atom[1:])
         if index < len(lifted.slots) and _goes_to(formula, lifted.slots[index].ids, world):
             return f"the instruction only says to keep out of {lifted.slots[index].text}, but the reading goes there"
+    for index, slot in enumerate(lifted.slots) if keep_every_place else ():
+        atom = f"p{index}"
+        if atom in negated or atom in permitted or not set(slot.ids) & kept_out:
+            continue
+        if set(slot.ids) <= _globally_avoided(formula):
+            return f"nothing in the instruction says to keep out of {slot.text}, but the reading does"
     for atom in sorted(stated_goals(lifted.lifted) - negated) if keep_every_place else ():
         index = int(atom[1:])
         slot = lifted.slots[index] if index < len(lifted.slots) else None
