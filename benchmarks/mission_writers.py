@@ -25,7 +25,7 @@ sys.path.insert(0, str(ROOT / "src"))
 
 from clarinav.language.translate import patterns  # noqa: E402
 from clarinav.language.translate.embedded import EmbeddedTranslator  # noqa: E402
-from clarinav.language.translate.lifting import instantiate, lift_instruction  # noqa: E402
+from clarinav.language.translate.lifting import fill, lift_instruction  # noqa: E402
 from clarinav.language.translate.mission_training import train_mission_model, uses_embeddings  # noqa: E402
 from clarinav.language.translate.types import TranslationError  # noqa: E402
 from clarinav.language.translate.validation import problem  # noqa: E402
@@ -110,7 +110,7 @@ def main() -> int:
                 reading = None
             if reading is not None:
                 probability = reading.probability
-                formula = instantiate(reading.formula, lifted.slots, world)
+                formula, _ = fill(reading.formula, lifted.slots, world)
                 if problem(formula, lifted, world) is None:
                     learned = "right" if right(to_spot(formula), gold) else "wrong"
                     agree = chain_ltl is not None and spot.formula(chain_ltl) == spot.formula(to_spot(formula))

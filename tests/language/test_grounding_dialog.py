@@ -1,4 +1,4 @@
-"""What the dialog and the translator use: lift(), match_answer() and describe()."""
+"""What the dialog and the translator use: resolved mentions, match_answer() and describe()."""
 
 from __future__ import annotations
 
@@ -13,31 +13,6 @@ WORLDS = Path(__file__).resolve().parents[2] / "worlds"
 PAPER, OFFICE, HOUSE = (load_world(WORLDS / f"{name}.yaml") for name in ("paper", "office", "house"))
 MEETING = ("meeting_room_a", "meeting_room_b")
 BEDROOMS = ("master_bedroom", "kids_bedroom")
-
-
-def test_lift_replaces_mentions_in_order_and_reuses_placeholders_for_the_same_region():
-    text = "go to the red room, then the green room, and then back to the red room"
-    lifted, mapping = ground(text, PAPER).lift()
-    assert lifted == "go to A, then B, and then back to A"
-    assert mapping == {"A": ("red_room",), "B": ("green_room",)}
-
-
-def test_lift_keeps_unresolved_mentions_apart_with_their_candidates():
-    lifted, mapping = ground("go to the meeting room and then to Ana's office", OFFICE).lift()
-    assert lifted == "go to A and then to B"
-    assert mapping == {"A": MEETING, "B": ("ana_office",)}
-    lifted, mapping = ground("go to the room, then the room", PAPER).lift()
-    assert lifted == "go to A, then B" and mapping["A"] == mapping["B"]
-
-
-def test_lift_skips_letters_the_text_already_uses():
-    lifted, mapping = ground("go to the kitchen and the lab, not B", OFFICE).lift()
-    assert lifted == "go to A and C, not B"
-    assert mapping == {"A": ("kitchen",), "C": ("lab",)}
-
-
-def test_lift_of_a_sentence_without_places_is_the_sentence():
-    assert ground("wait here", PAPER).lift() == ("wait here", {})
 
 
 def test_resolved_maps_mention_text_to_region():

@@ -1,4 +1,4 @@
-"""Properties that hold for any text: no crash, valid non-overlapping spans in text order, consistent lift."""
+"""Properties that hold for any text: no crash, valid non-overlapping spans in text order."""
 
 from __future__ import annotations
 
@@ -94,10 +94,6 @@ def test_any_text_grounds_to_valid_spans(text, world_index):
         elif mention.preference_key is not None:
             assert mention.status == "resolved"
         previous_end = mention.end
-    lifted, mapping = grounding.lift()
-    assert set(mapping) <= {chr(ord("A") + i) for i in range(26)}
-    assert all(name in lifted for name in mapping)
-    assert len(mapping) <= len(grounding.mentions)
 
 
 @settings(max_examples=150, deadline=None, derandomize=True)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import pytest
 
 from clarinav.language.translate import EmbeddedTranslator, TranslationError, translate
+from clarinav.language.translate.evaluation import DatasetTranslator
 from clarinav.language.translate.lifting import Slot, fill
 from clarinav.language.translate.model import TemplateModel
 from clarinav.language.translate.parser import parse_lifted
@@ -72,7 +73,7 @@ def test_grammar_reads_each_construction(lifted: str, expected: str) -> None:
     result = parse_lifted(lifted)
     assert result.confident, result.readings
     atoms = ["p0", "p1", "p2", "home"]
-    assert equivalent(parse(result.formula), parse(expected), atoms).equivalent
+    assert equivalent(result.formula, parse(expected), atoms).equivalent
 
 
 def test_permission_without_a_route_to_refer_to_is_not_read() -> None:
@@ -90,7 +91,7 @@ def test_a_place_named_twice_keeps_one_placeholder(paper) -> None:
 
 def test_grammar_declines_words_it_does_not_know() -> None:
     assert not parse_lifted("go to ph0 and juggle three balls near ph1").confident
-    assert parse_lifted("go to ph0 and push the chair into ph1").formula == "F(p0 & F(w1))"
+    assert parse_lifted("go to ph0 and push the chair into ph1").formula == parse("F(p0 & F w1)")
 
 
 @pytest.fixture(scope="module")
@@ -136,16 +137,16 @@ def test_ambiguous_and_unknown_places_name_the_words(grammar_only) -> None:
 def test_collective_and_any_slots_fill_as_conjunction_and_disjunction(paper) -> None:
     both = Slot("ph0", "the rooms", ("red_room", "green_room"), "all")
     either = Slot("ph1", "any room", ("red_room", "blue_room"), "any")
-    ltl, _ = fill("F p0 & G !p1", (both, either), paper)
+    formula, _ = fill(parse("F p0 & G !p1"), (both, either), paper)
     expected = "F red_room & F green_room & G !(red_room | blue_room)"
-    assert equivalent(parse(ltl), parse(expected), paper.ids).equivalent
+    assert equivalent(formula, parse(expected), paper.ids).equivalent
 
 
 def test_model_answers_what_the_grammar_cannot(paper) -> None:
     lifted = ["go to ph0 and drag the box into ph1", "move to ph0 and shove the box to ph1",
               "go to ph0", "walk to ph0", "enter ph0 then enter ph1", "go to ph0 then go to ph1"]
     templates = ["F(p0 & F w1)", "F(p0 & F w1)", "F p0", "F p0", "F(p0 & F p1)", "F(p0 & F p1)"]
-    translator = EmbeddedTranslator(model=TemplateModel().fit(lifted, templates))
+    translator = EmbeddedTranslator(model=TemplateModel().fit(lifted, [parse(t) for t in templates]))
     result = translator.translate("go to the red room and drag the box into the green room, okay", paper)
     assert result.translator == "embedded:model"
     assert equivalent(result.formula, parse("F(red_room & F green_room)"), paper.ids).equivalent
@@ -167,7 +168,7 @@ def test_a_learned_override_never_swaps_the_places_roles(paper, sentence: str) -
     lifted = ["reach ph0 without passing through ph1", "without passing through ph0, reach ph1",
               "go to ph0", "go to ph0 then ph1"] * 3
     templates = ["F p1 & G !p0", "F p0 & G !p1", "F p0", "F(p0 & F p1)"] * 3
-    translator = EmbeddedTranslator(model=TemplateModel().fit(lifted, templates), override_margin=0.0)
+    translator = DatasetTranslator(TemplateModel().fit(lifted, [parse(t) for t in templates]), override_margin=0.0)
     result = translator.translate(sentence, paper)
     assert equivalent(result.formula, parse("!blue_room U red_room"), paper.ids).equivalent
 
@@ -175,7 +176,7 @@ def test_a_learned_override_never_swaps_the_places_roles(paper, sentence: str) -
 def test_the_shipped_translator_keeps_a_confident_grammar_reading(paper) -> None:
     lifted = ["reach ph0 without passing through ph1", "go to ph0"] * 3
     templates = ["F p0 & G !p1", "F p0"] * 3
-    translator = EmbeddedTranslator(model=TemplateModel().fit(lifted, templates))
+    translator = EmbeddedTranslator(model=TemplateModel().fit(lifted, [parse(t) for t in templates]))
     result = translator.translate("reach the red room without passing through the blue room", paper)
     assert result.translator != "embedded:model"  # the grammar's reading, or the mission model's same one
     assert equivalent(result.formula, parse("!blue_room U red_room"), paper.ids).equivalent
@@ -185,7 +186,7 @@ def test_the_model_never_sends_the_robot_into_a_place_named_after_an_avoid_word(
     """A model whose best guess visits the avoided room answers with its best template that keeps out."""
     lifted = ["head to ph0 while you cross ph1 somehow", "move to ph0 somehow", "ph0 please, ph1 avoided"] * 3
     templates = ["F(p1 & F p0)", "F p0", "F p0 & G !p1"] * 3
-    translator = EmbeddedTranslator(model=TemplateModel().fit(lifted, templates))
+    translator = EmbeddedTranslator(model=TemplateModel().fit(lifted, [parse(t) for t in templates]))
     result = translator.translate("head to the red room somehow, never cross the blue room somehow", paper)
     assert result.translator == "embedded:model"
     assert equivalent(result.formula, parse("F red_room & G !blue_room"), paper.ids).equivalent

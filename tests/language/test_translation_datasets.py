@@ -14,8 +14,7 @@ from clarinav.language.translate.corpus import (
     public_examples,
     world_named,
 )
-from clarinav.language.translate.embedded import DATASET_OVERRIDE_MARGIN, EmbeddedTranslator
-from clarinav.language.translate.evaluation import group_keys, score
+from clarinav.language.translate.evaluation import DatasetTranslator, group_keys, score
 from clarinav.language.translate.lifting import lift_instruction
 from clarinav.language.translate.training import lifted_examples, train
 from clarinav.language.translate.types import TranslationError
@@ -45,13 +44,13 @@ def test_pushing_the_chair_reaches_the_chair_region() -> None:
     lifted = lift_instruction("go to the red room and push the chair into the blue room", world)
     from clarinav.language.translate.lifting import fill
 
-    ltl, _ = fill("F(p0 & F w1)", lifted.slots, world)
-    assert parse(ltl) == parse("F(red_room & F chair_alcove_east)")
+    formula, _ = fill(parse("F(p0 & F w1)"), lifted.slots, world)
+    assert formula == parse("F(red_room & F chair_alcove_east)")
 
 
 def test_noise_correction_only_touches_the_avoid_label() -> None:
-    assert equivalent(parse(corrected_template("F(p0 & !p1)")), parse("F p0 & G !p1"), ["p0", "p1", "q"])
-    assert corrected_template("F(p0 & F p1)") == "F(p0 & F p1)"
+    assert equivalent(corrected_template(parse("F(p0 & !p1)")), parse("F p0 & G !p1"), ["p0", "p1", "q"])
+    assert corrected_template(parse("F(p0 & F p1)")) == parse("F(p0 & F p1)")
 
 
 needs_data = pytest.mark.skipif(not (public_available("cleanup") and public_available("drone")),
@@ -64,8 +63,7 @@ def test_held_out_accuracy_on_a_sample(name: str, floor: float) -> None:
     examples = public_examples(name)
     random.Random(0).shuffle(examples)
     training, testing = examples[:1500], examples[1500:1800]
-    translator = EmbeddedTranslator(model=train(lifted_examples(training), corrected=False),
-                                    override_margin=DATASET_OVERRIDE_MARGIN)
+    translator = DatasetTranslator(train(lifted_examples(training), corrected=False))
     assert score(translator, testing, name).accuracy >= floor
 
 

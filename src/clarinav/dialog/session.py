@@ -35,6 +35,7 @@ if TYPE_CHECKING:
     from clarinav.language import Mention
     from clarinav.language.translate import Translation, Translator
     from clarinav.llm import ChatModel
+    from clarinav.ltl import Formula
     from clarinav.planning import Plan
 
 STATE_VERSION = 2
@@ -94,11 +95,11 @@ def default_detector() -> Detector:
     return _DEFAULT_DETECTOR[0]
 
 
-def plan_from(world: World, ltl: str, place: Place) -> Plan:
-    """Plan `ltl` with the robot at `place` instead of the map's start."""
+def plan_from(world: World, formula: Formula, place: Place) -> Plan:
+    """Plan `formula` with the robot at `place` instead of the map's start."""
     from clarinav.planning import plan
 
-    return plan(world, ltl, start_region=place.region, start_point=place.point)
+    return plan(world, formula, start_region=place.region, start_point=place.point)
 
 
 class DialogSession:
@@ -125,7 +126,8 @@ class DialogSession:
         self.question: Question | None = None   # the question the session waits on, said again after an info
         self.asked = {"clarify": 0, "preference": 0, "confirm": 0}
         self.carried = ""            # later parts of the last answer, for the next unclear phrase
-        self.spec: dict[str, str] | None = None
+        self.spec: dict[str, str] | None = None   # the settled task as said back: its LTL text and English
+        self.task: Formula | None = None          # the same task as a formula, what the planner reads
         self.ambiguity: list[float] = []   # detector likelihood of each version of the instruction
         self.rewrites: list[str] = []
         self.remembered: list[dict[str, Any]] = []
@@ -247,7 +249,7 @@ class DialogSession:
         if text != instruction:
             self.rewrites.append(text)
         self.asked = {"clarify": 0, "preference": 0, "confirm": 0}
-        self.carried, self.spec, self.pending, self.options, self.question = "", None, None, (), None
+        self.carried, self.spec, self.task, self.pending, self.options, self.question = "", None, None, None, (), None
         self.choices = list(choices)
         self._go(State.CHECK_AMBIGUITY)
 
@@ -399,7 +401,7 @@ class DialogSession:
         self.instruction, self.text, self.errand_start, self.choices = target.instruction, target.text, \
             target.start, list(kept)
         self.asked = {"clarify": 0, "preference": 0, "confirm": 0}
-        self.spec, self.carried = None, ""
+        self.spec, self.task, self.carried = None, None, ""
         if region is None:
             if not others:
                 self._say(Error(f"There is no other place for '{choice.phrase}' on this map."))
@@ -601,8 +603,7 @@ class DialogSession:
             self._close("infeasible")
             return
         self.warnings.extend(translation.warnings)
-        self.spec = {"ltl": translation.ltl, "english": translation.english}
-        self._say(Spec(translation.ltl, translation.english))
+        self._settle(translation)
         if self.confirm:
             self._ask(Question("Shall I do that? (yes/no)", "confirm"), State.AWAIT_CONFIRMATION)
             self.fresh = True
@@ -612,15 +613,20 @@ class DialogSession:
     def _offer(self, guess: Translation) -> None:
         """Ask the user to confirm a reading the translator was not sure of: yes plans it, no asks again."""
         self.warnings.extend(guess.warnings)
-        self.spec = {"ltl": guess.ltl, "english": guess.english}
-        self._say(Spec(guess.ltl, guess.english))
+        self._settle(guess)
         self.asked["confirm"] += 1
         self._ask(Question(UNSURE, "confirm"), State.AWAIT_CONFIRMATION)
         self.fresh = True
 
+    def _settle(self, translation: Translation) -> None:
+        """Say the translation back and keep its formula for the planner."""
+        self.spec = {"ltl": translation.ltl, "english": translation.english}
+        self.task = translation.formula
+        self._say(Spec(translation.ltl, translation.english))
+
     def _plan(self) -> None:
-        assert self.spec is not None
-        self.plan = plan_from(self.world, self.spec["ltl"], self.errand_start)
+        assert self.spec is not None and self.task is not None
+        self.plan = plan_from(self.world, self.task, self.errand_start)
         self.warnings.extend(self.plan.warnings)
         self.fresh = True
         if not self.plan.satisfiable:
@@ -653,6 +659,8 @@ class DialogSession:
                    llm: ChatModel | None = None) -> DialogSession:
         """Resume a session saved by `to_state` (InputError when the state is not one, or for another world).
         A version-1 state (one instruction per session) is read too: its robot stands at the map's start."""
+        from clarinav.ltl import parse
+
         try:
             if state["version"] not in (1, STATE_VERSION):
                 raise InputError(f"dialog state version {state['version']} is not {STATE_VERSION}")
@@ -671,6 +679,7 @@ class DialogSession:
             session.carried = str(state["carried"])
             session.spec = None if state["spec"] is None else {"ltl": state["spec"]["ltl"],
                                                                "english": state["spec"]["english"]}
+            session.task = None if session.spec is None else parse(session.spec["ltl"])  # stored as text
             session.ambiguity = [float(x) for x in state["ambiguity"]]
             session.rewrites = [str(x) for x in state["rewrites"]]
             session.remembered = list(state["remembered"])

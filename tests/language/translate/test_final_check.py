@@ -43,8 +43,9 @@ class _WrongModel:
 
     def predict(self, lifted, slots, avoided=frozenset()):
         from clarinav.language.translate.model import Prediction
+        from clarinav.ltl import parse
 
-        return Prediction("F p0", 10.0)
+        return Prediction(parse("F p0"), 10.0)
 
 
 def test_the_translator_refuses_rather_than_return_a_rejected_reading() -> None:

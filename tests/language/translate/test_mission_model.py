@@ -108,11 +108,13 @@ def test_a_reading_below_the_threshold_is_refused_with_it_as_the_best_guess() ->
 
     from clarinav.language.translate import EmbeddedTranslator, TranslationError
     from clarinav.language.translate.model import TemplateModel
+    from clarinav.ltl import parse
     from clarinav.world import load_world
 
     world = load_world(Path(__file__).resolve().parents[3] / "worlds" / "house.yaml")
     model = train_mission_model([w for w in WORDINGS if w.split != "test"][:900], embeddings=False)
-    one_place = TemplateModel().fit(["go to ph0", "go to ph1 later"] * 3, ["F p0", "F p1"] * 3)  # drops a place
+    one_place = TemplateModel().fit(["go to ph0", "go to ph1 later"] * 3,
+                                    [parse("F p0"), parse("F p1")] * 3)  # drops a place
     never_sure = EmbeddedTranslator(model=one_place, mission=model, mission_min_probability=1.01)
     with pytest.raises(TranslationError) as refused:
         never_sure.translate("blorp the kitchen and the garden, zibble wabble", world)

@@ -1,14 +1,9 @@
-"""The result of grounding: mentions of places with their candidate regions, and the lifted sentence."""
+"""The result of grounding: mentions of places with their candidate regions."""
 
 from __future__ import annotations
 
-import re
-from collections.abc import Iterator
 from dataclasses import dataclass
-from itertools import count
 from typing import Literal
-
-_CAPITALS = re.compile(r"\b[A-Z]{1,3}\b")
 
 Status = Literal["resolved", "ambiguous", "unknown", "collective", "any", "preference"]
 
@@ -29,16 +24,6 @@ class Mention:
     status: Status
     preference_key: str | None = None
     negated: bool = False
-
-
-def placeholder(n: int) -> str:
-    """A, B, ..., Z, AA, AB, ...: the n-th (0-based) lifted proposition name."""
-    name = ""
-    n += 1
-    while n:
-        n, rest = divmod(n - 1, 26)
-        name = chr(ord("A") + rest) + name
-    return name
 
 
 @dataclass(frozen=True)
@@ -73,37 +58,3 @@ class Grounding:
     @property
     def needs_preference(self) -> bool:
         return any(m.status == "preference" for m in self.mentions)
-
-    def lift(self) -> tuple[str, dict[str, tuple[str, ...]]]:
-        """The text with each mention replaced by a placeholder, and placeholder -> candidate region ids.
-
-        Placeholders are A, B, C... in order of first appearance; mentions resolved to the same region share
-        one placeholder, every other mention gets its own. A letter the text already uses as a word outside
-        the mentions ("... then B") is skipped, so a placeholder is never ambiguous.
-        """
-        pieces: list[str] = []
-        mapping: dict[str, tuple[str, ...]] = {}
-        by_region: dict[str, str] = {}
-        names = self._placeholders()
-        cursor = 0
-        for mention in self.mentions:
-            name = by_region.get(mention.candidates[0]) if mention.status == "resolved" else None
-            if name is None:
-                name = next(names)
-                mapping[name] = mention.candidates
-                if mention.status == "resolved":
-                    by_region[mention.candidates[0]] = name
-            pieces.append(self.text[cursor : mention.start])
-            pieces.append(name)
-            cursor = mention.end
-        pieces.append(self.text[cursor:])
-        return "".join(pieces), mapping
-
-    def _placeholders(self) -> Iterator[str]:
-        outside, cursor = [], 0
-        for mention in self.mentions:
-            outside.append(self.text[cursor : mention.start])
-            cursor = mention.end
-        outside.append(self.text[cursor:])
-        taken = set(_CAPITALS.findall(" ".join(outside)))
-        return (name for name in map(placeholder, count()) if name not in taken)

@@ -15,33 +15,27 @@ from collections.abc import Sequence
 from functools import lru_cache
 
 from clarinav.language.translate.roles import canonical
-from clarinav.ltl import parse
+from clarinav.ltl import Formula, to_spot
 
-Counts = dict[str, int]
+Counts = dict[Formula, int]
 
 
 @lru_cache(maxsize=4096)
-def operators(template: str) -> frozenset[str]:
+def operators(formula: Formula) -> frozenset[str]:
     """The operator kinds a formula uses ('Until', 'Always', ...)."""
-    found: set[str] = set()
-    stack = [parse(template)]
-    while stack:
-        node = stack.pop()
-        if node.children:
-            found.add(type(node).__name__)
-        stack.extend(node.children)
-    return frozenset(found)
+    return frozenset(type(node).__name__ for node in formula.subformulas() if node.children)
 
 
 class Conventions:
-    """Label counts per (map, key), where a key is a grammar construction or a canonical grammar reading."""
+    """Label counts per (map, key), where a key is a grammar construction or a canonical grammar reading;
+    labels are lifted formulas in their canonical form (`roles.canonical`)."""
 
     def __init__(self) -> None:
-        self.counts: dict[tuple[str, str], Counts] = {}
+        self.counts: dict[tuple[str, str | Formula], Counts] = {}
         self.operators: dict[str, frozenset[str]] = {}
 
-    def learn(self, worlds: Sequence[str], constructions: Sequence[str], readings: Sequence[str | None],
-              templates: Sequence[str]) -> Conventions:
+    def learn(self, worlds: Sequence[str], constructions: Sequence[str], readings: Sequence[Formula | None],
+              templates: Sequence[Formula]) -> Conventions:
         for world, built, reading, template in zip(worlds, constructions, readings, templates):
             self.operators[world] = self.operators.get(world, frozenset()) | operators(template)
             if reading is None:
@@ -55,7 +49,7 @@ class Conventions:
         """True when training had sentences on `world`."""
         return world in self.operators
 
-    def labels(self, world: str, key: str, reading: str) -> Counts:
+    def labels(self, world: str, key: str | Formula, reading: Formula) -> Counts:
         """The labels sentences with this key got on `world`, or pooled over the training maps that could
         have written `reading` when `world` is new."""
         if world in self.operators:
@@ -68,17 +62,17 @@ class Conventions:
                     pooled[label] = pooled.get(label, 0) + count
         return pooled
 
-    def prefers(self, world: str, reading: str, alternative: str) -> bool:
+    def prefers(self, world: str, reading: Formula, alternative: Formula) -> bool:
         """True when sentences read as `reading` were labelled `alternative` more often than `reading`."""
         row = self.labels(world, canonical(reading), reading)
         return row.get(canonical(alternative), 0) > row.get(canonical(reading), 0)
 
-    def usual(self, world: str, built: str, reading: str, share: float = 0.5) -> str | None:
+    def usual(self, world: str, built: str, reading: Formula, share: float = 0.5) -> Formula | None:
         """The label sentences of this construction got most often, when that is not the grammar's
         `reading`, was seen at least twice and is more than `share` of the labels."""
         row = self.labels(world, built, reading)
         if not row:
             return None
-        label, count = max(row.items(), key=lambda item: (item[1], item[0]))
+        label, count = max(row.items(), key=lambda item: (item[1], to_spot(item[0])))
         own = canonical(reading)
         return label if label != own and count >= 2 and count > share * sum(row.values()) else None

@@ -17,7 +17,7 @@ from pathlib import Path
 from clarinav.datasets import DEFAULT_INSTRUCTIONS, load_cleanup, load_drone, load_instructions, set_files
 from clarinav.errors import ClarinavError
 from clarinav.language.translate.lifting import LiftedInstruction, Slot, lift_instruction, object_variants
-from clarinav.ltl import Always, And, Atom, Eventually, Formula, Not, parse, rename_atoms, to_spot
+from clarinav.ltl import Always, And, Atom, Eventually, Formula, Not, parse, rename_atoms
 from clarinav.resources import worlds_dir
 from clarinav.world import World, load_world
 
@@ -42,7 +42,7 @@ class Example:
 class LiftedExample:
     example: Example
     lifted: LiftedInstruction
-    template: str
+    template: Formula  # the gold formula over the lifted atoms
 
 
 def public_available(name: str) -> bool:
@@ -95,7 +95,7 @@ def lift_example(example: Example) -> LiftedExample | None:
     mapping = _lifting_map(example.gold.atoms(), lifted.slots, world, RETURNING.search(example.text.lower()))
     if mapping is None:
         return None
-    return LiftedExample(example=example, lifted=lifted, template=to_spot(rename_atoms(example.gold, mapping)))
+    return LiftedExample(example=example, lifted=lifted, template=rename_atoms(example.gold, mapping))
 
 
 def _lifting_map(atoms: frozenset[str], slots: tuple[Slot, ...], world: World,
@@ -115,13 +115,12 @@ def _lifting_map(atoms: frozenset[str], slots: tuple[Slot, ...], world: World,
     return mapping
 
 
-def corrected_template(template: str) -> str:
+def corrected_template(formula: Formula) -> Formula:
     """The documented label-noise fix: Drone labels "go to a while avoiding b" as F(a & !b), which under
     one-region-at-a-time semantics only says F a; the sentence means F a & G !b."""
-    formula = parse(template)
     if (isinstance(formula, Eventually) and isinstance(formula.arg, And) and len(formula.arg.args) == 2
             and isinstance(formula.arg.args[0], Atom) and isinstance(formula.arg.args[1], Not)
             and isinstance(formula.arg.args[1].arg, Atom)):
         visit, avoided = formula.arg.args[0], formula.arg.args[1].arg
-        return to_spot(And(Eventually(visit), Always(Not(avoided))))
-    return template
+        return And(Eventually(visit), Always(Not(avoided)))
+    return formula

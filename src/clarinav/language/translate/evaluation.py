@@ -9,6 +9,11 @@ wording and lifted formula) never straddle folds.
 Cross-dataset models learn from the training set's labels with the documented noise corrected (as the
 shipped model does): a model meant to generalise should learn what the sentences mean, not one set's
 annotation slips. Cross-validation trains on the labels as given, since it is scored on the same noise.
+
+The translator scored is `DatasetTranslator`: the embedded translator with what only a dataset evaluation
+wants (each set's labelling conventions learned from its training folds, words naming no region kept as
+scenery, a reading allowed to leave a place out as the set's labels do), so the shipped
+`EmbeddedTranslator` has one behaviour.
 """
 
 from __future__ import annotations
@@ -17,17 +22,95 @@ import dataclasses
 import re
 import statistics
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 from clarinav.errors import ClarinavError
 from clarinav.language.translate.corpus import Example, LiftedExample, corrected_template, lift_example, world_named
-from clarinav.language.translate.embedded import DATASET_OVERRIDE_MARGIN, EmbeddedTranslator
+from clarinav.language.translate.embedded import EmbeddedTranslator, LiftedAnswer
+from clarinav.language.translate.lifting import LiftedInstruction, fits, lift_instruction
+from clarinav.language.translate.parser import avoided_places, construction, parse_lifted
+from clarinav.language.translate.recognise import recognise
+from clarinav.language.translate.roles import canonical, roles
 from clarinav.language.translate.training import lifted_examples, train
-from clarinav.language.translate.types import Translator
-from clarinav.ltl import And, Atom, Eventually, Not, equivalent, parse, to_spot
+from clarinav.language.translate.types import Translation, Translator
+from clarinav.language.translate.validation import problem
+from clarinav.ltl import And, Atom, Eventually, Formula, Not, equivalent
+
+if TYPE_CHECKING:
+    from clarinav.language.grounding import Grounding
+    from clarinav.language.translate.model import TemplateModel
+    from clarinav.world import World
 
 FOLDS = 5
+DATASET_OVERRIDE_MARGIN = 1.0
+SEEN_MAP_CONVENTION_SHARE = 0.9
+
+
+class DatasetTranslator(EmbeddedTranslator):
+    """The embedded translator as the dataset evaluations run it, learning each set's conventions.
+
+    Candidates, in order: a mission pattern stated with its cues; a confident grammar reading, which may be
+    replaced by the training set's convention for that grammar construction (`conventions.py`), or, on a map
+    seen in training, by the model when it is that sure (SVM margin at least `override_margin`) of a
+    different reading or gives the labels' usual answer for the reading; the model at any margin; last, a
+    reading of the recogniser. A replacement always keeps every place's role (`roles`): a learned template
+    can change how a constraint is phrased in LTL, never which place is the goal and which is avoided. The
+    mission model is not used: each set's conventions are learned from its own folds. Words that name no
+    region of the map are kept as scenery (the sets' labels name only their map's atoms: "move through the
+    hallway to the blue room" is labelled with the blue room alone), and a reading may leave a place out
+    ("go from a to b" is `F b` in CleanUp); negations are still checked."""
+
+    def __init__(self, model: TemplateModel, override_margin: float = DATASET_OVERRIDE_MARGIN) -> None:
+        super().__init__(model=model)
+        self.override_margin = override_margin
+
+    def candidates(self, lifted: LiftedInstruction, world: str = "") -> Iterator[LiftedAnswer]:
+        reading = recognise(lifted.lifted)
+        pattern = LiftedAnswer(reading.formula, f"pattern:{reading.pattern}") if reading else None
+        if reading is not None and not reading.generic and not reading.weak:
+            yield pattern
+        parsed = parse_lifted(lifted.lifted)
+        if parsed.confident:
+            yield self._reconsider(lifted, parsed.formula, world)
+        prediction = self.model.predict(lifted.lifted, len(lifted.slots), avoided_places(lifted.lifted))
+        if prediction is not None:
+            yield LiftedAnswer(prediction.template, "model")
+        if reading is not None and (reading.weak or reading.explained):
+            yield pattern
+
+    def _reconsider(self, lifted: LiftedInstruction, reading: Formula, world: str) -> LiftedAnswer:
+        """A confident grammar reading, replaced by the training set's convention when one is known: the
+        label sentences of this grammar construction were given (by a majority on a new map, by nearly all
+        of them on a map seen in training, where the model's reading of the wording itself decides
+        otherwise, when sure or when it is the labels' usual answer for this reading; wording learned on
+        another set does not carry over: model overrides lost 3 points across sets). A convention may leave
+        a place out ("go from a to b" is F b in CleanUp) but never flip its role."""
+        conventions = self.model.conventions
+        share = SEEN_MAP_CONVENTION_SHARE if conventions.knows(world) else 0.5
+        usual = conventions.usual(world, construction(lifted.lifted), reading, share)
+        if usual is not None and fits(usual, len(lifted.slots)) and roles(usual) <= roles(reading):
+            return LiftedAnswer(usual, "convention")
+        prediction = self.model.predict(lifted.lifted, len(lifted.slots))
+        if (prediction is not None and canonical(prediction.template) != canonical(reading)
+                and roles(prediction.template) == roles(reading)
+                and ((conventions.knows(world) and prediction.margin >= self.override_margin)
+                     or conventions.prefers(world, reading, prediction.template))):
+            return LiftedAnswer(prediction.template, "model")
+        return LiftedAnswer(reading, "grammar")
+
+    def _lift(self, text: str, world: World, grounding: Grounding | None) -> LiftedInstruction:
+        return lift_instruction(text, world, skip_unknown=True, grounding=grounding)
+
+    def _readings(self, lifted: LiftedInstruction) -> list[LiftedInstruction]:
+        return [lifted]
+
+    def _problem(self, formula: Formula, lifted: LiftedInstruction, world: World) -> str | None:
+        return problem(formula, lifted, world, keep_every_place=False)
+
+    def _best_guess(self, lifted: LiftedInstruction, world: World) -> Translation | None:
+        return None
 
 
 @dataclass(frozen=True)
@@ -104,7 +187,7 @@ def score(translator: Translator, examples: Sequence[Example], setting: str,
         times.append((time.perf_counter() - started) * 1000.0)
         right = predicted is not None and same(predicted, example.gold, world.atoms)
         correct += right
-        fixed = parse(corrected_template(to_spot(example.gold)))
+        fixed = corrected_template(example.gold)
         if fixed == example.gold:
             fixed_correct += right
         else:
@@ -138,8 +221,7 @@ def cross_validate(examples: Sequence[Example], setting: str, grouped: bool, cor
                    seed: int = 0, extra_training: Sequence[LiftedExample] = (),
                    make: Callable[[object], Translator] | None = None) -> Score:
     """Train the embedded translator's model on four folds, score on the fifth, sum over the folds."""
-    make = make or (lambda model: EmbeddedTranslator(model=model, override_margin=DATASET_OVERRIDE_MARGIN,
-                                                     skip_unknown_places=True))
+    make = make or DatasetTranslator
     lifted = {i: lift_example(e) for i, e in enumerate(examples)}
     same = _Equivalence()
     total: Score | None = None
@@ -158,7 +240,6 @@ def cross_validate(examples: Sequence[Example], setting: str, grouped: bool, cor
 def across(train_on: Sequence[Example], test_on: Sequence[Example], setting: str, corrected: bool = True,
            seed: int = 0) -> Score:
     """Train on every sentence of one set (noise corrected unless `corrected` is False), test on another."""
-    translator = EmbeddedTranslator(model=train(lifted_examples(train_on), corrected=corrected, seed=seed),
-                                    override_margin=DATASET_OVERRIDE_MARGIN, skip_unknown_places=True)
+    translator = DatasetTranslator(train(lifted_examples(train_on), corrected=corrected, seed=seed))
     found = score(translator, test_on, setting)
     return dataclasses.replace(found, protocol="cross-dataset (train on all of one set, test on the other)")

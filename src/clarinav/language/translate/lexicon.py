@@ -10,9 +10,6 @@ import re
 
 from clarinav.language.text import normalise_text
 
-normalise = normalise_text
-"""The one sentence normaliser of `clarinav.language.text`, under the name recognise.py imports."""
-
 _GO = r"(?:go(?:es|ing)?|got|went|gone|move(?:s|d)?|moving|head(?:s|ed|ing)?|navigate(?:s|d)?|navigating|travel(?:s|led|ling|ing)?" \
       r"|proceed(?:s|ed|ing)?|walk(?:s|ed|ing)?|drive(?:s|ing)?|fly(?:ing)?|run(?:ning)?|get(?:ting)?|(?:make|find) (?:your|its|the|a) way|continue)" \
       r"(?: up| down)?"

@@ -22,7 +22,7 @@ if TYPE_CHECKING:
     from clarinav.world import World
 
 SlotMode = Literal["one", "all", "any"]
-TEMPLATE_ATOM = re.compile(r"\b(?:([pw])(\d+)|home)\b")
+LIFTED_ATOM = re.compile(r"([pw])(\d+)|home")
 MAX_COLLECTIVE_EXPANSIONS = 256
 NEGATED_DESCRIPTION = re.compile(r"\b(?:not|isn ?t|isnt|aren ?t|arent|non|other than|except)\b")
 
@@ -147,32 +147,57 @@ def _or_list(ids: tuple[str, ...]) -> str:
     return ids[0] if len(ids) == 1 else ", ".join(ids[:-1]) + " or " + ids[-1]
 
 
-def template_atoms(template: str) -> set[str]:
-    return {match.group(0) for match in TEMPLATE_ATOM.finditer(template)}
+def slot_index(atom: str) -> int | None:
+    """The placeholder a lifted atom stands for (2 for ``p2`` and ``w2``), None for ``home`` and other atoms."""
+    match = LIFTED_ATOM.fullmatch(atom)
+    return int(match.group(2)) if match and match.group(2) else None
 
 
-def fits(template: str, slot_count: int) -> bool:
+def placeholders_needed(formula: Formula) -> int:
+    """How many placeholders a sentence needs for this lifted formula to fit (highest index + 1)."""
+    return max((index + 1 for index in map(slot_index, formula.atoms()) if index is not None), default=0)
+
+
+def fits(formula: Formula, slot_count: int) -> bool:
     """True when every placeholder the lifted formula uses exists in the sentence."""
-    return all(int(m.group(2)) < slot_count for m in TEMPLATE_ATOM.finditer(template) if m.group(2))
+    return placeholders_needed(formula) <= slot_count
 
 
-def fill(template: str, slots: tuple[Slot, ...], world: World) -> tuple[str, tuple[str, ...]]:
-    """Replace the lifted atoms by region ids: 'any' slots become a disjunction, and the whole formula is
-    required for each region of an 'all' slot ("avoid all the bathrooms" = avoid each one)."""
-    warnings: list[str] = []
-    used = {int(m.group(2)) for m in TEMPLATE_ATOM.finditer(template) if m.group(2)}
+def fill(formula: Formula, slots: tuple[Slot, ...], world: World) -> tuple[Formula, tuple[str, ...]]:
+    """The lifted formula over the map's region ids, and what had to be guessed: atom p<i> becomes slot i's
+    region (a disjunction for an 'any' slot), w<i> that region with the movable object in it, home the
+    start region, and the whole formula is required for each region of an 'all' slot ("avoid all the
+    bathrooms" = avoid each one). One structural substitution over the formula's atoms."""
+    from clarinav.ltl import Atom, conj, disj, rebuild
+
+    used = sorted({i for i in map(slot_index, formula.atoms()) if i is not None})
     if any(index >= len(slots) for index in used):
-        raise TranslationError(f"the lifted formula '{template}' names a place the sentence does not mention")
-    collective = [i for i in sorted(used) if slots[i].mode == "all"]
+        raise TranslationError(f"the lifted formula '{formula}' names a place the sentence does not mention")
+    collective = [i for i in used if slots[i].mode == "all"]
     choices = [slots[i].ids for i in collective]
     if _product_size(choices) > MAX_COLLECTIVE_EXPANSIONS:
         raise TranslationError("the instruction names too many regions at once to expand")
-    instances = []
-    for picked in itertools.product(*choices):
-        chosen = dict(zip(collective, picked))
-        instances.append(TEMPLATE_ATOM.sub(lambda m, c=chosen: _atom(m, slots, c, world, warnings), template))
-    formula = instances[0] if len(instances) == 1 else " & ".join(f"({f})" for f in instances)
-    return formula, tuple(dict.fromkeys(warnings))
+    warnings: list[str] = []
+
+    def place(name: str, chosen: dict[int, str]) -> Formula:
+        match = LIFTED_ATOM.fullmatch(name)
+        if match is None:
+            return Atom(name)
+        if name == "home":
+            return Atom(world.start_region)
+        index = int(match.group(2))
+        ids = (chosen[index],) if index in chosen else slots[index].ids
+        if match.group(1) == "w":
+            ids = tuple(_with_object(region_id, world, warnings) for region_id in ids)
+        return disj(*(Atom(i) for i in ids))
+
+    def go(node: Formula, chosen: dict[int, str]) -> Formula:
+        if isinstance(node, Atom):
+            return place(node.name, chosen)
+        return rebuild(node, [go(child, chosen) for child in node.children])
+
+    instances = [go(formula, dict(zip(collective, picked))) for picked in itertools.product(*choices)]
+    return conj(*instances), tuple(dict.fromkeys(warnings))
 
 
 def _product_size(choices: list[tuple[str, ...]]) -> int:
@@ -180,17 +205,6 @@ def _product_size(choices: list[tuple[str, ...]]) -> int:
     for ids in choices:
         size *= len(ids)
     return size
-
-
-def _atom(match: re.Match[str], slots: tuple[Slot, ...], chosen: dict[int, str], world: World,
-          warnings: list[str]) -> str:
-    if match.group(0) == "home":
-        return world.start_region
-    index = int(match.group(2))
-    ids = (chosen[index],) if index in chosen else slots[index].ids
-    if match.group(1) == "w":
-        ids = tuple(_with_object(region_id, world, warnings) for region_id in ids)
-    return ids[0] if len(ids) == 1 else "(" + " | ".join(ids) + ")"
 
 
 def _with_object(region_id: str, world: World, warnings: list[str]) -> str:
@@ -202,32 +216,3 @@ def _with_object(region_id: str, world: World, warnings: list[str]) -> str:
     warnings.append(f"the map has no region for '{world.region(region_id).name}' with an object in it; "
                     f"reading it as '{world.region(region_id).name}'")
     return region_id
-
-
-def instantiate(formula: Formula, slots: tuple[Slot, ...], world: World) -> Formula:
-    """`fill` for a lifted formula built as an object (the mission patterns): atom p<i> becomes slot i's
-    region, a disjunction for an 'any' slot, and the formula is required for each region of an 'all' slot."""
-    from clarinav.ltl import Atom, conj, disj, rebuild
-
-    used = sorted(int(name[1:]) for name in formula.atoms() if TEMPLATE_ATOM.fullmatch(name) and name != "home")
-    if any(index >= len(slots) for index in used):
-        raise TranslationError("the lifted formula names a place the sentence does not mention")
-    collective = [i for i in used if slots[i].mode == "all"]
-    choices = [slots[i].ids for i in collective]
-    if _product_size(choices) > MAX_COLLECTIVE_EXPANSIONS:
-        raise TranslationError("the instruction names too many regions at once to expand")
-
-    def place(name: str, chosen: dict[int, str]) -> Formula:
-        if name == "home":
-            return Atom(world.start_region)
-        index = int(name[1:])
-        ids = (chosen[index],) if index in chosen else slots[index].ids
-        return disj(*(Atom(i) for i in ids))
-
-    def go(node: Formula, chosen: dict[int, str]) -> Formula:
-        if isinstance(node, Atom):
-            return place(node.name, chosen) if TEMPLATE_ATOM.fullmatch(node.name) else node
-        return rebuild(node, [go(child, chosen) for child in node.children])
-
-    instances = [go(formula, dict(zip(collective, picked))) for picked in itertools.product(*choices)]
-    return conj(*instances)

@@ -47,7 +47,6 @@ def grounding_problem(formula: Formula, text: str, world: World) -> str | None:
     from clarinav.language.translate.lifting import lift_instruction
     from clarinav.language.translate.parser import avoided_places
     from clarinav.language.translate.roles import roles
-    from clarinav.ltl import to_spot
 
     try:
         lifted = lift_instruction(text, world)
@@ -57,7 +56,7 @@ def grounding_problem(formula: Formula, text: str, world: World) -> str | None:
     missing = [slot.text for slot in lifted.slots if not set(slot.ids) & atoms]
     if missing:
         return f"the formula leaves out places the instruction names: {', '.join(missing)}"
-    kept_out = {atom for atom, positive in roles(to_spot(formula)) if not positive}
+    kept_out = {atom for atom, positive in roles(formula) if not positive}
     for atom in sorted(avoided_places(lifted.lifted)):
         slot = lifted.slots[int(atom[1:])]
         if not set(slot.ids) <= kept_out:

@@ -25,8 +25,8 @@ from functools import lru_cache
 
 import numpy as np
 
+from clarinav.language.text import normalise_text as normalise
 from clarinav.language.translate import patterns
-from clarinav.language.translate.lexicon import normalise
 from clarinav.ltl import Atom, Formula
 
 PLACEHOLDER = re.compile(r"\bph(\d+)\b")

@@ -41,14 +41,14 @@ def combination_sentences() -> list[str]:
     from clarinav.language.translate import patterns
     from clarinav.language.translate.corpus import project_examples
     from clarinav.language.translate.training import lifted_examples
-    from clarinav.ltl import Atom, parse, to_spot
+    from clarinav.ltl import Atom, to_spot
 
     sentences = []
     for example in lifted_examples(project_examples()):
         places = [Atom(f"p{i}") for i in range(len(example.lifted.slots))]
-        if not places or "w" in example.template or "home" in example.template:
+        if not places or not all(atom.startswith("p") for atom in example.template.atoms()):
             continue
-        gold = spot.formula(to_spot(parse(example.template)))
+        gold = spot.formula(to_spot(example.template))
         single = False
         for name, pattern in patterns.PATTERNS.items():
             for order in (places, places[::-1]):

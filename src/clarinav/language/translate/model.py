@@ -14,18 +14,22 @@ import numpy as np
 
 from clarinav.language.text import normalise_text
 from clarinav.language.translate.conventions import Conventions
-from clarinav.language.translate.lifting import TEMPLATE_ATOM
+from clarinav.language.translate.lifting import placeholders_needed
 from clarinav.language.translate.roles import roles
+from clarinav.ltl import Formula, to_spot
 
 
 @dataclass(frozen=True)
 class Prediction:
-    template: str
+    template: Formula
     margin: float  # decision-score gap to the next template that fits; large means sure
 
 
 class TemplateModel:
-    """Linear SVM over TF-IDF word 1-3-grams and character 2-5-grams of the normalised lifted sentence."""
+    """Linear SVM over TF-IDF word 1-3-grams and character 2-5-grams of the normalised lifted sentence.
+
+    Its classes are lifted formulas; the SVM labels each by its Spot text, and `templates` holds the formula
+    of each class, in the SVM's order."""
 
     def __init__(self, seed: int = 0) -> None:
         from sklearn.feature_extraction.text import TfidfVectorizer
@@ -37,15 +41,16 @@ class TemplateModel:
             ("chars", TfidfVectorizer(analyzer="char_wb", ngram_range=(2, 5), sublinear_tf=True, min_df=2)),
         ])
         self.pipeline = make_pipeline(features, LinearSVC(C=0.5, random_state=seed))
-        self.templates: tuple[str, ...] = ()
+        self.templates: tuple[Formula, ...] = ()
         self.conventions = Conventions()
 
-    def fit(self, lifted: Sequence[str], templates: Sequence[str]) -> TemplateModel:
+    def fit(self, lifted: Sequence[str], templates: Sequence[Formula]) -> TemplateModel:
         if len(set(templates)) < 2:
             raise ValueError("the template model needs examples of at least two formula shapes")
-        self.pipeline.fit([normalise_text(t) for t in lifted], list(templates))
-        self.templates = tuple(str(c) for c in self.pipeline.classes_)
-        self._needs = np.array([_placeholders_needed(t) for t in self.templates])
+        by_label = {to_spot(t): t for t in templates}
+        self.pipeline.fit([normalise_text(t) for t in lifted], [to_spot(t) for t in templates])
+        self.templates = tuple(by_label[str(c)] for c in self.pipeline.classes_)
+        self._needs = np.array([placeholders_needed(t) for t in self.templates])
         return self
 
     def predict(self, lifted: str, slot_count: int, avoided: frozenset[str] = frozenset()) -> Prediction | None:
@@ -67,7 +72,3 @@ class TemplateModel:
         runner_up = scores[order[1]] if len(order) > 1 and np.isfinite(scores[order[1]]) else scores[best] - 1.0
         return Prediction(self.templates[best], float(scores[best] - runner_up))
 
-
-def _placeholders_needed(template: str) -> int:
-    """How many placeholders a sentence needs for this template to fit (highest index + 1)."""
-    return max((int(m.group(2)) + 1 for m in TEMPLATE_ATOM.finditer(template) if m.group(2)), default=0)

@@ -2,7 +2,8 @@
 
 lark's Earley parser keeps every reading of an ambiguous sentence; the parser is *confident* only when the
 sentence parses and all its readings mean the same formula. Otherwise the embedded translator asks the
-learned model. Formulas are built as Spot-syntax strings over the lifted atoms of lifting.py.
+learned model. The semantics build `clarinav.ltl` formulas over the lifted atoms of lifting.py (``p<i>``,
+``w<i>``, ``home``), which `lifting.fill` then instantiates on the map: no formula is written as text.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ from lark.exceptions import LarkError, VisitError
 from lark.visitors import CollapseAmbiguities
 
 from clarinav.language.translate.lexicon import simplify, tokens
+from clarinav.ltl import Always, Atom, Eventually, Formula, Not, Until, conj, disj, to_spot
 
 MAX_READINGS = 64
 
@@ -26,14 +28,14 @@ Goal = tuple[str, tuple[str, ...]]  # ("one" | "all" | "any", atoms)
 class ParseResult:
     """The readings of a sentence; `formula` is set when they all agree."""
 
-    readings: tuple[str, ...]
+    readings: tuple[Formula, ...]
 
     @property
     def confident(self) -> bool:
         return len(self.readings) == 1
 
     @property
-    def formula(self) -> str | None:
+    def formula(self) -> Formula | None:
         return self.readings[0] if self.confident else None
 
 
@@ -94,7 +96,7 @@ def _parse_tokens(sequence: str) -> ParseResult:
         tree = _grammar().parse(sequence)
     except LarkError:
         return ParseResult(())
-    readings: dict[str, None] = {}
+    readings: dict[Formula, None] = {}
     for derivation in CollapseAmbiguities().transform(tree)[:MAX_READINGS]:
         try:
             readings[_Semantics().transform(derivation)] = None
@@ -108,8 +110,8 @@ def _atom(token: str) -> str:
     return "p" + token[2:]
 
 
-def _disjunction(atoms: tuple[str, ...]) -> str:
-    return atoms[0] if len(atoms) == 1 else "(" + " | ".join(atoms) + ")"
+def _disjunction(atoms: tuple[str, ...]) -> Formula:
+    return disj(*(Atom(atom) for atom in atoms))
 
 
 @dataclass(frozen=True)
@@ -134,22 +136,20 @@ class _Pending:
 class _Side:
     """Constraints a step of a route brings along ("... without passing through ph1")."""
 
-    conjuncts: frozenset[str]
+    conjuncts: frozenset[Formula]
 
 
 class _Unresolved(Exception):
     """A reading whose pending constraint has no single route to refer to; it is dropped."""
 
 
-Conjuncts = frozenset[str | _Route | _Pending]
+Conjuncts = frozenset[Formula | _Route | _Pending]
 
 
-def _render(conjuncts: Conjuncts) -> str:
-    """One canonical string per set of conjuncts, so equal readings compare equal."""
-    parts = sorted(c for c in conjuncts if isinstance(c, str))
-    if not parts:
-        return "1"
-    return parts[0] if len(parts) == 1 else " & ".join(f"({p})" for p in parts)
+def _render(conjuncts: Conjuncts) -> Formula:
+    """The conjunction of the formulas, in one order per set (sorted by their Spot text), so equal readings
+    are equal formulas."""
+    return conj(*sorted((c for c in conjuncts if isinstance(c, Formula)), key=to_spot))
 
 
 def _alternatives(goal: Goal) -> list[tuple[str, ...]]:
@@ -167,7 +167,7 @@ def _eventually(goals: list[Goal]) -> Conjuncts:
     parts = set()
     for tail in _alternatives(goals[0]):
         here = _disjunction(tail)
-        parts.add(f"F({here})" if not rest else f"F({here} & {_render(rest)})")
+        parts.add(Eventually(here) if not rest else Eventually(conj(here, _render(rest))))
     return frozenset(parts)
 
 
@@ -182,7 +182,7 @@ def _resolve(conjuncts: Conjuncts) -> Conjuncts:
     """Turn pending constraints into formulas: permission to enter a place after a goal replaces avoiding
     it for ever by avoiding it until that goal."""
     routes = {c for c in conjuncts if isinstance(c, _Route)}
-    resolved = {c for c in conjuncts if isinstance(c, str)}
+    resolved = {c for c in conjuncts if isinstance(c, Formula)}
     for pending in (c for c in conjuncts if isinstance(c, _Pending)):
         goal = pending.after
         if goal is None:
@@ -195,17 +195,17 @@ def _resolve(conjuncts: Conjuncts) -> Conjuncts:
 
 
 def _avoid(goal: Goal) -> Conjuncts:
-    return frozenset({f"G(!{_disjunction(goal[1])})"})
+    return frozenset({Always(Not(_disjunction(goal[1])))})
 
 
 def _until(avoided: Goal, target: Goal, kept_out: bool = True) -> Conjuncts:
     """(!)avoided U target: kept out of (or, with `kept_out` False, kept in) `avoided` until `target`."""
-    held = ("!" if kept_out else "") + _disjunction(avoided[1])
-    return frozenset(f"{held} U {_disjunction(t)}" for t in _alternatives(target))
+    held = Not(_disjunction(avoided[1])) if kept_out else _disjunction(avoided[1])
+    return frozenset(Until(held, _disjunction(t)) for t in _alternatives(target))
 
 
 class _Semantics(Transformer):
-    """Tree -> formula string. Steps become lists of goals; clauses become conjuncts."""
+    """Tree -> formula. Steps become lists of goals; clauses become conjuncts."""
 
     def one(self, children: list[Token]) -> Goal:
         return ("one", tuple(_atom(c) for c in children if c.type == "PH"))
@@ -280,7 +280,6 @@ class _Semantics(Transformer):
         avoided, target = self._goals(children)
         return [target, _Side(_until(avoided, target))]
 
-
     def avoid_via(self, children: list) -> Conjuncts:
         """"avoid going to ph0 through ph1": reach ph0, not through ph1."""
         target, avoided = self._goals(children)
@@ -301,17 +300,17 @@ class _Semantics(Transformer):
 
     def leave(self, children: list) -> Conjuncts:
         """"leave ph0": end up somewhere else."""
-        return frozenset({f"F(!{_disjunction(self._goals(children)[0][1])})"})
+        return frozenset({Eventually(Not(_disjunction(self._goals(children)[0][1])))})
 
     def stay_until(self, children: list) -> Conjuncts:
         kept, target = self._goals(children)
         return _until(kept, target, kept_out=False)
 
     def stay(self, children: list) -> Conjuncts:
-        return frozenset({f"G({_disjunction(self._goals(children)[0][1])})"})
+        return frozenset({Always(_disjunction(self._goals(children)[0][1]))})
 
     def sentence(self, children: list) -> Conjuncts:
         return frozenset().union(*(c for c in children if isinstance(c, frozenset)))
 
-    def start(self, children: list) -> str:
+    def start(self, children: list) -> Formula:
         return _render(_resolve(frozenset().union(*(c for c in children if isinstance(c, frozenset)))))

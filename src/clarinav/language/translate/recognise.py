@@ -19,8 +19,8 @@ import re
 from dataclasses import dataclass, field
 from functools import lru_cache
 
+from clarinav.language.text import normalise_text as normalise
 from clarinav.language.translate import patterns
-from clarinav.language.translate.lexicon import normalise
 from clarinav.ltl import Atom, Formula, conj
 
 PLACE = re.compile(r"^ph(\d+)$")

@@ -1,5 +1,5 @@
-"""The role each place plays in a lifted formula (required: positive, avoided: negated), and one spelling
-per lifted formula so the grammar's readings and the training labels compare as strings.
+"""The role each place plays in a lifted formula (required: positive, avoided: negated), and one form per
+lifted formula so the grammar's readings and the training labels compare whatever their conjuncts' order.
 
 Used to stop a learned template from overriding the grammar with a reading that swaps places: `!p1 U p0`
 and `F p0 & G !p1` give p0 and p1 the same roles (a difference of convention), `F p1 & G !p0` does not
@@ -10,24 +10,25 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-from clarinav.ltl import And, Atom, Formula, Not, nnf, parse, to_spot
+from clarinav.ltl import And, Atom, Formula, Not, nnf, to_spot
 
 
 @lru_cache(maxsize=4096)
-def canonical(template: str) -> str:
-    """Spot syntax with the top-level conjuncts sorted: 'F p0 & G !p1' for '(G(!p1)) & (F(p0))'."""
-    formula = parse(template)
+def canonical(formula: Formula) -> Formula:
+    """The formula with its top-level conjuncts in one order: `F p0 & G !p1` for `G !p1 & F p0`."""
     if isinstance(formula, And):
-        return " & ".join(sorted(_wrapped(to_spot(part)) for part in formula.args))
-    return to_spot(formula)
+        return And(*sorted(formula.args, key=_order))
+    return formula
 
 
-def _wrapped(text: str) -> str:
+def _order(part: Formula) -> str:
+    """The sort key of a conjunct: its Spot text, parenthesised when it has a space."""
+    text = to_spot(part)
     return f"({text})" if " " in text and not text.startswith("(") else text
 
 
 @lru_cache(maxsize=4096)
-def roles(template: str) -> frozenset[tuple[str, bool]]:
+def roles(formula: Formula) -> frozenset[tuple[str, bool]]:
     """(atom, positive) pairs of the formula in negation normal form."""
     found: set[tuple[str, bool]] = set()
 
@@ -40,5 +41,5 @@ def roles(template: str) -> frozenset[tuple[str, bool]]:
             for child in node.children:
                 walk(child)
 
-    walk(nnf(parse(template)))
+    walk(nnf(formula))
     return frozenset(found)

@@ -25,7 +25,7 @@ from clarinav.language.translate.corpus import (
 )
 from clarinav.language.translate.model import TemplateModel
 
-MODEL_VERSION = "templates-7"
+MODEL_VERSION = "templates-8"  # 8: templates and conventions are formulas, not text
 
 
 def lifted_examples(examples: Iterable[Example], progress: str | None = None) -> list[LiftedExample]:
