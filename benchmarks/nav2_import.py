@@ -23,6 +23,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from recording import record
+
 from clarinav.world import load_world
 from clarinav.world.importer import import_map, world_yaml
 from clarinav.world.occupancy import load_map
@@ -71,7 +73,7 @@ def main() -> None:
     for name in ("depot", "warehouse", "tb3_sandbox"):
         if (Path(args.maps) / f"{name}.yaml").exists():
             maps[name] = Path(args.maps) / f"{name}.yaml"
-    print(f"load average {os.getloadavg()[0]:.1f} (2 cores shared by 8 agents); medians of {args.repeats}; "
+    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; medians of {args.repeats}; "
           "wall / CPU seconds")
     print(f"{'map':<12} {'cells':>11} {'parts':>6} {'read map':>9} {'import':>13} {'x read':>7} "
           f"{'load':>13} {'cold plan':>13}")
@@ -81,6 +83,10 @@ def main() -> None:
         wall, cpu = (statistics.median(v) for v in zip(*baseline, strict=True))
         print(f"{'house.yaml':<12} {'(baseline)':>11} {10:>6} {'':>9} {'':>13} {'':>7} {'':>13} "
               f"{wall:>6.2f}/{cpu:<5.2f}")
+        record("nav2_import.house.plan.wall_s", wall, "s", "cold clarinav plan on worlds/house.yaml, wall",
+               runs=args.repeats, state="cold")
+        record("nav2_import.house.plan.cpu_s", cpu, "s", "cold clarinav plan on worlds/house.yaml, CPU",
+               runs=args.repeats, state="cold")
         for name, map_path in maps.items():
             keepout = map_path.with_name(f"{name}_keepout.yaml")
             keepout_path = keepout if keepout.exists() else None
@@ -107,6 +113,11 @@ def main() -> None:
             print(f"{name:<12} {grid.width:>5}x{grid.height:<5} {len(imported['loaded'].regions):>6} {read:>8.2f}s "
                   f"{seconds:>6.2f}/{import_cpu:<5.2f} {seconds / read:>6.0f}x {load:>6.2f}/{load_cpu:<5.2f} "
                   f"{wall:>6.2f}/{cpu:<5.2f}")
+            figures = {"import": (seconds, import_cpu), "load": (load, load_cpu), "plan": (wall, cpu)}
+            for phase, (phase_wall, phase_cpu) in figures.items():
+                for clock, value in (("wall", phase_wall), ("cpu", phase_cpu)):
+                    record(f"nav2_import.{name}.{phase}.{clock}_s", value, "s", f"{phase} of the {name} map, {clock}",
+                           runs=args.repeats, state="cold" if phase == "plan" else None)
 
 
 if __name__ == "__main__":

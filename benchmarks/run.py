@@ -42,6 +42,7 @@ BENCHMARKS: dict[str, list[str]] = {
     "memory_writes": ["benchmarks/memory_writes.py"],
     "load_test": ["benchmarks/load_test.py", "--workers", "2", "--think-ms", "3000"],
     "world_loading": ["benchmarks/world_loading.py", "--parts", "2", "--runs", "5"],
+    "nav2_import": ["benchmarks/nav2_import.py", "--repeats", "5"],
 }
 POSTGRES_ARGUMENT = {"memory_writes": [], "load_test": ["--postgres"]}
 PACKAGES = ("numpy", "scipy", "scikit-learn", "drake", "spottl", "fastapi", "uvicorn", "psycopg", "ltlf2dfa")
@@ -105,6 +106,10 @@ def run_one(name: str, command: list[str]) -> tuple[dict[str, object], list[dict
     sink.unlink(missing_ok=True)
     entry = {"command": shown, "started": started.isoformat(timespec="seconds"), "seconds": round(seconds, 1),
              "load_before": before, "load_after": load(), "exit_code": code, "output": f"benchmarks/results/{name}.txt"}
+    for moment in ("before", "after"):   # the load a README sentence states next to the run's figures
+        figures.append({"key": f"{name}.load_{moment}", "value": entry[f"load_{moment}"][0], "unit": "",
+                        "what": f"1-minute load average {moment} the run", "statistic": "load average", "runs": None,
+                        "state": None, "load": entry[f"load_{moment}"][0]})
     print(f"bench: {name}: exit {code}, {len(figures)} figures, {seconds:.0f} s, load {entry['load_after'][0]}",
           flush=True)
     return entry, figures
