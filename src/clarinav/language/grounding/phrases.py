@@ -31,7 +31,7 @@ from clarinav.language.grounding.attachments import (
 from clarinav.language.grounding.colours import colour_name
 from clarinav.language.grounding.index import WorldIndex, is_designator
 from clarinav.language.grounding.tokens import Token
-from clarinav.language.grounding.unlisted import unlisted_place_end
+from clarinav.language.grounding.unlisted import unlisted_name_end, unlisted_place_end
 from clarinav.language.grounding.vocabulary import (
     COLOURS,
     DEFINITE,
@@ -277,6 +277,10 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
             or _headless(index, tokens, i)
             or _unlisted(index, tokens, i, j, kind)
         )
+    if end < len(tokens) and not tokens[end].boundary_before:
+        named = _name_part(index, tokens, i, j, kind)
+        if named is not None and named.stop > end:  # "St. Anne's" is the hospital, not a street ("st")
+            return named
     is_label = end == label_end
     end = _designator_end(tokens, end)
     is_label = is_label and end == label_end
@@ -433,7 +437,9 @@ def _name_part(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str
         if shared:
             return Phrase(first=i, stop=after, quantifier=kind, words=words, plural=False)
         (region,) = owners
-        label = next(label for label in index.by_id[region].labels if _contains(label, words))
+        label = next((label for label in index.by_id[region].labels if _contains(label, words)), None)
+        if label is None:  # part of a type ("master bedroom"), not of a name
+            continue
         return Phrase(first=i, stop=after, quantifier=kind, words=label, plural=False)
     return None
 
@@ -480,7 +486,7 @@ def _headless(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
 
 def _unlisted(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str) -> Phrase | None:
     """ "go to the parking lot": a determined phrase after a motion word that no list or map word names."""
-    end = unlisted_place_end(index, tokens, i, j) if kind != "bare" else j
+    end = unlisted_place_end(index, tokens, i, j) if kind != "bare" else unlisted_name_end(index, tokens, i)
     if end == j:
         return None
     words = tuple(t.norm for t in tokens[j:end])

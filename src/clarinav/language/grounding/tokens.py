@@ -41,6 +41,14 @@ class Token:
 
 _ABBREVIATIONS = frozenset({"dr", "mr", "mrs", "ms", "prof", "st", "mt", "no", "nr", "rm", "fl", "bldg"})
 
+def _in_initialism(text: str, letter: Token, gap: str) -> bool:
+    """True when the dot after a single letter is part of an initialism, not the end of a sentence: "P.S. 118",
+    "U.S. Post Office" (a dot right before the next letter, or the last dot of letters joined by dots)."""
+    if len(letter.raw) != 1 or not letter.raw.isalpha():
+        return False
+    return gap == "." or text[max(letter.start - 1, 0) : letter.start] == "."
+
+
 def tokenize(text: str) -> list[Token]:
     """Word tokens of `text` in order, each with its span and whether punctuation precedes it.
 
@@ -55,7 +63,7 @@ def tokenize(text: str) -> list[Token]:
             tokens[-1] = replace(tokens[-1], norm=SPLIT_NEGATIONS[tokens[-1].lower])
             norm = "not"
         gap = text[previous_end : match.start()]
-        if gap.strip() == "." and tokens and tokens[-1].lower in _ABBREVIATIONS:
+        if gap.strip() == "." and tokens and (tokens[-1].lower in _ABBREVIATIONS or _in_initialism(text, tokens[-1], gap)):
             gap = " "
         tokens.append(
             Token(

@@ -38,6 +38,11 @@ from clarinav.language.grounding.vocabulary import (
 )
 
 MAX_WORDS = 3
+MAX_NAME_WORDS = 5
+_LIST_GOES_ON = frozenset({"then", "and", "or"})
+_CALENDAR = frozenset({"monday", "tuesday", "wednesday", "thursday", "friday", "saturday", "sunday", "january",
+                       "february", "march", "april", "may", "june", "july", "august", "september", "october",
+                       "november", "december", "christmas", "easter"})
 _ABSTRACT_HEADS = frozenset({"order", "sequence", "way", "manner", "fashion", "point", "arrangement", "rotation",
                              "succession", "extent", "degree", "pattern", "loop", "cycle"})
 _EVENT_OBJECT_PREPOSITIONS = frozenset({"with", "to", "for", "toward", "towards", "into", "onto"})
@@ -156,6 +161,30 @@ def unlisted_place_end(index: WorldIndex, tokens: list[Token], i: int, j: int) -
     if any(_handled(tokens, word) for word in words) or _not_a_place_after(tokens, end):
         return j
     return end
+
+
+def unlisted_name_end(index: WorldIndex, tokens: list[Token], i: int) -> int:
+    """End of a proper name the map does not have, said without a determiner: "go to Quincy Market", "then
+    Harrow Lane Cafe", "visit Pier 39": capitalised words (and numbers after the first), cued like an unknown
+    place or right after "then", "and" or "or" (a list goes on). It is asked about, never dropped; i when none."""
+    if i == 0 or tokens[i].boundary_before or not _capitalised(tokens[i]):
+        return i
+    if not (_cued(tokens, i) or tokens[i - 1].lower in _LIST_GOES_ON):
+        return i
+    end = i
+    while end < len(tokens) and end - i < MAX_NAME_WORDS and not (end > i and tokens[end].boundary_before):
+        if not (_capitalised(tokens[end]) or (end > i and tokens[end].raw.isdigit())):
+            break
+        end += 1
+    words = [t.norm for t in tokens[i:end]]
+    unknown = [w for w in words if w not in index.vocabulary and w not in _GRAMMAR and not w.isdigit()]
+    if not unknown or any(index.looks_misspelt(w) for w in unknown) or set(words) & _CALENDAR:
+        return i
+    return end
+
+
+def _capitalised(token: Token) -> bool:
+    return token.raw[:1].isupper() and token.lower not in STOP_WORDS and token.lower not in _PHRASE_BREAKS
 
 
 def _not_a_place_after(tokens: list[Token], end: int) -> bool:
