@@ -56,6 +56,8 @@ class Results:
     latencies_ms: list[float] = field(default_factory=list)
     by_outcome: dict[str, list[float]] = field(default_factory=dict)
     errors: list[str] = field(default_factory=list)
+    timings: list[tuple[float, str, dict[str, float]]] = field(default_factory=list)
+    """(client latency, answer kind, the server's Server-Timing phases in ms) per message."""
     sessions: int = 0
     plans: int = 0
     wall_s: float = 0.0
@@ -75,6 +77,16 @@ def scripted_dialogs() -> dict[str, list[list[str]]]:
                 if session["turns"]:
                     dialogs.setdefault(session.get("world", record["world"]), []).append(session["turns"])
     return dialogs
+
+
+def server_phases(header: str) -> dict[str, float]:
+    """`Server-Timing: total;dur=12.3, queue;dur=0.1` -> {"total": 12.3, "queue": 0.1}."""
+    phases: dict[str, float] = {}
+    for item in header.split(","):
+        name, _, rest = item.strip().partition(";")
+        if rest.startswith("dur="):
+            phases[name] = float(rest[4:])
+    return phases
 
 
 def free_port() -> int:
@@ -146,6 +158,7 @@ async def client(base: str, token: str, dialogs: dict[str, list[list[str]]], err
         reply = answer.json()
         outcome = reply["events"][-1]["type"] if reply["events"] else "none"
         results.by_outcome.setdefault(outcome, []).append(elapsed_ms)
+        results.timings.append((elapsed_ms, outcome, server_phases(answer.headers.get("server-timing", ""))))
         results.plans += reply["plan_id"] is not None
         return reply
 
@@ -227,7 +240,36 @@ def table(runs: list[Results], args: argparse.Namespace) -> str:
             lines.append(f"| {run.store} | {outcome} | {len(run.by_outcome[outcome])} "
                          f"| {run.percentile(50, outcome):.1f} | {run.percentile(90, outcome):.1f} "
                          f"| {run.percentile(99, outcome):.1f} |")
+    for run in runs:
+        lines += ["", *slow_messages(run)]
     return "\n".join(lines)
+
+
+SLOW_MS = 200.0
+SHOWN_SLOWEST = 8
+
+
+def slow_messages(run: Results) -> list[str]:
+    """Where the time of the messages slower than SLOW_MS went, from the server's Server-Timing phases:
+    the median of each phase over them, and the slowest few one by one. `client - total` is time outside
+    the server's handler (connection, event loop, the client's own scheduling)."""
+    slow = sorted((t for t in run.timings if t[0] > SLOW_MS), key=lambda t: -t[0])
+    if not slow:
+        return [f"{run.store}: no message took more than {SLOW_MS:g} ms."]
+    names = list(dict.fromkeys(name for _, _, phases in slow for name in phases))
+
+    def median(values: list[float]) -> float:
+        ordered = sorted(values)
+        return ordered[len(ordered) // 2]
+
+    lines = [f"{run.store}: {len(slow)} messages over {SLOW_MS:g} ms; median ms of each server phase over them:",
+             " ".join(f"{name} {median([phases.get(name, 0.0) for _, _, phases in slow]):.1f}" for name in names)
+             + f", client - total {median([c - p.get('total', c) for c, _, p in slow]):.1f}",
+             f"The {min(SHOWN_SLOWEST, len(slow))} slowest (client ms, answer: server phases ms):"]
+    for client_ms, outcome, phases in slow[:SHOWN_SLOWEST]:
+        shown = ", ".join(f"{name} {ms:.0f}" for name, ms in phases.items() if ms >= 1.0)
+        lines.append(f"  {client_ms:.0f} {outcome}: {shown}")
+    return lines
 
 
 def plot(runs: list[Results], path: Path) -> None:

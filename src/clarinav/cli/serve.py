@@ -48,6 +48,22 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.set_defaults(handler=run)
 
 
+def log_config(level: str) -> dict:
+    """uvicorn's logging set-up plus clarinav's own loggers (the server's errors and its per-request
+    timings, `clarinav.server.timing`) at `level`, time-stamped, on stderr."""
+    from copy import deepcopy
+
+    from uvicorn.config import LOGGING_CONFIG
+
+    config = deepcopy(LOGGING_CONFIG)
+    config["formatters"]["clarinav"] = {"()": "uvicorn.logging.DefaultFormatter",
+                                        "fmt": "%(asctime)s %(levelprefix)s %(name)s: %(message)s", "use_colors": None}
+    config["handlers"]["clarinav"] = {"formatter": "clarinav", "class": "logging.StreamHandler",
+                                      "stream": "ext://sys.stderr"}
+    config["loggers"]["clarinav"] = {"handlers": ["clarinav"], "level": level.upper(), "propagate": False}
+    return config
+
+
 def run(args: argparse.Namespace) -> int:
     import uvicorn
 
@@ -76,7 +92,8 @@ def run(args: argparse.Namespace) -> int:
         os.environ[WORLDS_ENV] = str(args.worlds.resolve())
     os.environ.update(settings.to_environment())
     uvicorn.run("clarinav.server.app:app_from_environment", factory=True, host=args.host, port=args.port,
-                workers=args.workers, log_level=args.log_level, access_log=args.log_level == "debug",
+                workers=args.workers, log_level=args.log_level, log_config=log_config(args.log_level),
+                access_log=args.log_level == "debug",
                 timeout_worker_healthcheck=WORKER_HEALTHCHECK_S, http="clarinav.server.protocol:HeaderTimeoutProtocol",
                 forwarded_allow_ips=args.forwarded_allow_ips or "", proxy_headers=args.forwarded_allow_ips is not None)
     return EXIT_OK

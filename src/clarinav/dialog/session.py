@@ -29,6 +29,7 @@ from clarinav.dialog.understanding import Detector, Reader, Understanding
 from clarinav.dialog.wording import clarify_question, embedded_rewrite, preference_question
 from clarinav.errors import InputError
 from clarinav.memory import PreferenceStore
+from clarinav.timing import phase
 from clarinav.world import World
 
 if TYPE_CHECKING:
@@ -620,7 +621,8 @@ class DialogSession:
 
     def _plan(self) -> None:
         assert self.spec is not None
-        self.plan = plan_from(self.world, self.spec["ltl"], self.errand_start)
+        with phase("plan"):
+            self.plan = plan_from(self.world, self.spec["ltl"], self.errand_start)
         self.warnings.extend(self.plan.warnings)
         self.fresh = True
         if not self.plan.satisfiable:

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Protocol
 
 from clarinav.dialog.issues import Issue, avoided_regions, clarification_issues, preference_issues
+from clarinav.timing import phase
 from clarinav.world import World
 
 if TYPE_CHECKING:
@@ -61,7 +62,8 @@ class Reader:
 
         found = self._groundings.get(text)
         if found is None:
-            found = self._groundings[text] = ground(text, self.world)
+            with phase("ground"):
+                found = self._groundings[text] = ground(text, self.world)
             while len(self._groundings) > REMEMBERED_VERSIONS:
                 self._groundings.popitem(last=False)
         return found
@@ -75,11 +77,13 @@ class Reader:
         """The detector's ambiguity likelihood of this version, from the same grounding."""
         from clarinav.language.ambiguity import AmbiguityDetector
 
-        if isinstance(detector, AmbiguityDetector):
-            return detector.analyze(understanding.text, self.world, grounding=understanding.grounding).ambiguity
-        return detector.analyze(understanding.text, self.world).ambiguity
+        with phase("detect"):
+            if isinstance(detector, AmbiguityDetector):
+                return detector.analyze(understanding.text, self.world, grounding=understanding.grounding).ambiguity
+            return detector.analyze(understanding.text, self.world).ambiguity
 
     def translate(self, translator: Translator | None, understanding: Understanding) -> Translation:
         from clarinav.language.translate import translate
 
-        return translate(understanding.text, self.world, translator=translator, grounding=understanding.grounding)
+        with phase("translate"):
+            return translate(understanding.text, self.world, translator=translator, grounding=understanding.grounding)

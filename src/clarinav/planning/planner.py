@@ -32,6 +32,7 @@ from clarinav.planning.memo import WorldMemo
 from clarinav.planning.product_search import LetterAutomaton, ProductPath, candidate_paths
 from clarinav.planning.result import Plan
 from clarinav.planning.spec import resolve_formula
+from clarinav.timing import add_time
 from clarinav.world import World
 
 METHODS = ("discrete", "gcs")
@@ -333,7 +334,8 @@ def _drake_available() -> bool:
 
 
 class _Timer:
-    """Wall-clock milliseconds per phase, plus the total."""
+    """Wall-clock milliseconds per phase, plus the total; each phase also goes to the current request's
+    recorder as `plan.<phase>` (`clarinav.timing`), so a server's log says where a slow plan spent its time."""
 
     def __init__(self) -> None:
         self.began = time.perf_counter()
@@ -346,6 +348,7 @@ class _Timer:
             yield
         finally:
             self.phases[phase] = (time.perf_counter() - began) * 1000.0
+            add_time(f"plan.{phase}", self.phases[phase])
 
     def finish(self) -> dict[str, float]:
         return {**self.phases, "total": (time.perf_counter() - self.began) * 1000.0}

@@ -21,6 +21,7 @@ from clarinav.server.auth import CurrentUser, Found
 from clarinav.server.errors import CatchUnexpected, error_body, install_error_handlers
 from clarinav.server.headers import SecurityHeaders
 from clarinav.server.limits import BodySizeLimit
+from clarinav.server.request_timing import RequestTiming
 from clarinav.server.routes import plans, preferences, sessions, worlds
 from clarinav.server.services import open_services
 from clarinav.server.settings import ServerSettings, settings_from_environment
@@ -57,6 +58,7 @@ def create_app(settings: ServerSettings | None = None, *, detector: Any = None, 
     app.add_middleware(BodySizeLimit, max_bytes=chosen.max_body_bytes, timeout_s=chosen.body_timeout_s)
     app.add_middleware(CatchUnexpected)
     app.add_middleware(SecurityHeaders)
+    app.add_middleware(RequestTiming)
     for module in (worlds, sessions, plans, preferences):
         app.include_router(module.router)
 

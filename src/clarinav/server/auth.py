@@ -12,6 +12,7 @@ from clarinav.server.database import User
 from clarinav.server.services import Services
 from clarinav.server.throttle import FailedLoginThrottle
 from clarinav.server.tokens import MAX_TOKEN_LENGTH
+from clarinav.timing import phase
 
 bearer = HTTPBearer(auto_error=False, description="A token printed by `clarinav users add NAME`.")
 CHALLENGE = {"WWW-Authenticate": "Bearer"}
@@ -38,7 +39,8 @@ def current_user(request: Request, credentials: Annotated[HTTPAuthorizationCrede
         raise HTTPException(429, f"too many wrong tokens from this address; try again in {wait} s",
                             headers={"Retry-After": str(wait)})
     token = credentials.credentials
-    user = found.database.user_for_token(token) if len(token) <= MAX_TOKEN_LENGTH else None
+    with phase("auth"):
+        user = found.database.user_for_token(token) if len(token) <= MAX_TOKEN_LENGTH else None
     if user is None:
         throttle.failed(address)
         raise HTTPException(401, "invalid bearer token", headers=CHALLENGE)

@@ -20,8 +20,10 @@ while it waited is refused (409) before it runs.
 
 from __future__ import annotations
 
+import contextvars
 import os
 import threading
+import time
 import uuid
 import weakref
 from collections.abc import Callable
@@ -32,6 +34,7 @@ from typing import Any, TypeVar
 from clarinav.dialog import DialogSession, PlanEvent
 from clarinav.server.database import ConflictError, ServerDatabase, SessionRecord, User
 from clarinav.server.worlds import WorldCatalogue
+from clarinav.timing import add_time, phase
 
 T = TypeVar("T")
 MAX_TURNS = 400
@@ -86,8 +89,20 @@ class DialogService:
                 self.translator = default_translator().load()
 
     def on_dialog_thread(self, work: Callable[[], T]) -> T:
-        """Run `work` on one of the dialog threads and wait for it."""
-        return self._workers.submit(work).result()
+        """Run `work` on one of the dialog threads and wait for it, in a copy of the caller's context (so
+        its phases go to the request's recorder: `queue` before it starts, `turn` and `turn.cpu` for it)."""
+        submitted = time.perf_counter()
+
+        def timed() -> T:
+            began, cpu = time.perf_counter(), time.thread_time()
+            add_time("queue", (began - submitted) * 1000.0)
+            try:
+                return work()
+            finally:
+                add_time("turn", (time.perf_counter() - began) * 1000.0)
+                add_time("turn.cpu", (time.thread_time() - cpu) * 1000.0)
+
+        return self._workers.submit(contextvars.copy_context().run, timed).result()
 
     def _session_lock(self, session_id: str) -> threading.Lock:
         """The lock a session's turns take in this process; dropped once no request holds a reference."""
@@ -104,19 +119,22 @@ class DialogService:
                max_questions: int) -> Turn:
         """A new session for `user` on `world_name`, running the instruction as its first turn when given."""
         world = self.worlds.get(world_name)
-        self.load_models()
+        with phase("models"):
+            self.load_models()
         session = DialogSession(world, user.id, store=self.database.preferences, detector=self.detector,
                                 translator=self.translator, max_questions=max_questions, confirm=confirm)
         transcript: list[dict[str, Any]] = []
         events, plan = self.on_dialog_thread(lambda: self._run(session, instruction, transcript)) if instruction \
             else ([], None)
-        record = self.database.create_session(user.id, world.name, session.to_state(), transcript,
-                                              session.finished, plan)
-        return Turn(record, events, plan[0] if plan else None)
+        with phase("db.write"):
+            stored = self.database.create_session(user.id, world.name, session.to_state(), transcript,
+                                                  session.finished, plan)
+        return Turn(stored, events, plan[0] if plan else None)
 
     def get(self, user: User, session_id: str) -> SessionRecord | None:
         """The user's session, or None (also when it is another user's)."""
-        return self.database.session(user.id, session_id)
+        with phase("db.read"):
+            return self.database.session(user.id, session_id)
 
     def post(self, user: User, record: SessionRecord, text: str) -> Turn:
         """Run the user's message as the session's next turn and store the result."""
@@ -135,16 +153,24 @@ class DialogService:
         if record.finished:
             raise FinishedSessionError(f"session {record.id} has ended; create a new session")
         world = self.worlds.get(record.world)
-        with self._session_lock(record.id):
-            current = self.database.session(user.id, record.id)
+        lock = self._session_lock(record.id)
+        with phase("lock"):
+            lock.acquire()
+        try:
+            with phase("db.read"):
+                current = self.database.session(user.id, record.id)
             if current is None or current.revision != record.revision:
                 raise ConflictError(f"session {record.id} was changed by another request; send the message again")
-            self.load_models()
+            with phase("models"):
+                self.load_models()
             session = DialogSession.from_state(record.state, world, store=self.database.preferences,
                                                detector=self.detector, translator=self.translator)
             transcript = list(record.transcript)
             events, plan = self.on_dialog_thread(lambda: work(session, transcript))
-            updated = self.database.save_turn(record, session.to_state(), transcript, session.finished, plan)
+            with phase("db.write"):
+                updated = self.database.save_turn(record, session.to_state(), transcript, session.finished, plan)
+        finally:
+            lock.release()
         return Turn(updated, events, plan[0] if plan else None)
 
     @staticmethod

@@ -22,7 +22,8 @@ NUMERIC_ENV = {"max_body_bytes": "CLARINAV_MAX_BODY_BYTES", "header_timeout_s": 
 class ServerSettings:
     """`database`: SQLite path or postgresql:// URL (None: $CLARINAV_DATABASE_URL, else the preference
     memory's default location); `worlds`: directory of world YAML files offered to every user;
-    `warm_up`: load the ambiguity detector and translator at start-up, not on the first message.
+    `warm_up`: load the ambiguity detector and translator at start-up, not on the first message, and settle
+    the process for serving (one BLAS thread, the start-up heap frozen out of the garbage collector's reach).
 
     Abuse limits: a request's headers must arrive within `header_timeout_s` of its first byte (enforced
     by the HTTP protocol `clarinav serve` runs) and its body within `body_timeout_s` (else 408);

@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from clarinav.language.embedders.base import Embedder
+from clarinav.timing import phase
 
 CACHE_ENV = "CLARINAV_CACHE_DIR"
 
@@ -136,13 +137,15 @@ class CachedEmbedder:
     def embed(self, texts: Sequence[str]) -> np.ndarray:
         texts = list(texts)
         keys = [text_key(text) for text in texts]
-        found = self.cache.get_many(self.name, keys, self.dim)
+        with phase("embed.cache"):
+            found = self.cache.get_many(self.name, keys, self.dim)
         missing = list(dict.fromkeys(k for k in keys if k not in found))
         if missing:
             text_of = dict(zip(keys, texts))
             vectors = self.inner.embed([text_of[k] for k in missing])
             fresh = dict(zip(missing, vectors))
-            self.cache.put_many(self.name, fresh)
+            with phase("embed.cache"):
+                self.cache.put_many(self.name, fresh)
             found.update(fresh)
         if not texts:
             return np.zeros((0, self.dim), dtype=np.float32)
