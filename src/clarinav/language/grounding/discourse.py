@@ -171,6 +171,8 @@ _EXCEPTIONS = (("except", "for"), ("except",), ("but", "not"), ("excluding",), (
 
 def _exception_cue(tokens: list[Token], start: int, stop: int) -> bool:
     words = tuple(t.lower for t in tokens[start:stop])
+    if words in (("but",), ("save",)):  # "all the bathrooms but the white one", with no comma before "but"
+        return not tokens[start].boundary_before
     return any(words == cue for cue in _EXCEPTIONS)
 
 
@@ -188,7 +190,8 @@ def _left_out(reading: Reading, pool: set[str]) -> set[str] | None:
 def subtract_exceptions(tokens: list[Token], settled: list[Settled]) -> list[Settled]:
     """ "all the bedrooms except the main bedroom", "every room but not the kitchen or the den": a set of places
     without the places it leaves out is a mention of the rest; the places left out are no mention (the
-    sentence neither sends the robot there nor forbids them)."""
+    sentence neither sends the robot there nor forbids them), and the mention spans them ("every bedroom
+    except Kai's" is one mention)."""
     out: list[Settled] = []
     k = 0
     while k < len(settled):
@@ -205,6 +208,7 @@ def subtract_exceptions(tokens: list[Token], settled: list[Settled]) -> list[Set
                     break
         if m > k + 1 and pool != set(reading.candidates):
             rest = tuple(r for r in reading.candidates if r in pool)
+            phrase = replace(phrase, stop=settled[m - 1][0].stop)  # the mention spans its exceptions
             out.append((phrase, Reading(rest, "resolved" if len(rest) == 1 else "collective", reading.preference_key)))
             k = m
             continue

@@ -120,6 +120,8 @@ def _excluded_by_negation(words: str, status: str, ids: tuple[str, ...], world: 
         return ()
     if status == "resolved":
         return ids if _denied_words(words) & _region_words(world.region(ids[0])) else ()
+    if status == "collective" and not {"not", "non"} & set(normalise_text(words).split()):
+        return ()  # "every bedroom except Kai's": grounding has already left the exceptions out
     kinds = {world.region(i).attributes.get("type") for i in ids}  # the bedrooms that aren't Mia's: bedrooms
     rooms = [r.id for r in world.places if r.kind == "room" and "with" not in r.attributes
              and (None in kinds or r.attributes.get("type") in kinds)]
