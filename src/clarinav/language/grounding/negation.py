@@ -20,6 +20,8 @@ _PASSIVE_WORDS = frozenset({"should", "must", "is", "are", "be", "will", "shall"
                             "remain", "remains", "stay", "stays", "strictly", "completely", "entirely", "can", "may"})
 _PROHIBITED = frozenset({"avoided", "excluded", "forbidden", "prohibited", "banned", "skipped", "bypassed",
                          "off-limits", "disallowed"})
+_PROHIBITED_PHRASES = frozenset({("off", "limits"), ("out", "of", "bounds"), ("no", "go"), ("a", "no", "go"),
+                                 ("not", "allowed"), ("not", "permitted"), ("strictly", "forbidden")})
 _PASSIVE_AFTER_NOT = frozenset({"be", "visited", "entered", "reached", "approached", "crossed", "allowed",
                                 "permitted"})
 
@@ -56,7 +58,7 @@ def negated_flags(tokens: list[Token], phrases: list[Phrase], text: str = "") ->
 
 _WAYS = frozenset({"through", "via", "thru", "across"})
 _GOING = frozenset({"going", "travelling", "traveling", "moving", "heading", "getting", "driving", "walking",
-                    "flying", "navigating", "reaching", "to"})
+                    "flying", "navigating", "reaching", "to", "enter", "entering", "reach", "go", "get"})
 
 
 def _avoided_way(tokens: list[Token], goal: Phrase, way: Phrase, cue: int) -> bool:
@@ -72,7 +74,8 @@ def _postposed(tokens: list[Token], stop: int) -> bool:
     k = stop
     while k < len(tokens) and k - stop < _POSTPOSED_REACH and not tokens[k].boundary_before:
         word = tokens[k].lower
-        if word in _PROHIBITED or (word == "off" and k + 1 < len(tokens) and tokens[k + 1].lower == "limits"):
+        if word in _PROHIBITED or tuple(t.lower for t in tokens[k:k + 3]) in _PROHIBITED_PHRASES or (
+                tuple(t.lower for t in tokens[k:k + 2]) in _PROHIBITED_PHRASES):
             return True
         if (word in ("not", "never") or tokens[k].norm == "not") and k + 1 < len(tokens) and (
             tokens[k + 1].lower in _PASSIVE_AFTER_NOT

@@ -4,12 +4,13 @@ is allowed, not required: a reading may leave it out, and may not ask to go ther
 
 A translation that leaves out a place ("find ph0, ph1, ph2, ph3 and ph4" read as four of them) or turns a
 prohibition into a visit ("ph0 and ph1 should never be visited" read as a route through them) is worse
-than a refusal: the robot would do something nobody asked for. Negated places are read twice, by the
-grammar's avoid words (parser.avoided_places) and, for a negation said after the places ("... should never
-be visited"), by the pattern recogniser; "never stop visiting" negates no place. The reverse holds too: a
-place the sentence plainly asks to reach ("go to ph0") may not be forbidden by the reading, and no reading
-may forbid a place that nothing in the sentence negates (grounding's `Slot.negated`, the grammar's avoid words
-and the recogniser's negations): "begin at ph0 and end at ph1" is never "G !ph0".
+than a refusal: the robot would do something nobody asked for. The negated places are grounding's
+(`Slot.negated`: the one reading of negation cues, which knows prohibitions said after the places, "...
+should never be visited", and that "never stop visiting" negates no place), with the places the grammar's
+avoid words build formulas for (parser.avoided_places). The reverse holds too: a place the sentence plainly
+asks to reach ("go to ph0") may not be forbidden by the reading, and no reading may forbid outright a place
+nothing in the sentence negates: "begin at ph0 and end at ph1" is never "G !ph0", "go to ph0, ph1 is
+off-limits" never "G !ph0".
 """
 
 from __future__ import annotations
@@ -20,8 +21,6 @@ from clarinav.language.translate.lifting import LiftedInstruction, object_varian
 from clarinav.language.translate.negation import negated_slots
 from clarinav.language.translate.parser import avoided_places
 from clarinav.language.translate.recognise import (
-    negated_places,
-    only_negated_places,
     permitted_places,
     stated_goals,
 )
@@ -111,7 +110,7 @@ def problem(formula: Formula, lifted: LiftedInstruction, world: World, keep_ever
         if index < len(lifted.slots) and _requires(formula, lifted.slots[index].ids, world):
             return f"the instruction only allows {lifted.slots[index].text}, but the reading asks to go there"
     kept_out = _kept_out(formula)
-    negated = avoided_places(lifted.lifted) | negated_places(lifted.lifted, after_only=True) | negated_slots(lifted)
+    negated = avoided_places(lifted.lifted) | negated_slots(lifted)
     for atom in sorted(negated):
         index = int(atom[1:])
         if index >= len(lifted.slots):
@@ -119,7 +118,7 @@ def problem(formula: Formula, lifted: LiftedInstruction, world: World, keep_ever
         slot = lifted.slots[index]
         if not set(slot.ids) <= kept_out:
             return f"the instruction says to keep out of {slot.text}, but the reading does not"
-    for atom in sorted(only_negated_places(lifted.lifted)) if keep_every_place else ():
+    for atom in sorted(negated_slots(lifted)) if keep_every_place else ():
         index = int(atom[1:])
         if index < len(lifted.slots) and _goes_to(formula, lifted.slots[index].ids, world):
             return f"the instruction only says to keep out of {lifted.slots[index].text}, but the reading goes there"
