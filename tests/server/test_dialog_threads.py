@@ -15,33 +15,26 @@ from clarinav.server.worlds import WorldCatalogue
 from .conftest import WORLDS
 
 
-class CountingDetector:
-    """The test detector, counting (under a lock) how many analyses ran and how many ran at once."""
+class CountingTranslator:
+    """The test translator, counting (under a lock) how many translations ran: one per turn that plans."""
 
     def __init__(self, inner) -> None:
         self.inner = inner
+        self.name = inner.name
         self.calls = 0
-        self.running = 0
-        self.most_at_once = 0
         self._lock = threading.Lock()
 
-    def analyze(self, text, world):
+    def translate(self, text, world):
         with self._lock:
             self.calls += 1
-            self.running += 1
-            self.most_at_once = max(self.most_at_once, self.running)
-        try:
-            return self.inner.analyze(text, world)
-        finally:
-            with self._lock:
-                self.running -= 1
+        return self.inner.translate(text, world)
 
 
 @pytest.fixture
 def service(database, detector, translator) -> Iterator[DialogService]:
     store = ServerDatabase(database, durable=False)
-    dialogs = DialogService(store, WorldCatalogue(WORLDS, store), detector=CountingDetector(detector),
-                            translator=translator)
+    dialogs = DialogService(store, WorldCatalogue(WORLDS, store), detector=detector,
+                            translator=CountingTranslator(translator))
     try:
         yield dialogs
     finally:
@@ -83,7 +76,7 @@ def test_concurrent_messages_to_one_session_run_one_turn(service):
     with ThreadPoolExecutor(requests) as pool:
         outcomes = sorted(pool.map(send, range(requests)))
     assert outcomes == ["conflict"] * (requests - 1) + ["ok"]
-    assert service.detector.calls == 1   # the losers were refused before their turn ran
+    assert service.translator.calls == 1   # the losers were refused before their turn ran
     stored = service.get(user, record.id)
     assert stored.revision == record.revision + 1
     assert [entry["role"] for entry in stored.transcript].count("user") == 1
@@ -101,4 +94,4 @@ def test_sessions_of_different_users_run_side_by_side(service):
     with ThreadPoolExecutor(len(users)) as pool:
         outcomes = list(pool.map(dialog, users))
     assert outcomes == ["plan"] * len(users)
-    assert service.detector.calls == len(users)
+    assert service.translator.calls == len(users)

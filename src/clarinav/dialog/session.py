@@ -129,7 +129,7 @@ class DialogSession:
         self.carried = ""            # later parts of the last answer, for the next unclear phrase
         self.spec: dict[str, str] | None = None   # the settled task as said back: its LTL text and English
         self.task: Formula | None = None          # the same task as a formula, what the planner reads
-        self.ambiguity: list[float] = []   # detector likelihood of each version of the instruction
+        self.versions: list[str] = []      # each version of an instruction checked for ambiguity, in order
         self.rewrites: list[str] = []
         self.remembered: list[dict[str, Any]] = []
         self.warnings: list[str] = []
@@ -168,6 +168,12 @@ class DialogSession:
         if self._detector is None:
             self._detector = default_detector()
         return self._detector
+
+    @property
+    def ambiguity(self) -> list[float]:
+        """The detector's ambiguity likelihood of each version in `versions` (the paper's before/after
+        measure), computed when read: the map, not the likelihood, decides what the session asks."""
+        return [self.reader.likelihood(self.detector, text) for text in self.versions]
 
     def start(self, instruction: str) -> list[Event]:
         """Take the first instruction and run until the session needs the user."""
@@ -516,7 +522,7 @@ class DialogSession:
 
     def _check_ambiguity(self) -> None:
         understood = self._understood()
-        self.ambiguity.append(self.reader.likelihood(self.detector, understood))
+        self.versions.append(understood.text)
         if not understood.clarifications:
             self.carried = ""
             self._go(State.CHECK_PREFERENCE)
@@ -649,7 +655,7 @@ class DialogSession:
                 "pending": None if self.pending is None else self.pending.to_json(), "options": list(self.options),
                 "question": None if self.question is None else self.question.to_json(),
                 "asked": dict(self.asked), "carried": self.carried, "spec": self.spec,
-                "max_questions": self.max_questions, "confirm": self.confirm, "ambiguity": list(self.ambiguity),
+                "max_questions": self.max_questions, "confirm": self.confirm, "versions": list(self.versions),
                 "rewrites": list(self.rewrites), "remembered": list(self.remembered),
                 "warnings": list(self.warnings), "trail": [p.to_json() for p in self.trail],
                 "errands": [e.to_json() for e in self.errands], "choices": [c.to_json() for c in self.choices],
@@ -682,7 +688,7 @@ class DialogSession:
             session.spec = None if state["spec"] is None else {"ltl": state["spec"]["ltl"],
                                                                "english": state["spec"]["english"]}
             session.task = None if session.spec is None else parse(session.spec["ltl"])  # stored as text
-            session.ambiguity = [float(x) for x in state["ambiguity"]]
+            session.versions = [str(x) for x in state.get("versions", ())]  # states before had likelihoods
             session.rewrites = [str(x) for x in state["rewrites"]]
             session.remembered = list(state["remembered"])
             session.warnings = [str(x) for x in state["warnings"]]

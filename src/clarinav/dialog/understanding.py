@@ -73,14 +73,14 @@ class Reader:
         return Understanding(text, grounding, tuple(clarification_issues(grounding, self.world, origin)),
                              tuple(preference_issues(grounding, self.world, origin)))
 
-    def likelihood(self, detector: Detector, understanding: Understanding) -> float:
-        """The detector's ambiguity likelihood of this version, from the same grounding."""
+    def likelihood(self, detector: Detector, text: str) -> float:
+        """The detector's ambiguity likelihood of this version of the text, from its one grounding."""
         from clarinav.language.ambiguity import AmbiguityDetector
 
         with phase("detect"):
             if isinstance(detector, AmbiguityDetector):
-                return detector.analyze(understanding.text, self.world, grounding=understanding.grounding).ambiguity
-            return detector.analyze(understanding.text, self.world).ambiguity
+                return detector.analyze(text, self.world, grounding=self.ground(text)).ambiguity
+            return detector.analyze(text, self.world).ambiguity
 
     def translate(self, translator: Translator | None, understanding: Understanding) -> Translation:
         from clarinav.language.translate import translate

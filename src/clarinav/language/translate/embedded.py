@@ -119,12 +119,6 @@ class EmbeddedTranslator:
         if reading is not None and (reading.weak or reading.explained) and not reading.listed:
             yield pattern
 
-    def answer(self, lifted: LiftedInstruction, world: str = "") -> LiftedAnswer:
-        """The best reading of a lifted sentence, before the final check."""
-        for candidate in self.candidates(lifted, world):
-            return candidate
-        raise TranslationError(f"could not understand the instruction '{lifted.text}'")
-
     def translate(self, text: str, world: World, grounding: Grounding | None = None) -> Translation:
         """`grounding`: the caller's grounding of `text`, read instead of grounding it again."""
         lifted = self._lift(text, world, grounding)

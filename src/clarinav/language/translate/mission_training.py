@@ -10,7 +10,6 @@ a change to any of them trains once (about 20 s; the first MiniLM training embed
 
 from __future__ import annotations
 
-import pickle
 from collections.abc import Iterable
 from functools import lru_cache
 from pathlib import Path
@@ -81,23 +80,11 @@ def default_mission_model_path() -> Path:
 @lru_cache(maxsize=1)
 def default_mission_model(progress: bool = True) -> MissionModel:
     """The model trained on the shipped wordings, loaded from the user cache when it is there."""
-    import tempfile
+    from clarinav.language.model_cache import load_or_train
 
-    from clarinav.language.training_notice import announce_training
+    def fitted() -> MissionModel:
+        wordings = [w for w in load_wordings() if w.split != "test"]
+        return train_mission_model(wordings, embeddings=uses_embeddings(), combinations=combination_sentences())
 
-    path = default_mission_model_path()
-    if path.is_file():
-        try:
-            with path.open("rb") as handle:
-                return pickle.load(handle)
-        except (OSError, EOFError, pickle.UnpicklingError, AttributeError, ImportError):
-            pass  # an unreadable cache entry is rebuilt below
-    if progress:
-        announce_training("mission-pattern model", "about half a minute")
-    wordings = [w for w in load_wordings() if w.split != "test"]
-    model = train_mission_model(wordings, embeddings=uses_embeddings(), combinations=combination_sentences())
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with tempfile.NamedTemporaryFile(dir=path.parent, suffix=".tmp", delete=False) as handle:
-        pickle.dump(model, handle)
-    Path(handle.name).replace(path)
-    return model
+    return load_or_train(default_mission_model_path(), fitted, name="mission-pattern model",
+                         duration="about half a minute", progress=progress)

@@ -7,7 +7,6 @@ published results do.
 
 from __future__ import annotations
 
-import pickle
 from collections.abc import Iterable, Sequence
 from functools import lru_cache
 from pathlib import Path
@@ -78,25 +77,13 @@ def default_model_path() -> Path:
 @lru_cache(maxsize=1)
 def default_model(progress: bool = True) -> TemplateModel:
     """The model trained on every labelled sentence available, loaded from the user cache when it exists."""
-    import tempfile
+    from clarinav.language.model_cache import load_or_train
 
-    from clarinav.language.training_notice import announce_training
+    def fitted() -> TemplateModel:
+        examples = available_examples()
+        if not examples:
+            raise RuntimeError("no training sentences: data/instructions.jsonl and the public sets are missing")
+        return train(lifted_examples(examples, progress="lifting the training sentences" if progress else None))
 
-    path = default_model_path()
-    if path.is_file():
-        try:
-            with path.open("rb") as handle:
-                return pickle.load(handle)
-        except (OSError, EOFError, pickle.UnpicklingError, AttributeError, ImportError):
-            pass  # an unreadable cache entry is rebuilt below
-    examples = available_examples()
-    if not examples:
-        raise RuntimeError("no training sentences: data/instructions.jsonl and the public sets are missing")
-    if progress:
-        announce_training("translation model", "about half a minute")
-    model = train(lifted_examples(examples, progress="lifting the training sentences" if progress else None))
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with tempfile.NamedTemporaryFile(dir=path.parent, suffix=".tmp", delete=False) as handle:
-        pickle.dump(model, handle)
-    Path(handle.name).replace(path)
-    return model
+    return load_or_train(default_model_path(), fitted, name="translation model", duration="about half a minute",
+                         progress=progress)
