@@ -88,7 +88,7 @@ def _warm_up(dialogs: DialogService) -> None:
     dialogs.load_models()
     world = grid_world(1, 2)
     dialogs.detector.analyze("go to cell 0 1", world)
-    plan(world, translate("go to cell 0 1", world, translator=dialogs.translator).ltl)
+    plan(world, translate("go to cell 0 1", world, translator=dialogs.translator).formula)
     for name in dialogs.worlds.file_names()[:WARMED_WORLDS]:
         try:
             served = dialogs.worlds.get(name)
