@@ -17,7 +17,8 @@ from clarinav.language.grounding.synonyms import _embedder
 from clarinav.world import World, load_world
 
 DATA = Path(__file__).resolve().parents[3] / "data" / "referring"
-RECORDS = [json.loads(line) for line in (DATA / "referring.jsonl").read_text(encoding="utf-8").splitlines() if line]
+ALL = [json.loads(line) for line in (DATA / "referring.jsonl").read_text(encoding="utf-8").splitlines() if line]
+RECORDS = [record for record in ALL if "mentions" in record]
 ASKING = ("unknown", "ambiguous")
 
 

@@ -24,8 +24,9 @@ from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
 from clarinav.language.translate.lifting import LiftedInstruction, fill, lift_instruction
+from clarinav.language.translate.negation import as_avoidance, negated_slots, unread_negations
 from clarinav.language.translate.parser import avoided_places, parse_lifted
-from clarinav.language.translate.recognise import recognise, without_permissions
+from clarinav.language.translate.recognise import negated_places, recognise, without_permissions
 from clarinav.language.translate.types import Translation, TranslationError
 from clarinav.language.translate.validation import problem
 
@@ -137,9 +138,20 @@ class EmbeddedTranslator:
         return lift_instruction(text, world, grounding=grounding)
 
     def _readings(self, lifted: LiftedInstruction) -> list[LiftedInstruction]:
-        """The sentence, then, when it grants a permission ("once there you may enter ph1"), the task without it."""
+        """The sentence, then, when it grants a permission ("once there you may enter ph1"), the task without
+        it; first, when grounding put a place under a negation that the translator's phrasebook does not read
+        ("avoid any interaction with ph1"), the sentence with that clause said plainly ("avoid ph1"), and
+        last, the same for every negated place ("make no detour through ph1": `negation.as_avoidance`)."""
         task = without_permissions(lifted.lifted)
-        return [lifted] if task is None else [lifted, replace(lifted, lifted=task)]
+        readings = [lifted] if task is None else [lifted, replace(lifted, lifted=task)]
+        unread = unread_negations(lifted, avoided_places(lifted.lifted) | negated_places(lifted.lifted))
+        plain = as_avoidance(lifted, unread) if unread else None
+        if plain is not None:
+            readings.insert(0, replace(lifted, lifted=plain))
+        plain = as_avoidance(lifted, negated_slots(lifted))
+        if plain is not None and plain not in (r.lifted for r in readings):
+            readings.append(replace(lifted, lifted=plain))
+        return readings
 
     def _problem(self, formula: Formula, lifted: LiftedInstruction, world: World) -> str | None:
         return problem(formula, lifted, world)
