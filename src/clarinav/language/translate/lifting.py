@@ -11,30 +11,33 @@ from __future__ import annotations
 
 import itertools
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING, Literal
 
+from clarinav.language.text import negates_description, normalise_text
 from clarinav.language.translate.types import TranslationError
 
 if TYPE_CHECKING:
     from clarinav.language.grounding import Grounding
     from clarinav.ltl import Formula
-    from clarinav.world import World
+    from clarinav.world import Region, World
 
 SlotMode = Literal["one", "all", "any"]
 LIFTED_ATOM = re.compile(r"([pw])(\d+)|home")
 MAX_COLLECTIVE_EXPANSIONS = 256
-NEGATED_DESCRIPTION = re.compile(r"\b(?:not|isn ?t|isnt|aren ?t|arent|non|other than|except)\b")
+ARROW = re.compile(r"\s*(?:-+>|=+>|[→⇒➔➜⟶])\s*")  # "A -> B -> C" is a route: the translator reads "then"
 
 
 @dataclass(frozen=True)
 class Slot:
-    """One placeholder: the words it replaced and the regions they denote (all of them, or any one)."""
+    """One placeholder: the words it replaced and the regions they denote (all of them, or any one);
+    `negated` when grounding put every mention of it under a negation (grounding/negation.py)."""
 
     token: str
     text: str
     ids: tuple[str, ...]
     mode: SlotMode
+    negated: bool = False
 
 
 @dataclass(frozen=True)
@@ -71,22 +74,27 @@ def lift_instruction(text: str, world: World, skip_unknown: bool = False,
         mode = _slot_mode(mention.status, ids)
         words = None
         excluded = _excluded_by_negation(mention.text, mention.status, ids, world)
+        negated = mention.negated
         if excluded:
             ids, mode, words = excluded, ("one" if len(excluded) == 1 else "all"), "the room that is not {}"
+            negated = True
         if mode is None:
             problems.append(_failure(mention.text, mention.status, ids))
             continue
         same = next((s for s in slots if s.mode == mode == "one" and s.ids == ids), None)
         token = same.token if same else placeholder(len(slots))
         if same is None:
-            slots.append(Slot(token=token, text=mention.text, ids=ids, mode=mode))
+            slots.append(Slot(token=token, text=mention.text, ids=ids, mode=mode, negated=negated))
+        elif same.negated and not negated:
+            slots[slots.index(same)] = replace(same, negated=False)
         pieces.append(text[cursor:mention.start])
         pieces.append(f" {words.format(token) if words else token} ")
         cursor = mention.end - _trailing_count(mention.text, ids, world)
     if problems and not (skip_unknown and slots):
         raise TranslationError("; ".join(problems))
     pieces.append(text[cursor:])
-    return LiftedInstruction(text=text, lifted=" ".join("".join(pieces).split()), slots=tuple(slots))
+    lifted = ARROW.sub(" then ", "".join(pieces))
+    return LiftedInstruction(text=text, lifted=" ".join(lifted.split()), slots=tuple(slots))
 
 
 COUNT_WORD = re.compile(r"\s+(?:one|two|three|four|five|six|once|twice|thrice|\d+)$", re.IGNORECASE)
@@ -104,14 +112,38 @@ def _trailing_count(words: str, ids: tuple[str, ...], world: World) -> int:
 def _excluded_by_negation(words: str, status: str, ids: tuple[str, ...], world: World) -> tuple[str, ...]:
     """"the room that isn't red" is defined by the room it excludes: lift it as "the room that is not ph0"
     with ph0 the excluded red room, so the translator can say G !red_room. The grounder gives either the
-    complement (the rooms it could be) or, when it reads the colour alone, the excluded room itself."""
-    if not NEGATED_DESCRIPTION.search(words.lower()) or not ids:
+    complement (the rooms it could be) or, when it reads the colour alone, the excluded room itself: a
+    resolved region is the excluded one only when it has what the phrase says the place is not ("the
+    non-red room" grounded to the red room), else it is the complement ("the bedroom that isn't pink or
+    blue" is the cream one, to go to)."""
+    if not negates_description(words) or not ids:
         return ()
     if status == "resolved":
-        return ids
-    rooms = [r.id for r in world.places if r.kind == "room" and "with" not in r.attributes]
+        return ids if _denied_words(words) & _region_words(world.region(ids[0])) else ()
+    if status == "collective" and not {"not", "non"} & set(normalise_text(words).split()):
+        return ()  # "every bedroom except Kai's": grounding has already left the exceptions out
+    kinds = {world.region(i).attributes.get("type") for i in ids}  # the bedrooms that aren't Mia's: bedrooms
+    rooms = [r.id for r in world.places if r.kind == "room" and "with" not in r.attributes
+             and (None in kinds or r.attributes.get("type") in kinds)]
     excluded = tuple(r for r in rooms if r not in ids)
     return excluded if 0 < len(excluded) < len(rooms) else ()
+
+
+_NOT_DESCRIBING = frozenset({"and", "or", "nor", "not", "non", "the", "a", "an", "one", "room", "rooms", "is",
+                             "are", "be", "that", "which", "any", "other", "than", "except", "excluding"})
+
+
+def _denied_words(words: str) -> set[str]:
+    """The describing words said after the first negation of a phrase ("red", "green" in "that isn't red or
+    green")."""
+    said = normalise_text(words).split()
+    cue = next((i for i, w in enumerate(said) if negates_description(w) or w == "other"), len(said))
+    return set(said[cue + 1:]) - _NOT_DESCRIBING
+
+
+def _region_words(region: Region) -> set[str]:
+    values = [region.name, *(str(v) for v in region.attributes.values() if isinstance(v, (str, int)))]
+    return set(normalise_text(" ".join(values)).split())
 
 
 def _names_movable_object(words: str, ids: tuple[str, ...], world: World) -> bool:
