@@ -8,16 +8,25 @@ equivalent to the pattern's formula under Spot (infinite traces); a refusal is c
 a wrong plan. This is how a command worded by someone new is read; it is also how the model's probability
 threshold is chosen (the table's last part: what each threshold trades).
 
-    .venv/bin/python benchmarks/mission_writers.py [--per-wording 1] [--writers w1,w2,w3]
+    .venv/bin/python benchmarks/mission_writers.py [--per-wording 1] [--writers w1,w2,w3] [--quick]
+        [--details out.jsonl] [--unseen new_writer.jsonl ...]
+
+`--quick` scores the shipped translator only (no threshold tables); `--unseen` adds the wordings of writers the
+data file does not hold yet, as test writers only (how the shipped model reads a new style); `--details`
+writes one JSON object per command (text, gold, answer or refusal, which reader answered) for error analysis. The last table splits
+the shipped translator's misses per pattern, and tells place-reading errors (the grounding found a different
+number of places than the command names) from pattern errors.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import random
 import re
 import sys
 from collections import Counter
+from dataclasses import replace
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -26,7 +35,11 @@ sys.path.insert(0, str(ROOT / "src"))
 from clarinav.language.translate import patterns  # noqa: E402
 from clarinav.language.translate.embedded import EmbeddedTranslator  # noqa: E402
 from clarinav.language.translate.lifting import instantiate, lift_instruction  # noqa: E402
-from clarinav.language.translate.mission_training import train_mission_model, uses_embeddings  # noqa: E402
+from clarinav.language.translate.mission_training import (  # noqa: E402
+    combination_sentences,
+    train_mission_model,
+    uses_embeddings,
+)
 from clarinav.language.translate.types import TranslationError  # noqa: E402
 from clarinav.language.translate.validation import problem  # noqa: E402
 from clarinav.language.translate.wordings import load_wordings, render  # noqa: E402
@@ -57,7 +70,7 @@ def commands(wordings, per_wording: int, seed: int = 0):
             text = re.sub(r"\bph\d+\b", lambda m: names[m.group(0)], rendered.lifted)
             text = re.sub(r" ([,.;!?])", r"\1", text)
             gold = patterns.build(rendered.pattern, [Atom(ids[p]) for p in rendered.order], rendered.count)
-            yield text, world, to_spot(gold), rendered.pattern
+            yield text, world, to_spot(gold), rendered.pattern, len(placeholders)
 
 
 def main() -> int:
@@ -66,8 +79,15 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--per-wording", type=int, default=1)
     parser.add_argument("--writers", default="")
+    parser.add_argument("--quick", action="store_true")
+    parser.add_argument("--details", type=Path)
+    parser.add_argument("--unseen", type=Path, nargs="*", default=[],
+                        help="wordings files of new writers (data/README.md schema, writer = file stem), scored with the "
+                             "model trained on every writer of data/pattern_wordings.jsonl")
     args = parser.parse_args()
     wordings = load_wordings()
+    for path in args.unseen:
+        wordings += [replace(w, writer=path.stem, split="unseen") for w in load_wordings(path)]
     writers = [w for w in args.writers.split(",") if w] or sorted({w.writer for w in wordings} - {"team"})
     equivalent: dict[tuple[str, str], bool] = {}
 
@@ -90,24 +110,50 @@ def main() -> int:
     ordered: dict[float, Counter] = {over: Counter() for over in OVER_CUES}
     outcomes: list[tuple[str, str, float, str, bool, str]] = []  # writer, outcome without the model, p,
     # the model's outcome, whether the two readings agree, pattern
+    shipped: list[tuple[str, str, str]] = []  # writer, pattern, outcome: right / wrong / refused / places
+    details = args.details.open("w") if args.details else None
+    combinations = combination_sentences()
     for writer in writers:
-        train = [w for w in wordings if w.writer != writer and w.split != "test"]
-        model = train_mission_model(train, embeddings=uses_embeddings())
+        train = [w for w in wordings if w.writer != writer and w.split not in ("test", "unseen")]
+        model = train_mission_model(train, embeddings=uses_embeddings(), combinations=combinations)
+        translator = EmbeddedTranslator(mission=model)
         without = EmbeddedTranslator(mission=model, mission_min_probability=2.0)
-        variants = {over: EmbeddedTranslator(mission=model, mission_over_cues=over) for over in OVER_CUES}
-        for text, world, gold, pattern in commands([w for w in wordings if w.writer == writer], args.per_wording):
+        variants = {} if args.quick else {over: EmbeddedTranslator(mission=model, mission_over_cues=over)
+                                          for over in OVER_CUES}
+        for text, world, gold, pattern, named in commands([w for w in wordings if w.writer == writer],
+                                                         args.per_wording):
+            answer, why = None, ""
+            try:
+                answer = translator.translate(text, world)
+                outcome = "right" if right(answer.ltl, gold) else "wrong"
+            except TranslationError as error:
+                outcome, why = "refused", str(error)
+            probability, learned, agree, found, reading = 0.0, "refused", False, None, None
+            try:
+                lifted = lift_instruction(text, world)
+                found = len(lifted.slots)
+                reading = model.read(lifted.lifted)
+            except TranslationError:
+                pass
+            places_misread = found != named
+            shipped.append((writer, pattern, f"{outcome}:places" if places_misread and outcome != "right"
+                            else outcome))
+            if details is not None:
+                details.write(json.dumps({
+                    "writer": writer, "pattern": pattern, "text": text, "world": world.name, "gold": gold,
+                    "outcome": outcome, "answer": answer.ltl if answer else None,
+                    "source": answer.translator if answer else why, "places": [named, found],
+                    "lifted": lifted.lifted if found is not None else None,
+                    "model": [reading.pattern, list(reading.places), round(reading.probability, 3)]
+                    if reading else None}) + "\n")
+            if args.quick:
+                continue
             chain_ltl = None
             try:
                 chain_ltl = without.translate(text, world).ltl
                 chain = "right" if right(chain_ltl, gold) else "wrong"
             except TranslationError:
                 chain = "refused"
-            probability, learned, agree = 0.0, "refused", False
-            try:
-                lifted = lift_instruction(text, world)
-                reading = model.read(lifted.lifted)
-            except TranslationError:
-                reading = None
             if reading is not None:
                 probability = reading.probability
                 formula = instantiate(reading.formula, lifted.slots, world)
@@ -115,12 +161,15 @@ def main() -> int:
                     learned = "right" if right(to_spot(formula), gold) else "wrong"
                     agree = chain_ltl is not None and spot.formula(chain_ltl) == spot.formula(to_spot(formula))
             outcomes.append((writer, chain, probability, learned, agree, pattern))
-            for over, translator in variants.items():
+            for over, variant in variants.items():
                 try:
-                    ordered[over][right(translator.translate(text, world).ltl, gold)] += 1
+                    ordered[over][right(variant.translate(text, world).ltl, gold)] += 1
                 except TranslationError:
                     ordered[over]["refused"] += 1
-        print(f"  {writer}: {sum(o[0] == writer for o in outcomes)} commands", file=sys.stderr)
+        print(f"  {writer}: {sum(o[0] == writer for o in shipped)} commands", file=sys.stderr)
+    shipped_table(shipped, writers)
+    if args.quick:
+        return 0
 
     def outcome(row: tuple[str, str, float, str, bool, str], threshold: float, policy: str) -> str:
         """fallback: the model when sure, else the rest of the translator; agree: the model when sure or when
@@ -149,6 +198,21 @@ def main() -> int:
         print(f"{pattern:30} {n:4d} right {counts['right'] / n:6.1%} wrong {counts['wrong'] / n:6.1%} "
               f"unsure {counts['unsure'] / n:6.1%}")
     return 0
+
+
+def shipped_table(shipped: list[tuple[str, str, str]], writers: list[str]) -> None:
+    """The shipped translator per writer and per pattern; a miss is a place-reading error when the grounding
+    found another number of places than the command names."""
+    print("\nthe shipped translator (right / wrong / refused; of the misses, how many misread the places)")
+    print(f"{'':30} {'n':>5} {'right':>7} {'wrong':>7} {'refused':>8} {'places':>7}")
+    for key, rows in [*((w, [r for r in shipped if r[0] == w]) for w in (*writers, "all")),
+                      *((p, [r for r in shipped if r[1] == p]) for p in sorted({r[1] for r in shipped}))]:
+        rows = rows if key != "all" else shipped
+        counts = Counter(r[2].split(":")[0] for r in rows)
+        misread = sum(r[2].endswith(":places") for r in rows)
+        n = len(rows)
+        print(f"{key:30} {n:5d} {counts['right'] / n:7.1%} {counts['wrong'] / n:7.1%} {counts['refused'] / n:8.1%}"
+              f" {misread / n:7.1%}")
 
 
 def table(policy, outcome, outcomes, writers) -> None:

@@ -137,16 +137,29 @@ def _refers_back(index: WorldIndex, tokens: list[Token], phrase: Phrase, earlier
     )
 
 
+_ONE = frozenset({"one", "1"})  # "one" as a noun ("the next one"), which the tokeniser may read as a number
+_RELATIVE_ORDER = frozenset({"earlier", "later", "other", "1"})  # "an earlier one", "any one place"
+
+
 def _points_into_list(index: WorldIndex, phrase: Phrase, reading: Reading, others: list[Settled]) -> bool:
-    """ "the next place", "your first destination", "the place that follows it in this list", "each landmark":
-    a generic noun for a stop of the route, with only order words before it and no describing clause, in a
-    sentence that names its places otherwise. It points at those places; it is no place of its own."""
+    """ "the next place", "your first destination", "the place that follows it in this list", "each landmark",
+    "the previous one", "never reach a place before its turn": a generic noun (or "one") for a stop of the
+    route, with only order words before it and no describing clause, in a sentence that names its places
+    otherwise. It points at those places; it is no place of its own."""
     words = phrase.words
-    if reading.status == "resolved" or not words or words[-1] not in LIST_PLACE_NOUNS or index.endings.get(words[-1:]):
+    if reading.status == "resolved" or not words or index.endings.get(words[-1:]):
         return False
-    if not all(w in LIST_ORDER_WORDS for w in words[:-1]):
+    if words[-1] in LIST_PLACE_NOUNS | _ONE:
+        rest = words[:-1]
+    elif _ONE & set(words):  # "the one listed before it"
+        rest = tuple(w for w in words if w not in _ONE)
+    elif len(words) == 1 and words[0].isdigit() and phrase.quantifier in ("universal", "collective"):
+        rest = ()  # "all three", "each of the three"
+    else:
         return False
-    if phrase.quantifier not in ("definite", "self", "universal", "collective", "bare"):
+    if not all(w in LIST_ORDER_WORDS | _RELATIVE_ORDER for w in rest):
+        return False
+    if phrase.quantifier not in ("definite", "self", "universal", "collective", "bare", "indefinite", "any"):
         return False
     if phrase.clause and not _about_the_list(index, phrase.clause):
         return False

@@ -253,6 +253,12 @@ class WorldIndex:
             for word in entry.descriptors:
                 descriptors[word].add(entry.id)
         self.labels = {key: tuple(dict.fromkeys(ids)) for key, ids in labels.items()}
+        # "OR" for the operating room: an all-capital alias that is also an English word is only that alias
+        # when written in capitals ("sooner or later" names no place).
+        self.acronyms = frozenset(
+            phrase_words(label) for region in world.places for label in region.labels
+            if label.isupper() and len(label) > 1 and phrase_words(label) and phrase_words(label)[0] in STOP_WORDS
+        )
         self.label_breaks = _label_breaks(world)
         self.longest_label = max((len(label) for label in self.labels), default=0)
         self.parts = {key: frozenset(ids) for key, ids in parts.items()}

@@ -194,7 +194,7 @@ def _label_end(index: WorldIndex, tokens: list[Token], j: int) -> int:
     for length in range(min(index.longest_label, len(tokens) - j), 0, -1):
         span = tokens[j : j + length]
         words = tuple(t.norm for t in span)
-        if words not in index.labels:
+        if words not in index.labels or words in index.acronyms and not span[0].raw.isupper():
             continue
         allowed = index.label_breaks.get(words, frozenset())
         if all(k in allowed for k, t in enumerate(span) if k and t.boundary_before):

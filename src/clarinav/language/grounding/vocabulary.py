@@ -86,6 +86,9 @@ NON_PLACE_NOUNS = frozenset({
     "following", "list", "plan", "instruction", "process", "case", "event", "total",
     "lead", "finish", "point", "extent", "degree", "fact", "mood", "direction", "opposite",
     "object", "item", "thing", "stuff", "obstacle", "door", "wall", "window",
+    # how a routine is spoken of: "in the sense that", "a maximum of 3", "each round", "in a fair manner"
+    "sense", "maximum", "minimum", "limit", "circuit", "cycle", "loop", "lap", "round", "turn", "rotation",
+    "schedule", "manner", "fashion", "rule",
 })
 # Verbs whose direct object is a thing being handled ("push the chair"), never the place to go.
 HANDLING_VERBS = frozenset({

@@ -36,8 +36,9 @@ _NUMBERS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "sev
             "ten": 10, "once": 1, "twice": 2, "thrice": 3, "single": 1}
 _COUNT = re.compile(r"\b(?:(\d+)|(one|two|three|four|five|six|seven|eight|nine|ten)|(once|twice|thrice)"
                     r"|(?:a|one) (single) (?:time|visit|occasion|trip))\b")
-_TIMES_AFTER = re.compile(r"^\s*(?:\w+ ){0,2}?(?:times?|visits?|occasions?|trips?|rounds?|stops?|x)\b")
-_NOT = r"(?<!\bno )(?<!\bnot )(?<!\bnever )"  # "no more than 3" is "at most 3"
+_AGAIN = re.compile(r"^\s*(?:more|again)\b")
+_TIMES_AFTER = re.compile(r"^\s*(?!per\b)(?:\w+ ){0,3}?(?:times?|visits?|occasions?|trips?|rounds?|stops?|x)\b")
+_NOT = r"(?<!\bno )(?<!\bnot )(?<!\bnever )(?<!\bat or )"  # "no more than 3", "at or below 3" are "at most 3"
 _MORE_THAN = re.compile(rf"\b{_NOT}(?:more than|over|above|exceed\w*|greater than)\s*$")
 _FEWER_THAN = re.compile(rf"\b{_NOT}(?:fewer than|less than|under|below)\s*$")
 
@@ -71,29 +72,33 @@ def role_text(lifted: str) -> str:
 
 
 def read_count(lifted: str, pattern: str = "exact_restricted_avoidance") -> int | None:
-    """The number of visits the sentence states for a counting `pattern` ("at least 3 times", "twice"); a
-    comparison in the pattern's own direction moves it by one ("visit more than twice" is at least 3, "fewer
-    than 3 times" at most 2; "do not enter more than twice" is at most 2). None when the sentence states no
-    number or several different ones."""
+    """The number of visits the sentence states for a counting `pattern` ("at least 3 times", "twice", "a
+    maximum of 3", "visits to ph0: 2 minimum"); a comparison in the pattern's own direction moves it by one
+    ("visit more than twice" is at least 3, "fewer than 3 times" at most 2; "do not enter more than twice" is
+    at most 2). A number said with "times" or "visits" comes first, then "once" / "twice", then any other
+    number. None when the sentence states no number or several different ones."""
     text = PLACEHOLDER.sub("place", normalise(lifted))
-    found: set[int] = set()
+    tiers: tuple[set[int], set[int], set[int]] = (set(), set(), set())
     for match in _COUNT.finditer(text):
         digits, word, adverb, single = match.groups()
-        if (digits or word) and not _TIMES_AFTER.match(text[match.end():]):
-            continue
+        if adverb == "once" and _AGAIN.match(text[match.end():]):
+            continue  # "and not once more"
         n = int(digits) if digits else _NUMBERS[word or adverb or single]
         before = text[:match.start()]
         if pattern == "lower_restricted_avoidance" and _MORE_THAN.search(before):
             n += 1
         elif pattern == "upper_restricted_avoidance" and _FEWER_THAN.search(before):
             n -= 1
-        found.add(n)
+        said_with_times = (digits or word) and _TIMES_AFTER.match(text[match.end():])
+        tiers[0 if said_with_times else 1 if adverb or single else 2].add(n)
+    found = next((tier for tier in tiers if tier), set())
     if len(found) != 1:
         return None
     (n,) = found
     return n if 1 <= n <= patterns.MAX_COUNT else None
 
 
+ORDER_FREE = frozenset({"visit", "patrolling", "global_avoidance", "bound_reaction"})
 ORDERS_BY_BEFORE = frozenset({"sequenced_visit", "ordered_visit", "strictly_ordered_visit"})
 _BEFORE = re.compile(r"^(?:please )?(?:\w+ ){0,3}?(?:visit|go to|reach|see|stop by|head to|get to|check) (ph\d+) "
                      r"(?:\w+ )?before (?:(?:you )?(?:\w+ ){0,2}?)?(ph\d+)\b")
@@ -112,7 +117,10 @@ def stated_order(lifted: str) -> tuple[str, str] | None:
 
 def label(pattern: str, order: Sequence[str]) -> str | None:
     """The class of a pattern whose places, in mission order, are `order` (placeholders "ph<i>" numbered by
-    first mention); None when the order is neither the order of mention nor its reverse."""
+    first mention); None when the order is neither the order of mention nor its reverse. A pattern whose
+    formula does not depend on the order (visit, patrolling, global avoidance, bound reaction) has one class."""
+    if pattern in ORDER_FREE:
+        return pattern
     mentioned = sorted(order, key=lambda p: int(p[2:]))
     if list(order) == mentioned:
         return pattern
@@ -140,45 +148,130 @@ def _sentence_embedding(weight: float = 1.0):  # type: ignore[no-untyped-def]
 def _embed(texts: Sequence[str], weight: float):  # type: ignore[no-untyped-def]
     import scipy.sparse
 
-    plain = [re.sub(r"\bph([amz])\b", lambda m: {"a": "x", "m": "y", "z": "z"}[m.group(1)], t) for t in texts]
+    plain = [re.sub(r"\bph([amz])\b", lambda m: {"a": "x", "m": "y", "z": "z"}[m.group(1)], role_text(t))
+             for t in texts]
     return scipy.sparse.csr_matrix(_embedder(cached=len(plain) > 1).embed(plain) * weight)
+
+
+def _cue_features(lifted: Sequence[str], weight: float):  # type: ignore[no-untyped-def]
+    """The cue rules as features: which of recognise.py's cue phrases each sentence holds, and the pattern
+    and order the rules read. The model learns from the writers how far each cue is to be trusted."""
+    import scipy.sparse
+
+    from clarinav.language.translate.recognise import cue_names
+
+    rows = [cue_names(text) for text in lifted]
+    vocabulary = _cue_vocabulary()
+    matrix = scipy.sparse.lil_matrix((len(rows), len(vocabulary)))
+    for i, names in enumerate(rows):
+        for name in names:
+            if name in vocabulary:
+                matrix[i, vocabulary[name]] = weight
+    return matrix.tocsr()
+
+
+@lru_cache(maxsize=1)
+def _cue_vocabulary() -> dict[str, int]:
+    from clarinav.language.translate.recognise import CUE_NAMES
+
+    names = [*CUE_NAMES, *(f"rule:{p}" for p in patterns.PATTERNS), *(f"rule:{p}{REVERSED}" for p in patterns.PATTERNS),
+             "rule:none", "places:1", "places:2", "places:3+"]
+    return {name: i for i, name in enumerate(names)}
+
+
+# Patterns whose first role happens after the second: past avoidance keeps out of its first place until the
+# second is reached ("do not enter ph0 until ph1"). For every other pattern the first role comes first in time
+# (the earlier of a sequence, the trigger of a reaction, the place held in a wait).
+LATER_FIRST = frozenset({"past_avoidance"})
 
 
 class MissionModel:
     """`C`: the logistic regression's inverse regularisation; `min_probability`: below it `predict` gives
-    None; `embeddings`: add the MiniLM sentence embedding to the n-gram features (needs the model package)."""
+    None; `embeddings`: add the MiniLM sentence embedding to the n-gram features (needs the model package);
+    `cues`: add the cue rules' phrases and reading as features; `factored`: read the pattern and the mission
+    order with two models (below) instead of one class per pattern and order.
+
+    Factored, one classifier reads the pattern whatever the order of mention, and a second, binary one reads
+    whether the place named first happens first in time ("visit ph0, then ph1", "whenever ph0, go to ph1")
+    or last ("go to ph0 whenever you have been to ph1", "visit ph0 only after ph1"). The second learns from
+    every ordered pattern at once, since English says "after", "whenever", "once" the same way for a sequence
+    and for a rule; it reads the same features, and each pattern adds a weight of its own, as "until"
+    reverses time in "do not enter ph0 until ph1" and not in "stay in ph0 until ph1"."""
 
     def __init__(self, C: float = 10.0, min_probability: float = 0.5, embeddings: bool = False,
-                 seed: int = 0) -> None:
+                 cues: bool = True, factored: bool = True, seed: int = 0) -> None:
         self.C = C
         self.min_probability = min_probability
         self.embeddings = embeddings
+        self.cues = cues
+        self.factored = factored
         self.seed = seed
 
-    def _pipeline(self):
+    def _features(self, embeddings: bool, cues):  # type: ignore[no-untyped-def]
+        """The sentence's features: word and character n-grams, the cue rules, the MiniLM embedding."""
         from sklearn.feature_extraction.text import TfidfVectorizer
-        from sklearn.linear_model import LogisticRegression
-        from sklearn.pipeline import FeatureUnion, make_pipeline
+        from sklearn.pipeline import FeatureUnion
+        from sklearn.preprocessing import FunctionTransformer
 
         parts = [
-            ("words", TfidfVectorizer(ngram_range=(1, 3), token_pattern=r"[a-z0-9]+|[,.]", sublinear_tf=True)),
-            ("chars", TfidfVectorizer(analyzer="char_wb", ngram_range=(2, 5), sublinear_tf=True, min_df=2)),
+            ("words", TfidfVectorizer(ngram_range=(1, 3), token_pattern=r"[a-z0-9]+|[,.]", sublinear_tf=True,
+                                      preprocessor=role_text)),
+            ("chars", TfidfVectorizer(analyzer="char_wb", ngram_range=(2, 5), sublinear_tf=True, min_df=2,
+                                      preprocessor=role_text)),
         ]
-        if self.embeddings:
+        if self.cues:
+            parts.append(("cues", FunctionTransformer(cues, kw_args={"weight": 0.5}, accept_sparse=True)))
+        if embeddings:
             parts.append(("meaning", _sentence_embedding()))
-        return make_pipeline(FeatureUnion(parts), LogisticRegression(C=self.C, max_iter=3000,
-                                                                     random_state=self.seed))
+        return FeatureUnion(parts)
+
+    def _classifier(self):  # type: ignore[no-untyped-def]
+        from sklearn.linear_model import LogisticRegression
+
+        return LogisticRegression(C=self.C, max_iter=3000, random_state=self.seed)
 
     def fit(self, lifted: Sequence[str], labels: Sequence[str]) -> MissionModel:
-        self.pipeline_ = self._pipeline().fit([role_text(t) for t in lifted], list(labels))
-        self.classes_ = tuple(str(c) for c in self.pipeline_.classes_)
+        import scipy.sparse
+
+        lifted, labels = list(lifted), list(labels)
+        targets = [label.removesuffix(REVERSED) for label in labels] if self.factored else labels
+        self.features_ = self._features(self.embeddings, _cue_features)
+        features = self.features_.fit_transform(lifted)
+        self.classifier_ = self._classifier().fit(features, targets)
+        self.classes_ = tuple(str(c) for c in self.classifier_.classes_)
+        if self.factored:
+            self.ordered_ = tuple(sorted({t for t in targets if _order_matters(t)}))
+            rows = [i for i, (text, target) in enumerate(zip(lifted, targets))
+                    if _order_matters(target) and len(set(PLACEHOLDER.findall(text))) >= 2]
+            which = scipy.sparse.csr_matrix(
+                ([1.0] * len(rows), (range(len(rows)), [self.ordered_.index(targets[i]) for i in rows])),
+                shape=(len(rows), len(self.ordered_)))
+            late = [labels[i].endswith(REVERSED) != (targets[i] in LATER_FIRST) for i in rows]
+            self.order_ = self._classifier().fit(scipy.sparse.hstack([features[rows], which]).tocsr(), late)
         return self
 
+    def _late(self, features, ordered: Sequence[str]) -> list[float]:  # type: ignore[no-untyped-def]
+        """For each pattern of `ordered`, the order reader's probability that the place named first happens
+        last: its linear score is the sentence's, plus the pattern's own weight."""
+        width = features.shape[1]
+        weights = self.order_.coef_[0]
+        base = float((features @ weights[:width])[0]) + float(self.order_.intercept_[0])
+        sign = 1.0 if self.order_.classes_[1] else -1.0
+        return [float(1.0 / (1.0 + np.exp(-sign * (base + weights[width + self.ordered_.index(p)])))) for p in ordered]
+
     def probabilities(self, lifted: str) -> dict[str, float]:
-        """Each class's probability, over the classes that fit the sentence's places and count."""
+        """Each reading's probability (pattern, and ":reversed" when the mission order is the reverse of the
+        order of mention), over the readings that fit the sentence's places and count."""
         places = list(dict.fromkeys(PLACEHOLDER.findall(lifted)))
-        proba = self.pipeline_.predict_proba([role_text(lifted)])[0]
-        fitting = {c: float(p) for c, p in zip(self.classes_, proba) if _fits(c, len(places), lifted)}
+        features = self.features_.transform([lifted])
+        readings = {c: float(p) for c, p in zip(self.classes_, self.classifier_.predict_proba(features)[0])}
+        if self.factored and len(places) >= 2:
+            ordered = [c for c in self.ordered_ if readings.get(c, 0.0) > 1e-4]
+            for pattern, p_late in zip(ordered, self._late(features, ordered)):
+                p_reversed = p_late if pattern not in LATER_FIRST else 1.0 - p_late
+                readings[pattern + REVERSED] = readings[pattern] * p_reversed
+                readings[pattern] *= 1.0 - p_reversed
+        fitting = {c: p for c, p in readings.items() if _fits(c, len(places), lifted)}
         total = sum(fitting.values())
         return {c: p / total for c, p in fitting.items()} if total > 0 else {}
 
@@ -205,6 +298,10 @@ class MissionModel:
         """The best reading when its probability reaches `min_probability`, else None."""
         reading = self.read(lifted)
         return reading if reading is not None and reading.probability >= self.min_probability else None
+
+
+def _order_matters(pattern: str) -> bool:
+    return pattern != OTHER and pattern not in ORDER_FREE and patterns.PATTERNS[pattern].kind != "count"
 
 
 def _fits(label: str, place_count: int, lifted: str) -> bool:

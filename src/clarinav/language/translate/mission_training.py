@@ -24,12 +24,14 @@ CODE_PACKAGES = ("language/translate",)
 
 
 def train_mission_model(wordings: Iterable[Wording], embeddings: bool, seed: int = 0,
-                        combinations: Iterable[str] = ()) -> MissionModel:
+                        combinations: Iterable[str] = (), **options: object) -> MissionModel:
     """A model fitted on renderings of `wordings` (those whose places come in mention order or its reverse)
-    and on `combinations`, lifted sentences that state no single pattern (class `OTHER`)."""
+    and on `combinations`, lifted sentences that state no single pattern (class `OTHER`); `options` go to
+    `MissionModel` (`factored`, `cues`, `C`)."""
     pairs = [(r.lifted, label(r.pattern, r.order)) for r in rendered_examples(wordings, PER_WORDING, seed)]
     pairs = [(text, gold) for text, gold in pairs if gold is not None] + [(text, OTHER) for text in combinations]
-    return MissionModel(embeddings=embeddings, seed=seed).fit([t for t, _ in pairs], [g for _, g in pairs])
+    model = MissionModel(embeddings=embeddings, seed=seed, **options)  # type: ignore[arg-type]
+    return model.fit([t for t, _ in pairs], [g for _, g in pairs])
 
 
 def combination_sentences() -> list[str]:

@@ -880,3 +880,33 @@ def negated_places(lifted: str, after_only: bool = False) -> frozenset[str]:
     only those negated after they are named ("ph0 and ph1 should never be visited")."""
     sentence = _sentence(lifted)
     return frozenset(sentence.atom(i) for i in negated_occurrences(sentence, after_only))
+
+
+_CUES: dict[str, re.Pattern[str]] = {
+    "patrol": PATROL, "strict": STRICT, "ordered": ORDERED, "sequence": SEQUENCE, "in_order": IN_ORDER,
+    "any_order": ANY_ORDER, "fair": FAIR, "negation": _NEG_CUE, "after_negation": _AFTER_NEG, "stay": STAY,
+    "until": UNTILISH, "condition": COND_STRONG, "condition_weak": COND_WEAK, "modal": MODAL, "later": LATER,
+    "prompt": PROMPT, "bound": BOUND, "same_time": SAME_TIME, "permission": PERMISSION, "count": _COUNT,
+    "exact": _EXACT, "upper": _UPPER, "lower": _LOWER, "cap": _CAP,
+}
+CUE_NAMES = (*(f"cue:{name}" for name in _CUES), "rule:generic", "rule:weak")
+
+
+@lru_cache(maxsize=4096)
+def cue_names(lifted: str) -> frozenset[str]:
+    """The cue phrases a lifted sentence holds ("cue:patrol", "cue:fair", ...), the pattern the rules read
+    ("rule:ordered_visit", with ":reversed" when its order is not the order of mention, "rule:none"), and
+    how many places it names: what the mission model weighs beside the words."""
+    sentence = _sentence(lifted)
+    names = {f"cue:{name}" for name, cue in _CUES.items() if cue.search(sentence.text)}
+    places = sentence.places
+    names.add(f"places:{min(len(places), 3)}" + ("+" if len(places) >= 3 else ""))
+    reading = recognise(lifted)
+    if reading is None or not reading.places:
+        names.add("rule:none")
+        return frozenset(names)
+    mentioned = sorted(reading.places, key=lambda p: int(p[1:]))
+    reverse = len(reading.places) > 1 and list(reading.places) == mentioned[::-1]
+    names.add(f"rule:{reading.pattern}" + (":reversed" if reverse else ""))
+    names.update(name for name, flag in (("rule:generic", reading.generic), ("rule:weak", reading.weak)) if flag)
+    return frozenset(names)
