@@ -9,7 +9,7 @@ a wrong plan. This is how a command worded by someone new is read; it is also ho
 threshold is chosen (the table's last part: what each threshold trades).
 
     .venv/bin/python benchmarks/mission_writers.py [--per-wording 1] [--writers w1,w2,w3] [--quick]
-        [--details out.jsonl] [--unseen new_writer.jsonl ...]
+        [--details out.jsonl] [--wordings file.jsonl] [--unseen new_writer.jsonl ...]
 
 `--quick` scores the shipped translator only (no threshold tables); `--unseen` adds the wordings of writers the
 data file does not hold yet, as test writers only (how the shipped model reads a new style); `--details`
@@ -81,11 +81,12 @@ def main() -> int:
     parser.add_argument("--writers", default="")
     parser.add_argument("--quick", action="store_true")
     parser.add_argument("--details", type=Path)
+    parser.add_argument("--wordings", type=Path, help="the wordings file (default: data/pattern_wordings.jsonl)")
     parser.add_argument("--unseen", type=Path, nargs="*", default=[],
                         help="wordings files of new writers (data/README.md schema, writer = file stem), scored with the "
                              "model trained on every writer of data/pattern_wordings.jsonl")
     args = parser.parse_args()
-    wordings = load_wordings()
+    wordings = load_wordings(args.wordings)
     for path in args.unseen:
         wordings += [replace(w, writer=path.stem, split="unseen") for w in load_wordings(path)]
     writers = [w for w in args.writers.split(",") if w] or sorted({w.writer for w in wordings} - {"team"})

@@ -89,10 +89,7 @@ def test_every_pattern_has_wordings_here() -> None:
     assert {pattern for _, pattern, *_ in CASES} == set(catalogue.PATTERNS)
 
 
-KNOWN_MISSES = {  # read wrong today, kept so that the day they are read right is seen (strict xfail)
-    f"keep visiting {K} and then {G} forever, and never go to {G} before {K}":
-        "the mission model reads it as fair patrolling (ordered and fair patrols are its weakest pair)",
-}
+KNOWN_MISSES: dict[str, str] = {}  # read wrong today, kept so that the day they are read right is seen (strict xfail)
 PARAMS = [pytest.param(*case, id=case[0][:50],
                        marks=[pytest.mark.xfail(strict=True, reason=KNOWN_MISSES[case[0]])] if case[0] in KNOWN_MISSES
                        else []) for case in CASES]

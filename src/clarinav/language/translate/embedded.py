@@ -48,6 +48,7 @@ SEEN_MAP_CONVENTION_SHARE = 0.9
 MODEL_MIN_MARGIN = 0.2  # calibrated on held-out folds: see docs/translation.md, "No confident guesses"
 MISSION_MIN_PROBABILITY = 0.4  # calibrated on held-out writers: see docs/translation.md
 MISSION_OVER_CUES = 0.4  # from this probability the mission model is preferred to the cue rules' reading
+MISSION_RULE_AGREEMENT = 0.3  # a cue rule's reading is offered only when the mission model gives it this much
 
 
 @dataclass(frozen=True)
@@ -70,11 +71,13 @@ class EmbeddedTranslator:
                  override_margin: float | None = None, skip_unknown_places: bool = False,
                  min_margin: float = MODEL_MIN_MARGIN, mission: MissionModel | None = None,
                  mission_min_probability: float = MISSION_MIN_PROBABILITY,
-                 mission_over_cues: float = MISSION_OVER_CUES) -> None:
+                 mission_over_cues: float = MISSION_OVER_CUES,
+                 mission_rule_agreement: float = MISSION_RULE_AGREEMENT) -> None:
         self._model = model
         self._mission = mission
         self.mission_min_probability = mission_min_probability
         self.mission_over_cues = mission_over_cues
+        self.mission_rule_agreement = mission_rule_agreement
         self.skip_unknown_places = skip_unknown_places
         self.use_model = use_model
         self.override_margin = override_margin
@@ -107,10 +110,19 @@ class EmbeddedTranslator:
 
     def candidates(self, lifted: LiftedInstruction, world: str = "") -> Iterator[LiftedAnswer]:
         """The readings of a lifted sentence on the map named `world`, best first (see the module doc)."""
+        from clarinav.language.translate.mission_model import OTHER, reading_label
+
         reading = recognise(lifted.lifted)
+        probabilities = (self.mission.probabilities(lifted.lifted) if self.use_model and self.override_margin is None
+                         and without_permissions(lifted.lifted) is None else {})  # read without the permission
+        mission = self.mission.read(lifted.lifted, probabilities) if probabilities else None
+        # When the mission model reads one pattern, a cue rule's reading it finds unlikely is not offered, nor
+        # the template model's (on mission commands by other writers both were wrong more often than right).
+        single = bool(probabilities) and max(probabilities, key=probabilities.__getitem__) != OTHER
+        if reading is not None and single and probabilities.get(
+                reading_label(reading.pattern, reading.places) or "", 0.0) < self.mission_rule_agreement:
+            reading = None
         pattern = LiftedAnswer("", f"pattern:{reading.pattern}", reading.formula) if reading else None
-        mission = (self.mission.read(lifted.lifted) if self.use_model and self.override_margin is None
-                   and without_permissions(lifted.lifted) is None else None)  # read without the permission
         sure = mission is not None and mission.probability >= self.mission_min_probability
         learned = LiftedAnswer("", f"mission:{mission.pattern}", mission.formula) if sure else None
         first = learned is not None and mission.probability >= self.mission_over_cues
@@ -130,7 +142,7 @@ class EmbeddedTranslator:
         if reading is not None and (reading.weak or reading.listed) and not learned_first:
             yield pattern
         prediction = (self.model.predict(lifted.lifted, len(lifted.slots), avoided_places(lifted.lifted))
-                      if self.use_model else None)
+                      if self.use_model and not single else None)
         if prediction is not None and (prediction.margin >= self.min_margin or learned_first):
             yield LiftedAnswer(prediction.template, "model")
         if reading is not None and (reading.weak or reading.explained) and (learned_first or not reading.listed):

@@ -98,6 +98,7 @@ def read_count(lifted: str, pattern: str = "exact_restricted_avoidance") -> int 
     return n if 1 <= n <= patterns.MAX_COUNT else None
 
 
+ASKS_FOR_ONE = frozenset({"past_avoidance", "future_avoidance"})  # of their two places, they require one at most
 ORDER_FREE = frozenset({"visit", "patrolling", "global_avoidance", "bound_reaction"})
 ORDERS_BY_BEFORE = frozenset({"sequenced_visit", "ordered_visit", "strictly_ordered_visit"})
 _BEFORE = re.compile(r"^(?:please )?(?:\w+ ){0,3}?(?:visit|go to|reach|see|stop by|head to|get to|check) (ph\d+) "
@@ -265,9 +266,14 @@ class MissionModel:
         places = list(dict.fromkeys(PLACEHOLDER.findall(lifted)))
         features = self.features_.transform([lifted])
         readings = {c: float(p) for c, p in zip(self.classes_, self.classifier_.predict_proba(features)[0])}
+        stated = stated_order(lifted)
+        if stated is not None:  # "visit ph0 before ph1" asks for both places, in this order
+            readings = {c: p for c, p in readings.items() if c not in ASKS_FOR_ONE}
         if self.factored and len(places) >= 2:
             ordered = [c for c in self.ordered_ if readings.get(c, 0.0) > 1e-4]
-            for pattern, p_late in zip(ordered, self._late(features, ordered)):
+            lateness = (self._late(features, ordered) if stated is None
+                        else [float(stated[0] != f"ph{places[0]}")] * len(ordered))
+            for pattern, p_late in zip(ordered, lateness):
                 p_reversed = p_late if pattern not in LATER_FIRST else 1.0 - p_late
                 readings[pattern + REVERSED] = readings[pattern] * p_reversed
                 readings[pattern] *= 1.0 - p_reversed
@@ -275,10 +281,11 @@ class MissionModel:
         total = sum(fitting.values())
         return {c: p / total for c, p in fitting.items()} if total > 0 else {}
 
-    def read(self, lifted: str) -> MissionReading | None:
+    def read(self, lifted: str, probabilities: dict[str, float] | None = None) -> MissionReading | None:
         """The most probable reading that fits the sentence, whatever its probability; None when that is
-    "other" (no single pattern) or nothing fits."""
-        ranked = sorted(self.probabilities(lifted).items(), key=lambda item: -item[1])
+        "other" (no single pattern) or nothing fits. `probabilities`: the sentence's, when already known."""
+        probabilities = self.probabilities(lifted) if probabilities is None else probabilities
+        ranked = sorted(probabilities.items(), key=lambda item: -item[1])
         if not ranked:
             return None
         best, probability = ranked[0]
@@ -324,6 +331,11 @@ def accuracy(model: MissionModel, lifted: Sequence[str], labels: Sequence[str]) 
         reading = model.read(text)
         hits.append(reading is not None and label_of(reading, text) == gold)
     return float(np.mean(hits)) if hits else 0.0
+
+
+def reading_label(pattern: str, places: Sequence[str]) -> str | None:
+    """The class of a reading over lifted atoms ("p1", "p0") in mission order, as `label` names it."""
+    return label(pattern, ["ph" + place[1:] for place in places])
 
 
 def label_of(reading: MissionReading, lifted: str) -> str:
