@@ -65,6 +65,11 @@ LOWER, UPPER, EXACT = "lower_restricted_avoidance", "upper_restricted_avoidance"
     ("visit ph0", EXACT, None),
     ("visit ph0 two or three times", EXACT, None),
     ("go to ph0 9 times", UPPER, None),
+    ("limit your visits to ph0 to a maximum of 3", UPPER, 3),
+    ("ph0 should be visited 2 or more separate times", LOWER, 2),
+    ("keep the number of visits to ph0 at or below five", UPPER, 5),
+    ("you may enter ph0 up to three times, and not once more", UPPER, 3),
+    ("visits to ph0: 4, exactly", EXACT, 4),
 ])
 def test_read_count(lifted: str, pattern: str, expected: int | None) -> None:
     assert read_count(lifted, pattern) == expected
@@ -77,6 +82,18 @@ def test_role_text_names_first_middle_and_last_places() -> None:
 def test_label_of_an_order_that_is_neither_mention_nor_reverse_is_none() -> None:
     assert label("sequenced_visit", ("ph1", "ph0", "ph2")) is None
     assert label("visit", ("ph0", "ph1")) == "visit"
+
+
+def test_a_pattern_whose_formula_ignores_the_order_has_one_class() -> None:
+    assert label("bound_reaction", ("ph1", "ph0")) == "bound_reaction"
+    assert label("global_avoidance", ("ph2", "ph0", "ph1")) == "global_avoidance"
+    assert label("delayed_reaction", ("ph1", "ph0")) == "delayed_reaction:reversed"
+
+
+def test_a_plain_before_asks_for_both_places() -> None:
+    model = train_mission_model([w for w in WORDINGS if w.split != "test"][:900], embeddings=False)
+    assert not {"past_avoidance", "past_avoidance:reversed", "future_avoidance"} & set(
+        model.probabilities("visit ph0 before ph1"))
 
 
 def test_a_model_reads_another_writers_phrasing() -> None:
