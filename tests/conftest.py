@@ -1,4 +1,5 @@
-"""Fixtures shared by several test packages: a fresh PostgreSQL schema per test, and a light detector.
+"""Fixtures shared by several test packages: a fresh PostgreSQL schema per test, and a light detector; and
+hypothesis derandomised, so that every run of the suite draws the same examples.
 
 The PostgreSQL variants need CLARINAV_TEST_DATABASE_URL (a scratch database the user may create schemas
 in; CI starts one); each test gets its own schema through the URL's search_path, so runs never see each
@@ -14,6 +15,10 @@ from collections.abc import Iterator
 from urllib.parse import parse_qsl, urlencode, urlsplit, urlunsplit
 
 import pytest
+from hypothesis import settings
+
+settings.register_profile("clarinav", derandomize=True, database=None)
+settings.load_profile("clarinav")
 
 DATABASE_URL_VAR = "CLARINAV_TEST_DATABASE_URL"
 

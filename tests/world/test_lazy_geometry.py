@@ -30,8 +30,9 @@ HEAVY = ("numpy", "shapely", "yaml", "scipy", "pydrake", "matplotlib", "sklearn"
        st.floats(-1e3, 1e3), st.floats(-1e3, 1e3), st.floats(1e-2, 1e2))
 def test_centre_and_area_are_shapelys(angles: list[float], cx: float, cy: float, radius: float) -> None:
     polygon = orient(Polygon([(cx + radius * math.cos(a), cy + radius * math.sin(a)) for a in sorted(angles)]))
-    if not polygon.is_valid or polygon.area < 1e-6:
-        return
+    vertices = polygon.exterior.coords[:-1]
+    if not polygon.is_valid or polygon.area < 1e-6 or len(set(vertices)) < len(vertices):
+        return  # a ring that repeats a vertex (angles 0 and 2 pi) is no polygon a world file holds
     region = Region(id="a", name="a", coords=tuple(polygon.exterior.coords[:-1]))
     assert region.center == (polygon.centroid.x, polygon.centroid.y)
     assert region.area == polygon.area
