@@ -35,7 +35,6 @@ def _re(pattern: str) -> re.Pattern[str]:
 
 
 PH = r"ph\d+"
-_BE = r"(?:is|are|be|been|being|was|were|get|gets|got)"
 _VISIT = (r"(?:visit\w*|go(?:es|ing)?|went|gone|head\w*|mov\w*|travel\w*|walk\w*|driv\w*|fly\w*|run\w*|reach\w*"
           r"|enter\w*|arriv\w*|get|getting|got|find\w*|pass\w*|see|seen|seeing|observ\w*|stop\w*|explor\w*"
           r"|navigat\w*|proceed\w*|frequent\w*|return\w*|touch\w*|cross\w*|make (?:your|its|the) way)")
@@ -410,10 +409,6 @@ def _starts_with_visit(sentence: _Sentence) -> bool:
 
 
 # --- order ---------------------------------------------------------------------------------------------
-_REVERSING = re.compile(r"\b(?:only after|but only after|not until|but not until|after|until|till|unless|once"
-                        r"|only once|only when|only if)\b")
-
-
 def mission_order(sentence: _Sentence, goals: list[str]) -> list[str]:
     """Goals in the order the sentence asks for: first mention, except where it says a place comes after
     the ones named later ("go to ph1 only after ph0", "do not visit ph2 until ph1", "before ph1, visit ph0")."""
@@ -501,16 +496,6 @@ def _topological(goals: list[str], pairs: set[tuple[str, str]]) -> list[str]:
 
 
 # --- the rules -------------------------------------------------------------------------------------------
-def _near(sentence: _Sentence, pattern: re.Pattern[str], atom: str, span: int = 5) -> bool:
-    """A cue within `span` words before an occurrence of `atom`."""
-    for i in sentence.occurrences:
-        if sentence.atom(i) == atom:
-            window = " ".join(sentence.words[max(0, i - span):i])
-            if pattern.search(window):
-                return True
-    return False
-
-
 def wait_reading(sentence: _Sentence, places: list[str]) -> Reading | None:
     """"stay in ph0 until ph1", "do not leave ph0 until you reach ph1": ph0 U ph1."""
     if len(places) != 2 or not UNTILISH.search(sentence.text):
