@@ -22,35 +22,14 @@ import argparse
 import collections
 import json
 import pathlib
-import re
 import sys
 import time
 
 import spot
 
 HERE = pathlib.Path(__file__).resolve().parent
-
-
-def parse(f):
-    """Spot formula from clarinav's Spot-style output (its weak next N equals X on infinite words)."""
-    try:
-        return spot.formula(f)
-    except SyntaxError:
-        return spot.formula(re.sub(r'(?<![\w"])N(?=[\s(!]|[A-Z])', "X", f))
-
-
-def mutex(fs):
-    atoms = sorted({str(a) for f in fs for a in spot.atomic_prop_collect(f)})
-    if len(atoms) < 2:
-        return spot.formula("1")
-    return spot.formula("G(" + " & ".join(f"!({a} & {b})" for i, a in enumerate(atoms) for b in atoms[i + 1:]) + ")")
-
-
-def equivalent(gold, got):
-    if spot.are_equivalent(gold, got):
-        return True, True
-    m = mutex([gold, got])
-    return False, spot.are_equivalent(spot.formula_And([m, gold]), spot.formula_And([m, got]))
+sys.path.insert(0, str(HERE.parent))
+from score import equivalent, parse  # noqa: E402  (the first held-out set's Spot comparison)
 
 
 def main():
