@@ -11,6 +11,7 @@ operator, so every formula gets a faithful reading.
 from __future__ import annotations
 
 from collections import Counter
+from collections.abc import Sequence
 from functools import lru_cache
 from itertools import permutations
 
@@ -52,6 +53,23 @@ def verbalize(formula: Formula, world: World) -> str:
     clauses.extend(_constraint(p, world) if _temporal(p) else f"at the start, {_literal(p, world)}"
                    for p in others)
     text = ", and ".join(clauses) if len(clauses) <= 2 else "; ".join(clauses[:-1]) + "; and " + clauses[-1]
+    return text[0].upper() + text[1:] + "."
+
+
+def verbalize_parts(parts: Sequence[tuple[Formula, bool]], world: World) -> str:
+    """A combination said part by part: each part's formula read as `verbalize` reads it, and a part that
+    follows the one before it ("then") said as such ("Visit the kitchen at least twice, then: go to the
+    garden.")."""
+    clauses: list[str] = []
+    for formula, follows in parts:
+        said = verbalize(formula, world).rstrip(".")
+        said = said[0].lower() + said[1:]
+        clauses.append(f"after that, {said}" if follows and clauses else said)
+    if len(clauses) == 1:
+        text = clauses[0]
+    else:
+        text = "; ".join(clauses[:-1]) + "; and " + clauses[-1] if len(clauses) > 2 else " and ".join(clauses) \
+            if clauses[1].startswith("after that") else ", and ".join(clauses)
     return text[0].upper() + text[1:] + "."
 
 

@@ -48,7 +48,10 @@ class LiftedAnswer:
     """A reading of a lifted sentence: a formula over the lifted atoms and who read it."""
 
     formula: Formula
-    source: str  # "pattern:...", "mission:...", "grammar", "convention" (as training labelled it), "model"
+    source: str  # "pattern:...", "mission:...", "grammar", "convention" (as training labelled it), "model",
+    # "combination:..." (several parts, combinations.py)
+    parts: tuple[tuple[Formula, bool], ...] = ()  # a combination's parts, and whether each follows the last
+    unnegated: frozenset[str] = frozenset()  # places a combination's parts name with no negation word at all
 
 
 class EmbeddedTranslator:
@@ -114,15 +117,22 @@ class EmbeddedTranslator:
         sure = mission is not None and mission.probability >= self.mission_min_probability
         learned = LiftedAnswer(mission.formula, f"mission:{mission.pattern}") if sure else None
         first = learned is not None and mission.probability >= self.mission_over_cues
+        parsed = parse_lifted(lifted.lifted)
+        # Several patterns at once, read part by part, unless the grammar or the mission model reads one
+        combined = self._combination(lifted.lifted) if not first and not parsed.confident else None
+        if combined is not None:
+            yield combined
         if first:
             yield learned
         if reading is not None and not reading.generic and not reading.weak:
             yield pattern
         if learned is not None and not first:
             yield learned
-        parsed = parse_lifted(lifted.lifted)
         if parsed.confident:
             yield LiftedAnswer(parsed.formula, "grammar")
+        combined = self._combination(lifted.lifted) if first or parsed.confident else None
+        if combined is not None:
+            yield combined
         if reading is not None and (reading.weak or reading.listed):
             yield pattern
         prediction = (self.model.predict(lifted.lifted, len(lifted.slots), avoided_places(lifted.lifted))
@@ -131,6 +141,18 @@ class EmbeddedTranslator:
             yield LiftedAnswer(prediction.template, "model")
         if reading is not None and (reading.weak or reading.explained) and not reading.listed:
             yield pattern
+
+    def _combination(self, lifted: str) -> LiftedAnswer | None:
+        """The sentence read as several patterns at once (combinations.py), or None."""
+        from clarinav.language.translate.combinations import read_combination, unnegated
+
+        read = read_combination(lifted, self.mission if self.use_model else None)
+        if read is None:
+            return None
+        formula, parts = read
+        names = "+".join(part.source.split(":")[-1] for part in parts)
+        return LiftedAnswer(formula, f"combination:{names}",
+                            tuple((part.formula, part.part.then) for part in parts), unnegated(parts))
 
     def translate(self, text: str, world: World, grounding: Grounding | None = None) -> Translation:
         """`grounding`: the caller's grounding of `text`, read instead of grounding it again."""
@@ -170,14 +192,19 @@ class EmbeddedTranslator:
 
     def _checked(self, answer: LiftedAnswer, lifted: LiftedInstruction, world: World) -> tuple[Translation | None, str]:
         """The answer as a translation over the map when it passes the final check, else why it does not."""
-        from clarinav.language.verbalize import verbalize
+        from clarinav.language.verbalize import verbalize, verbalize_parts
         from clarinav.ltl import to_spot
 
         formula, warnings = fill(answer.formula, lifted.slots, world)
+        if answer.unnegated:  # a negation cue of one clause does not reach into a clause without any
+            lifted = replace(lifted, slots=tuple(replace(slot, negated=False) if f"p{n}" in answer.unnegated
+                                                 else slot for n, slot in enumerate(lifted.slots)))
         reason = self._problem(formula, lifted, world)
         if reason is not None:
             return None, reason
-        return Translation(ltl=to_spot(formula), formula=formula, english=verbalize(formula, world),
+        english = (verbalize_parts([(fill(part, lifted.slots, world)[0], then) for part, then in answer.parts], world)
+                   if answer.parts else verbalize(formula, world))
+        return Translation(ltl=to_spot(formula), formula=formula, english=english,
                            translator=f"{self.name}:{answer.source}", warnings=warnings), ""
 
     def _best_guess(self, lifted: LiftedInstruction, world: World) -> Translation | None:
