@@ -5,6 +5,10 @@ from __future__ import annotations
 import pytest
 
 from clarinav.language.text import (
+    NEGATION_CUES,
+    NEGATION_WORDS,
+    VERB_NEGATORS,
+    alternation,
     american,
     british,
     has_negation,
@@ -58,6 +62,22 @@ def test_contractions_and_punctuation():
 )
 def test_negation_cues(text, expected):
     assert has_negation(text) is expected
+
+
+@pytest.mark.parametrize("negator", VERB_NEGATORS)
+def test_every_reader_takes_its_negation_words_from_the_one_vocabulary(negator):
+    from clarinav.language.translate.lexicon import tokens
+    from clarinav.language.translate.recognise import negated_places
+
+    sentence = f"go to ph0 and {negator} enter ph1"
+    assert has_negation(sentence)
+    assert negated_places(sentence) == {"p1"}
+    assert tokens(sentence) == ["VISIT", "ph0", "AND", "NOTGO", "ph1"]
+
+
+def test_negation_vocabulary_as_regex_groups():
+    assert set(NEGATION_WORDS) <= NEGATION_CUES
+    assert alternation(VERB_NEGATORS, "no", but=("not",)) == "(?:never|cannot|can not|no)"
 
 
 def test_negation_at_a_position():

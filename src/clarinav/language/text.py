@@ -15,7 +15,8 @@ Every component that reads words goes through these functions, so that "isn't" a
 - `NEGATION_CUES`, `NEGATION_PAIRS`, `negation_at`, `has_negation`: the words that put what follows under a
   negation ("avoid", "never", "not", "without", "stay out of", "steer clear of"); grounding reads them into
   each mention's `negated` flag, which the translator uses; `negates_description`: a phrase that describes
-  its place by what it is not ("the room that isn't red");
+  its place by what it is not ("the room that isn't red"); `NOT_WORDS`, `VERB_NEGATORS`, `NEGATION_WORDS`,
+  `NEGATED_AUXILIARIES` and `alternation`: the same vocabulary as the regex groups of the translator's cues;
 - `YES_WORDS`, `NO_WORDS`, `read_yes_no`: replies to a yes/no question.
 
 Plain tables and a regex are enough: the words are closed classes of English, small and easy to audit.
@@ -51,8 +52,17 @@ SPLIT_NEGATIONS = {"isn": "is", "aren": "are", "wasn": "was", "weren": "were", "
                    "didn": "did", "can": "can", "won": "will", "shouldn": "should", "mustn": "must",
                    "couldn": "could", "wouldn": "would", "hasn": "has", "haven": "have", "hadn": "had"}
 
-NEGATION_CUES = frozenset({"avoid", "never", "not", "no", "without", "except", "excluding", "nor", "neither",
-                           "bypass", "skip", "dont", "cannot", "outta"})
+# The one negation vocabulary, in the words `normalise_text` writes. Grounding reads it through `negation_at`
+# (NEGATION_CUES); the translator's cue patterns (translate/recognise.py, translate/lexicon.py) are regex groups
+# built from these tuples with `alternation`, so a new way of saying "not" is one edit here.
+NOT_WORDS = ("never", "not", "cannot")  # one word that negates the verb after it: "never enter", "cannot go back"
+VERB_NEGATORS = (*NOT_WORDS, "can not")  # ... and "cannot" written as two words
+NEGATING_DETERMINER = "no"  # "no entry", "no going back"
+WITHOUT = "without"  # "without entering"
+CORRELATIVE_NEGATORS = ("neither", "nor")
+NEGATION_WORDS = (*NOT_WORDS, NEGATING_DETERMINER, WITHOUT, *CORRELATIVE_NEGATORS)  # each opens a negation
+NEGATED_AUXILIARIES = ("do not", "does not", "dont", "must not", "should not", "may not")
+NEGATION_CUES = frozenset({*NEGATION_WORDS, "dont", "avoid", "except", "excluding", "bypass", "skip", "outta"})
 NEGATION_PAIRS = frozenset({("out", "of"), ("away", "from"), ("other", "than"), ("apart", "from"), ("clear", "of")})
 # The cues that negate a description rather than an action ("the room that is not red", "any room other
 # than the lab", "the non-smoking room"): what a place is not, so the place is every other one.
@@ -78,6 +88,13 @@ _WORD_BREAKS = re.compile(r"[^\w\s,.;!?]")
 _SPLIT_NEGATION = re.compile(rf"\b({'|'.join(sorted(SPLIT_NEGATIONS, key=len, reverse=True))}) ?t\b")
 _GLUED_NEGATION = re.compile(r"\b(do|does|did|is|are|was|were|should|must|could|can|would) ?nt\b")
 _REPLY_WORDS = re.compile(r"[a-z']+")
+
+
+def alternation(*groups: str | Sequence[str], but: Sequence[str] = ()) -> str:
+    """The words of `groups` (tuples or single words), less those in `but`, as one regex group: "(?:never|not|
+    cannot)". How the translator's cue patterns take their negation words from the vocabulary above."""
+    words = [w for g in groups for w in ((g,) if isinstance(g, str) else g)]
+    return "(?:" + "|".join(w for w in words if w not in but) + ")"
 
 
 def without_accents(word: str) -> str:

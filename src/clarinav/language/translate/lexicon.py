@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import re
 
-from clarinav.language.text import normalise_text
+from clarinav.language.text import NEGATED_AUXILIARIES, NEGATING_DETERMINER, VERB_NEGATORS, alternation, normalise_text
 
 _GO = r"(?:go(?:es|ing)?|got|went|gone|move(?:s|d)?|moving|head(?:s|ed|ing)?|navigate(?:s|d)?|navigating|travel(?:s|led|ling|ing)?" \
       r"|proceed(?:s|ed|ing)?|walk(?:s|ed|ing)?|drive(?:s|ing)?|fly(?:ing)?|run(?:ning)?|get(?:ting)?|(?:make|find) (?:your|its|the|a) way|continue)" \
@@ -19,7 +19,7 @@ _ENTER = r"(?:enter(?:s|ed|ing)?|visit(?:s|ed|ing)?|check(?:s|ed|ing)?(?: on| in
 _INTO = r"(?:to|into|in|inside|towards?|over to|on to|onto|up to|down to|at)"
 _THROUGH = r"(?:through|thru|via|across|by way of)"
 _TRAVERSE = rf"(?:(?:{_GO}|pass(?:es|ed|ing)?|cross(?:es|ed|ing)?|cut(?:ting)?) {_THROUGH}|cross(?:es|ed|ing)?|pass(?:es|ed|ing)?)"
-_NEG = r"(?:do not|does not|dont|never|not|must not|should not|cannot|can not|may not|no)(?: to)?"
+_NEG = rf"{alternation(NEGATED_AUXILIARIES, VERB_NEGATORS, NEGATING_DETERMINER)}(?: to)?"
 
 # (pattern, token); earlier patterns win, so longer phrases come first.
 LEXICON: tuple[tuple[str, str], ...] = (

@@ -19,6 +19,8 @@ import re
 from dataclasses import dataclass, field
 from functools import lru_cache
 
+from clarinav.language.text import (NEGATING_DETERMINER, NEGATION_WORDS, NOT_WORDS, VERB_NEGATORS, WITHOUT,
+                                    alternation)
 from clarinav.language.text import normalise_text as normalise
 from clarinav.language.translate import patterns
 from clarinav.ltl import Atom, Formula, conj
@@ -40,7 +42,7 @@ _VISIT = (r"(?:visit\w*|go(?:es|ing)?|went|gone|head\w*|mov\w*|travel\w*|walk\w*
           r"|navigat\w*|proceed\w*|frequent\w*|return\w*|touch\w*|cross\w*|make (?:your|its|the) way)")
 
 # How long: tasks that never end.
-PATROL = _re(r"keep(?:s|ing)? (?:on )?\w+ing(?= (?:\w+ ){0,2}?ph\d)|never (?:ever )?stop|(?:do|does|should|must|will) not (?:ever )?stop(?! until)"
+PATROL = _re(r"keep(?:s|ing)? (?:on )?\w+ing(?= (?:\w+ ){0,2}?ph\d)|never (?:ever )?stop"
              r"|not (?:ever )?stop(?! until)|without (?:ever )?stopping|infinite\w*|continuous\w*|continual\w*"
              r"|continu\w* (?:to )?(?:visit|mov|go|stop|travel|patrol|head|walk|driv|fly|pass|check|explor|frequent|cycl)\w*|finite number|forever"
              r"|indefinite\w*|endless\w*|perpetual\w*|repeatedly|over and over|again and again|time after time"
@@ -54,10 +56,11 @@ PATROL = _re(r"keep(?:s|ing)? (?:on )?\w+ing(?= (?:\w+ ){0,2}?ph\d)|never (?:eve
 # How strictly: no place twice before its successor.
 STRICT = _re(r"(?:only|exactly|just|precisely) (?:once|one time)|once (?:each|only|and only once)|one time only"
              r"|each (?:\w+ )?(?:only |just |exactly )?(?:once|one time)|a single (?:time|visit)|single visit"
-             r"|(?:no|not|never|without|or|nor|cannot|can not|do not) (?:\w+ ){0,2}?re ?(?:visit|enter|turn|peat)\w*"
+             rf"|{alternation(VERB_NEGATORS, NEGATING_DETERMINER, WITHOUT, 'or', 'nor')} (?:\w+ ){{0,2}}?re ?(?:visit|enter|turn|peat)\w*"
              r"|re ?visit\w* (?:is|are) not|revisiting|repetitions?|repeated visits|without (?:going|coming) back"
-             r"|(?:never|not|cannot|can not|no) (?:\w+ ){0,2}?(?:go|come|head|get|going|coming) back"
-             r"|(?:never|not|without|cannot|can not) (?:\w+ ){0,3}?again|once you leave (?:\w+ ){0,2}?(?:cannot|can not|never)"
+             rf"|{alternation(VERB_NEGATORS, NEGATING_DETERMINER)} (?:\w+ ){{0,2}}?(?:go|come|head|get|going|coming) back"
+             rf"|{alternation(VERB_NEGATORS, WITHOUT)} (?:\w+ ){{0,3}}?again"
+             rf"|once you leave (?:\w+ ){{0,2}}?{alternation(VERB_NEGATORS, but=('not',))}"
              r"|no (?:second|repeat) visits?|not twice|never twice|at most once each|(?:exact|very) same"
              r"|one visit (?:each|per)|visit (?:each|every) (?:\w+ ){0,2}?once")
 
@@ -65,8 +68,8 @@ STRICT = _re(r"(?:only|exactly|just|precisely) (?:once|one time)|once (?:each|on
 ORDERED = _re(r"only then|and only then|only (?:after|once|when|if)|not (?:until|before)|until|till|unless"
               r"|(?:specific|strict|strictly|exact|particular|given|precise|fixed|right|correct|same) (?:order|sequence)"
               r"|strict(?:ly)? (?:in )?(?:this |that |the )?(?:order|sequence)|out of (?:turn|order|sequence)"
-              r"|without skipping|skip\w*|in turn|successor|predecessor|preced\w*|do not (?:\w+ ){0,3}?before"
-              r"|(?:cannot|can not|not|never|must not|should not) (?:\w+ ){0,3}?before|prior to"
+              r"|without skipping|skip\w*|in turn|successor|predecessor|preced\w*"
+              rf"|{alternation(VERB_NEGATORS)} (?:\w+ ){{0,3}}?before|prior to"
               r"|in the (?:order|sequence) (?:given|listed|stated|written|named)")
 
 SEQUENCE = _re(r"then|after|afterwards?|followed by|follow(?:ed)? up|next|later|subsequently|before|finally|lastly"
@@ -85,25 +88,26 @@ ANY_ORDER = _re(r"(?:any|no|whatever|arbitrary|no particular|no specific|an arbi
 
 FAIR = _re(r"alternat\w*|equally|the same number of times|as often as|fair\w*|evenly|in turns|tak\w* turns")
 
-NEG = (r"(?:never|not|no|cannot|avoid\w*|without|none(?: of| among)?|neither|nor|stay\w* (?:away|out|clear)"
+NEG = (rf"(?:{alternation(NEGATION_WORDS)}|avoid\w*|none(?: of| among)?|stay\w* (?:away|out|clear)"
        r"|keep\w* (?:away|out|clear|off)|steer\w* clear|bypass\w*|prohibit\w*|forbid\w*|exclud\w*|shun\w*"
        r"|refrain\w*|skip\w*|ignore|evade|dodge)")
 _NEG_CUE = _re(NEG)
 # Words that follow a negation word without negating a place: "never stop visiting", "without returning".
-_NOT_PLACE_NEGATION = _re(r"(?:never|not|without|no) (?:ever )?(?:stop\w*|ceas\w*|skip\w*|quit\w*|limits?|end\w*"
+_NOT_PLACE_NEGATION = _re(rf"{alternation(NEGATION_WORDS, but=('cannot', 'neither', 'nor'))} (?:ever )?(?:stop\w*|ceas\w*|skip\w*|quit\w*|limits?|end\w*"
                           r"|re ?\w+|go\w* back|com\w* back|leav\w*|exit\w*|stay\w*|remain\w*|fewer|less|more"
                           r"|finite|infinite\w*|only|once|twice|just|until|till|before|allowed to (?:cease|stop))"
-                          r"|(?:never|not|no) (?:ever )?\w+ (?:away from|outside|out of|off of)"
+                          rf"|{alternation(NOT_WORDS, NEGATING_DETERMINER, but=('cannot',))} (?:ever )?\w+ (?:away from|outside|out of|off of)"
                           r"|prohibited from not|not allowed to (?:cease|stop|quit)|cannot (?:stop|cease)")
+# "cannot" is read as the modal "can" and "not".
 _AFTER_NEG = _re(r"(?:should|must|can|could|may|might|will|would|is|are|has to|have to|need to|needs to)? ?"
-                 r"(?:never|not|no longer) (?:\w+ ){0,3}?(?:visit\w*|enter\w*|reach\w*|allow\w*|permitted|true"
+                 rf"{alternation(NOT_WORDS, 'no longer', but=('cannot',))} (?:\w+ ){{0,3}}?(?:visit\w*|enter\w*|reach\w*|allow\w*|permitted|true"
                  r"|hold|happen|occur|go\w*|touch\w*|approach\w*|set foot)|(?:is|are) (?:off limits|forbidden"
                  r"|prohibited|banned|not allowed|out of bounds|closed|to be avoided)|can never")
 CONDITION_BEFORE = re.compile(r"\b(?:until|till|before|when|whenever|once|if|as soon as)\s*$")
 CLAUSE_END = {".", "then", "but", "while", "whilst", ";", "finally", "afterwards", "thereafter", "also"}
 
 STAY = _re(r"stay\w*|remain\w*|wait\w*|linger\w*|keep(?:ing)? (?:going on|being|standing|waiting)|hold\w*|sit"
-           r"|(?:not|never|cannot|can not) (?:\w+ ){0,2}?(?:leave|leaving|exit\w*|depart\w*|go (?:\w+ ){0,2}?from"
+           rf"|{alternation(VERB_NEGATORS)} (?:\w+ ){{0,2}}?(?:leave|leaving|exit\w*|depart\w*|go (?:\w+ ){{0,2}}?from"
            r"|move (?:\w+ ){0,2}?from)|releases|leave (?:\w+ )?(?:only )?(?:after|once|when)|feel free to leave"
            r"|you (?:can|may) leave|(?:go|move) (?:to )?(?:anywhere|any ?where|elsewhere|other places?)"
            r" (?:\w+ )?from")
@@ -288,14 +292,13 @@ _EXACT = _re(r"exactly|precisely|only and only|no more and no less|no more or le
              r"|no less or more|no more and no fewer|not more and not less|not fewer and not more|just")
 _UPPER = _re(r"at most|no more than|not more than|up to|(?:a )?maximum|max|or fewer|or less|equal (?:to )?or less"
              r"|less than or equal|fewer than or equal|at the most|tops|no greater than|not exceed\w*|lock\w*"
-             r"|no longer|(?:never|not|cannot|can not) (?:\w+ ){0,4}?(?:again|re ?enter\w*|re ?visit\w*|come back"
+             rf"|no longer|{alternation(VERB_NEGATORS)} (?:\w+ ){{0,4}}?(?:again|re ?enter\w*|re ?visit\w*|come back"
              r"|go back|return)|limit\w*")
 _LOWER = _re(r"at least|(?:a )?minimum|no fewer than|no less than|not less than|or more|equal (?:to )?or more"
              r"|more than or equal|at minimum|or greater|not fewer than|as many as you (?:like|want)")
-_CAP = _re(r"lock\w*|no longer|(?:never|not|cannot|can not) (?:\w+ ){0,5}?(?:again|re ?enter\w*|re ?visit\w*"
+_CAP = _re(rf"lock\w*|no longer|{alternation(VERB_NEGATORS)} (?:\w+ ){{0,5}}?(?:again|re ?enter\w*|re ?visit\w*"
            r"|come back|go back|return\w*)")
-_NEGATED = _re(r"cannot|can not|not|never|no|prohibited|forbidden|must not|should not|may not|not allowed"
-               r"|not permitted|disallowed")
+_NEGATED = _re(rf"{alternation(VERB_NEGATORS, NEGATING_DETERMINER)}|prohibited|forbidden|disallowed")
 _IMPERATIVE_EXACT = _re(r"(?:and|,) (?:then )?(?:never|do not|not|stop|no more|nothing more|don t|leave)"
                         r"|never (?:\w+ ){0,3}?(?:again|anymore|back)|(?:and|then) leave")
 
