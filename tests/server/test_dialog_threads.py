@@ -95,3 +95,23 @@ def test_sessions_of_different_users_run_side_by_side(service):
         outcomes = list(pool.map(dialog, users))
     assert outcomes == ["plan"] * len(users)
     assert service.translator.calls == len(users)
+
+
+def test_turns_load_only_the_translator(database, translator, monkeypatch):
+    def no_detector():
+        raise AssertionError("a turn loaded the ambiguity detector")
+
+    monkeypatch.setattr("clarinav.dialog.session.default_detector", no_detector)
+    store = ServerDatabase(database, durable=False)
+    dialogs = DialogService(store, WorldCatalogue(WORLDS, store), translator=translator)
+    try:
+        dialogs.load_models()
+        user, _ = store.add_user("alice")
+        asked = dialogs.create(user, "paper", "go to the room", confirm=False, max_questions=3)
+        assert asked.events[-1]["type"] == "question"
+        planned = dialogs.post(user, asked.session, "the red room")
+        assert planned.events[-1]["type"] == "plan"
+        assert dialogs.detector is None
+    finally:
+        dialogs.close()
+        store.close()

@@ -32,7 +32,6 @@ def run(args: argparse.Namespace) -> int:
     import tempfile
 
     from clarinav.dialog import DialogSession
-    from clarinav.dialog.session import default_detector
     from clarinav.dialog.transcript import USER, render
     from clarinav.memory import open_store
     from clarinav.planning import plot_plan
@@ -42,7 +41,6 @@ def run(args: argparse.Namespace) -> int:
     world = load_world(worlds_dir() / WORLD)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    default_detector()
     print(f"Map '{world.name}': {world.description}")
     path = out / "plan.png"
     drawn = False

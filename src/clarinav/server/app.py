@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 from importlib import resources
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from fastapi import FastAPI
 from fastapi.responses import FileResponse, JSONResponse
@@ -27,13 +27,18 @@ from clarinav.server.services import open_services
 from clarinav.server.settings import ServerSettings, settings_from_environment
 from clarinav.server.throttle import FailedLoginThrottle
 
+if TYPE_CHECKING:
+    from clarinav.dialog.understanding import Detector
+    from clarinav.language.translate import Translator
+
 STATIC = resources.files("clarinav.server") / "static"
 PAGE_HEADERS = {"Content-Security-Policy": "default-src 'self'; img-src 'self' data: blob:; object-src 'none'; "
                                            "frame-ancestors 'none'",
                 "X-Content-Type-Options": "nosniff", "Referrer-Policy": "no-referrer"}
 
 
-def create_app(settings: ServerSettings | None = None, *, detector: Any = None, translator: Any = None) -> FastAPI:
+def create_app(settings: ServerSettings | None = None, *, detector: Detector | None = None,
+               translator: Translator | None = None) -> FastAPI:
     """The app for one server process; `detector`/`translator` replace the default language models."""
     chosen = settings or ServerSettings()
 

@@ -12,8 +12,9 @@ writes them as the user answers), which is what the user said either way.
 
 Turns run on a small pool of dialog threads (`dialog_threads()`), so a cheap question turn does not wait
 behind another user's 300 ms plan: Python switches threads every few milliseconds, and BLAS and SQLite
-release the GIL while they work. The models are shared by the threads: they are loaded once under a lock
-(`load_models`), and the embedding cache opens one SQLite connection per thread. A session's own turns
+release the GIL while they work. The models are shared by the threads: the one a turn uses, the translator,
+is loaded once under a lock (`load_models`; the ambiguity detector decides nothing in a turn, so it is not
+loaded), and the embedding cache opens one SQLite connection per thread. A session's own turns
 never run at once: a per-session lock orders them within the process, and a turn whose session changed
 while it waited is refused (409) before it runs.
 """
@@ -29,12 +30,16 @@ import weakref
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
-from typing import Any, TypeVar
+from typing import TYPE_CHECKING, Any, TypeVar
 
 from clarinav.dialog import DialogSession, PlanEvent
 from clarinav.server.database import ConflictError, ServerDatabase, SessionRecord, User
 from clarinav.server.worlds import WorldCatalogue
 from clarinav.timing import add_time, phase
+
+if TYPE_CHECKING:
+    from clarinav.dialog.understanding import Detector
+    from clarinav.language.translate import Translator
 
 T = TypeVar("T")
 MAX_TURNS = 400
@@ -63,10 +68,11 @@ class FinishedSessionError(ConflictError):
 
 
 class DialogService:
-    """Creates and continues users' sessions; `detector` and `translator` are shared by every session."""
+    """Creates and continues users' sessions; `detector` and `translator` are shared by every session (a
+    session without a detector loads the default one only if its `ambiguity` is read, which no turn does)."""
 
-    def __init__(self, database: ServerDatabase, worlds: WorldCatalogue, *, detector: Any = None,
-                 translator: Any = None) -> None:
+    def __init__(self, database: ServerDatabase, worlds: WorldCatalogue, *, detector: Detector | None = None,
+                 translator: Translator | None = None) -> None:
         self.database, self.worlds = database, worlds
         self.detector, self.translator = detector, translator
         self._workers = ThreadPoolExecutor(max_workers=dialog_threads(), thread_name_prefix="clarinav-dialog")
@@ -75,14 +81,11 @@ class DialogService:
         self._models_lock = threading.Lock()
 
     def load_models(self) -> None:
-        """Load the default detector and translator once, before threads share them (no double loading)."""
-        if self.detector is not None and self.translator is not None:
+        """Load the default translator once, before threads share it (no double loading): the one model every
+        turn that plans uses."""
+        if self.translator is not None:
             return
         with self._models_lock:
-            if self.detector is None:
-                from clarinav.dialog.session import default_detector
-
-                self.detector = default_detector()
             if self.translator is None:
                 from clarinav.language.translate import default_translator
 

@@ -5,12 +5,16 @@ from __future__ import annotations
 import gc
 import logging
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING
 
 from clarinav.server.database import ServerDatabase
 from clarinav.server.dialogs import DialogService
 from clarinav.server.settings import ServerSettings
 from clarinav.server.worlds import UploadQuota, WorldCatalogue
+
+if TYPE_CHECKING:
+    from clarinav.dialog.understanding import Detector
+    from clarinav.language.translate import Translator
 
 log = logging.getLogger("clarinav.server")
 
@@ -27,8 +31,9 @@ class Services:
         self.database.close()
 
 
-def open_services(settings: ServerSettings, *, detector: Any = None, translator: Any = None) -> Services:
-    """Open the database (migrating it) and, with `settings.warm_up`, load the language models now."""
+def open_services(settings: ServerSettings, *, detector: Detector | None = None,
+                  translator: Translator | None = None) -> Services:
+    """Open the database (migrating it) and, with `settings.warm_up`, load the language models turns use now."""
     database = ServerDatabase(settings.database_location(), durable=settings.durable)
     dialogs = None
     try:
@@ -72,11 +77,12 @@ WARMED_WORLDS = 32
 
 
 def _warm_up(dialogs: DialogService) -> None:
-    """Load the models and plan once on a two-cell grid (on a dialog thread), so the first user does not
-    wait for training, imports and caches; then, on each directory world, ground a phrase, compare a word
-    with the map's names by meaning (which loads the embedder that grounds places by meaning and embeds
-    the map's names and their synonyms: 0.8 s on the first unknown phrase of a process otherwise) and build
-    its planning graph. A world that fails here is left for its first request to report."""
+    """Load the translator, translate, plan and compare a word with the map's names by meaning once on a
+    two-cell grid (on a dialog thread), so the first user does not wait for training, imports and caches;
+    then, on each directory world, ground a phrase, compare a word with the map's names by meaning (which
+    loads the embedder that grounds places by meaning and embeds the map's names and their synonyms: 0.8 s
+    on the first unknown phrase of a process otherwise) and build its planning graph. The ambiguity detector
+    is not loaded: no turn uses it. A world that fails here is left for its first request to report."""
     from clarinav.language.grounding import ground
     from clarinav.language.grounding.index import index_of
     from clarinav.language.grounding.synonyms import similar
@@ -87,8 +93,8 @@ def _warm_up(dialogs: DialogService) -> None:
 
     dialogs.load_models()
     world = grid_world(1, 2)
-    dialogs.detector.analyze("go to cell 0 1", world)
     plan(world, translate("go to cell 0 1", world, translator=dialogs.translator).formula)
+    similar(index_of(world), "room")
     for name in dialogs.worlds.file_names()[:WARMED_WORLDS]:
         try:
             served = dialogs.worlds.get(name)

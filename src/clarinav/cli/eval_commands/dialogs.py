@@ -27,20 +27,14 @@ def run(args: argparse.Namespace) -> int:
 
     from clarinav.dialog import DialogSession
     from clarinav.dialog.scenarios import DEFAULT_SCENARIOS, load_scenarios, markdown, run_scenario, summary
-    from clarinav.dialog.session import default_detector
     from clarinav.language.ambiguity.data import world_named
-
-    scenarios = load_scenarios(args.scenarios or DEFAULT_SCENARIOS)
-    detector = default_detector()
-
-    def make_session(world, user, **options):
-        return DialogSession(world, user, detector=detector, **options)
 
     import sys
 
     from tqdm import tqdm
 
-    results = [run_scenario(s, world_named, make_session)
+    scenarios = load_scenarios(args.scenarios or DEFAULT_SCENARIOS)
+    results = [run_scenario(s, world_named, DialogSession)
                for s in tqdm(scenarios, desc="scripted dialogs", unit="scenario", file=sys.stderr)]
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
