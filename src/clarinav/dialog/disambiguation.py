@@ -14,9 +14,12 @@ import sys
 import tempfile
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from clarinav.dialog.session import DialogSession
 
 
 @dataclass(frozen=True)
@@ -35,7 +38,7 @@ class Pair:
     dataset_after: float
 
 
-def _reply_until_settled(session: Any, text: str, answer: str) -> bool:
+def _reply_until_settled(session: DialogSession, text: str, answer: str) -> bool:
     """Feed the answer to every clarifying question; True when the session got past clarification."""
     from clarinav.dialog.events import Infeasible, Question
 

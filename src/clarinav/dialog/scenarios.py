@@ -17,11 +17,17 @@ import tempfile
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from clarinav.errors import InputError, Location
 from clarinav.resources import data_file
 from clarinav.world import World
+
+if TYPE_CHECKING:
+    from clarinav.dialog.events import Event
+    from clarinav.dialog.session import DialogSession
+    from clarinav.ltl import Formula
+    from clarinav.memory import PreferenceStore
 
 DEFAULT_SCENARIOS = data_file("dialogs.jsonl")
 OUTCOMES = ("plan", "infeasible")
@@ -149,13 +155,16 @@ def load_scenarios(path: Path | str = DEFAULT_SCENARIOS) -> list[Scenario]:
     return scenarios
 
 
-def _equivalent(ltl: str, expected: str, world: World) -> bool:
+def _equivalent(formula: Formula | str, expected: str, world: World) -> bool:
+    """Whether the session's formula (an errand's stored record is text) means the expected text's one."""
     from clarinav.ltl import equivalent, parse
 
-    return bool(equivalent(parse(ltl), parse(expected), world.atoms))
+    got = parse(formula) if isinstance(formula, str) else formula
+    return bool(equivalent(got, parse(expected), world.atoms))
 
 
-def _conversation_problems(script: ScriptedSession, session: Any, events: list[Any], world: World) -> list[str]:
+def _conversation_problems(script: ScriptedSession, session: DialogSession, events: list[Event],
+                           world: World) -> list[str]:
     from clarinav.dialog.events import Info
 
     problems = []
@@ -179,12 +188,12 @@ def _conversation_problems(script: ScriptedSession, session: Any, events: list[A
     return problems
 
 
-def run_session(script: ScriptedSession, world: World, store: Any, make_session: Callable[..., Any]
-                ) -> SessionResult:
+def run_session(script: ScriptedSession, world: World, store: PreferenceStore,
+                make_session: Callable[..., DialogSession]) -> SessionResult:
     from clarinav.dialog.events import Infeasible, PlanEvent, Question
 
     session = make_session(world, script.user, store=store, max_questions=3, confirm=script.confirm)
-    events: list[Any] = []
+    events: list[Event] = []
     for turn in script.turns:
         if session.finished:
             break
@@ -204,7 +213,8 @@ def run_session(script: ScriptedSession, world: World, store: Any, make_session:
     problems = []
     if outcome != script.outcome:
         problems.append(f"ended with {outcome}, expected {script.outcome}")
-    if script.expected_ltl is not None and (ltl is None or not _equivalent(ltl, script.expected_ltl, world)):
+    if script.expected_ltl is not None and (session.task is None
+                                            or not _equivalent(session.task, script.expected_ltl, world)):
         problems.append(f"formula {ltl} is not equivalent to {script.expected_ltl}")
     if script.expected_ltl is None and ltl is not None:
         problems.append(f"expected no formula, got {ltl}")
@@ -213,8 +223,8 @@ def run_session(script: ScriptedSession, world: World, store: Any, make_session:
     return SessionResult(not problems, ltl, questions, outcome, problems)
 
 
-def run_scenario(scenario: Scenario, world_named: Callable[[str], World], make_session: Callable[..., Any]
-                 ) -> ScenarioResult:
+def run_scenario(scenario: Scenario, world_named: Callable[[str], World],
+                 make_session: Callable[..., DialogSession]) -> ScenarioResult:
     """Run every session of a scenario against one fresh temporary memory."""
     from clarinav.memory import open_store
 
