@@ -426,8 +426,7 @@ class DialogSession:
                                      f"{name_of(choice.chosen, self.world)}.",
                        {"replaced": choice.chosen, "region": region}))
         self.choices.append(replace(choice, chosen=region))
-        self.text = embedded_rewrite(self.text, issue, (region,), self.world)
-        self.rewrites.append(self.text)
+        self._embedded_rewrite(issue, region)
         self._go(State.CHECK_AMBIGUITY)
 
     def _mention_of(self, text: str, region: str) -> Mention | None:
@@ -457,10 +456,7 @@ class DialogSession:
     def _on_clarification(self, answer: str) -> None:
         issue = self.pending
         assert issue is not None
-        reading = read_region_answer(answer, self.options, self.world, issue.head)
-        insisted = [r for r in reading.outside if r in issue.avoided]
-        if reading.chosen is None and not reading.narrowed and len(insisted) == 1:
-            reading = Reading(insisted[0])
+        reading = self._read_answer(answer, issue)
         if reading.chosen is None:
             if self._out_of_questions("clarify"):
                 self._fail(f"I still do not know what '{issue.text}' means after {self.asked['clarify']} "
@@ -483,10 +479,7 @@ class DialogSession:
     def _on_preference(self, answer: str) -> None:
         issue = self.pending
         assert issue is not None and issue.key is not None
-        reading = read_region_answer(answer, self.options, self.world, issue.head)
-        insisted = [r for r in reading.outside if r in issue.avoided]
-        if reading.chosen is None and not reading.narrowed and len(insisted) == 1:
-            reading = Reading(insisted[0])
+        reading = self._read_answer(answer, issue)
         if reading.chosen is None:
             if self._out_of_questions("preference"):
                 self._fail(f"I still do not know {issue.text} after {self.asked['preference']} questions")
@@ -540,16 +533,13 @@ class DialogSession:
         recalled = recall(issue, self.errands, self.world)
         if recalled is not None:
             self.choices.append(recalled)
-            self.text = embedded_rewrite(self.text, issue, (recalled.chosen,), self.world)
-            self.rewrites.append(self.text)
+            self._embedded_rewrite(issue, recalled.chosen)
             self._go(State.CHECK_AMBIGUITY)
             return
         if self._out_of_questions("clarify"):
             self._fail(f"'{issue.text}' is still unclear after {self.asked['clarify']} questions")
             return
-        drafted = self.clarifier.question(understood, issue, self.world)
-        self.warnings.extend(drafted.warnings)
-        self._ask(drafted.question, State.AWAIT_CLARIFICATION, issue)
+        self._draft_question(understood, issue, State.AWAIT_CLARIFICATION)
 
     def _check_preference(self) -> None:
         understood = self._understood()
@@ -565,16 +555,13 @@ class DialogSession:
                 return
             self.choices.append(Choice("preference", issue.text, issue.head, (*issue.candidates, *issue.avoided),
                                        known, issue.key))
-            self.text = embedded_rewrite(self.text, issue, (known,), self.world)
-            self.rewrites.append(self.text)
+            self._embedded_rewrite(issue, known)
             self._go(State.CHECK_PREFERENCE)
             return
         if self._out_of_questions("preference"):
             self._fail(f"I still do not know {issue.text} after {self.asked['preference']} questions")
             return
-        drafted = self.clarifier.question(understood, issue, self.world)
-        self.warnings.extend(drafted.warnings)
-        self._ask(drafted.question, State.AWAIT_PREFERENCE, issue)
+        self._draft_question(understood, issue, State.AWAIT_PREFERENCE)
 
     def _remembered_region(self, issue: Issue) -> str | None:
         """The region this user's memory gives for the issue on this world; the map's only option needs none."""
@@ -584,6 +571,25 @@ class DialogSession:
         if stored is None or len(stored.regions) != 1 or not self.world.has(stored.regions[0]):
             return None
         return stored.regions[0]
+
+    def _read_answer(self, answer: str, issue: Issue) -> Reading:
+        """The region the answer picks among the options; a place the instruction avoids counts when the user
+        names only it (they insist on it)."""
+        reading = read_region_answer(answer, self.options, self.world, issue.head)
+        insisted = [r for r in reading.outside if r in issue.avoided]
+        if reading.chosen is None and not reading.narrowed and len(insisted) == 1:
+            return Reading(insisted[0])
+        return reading
+
+    def _draft_question(self, understood: Understanding, issue: Issue, waiting: State) -> None:
+        drafted = self.clarifier.question(understood, issue, self.world)
+        self.warnings.extend(drafted.warnings)
+        self._ask(drafted.question, waiting, issue)
+
+    def _embedded_rewrite(self, issue: Issue, region: str) -> None:
+        """The instruction with the issue's phrase replaced by the region, without asking the clarifier."""
+        self.text = embedded_rewrite(self.text, issue, (region,), self.world)
+        self.rewrites.append(self.text)
 
     def _rewrite(self, issue: Issue, region: str, answer: str, understood: Understanding | None = None) -> None:
         drafted = self.clarifier.rewrite(understood or self._understood(), issue, region, answer, self.world)

@@ -8,11 +8,11 @@ two processes that train at once never read half a file.
 from __future__ import annotations
 
 import pickle
-import tempfile
 from collections.abc import Callable
 from pathlib import Path
 from typing import TypeVar
 
+from clarinav.files import write_pickle
 from clarinav.language.training_notice import announce_training
 
 Model = TypeVar("Model")
@@ -30,7 +30,5 @@ def load_or_train(path: Path, train: Callable[[], Model], *, name: str, duration
         announce_training(name, duration)
     model = train()
     path.parent.mkdir(parents=True, exist_ok=True)
-    with tempfile.NamedTemporaryFile(dir=path.parent, suffix=".tmp", delete=False) as handle:
-        pickle.dump(model, handle)
-    Path(handle.name).replace(path)
+    write_pickle(path, model)
     return model

@@ -18,6 +18,7 @@ import pickle
 from collections.abc import Callable
 from pathlib import Path
 
+from clarinav.files import write_pickle
 from clarinav.world.model import World
 
 CACHE_ENV = "CLARINAV_CACHE_DIR"
@@ -69,18 +70,9 @@ def cached_world(text: str, source: str | None, default_name: str, build: Callab
 
 def _store(directory: Path, path: Path, world: World) -> None:
     """Write one entry atomically and prune the oldest; a cache that cannot be written is skipped."""
-    import tempfile
-
     try:
         directory.mkdir(mode=0o700, parents=True, exist_ok=True)
-        handle, temporary = tempfile.mkstemp(dir=directory, prefix=path.name, suffix=".tmp")
-        try:
-            with os.fdopen(handle, "wb") as stream:
-                pickle.dump(world, stream, protocol=pickle.HIGHEST_PROTOCOL)
-            os.replace(temporary, path)
-        except BaseException:
-            Path(temporary).unlink(missing_ok=True)
-            raise
+        write_pickle(path, world)
         entries = sorted(directory.glob("*.pickle"), key=lambda entry: entry.stat().st_mtime)
         for old in entries[:-MAX_ENTRIES]:
             old.unlink(missing_ok=True)

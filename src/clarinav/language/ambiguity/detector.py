@@ -12,10 +12,8 @@ scikit-learn nor retraining; the cache key covers data, maps, embedder, settings
 
 from __future__ import annotations
 
-import os
 import pickle
 import sys
-import tempfile
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -23,6 +21,7 @@ from typing import Any
 
 import numpy as np
 
+from clarinav.files import write_pickle
 from clarinav.language.ambiguity.compiled import CompiledForest, CompiledLogistic
 from clarinav.language.ambiguity.features import (
     FEATURE_NAMES,
@@ -271,14 +270,7 @@ class AmbiguityDetector:
                  "ambiguity": self.ambiguity_stack, "preference": self.preference_stack,
                  "fitted_embedder": self._embedder if hasattr(self._embedder, "fit") else None}
         path.parent.mkdir(parents=True, exist_ok=True)
-        handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=".tmp")
-        try:
-            with os.fdopen(handle, "wb") as stream:
-                pickle.dump(state, stream, protocol=pickle.HIGHEST_PROTOCOL)
-            os.replace(temporary, path)
-        except BaseException:
-            Path(temporary).unlink(missing_ok=True)
-            raise
+        write_pickle(path, state)
 
     @classmethod
     def load(cls, path: Path, grounder: Grounder | None = None) -> AmbiguityDetector:
