@@ -75,6 +75,14 @@ def test_every_reader_takes_its_negation_words_from_the_one_vocabulary(negator):
     assert tokens(sentence) == ["VISIT", "ph0", "AND", "NOTGO", "ph1"]
 
 
+@pytest.mark.parametrize("negator", VERB_NEGATORS)
+def test_a_negated_before_states_no_order(negator):
+    from clarinav.language.translate.mission_model import stated_order
+
+    assert stated_order("visit ph0 before ph1") == ("ph0", "ph1")
+    assert stated_order(f"you {negator} visit ph0 before ph1") is None
+
+
 def test_negation_vocabulary_as_regex_groups():
     assert set(NEGATION_WORDS) <= NEGATION_CUES
     assert alternation(VERB_NEGATORS, "no", but=("not",)) == "(?:never|cannot|can not|no)"

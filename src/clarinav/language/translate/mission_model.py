@@ -25,6 +25,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from clarinav.language.text import CORRELATIVE_NEGATORS, NEGATION_WORDS, alternation
 from clarinav.language.text import normalise_text as normalise
 from clarinav.language.translate import patterns
 from clarinav.ltl import Atom, Formula
@@ -103,7 +104,7 @@ ORDER_FREE = frozenset({"visit", "patrolling", "global_avoidance", "bound_reacti
 ORDERS_BY_BEFORE = frozenset({"sequenced_visit", "ordered_visit", "strictly_ordered_visit"})
 _BEFORE = re.compile(r"^(?:please )?(?:\w+ ){0,3}?(?:visit|go to|reach|see|stop by|head to|get to|check) (ph\d+) "
                      r"(?:\w+ )?before (?:(?:you )?(?:\w+ ){0,2}?)?(ph\d+)\b")
-_NEGATION = re.compile(r"\b(?:not|never|no|without|avoid\w*)\b")
+_NEGATION = re.compile(rf"\b(?:{alternation(NEGATION_WORDS, but=CORRELATIVE_NEGATORS)}|avoid\w*)\b")
 
 
 def stated_order(lifted: str) -> tuple[str, str] | None:
