@@ -6,13 +6,13 @@ Each wording is filled with real place names on maps with short and long proper 
 example worlds, two maps of data/referring/worlds/), and the whole embedded translator (grounding, the
 combination reader, the single-pattern readers, the final check) translates it. A translation is right when it
 is equivalent to the parts' formula under Spot (infinite traces); a refusal is counted apart, as it is not a
-wrong plan. Leave-one-writer-out: the shipped mission model learns the combination wordings as its class
-"other" (sentences that state no single pattern), so each writer is read by a model trained as shipped but
-without that writer's lines. `--lifted` runs the combination reader alone on the lifted wordings (no grounding:
+wrong plan. The shipped translator learns nothing from these wordings, so every writer is unseen (with
+`--hold-out`, the mission model also learns the other writers' lines as its class "other", each writer read by
+a model trained without its own: leave-one-writer-out for that variant). `--lifted` runs the combination reader alone on the lifted wordings (no grounding:
 seconds once the models are trained), and on the single-pattern wordings, which it must leave alone.
 
     .venv/bin/python benchmarks/combinations.py [--per-wording 2] [--writers w9,w10] [--details out.jsonl]
-        [--lifted] [--wordings file.jsonl]
+        [--lifted] [--hold-out] [--wordings file.jsonl]
 """
 
 from __future__ import annotations
@@ -80,10 +80,13 @@ def main() -> int:
     parser.add_argument("--lifted", action="store_true",
                         help="only the combination reader, on the lifted wordings (no grounding, seconds), and on "
                              "the single-pattern wordings of data/pattern_wordings.jsonl, which it must leave alone")
+    parser.add_argument("--hold-out", action="store_true",
+                        help="the mission model also learns the other writers' combinations as 'other'")
     args = parser.parse_args()
     wordings = load_combination_wordings(args.wordings)
     if args.lifted:
-        return lifted_table(wordings, args.writers.split(",") if args.writers else None, args.details)
+        return lifted_table(wordings, args.writers.split(",") if args.writers else None, args.details,
+                            args.hold_out)
     writers = [w for w in args.writers.split(",") if w] or sorted({w.writer for w in wordings},
                                                                  key=lambda w: int(w[1:]) if w[1:].isdigit() else 0)
     same: dict[tuple[str, str], bool] = {}
@@ -102,8 +105,9 @@ def main() -> int:
 
     rows: list[tuple[str, int, str, str]] = []  # writer, parts, outcome, who answered
     details = args.details.open("w") if args.details else None
+    shipped = None if args.hold_out else EmbeddedTranslator().load()
     for writer in writers:
-        translator = EmbeddedTranslator(mission=model_without(writer, wordings)).load()
+        translator = shipped or EmbeddedTranslator(mission=model_without(writer, wordings)).load()
         scored = [w for w in wordings if w.writer == writer]
         for wording, text, world, gold in commands(scored, args.per_wording):
             try:
@@ -130,7 +134,8 @@ def model_without(writer: str, wordings: list[CombinationWording]):  # type: ign
     return train_mission_model(single, embeddings=uses_embeddings(), combinations=combination_sentences() + others)
 
 
-def lifted_table(wordings: list[CombinationWording], writers: list[str] | None, details: Path | None) -> int:
+def lifted_table(wordings: list[CombinationWording], writers: list[str] | None, details: Path | None,
+                 hold_out: bool) -> int:
     """The combination reader alone on lifted sentences: combinations (right / wrong / not read as one) and
     single-pattern wordings (how many it reads as a combination, and how many of those wrongly)."""
     import spot
@@ -146,7 +151,8 @@ def lifted_table(wordings: list[CombinationWording], writers: list[str] | None, 
         if writers and wording.writer not in writers:
             continue
         if wording.writer not in models:
-            models[wording.writer] = model_without(wording.writer, wordings)
+            models[wording.writer] = (model_without(wording.writer, wordings) if hold_out
+                                      else default_mission_model(progress=False))
         model = models[wording.writer]
         text = lifted(wording)
         order = {slot: n for n, slot in enumerate(wording.slots)}

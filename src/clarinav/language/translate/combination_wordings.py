@@ -108,8 +108,3 @@ def lifted(wording: CombinationWording) -> str:
     order = {slot: n for n, slot in enumerate(wording.slots)}
     return SLOT.sub(lambda m: f"ph{order[m.group(1)]}", wording.wording)
 
-
-def lifted_combinations(wordings: list[CombinationWording] | None = None) -> list[str]:
-    """The lifted combination wordings (all of the shipped file by default): sentences that state several
-    patterns, which the mission model learns as its class "other"."""
-    return [lifted(w) for w in (load_combination_wordings() if wordings is None else wordings)]

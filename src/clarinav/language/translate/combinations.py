@@ -423,7 +423,7 @@ _COUNTED = re.compile(r"\b(?:once|twice|thrice|times?|visits?|at most|no more th
 
 
 # --- reading a part ---------------------------------------------------------------------------------------
-PART_MIN_PROBABILITY = 0.5  # the mission model's probability from which it reads a part alone
+PART_MIN_PROBABILITY = 0.4  # as MISSION_MIN_PROBABILITY: the mission model reads a part alone from this probability
 PART_RULE_AGREEMENT = 0.3  # a cue rule's reading of a part is taken when the mission model gives it this much
 _BARE = re.compile(r"^(?:(?:the|and|or|,|go to|visit|head to|get to|reach|stop by|over to|on to|to)\s*)*"
                    r"ph\d+(?:\s*(?:,|and|as well as|plus|the)\s*(?:the\s+)?ph\d+)*$", re.IGNORECASE)

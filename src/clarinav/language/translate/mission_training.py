@@ -3,8 +3,7 @@
 The shipped model learns every wording whose split is not "test" (those are scored by benchmarks/patterns.py
 and never learned), each rendered `PER_WORDING` times with different list lengths and counts, and, as the
 class "other", the project's instructions that state several constraints at once ("visit ph0, but never
-enter ph1"), which the grammar reads, and the combination wordings of data/combination_wordings.jsonl, which
-combinations.py reads part by part. The cache file's
+enter ph1"), which the grammar reads. The cache file's
 name hashes the wordings, the code that renders and learns them and whether the MiniLM embedding is used, so
 a change to any of them trains once (about 20 s; the first MiniLM training embeds ~6,000 sentences, a minute).
 """
@@ -77,7 +76,6 @@ def default_mission_model_path() -> Path:
     digest.update(f"{MODEL_VERSION}:{uses_embeddings()}\n".encode())
     digest.update(data_file(WORDINGS_FILE).read_bytes())
     digest.update(data_file("instructions.jsonl").read_bytes())
-    digest.update(data_file("combination_wordings.jsonl").read_bytes())
     return cache_dir() / "models" / f"mission-{digest.hexdigest()[:16]}.pkl"
 
 
@@ -87,11 +85,8 @@ def default_mission_model(progress: bool = True) -> MissionModel:
     from clarinav.language.model_cache import load_or_train
 
     def fitted() -> MissionModel:
-        from clarinav.language.translate.combination_wordings import lifted_combinations
-
         wordings = [w for w in load_wordings() if w.split != "test"]
-        return train_mission_model(wordings, embeddings=uses_embeddings(),
-                                   combinations=combination_sentences() + lifted_combinations())
+        return train_mission_model(wordings, embeddings=uses_embeddings(), combinations=combination_sentences())
 
     return load_or_train(default_mission_model_path(), fitted, name="mission-pattern model",
                          duration="about half a minute", progress=progress)
