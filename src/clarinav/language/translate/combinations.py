@@ -434,12 +434,13 @@ _EXACT = re.compile(r"\b(?:exactly|precisely|only|just|no more|not more|never ag
 def part_readings(part: Part, mission: MissionModel | None, min_probability: float = PART_MIN_PROBABILITY,
                   agreement: float = PART_RULE_AGREEMENT) -> list[PartReading]:
     """A part's confident readings, best first: the mission model when it reads one pattern with at least
-    `min_probability`; the cue rules' reading when it rests on a cue and the model gives it at least
+    `min_probability` (a plain visit only of places the part names right after a verb of going: "do a little
+    dance beside ph1" is no visit); the cue rules' reading when it rests on a cue and the model gives it at least
     `agreement`; the grammar when it parses the part with one meaning; a bare list of places ("then ph1 and
     ph2") is a visit."""
     from clarinav.language.translate.mission_model import reading_label
     from clarinav.language.translate.parser import parse_lifted
-    from clarinav.language.translate.recognise import recognise
+    from clarinav.language.translate.recognise import recognise, stated_goals
 
     text = part.lifted
     readings: list[PartReading] = []
@@ -448,7 +449,8 @@ def part_readings(part: Part, mission: MissionModel | None, min_probability: flo
         return [PartReading(part, patterns.visit(places), "list")]
     probabilities = mission.probabilities(text) if mission is not None else {}
     learned = mission.read(text, probabilities) if probabilities else None
-    if learned is not None and learned.probability >= min_probability:
+    if learned is not None and learned.probability >= min_probability and (
+            learned.pattern != "visit" or {f"p{i}" for i in PLACE.findall(text)} <= stated_goals(text)):
         readings.append(PartReading(part, learned.formula, f"mission:{learned.pattern}"))
     rule = recognise(text)
     if rule is not None and not rule.generic and probabilities.get(
