@@ -95,10 +95,8 @@ COMBINATIONS = [
      then(catalogue.lower_restricted_avoidance(k, 2), Eventually(g))),
     (HOUSE, f"keep going round {K} and {G}; every time you reach {G}, go to {Y} afterwards",
      conj(catalogue.patrolling([k, g]), catalogue.delayed_reaction(g, y))),
-    pytest.param(HARBOR, f"Keep visiting {LIB}. Meanwhile, whenever you are at {CAT}, be at {MKT} at the very next step.",
-                 conj(catalogue.patrolling([lib]), catalogue.prompt_reaction(cat, mkt)), marks=pytest.mark.xfail(
-                     strict=True, reason="the mission model reads the whole as one sequenced patrol (p >= 0.4), "
-                                         "which goes before the combination")),
+    (HARBOR, f"Keep visiting {LIB}. Meanwhile, whenever you are at {CAT}, be at {MKT} at the very next step.",
+     conj(catalogue.patrolling([lib]), catalogue.prompt_reaction(cat, mkt))),  # read as one sequenced patrol, less surely
     (HARBOR, f"1) visit {LIB} at least three times 2) never set foot in {BAK}",
      conj(catalogue.lower_restricted_avoidance(lib, 3), catalogue.global_avoidance([bak]))),
     (HARBOR, f"go to {LIB} and {CAT} in any order; once both are done, patrol {MKT} forever",
@@ -124,8 +122,10 @@ def test_a_combination_reads_back_as_its_parts(translator: EmbeddedTranslator) -
     result = translator.translate(f"stop at {K} twice, then head to {G}", HOUSE)
     assert result.translator.startswith("embedded:combination:")
     assert result.english == "Visit the kitchen at least twice and after that, go to the garden."
-    result = translator.translate(f"keep checking {K} and {G}, and stay out of {Y} at all times", HOUSE)
-    assert result.english == "Keep visiting the kitchen and the garden forever, and never enter the garage."
+    result = translator.translate(f"Keep visiting {LIB}. Meanwhile, whenever you are at {CAT}, be at {MKT} at the "
+                                  "very next step.", HARBOR)
+    assert result.english == ("Keep visiting Riverside Public Library forever, and whenever you reach Saint Anne "
+                              "Cathedral, go to Harbor Fish Market next.")
 
 
 def test_a_sequence_after_a_task_that_never_ends_is_no_combination() -> None:

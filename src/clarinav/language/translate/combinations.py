@@ -130,6 +130,7 @@ class PartReading:
     part: Part
     formula: Formula
     source: str
+    confidence: float = 1.0  # the mission model's probability of this reading; 1 for the grammar and lists
 
 
 def split(lifted: str) -> list[Part]:
@@ -451,11 +452,11 @@ def part_readings(part: Part, mission: MissionModel | None, min_probability: flo
     learned = mission.read(text, probabilities) if probabilities else None
     if learned is not None and learned.probability >= min_probability and (
             learned.pattern != "visit" or {f"p{i}" for i in PLACE.findall(text)} <= stated_goals(text)):
-        readings.append(PartReading(part, learned.formula, f"mission:{learned.pattern}"))
+        readings.append(PartReading(part, learned.formula, f"mission:{learned.pattern}", learned.probability))
     rule = recognise(text)
-    if rule is not None and not rule.generic and probabilities.get(
-            reading_label(rule.pattern, rule.places) or "", 0.0) >= agreement:
-        readings.append(PartReading(part, rule.formula, f"pattern:{rule.pattern}"))
+    agreed = probabilities.get(reading_label(rule.pattern, rule.places) or "", 0.0) if rule is not None else 0.0
+    if rule is not None and not rule.generic and agreed >= agreement:
+        readings.append(PartReading(part, rule.formula, f"pattern:{rule.pattern}", agreed))
     parsed = parse_lifted(text)
     if parsed.confident and parsed.formula is not None:
         readings.append(PartReading(part, parsed.formula, "grammar"))
@@ -476,7 +477,7 @@ def before_then(reading: PartReading) -> PartReading:
         return reading
     formula = patterns.build("lower_restricted_avoidance", [Atom(places[0])], count) if count > 1 else \
         patterns.visit([Atom(places[0])])
-    return PartReading(reading.part, formula, reading.source.replace("exact", "lower"))
+    return PartReading(reading.part, formula, reading.source.replace("exact", "lower"), reading.confidence)
 
 
 _NEGATION_CUE = re.compile(rf"\b{_NEGATION}\b|\bno\b|\bnor\b|\bnone\b|\bneither\b|\boff.limits\b|\bout of bounds\b"

@@ -41,6 +41,7 @@ MODEL_MIN_MARGIN = 0.2  # calibrated on held-out folds: see docs/translation.md,
 MISSION_MIN_PROBABILITY = 0.4  # calibrated on held-out writers: see docs/translation.md
 MISSION_OVER_CUES = 0.4  # from this probability the mission model is preferred to the cue rules' reading
 MISSION_RULE_AGREEMENT = 0.3  # a cue rule's reading is offered only when the mission model gives it this much
+COMBINATION_MARGIN = 0.2  # parts read this much surer than the whole sentence's one pattern go first: docs/translation.md
 
 
 @dataclass(frozen=True)
@@ -51,6 +52,7 @@ class LiftedAnswer:
     source: str  # "pattern:...", "mission:...", "grammar", "convention" (as training labelled it), "model",
     # "combination:..." (several parts, combinations.py)
     parts: tuple[tuple[Formula, bool], ...] = ()  # a combination's parts, and whether each follows the last
+    confidence: float = 1.0  # a combination's: that of its least sure part
     unnegated: frozenset[str] = frozenset()  # places a combination's parts name with no negation word at all
 
 
@@ -118,10 +120,12 @@ class EmbeddedTranslator:
         learned = LiftedAnswer(mission.formula, f"mission:{mission.pattern}") if sure else None
         first = learned is not None and mission.probability >= self.mission_over_cues
         parsed = parse_lifted(lifted.lifted)
-        # Several patterns at once, read part by part, unless the grammar or the mission model reads one
-        combined = self._combination(lifted.lifted) if not first and not parsed.confident else None
-        if combined is not None:
+        # Several patterns at once, read part by part, unless the grammar reads the sentence, or the mission model
+        # reads it as one pattern and is surer of that than of every part (combinations.py)
+        combined = self._combination(lifted.lifted) if not parsed.confident else None
+        if combined is not None and (not first or combined.confidence > mission.probability + COMBINATION_MARGIN):
             yield combined
+            combined = None
         if first:
             yield learned
         if reading is not None and not reading.generic and not reading.weak:
@@ -130,7 +134,7 @@ class EmbeddedTranslator:
             yield learned
         if parsed.confident:
             yield LiftedAnswer(parsed.formula, "grammar")
-        combined = self._combination(lifted.lifted) if first or parsed.confident else None
+        combined = self._combination(lifted.lifted) if parsed.confident else combined
         if combined is not None:
             yield combined
         if reading is not None and (reading.weak or reading.listed):
@@ -152,7 +156,8 @@ class EmbeddedTranslator:
         formula, parts = read
         names = "+".join(part.source.split(":")[-1] for part in parts)
         return LiftedAnswer(formula, f"combination:{names}",
-                            tuple((part.formula, part.part.then) for part in parts), unnegated(parts))
+                            parts=tuple((part.formula, part.part.then) for part in parts),
+                            confidence=min(part.confidence for part in parts), unnegated=unnegated(parts))
 
     def translate(self, text: str, world: World, grounding: Grounding | None = None) -> Translation:
         """`grounding`: the caller's grounding of `text`, read instead of grounding it again."""
