@@ -119,4 +119,5 @@ def test_patterns_read_back_naturally(translator, sentence, english) -> None:
 def test_combined_patrol_and_avoidance_keeps_every_place(translator) -> None:
     result = translate("patrol the kitchen and the garden, never enter the garage", HOUSE, translator=translator)
     assert result.formula.atoms() == {"kitchen", "garden", "garage"}
-    assert result.translator == "embedded:pattern:patrolling"
+    assert result.translator in ("embedded:pattern:patrolling", "embedded:combination:patrolling+global_avoidance")
+    assert spot.are_equivalent(spot.formula(result.ltl), spot.formula("G F kitchen & G F garden & G !garage"))
