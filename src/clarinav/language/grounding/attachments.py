@@ -204,6 +204,8 @@ def attribute_end(index: WorldIndex, tokens: list[Token], end: int) -> tuple[int
         number = str(ORDINALS[value.norm]) if value.norm in ORDINALS else value.norm
         if key.norm in index.attribute_keys and number.isdigit():
             return k + 2, (keyed_value(key.norm, number),)
+        if key is pair[1] and key.norm in index.attribute_keys and keyed_value(key.norm, value.norm) in index.descriptors:
+            return k + 2, (keyed_value(key.norm, value.norm),)  # "in the east wing", "in the north block"
     return end, ()
 
 

@@ -38,6 +38,11 @@ FRAMED_ONLY = frozenset({
     "manilla", "eggshell", "fawn", "gunmetal", "lipstick", "petrol", "shamrock", "wintergreen", "spearmint",
     "evergreen", "light", "deep", "bright", "dull", "warm", "cool", "soft", "true", "hot", "electric", "neon",
 })
+# Words that say how deep or bright a colour is ("a deep scarlet", "dark navy blue", "a soft sage"): when the
+# table has no name for the pair, the colour is read as the colour word alone.
+SHADE_WORDS = frozenset({"deep", "dark", "light", "pale", "bright", "soft", "rich", "vivid", "muted", "dusty", "warm",
+                         "cool", "pastel", "hot", "neon", "brilliant", "strong", "faded", "dull", "lovely",
+                         "gorgeous", "vibrant", "bold", "subtle", "gentle", "calm", "calming", "cheerful"})
 # Words that turn a word into a colour frame when glued after it ("green-toned", "mustard-coloured").
 COLOUR_SUFFIXES = frozenset({"toned", "hued", "colored", "coloured", "tinted", "painted", "themed", "shaded",
                              "tone", "hue", "color", "colour", "walled", "tinged"})

@@ -60,11 +60,12 @@ def with_context(index: WorldIndex, phrase: Phrase, before: list[Settled], who: 
 
 
 def _restates(tokens: list[Token], phrase: Phrase, nxt: Phrase) -> bool:
-    """ "the bedroom, the big one": a "one" right after a mention, set off by a comma, says which it is."""
+    """ "the bedroom, the big one" / "..., the one that is pink": a "one" right after a mention, set off by a
+    comma, says which it is."""
     return (
         nxt.first == phrase.stop
         and tokens[nxt.first].boundary_before
-        and tokens[nxt.stop - 1].lower in ("one", "ones")
+        and (tokens[nxt.stop - 1].lower in ("one", "ones") or tokens[nxt.first + 1].lower in ("one", "ones"))
         and nxt.stop - nxt.first >= 2
     )
 

@@ -15,7 +15,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, replace
 from itertools import pairwise
 
-from clarinav.language.grounding.colours import COLOUR_NOUNS, COLOUR_SUFFIXES, colour_name, framed, joined_name, lab_of
+from clarinav.language.grounding.colours import COLOUR_NOUNS, COLOUR_SUFFIXES, SHADE_WORDS, colour_name, framed, joined_name, lab_of
 from clarinav.language.grounding.spelling import MIN_TYPO_LENGTH, TypoCorrector
 from clarinav.language.grounding.tokens import Token, phrase_words, tokenize
 from clarinav.language.grounding.vocabulary import (
@@ -61,6 +61,11 @@ def _head_of(label: tuple[str, ...]) -> str:
     """The noun a label is about ("" for a bare number or letter)."""
     core = _core(label)
     return "" if is_designator(core[-1]) else core[-1]
+
+
+def _describes(word: str) -> bool:
+    """True for a colour or size word that is no place noun."""
+    return word not in PLACE_NOUNS and (word in SIZE_WORD or colour_name(word) is not None)
 
 
 def is_designator(word: str) -> bool:
@@ -270,11 +275,21 @@ class WorldIndex:
         self.world_words = phrase_words(world.name)
         self.attribute_keys = frozenset(word.split("=")[0] for e in self.entries for word in e.keyed)
         self._levels = _storeys(self.entries)
+        # An id whose last word is one of its region's attribute values ("office_ana", "bath_teal") does not make
+        # that word a noun, nor does a colour or size word last in a name: "Ana's reception" and "the teal
+        # one" are a head with a modifier, not places called "ana" or "teal".
+        said = {words for region in world.places for label in region.labels if (words := phrase_words(label))}
+        valued = {
+            words for region in world.places
+            if (words := phrase_words(region.id)) not in said
+            and words[-1:] and words[-1] in {w for v in region.attributes.values() for w in _attribute_words(v)}
+        }
         self.head_words = frozenset(
-            {_head_of(label) for label in (*self.labels, *(c for e in self.entries for c in e.categories))}
+            {head for label in (*self.labels, *(c for e in self.entries for c in e.categories))
+             if label not in valued and (head := _head_of(label)) and not _describes(head)}
             | PLACE_NOUNS
             | SYNONYM_HEADS
-        ) - {""}
+        )
         self.vocabulary = (
             frozenset(self.descriptors)
             | PLACE_NOUNS
@@ -426,7 +441,10 @@ class WorldIndex:
 
     def _colours(self, tokens: list[Token]) -> list[Token]:
         """Colour phrases as one token: "light pink" -> "lightpink", "green-toned" -> "green", "sand-coloured"
-        -> "sand-colored" (a word that is a colour only in such a frame keeps the frame in its form)."""
+        -> "sand-colored" (a word that is a colour only in such a frame keeps the frame in its form); a shade
+        word before a colour that the table does not name with it ("deep scarlet", "dark navy blue") is part of
+        that colour's phrase and leaves the colour as it is."""
+        tokens = self._shaded(tokens)
         out: list[Token] = []
         i = 0
         while i < len(tokens):
@@ -456,6 +474,17 @@ class WorldIndex:
                 i += 1
             out.append(token)
             i += 1
+        return out
+
+    def _shaded(self, tokens: list[Token]) -> list[Token]:
+        out: list[Token] = []
+        for k, token in enumerate(tokens):
+            if out and out[-1].lower in SHADE_WORDS and not token.boundary_before and colour_name(
+                    token.norm, framed=True) is not None and joined_name((out[-1].lower, token.lower)) is None and (
+                    out[-1].norm not in self.descriptors):
+                modifier = out.pop()
+                token = replace(token, raw=modifier.raw + " " + token.raw, start=modifier.start)
+            out.append(token)
         return out
 
     def _unglue(self, token: Token) -> list[Token]:

@@ -27,6 +27,7 @@ from clarinav.language.grounding.vocabulary import (
     COLOURS,
     DEFINITE,
     LOOSE_HEADS,
+    OWNERSHIP_VERBS,
     PLACE_NOUNS,
     SELF_POSSESSIVE,
     SIZE_WORD,
@@ -42,7 +43,7 @@ ASK_DISTANCE = 35.0  # up to here a colour is a near miss to ask about; beyond i
 LEAD_DISTANCE = 26.0  # a colour a little past GROUND_DISTANCE still means the nearest region ...
 CLEAR_LEAD = 20.0  # ... when every other coloured candidate is at least this much farther ("salmon": pink, not green)
 _CHOICE = frozenset({"indefinite", "any", "universal", "collective"})
-_OWNERSHIP = ("belong", "owned", "used", "assigned", "reserved")
+
 
 
 @dataclass(frozen=True)
@@ -224,7 +225,7 @@ def select(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str]) -
 def _clause_filter(index: WorldIndex, phrase: Phrase, among: frozenset[str]) -> frozenset[str] | None:
     """The candidates a clause keeps: "that is (not) red", "that isn't the master bedroom", "with the chair",
     "that belongs to the kids"; None when the clause says nothing the map records."""
-    if phrase.clause[0].lower == "with" or any(t.lower.startswith(_OWNERSHIP) for t in phrase.clause):
+    if phrase.clause[0].lower == "with" or any(t.lower.startswith(OWNERSHIP_VERBS) for t in phrase.clause):
         owners = [
             t.norm
             for t in phrase.clause
@@ -234,7 +235,7 @@ def _clause_filter(index: WorldIndex, phrase: Phrase, among: frozenset[str]) -> 
             and t.norm not in SIZE_WORD
         ]
         kept = frozenset(r for r in among if all(w in index.by_id[r].descriptors for w in owners))
-        return kept if owners and kept else None
+        return kept if owners else None  # none kept: whose place was said, and it is none of these
     copula = relative_copula(phrase.clause, 0)
     if copula is None or copula[0] >= len(phrase.clause):
         return None
@@ -417,6 +418,8 @@ def _read_label(index: WorldIndex, phrase: Phrase, exact: tuple[str, ...], words
     pool = frozenset(exact) | (index.category(head) if len(head) == len(words) else frozenset())
     if phrase.clause:
         kept = _clause_filter(index, phrase, pool)
+        if kept is not None and not kept:
+            return Reading(index.sort(pool), "unknown")
         if kept is not None:
             found = index.sort(kept)
             return Reading(found, _by_quantifier(phrase, found))
@@ -502,6 +505,8 @@ def read(index: WorldIndex, phrase: Phrase) -> Reading:
         return Reading((index.world.start_region,), "resolved")
     if phrase.clause:
         kept = _clause_filter(index, phrase, selection.candidates)
+        if kept is not None and not kept:
+            return Reading(candidates, "unknown")  # "the kitchen that belongs to Ana": ask, naming the near misses
         if kept is not None:
             found = index.sort(kept)
             return Reading(found, _by_quantifier(phrase, found))

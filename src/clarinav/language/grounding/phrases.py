@@ -38,6 +38,7 @@ from clarinav.language.grounding.vocabulary import (
     GENERIC_PLACE_NOUNS,
     INDEFINITE,
     ORDINALS,
+    OWNERSHIP_VERBS,
     PARTITIVE,
     SELF_POSSESSIVE,
     SHAPE_NOUNS,
@@ -203,11 +204,23 @@ def _label_end(index: WorldIndex, tokens: list[Token], j: int) -> int:
 
 
 def _anaphoric_one(index: WorldIndex, tokens: list[Token], m: int) -> bool:
-    """ "one" standing for a place ("the big one"), not a number after a noun ("landmark one")."""
+    """ "one" standing for a place ("the big one", "the one that is pink", "the one in pink"), not a number
+    after a noun ("landmark one")."""
     if tokens[m].lower not in ("one", "ones") or m == 0:
         return False
     before = tokens[m - 1]
+    if before.lower in ("the", "that"):
+        return _described_after(index, tokens, m + 1)
     return before.lower not in STOP_WORDS and not index.is_head(before.norm)
+
+
+def _described_after(index: WorldIndex, tokens: list[Token], k: int) -> bool:
+    """True when what follows `k` says which place is meant: a clause, a colour frame, a storey or attribute."""
+    return (
+        (clause_starts(tokens, k) and relative_copula(tokens, k) is not None)
+        or described_end(tokens, k)[0] > k
+        or attribute_end(index, tokens, k)[0] > k
+    )
 
 
 def _content_end(index: WorldIndex, tokens: list[Token], j: int, determined: bool) -> int:
@@ -220,7 +233,7 @@ def _content_end(index: WorldIndex, tokens: list[Token], j: int, determined: boo
         if token.lower in STOP_WORDS:
             break
         known = token.norm in index.vocabulary or token.possessive or colour_name(token.norm) is not None
-        if _anaphoric_one(index, tokens, m) and m > j:
+        if _anaphoric_one(index, tokens, m) and (m > j or tokens[m - 1].lower in ("the", "that")):
             head_end = m + 1
             break
         if not known:
@@ -302,6 +315,7 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
         and end + 1 < len(tokens)
         and tokens[end].lower in _CONTAINERS
         and not tokens[end].boundary_before
+        and attribute_end(index, tokens, end)[0] == end  # "every room in the east wing" is one set of places
         and _contains_a_place(index, tokens, end + 1, memo)
     ):
         return None
@@ -311,12 +325,20 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
     plural = tokens[end - 1].plural
     end, owner = possessor_end(index, tokens, end)
     end, located = attribute_end(index, tokens, end)
+    while located:  # "the restroom in the east wing on the second floor"
+        more, also = attribute_end(index, tokens, end)
+        if not also:
+            break
+        end, located = more, (*located, *also)
     end, described = described_end(tokens, end)
     end, side = side_end(tokens, end)
     end, favourite = favourite_attribute_end(tokens, end)
     owner = (*described, *owner, *located, *side)
     clause: tuple[Token, ...] = ()
-    describing = end < len(tokens) and clause_starts(tokens, end) and relative_copula(tokens, end) is not None
+    describing = end < len(tokens) and clause_starts(tokens, end) and (
+        relative_copula(tokens, end) is not None
+        or any(t.lower.startswith(OWNERSHIP_VERBS) for t in tokens[end : end + 4])  # "that belongs to Ana"
+    )
     one_region = is_label and not owner and not describing and len(index.labels[tuple(words)]) == 1
     anchor = None if one_region else _anchor(index, tokens, end, memo)
     if anchor is not None:
@@ -324,6 +346,10 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
     elif not one_region and clause_starts(tokens, end):
         stop = clause_end(index, tokens, end)
         clause, end = tuple(tokens[end:stop]), stop
+        joined = end < len(tokens) and tokens[end].lower == "and" and not tokens[end].boundary_before
+        more, colour = described_end(tokens, end + joined)  # "the den that is small (and) painted cream"
+        if colour:
+            owner, end = (*owner, *colour), more
     if not favourite and anchor is None and not clause:
         part_of = _part_of(index, tokens, end, memo)
     else:

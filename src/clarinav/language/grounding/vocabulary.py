@@ -184,6 +184,10 @@ CLOSED_CLASS = (STOP_WORDS | VAGUE_MODIFIERS | FAVOURITE_WORDS | HABIT_WORDS | H
 
 # Names people use for one another's places; a head the map lacks falls back to the others of its groups
 # (a phrase may be in several groups: "lounge" is a living room at home and a break room at work).
+# Verb stems of a clause that says whose place it is: "that belongs to Kai", "where Ana works", "that Tom uses".
+OWNERSHIP_VERBS = ("belong", "owned", "used", "assigned", "reserved", "work", "sleep", "sit", "live", "stay", "use",
+                   "occup", "own", "stud")
+
 SYNONYM_GROUPS = (
     ("corridor", "hallway", "hall", "passage", "passageway", "walkway"),
     ("bathroom", "restroom", "toilet", "washroom", "lavatory", "wc", "loo", "water closet", "powder room",
@@ -211,7 +215,10 @@ SYNONYM_GROUPS = (
     ("storage room", "storeroom", "store room", "stockroom", "storage"),
     ("garage", "carport"),
     ("garden", "yard", "backyard"),
-    ("server room", "data center", "computer room"),
+    ("server room", "data center", "computer room", "it room", "server closet", "data room", "network room"),
+    ("reception", "front desk", "reception desk", "reception area", "welcome desk", "check in desk"),
+    ("mail room", "mailroom", "post room", "postroom", "mail area"),
+    ("copy room", "print room", "photocopy room", "printer room"),
     ("stairwell", "staircase", "stairs", "stairway"),
     ("cinema", "movie theater", "movie house"),
     ("pub", "bar", "tavern", "saloon"),
@@ -225,8 +232,8 @@ SYNONYM_GROUPS = (
     ("terrace", "patio", "deck", "veranda", "verandah"),
     ("attic", "loft", "garret"),
     ("basement", "cellar"),
-    ("library", "book room"),
-    ("office", "workroom", "work room", "home office"),
+    ("library", "book room", "reading room"),
+    ("office", "workroom", "work room", "home office", "study"),
 )
 
 

@@ -1,0 +1,61 @@
+"""Instructions in four styles on three worlds written for them (data/referring/wild.jsonl), translated end to
+end: a record with "ltl" must give a Spot-equivalent formula, one with "expect": "ask" must be refused or
+reported ambiguous. Records marked "open" say why they still fail and are strict xfails, so one that starts
+passing is noticed. `benchmarks/referring.py` prints the same records as a table per kind and style.
+"""
+
+from __future__ import annotations
+
+import json
+from functools import cache
+from pathlib import Path
+
+import pytest
+
+from clarinav.errors import ClarinavError
+from clarinav.language.grounding.synonyms import _embedder
+from clarinav.language.translate import translate
+from clarinav.world import World, load_world
+
+spot = pytest.importorskip("spot")
+
+DATA = Path(__file__).resolve().parents[3] / "data" / "referring"
+RECORDS = [json.loads(line) for line in (DATA / "wild.jsonl").read_text(encoding="utf-8").splitlines() if line]
+
+
+@cache
+def world(name: str) -> World:
+    return load_world(DATA / "worlds" / f"{name}.yaml")
+
+
+@cache
+def detector():  # type: ignore[no-untyped-def]
+    from clarinav.language.ambiguity import AmbiguityDetector
+
+    return AmbiguityDetector.load_default()
+
+
+def _param(record: dict) -> object:
+    marks = [pytest.mark.xfail(reason=record["open"], strict=True)] if "open" in record else []
+    return pytest.param(record, id=record["id"], marks=marks)
+
+
+@pytest.mark.parametrize("record", [_param(r) for r in RECORDS])
+def test_wild_record(record):
+    if _embedder() is None and record["kind"] == "synonym":
+        pytest.skip("the MiniLM model package is not installed")
+    place = world(record["world"])
+    try:
+        got = translate(record["text"], place).ltl
+    except ClarinavError:
+        got = None
+    if "ltl" in record:
+        assert got is not None and spot.are_equivalent(spot.formula(got), spot.formula(record["ltl"])), got
+    else:
+        assert got is None or detector().analyze(record["text"], place).ambiguous, got
+
+
+def test_styles_and_kinds_are_covered():
+    assert {r["style"] for r in RECORDS} == {"terse", "polite", "verbose", "colloquial"}
+    assert {"colour", "synonym", "attribute", "quantifier", "colloquial", "proper_name"} <= {r["kind"] for r in RECORDS}
+    assert len({r["world"] for r in RECORDS}) >= 2
