@@ -144,12 +144,22 @@ def negation_at(words: Sequence[str], i: int) -> bool:
     """True when a negation cue starts at words[i] (lower-case words: "never", "avoiding", "n't", "out of"),
     except a "not" that negates no place: "never stop visiting", "don't forget to", "never leave"."""
     word = words[i]
+    if word in ("hold", "holds", "holding") and _holding_off(words, i + 1):  # "hold your horses on X": not yet
+        return True
     if i + 1 < len(words) and (word, words[i + 1]) in NEGATION_PAIRS:  # "never step out of": stay in
         return not any(_plain_negation(words[k]) for k in range(max(0, i - _DOUBLE_REACH), i))
     if word.startswith("avoid"):
         return True
     if _plain_negation(word):
         return not _cancelled(words, i + 1)
+    return False
+
+
+def _holding_off(words: Sequence[str], j: int) -> bool:
+    """ "(hold) off on", "(hold) your horses on", "(hold) back on", "(hold) fire on": keep out of what follows."""
+    for held in (("off",), ("back",), ("fire",), ("your", "horses")):
+        if tuple(words[j : j + len(held)]) == held and j + len(held) < len(words):
+            return words[j + len(held)] in ("on", "with")
     return False
 
 

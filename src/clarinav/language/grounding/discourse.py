@@ -65,8 +65,8 @@ def _restates(tokens: list[Token], phrase: Phrase, nxt: Phrase) -> bool:
     return (
         nxt.first == phrase.stop
         and tokens[nxt.first].boundary_before
-        and (tokens[nxt.stop - 1].lower in ("one", "ones") or tokens[nxt.first + 1].lower in ("one", "ones"))
         and nxt.stop - nxt.first >= 2
+        and (tokens[nxt.stop - 1].lower in ("one", "ones") or tokens[nxt.first + 1].lower in ("one", "ones"))
     )
 
 

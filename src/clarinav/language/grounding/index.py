@@ -290,6 +290,7 @@ class WorldIndex:
             | PLACE_NOUNS
             | SYNONYM_HEADS
         )
+        self.type_heads = frozenset(c[-1] for e in self.entries for c in e.categories if c)
         self.vocabulary = (
             frozenset(self.descriptors)
             | PLACE_NOUNS

@@ -19,6 +19,7 @@ from clarinav.language.grounding.vocabulary import DEFINITE, STREET_WORDS
 
 Settled = tuple[Phrase, Reading]
 _JOINERS = frozenset({"on", "at", "by", "off", "near", "along"})
+_ON = frozenset({"on", "off", "along"})  # joiners that say which street a place is on
 
 
 def _joined(tokens: list[Token], text: str, first: Phrase, second: Phrase) -> bool:
@@ -41,6 +42,37 @@ def _narrowed(index: WorldIndex, tokens: list[Token], text: str, first: Settled,
         r for r in reading.candidates if any(words <= set(label) for label in index.by_id[r].labels)
     )
     if not kept:
+        return _elsewhere(index, tokens, reading, second)
+    return Reading(kept, "resolved" if len(kept) == 1 else "ambiguous", reading.preference_key)
+
+
+def _elsewhere(index: WorldIndex, tokens: list[Token], reading: Reading, second: Phrase) -> Reading | None:
+    """ "the Walgreens on 3rd" when the only Walgreens is on Oak Ave and "3rd" is part of another place's
+    name ("Rite Aid - 3rd St."): the street said contradicts the name, so the robot asks, offering both; a
+    place named in full after "on" ("the café on Main Street", a street of the map) stays a place of its own."""
+    if tokens[second.first - 1].lower not in _ON or second.words in index.labels:
+        return None
+    others = index.parts.get(tuple(t.norm for t in tokens[second.first : second.stop] if t.lower not in DEFINITE))
+    if not others or set(others) & set(reading.candidates):
+        return None
+    return Reading(index.sort((*reading.candidates, *others)), "unknown")
+
+
+def _on_street(index: WorldIndex, tokens: list[Token], text: str, first: Settled, second: Settled) -> Reading | None:
+    """ "the bank on Main Street", where Main Street is a street of the map (a free region) next to the bank:
+    the street says where the place is, it is no stop of its own."""
+    phrase, reading = first
+    street, where = second
+    if (
+        reading.status not in ("resolved", "ambiguous")
+        or where.status != "resolved"
+        or tokens[street.first - 1].lower not in _ON
+        or not _joined(tokens, text, phrase, street)
+        or index.by_id[where.candidates[0]].kind != "free"
+    ):
+        return None
+    kept = tuple(r for r in reading.candidates if where.candidates[0] in index.world.neighbours(r))
+    if not kept:
         return None
     return Reading(kept, "resolved" if len(kept) == 1 else "ambiguous", reading.preference_key)
 
@@ -51,7 +83,8 @@ def merge_located(index: WorldIndex, tokens: list[Token], text: str, settled: li
     k = 0
     while k < len(settled):
         if k + 1 < len(settled):
-            narrowed = _narrowed(index, tokens, text, settled[k], settled[k + 1][0])
+            narrowed = _narrowed(index, tokens, text, settled[k], settled[k + 1][0]) or _on_street(
+                index, tokens, text, settled[k], settled[k + 1])
             if narrowed is not None:
                 out.append((replace(settled[k][0], stop=settled[k + 1][0].stop), narrowed))
                 k += 2

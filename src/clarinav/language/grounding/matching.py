@@ -205,8 +205,8 @@ def select(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str]) -
             continue
         found = fit(index, word, category, confirm=generic, framed_too=True)
         fits = None if found is None else found.regions
-        if fits is None or (not fits and index.is_head(word) and not found.colour):
-            ignored += 1
+        if fits is None or (not fits and index.is_head(word) and not found.colour and head[-1] not in LOOSE_HEADS):
+            ignored += 1  # "the office kitchen"; but "the coffee shop" is not the print shop: a shop of coffee
             continue
         candidates = candidates & fits
         failed = failed or not fits

@@ -40,6 +40,7 @@ from clarinav.language.grounding.vocabulary import (
     ORDINALS,
     OWNERSHIP_VERBS,
     PARTITIVE,
+    PLACE_NOUNS,
     SELF_POSSESSIVE,
     SHAPE_NOUNS,
     SIZE_WORD,
@@ -305,6 +306,11 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
         words[-1] = "one"
     if tuple(words) == index.world_words and not index.parts.get(tuple(words)):
         return None
+    if (
+        len(words) == 1 and j > 0 and tokens[j - 1].lower in ("a", "an") and not tokens[j].possessive
+        and words[0] not in PLACE_NOUNS and words[0] not in index.type_heads
+    ):
+        return None  # "grab a coffee at Blue Bottle": a thing, though "Starbucks Coffee #4471" ends with it
     cued = i > 0 and tokens[i - 1].lower in BARE_PLACE_CUES
     guessed = any(t.corrected for t in tokens[j:end]) or not any(w in index.descriptors for w in words)
     if kind == "bare" and guessed and not cued:

@@ -55,6 +55,11 @@ LEXICON: tuple[tuple[str, str], ...] = (
     ((r"(?:by )?only (?:navigat|mov|stepp|travell?|stay|go|driv|fly|walk)(?:e|ing)(?: around)? (?:with)?in(?:side)?(?: of)?"
       r"|only (?:move|travel|stay|go|navigate) (?:with)?in(?:side)?(?: of)?"), "STAY"),
     (rf"{_NEG} (?:{_GO} {_INTO}|{_TRAVERSE}|{_ENTER}|{_GO}|take|use|using|taking|{_THROUGH})", "NOTGO"),
+    # Colloquial "not yet" ("hold your horses on ph0 until ...", "hold off on ph0") and "visit each of"
+    # ("gimme a lap of the upstairs rooms", "do a quick loop around ph0").
+    (r"hold(?:s|ing)? (?:your horses|off|back|fire) (?:on|with)(?: (?:going to|visiting|entering))?", "NOTGO"),
+    (r"(?:give me|gimme|do|take|make|run)(?: us)? (?:a|one) (?:quick |little |full )?(?:lap|round|tour)"
+     r" (?:of|around|round|through)", "VISIT"),
     (rf"without (?:ever )?(?:{_TRAVERSE}|{_ENTER}|{_GO} {_INTO}|{_GO})", "WITHOUT"),
     (r"(?:stay(?:s|ing)?|remain(?:s|ing)?|keep(?:ing)?|be) (?:with)?in(?:side)?(?: of)?|(?:stay(?:s|ing)?|remain(?:s|ing)?) on", "STAY"),
     (rf"(?:{_GO}) {_THROUGH}|{_TRAVERSE}|{_THROUGH}", "THROUGH"),

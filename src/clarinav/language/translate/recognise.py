@@ -87,7 +87,7 @@ FAIR = _re(r"alternat\w*|equally|the same number of times|as often as|fair\w*|ev
 
 NEG = (r"(?:never|not|no|cannot|avoid\w*|without|none(?: of| among)?|neither|nor|stay\w* (?:away|out|clear)"
        r"|keep\w* (?:away|out|clear|off)|steer\w* clear|bypass\w*|prohibit\w*|forbid\w*|exclud\w*|shun\w*"
-       r"|refrain\w*|skip\w*|ignore|evade|dodge)")
+       r"|refrain\w*|skip\w*|ignore|evade|dodge|hold\w* (?:off|back|fire|your horses) (?:on|with))")
 _NEG_CUE = _re(NEG)
 # Words that follow a negation word without negating a place: "never stop visiting", "without returning".
 _NOT_PLACE_NEGATION = _re(r"(?:never|not|without|no) (?:ever )?(?:stop\w*|ceas\w*|skip\w*|quit\w*|limits?|end\w*"
