@@ -58,19 +58,32 @@ def main() -> None:
                 unknown += 1
         print(f"{threshold:>9.2f} | {right:>5} | {wrong:>5} | {asked:>16} | {asked_wrong:>12} | {unknown:>7}")
     print()
-    print("the whole grounding (synonym table, then MiniLM) on 'go to the <phrase>':")
-    outcome = {"right": 0, "wrong": 0, "asked, offers it": 0, "asked, wrong offers": 0, "unknown": 0}
+    print("the whole grounding (synonym table, then MiniLM) on 'go to the <phrase>' (an ambiguous or unknown mention"
+          " with candidates is asked about):")
+    outcome = {"right": 0, "wrong": 0, "asked, offers it": 0, "asked, wrong offers": 0, "asked, not on the map": 0,
+               "unknown": 0}
+    misses = []
     for record in records:
         world = worlds[record["world"]]
         [mention] = ground(f"go to the {record['phrase']}", world).mentions or [None]
         if mention is None or (mention.status == "unknown" and not mention.candidates):
-            outcome["unknown"] += 1
-        elif mention.status == "unknown":
-            offers = set(record["regions"]) <= set(mention.candidates) and record["regions"]
-            outcome["asked, offers it" if offers else "asked, wrong offers"] += 1
+            kind = "unknown"
+        elif mention.status == "ambiguous" and set(mention.candidates) == set(record["regions"]):
+            kind = "right"  # "the washroom" with two restrooms: the meaning is found, the robot asks which
+        elif mention.status in ("unknown", "ambiguous") and not record["regions"]:
+            kind = "asked, not on the map"
+        elif mention.status in ("unknown", "ambiguous"):
+            offers = set(record["regions"]) <= set(mention.candidates)
+            kind = "asked, offers it" if offers else "asked, wrong offers"
         else:
-            outcome["right" if set(mention.candidates) == set(record["regions"]) else "wrong"] += 1
+            kind = "right" if set(mention.candidates) == set(record["regions"]) else "wrong"
+        outcome[kind] += 1
+        if kind in ("wrong", "asked, wrong offers") or (kind == "unknown" and record["regions"]):
+            got = "nothing" if mention is None else f"{mention.status} {', '.join(mention.candidates[:4])}"
+            misses.append(f"  {kind:>19}: {record['world']} {record['phrase']!r} -> {got} "
+                          f"(means {', '.join(record['regions']) or 'nothing here'})")
     print("  " + ", ".join(f"{k}: {v}" for k, v in outcome.items()))
+    print("\n".join(misses))
     print()
     for record, match, correct in sorted(scored, key=lambda item: -item[1].similarity):
         mark = "ok " if correct and record["regions"] else "   " if not record["regions"] else "BAD"

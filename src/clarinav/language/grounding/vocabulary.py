@@ -205,7 +205,7 @@ SYNONYM_GROUPS = (
     ("living room", "sitting room", "lounge", "family room", "tv room", "front room", "parlor", "drawing room",
      "living area", "sitting area", "lounge room", "great room", "living space", "den", "rec room",
      "television room"),
-    ("study", "home office", "workroom", "den", "reading room", "writing room", "work room"),
+    ("study", "home office", "workroom", "reading room", "writing room", "work room"),
     ("laundry room", "utility room", "washing room", "laundry", "laundry area", "wash house", "washhouse",
      "laundromat"),
     ("closet", "wardrobe", "cupboard", "walk in closet"),
