@@ -53,7 +53,8 @@ SPLIT_NEGATIONS = {"isn": "is", "aren": "are", "wasn": "was", "weren": "were", "
 
 NEGATION_CUES = frozenset({"avoid", "never", "not", "no", "without", "except", "excluding", "nor", "neither",
                            "bypass", "skip", "dont", "cannot", "outta"})
-NEGATION_PAIRS = frozenset({("out", "of"), ("away", "from"), ("other", "than"), ("apart", "from"), ("clear", "of")})
+NEGATION_PAIRS = frozenset({("out", "of"), ("away", "from"), ("other", "than"), ("apart", "from"), ("clear", "of"),
+                            ("distance", "from")})
 # The cues that negate a description rather than an action ("the room that is not red", "any room other
 # than the lab", "the non-smoking room"): what a place is not, so the place is every other one.
 DESCRIPTION_NEGATIONS = frozenset({"not", "non", "except", "excluding"})
@@ -146,6 +147,8 @@ def negation_at(words: Sequence[str], i: int) -> bool:
     word = words[i]
     if word in ("hold", "holds", "holding") and _holding_off(words, i + 1):  # "hold your horses on X": not yet
         return True
+    if word in ("give", "gives", "giving") and _a_miss(words, i + 1):  # "give X a miss", "give X a wide berth"
+        return True
     if i + 1 < len(words) and (word, words[i + 1]) in NEGATION_PAIRS:  # "never step out of": stay in
         return not any(_plain_negation(words[k]) for k in range(max(0, i - _DOUBLE_REACH), i))
     if word.startswith("avoid"):
@@ -160,6 +163,14 @@ def _holding_off(words: Sequence[str], j: int) -> bool:
     for held in (("off",), ("back",), ("fire",), ("your", "horses")):
         if tuple(words[j : j + len(held)]) == held and j + len(held) < len(words):
             return words[j + len(held)] in ("on", "with")
+    return False
+
+
+def _a_miss(words: Sequence[str], j: int) -> bool:
+    """ "(give) the den a miss", "(give) the lab a wide berth": what comes between is kept out of."""
+    for k in range(j + 1, min(j + 7, len(words) - 1)):
+        if words[k] == "a" and words[k + 1] in ("miss", "wide", "berth", "pass"):
+            return True
     return False
 
 

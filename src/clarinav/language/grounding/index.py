@@ -33,6 +33,7 @@ from clarinav.language.grounding.vocabulary import (
     SHAPE_NOUNS,
     SIZE_SYNONYMS,
     SIZE_WORD,
+    SYNONYM_KINSHIP,
     STOP_WORDS,
     SYNONYM_HEADS,
     SYNONYM_WORDS,
@@ -323,8 +324,11 @@ class WorldIndex:
         zones A and B).
         """
         found = self._named(head)
-        if not found:
-            found = frozenset().union(*(self._named(other) for other in SYNONYMS.get(head, ())))
+        others = SYNONYMS.get(head, frozenset())
+        for kinship in sorted({SYNONYM_KINSHIP[head, other] for other in others}, reverse=True):
+            if found:  # "home office": the study before a room called "den" (a study or a living room)
+                break
+            found = frozenset().union(*(self._named(o) for o in others if SYNONYM_KINSHIP[head, o] == kinship))
         if len(head) == 1 and is_generic(head[0]) and not (alone and head[0] != "room" and found & self.rooms):
             found |= self.rooms
         return found

@@ -205,7 +205,7 @@ SYNONYM_GROUPS = (
     ("living room", "sitting room", "lounge", "family room", "tv room", "front room", "parlor", "drawing room",
      "living area", "sitting area", "lounge room", "great room", "living space", "den", "rec room",
      "television room"),
-    ("study", "home office", "workroom", "reading room", "writing room", "work room"),
+    ("study", "home office", "workroom", "den", "reading room", "writing room", "work room"),
     ("laundry room", "utility room", "washing room", "laundry", "laundry area", "wash house", "washhouse",
      "laundromat"),
     ("closet", "wardrobe", "cupboard", "walk in closet"),
@@ -246,6 +246,15 @@ for _group in SYNONYM_GROUPS:
     for _phrase in _group:
         SYNONYMS[_words(_phrase)] = SYNONYMS.get(_words(_phrase), frozenset()) | {
             _words(other) for other in _group if _words(other) != _words(_phrase)}
+# How many groups two names share: "home office" and "study" are both a study and an office (2), "home
+# office" and "den" only a study (1), so on a map with a study and a den the home office is the study.
+SYNONYM_KINSHIP: dict[tuple[tuple[str, ...], tuple[str, ...]], int] = {}
+for _group in SYNONYM_GROUPS:
+    for _phrase in _group:
+        for _other in _group:
+            if _words(_other) != _words(_phrase):
+                _key = (_words(_phrase), _words(_other))
+                SYNONYM_KINSHIP[_key] = SYNONYM_KINSHIP.get(_key, 0) + 1
 # The last word of every synonym is a place noun: "the sleeping quarters" is a phrase about a place.
 SYNONYM_HEADS = frozenset(words[-1] for words in SYNONYMS)
 SYNONYM_WORDS = frozenset(word for words in SYNONYMS for word in words)

@@ -15,7 +15,8 @@ _GO = r"(?:go(?:es|ing)?|got|went|gone|move(?:s|d)?|moving|head(?:s|ed|ing)?|nav
       r"(?: up| down)?"
 _ENTER = r"(?:enter(?:s|ed|ing)?|visit(?:s|ed|ing)?|check(?:s|ed|ing)?(?: on| in on)?|reach(?:es|ed|ing)?|arrive(?:s|d)? (?:at|in)|arriving (?:at|in)" \
          r"|stop(?:ping)? (?:by|at)|check(?:ing)? out|pass(?:ing)? by|touch(?:ing)?|step(?:ping)? (?:in|into|on)" \
-         r"|(?:pop|drop|swing|stop|call)(?:s|ping|ed|ing)? (?:by|in at|into|in on|over to|over by|round to)|make a beeline for)"
+         r"|(?:pop|drop|swing|stop|call)(?:s|ping|ed|ing)? (?:by|in at|into|in on|over to|over by|round to)|make a beeline for" \
+         r"|(?:make|making|do|doing) a (?:quick )?(?:pit )?stop (?:at|in))"
 _INTO = r"(?:to|into|in|inside|towards?|over to|on to|onto|up to|down to|at)"
 _THROUGH = r"(?:through|thru|via|across|by way of)"
 _TRAVERSE = rf"(?:(?:{_GO}|pass(?:es|ed|ing)?|cross(?:es|ed|ing)?|cut(?:ting)?) {_THROUGH}|cross(?:es|ed|ing)?|pass(?:es|ed|ing)?)"
