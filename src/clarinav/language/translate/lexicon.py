@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import re
 
-from clarinav.language.text import normalise_text
+from clarinav.language.text import NEGATED_AUXILIARIES, NEGATING_DETERMINER, VERB_NEGATORS, alternation, normalise_text
 
 _GO = r"(?:go(?:es|ing)?|got|went|gone|move(?:s|d)?|moving|head(?:s|ed|ing)?|navigate(?:s|d)?|navigating|travel(?:s|led|ling|ing)?" \
       r"|proceed(?:s|ed|ing)?|walk(?:s|ed|ing)?|drive(?:s|ing)?|fly(?:ing)?|run(?:ning)?|get(?:ting)?|(?:make|find) (?:your|its|the|a) way|continue)" \
@@ -20,7 +20,7 @@ _ENTER = r"(?:enter(?:s|ed|ing)?|visit(?:s|ed|ing)?|check(?:s|ed|ing)?(?: on| in
 _INTO = r"(?:to|into|in|inside|towards?|over to|on to|onto|up to|down to|at)"
 _THROUGH = r"(?:through|thru|via|across|by way of)"
 _TRAVERSE = rf"(?:(?:{_GO}|pass(?:es|ed|ing)?|cross(?:es|ed|ing)?|cut(?:ting)?) {_THROUGH}|cross(?:es|ed|ing)?|pass(?:es|ed|ing)?)"
-_NEG = r"(?:do not|does not|dont|never|not|must not|should not|cannot|can not|may not|no)(?: to)?"
+_NEG = rf"{alternation(NEGATED_AUXILIARIES, VERB_NEGATORS, NEGATING_DETERMINER)}(?: to)?"
 
 # (pattern, token); earlier patterns win, so longer phrases come first.
 LEXICON: tuple[tuple[str, str], ...] = (
@@ -57,7 +57,7 @@ LEXICON: tuple[tuple[str, str], ...] = (
       r"|only (?:move|travel|stay|go|navigate) (?:with)?in(?:side)?(?: of)?"), "STAY"),
     (rf"{_NEG} (?:{_GO} {_INTO}|{_TRAVERSE}|{_ENTER}|{_GO}|take|use|using|taking|{_THROUGH})", "NOTGO"),
     # Colloquial "not yet" ("hold your horses on ph0 until ...", "hold off on ph0") and "visit each of"
-    # ("gimme a lap of the upstairs rooms", "do a quick loop around ph0").
+    # ("gimme a lap of the upstairs rooms", "give me a quick tour of ph0").
     (r"hold(?:s|ing)? (?:your horses|off|back|fire) (?:on|with)(?: (?:going to|visiting|entering))?", "NOTGO"),
     (r"(?:give me|gimme|do|take|make|run)(?: us)? (?:a|one) (?:quick |little |full )?(?:lap|round|tour)"
      r" (?:of|around|round|through)", "VISIT"),
