@@ -422,7 +422,10 @@ class WorldIndex:
             if i + 1 < len(tokens) and not tokens[i + 1].boundary_before:
                 nxt = tokens[i + 1]
                 joined = token.norm + nxt.norm
-                if joined in self.vocabulary and joined not in STOP_WORDS and token.norm not in self.descriptors:
+                if (
+                    joined in self.vocabulary and joined not in STOP_WORDS and token.norm not in self.descriptors
+                    and token.norm not in STOP_WORDS and len(nxt.norm) > 1  # "to P.S. 41" is not "top"
+                ):
                     out.append(
                         replace(
                             token,

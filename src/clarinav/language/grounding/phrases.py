@@ -133,6 +133,7 @@ BARE_COLOUR_CUES = BARE_PLACE_CUES | {
     "neither",
     "nor",
     "by",
+    "up",
     "the",
     "go",
     "move",
@@ -493,7 +494,7 @@ def _modifier_phrase(index: WorldIndex, tokens: list[Token], i: int, j: int, kin
 
 
 _NAME_CUES = BARE_PLACE_CUES | {"and", "or", "then", "nor", "either", "neither", "go", "head", "walk", "drive", "except",
-                                 "excluding"}
+                                 "excluding", "by", "skip", "see", "hit", "up"}  # "drop by P.S. 41", "hit up Ben's"
 SEQUENCE_CUES = frozenset({"then", "next", "finally", "lastly", "afterwards", "first"})
 
 

@@ -16,7 +16,7 @@ _GO = r"(?:go(?:es|ing)?|got|went|gone|move(?:s|d)?|moving|head(?:s|ed|ing)?|nav
 _ENTER = r"(?:enter(?:s|ed|ing)?|visit(?:s|ed|ing)?|check(?:s|ed|ing)?(?: on| in on)?|reach(?:es|ed|ing)?|arrive(?:s|d)? (?:at|in)|arriving (?:at|in)" \
          r"|stop(?:ping)? (?:by|at)|check(?:ing)? out|pass(?:ing)? by|touch(?:ing)?|step(?:ping)? (?:in|into|on)" \
          r"|(?:pop|drop|swing|stop|call)(?:s|ping|ed|ing)? (?:by|in at|into|in on|over to|over by|round to)|make a beeline for" \
-         r"|(?:make|making|do|doing) a (?:quick )?(?:pit )?stop (?:at|in))"
+         r"|(?:make|making|do|doing) a (?:quick )?(?:pit )?stop (?:at|in)|hit(?:s|ting)?(?: up)?|see)"
 _INTO = r"(?:to|into|in|inside|towards?|over to|on to|onto|up to|down to|at)"
 _THROUGH = r"(?:through|thru|via|across|by way of)"
 _TRAVERSE = rf"(?:(?:{_GO}|pass(?:es|ed|ing)?|cross(?:es|ed|ing)?|cut(?:ting)?) {_THROUGH}|cross(?:es|ed|ing)?|pass(?:es|ed|ing)?)"
@@ -93,7 +93,7 @@ LEXICON: tuple[tuple[str, str], ...] = (
     (r"to|into|in|towards?|toward|at|on", "TO"),
     ((r"please|robot|can you|could you|would you|i want you to|i would like you to|i need you to|you should|you must"
       r"|you need to|you have to|should|must|need to|have to|mak(?:e|ing) sure(?: to| that you| you| that)?|be sure to"
-      r"|being careful(?: to)?|try to|kindly"
+      r"|being careful(?: to)?|try to|kindly|yo|hey|pls|plz|(?:you )?(?:gotta|wanna)|could ya|can ya"
       r"|the|a|an|you|now|just|directly|straight|quickly|eventually|will|can|could|go ahead and"
       r"|you have (?:been|gone)|have been|been|has been|have|are|is|there|here|it|way|your|ll|ve|s|t"), "FILLER"),
 )
