@@ -1,5 +1,5 @@
-"""Instructions in four styles on three worlds written for them (data/referring/wild.jsonl), translated end to
-end: a record with "ltl" must give a Spot-equivalent formula, one with "expect": "ask" must be refused or
+"""Instructions in four styles on worlds written for them (data/referring/wild.jsonl, and wild_check.jsonl,
+written after the grounding changes on a fourth world), translated end to end: a record with "ltl" must give a Spot-equivalent formula, one with "expect": "ask" must be refused or
 reported ambiguous. Records marked "open" say why they still fail and are strict xfails, so one that starts
 passing is noticed. `benchmarks/referring.py` prints the same records as a table per kind and style.
 """
@@ -20,7 +20,8 @@ from clarinav.world import World, load_world
 spot = pytest.importorskip("spot")
 
 DATA = Path(__file__).resolve().parents[3] / "data" / "referring"
-RECORDS = [json.loads(line) for line in (DATA / "wild.jsonl").read_text(encoding="utf-8").splitlines() if line]
+RECORDS = [json.loads(line) for name in ("wild.jsonl", "wild_check.jsonl")
+           for line in (DATA / name).read_text(encoding="utf-8").splitlines() if line]
 
 
 @cache

@@ -48,6 +48,7 @@ from clarinav.language.grounding.vocabulary import (
     START_WORDS,
     STOP_WORDS,
     SUBJECT_PRONOUNS,
+    SYNONYMS,
     UNIVERSAL,
 )
 
@@ -300,8 +301,9 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
     end = _designator_end(tokens, end)
     is_label = is_label and end == label_end
     words = [
-        _UNKNOWN_PERSON if t.possessive and t.raw.islower() and t.norm not in index.descriptors else t.norm
-        for t in tokens[j:end]
+        _UNKNOWN_PERSON if t.possessive and t.raw.islower() and t.norm not in index.descriptors
+        and tuple(u.norm for u in tokens[k : end]) not in SYNONYMS else t.norm  # "the baby's room": a nursery
+        for k, t in enumerate(tokens[j:end], start=j)
     ]
     if _anaphoric_one(index, tokens, end - 1):
         words[-1] = "one"
