@@ -397,6 +397,28 @@ def settle(index: WorldIndex, phrase: Phrase) -> tuple[Phrase, Reading]:
     return base, reading
 
 
+_ANYONE = frozenset({"we", "you", "people", "one", "everyone", "everybody", "they", "folks", "guests", "visitors"})
+
+
+def _by_use(index: WorldIndex, phrase: Phrase, head_text: str, candidates: tuple[str, ...]) -> Reading:
+    """ "the room where we all eat dinner", "the room where you wash clothes": what a place is for, said by
+    anyone, compared by meaning with the candidates' names and types (`synonyms`). Sure (GROUND_SIMILARITY,
+    MARGIN): the places of the best kind; else still ambiguous, the likely places first so the question
+    offers them first. A clause about one person ("where my sister reads") is a fact the robot cannot know."""
+    words = [t.lower for t in phrase.clause]
+    if not words or not (_ANYONE & set(words[:3]) or "is" in words[:3] or "are" in words[:3]):
+        return Reading(candidates, "ambiguous")
+    from clarinav.language.grounding.synonyms import similar
+
+    match = similar(index, f"{head_text} {' '.join(t.raw for t in phrase.clause)}", among=frozenset(candidates))
+    if match is None or not match.asks:
+        return Reading(candidates, "ambiguous")
+    if match.grounds:
+        return Reading(match.kind, _by_quantifier(phrase, match.kind))
+    likely = [r for r in match.regions if r in candidates]
+    return Reading((*likely, *(r for r in candidates if r not in likely)), "ambiguous")
+
+
 def _read_favourite_attribute(index: WorldIndex, phrase: Phrase, attribute: str) -> Reading:
     """ "the room in my favourite colour": a preference among the regions that have that attribute."""
     base = read(index, replace(phrase, favourite_attribute=None))
@@ -518,7 +540,7 @@ def read(index: WorldIndex, phrase: Phrase) -> Reading:
         if key is not None and (len(candidates) != 1 or phrase.headless):
             return Reading(candidates, "preference", key)
         if len(candidates) > 1:
-            return Reading(candidates, "ambiguous")
+            return _by_use(index, phrase, head_text, candidates)
     if phrase.quantifier == "self" and not exact and not selection.vague:
         return Reading(candidates, "preference", f"my {head_text}") if candidates else Reading((), "unknown")
     if "other" in modifiers and phrase.quantifier in _CHOICE:
