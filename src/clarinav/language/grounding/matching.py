@@ -27,6 +27,7 @@ from clarinav.language.grounding.vocabulary import (
     COLOURS,
     DEFINITE,
     LOOSE_HEADS,
+    OWNERSHIP_VERBS,
     PLACE_NOUNS,
     SELF_POSSESSIVE,
     SIZE_WORD,
@@ -42,7 +43,7 @@ ASK_DISTANCE = 35.0  # up to here a colour is a near miss to ask about; beyond i
 LEAD_DISTANCE = 26.0  # a colour a little past GROUND_DISTANCE still means the nearest region ...
 CLEAR_LEAD = 20.0  # ... when every other coloured candidate is at least this much farther ("salmon": pink, not green)
 _CHOICE = frozenset({"indefinite", "any", "universal", "collective"})
-_OWNERSHIP = ("belong", "owned", "used", "assigned", "reserved")
+
 
 
 @dataclass(frozen=True)
@@ -204,8 +205,8 @@ def select(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str]) -
             continue
         found = fit(index, word, category, confirm=generic, framed_too=True)
         fits = None if found is None else found.regions
-        if fits is None or (not fits and index.is_head(word) and not found.colour):
-            ignored += 1
+        if fits is None or (not fits and index.is_head(word) and not found.colour and head[-1] not in LOOSE_HEADS):
+            ignored += 1  # "the office kitchen"; but "the coffee shop" is not the print shop: a shop of coffee
             continue
         candidates = candidates & fits
         failed = failed or not fits
@@ -224,7 +225,7 @@ def select(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str]) -
 def _clause_filter(index: WorldIndex, phrase: Phrase, among: frozenset[str]) -> frozenset[str] | None:
     """The candidates a clause keeps: "that is (not) red", "that isn't the master bedroom", "with the chair",
     "that belongs to the kids"; None when the clause says nothing the map records."""
-    if phrase.clause[0].lower == "with" or any(t.lower.startswith(_OWNERSHIP) for t in phrase.clause):
+    if phrase.clause[0].lower == "with" or any(t.lower.startswith(OWNERSHIP_VERBS) for t in phrase.clause):
         owners = [
             t.norm
             for t in phrase.clause
@@ -234,7 +235,7 @@ def _clause_filter(index: WorldIndex, phrase: Phrase, among: frozenset[str]) -> 
             and t.norm not in SIZE_WORD
         ]
         kept = frozenset(r for r in among if all(w in index.by_id[r].descriptors for w in owners))
-        return kept if owners and kept else None
+        return kept if owners else None  # none kept: whose place was said, and it is none of these
     copula = relative_copula(phrase.clause, 0)
     if copula is None or copula[0] >= len(phrase.clause):
         return None
@@ -396,6 +397,28 @@ def settle(index: WorldIndex, phrase: Phrase) -> tuple[Phrase, Reading]:
     return base, reading
 
 
+_ANYONE = frozenset({"we", "you", "people", "one", "everyone", "everybody", "they", "folks", "guests", "visitors"})
+
+
+def _by_use(index: WorldIndex, phrase: Phrase, head_text: str, candidates: tuple[str, ...]) -> Reading:
+    """ "the room where we all eat dinner", "the room where you wash clothes": what a place is for, said by
+    anyone, compared by meaning with the candidates' names and types (`synonyms`). Sure (GROUND_SIMILARITY,
+    MARGIN): the places of the best kind; else still ambiguous, the likely places first so the question
+    offers them first. A clause about one person ("where my sister reads") is a fact the robot cannot know."""
+    words = [t.lower for t in phrase.clause]
+    if not words or not (_ANYONE & set(words[:3]) or "is" in words[:3] or "are" in words[:3]):
+        return Reading(candidates, "ambiguous")
+    from clarinav.language.grounding.synonyms import similar
+
+    match = similar(index, f"{head_text} {' '.join(t.raw for t in phrase.clause)}", among=frozenset(candidates))
+    if match is None or not match.asks:
+        return Reading(candidates, "ambiguous")
+    if match.grounds:
+        return Reading(match.kind, _by_quantifier(phrase, match.kind))
+    likely = [r for r in match.regions if r in candidates]
+    return Reading((*likely, *(r for r in candidates if r not in likely)), "ambiguous")
+
+
 def _read_favourite_attribute(index: WorldIndex, phrase: Phrase, attribute: str) -> Reading:
     """ "the room in my favourite colour": a preference among the regions that have that attribute."""
     base = read(index, replace(phrase, favourite_attribute=None))
@@ -417,6 +440,8 @@ def _read_label(index: WorldIndex, phrase: Phrase, exact: tuple[str, ...], words
     pool = frozenset(exact) | (index.category(head) if len(head) == len(words) else frozenset())
     if phrase.clause:
         kept = _clause_filter(index, phrase, pool)
+        if kept is not None and not kept:
+            return Reading(index.sort(pool), "unknown")
         if kept is not None:
             found = index.sort(kept)
             return Reading(found, _by_quantifier(phrase, found))
@@ -502,6 +527,8 @@ def read(index: WorldIndex, phrase: Phrase) -> Reading:
         return Reading((index.world.start_region,), "resolved")
     if phrase.clause:
         kept = _clause_filter(index, phrase, selection.candidates)
+        if kept is not None and not kept:
+            return Reading(candidates, "unknown")  # "the kitchen that belongs to Ana": ask, naming the near misses
         if kept is not None:
             found = index.sort(kept)
             return Reading(found, _by_quantifier(phrase, found))
@@ -513,7 +540,7 @@ def read(index: WorldIndex, phrase: Phrase) -> Reading:
         if key is not None and (len(candidates) != 1 or phrase.headless):
             return Reading(candidates, "preference", key)
         if len(candidates) > 1:
-            return Reading(candidates, "ambiguous")
+            return _by_use(index, phrase, head_text, candidates)
     if phrase.quantifier == "self" and not exact and not selection.vague:
         return Reading(candidates, "preference", f"my {head_text}") if candidates else Reading((), "unknown")
     if "other" in modifiers and phrase.quantifier in _CHOICE:

@@ -15,7 +15,8 @@ _GO = r"(?:go(?:es|ing)?|got|went|gone|move(?:s|d)?|moving|head(?:s|ed|ing)?|nav
       r"(?: up| down)?"
 _ENTER = r"(?:enter(?:s|ed|ing)?|visit(?:s|ed|ing)?|check(?:s|ed|ing)?(?: on| in on)?|reach(?:es|ed|ing)?|arrive(?:s|d)? (?:at|in)|arriving (?:at|in)" \
          r"|stop(?:ping)? (?:by|at)|check(?:ing)? out|pass(?:ing)? by|touch(?:ing)?|step(?:ping)? (?:in|into|on)" \
-         r"|(?:pop|drop|swing|stop|call)(?:s|ping|ed|ing)? (?:by|in at|into|in on|over to|over by|round to)|make a beeline for)"
+         r"|(?:pop|drop|swing|stop|call)(?:s|ping|ed|ing)? (?:by|in at|into|in on|over to|over by|round to)|make a beeline for" \
+         r"|(?:make|making|do|doing) a (?:quick )?(?:pit )?stop (?:at|in)|hit(?:s|ting)?(?: up)?|see)"
 _INTO = r"(?:to|into|in|inside|towards?|over to|on to|onto|up to|down to|at)"
 _THROUGH = r"(?:through|thru|via|across|by way of)"
 _TRAVERSE = rf"(?:(?:{_GO}|pass(?:es|ed|ing)?|cross(?:es|ed|ing)?|cut(?:ting)?) {_THROUGH}|cross(?:es|ed|ing)?|pass(?:es|ed|ing)?)"
@@ -55,6 +56,11 @@ LEXICON: tuple[tuple[str, str], ...] = (
     ((r"(?:by )?only (?:navigat|mov|stepp|travell?|stay|go|driv|fly|walk)(?:e|ing)(?: around)? (?:with)?in(?:side)?(?: of)?"
       r"|only (?:move|travel|stay|go|navigate) (?:with)?in(?:side)?(?: of)?"), "STAY"),
     (rf"{_NEG} (?:{_GO} {_INTO}|{_TRAVERSE}|{_ENTER}|{_GO}|take|use|using|taking|{_THROUGH})", "NOTGO"),
+    # Colloquial "not yet" ("hold your horses on ph0 until ...", "hold off on ph0") and "visit each of"
+    # ("gimme a lap of the upstairs rooms", "give me a quick tour of ph0").
+    (r"hold(?:s|ing)? (?:your horses|off|back|fire) (?:on|with)(?: (?:going to|visiting|entering))?", "NOTGO"),
+    (r"(?:give me|gimme|do|take|make|run)(?: us)? (?:a|one) (?:quick |little |full )?(?:lap|round|tour)"
+     r" (?:of|around|round|through)", "VISIT"),
     (rf"without (?:ever )?(?:{_TRAVERSE}|{_ENTER}|{_GO} {_INTO}|{_GO})", "WITHOUT"),
     (r"(?:stay(?:s|ing)?|remain(?:s|ing)?|keep(?:ing)?|be) (?:with)?in(?:side)?(?: of)?|(?:stay(?:s|ing)?|remain(?:s|ing)?) on", "STAY"),
     (rf"(?:{_GO}) {_THROUGH}|{_TRAVERSE}|{_THROUGH}", "THROUGH"),
@@ -87,7 +93,7 @@ LEXICON: tuple[tuple[str, str], ...] = (
     (r"to|into|in|towards?|toward|at|on", "TO"),
     ((r"please|robot|can you|could you|would you|i want you to|i would like you to|i need you to|you should|you must"
       r"|you need to|you have to|should|must|need to|have to|mak(?:e|ing) sure(?: to| that you| you| that)?|be sure to"
-      r"|being careful(?: to)?|try to|kindly"
+      r"|being careful(?: to)?|try to|kindly|yo|hey|pls|plz|(?:you )?(?:gotta|wanna)|could ya|can ya"
       r"|the|a|an|you|now|just|directly|straight|quickly|eventually|will|can|could|go ahead and"
       r"|you have (?:been|gone)|have been|been|has been|have|are|is|there|here|it|way|your|ll|ve|s|t"), "FILLER"),
 )
