@@ -225,7 +225,8 @@ def select(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str]) -
 def _clause_filter(index: WorldIndex, phrase: Phrase, among: frozenset[str]) -> frozenset[str] | None:
     """The candidates a clause keeps: "that is (not) red", "that isn't the master bedroom", "with the chair",
     "that belongs to the kids"; None when the clause says nothing the map records."""
-    if phrase.clause[0].lower == "with" or any(t.lower.startswith(OWNERSHIP_VERBS) for t in phrase.clause):
+    said = phrase.clause[0].lower == "with" or any(t.lower.startswith(_GIVEN_TO) for t in phrase.clause)
+    if said or any(t.lower.startswith(OWNERSHIP_VERBS) for t in phrase.clause):
         owners = [
             t.norm
             for t in phrase.clause
@@ -233,6 +234,8 @@ def _clause_filter(index: WorldIndex, phrase: Phrase, among: frozenset[str]) -> 
             and t.norm in index.descriptors
             and t.norm not in COLOURS
             and t.norm not in SIZE_WORD
+            and not t.lower.startswith(OWNERSHIP_VERBS)
+            and (said or t.raw[:1].isupper())  # "where Ana works" names Ana; "where the cat is sleeping" no one
         ]
         kept = frozenset(r for r in among if all(w in index.by_id[r].descriptors for w in owners))
         return kept if owners else None  # none kept: whose place was said, and it is none of these
@@ -397,6 +400,7 @@ def settle(index: WorldIndex, phrase: Phrase) -> tuple[Phrase, Reading]:
     return base, reading
 
 
+_GIVEN_TO = ("belong", "owned", "used", "assigned", "reserved")  # "that belongs to the kids": any owner word
 _ANYONE = frozenset({"we", "you", "people", "one", "everyone", "everybody", "they", "folks", "guests", "visitors"})
 
 
@@ -406,7 +410,7 @@ def _by_use(index: WorldIndex, phrase: Phrase, head_text: str, candidates: tuple
     MARGIN): the places of the best kind; else still ambiguous, the likely places first so the question
     offers them first. A clause about one person ("where my sister reads") is a fact the robot cannot know."""
     words = [t.lower for t in phrase.clause]
-    if not words or not (_ANYONE & set(words[:3]) or "is" in words[:3] or "are" in words[:3]):
+    if not words or not (_ANYONE & set(words[:3]) or "used" in words[:4]):  # not "where the cat is sleeping"
         return Reading(candidates, "ambiguous")
     from clarinav.language.grounding.synonyms import similar
 
