@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 from clarinav.language import describe, ground, match_answer
 from clarinav.world import load_world
 
-WORLDS = Path(__file__).resolve().parents[2] / "worlds"
+WORLDS = Path(__file__).resolve().parents[3] / "worlds"
 MAPS = [load_world(WORLDS / f"{name}.yaml") for name in ("paper", "office", "house")]
 STATUSES = {"resolved", "ambiguous", "unknown", "collective", "any", "preference"}
 

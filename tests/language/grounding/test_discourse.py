@@ -9,7 +9,7 @@ import pytest
 from clarinav.language import ground
 from clarinav.world import load_world
 
-WORLDS = Path(__file__).resolve().parents[2] / "worlds"
+WORLDS = Path(__file__).resolve().parents[3] / "worlds"
 PAPER, OFFICE, HOUSE = (load_world(WORLDS / f"{name}.yaml") for name in ("paper", "office", "house"))
 
 

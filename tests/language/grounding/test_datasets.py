@@ -14,7 +14,7 @@ import pytest
 from clarinav.language import ground
 from clarinav.world import world_from_dict
 
-DATASETS = Path(__file__).resolve().parents[3] / "shared" / "datasets"
+DATASETS = Path(__file__).resolve().parents[4] / "shared" / "datasets"
 SETTLED = ("resolved", "any", "collective")
 
 
