@@ -70,6 +70,7 @@ class EmbeddedTranslator:
         self.mission_rule_agreement = mission_rule_agreement
         self.use_model = use_model
         self.min_margin = min_margin
+        self._read: dict[str, dict[str, float]] = {}
 
     @property
     def model(self) -> TemplateModel:
@@ -101,8 +102,7 @@ class EmbeddedTranslator:
         from clarinav.language.translate.mission_model import OTHER, reading_label
 
         reading = recognise(lifted.lifted)
-        probabilities = (self.mission.probabilities(lifted.lifted) if self.use_model
-                         and without_permissions(lifted.lifted) is None else {})  # read without the permission
+        probabilities = self._probabilities(lifted.lifted)
         mission = self.mission.read(lifted.lifted, probabilities) if probabilities else None
         # When the mission model reads one pattern, a cue rule's reading it finds unlikely is not offered, nor
         # the template model's (on mission commands by other writers both were wrong more often than right).
@@ -149,13 +149,43 @@ class EmbeddedTranslator:
     def _lift(self, text: str, world: World, grounding: Grounding | None) -> LiftedInstruction:
         return lift_instruction(text, world, grounding=grounding)
 
+    def _probabilities(self, lifted: str) -> dict[str, float]:
+        """The mission model's reading probabilities of a lifted sentence ({} without the model, or when the
+        sentence grants a permission: its task is read without it), kept for the last sentences read, as
+        the readings and the candidates both ask."""
+        if not self.use_model or without_permissions(lifted) is not None:
+            return {}
+        known = self._read.get(lifted)
+        if known is None:
+            if len(self._read) >= 64:
+                self._read.clear()
+            known = self._read[lifted] = self.mission.probabilities(lifted)
+        return known
+
+    def _one_pattern(self, lifted: str) -> bool:
+        """Whether the mission model reads the sentence as one pattern, not a bare prohibition, with the
+        probability from which it answers first."""
+        from clarinav.language.translate.mission_model import OTHER
+
+        probabilities = self._probabilities(lifted)
+        if not probabilities:
+            return False
+        best = max(probabilities, key=probabilities.__getitem__)
+        return best not in (OTHER, "global_avoidance") and probabilities[best] >= self.mission_over_cues
+
     def _readings(self, lifted: LiftedInstruction) -> list[LiftedInstruction]:
         """The sentence, then, when it grants a permission ("once there you may enter ph1"), the task without
         it; first, when grounding put a place under a negation that the translator's phrasebook does not read
         ("avoid any interaction with ph1"), the sentence with that clause said plainly ("avoid ph1"), and
-        last, the same for every negated place ("make no detour through ph1": `negation.as_avoidance`)."""
+        last, the same for every negated place ("make no detour through ph1": `negation.as_avoidance`).
+        When the mission model reads the sentence as one pattern ("no more than 2 trips to ph0", "never be
+        at ph0 without being at ph1 at the same time"), no clause is rewritten: "avoid ph0" would drop what
+        the pattern says (on other writers' mission commands, 72 of 4,936 were read as bare prohibitions so,
+        benchmarks/mission_writers.py)."""
         task = without_permissions(lifted.lifted)
         readings = [lifted] if task is None else [lifted, replace(lifted, lifted=task)]
+        if self._one_pattern(lifted.lifted):
+            return readings
         unread = unread_negations(lifted, avoided_places(lifted.lifted) | negated_places(lifted.lifted))
         plain = as_avoidance(lifted, unread) if unread else None
         if plain is not None:

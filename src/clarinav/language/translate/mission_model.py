@@ -180,6 +180,22 @@ def _cue_vocabulary() -> dict[str, int]:
     return {name: i for i, name in enumerate(names)}
 
 
+def _relation_features(lifted: Sequence[str], weight: float):  # type: ignore[no-untyped-def]
+    """Where each place stands relative to the cues (relations.py): which clause a cue is in, which place it
+    governs, which place is negated."""
+    import scipy.sparse
+
+    from clarinav.language.translate.relations import FEATURE_NAMES, relation_names
+
+    vocabulary = {name: i for i, name in enumerate(FEATURE_NAMES)}
+    rows, columns = [], []
+    for i, text in enumerate(lifted):
+        for name in relation_names(text):
+            rows.append(i)
+            columns.append(vocabulary[name])
+    return scipy.sparse.csr_matrix(([weight] * len(rows), (rows, columns)), shape=(len(lifted), len(vocabulary)))
+
+
 # Patterns whose first role happens after the second: past avoidance keeps out of its first place until the
 # second is reached ("do not enter ph0 until ph1"). For every other pattern the first role comes first in time
 # (the earlier of a sequence, the trigger of a reaction, the place held in a wait).
@@ -189,8 +205,9 @@ LATER_FIRST = frozenset({"past_avoidance"})
 class MissionModel:
     """`C`: the logistic regression's inverse regularisation; `min_probability`: below it `predict` gives
     None; `embeddings`: add the MiniLM sentence embedding to the n-gram features (needs the model package);
-    `cues`: add the cue rules' phrases and reading as features; `factored`: read the pattern and the mission
-    order with two models (below) instead of one class per pattern and order.
+    `cues`: add the cue rules' phrases and reading as features; `relations`: the weight of the features that
+    say where each place stands relative to the cues (relations.py; 0 leaves them out); `factored`: read the
+    pattern and the mission order with two models (below) instead of one class per pattern and order.
 
     Factored, one classifier reads the pattern whatever the order of mention, and a second, binary one reads
     whether the place named first happens first in time ("visit ph0, then ph1", "whenever ph0, go to ph1")
@@ -200,12 +217,13 @@ class MissionModel:
     reverses time in "do not enter ph0 until ph1" and not in "stay in ph0 until ph1"."""
 
     def __init__(self, C: float = 10.0, min_probability: float = 0.5, embeddings: bool = False,
-                 cues: bool = True, factored: bool = True, seed: int = 0) -> None:
+                 cues: bool = True, factored: bool = True, relations: float = 0.5, seed: int = 0) -> None:
         self.C = C
         self.min_probability = min_probability
         self.embeddings = embeddings
         self.cues = cues
         self.factored = factored
+        self.relations = relations
         self.seed = seed
 
     def _features(self, embeddings: bool, cues):  # type: ignore[no-untyped-def]
@@ -222,6 +240,9 @@ class MissionModel:
         ]
         if self.cues:
             parts.append(("cues", FunctionTransformer(cues, kw_args={"weight": 0.5}, accept_sparse=True)))
+        if self.relations:
+            parts.append(("relations", FunctionTransformer(_relation_features, kw_args={"weight": self.relations},
+                                                           accept_sparse=True)))
         if embeddings:
             parts.append(("meaning", _sentence_embedding()))
         return FeatureUnion(parts)

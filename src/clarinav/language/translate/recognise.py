@@ -49,7 +49,11 @@ PATROL = _re(r"keep(?:s|ing)? (?:on )?\w+ing(?= (?:\w+ ){0,2}?ph\d)|never (?:eve
              r"|(?:at|from) any (?:point|time|moment)(?: in time)?\b.*\bat least once|always (?:keep|be|come|return)\w*"
              r"|without end|never (?:ever )?(?:cease|quit|end)|all the time|round the clock|day and night|eternal\w*"
              r"|(?:again|repeat) and repeat|time and again|on repeat|unceasing\w*|ongoing|tirelessly|nonstop"
-             r"|each and every (?:time|moment)|constantly")
+             r"|each and every (?:time|moment)|constantly|(?:round|lap|cycle|loop|circuit) after (?:round|lap|cycle|loop"
+             r"|circuit)|(?:per|each|every|one|a|the current|the same|within a) (?:round|lap|loop|cycle|circuit)"
+             r"|make the rounds|rounds|laps|loops?|circuits?|cyclic\w*|in cycles|start over|begin again|then again"
+             r"|on and on|never[ -]?ending|no end|without ending|unending|surveillance|persistent\w*"
+             r"|(?:then|and|keep|keeps|keeping) repeat\w*(?! (?:\w+ )?(?:once|twice|thrice|\w+ times))")
 
 # How strictly: no place twice before its successor.
 STRICT = _re(r"(?:only|exactly|just|precisely) (?:once|one time)|once (?:each|only|and only once)|one time only"
@@ -127,7 +131,11 @@ PROMPT = _re(r"immediately|right after|right away|as soon as|next (?:time )?(?:s
 BOUND = _re(r"any other time|at no other time|only then|only and only|if and only if|iff|otherwise"
             r"|right before|just before|immediately before|independently|nowhere else except|only when"
             r"|exclusively|separated by|previous (?:time )?step|in the past|and only if|never otherwise"
-            r"|not (?:\w+ ){0,2}?(?:at )?other times?|except (?:right )?after|only right after|only directly after")
+            r"|not (?:\w+ ){0,2}?(?:at )?other times?|except (?:right )?after|only right after|only directly after"
+            r"|vice versa|both ways|(?:in )?both directions|(?:in )?either direction|conversely|the other way (?:round|around)"
+            r"|two ?way|bidirectional\w*|the converse|and the reverse")
+STEP_APART = _re(r"next|previous|preceding|following (?:step|moment|instant)|(?:step|moment|instant) (?:before|after)"
+                 r"|(?:right|just|immediately|directly) (?:before|after)|one step|a step later|later")
 SAME_TIME = _re(r"at the same time|simultaneous\w*|same (?:time|moment|instant)|while (?:you are )?(?:in|at)")
 NOT_AFTER_CUE = _re(r"after (?:that|this|which|those|these|it|each|every)|afterwards?")
 ONLY_BEFORE = re.compile(r"(?:only|but only|not|but not|but never) $")
@@ -204,6 +212,11 @@ def _sentence(lifted: str) -> _Sentence:
     text = re.sub(r"\b(\w+) - (\w+)\b", r"\1 \2", text)
     text = re.sub(r"\bany more\b", "anymore", text) if " anymore " not in text else text
     return _Sentence(text.replace(",", " , ").split())
+
+
+def sentence_words(lifted: str) -> _Sentence:
+    """The normalised words of a lifted sentence as the cue rules read them ("don't" is "do not")."""
+    return _sentence(lifted)
 
 
 def negated_occurrences(sentence: _Sentence, after_only: bool = False) -> set[int]:
@@ -577,9 +590,10 @@ def _trigger_kind(text: str, trigger: str, response: str, response_negated: bool
                                             text)
     if response_negated and not bound:
         return Reading("future_avoidance", (trigger, response))
-    if bound:
-        return Reading("bound_reaction" if SAME_TIME.search(text) and not PROMPT.search(text) else "bound_delay",
-                       (trigger, response))
+    if bound:  # "if and only if", "vice versa": a delay only when a step between them is said
+        delayed = PROMPT.search(text) or STEP_APART.search(text)
+        return Reading("bound_reaction" if not delayed or SAME_TIME.search(text) and not PROMPT.search(text)
+                       else "bound_delay", (trigger, response))
     if PROMPT.search(text) or re.search(r"\bnext\b(?! time)", text):
         return Reading("prompt_reaction", (trigger, response))
     if SAME_TIME.search(text):
@@ -731,6 +745,8 @@ def recognise(lifted: str) -> Reading | None:
             name = "strictly_ordered_patrolling"
         elif len(goals) > 1 and ORDERED.search(text) and not ANY_ORDER.search(text):
             name = "ordered_patrolling"
+        elif len(goals) > 1 and not ANY_ORDER.search(text) and (IN_ORDER.search(text) or _sequence_between(sentence)):
+            name = "sequenced_patrolling"
         else:
             name = "patrolling"
         return Reading(name, tuple(order if name != "patrolling" else goals), avoided=tuple(only_negated))
@@ -755,6 +771,12 @@ def recognise(lifted: str) -> Reading | None:
     return Reading("sequenced_visit" if sequenced else "visit", tuple(order if sequenced else goals),
                    avoided=tuple(only_negated), generic=not (said and len(goals) > 1), explained=explained,
                    listed=explained and not sequenced and not only_negated and _one_list(sentence))
+
+
+def _sequence_between(sentence: _Sentence) -> bool:
+    """An order word between the first and the last place ("ph0, then ph1", "ph0 followed by ph1")."""
+    between = " ".join(sentence.words[sentence.occurrences[0]:sentence.occurrences[-1] + 1])
+    return bool(_re(r"then|followed by|after that|afterwards?|next|before|and later").search(between))
 
 
 def _one_list(sentence: _Sentence) -> bool:
