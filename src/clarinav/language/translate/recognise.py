@@ -931,6 +931,20 @@ def negated_places(lifted: str, after_only: bool = False) -> frozenset[str]:
     return frozenset(sentence.atom(i) for i in negated_occurrences(sentence, after_only))
 
 
+def says_to_keep_out(lifted: str) -> bool:
+    """Whether the sentence holds a negation or prohibition about places ("never, at any point, go to ph0",
+    "ph0 : off limits", "refrain from entering ph0"), wherever it stands, and not only one about stopping,
+    counts or returning ("never stop", "no fewer than", "without going back")."""
+    text = _sentence(lifted).text
+    return bool(_PROHIBITED.search(text)) or any(
+        not _NOT_PLACE_NEGATION.search(match.group(0)) for match in _AFTER_NEG.finditer(text)) or any(
+        not _NOT_PLACE_NEGATION.match(text, match.start()) for match in _NEG_CUE.finditer(text))
+
+
+_PROHIBITED = _re(r"off limits|out of bounds|forbidden|prohibited|banned|no go|no entry|not allowed|not permitted"
+                  r"|exclusion zones?|keep out|blocked")
+
+
 _CUES: dict[str, re.Pattern[str]] = {
     "patrol": PATROL, "strict": STRICT, "ordered": ORDERED, "sequence": SEQUENCE, "in_order": IN_ORDER,
     "any_order": ANY_ORDER, "fair": FAIR, "negation": _NEG_CUE, "after_negation": _AFTER_NEG, "stay": STAY,

@@ -10,7 +10,9 @@ should never be visited", and that "never stop visiting" negates no place), with
 avoid words build formulas for (parser.avoided_places). The reverse holds too: a place the sentence plainly
 asks to reach ("go to ph0") may not be forbidden by the reading, and no reading may forbid outright a place
 nothing in the sentence negates: "begin at ph0 and end at ph1" is never "G !ph0", "go to ph0, ph1 is
-off-limits" never "G !ph0".
+off-limits" never "G !ph0". One exception: when grounding put no place under a negation but the sentence
+does say to keep out ("never, at any point, go to ph0", "ph0 and ph1 : off limits, always", the
+recogniser's cue words) and asks to reach no place, a bare prohibition of its places is what it says.
 """
 
 from __future__ import annotations
@@ -22,6 +24,7 @@ from clarinav.language.translate.negation import negated_slots
 from clarinav.language.translate.parser import avoided_places
 from clarinav.language.translate.recognise import (
     permitted_places,
+    says_to_keep_out,
     stated_goals,
 )
 from clarinav.ltl import Always, And, Atom, Eventually, Formula, FormulaTooComplexError, Not, Or, conj, nnf, to_dfa
@@ -45,6 +48,12 @@ def _globally_avoided(formula: Formula) -> frozenset[str]:
             atoms = inner.args if isinstance(inner, Or) else (inner,)
             found |= {a.name for a in atoms if isinstance(a, Atom)}
     return frozenset(found)
+
+
+def _only_avoids(formula: Formula) -> bool:
+    """Whether the formula is a bare prohibition: every top-level conjunct is "G !a" (or "G !(a | b)")."""
+    parts = formula.args if isinstance(formula, And) else (formula,)
+    return all(isinstance(part, Always) and isinstance(part.arg, Not) for part in parts)
 
 
 def _requires(formula: Formula, places: tuple[str, ...], world: World) -> bool:
@@ -122,7 +131,9 @@ def problem(formula: Formula, lifted: LiftedInstruction, world: World, keep_ever
         index = int(atom[1:])
         if index < len(lifted.slots) and _goes_to(formula, lifted.slots[index].ids, world):
             return f"the instruction only says to keep out of {lifted.slots[index].text}, but the reading goes there"
-    for index, slot in enumerate(lifted.slots) if keep_every_place else ():
+    prohibition = keep_every_place and not negated and _only_avoids(formula) and not stated_goals(lifted.lifted) \
+        and says_to_keep_out(lifted.lifted)
+    for index, slot in enumerate(lifted.slots) if keep_every_place and not prohibition else ():
         atom = f"p{index}"
         if atom in negated or atom in permitted or not set(slot.ids) & kept_out:
             continue
