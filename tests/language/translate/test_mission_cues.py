@@ -96,3 +96,33 @@ def test_no_more_than_is_a_count_not_a_prohibition(translator, sentence: str, co
     place = next(iter(result.formula.atoms()))
     expected = catalogue.build("upper_restricted_avoidance", [Atom(place)], count)
     assert spot.are_equivalent(spot.formula(result.ltl), spot.formula(to_spot(expected))), result.ltl
+
+
+@pytest.mark.parametrize("sentence, places", [
+    ("Refrain from entering Harbor Fish Market or Saint Anne Cathedral, ever.",
+     ["harbor_fish_market", "saint_anne_cathedral"]),
+    ("Harbor Fish Market: off limits, permanently.", ["harbor_fish_market"]),
+    ("Keep your distance from Harbor Fish Market at all times.", ["harbor_fish_market"]),
+    ("Saint Anne Cathedral and Riverside Public Library: banned, at all times.",
+     ["saint_anne_cathedral", "riverside_public_library"]),
+])
+def test_a_prohibition_grounding_does_not_attach_is_still_read(translator, sentence: str, places: list[str]) -> None:
+    import spot
+
+    result = translate(sentence, HARBOR, translator=translator)
+    expected = catalogue.build("global_avoidance", [Atom(p) for p in places])
+    assert spot.are_equivalent(spot.formula(result.ltl), spot.formula(to_spot(expected))), result.ltl
+
+
+@pytest.mark.parametrize("sentence", [
+    "Never stop going round Harbor Fish Market and Saint Anne Cathedral.",
+    "Start at Harbor Fish Market and finish at Saint Anne Cathedral.",
+])
+def test_no_prohibition_is_made_up(translator, sentence: str) -> None:
+    from clarinav.language.translate.types import TranslationError
+
+    try:
+        result = translate(sentence, HARBOR, translator=translator)
+    except TranslationError:
+        return
+    assert "G !harbor_fish_market" not in result.ltl and "G !saint_anne_cathedral" not in result.ltl

@@ -93,7 +93,7 @@ ANY_ORDER = _re(r"(?:any|no|whatever|arbitrary|no particular|no specific|an arbi
 FAIR = _re(r"alternat\w*|equally|the same number of times|as often as|fair\w*|evenly|in turns|tak\w* turns")
 
 NEG = (rf"(?:{alternation(NEGATION_WORDS)}|avoid\w*|none(?: of| among)?|stay\w* (?:away|out|clear)"
-       r"|keep\w* (?:away|out|clear|off)|steer\w* clear|bypass\w*|prohibit\w*|forbid\w*|exclud\w*|shun\w*"
+       r"|keep\w* (?:away|out|clear|off|(?:your |its |a )?distance)|steer\w* clear|bypass\w*|prohibit\w*|forbid\w*|exclud\w*|shun\w*"
        r"|refrain\w*|skip\w*|ignore|evade|dodge)")
 _NEG_CUE = _re(NEG)
 # Words that follow a negation word without negating a place: "never stop visiting", "without returning".
