@@ -180,7 +180,7 @@ class EmbeddedTranslator:
         last, the same for every negated place ("make no detour through ph1": `negation.as_avoidance`).
         When the mission model reads the sentence as one pattern ("no more than 2 trips to ph0", "never be
         at ph0 without being at ph1 at the same time"), no clause is rewritten: "avoid ph0" would drop what
-        the pattern says (on other writers' mission commands, 72 of 4,936 were read as bare prohibitions so,
+        the pattern says (on other writers' mission commands, 72 of the 416 wrong answers were such rewrites,
         benchmarks/mission_writers.py)."""
         task = without_permissions(lifted.lifted)
         readings = [lifted] if task is None else [lifted, replace(lifted, lifted=task)]
