@@ -126,3 +126,41 @@ def test_no_prohibition_is_made_up(translator, sentence: str) -> None:
     except TranslationError:
         return
     assert "G !harbor_fish_market" not in result.ltl and "G !saint_anne_cathedral" not in result.ltl
+
+
+@pytest.mark.parametrize("lifted, pattern", [
+    ("stop at ph0 , ph1 and ph2 in that exact order; side trips to other spots in between are acceptable",
+     "sequenced_visit"),
+    ("reach ph0 and then ph1 in the right order, early passes through ph1 are harmless", "sequenced_visit"),
+    ("visit ph0 , ph1 and ph2 in order, never one before the previous one; revisiting is okay", "ordered_visit"),
+    ("keep touring ph0 then ph1 in the same order forever, detours between them are no problem",
+     "sequenced_patrolling"),
+])
+def test_allowed_detours_and_repeats_loosen_the_order(lifted: str, pattern: str) -> None:
+    reading = recognise(_unseen(lifted))
+    assert reading is not None and reading.pattern == pattern
+
+
+def test_forbidden_repeats_do_not_loosen_the_order() -> None:
+    reading = recognise(_unseen("visit ph0 and then ph1 in that order, each exactly once; revisits are not allowed"))
+    assert reading is not None and reading.pattern == "strictly_ordered_visit"
+
+
+@pytest.mark.parametrize("sentence, pattern, count", [
+    ("Make no fewer than 4 separate trips to Harbor Fish Market.", "lower_restricted_avoidance", 4),
+    ("Do not stop by Saint Anne Cathedral fewer than 3 times.", "lower_restricted_avoidance", 3),
+    ("Never go into Riverside Public Library more than twice.", "upper_restricted_avoidance", 2),
+])
+def test_a_negated_count_is_a_count(translator, sentence: str, pattern: str, count: int) -> None:
+    import spot
+
+    assert sentence.lower() not in WORDINGS
+    result = translate(sentence, HARBOR, translator=translator)
+    place = next(iter(result.formula.atoms()))
+    expected = catalogue.build(pattern, [Atom(place)], count)
+    assert spot.are_equivalent(spot.formula(result.ltl), spot.formula(to_spot(expected))), result.ltl
+
+
+def test_a_negation_with_no_number_still_keeps_out(translator) -> None:
+    result = translate("Never go to Harbor Fish Market, not even once.", HARBOR, translator=translator)
+    assert result.ltl == "G !harbor_fish_market"

@@ -40,6 +40,7 @@ if TYPE_CHECKING:
 MODEL_MIN_MARGIN = 0.2  # calibrated on held-out folds: see docs/translation.md, "No confident guesses"
 MISSION_MIN_PROBABILITY = 0.4  # calibrated on held-out writers: see docs/translation.md
 MISSION_OVER_CUES = 0.4  # from this probability the mission model is preferred to the cue rules' reading
+ANY_CLAUSE = ("visit", "patrolling", "global_avoidance")  # "go to ph0, but a detour to ph1 should be excluded"
 MISSION_RULE_AGREEMENT = 0.3  # a cue rule's reading is offered only when the mission model gives it this much
 
 
@@ -163,15 +164,15 @@ class EmbeddedTranslator:
         return known
 
     def _one_pattern(self, lifted: str) -> bool:
-        """Whether the mission model reads the sentence as one pattern, not a bare prohibition, with the
-        probability from which it answers first."""
+        """Whether the mission model reads the sentence as one pattern, not a list (visit, patrol) nor a bare
+        prohibition, which take other clauses beside them, with the probability from which it answers first."""
         from clarinav.language.translate.mission_model import OTHER
 
         probabilities = self._probabilities(lifted)
         if not probabilities:
             return False
         best = max(probabilities, key=probabilities.__getitem__)
-        return best not in (OTHER, "global_avoidance") and probabilities[best] >= self.mission_over_cues
+        return best not in (OTHER, *ANY_CLAUSE) and probabilities[best] >= self.mission_over_cues
 
     def _readings(self, lifted: LiftedInstruction) -> list[LiftedInstruction]:
         """The sentence, then, when it grants a permission ("once there you may enter ph1"), the task without

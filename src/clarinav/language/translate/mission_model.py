@@ -27,6 +27,7 @@ import numpy as np
 
 from clarinav.language.text import normalise_text as normalise
 from clarinav.language.translate import patterns
+from clarinav.language.translate.recognise import says_when
 from clarinav.ltl import Atom, Formula
 
 PLACEHOLDER = re.compile(r"\bph(\d+)\b")
@@ -98,6 +99,9 @@ def read_count(lifted: str, pattern: str = "exact_restricted_avoidance") -> int 
     return n if 1 <= n <= patterns.MAX_COUNT else None
 
 
+# Rules of one place against another in time: "keep out of ph0 until ph1", "wait in ph0 until ph1"; English
+# never says them without a word of time ("avoid ph0 , just get to ph1" is no past avoidance).
+SAID_IN_TIME = frozenset({"past_avoidance", "wait"})
 ASKS_FOR_ONE = frozenset({"past_avoidance", "future_avoidance"})  # of their two places, they require one at most
 ORDER_FREE = frozenset({"visit", "patrolling", "global_avoidance", "bound_reaction"})
 ORDERS_BY_BEFORE = frozenset({"sequenced_visit", "ordered_visit", "strictly_ordered_visit"})
@@ -337,6 +341,8 @@ def _fits(label: str, place_count: int, lifted: str) -> bool:
         return True
     pattern = patterns.PATTERNS[label.removesuffix(REVERSED)]
     if label.endswith(REVERSED) and place_count < 2:
+        return False
+    if pattern.name in SAID_IN_TIME and not says_when(lifted):
         return False
     if pattern.kind == "pair":
         return place_count == 2

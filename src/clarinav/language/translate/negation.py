@@ -29,6 +29,25 @@ def negated_slots(lifted: LiftedInstruction) -> frozenset[str]:
     return frozenset(f"p{index}" for index, slot in enumerate(lifted.slots) if slot.negated)
 
 
+# A negation of a number of visits: "no fewer than 3 visits to ph0", "don't visit ph0 more than twice", "no
+# more and no less than 4 times".
+_COUNTED = re.compile(r"\b(?:no|not|never|nor|t)\b(?:\s+\w+){0,6}?\s+(?:fewer|less|more|over|above|under|below"
+                      r"|exceed\w*)\b|\b(?:more|fewer|less) (?:or|nor|and) (?:no )?(?:fewer|less|more)\b",
+                      re.IGNORECASE)
+
+
+def counted_negations(lifted: LiftedInstruction) -> frozenset[str]:
+    """The negated place of a one-place sentence whose negation is of a number of visits ("no fewer than 3
+    visits to ph0"): the count is the translator's reading of it (`mission_model.read_count` turns "no fewer
+    than 3" into at least 3), so the place is not kept out of for good."""
+    from clarinav.language.translate.mission_model import read_count
+
+    negated = negated_slots(lifted)
+    if len(lifted.slots) != 1 or not negated or not _COUNTED.search(lifted.lifted.replace("'", " ")):
+        return frozenset()
+    return negated if read_count(lifted.lifted, "exact_restricted_avoidance") is not None else frozenset()
+
+
 def unread_negations(lifted: LiftedInstruction, read: frozenset[str]) -> frozenset[str]:
     """The negated places (lifted atoms) missing from `read`, the translator's own reading of the sentence's
     negations."""

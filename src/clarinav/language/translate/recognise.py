@@ -58,7 +58,7 @@ PATROL = _re(r"keep(?:s|ing)? (?:on )?\w+ing(?= (?:\w+ ){0,2}?ph\d)|never (?:eve
              r"|(?:then|and|keep|keeps|keeping) repeat\w*(?! (?:\w+ )?(?:once|twice|thrice|\w+ times))")
 
 # How strictly: no place twice before its successor.
-STRICT = _re(r"(?:only|exactly|just|precisely) (?:once|one time)|once (?:each|only|and only once)|one time only"
+STRICT = _re(r"(?:only|exactly|just|precisely) (?:once(?! (?:you|we|they|i|it|the|there|having|ph\d+)\b)|one time)|once (?:each|only|and only once)|one time only"
              r"|each (?:\w+ )?(?:only |just |exactly )?(?:once|one time)|a single (?:time|visit)|single visit"
              rf"|{alternation(VERB_NEGATORS, NEGATING_DETERMINER, WITHOUT, 'or', 'nor')} (?:\w+ ){{0,2}}?re ?(?:visit|enter|turn|peat)\w*"
              r"|re ?visit\w* (?:is|are) not|revisiting|repetitions?|repeated visits|without (?:going|coming) back"
@@ -89,6 +89,31 @@ IN_ORDER = _re(r"in (?:\w+ )?(?:this|that|the (?:given|same|listed|following)|th
 ANY_ORDER = _re(r"(?:any|no|whatever|arbitrary|no particular|no specific|an arbitrary|random|either|whichever)"
                 r" (?:\w+ )?order|order (?:is not|does not|doesn t|isn t)|(?:not|no) (?:\w+ )?(?:important|matter)"
                 r"|regardless of (?:the )?order|order is up to you|you choose the order")
+
+# Permissions that loosen an order: other or early visits in between ("detours in between are fine", "passing
+# through ph1 out of turn is allowed") make a sequence, not an ordered visit; repeats ("revisits are ok") rule
+# out the strict forms.
+_LOOSENED = (r"(?:detours?|side trips?|(?:other|listed) (?:places|stops|spots|locations|waypoints)|early (?:visits?|stops?"
+             r"|passes|arrivals?)|(?:visits?|stops?|passes) (?:in between|in-between)|in-between visits|out of (?:turn"
+             r"|order)|ahead of time|beforehand|earlier (?:visits?|passes)|(?:passing|going|passes|pass) through)")
+_REPEATS = r"(?:repeats?|repeat visits|repeated visits|revisit\w*|extra visits|visiting (?:\w+ )?again|(?:going|coming) back)"
+_FINE = (r"(?:fine|ok|okay|allowed|permitted|permissible|harmless|acceptable|alright|all right|no problem|not a problem"
+         r"|not forbidden|not prohibited|not banned|up to you|(?:do|does) not (?:matter|count))")
+_UNFINE = _re(r"not|no|never|nor|cannot|t|prohibited|forbidden|only")
+_SPARED = re.compile(r"not (?:a problem|forbidden|prohibited|banned)|(?:do|does) not (?:matter|count)|no problem")
+
+
+def _permitted(things: str, text: str) -> bool:
+    """Whether the sentence allows `things` ("repeats are fine", "no ban on detours"), not "are not allowed"."""
+    said = _re(rf"{things}(?: \w+){{0,6}}? {_FINE}|(?:no need to avoid|without worrying about|no ban on"
+               rf"|not forbidden from|free to)(?: \w+){{0,4}}? {things}")
+    return any(not _UNFINE.search(_SPARED.sub(" ", match.group(0))) for match in said.finditer(text))
+
+
+def loosened(text: str) -> tuple[bool, bool]:
+    """(other or early visits are allowed, repeat visits are allowed), read from a normalised sentence."""
+    return _permitted(_LOOSENED, text), _permitted(_REPEATS, text)
+
 
 FAIR = _re(r"alternat\w*|equally|the same number of times|as often as|fair\w*|evenly|in turns|tak\w* turns")
 
@@ -741,12 +766,13 @@ def recognise(lifted: str) -> Reading | None:
         return Reading("global_avoidance", tuple(only_negated))
     order = mission_order(sentence, goals)
     text = sentence.text
+    loose, repeats = loosened(text)
     if PATROL.search(text):
         if FAIR.search(text):
             name = "fair_patrolling"
-        elif len(goals) > 1 and STRICT.search(text):
+        elif len(goals) > 1 and STRICT.search(text) and not repeats and not loose:
             name = "strictly_ordered_patrolling"
-        elif len(goals) > 1 and ORDERED.search(text) and not ANY_ORDER.search(text):
+        elif len(goals) > 1 and ORDERED.search(text) and not ANY_ORDER.search(text) and not loose:
             name = "ordered_patrolling"
         elif len(goals) > 1 and not ANY_ORDER.search(text) and (IN_ORDER.search(text) or _sequence_between(sentence)):
             name = "sequenced_patrolling"
@@ -756,8 +782,8 @@ def recognise(lifted: str) -> Reading | None:
     if len(goals) > 1 and FAIR.search(text):
         return Reading("fair_visit", tuple(goals), avoided=tuple(only_negated))
     ordered_by_avoidance = any(sentence.atom(i) in goals for i in negated)
-    if len(goals) > 1 and not ANY_ORDER.search(text):
-        if STRICT.search(text):
+    if len(goals) > 1 and not ANY_ORDER.search(text) and not loose:
+        if STRICT.search(text) and not repeats:
             return Reading("strictly_ordered_visit", tuple(order), avoided=tuple(only_negated))
         cue = ORDERED.search(text)
         if cue or ordered_by_avoidance:
@@ -931,6 +957,17 @@ def negated_places(lifted: str, after_only: bool = False) -> frozenset[str]:
     return frozenset(sentence.atom(i) for i in negated_occurrences(sentence, after_only))
 
 
+_IN_TIME = _re(r"unlock\w*|lifted|locked|yet|prior|up to|sooner|earlier|beforehand|in advance|precondition|first"
+               r"|ban|on the way|along the way|en route|already|b4|ends?|releas\w*|arriv\w*")
+
+
+def says_when(lifted: str) -> bool:
+    """Whether the sentence says when, one place against another ("until", "before", "once", "then", "on the
+    way", "released on arrival"): a rule in time such as "keep out of ph0 until ph1" is never said without."""
+    text = _sentence(lifted).text
+    return any(cue.search(text) for cue in (UNTILISH, SEQUENCE, COND_WEAK, COND_STRONG, _IN_TIME))
+
+
 def says_to_keep_out(lifted: str) -> bool:
     """Whether the sentence holds a negation or prohibition about places ("never, at any point, go to ph0",
     "ph0 : off limits", "refrain from entering ph0"), wherever it stands, and not only one about stopping,
@@ -952,7 +989,7 @@ _CUES: dict[str, re.Pattern[str]] = {
     "prompt": PROMPT, "bound": BOUND, "same_time": SAME_TIME, "permission": PERMISSION, "count": _COUNT,
     "exact": _EXACT, "upper": _UPPER, "lower": _LOWER, "cap": _CAP,
 }
-CUE_NAMES = (*(f"cue:{name}" for name in _CUES), "rule:generic", "rule:weak")
+CUE_NAMES = (*(f"cue:{name}" for name in _CUES), "cue:loose", "cue:repeats_allowed", "rule:generic", "rule:weak")
 
 
 @lru_cache(maxsize=4096)
@@ -962,6 +999,8 @@ def cue_names(lifted: str) -> frozenset[str]:
     how many places it names: what the mission model weighs beside the words."""
     sentence = _sentence(lifted)
     names = {f"cue:{name}" for name, cue in _CUES.items() if cue.search(sentence.text)}
+    loose, repeats = loosened(sentence.text)
+    names.update(name for name, flag in (("cue:loose", loose), ("cue:repeats_allowed", repeats)) if flag)
     places = sentence.places
     names.add(f"places:{min(len(places), 3)}" + ("+" if len(places) >= 3 else ""))
     reading = recognise(lifted)

@@ -10,7 +10,8 @@ should never be visited", and that "never stop visiting" negates no place), with
 avoid words build formulas for (parser.avoided_places). The reverse holds too: a place the sentence plainly
 asks to reach ("go to ph0") may not be forbidden by the reading, and no reading may forbid outright a place
 nothing in the sentence negates: "begin at ph0 and end at ph1" is never "G !ph0", "go to ph0, ph1 is
-off-limits" never "G !ph0". One exception: when grounding put no place under a negation but the sentence
+off-limits" never "G !ph0". A negated number of visits ("no fewer than 3 visits to ph0") is read by the
+count, not as keeping out of the place (`negation.counted_negations`). One exception: when grounding put no place under a negation but the sentence
 does say to keep out ("never, at any point, go to ph0", "ph0 and ph1 : off limits, always", the
 recogniser's cue words) and asks to reach no place, a bare prohibition of its places is what it says.
 """
@@ -20,7 +21,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from clarinav.language.translate.lifting import LiftedInstruction, object_variants
-from clarinav.language.translate.negation import negated_slots
+from clarinav.language.translate.negation import counted_negations, negated_slots
 from clarinav.language.translate.parser import avoided_places
 from clarinav.language.translate.recognise import (
     permitted_places,
@@ -119,7 +120,8 @@ def problem(formula: Formula, lifted: LiftedInstruction, world: World, keep_ever
         if index < len(lifted.slots) and _requires(formula, lifted.slots[index].ids, world):
             return f"the instruction only allows {lifted.slots[index].text}, but the reading asks to go there"
     kept_out = _kept_out(formula)
-    negated = avoided_places(lifted.lifted) | negated_slots(lifted)
+    counted = counted_negations(lifted)
+    negated = (avoided_places(lifted.lifted) | negated_slots(lifted)) - counted
     for atom in sorted(negated):
         index = int(atom[1:])
         if index >= len(lifted.slots):
@@ -127,7 +129,7 @@ def problem(formula: Formula, lifted: LiftedInstruction, world: World, keep_ever
         slot = lifted.slots[index]
         if not set(slot.ids) <= kept_out:
             return f"the instruction says to keep out of {slot.text}, but the reading does not"
-    for atom in sorted(negated_slots(lifted)) if keep_every_place else ():
+    for atom in sorted(negated_slots(lifted) - counted) if keep_every_place else ():
         index = int(atom[1:])
         if index < len(lifted.slots) and _goes_to(formula, lifted.slots[index].ids, world):
             return f"the instruction only says to keep out of {lifted.slots[index].text}, but the reading goes there"
