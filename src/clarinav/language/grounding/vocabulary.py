@@ -184,6 +184,10 @@ CLOSED_CLASS = (STOP_WORDS | VAGUE_MODIFIERS | FAVOURITE_WORDS | HABIT_WORDS | H
 
 # Names people use for one another's places; a head the map lacks falls back to the others of its groups
 # (a phrase may be in several groups: "lounge" is a living room at home and a break room at work).
+# Verb stems of a clause that says whose place it is: "that belongs to Kai", "where Ana works", "that Tom uses".
+OWNERSHIP_VERBS = ("belong", "owned", "used", "assigned", "reserved", "work", "sleep", "sit", "live", "stay", "use",
+                   "occup", "own", "stud")
+
 SYNONYM_GROUPS = (
     ("corridor", "hallway", "hall", "passage", "passageway", "walkway"),
     ("bathroom", "restroom", "toilet", "washroom", "lavatory", "wc", "loo", "water closet", "powder room",
@@ -211,7 +215,10 @@ SYNONYM_GROUPS = (
     ("storage room", "storeroom", "store room", "stockroom", "storage"),
     ("garage", "carport"),
     ("garden", "yard", "backyard"),
-    ("server room", "data center", "computer room"),
+    ("server room", "data center", "computer room", "it room", "server closet", "data room", "network room"),
+    ("reception", "front desk", "reception desk", "reception area", "welcome desk", "check in desk"),
+    ("mail room", "mailroom", "post room", "postroom", "mail area"),
+    ("copy room", "print room", "photocopy room", "printer room"),
     ("stairwell", "staircase", "stairs", "stairway"),
     ("cinema", "movie theater", "movie house"),
     ("pub", "bar", "tavern", "saloon"),
@@ -225,8 +232,8 @@ SYNONYM_GROUPS = (
     ("terrace", "patio", "deck", "veranda", "verandah"),
     ("attic", "loft", "garret"),
     ("basement", "cellar"),
-    ("library", "book room"),
-    ("office", "workroom", "work room", "home office"),
+    ("library", "book room", "reading room"),
+    ("office", "workroom", "work room", "home office", "study"),
 )
 
 
@@ -239,6 +246,15 @@ for _group in SYNONYM_GROUPS:
     for _phrase in _group:
         SYNONYMS[_words(_phrase)] = SYNONYMS.get(_words(_phrase), frozenset()) | {
             _words(other) for other in _group if _words(other) != _words(_phrase)}
+# How many groups two names share: "home office" and "study" are both a study and an office (2), "home
+# office" and "den" only a study (1), so on a map with a study and a den the home office is the study.
+SYNONYM_KINSHIP: dict[tuple[tuple[str, ...], tuple[str, ...]], int] = {}
+for _group in SYNONYM_GROUPS:
+    for _phrase in _group:
+        for _other in _group:
+            if _words(_other) != _words(_phrase):
+                _key = (_words(_phrase), _words(_other))
+                SYNONYM_KINSHIP[_key] = SYNONYM_KINSHIP.get(_key, 0) + 1
 # The last word of every synonym is a place noun: "the sleeping quarters" is a phrase about a place.
 SYNONYM_HEADS = frozenset(words[-1] for words in SYNONYMS)
 SYNONYM_WORDS = frozenset(word for words in SYNONYMS for word in words)

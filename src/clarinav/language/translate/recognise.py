@@ -118,8 +118,8 @@ def loosened(text: str) -> tuple[bool, bool]:
 FAIR = _re(r"alternat\w*|equally|the same number of times|as often as|fair\w*|evenly|in turns|tak\w* turns")
 
 NEG = (rf"(?:{alternation(NEGATION_WORDS)}|avoid\w*|none(?: of| among)?|stay\w* (?:away|out|clear)"
-       r"|keep\w* (?:away|out|clear|off|(?:your |its |a )?distance)|steer\w* clear|bypass\w*|prohibit\w*|forbid\w*|exclud\w*|shun\w*"
-       r"|refrain\w*|skip\w*|ignore|evade|dodge)")
+       r"|keep\w* (?:away|out|clear|off|(?:your |its |a )?distance)|steer\w* clear|bypass\w*|prohibit\w*|forbid\w*"
+       r"|exclud\w*|shun\w*|refrain\w*|skip\w*|ignore|evade|dodge|hold\w* (?:off|back|fire|your horses) (?:on|with))")
 _NEG_CUE = _re(NEG)
 # Words that follow a negation word without negating a place: "never stop visiting", "without returning".
 _NOT_PLACE_NEGATION = _re(rf"{alternation(NEGATION_WORDS, but=('cannot', 'neither', 'nor'))} (?:ever )?(?:stop\w*|ceas\w*|skip\w*|quit\w*|limits?|end\w*"
