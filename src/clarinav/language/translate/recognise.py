@@ -52,7 +52,7 @@ PATROL = _re(r"keep(?:s|ing)? (?:on )?\w+ing(?= (?:\w+ ){0,2}?ph\d)|never (?:eve
              r"|without end|never (?:ever )?(?:cease|quit|end)|all the time|round the clock|day and night|eternal\w*"
              r"|(?:again|repeat) and repeat|time and again|on repeat|unceasing\w*|ongoing|tirelessly|nonstop"
              r"|each and every (?:time|moment)|constantly|(?:round|lap|cycle|loop|circuit) after (?:round|lap|cycle|loop"
-             r"|circuit)|(?:per|each|every|one|a|the current|the same|within a) (?:round|lap|loop|cycle|circuit)"
+             r"|circuit)|(?:per|each|every|the current|within a) (?:round|lap|loop|cycle|circuit)"
              r"|make the rounds|rounds|laps|loops?|circuits?|cyclic\w*|in cycles|start over|begin again|then again"
              r"|on and on|never[ -]?ending|no end|without ending|unending|surveillance|persistent\w*"
              r"|(?:then|and|keep|keeps|keeping) repeat\w*(?! (?:\w+ )?(?:once|twice|thrice|\w+ times))")
@@ -957,7 +957,7 @@ def negated_places(lifted: str, after_only: bool = False) -> frozenset[str]:
     return frozenset(sentence.atom(i) for i in negated_occurrences(sentence, after_only))
 
 
-_IN_TIME = _re(r"unlock\w*|lifted|locked|yet|prior|up to|sooner|earlier|beforehand|in advance|precondition|first"
+_IN_TIME = _re(r"unlock\w*|lifted|locked|yet|prior|up to the (?:moment|point|time)|sooner|earlier|beforehand|in advance|precondition|first"
                r"|ban|on the way|along the way|en route|already|b4|ends?|releas\w*|arriv\w*")
 
 
