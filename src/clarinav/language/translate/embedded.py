@@ -41,6 +41,7 @@ MODEL_MIN_MARGIN = 0.2  # calibrated on held-out folds: see docs/translation.md,
 MISSION_MIN_PROBABILITY = 0.4  # calibrated on held-out writers: see docs/translation.md
 MISSION_OVER_CUES = 0.4  # from this probability the mission model is preferred to the cue rules' reading
 ANY_CLAUSE = ("visit", "patrolling", "global_avoidance")  # "go to ph0, but a detour to ph1 should be excluded"
+MISSION_NO_REWRITE = 0.5  # from this probability of one pattern, negated clauses are not rewritten as "avoid"
 MISSION_RULE_AGREEMENT = 0.3  # a cue rule's reading is offered only when the mission model gives it this much
 COMBINATION_MARGIN = 0.2  # parts read this much surer than the whole sentence's one pattern go first: docs/translation.md
 
@@ -192,14 +193,15 @@ class EmbeddedTranslator:
 
     def _one_pattern(self, lifted: str) -> bool:
         """Whether the mission model reads the sentence as one pattern, not a list (visit, patrol) nor a bare
-        prohibition, which take other clauses beside them, with the probability from which it answers first."""
+        prohibition, which take other clauses beside them, with at least `MISSION_NO_REWRITE` ("don't bother
+        with ph0 , just hit ph1" is read as a bound reaction at 0.48: a guess the rewrite "avoid ph0" corrects)."""
         from clarinav.language.translate.mission_model import OTHER
 
         probabilities = self._probabilities(lifted)
         if not probabilities:
             return False
         best = max(probabilities, key=probabilities.__getitem__)
-        return best not in (OTHER, *ANY_CLAUSE) and probabilities[best] >= self.mission_over_cues
+        return best not in (OTHER, *ANY_CLAUSE) and probabilities[best] >= MISSION_NO_REWRITE
 
     def _readings(self, lifted: LiftedInstruction) -> list[LiftedInstruction]:
         """The sentence, then, when it grants a permission ("once there you may enter ph1"), the task without
