@@ -40,6 +40,8 @@ if TYPE_CHECKING:
 MODEL_MIN_MARGIN = 0.2  # calibrated on held-out folds: see docs/translation.md, "No confident guesses"
 MISSION_MIN_PROBABILITY = 0.4  # calibrated on held-out writers: see docs/translation.md
 MISSION_OVER_CUES = 0.4  # from this probability the mission model is preferred to the cue rules' reading
+ANY_CLAUSE = ("visit", "patrolling", "global_avoidance")  # "go to ph0, but a detour to ph1 should be excluded"
+MISSION_NO_REWRITE = 0.5  # from this probability of one pattern, negated clauses are not rewritten as "avoid"
 MISSION_RULE_AGREEMENT = 0.3  # a cue rule's reading is offered only when the mission model gives it this much
 COMBINATION_MARGIN = 0.2  # parts read this much surer than the whole sentence's one pattern go first: docs/translation.md
 
@@ -75,6 +77,7 @@ class EmbeddedTranslator:
         self.mission_rule_agreement = mission_rule_agreement
         self.use_model = use_model
         self.min_margin = min_margin
+        self._read: dict[str, dict[str, float]] = {}
 
     @property
     def model(self) -> TemplateModel:
@@ -106,8 +109,7 @@ class EmbeddedTranslator:
         from clarinav.language.translate.mission_model import OTHER, reading_label
 
         reading = recognise(lifted.lifted)
-        probabilities = (self.mission.probabilities(lifted.lifted) if self.use_model
-                         and without_permissions(lifted.lifted) is None else {})  # read without the permission
+        probabilities = self._probabilities(lifted.lifted)
         mission = self.mission.read(lifted.lifted, probabilities) if probabilities else None
         # When the mission model reads one pattern, a cue rule's reading it finds unlikely is not offered, nor
         # the template model's (on mission commands by other writers both were wrong more often than right).
@@ -176,13 +178,44 @@ class EmbeddedTranslator:
     def _lift(self, text: str, world: World, grounding: Grounding | None) -> LiftedInstruction:
         return lift_instruction(text, world, grounding=grounding)
 
+    def _probabilities(self, lifted: str) -> dict[str, float]:
+        """The mission model's reading probabilities of a lifted sentence ({} without the model, or when the
+        sentence grants a permission: its task is read without it), kept for the last sentences read, as
+        the readings and the candidates both ask."""
+        if not self.use_model or without_permissions(lifted) is not None:
+            return {}
+        known = self._read.get(lifted)
+        if known is None:
+            if len(self._read) >= 64:
+                self._read.clear()
+            known = self._read[lifted] = self.mission.probabilities(lifted)
+        return known
+
+    def _one_pattern(self, lifted: str) -> bool:
+        """Whether the mission model reads the sentence as one pattern, not a list (visit, patrol) nor a bare
+        prohibition, which take other clauses beside them, with at least `MISSION_NO_REWRITE` ("don't bother
+        with ph0 , just hit ph1" is read as a bound reaction at 0.48: a guess the rewrite "avoid ph0" corrects)."""
+        from clarinav.language.translate.mission_model import OTHER
+
+        probabilities = self._probabilities(lifted)
+        if not probabilities:
+            return False
+        best = max(probabilities, key=probabilities.__getitem__)
+        return best not in (OTHER, *ANY_CLAUSE) and probabilities[best] >= MISSION_NO_REWRITE
+
     def _readings(self, lifted: LiftedInstruction) -> list[LiftedInstruction]:
         """The sentence, then, when it grants a permission ("once there you may enter ph1"), the task without
         it; first, when grounding put a place under a negation that the translator's phrasebook does not read
         ("avoid any interaction with ph1"), the sentence with that clause said plainly ("avoid ph1"), and
-        last, the same for every negated place ("make no detour through ph1": `negation.as_avoidance`)."""
+        last, the same for every negated place ("make no detour through ph1": `negation.as_avoidance`).
+        When the mission model reads the sentence as one pattern ("no more than 2 trips to ph0", "never be
+        at ph0 without being at ph1 at the same time"), no clause is rewritten: "avoid ph0" would drop what
+        the pattern says (on other writers' mission commands, 72 of the 416 wrong answers were such rewrites,
+        benchmarks/mission_writers.py)."""
         task = without_permissions(lifted.lifted)
         readings = [lifted] if task is None else [lifted, replace(lifted, lifted=task)]
+        if self._one_pattern(lifted.lifted):
+            return readings
         unread = unread_negations(lifted, avoided_places(lifted.lifted) | negated_places(lifted.lifted))
         plain = as_avoidance(lifted, unread) if unread else None
         if plain is not None:

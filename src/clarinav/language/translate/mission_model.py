@@ -28,6 +28,7 @@ import numpy as np
 from clarinav.language.text import CORRELATIVE_NEGATORS, NEGATION_WORDS, alternation
 from clarinav.language.text import normalise_text as normalise
 from clarinav.language.translate import patterns
+from clarinav.language.translate.recognise import says_when
 from clarinav.ltl import Atom, Formula
 
 PLACEHOLDER = re.compile(r"\bph(\d+)\b")
@@ -99,6 +100,9 @@ def read_count(lifted: str, pattern: str = "exact_restricted_avoidance") -> int 
     return n if 1 <= n <= patterns.MAX_COUNT else None
 
 
+# Rules of one place against another in time: "keep out of ph0 until ph1", "wait in ph0 until ph1"; English
+# never says them without a word of time ("avoid ph0 , just get to ph1" is no past avoidance).
+SAID_IN_TIME = frozenset({"past_avoidance", "wait"})
 ASKS_FOR_ONE = frozenset({"past_avoidance", "future_avoidance"})  # of their two places, they require one at most
 ORDER_FREE = frozenset({"visit", "patrolling", "global_avoidance", "bound_reaction"})
 ORDERS_BY_BEFORE = frozenset({"sequenced_visit", "ordered_visit", "strictly_ordered_visit"})
@@ -181,6 +185,22 @@ def _cue_vocabulary() -> dict[str, int]:
     return {name: i for i, name in enumerate(names)}
 
 
+def _relation_features(lifted: Sequence[str], weight: float):  # type: ignore[no-untyped-def]
+    """Where each place stands relative to the cues (relations.py): which clause a cue is in, which place it
+    governs, which place is negated."""
+    import scipy.sparse
+
+    from clarinav.language.translate.relations import FEATURE_NAMES, relation_names
+
+    vocabulary = {name: i for i, name in enumerate(FEATURE_NAMES)}
+    rows, columns = [], []
+    for i, text in enumerate(lifted):
+        for name in relation_names(text):
+            rows.append(i)
+            columns.append(vocabulary[name])
+    return scipy.sparse.csr_matrix(([weight] * len(rows), (rows, columns)), shape=(len(lifted), len(vocabulary)))
+
+
 # Patterns whose first role happens after the second: past avoidance keeps out of its first place until the
 # second is reached ("do not enter ph0 until ph1"). For every other pattern the first role comes first in time
 # (the earlier of a sequence, the trigger of a reaction, the place held in a wait).
@@ -190,8 +210,9 @@ LATER_FIRST = frozenset({"past_avoidance"})
 class MissionModel:
     """`C`: the logistic regression's inverse regularisation; `min_probability`: below it `predict` gives
     None; `embeddings`: add the MiniLM sentence embedding to the n-gram features (needs the model package);
-    `cues`: add the cue rules' phrases and reading as features; `factored`: read the pattern and the mission
-    order with two models (below) instead of one class per pattern and order.
+    `cues`: add the cue rules' phrases and reading as features; `relations`: the weight of the features that
+    say where each place stands relative to the cues (relations.py; 0 leaves them out); `factored`: read the
+    pattern and the mission order with two models (below) instead of one class per pattern and order.
 
     Factored, one classifier reads the pattern whatever the order of mention, and a second, binary one reads
     whether the place named first happens first in time ("visit ph0, then ph1", "whenever ph0, go to ph1")
@@ -201,12 +222,13 @@ class MissionModel:
     reverses time in "do not enter ph0 until ph1" and not in "stay in ph0 until ph1"."""
 
     def __init__(self, C: float = 10.0, min_probability: float = 0.5, embeddings: bool = False,
-                 cues: bool = True, factored: bool = True, seed: int = 0) -> None:
+                 cues: bool = True, factored: bool = True, relations: float = 0.5, seed: int = 0) -> None:
         self.C = C
         self.min_probability = min_probability
         self.embeddings = embeddings
         self.cues = cues
         self.factored = factored
+        self.relations = relations
         self.seed = seed
 
     def _features(self, embeddings: bool, cues):  # type: ignore[no-untyped-def]
@@ -223,6 +245,9 @@ class MissionModel:
         ]
         if self.cues:
             parts.append(("cues", FunctionTransformer(cues, kw_args={"weight": 0.5}, accept_sparse=True)))
+        if self.relations:
+            parts.append(("relations", FunctionTransformer(_relation_features, kw_args={"weight": self.relations},
+                                                           accept_sparse=True)))
         if embeddings:
             parts.append(("meaning", _sentence_embedding()))
         return FeatureUnion(parts)
@@ -317,6 +342,8 @@ def _fits(label: str, place_count: int, lifted: str) -> bool:
         return True
     pattern = patterns.PATTERNS[label.removesuffix(REVERSED)]
     if label.endswith(REVERSED) and place_count < 2:
+        return False
+    if pattern.name in SAID_IN_TIME and not says_when(lifted):
         return False
     if pattern.kind == "pair":
         return place_count == 2

@@ -51,10 +51,14 @@ PATROL = _re(r"keep(?:s|ing)? (?:on )?\w+ing(?= (?:\w+ ){0,2}?ph\d)|never (?:eve
              r"|(?:at|from) any (?:point|time|moment)(?: in time)?\b.*\bat least once|always (?:keep|be|come|return)\w*"
              r"|without end|never (?:ever )?(?:cease|quit|end)|all the time|round the clock|day and night|eternal\w*"
              r"|(?:again|repeat) and repeat|time and again|on repeat|unceasing\w*|ongoing|tirelessly|nonstop"
-             r"|each and every (?:time|moment)|constantly")
+             r"|each and every (?:time|moment)|constantly|(?:round|lap|cycle|loop|circuit) after (?:round|lap|cycle|loop"
+             r"|circuit)|(?:per|each|every|the current|within a) (?:round|lap|loop|cycle|circuit)"
+             r"|make the rounds|rounds|laps|loops?|circuits?|cyclic\w*|in cycles|start over|begin again|then again"
+             r"|on and on|never[ -]?ending|no end|without ending|unending|surveillance|persistent\w*"
+             r"|(?:then|and|keep|keeps|keeping) repeat\w*(?! (?:\w+ )?(?:once|twice|thrice|\w+ times))")
 
 # How strictly: no place twice before its successor.
-STRICT = _re(r"(?:only|exactly|just|precisely) (?:once|one time)|once (?:each|only|and only once)|one time only"
+STRICT = _re(r"(?:only|exactly|just|precisely) (?:once(?! (?:you|we|they|i|it|the|there|having|ph\d+)\b)|one time)|once (?:each|only|and only once)|one time only"
              r"|each (?:\w+ )?(?:only |just |exactly )?(?:once|one time)|a single (?:time|visit)|single visit"
              rf"|{alternation(VERB_NEGATORS, NEGATING_DETERMINER, WITHOUT, 'or', 'nor')} (?:\w+ ){{0,2}}?re ?(?:visit|enter|turn|peat)\w*"
              r"|re ?visit\w* (?:is|are) not|revisiting|repetitions?|repeated visits|without (?:going|coming) back"
@@ -86,11 +90,36 @@ ANY_ORDER = _re(r"(?:any|no|whatever|arbitrary|no particular|no specific|an arbi
                 r" (?:\w+ )?order|order (?:is not|does not|doesn t|isn t)|(?:not|no) (?:\w+ )?(?:important|matter)"
                 r"|regardless of (?:the )?order|order is up to you|you choose the order")
 
+# Permissions that loosen an order: other or early visits in between ("detours in between are fine", "passing
+# through ph1 out of turn is allowed") make a sequence, not an ordered visit; repeats ("revisits are ok") rule
+# out the strict forms.
+_LOOSENED = (r"(?:detours?|side trips?|(?:other|listed) (?:places|stops|spots|locations|waypoints)|early (?:visits?|stops?"
+             r"|passes|arrivals?)|(?:visits?|stops?|passes) (?:in between|in-between)|in-between visits|out of (?:turn"
+             r"|order)|ahead of time|beforehand|earlier (?:visits?|passes)|(?:passing|going|passes|pass) through)")
+_REPEATS = r"(?:repeats?|repeat visits|repeated visits|revisit\w*|extra visits|visiting (?:\w+ )?again|(?:going|coming) back)"
+_FINE = (r"(?:fine|ok|okay|allowed|permitted|permissible|harmless|acceptable|alright|all right|no problem|not a problem"
+         r"|not forbidden|not prohibited|not banned|up to you|(?:do|does) not (?:matter|count))")
+_UNFINE = _re(r"not|no|never|nor|cannot|t|prohibited|forbidden|only")
+_SPARED = re.compile(r"not (?:a problem|forbidden|prohibited|banned)|(?:do|does) not (?:matter|count)|no problem")
+
+
+def _permitted(things: str, text: str) -> bool:
+    """Whether the sentence allows `things` ("repeats are fine", "no ban on detours"), not "are not allowed"."""
+    said = _re(rf"{things}(?: \w+){{0,6}}? {_FINE}|(?:no need to avoid|without worrying about|no ban on"
+               rf"|not forbidden from|free to)(?: \w+){{0,4}}? {things}")
+    return any(not _UNFINE.search(_SPARED.sub(" ", match.group(0))) for match in said.finditer(text))
+
+
+def loosened(text: str) -> tuple[bool, bool]:
+    """(other or early visits are allowed, repeat visits are allowed), read from a normalised sentence."""
+    return _permitted(_LOOSENED, text), _permitted(_REPEATS, text)
+
+
 FAIR = _re(r"alternat\w*|equally|the same number of times|as often as|fair\w*|evenly|in turns|tak\w* turns")
 
 NEG = (rf"(?:{alternation(NEGATION_WORDS)}|avoid\w*|none(?: of| among)?|stay\w* (?:away|out|clear)"
-       r"|keep\w* (?:away|out|clear|off)|steer\w* clear|bypass\w*|prohibit\w*|forbid\w*|exclud\w*|shun\w*"
-       r"|refrain\w*|skip\w*|ignore|evade|dodge|hold\w* (?:off|back|fire|your horses) (?:on|with))")
+       r"|keep\w* (?:away|out|clear|off|(?:your |its |a )?distance)|steer\w* clear|bypass\w*|prohibit\w*|forbid\w*"
+       r"|exclud\w*|shun\w*|refrain\w*|skip\w*|ignore|evade|dodge|hold\w* (?:off|back|fire|your horses) (?:on|with))")
 _NEG_CUE = _re(NEG)
 # Words that follow a negation word without negating a place: "never stop visiting", "without returning".
 _NOT_PLACE_NEGATION = _re(rf"{alternation(NEGATION_WORDS, but=('cannot', 'neither', 'nor'))} (?:ever )?(?:stop\w*|ceas\w*|skip\w*|quit\w*|limits?|end\w*"
@@ -131,7 +160,11 @@ PROMPT = _re(r"immediately|right after|right away|as soon as|next (?:time )?(?:s
 BOUND = _re(r"any other time|at no other time|only then|only and only|if and only if|iff|otherwise"
             r"|right before|just before|immediately before|independently|nowhere else except|only when"
             r"|exclusively|separated by|previous (?:time )?step|in the past|and only if|never otherwise"
-            r"|not (?:\w+ ){0,2}?(?:at )?other times?|except (?:right )?after|only right after|only directly after")
+            r"|not (?:\w+ ){0,2}?(?:at )?other times?|except (?:right )?after|only right after|only directly after"
+            r"|vice versa|both ways|(?:in )?both directions|(?:in )?either direction|conversely|the other way (?:round|around)"
+            r"|two ?way|bidirectional\w*|the converse|and the reverse")
+STEP_APART = _re(r"next|previous|preceding|following (?:step|moment|instant)|(?:step|moment|instant) (?:before|after)"
+                 r"|(?:right|just|immediately|directly) (?:before|after)|one step|a step later|later")
 SAME_TIME = _re(r"at the same time|simultaneous\w*|same (?:time|moment|instant)|while (?:you are )?(?:in|at)")
 NOT_AFTER_CUE = _re(r"after (?:that|this|which|those|these|it|each|every)|afterwards?")
 ONLY_BEFORE = re.compile(r"(?:only|but only|not|but not|but never) $")
@@ -208,6 +241,11 @@ def _sentence(lifted: str) -> _Sentence:
     text = re.sub(r"\b(\w+) - (\w+)\b", r"\1 \2", text)
     text = re.sub(r"\bany more\b", "anymore", text) if " anymore " not in text else text
     return _Sentence(text.replace(",", " , ").split())
+
+
+def sentence_words(lifted: str) -> _Sentence:
+    """The normalised words of a lifted sentence as the cue rules read them ("don't" is "do not")."""
+    return _sentence(lifted)
 
 
 def negated_occurrences(sentence: _Sentence, after_only: bool = False) -> set[int]:
@@ -580,9 +618,10 @@ def _trigger_kind(text: str, trigger: str, response: str, response_negated: bool
                                             text)
     if response_negated and not bound:
         return Reading("future_avoidance", (trigger, response))
-    if bound:
-        return Reading("bound_reaction" if SAME_TIME.search(text) and not PROMPT.search(text) else "bound_delay",
-                       (trigger, response))
+    if bound:  # "if and only if", "vice versa": a delay only when a step between them is said
+        delayed = PROMPT.search(text) or STEP_APART.search(text)
+        return Reading("bound_reaction" if not delayed or SAME_TIME.search(text) and not PROMPT.search(text)
+                       else "bound_delay", (trigger, response))
     if PROMPT.search(text) or re.search(r"\bnext\b(?! time)", text):
         return Reading("prompt_reaction", (trigger, response))
     if SAME_TIME.search(text):
@@ -727,21 +766,24 @@ def recognise(lifted: str) -> Reading | None:
         return Reading("global_avoidance", tuple(only_negated))
     order = mission_order(sentence, goals)
     text = sentence.text
+    loose, repeats = loosened(text)
     if PATROL.search(text):
         if FAIR.search(text):
             name = "fair_patrolling"
-        elif len(goals) > 1 and STRICT.search(text):
+        elif len(goals) > 1 and STRICT.search(text) and not repeats and not loose:
             name = "strictly_ordered_patrolling"
-        elif len(goals) > 1 and ORDERED.search(text) and not ANY_ORDER.search(text):
+        elif len(goals) > 1 and ORDERED.search(text) and not ANY_ORDER.search(text) and not loose:
             name = "ordered_patrolling"
+        elif len(goals) > 1 and not ANY_ORDER.search(text) and (IN_ORDER.search(text) or _sequence_between(sentence)):
+            name = "sequenced_patrolling"
         else:
             name = "patrolling"
         return Reading(name, tuple(order if name != "patrolling" else goals), avoided=tuple(only_negated))
     if len(goals) > 1 and FAIR.search(text):
         return Reading("fair_visit", tuple(goals), avoided=tuple(only_negated))
     ordered_by_avoidance = any(sentence.atom(i) in goals for i in negated)
-    if len(goals) > 1 and not ANY_ORDER.search(text):
-        if STRICT.search(text):
+    if len(goals) > 1 and not ANY_ORDER.search(text) and not loose:
+        if STRICT.search(text) and not repeats:
             return Reading("strictly_ordered_visit", tuple(order), avoided=tuple(only_negated))
         cue = ORDERED.search(text)
         if cue or ordered_by_avoidance:
@@ -758,6 +800,12 @@ def recognise(lifted: str) -> Reading | None:
     return Reading("sequenced_visit" if sequenced else "visit", tuple(order if sequenced else goals),
                    avoided=tuple(only_negated), generic=not (said and len(goals) > 1), explained=explained,
                    listed=explained and not sequenced and not only_negated and _one_list(sentence))
+
+
+def _sequence_between(sentence: _Sentence) -> bool:
+    """An order word between the first and the last place ("ph0, then ph1", "ph0 followed by ph1")."""
+    between = " ".join(sentence.words[sentence.occurrences[0]:sentence.occurrences[-1] + 1])
+    return bool(_re(r"then|followed by|after that|afterwards?|next|before|and later").search(between))
 
 
 def _one_list(sentence: _Sentence) -> bool:
@@ -909,6 +957,31 @@ def negated_places(lifted: str, after_only: bool = False) -> frozenset[str]:
     return frozenset(sentence.atom(i) for i in negated_occurrences(sentence, after_only))
 
 
+_IN_TIME = _re(r"unlock\w*|lifted|locked|yet|prior|up to the (?:moment|point|time)|sooner|earlier|beforehand|in advance|precondition|first"
+               r"|ban|on the way|along the way|en route|already|b4|ends?|releas\w*|arriv\w*")
+
+
+def says_when(lifted: str) -> bool:
+    """Whether the sentence says when, one place against another ("until", "before", "once", "then", "on the
+    way", "released on arrival"): a rule in time such as "keep out of ph0 until ph1" is never said without."""
+    text = _sentence(lifted).text
+    return any(cue.search(text) for cue in (UNTILISH, SEQUENCE, COND_WEAK, COND_STRONG, _IN_TIME))
+
+
+def says_to_keep_out(lifted: str) -> bool:
+    """Whether the sentence holds a negation or prohibition about places ("never, at any point, go to ph0",
+    "ph0 : off limits", "refrain from entering ph0"), wherever it stands, and not only one about stopping,
+    counts or returning ("never stop", "no fewer than", "without going back")."""
+    text = _sentence(lifted).text
+    return bool(_PROHIBITED.search(text)) or any(
+        not _NOT_PLACE_NEGATION.search(match.group(0)) for match in _AFTER_NEG.finditer(text)) or any(
+        not _NOT_PLACE_NEGATION.match(text, match.start()) for match in _NEG_CUE.finditer(text))
+
+
+_PROHIBITED = _re(r"off limits|out of bounds|forbidden|prohibited|banned|no go|no entry|not allowed|not permitted"
+                  r"|exclusion zones?|keep out|blocked")
+
+
 _CUES: dict[str, re.Pattern[str]] = {
     "patrol": PATROL, "strict": STRICT, "ordered": ORDERED, "sequence": SEQUENCE, "in_order": IN_ORDER,
     "any_order": ANY_ORDER, "fair": FAIR, "negation": _NEG_CUE, "after_negation": _AFTER_NEG, "stay": STAY,
@@ -916,7 +989,7 @@ _CUES: dict[str, re.Pattern[str]] = {
     "prompt": PROMPT, "bound": BOUND, "same_time": SAME_TIME, "permission": PERMISSION, "count": _COUNT,
     "exact": _EXACT, "upper": _UPPER, "lower": _LOWER, "cap": _CAP,
 }
-CUE_NAMES = (*(f"cue:{name}" for name in _CUES), "rule:generic", "rule:weak")
+CUE_NAMES = (*(f"cue:{name}" for name in _CUES), "cue:loose", "cue:repeats_allowed", "rule:generic", "rule:weak")
 
 
 @lru_cache(maxsize=4096)
@@ -926,6 +999,8 @@ def cue_names(lifted: str) -> frozenset[str]:
     how many places it names: what the mission model weighs beside the words."""
     sentence = _sentence(lifted)
     names = {f"cue:{name}" for name, cue in _CUES.items() if cue.search(sentence.text)}
+    loose, repeats = loosened(sentence.text)
+    names.update(name for name, flag in (("cue:loose", loose), ("cue:repeats_allowed", repeats)) if flag)
     places = sentence.places
     names.add(f"places:{min(len(places), 3)}" + ("+" if len(places) >= 3 else ""))
     reading = recognise(lifted)
