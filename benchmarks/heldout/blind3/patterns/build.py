@@ -14,7 +14,7 @@ import spot
 import yaml
 
 HERE = pathlib.Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE.parent))
+sys.path.insert(0, str(HERE.parent.parent / "blind2"))  # the gold templates are blind2's
 sys.path.insert(0, str(HERE))
 from templates import alt, gold  # noqa: E402
 from commands_src import C, P  # noqa: E402
