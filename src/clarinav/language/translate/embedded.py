@@ -124,7 +124,9 @@ class EmbeddedTranslator:
         parsed = parse_lifted(lifted.lifted)
         # Several patterns at once, read part by part, unless the grammar reads the sentence, or the mission model
         # reads it as one pattern and is surer of that than of every part (combinations.py)
-        combined = self._combination(lifted.lifted) if not parsed.confident else None
+        # A part is never surer than 1, so a whole read this surely cannot be beaten: the parts wait until needed.
+        unbeatable = first and mission.probability + COMBINATION_MARGIN >= 1.0
+        combined = self._combination(lifted.lifted) if not parsed.confident and not unbeatable else None
         if combined is not None and (not first or combined.confidence > mission.probability + COMBINATION_MARGIN):
             yield combined
             combined = None
@@ -136,7 +138,7 @@ class EmbeddedTranslator:
             yield learned
         if parsed.confident:
             yield LiftedAnswer(parsed.formula, "grammar")
-        combined = self._combination(lifted.lifted) if parsed.confident else combined
+        combined = self._combination(lifted.lifted) if parsed.confident or unbeatable else combined
         if combined is not None:
             yield combined
         if reading is not None and (reading.weak or reading.listed):
