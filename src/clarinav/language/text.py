@@ -7,7 +7,8 @@ Every component that reads words goes through these functions, so that "isn't" a
   stripped, plural made singular, number words as digits), used by grounding for the map and the text alike;
 - `normalise_text`: the one tokeniser of sentences: lower case, contractions expanded by one rule ("isn't",
   "isn t", "isnt" -> "is not"; "dont" -> "do not"; "can't" -> "cannot"; "won't" -> "will not"), ".;!?" and
-  "," as words of their own, every other mark a word break; the input of the translation lexicon, the
+  "," as words of their own, every other mark a word break, a polite frame ("I'd love it if you could")
+  as "please"; the input of the translation lexicon, the
   template model, the pattern recogniser and `has_negation`;
 - `SPELLING` (British -> American) and `american`, from `clarinav.spelling`: the one spelling table and its
   one direction, in which grounding and preference keys (`clarinav.memory.keys`) compare words; `british`
@@ -77,6 +78,15 @@ _NOT_A_PROHIBITION = ("stop", "cease", "quit", "forget", "fail", "hesitate", "mi
 _WAYS_OUT = frozenset({("out", "of"), ("away", "from")})
 _DOUBLE_REACH = 3  # words between a "not" and the way out it negates ("never move outside of")
 _NEGATION_FILLERS = frozenset({"ever", "even", "to", "you", "do", "does", "will", "ll"})
+# A "not" in a condition about what has happened ("as long as you haven't been to Y", "if you did not see Y",
+# "until we have not...") states when something holds; it keeps the robot out of nothing. The subordinator,
+# then a subject, then auxiliaries: "as long as" + "you" + "have" + "not".
+CONDITION_OPENERS = frozenset({("as", "long", "as"), ("so", "long", "as"), ("if",), ("unless",), ("until",),
+                               ("till",), ("til",), ("while",), ("whilst",), ("when",), ("whenever",),
+                               ("provided",), ("providing",), ("once",)})
+_SUBJECTS = frozenset({"you", "we", "i", "it", "they", "he", "she", "robot", "u", "ya", "youve", "ive"})
+_AUXILIARIES = frozenset({"have", "has", "had", "ve", "do", "does", "did", "are", "is", "was", "were", "am", "yet",
+                          "still", "already", "will", "would", "ll", "d", "s", "re", "m"})
 
 YES_WORDS = frozenset({"yes", "y", "yeah", "yep", "yup", "sure", "ok", "okay", "correct", "right", "go", "confirm",
                        "confirmed", "affirmative", "exactly", "please", "fine", "absolutely", "indeed",
@@ -86,6 +96,12 @@ NO_WORDS = frozenset({"no", "n", "nope", "nah", "wrong", "incorrect", "not", "ca
 # fmt: on
 
 _WORD_BREAKS = re.compile(r"[^\w\s,.;!?]")
+# A polite frame around a request is a "please", not a condition: "I'd love it if you could go to X",
+# "it would be great if you could ...", "I'd be grateful if you would ..." ask for X outright.
+_POLITE_FRAME = re.compile(
+    r"\b(?:i (?:d|would|will) (?:really )?(?:love|like|appreciate|prefer) it|it (?:d|would|will) be (?:really |so |very )?"
+    r"(?:great|nice|lovely|awesome|good|helpful|ideal|perfect|wonderful|fantastic|cool|brilliant|amazing)"
+    r"|i (?:d|would) be (?:really |so |very )?(?:grateful|glad|happy|thrilled|delighted|pleased)) if you (?:could|would|can|will|d)\b")
 _SPLIT_NEGATION = re.compile(rf"\b({'|'.join(sorted(SPLIT_NEGATIONS, key=len, reverse=True))}) ?t\b")
 _GLUED_NEGATION = re.compile(r"\b(do|does|did|is|are|was|were|should|must|could|can|would) ?nt\b")
 _REPLY_WORDS = re.compile(r"[a-z']+")
@@ -142,12 +158,13 @@ def normalise_word(word: str) -> tuple[str, bool, bool]:
 def normalise_text(text: str) -> str:
     """Lower case, contractions expanded ("isn't", "isn t", "isnt" -> "is not"; "dont" -> "do not"; "can't",
     "cant" -> "cannot"; "won't" -> "will not"), ".;!?" as " . " and "," as " , ", every other mark (quotes,
-    brackets, apostrophes, hyphens) a word break."""
+    brackets, apostrophes, hyphens) a word break, a polite frame ("I'd love it if you could") as "please"."""
     text = text.lower().replace("’", "'").replace("won't", "will not").replace("can't", "cannot")
     text = text.replace("n't", " not")
     text = _SPLIT_NEGATION.sub(lambda m: _negated(m.group(1)), text)
     text = _GLUED_NEGATION.sub(r"\1 not", text)
     text = _WORD_BREAKS.sub(" ", text)
+    text = _POLITE_FRAME.sub("please", " ".join(text.split()))
     text = re.sub(r"[.;!?]+", " . ", text)
     text = re.sub(r",", " , ", text)
     return " ".join(text.split())
@@ -170,9 +187,39 @@ def negation_at(words: Sequence[str], i: int) -> bool:
         return not any(_plain_negation(words[k]) for k in range(max(0, i - _DOUBLE_REACH), i))
     if word.startswith("avoid"):
         return True
+    if word == WITHOUT and _negated_before(words, i):  # "never be at X without being at Y": Y is required
+        return False
     if _plain_negation(word):
-        return not _cancelled(words, i + 1)
+        return not _cancelled(words, i + 1) and not _in_condition(words, i)
     return False
+
+
+_CLAUSE_WORDS = frozenset({"then", "and", "but", "or", ",", ".", ";", ":", "!", "?"})
+_DOUBLE_NEGATION_REACH = 8  # words back from a "without" to the negation it cancels
+
+
+def _negated_before(words: Sequence[str], i: int) -> bool:
+    """True when a "not" / "never" of the same clause comes shortly before words[i] ("never enter X without
+    Y", "don't be in X without Y"): the two negations make Y a requirement, not a place to keep out of."""
+    for k in range(i - 1, max(-1, i - 1 - _DOUBLE_NEGATION_REACH), -1):
+        if words[k] in _CLAUSE_WORDS:
+            return False
+        if words[k] in NOT_WORDS or words[k].endswith(("n't", "n’t")) or words[k] == "dont":
+            return True
+    return False
+
+
+def _in_condition(words: Sequence[str], i: int) -> bool:
+    """True for the "not" of a condition clause with a subject: "as long as you haven't been to Y", "if you
+    did not visit Y", "while you have not yet reached Y" (not "while not entering X", which keeps out of X)."""
+    k = i - 1
+    while k >= 0 and words[k] in _AUXILIARIES:
+        k -= 1
+    if k < 0 or words[k] not in _SUBJECTS:
+        return False
+    if k >= 1 and words[k] == "robot" and words[k - 1] == "the":
+        k -= 1
+    return any(tuple(words[max(0, k - len(opener)):k]) == opener for opener in CONDITION_OPENERS)
 
 
 def _holding_off(words: Sequence[str], j: int) -> bool:

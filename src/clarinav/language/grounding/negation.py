@@ -40,11 +40,7 @@ def negated_flags(tokens: list[Token], phrases: list[Phrase], text: str = "") ->
         cues = [m for m in gap if _is_cue(tokens, words, m)]
         flag = False
         if cues:
-            between = range(cues[-1] + 1, phrase.first)
-            flag = not (
-                any(tokens[m].lower in CLAUSE_ENDS for m in between)
-                or any(tokens[m].boundary_before for m in range(cues[-1] + 1, phrase.first + 1))
-            )
+            flag = any(_in_scope(tokens, cue, phrase.first, text) for cue in cues)
         elif flags and flags[-1]:
             flag = all(tokens[m].lower in _CONNECTORS for m in gap)
         if not cues and flags and flags[-1] and _avoided_way(tokens, phrases[len(flags) - 1], phrase, previous_cue):
@@ -54,6 +50,31 @@ def negated_flags(tokens: list[Token], phrases: list[Phrase], text: str = "") ->
             previous_cue = cues[-1]
         previous_stop = phrase.stop
     return _with_postposed(tokens, phrases, flags, text)
+
+
+# Words that may stand between a cue and a comma without ending its scope ("Never, at any point, go to X",
+# "Don't ever, under any circumstances, enter X", "Avoid, if you can, the lab").
+_CUE_FILLERS = frozenset({"ever", "again", "ever again", "please", "robot", "you", "do", "not", "really", "ok"})
+_ASIDE_WORDS = 6  # an aside set off by commas is this long at most
+_ASIDE_ENDS = frozenset({"then", "and", "but", "or", "so", "after", "afterwards", "finally"})  # a clause, no aside
+
+
+def _in_scope(tokens: list[Token], cue: int, first: int, text: str) -> bool:
+    """Whether the cue at `cue` scopes over the mention starting at `first`: no clause word and no
+    punctuation between them, except commas around a short aside right after the cue, whose words do not
+    count ("Never, at any point, go to X", "Never, not even once, enter X", "Avoid, if you can, the lab")."""
+    breaks = [m for m in range(cue + 1, first + 1) if tokens[m].boundary_before]
+    outside = range(cue + 1, first) if not breaks else [*range(cue + 1, breaks[0]), *range(breaks[-1], first)]
+    if any(tokens[m].lower in CLAUSE_ENDS for m in outside):
+        return False
+    if not breaks:
+        return True
+    if any(text and text[tokens[m - 1].end : tokens[m].start].strip() not in (",", "-", "--", "—") for m in breaks):
+        return False
+    if tokens[cue].lower == "no" or any(tokens[m].lower not in _CUE_FILLERS for m in range(cue + 1, breaks[0])):
+        return False  # "No, actually, go to X" answers; it keeps out of nothing
+    return len(breaks) >= 2 and all(b - a <= _ASIDE_WORDS for a, b in zip(breaks, breaks[1:])) and not any(
+        tokens[m].lower in _ASIDE_ENDS for m in range(breaks[0], breaks[-1]))
 
 
 _WAYS = frozenset({"through", "via", "thru", "across"})

@@ -55,13 +55,18 @@ LEXICON: tuple[tuple[str, str], ...] = (
       r" (?:out|outside|away)(?: of| from)?)"), "STAY"),
     ((r"(?:by )?only (?:navigat|mov|stepp|travell?|stay|go|driv|fly|walk)(?:e|ing)(?: around)? (?:with)?in(?:side)?(?: of)?"
       r"|only (?:move|travel|stay|go|navigate) (?:with)?in(?:side)?(?: of)?"), "STAY"),
+    # A condition on the past is "until": "keep out of ph0 as long as you have not visited ph1", "while you
+    # haven't yet been to ph1" (the "not" is about ph1 not having been reached, not a ban on it).
+    ((r"(?:(?:as|so) long as|while|whilst) (?:you |we |it |the robot )?(?:have |has |had |did |do )?(?:not|never) (?:yet )?"
+      rf"(?:been (?:to|in|at|into|inside)|{_ENTER}|gone {_INTO}|got {_INTO}|made it {_INTO})"), "UNTIL"),
     (rf"{_NEG} (?:{_GO} {_INTO}|{_TRAVERSE}|{_ENTER}|{_GO}|take|use|using|taking|{_THROUGH})", "NOTGO"),
     # Colloquial "not yet" ("hold your horses on ph0 until ...", "hold off on ph0") and "visit each of"
     # ("gimme a lap of the upstairs rooms", "give me a quick tour of ph0").
     (r"hold(?:s|ing)? (?:your horses|off|back|fire) (?:on|with)(?: (?:going to|visiting|entering))?", "NOTGO"),
     (r"(?:give me|gimme|do|take|make|run)(?: us)? (?:a|one) (?:quick |little |full )?(?:lap|round|tour)"
      r" (?:of|around|round|through)", "VISIT"),
-    (rf"without (?:ever )?(?:{_TRAVERSE}|{_ENTER}|{_GO} {_INTO}|{_GO})", "WITHOUT"),
+    (rf"without (?:ever )?(?:{_TRAVERSE}|{_ENTER}|{_GO} {_INTO}|{_GO}|being (?:at|in|inside)|setting foot (?:in|into|on))",
+     "WITHOUT"),
     (r"(?:stay(?:s|ing)?|remain(?:s|ing)?|keep(?:ing)?|be) (?:with)?in(?:side)?(?: of)?|(?:stay(?:s|ing)?|remain(?:s|ing)?) on", "STAY"),
     (rf"(?:{_GO}) {_THROUGH}|{_TRAVERSE}|{_THROUGH}", "THROUGH"),
     (r"until|till|unless", "UNTIL"),
