@@ -11,7 +11,9 @@ import re
 from clarinav.language.text import NEGATED_AUXILIARIES, NEGATING_DETERMINER, VERB_NEGATORS, alternation, normalise_text
 
 _GO = r"(?:go(?:es|ing)?|got|went|gone|move(?:s|d)?|moving|head(?:s|ed|ing)?|navigate(?:s|d)?|navigating|travel(?:s|led|ling|ing)?" \
-      r"|proceed(?:s|ed|ing)?|walk(?:s|ed|ing)?|drive(?:s|ing)?|fly(?:ing)?|run(?:ning)?|get(?:ting)?|(?:make|find) (?:your|its|the|a) way|continue)" \
+      r"|proceed(?:s|ed|ing)?|walk(?:s|ed|ing)?|drive(?:s|ing)?|fly(?:ing)?|run(?:ning)?|get(?:ting)?|(?:make|find) (?:your|its|the|a) way|continue" \
+      r"|(?:bounce|scoot|zip|nip|dash|mosey|wander|cruise|scurry|zoom)(?:s|ed|ing)?(?: on)?(?: over)?" \
+      r"|(?:hop|pop|swing|roll|head on)(?:s|ped|ping|ed|ing)? over)" \
       r"(?: up| down)?"
 _ENTER = r"(?:enter(?:s|ed|ing)?|visit(?:s|ed|ing)?|check(?:s|ed|ing)?(?: on| in on)?|reach(?:es|ed|ing)?|arrive(?:s|d)? (?:at|in)|arriving (?:at|in)" \
          r"|stop(?:ping)? (?:by|at)|check(?:ing)? out|pass(?:ing)? by|touch(?:ing)?|step(?:ping)? (?:in|into|on)" \
@@ -100,6 +102,8 @@ LEXICON: tuple[tuple[str, str], ...] = (
       r"|you need to|you have to|should|must|need to|have to|mak(?:e|ing) sure(?: to| that you| you| that)?|be sure to"
       r"|being careful(?: to)?|try to|kindly|yo|hey|pls|plz|(?:you )?(?:gotta|wanna)|could ya|can ya"
       r"|the|a|an|you|now|just|directly|straight|quickly|eventually|will|can|could|go ahead and"
+      r"|real (?:quick|fast)|right (?:now|away)|asap|for me|for a (?:sec|second|minute|bit)|when you get a chance"
+      r"|if you (?:can|could|would)|cheers|thanks|thank you|ok|okay|real quick"
       r"|you have (?:been|gone)|have been|been|has been|have|are|is|there|here|it|way|your|ll|ve|s|t"), "FILLER"),
 )
 
