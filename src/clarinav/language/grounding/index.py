@@ -259,6 +259,15 @@ class WorldIndex:
             for word in entry.descriptors:
                 descriptors[word].add(entry.id)
         self.labels = {key: tuple(dict.fromkeys(ids)) for key, ids in labels.items()}
+        # Every word of a region's names and aliases (not its id), in all their spellings: a short form's
+        # words read as a set.
+        said_names = {region.id: {phrase_words(label) for label in region.labels} for region in world.places}
+        self.name_words = {
+            entry.id: frozenset(
+                w for label in entry.labels
+                if label != phrase_words(entry.id) or label in said_names[entry.id] for w in label)
+            for entry in self.entries
+        }
         # "OR" for the operating room: an all-capital alias that is also an English word is only that alias
         # when written in capitals ("sooner or later" names no place).
         self.acronyms = frozenset(
@@ -266,6 +275,10 @@ class WorldIndex:
             if label.isupper() and len(label) > 1 and phrase_words(label) and phrase_words(label)[0] in STOP_WORDS
         )
         self.label_breaks = _label_breaks(world)
+        # Plural words as names write them ("The Commons", "Five Guys", "Restrooms - North Wing"): said so, they
+        # name that place, not several.
+        self.plural_names = frozenset(
+            t.lower for region in world.places for label in region.labels for t in tokenize(label) if t.plural)
         self.longest_label = max((len(label) for label in self.labels), default=0)
         self.parts = {key: frozenset(ids) for key, ids in parts.items()}
         self.endings = {key: frozenset(ids) for key, ids in endings.items()}
@@ -333,14 +346,15 @@ class WorldIndex:
             found |= self.rooms
         return found
 
-    def distinctive(self, word: str) -> bool:
+    def distinctive(self, word: str, common: bool = False) -> bool:
         """True when `word` names one region only and says something on its own ("olaf", "ruthie", "1887"),
-        unlike grammar, generic nouns, colours, sizes and common words."""
+        unlike grammar, generic nouns, colours, sizes and common words; with `common`, a common English word
+        too ("Sisters" for "Sisters Bakery", when the text capitalises it)."""
         owners = self.descriptors.get(word, frozenset())
         return (
             len(owners) == 1
             and (len(word) >= 3 or word.isdigit())
-            and word not in CLOSED_CLASS
+            and (word not in CLOSED_CLASS or (common and word in COMMON_WORDS and word not in STOP_WORDS))
             and word not in NON_PLACE_NOUNS
             and word not in GENERIC_PLACE_NOUNS
             and word not in COLOURS
@@ -390,6 +404,19 @@ class WorldIndex:
             and word not in PLACE_NOUNS
             and word not in COLOURS
             and word not in self.world_words
+            and not any(word in self.by_id[r].categories_words for r in owners)
+        )
+
+    def proper_word(self, word: str) -> bool:
+        """True when `word` is a word of a few regions' names that says which place, not what kind ("verizon",
+        "navy" in "Old Navy" on a map that records no colours), so it cannot be ignored as a modifier."""
+        owners = self.descriptors.get(word, frozenset())
+        return (
+            0 < len(owners) <= max(2, len(self.entries) // 3)
+            and any(word in self.name_words[r] for r in owners)
+            and word not in CLOSED_CLASS
+            and word not in PLACE_NOUNS
+            and not is_generic(word)
             and not any(word in self.by_id[r].categories_words for r in owners)
         )
 

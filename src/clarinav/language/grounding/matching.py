@@ -188,7 +188,9 @@ def _word_holders(index: WorldIndex, word: str, among: frozenset[str]) -> frozen
     if word in COLOURS:
         coloured = {r for r in among if index.by_id[r].colours}
         fits = frozenset(r for r in among if word in index.by_id[r].colours)
-        return fits if coloured or fits else None
+        if coloured or fits or not any(word in index.name_words[r] for r in index.descriptors.get(word, ())):
+            return fits if coloured or fits else None
+        # "the Navy store" on a map with no colours but an "Old Navy": a word of a name
     if word in index.descriptors:
         return index.descriptors[word] & among
     return None
@@ -205,7 +207,8 @@ def select(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str]) -
             continue
         found = fit(index, word, category, confirm=generic, framed_too=True)
         fits = None if found is None else found.regions
-        if fits is None or (not fits and index.is_head(word) and not found.colour and head[-1] not in LOOSE_HEADS):
+        if fits is None or (not fits and index.is_head(word) and not found.colour and head[-1] not in LOOSE_HEADS
+                            and not index.proper_word(word)):  # "the Verizon kiosk" is no other place's kiosk
             ignored += 1  # "the office kitchen"; but "the coffee shop" is not the print shop: a shop of coffee
             continue
         candidates = candidates & fits

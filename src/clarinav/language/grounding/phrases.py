@@ -30,6 +30,7 @@ from clarinav.language.grounding.attachments import (
 )
 from clarinav.language.grounding.colours import colour_name
 from clarinav.language.grounding.index import WorldIndex, is_designator
+from clarinav.language.grounding.short_names import name_set_end
 from clarinav.language.grounding.tokens import Token
 from clarinav.language.grounding.unlisted import unlisted_name_end, unlisted_place_end
 from clarinav.language.grounding.vocabulary import (
@@ -37,6 +38,8 @@ from clarinav.language.grounding.vocabulary import (
     DEFINITE,
     GENERIC_PLACE_NOUNS,
     INDEFINITE,
+    LOOSE_HEADS,
+    NON_PLACE_NOUNS,
     ORDINALS,
     OWNERSHIP_VERBS,
     PARTITIVE,
@@ -53,6 +56,8 @@ from clarinav.language.grounding.vocabulary import (
 )
 
 MAX_UNKNOWN_WORDS = 3
+_CHOICE_KINDS = frozenset({"any", "universal", "indefinite"})
+_QUANTIFIERS = UNIVERSAL | INDEFINITE | {"no", "some", "any"}
 _UNKNOWN_PERSON = "other"  # "my colleague's office": someone the map does not name, so one of several
 _NEAR_WORDS = frozenset(
     {
@@ -297,6 +302,9 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
         named = _name_part(index, tokens, i, j, kind)
         if named is not None and named.stop > end:  # "St. Anne's" is the hospital, not a street ("st")
             return named
+    as_set = _name_set(index, tokens, i, j, kind, end, label_end)
+    if as_set is not None:
+        return as_set
     is_label = end == label_end
     end = _designator_end(tokens, end)
     is_label = is_label and end == label_end
@@ -309,6 +317,9 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
         words[-1] = "one"
     if tuple(words) == index.world_words and not index.parts.get(tuple(words)):
         return None
+    if len(words) == 1 and words[0] in NON_PLACE_NOUNS and not is_label and (
+            kind in _CHOICE_KINDS or (i > 0 and tokens[i - 1].lower in _QUANTIFIERS)):
+        return None  # "at any point", "every time", "a moment": "point" as in "Harbor Point" is no place here
     if (
         len(words) == 1 and j > 0 and tokens[j - 1].lower in ("a", "an") and not tokens[j].possessive
         and words[0] not in PLACE_NOUNS and words[0] not in index.type_heads
@@ -331,7 +342,8 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
     count = 0 if is_label else count_words(tokens, j, end)
     if count:
         words = words[count:]
-    plural = tokens[end - 1].plural
+    # "the Commons", "Sisters": a plural word that a name holds as it is is that name, not several places
+    plural = tokens[end - 1].plural and not (kind in ("definite", "bare") and tokens[end - 1].lower in index.plural_names)
     end, owner = possessor_end(index, tokens, end)
     end, located = attribute_end(index, tokens, end)
     while located:  # "the restroom in the east wing on the second floor"
@@ -456,18 +468,26 @@ def _name_part(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str
     the robot asks, unless what follows it ("on Elm") tells them apart (`located`)."""
     if i == 0 or tokens[i - 1].lower not in _NAME_CUES or tokens[i].boundary_before:
         return None
+    as_set = name_set_end(index, tokens, j)
     for length in range(min(index.longest_label, len(tokens) - j), 0, -1):
         span = tokens[j : j + length]
-        if any(t.boundary_before for t in span[1:]) or any(t.corrected for t in span):
+        if any(t.boundary_before for t in span[1:]) or any(t.corrected for t in span) or (
+                length > 1 and span[-1].lower in STOP_WORDS):  # "the Holiday Inn Express and ...": not "and"
             continue
+        if as_set is not None and as_set[0] > j + length:
+            break
         words = tuple(t.norm for t in span)
         owners = index.parts.get(words, frozenset())
-        unique = len(owners) == 1 and any(index.distinctive(word) for word in words)
+        unique = len(owners) == 1 and any(
+            index.distinctive(word, common=token.raw[:1].isupper()) for word, token in zip(words, span))
         shared = len(owners) > 1 and index.name_word(words[0])
         if not (unique or shared):
             continue
         after = j + length
-        if after < len(tokens) and not tokens[after].boundary_before and tokens[after].lower not in STOP_WORDS:
+        if after < len(tokens) and tokens[after].norm in LOOSE_HEADS and not tokens[after].boundary_before and not (
+                _goes_on(tokens, after + 1)):
+            after += 1  # "the engineering building" for "Harriet Lowell Hall of Engineering"
+        if _goes_on(tokens, after):
             return None  # "the parking lot": the phrase goes on, so it names something else
         if shared:
             return Phrase(first=i, stop=after, quantifier=kind, words=words, plural=False)
@@ -476,7 +496,44 @@ def _name_part(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str
         if label is None:  # part of a type ("master bedroom"), not of a name
             continue
         return Phrase(first=i, stop=after, quantifier=kind, words=label, plural=False)
+    if as_set is not None:  # "Main and 3rd", "the Lake Ave Walgreens": the name's words in another order
+        end, region = as_set
+        label = _unique_label(index, region)
+        if _goes_on(tokens, end) or label is None:
+            return None
+        return Phrase(first=i, stop=end, quantifier=kind, words=label, plural=False)
     return None
+
+
+def _name_set(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str, end: int,
+              label_end: int) -> Phrase | None:
+    """ "Oak & Elm" for "Elm St & Oak Blvd", "the airport Holiday Inn": a run of one region's name words in
+    another order (`short_names`) that reaches at least as far as the phrase read word by word, and farther
+    than an exact name; said as one definite place, after a cue when it has no determiner."""
+    if kind not in ("definite", "bare") or (kind == "bare" and (i == 0 or tokens[i - 1].lower not in _NAME_CUES)):
+        return None
+    found = name_set_end(index, tokens, j)
+    if found is None or found[0] < end or found[0] <= label_end or tokens[found[0] - 1].plural:
+        return None
+    stop, region = found
+    label = _unique_label(index, region)
+    if _goes_on(tokens, stop) or label is None:
+        return None
+    return Phrase(first=i, stop=stop, quantifier=kind, words=label, plural=False)
+
+
+def _unique_label(index: WorldIndex, region: str) -> tuple[str, ...] | None:
+    """A label of `region` that names no other region."""
+    return next((label for label in index.by_id[region].labels if index.labels.get(label) == (region,)), None)
+
+
+_GRAMMAR_WORDS = STOP_WORDS | frozenset(ORDINALS) | {"last", "next", "twice", "thrice", "once"}
+
+
+def _goes_on(tokens: list[Token], k: int) -> bool:
+    """True when the noun phrase goes on at k ("the parking lot"), not when a grammar or order word follows
+    ("O'Toole's first", "Main and 3rd then")."""
+    return k < len(tokens) and not tokens[k].boundary_before and tokens[k].lower not in _GRAMMAR_WORDS
 
 
 def _contains(label: tuple[str, ...], words: tuple[str, ...]) -> bool:
