@@ -18,8 +18,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from clarinav.language import ground
-from clarinav.language.grounding.colours import colour_name, distance, nearest_family
-from clarinav.language.grounding.matching import ASK_DISTANCE
+from clarinav.language.grounding.colours import colour_name, contradicts, family
 from clarinav.world import World, load_world
 
 WORLDS = Path(__file__).resolve().parents[3] / "data" / "referring" / "worlds"
@@ -83,11 +82,10 @@ def _colour_fits(said: str, recorded: str) -> bool:
     recorded_name = colour_name(recorded.replace(" ", "").replace("-", ""), framed=True)
     if said_name is None or recorded_name is None or said_name == recorded_name:
         return True
-    hues = nearest_family(said_name), nearest_family(recorded_name)
-    if None not in hues:  # two basic colours: the same one ("forest green" for sage green) or a contradiction
+    hues = family(said_name), family(recorded_name)
+    if None not in hues:  # two basic colours by name: the same one ("forest green" for sage green) or a contradiction
         return hues[0] == hues[1]
-    gap = distance(said_name, recorded_name)
-    return gap is None or gap <= ASK_DISTANCE
+    return not contradicts(said_name, recorded_name)  # shares none of a basic colour and is far from it
 
 
 def _holds(place, said: Said) -> bool:

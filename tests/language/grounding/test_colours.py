@@ -42,10 +42,58 @@ def test_perceptual_neighbours():
     assert distance("rose", "pink") < distance("rose", "red")
 
 
-def test_a_colour_belongs_to_a_basic_family_only_when_it_lies_clearly_in_it():
-    from clarinav.language.grounding.colours import nearest_family
+def test_the_survey_names_say_which_basic_colour_a_colour_is():
+    from clarinav.language.grounding.colours import membership
 
-    assert [nearest_family(n) for n in ("tangerine", "lemon", "emerald", "navyblue")] == [
-        "orange", "yellow", "green", "blue"]
-    # between two basic colours: no family, so a bare "the crimson room" is confirmed, never guessed
-    assert [nearest_family(n) for n in ("crimson", "lavender", "teal", "salmon")] == [None] * 4
+    main = {n: membership(n)[0][0] for n in ("tangerine", "lemon", "emerald", "navyblue", "lime", "crimson",
+                                             "mustard", "plum", "turquoise")}
+    assert main == {"tangerine": "orange", "lemon": "yellow", "emerald": "green", "navyblue": "blue",
+                    "lime": "green", "crimson": "red", "mustard": "yellow", "plum": "purple", "turquoise": "blue"}
+    assert all(abs(sum(share for _, share in membership(n)) - 1) < 1e-9 for n in main)
+    assert dict(membership("teal")).keys() == {"green", "blue"}  # a blue green: some of each
+
+
+def test_affinity_is_what_two_colours_share_of_a_basic_colour():
+    from clarinav.language.grounding.colours import affinity, contradicts
+
+    assert affinity("green", "green") == pytest.approx(1.0)
+    assert affinity("green", "lime") > 0.8 > affinity("yellow", "lime")
+    assert affinity("blue", "teal") > 0.3 > affinity("blue", "scarlet") == 0.0
+    assert contradicts("pink", "scarlet") and contradicts("blue", "scarlet") and not contradicts("blue", "teal")
+    assert not contradicts("purple", "plum") and not contradicts("navy", "blue")
+
+
+@pytest.mark.parametrize(("said", "shades", "regions", "soft"), [
+    ("blue", {"b": ("blue",), "t": ("teal",), "s": ("scarlet",)}, {"b"}, False),  # exact
+    ("blue", {"t": ("teal",), "s": ("scarlet",)}, {"t"}, False),  # clearly nearest in kind
+    ("lime", {"g": ("green",), "y": ("yellow",)}, {"g"}, False),  # lime is a green, though nearer yellow
+    ("navy", {"b": ("blue",), "t": ("teal",), "s": ("scarlet",)}, {"b"}, False),
+    ("green", {"l": ("lime",), "f": ("forestgreen",)}, {"l", "f"}, True),  # two greens: ask
+    ("red", {"c": ("crimson",), "s": ("scarlet",)}, {"c", "s"}, True),  # both red: a basic word names neither
+    ("amber", {"y": ("yellow",), "o": ("orange",)}, {"y", "o"}, True),  # half yellow, half orange: ask
+    ("purple", {"b": ("blue",)}, {"b"}, True),  # another basic colour, but near: ask naming it
+    ("pink", {"s": ("scarlet",), "g": ("green",)}, set(), True),  # far from every place: a contradiction
+])
+def test_what_a_colour_word_means_among_places(said, shades, regions, soft):
+    from clarinav.language.grounding.colours import choose
+
+    words = {r: frozenset(names) for r, names in shades.items()}
+    choice = choose(said, said, shades, words)
+    assert (set(choice.regions), choice.soft or not choice.regions) == (regions, soft)
+
+
+def test_a_colour_alone_names_a_place_only_when_nearly_all_of_it_or_confirmed():
+    from clarinav.language.grounding.colours import choose
+
+    shades = {"r": ("red",), "g": ("green",), "b": ("blue",)}
+    words = {r: frozenset(names) for r, names in shades.items()}
+    assert choose("crimson", "crimson", shades, words, confirm=True).soft  # the paper's Table II
+    assert choose("emerald", "emerald", shades, words, confirm=True) == choose("green", "green", shades, words)
+
+
+def test_a_plural_colour_is_every_place_clearly_of_it():
+    from clarinav.language.grounding.colours import choose
+
+    shades = {"s": ("sagegreen",), "f": ("forestgreen",), "t": ("teal",), "r": ("red",)}
+    words = {r: frozenset(names) for r, names in shades.items()}
+    assert choose("green", "green", shades, words, several=True).regions == {"s", "f"}

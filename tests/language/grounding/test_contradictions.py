@@ -7,9 +7,8 @@ from pathlib import Path
 import pytest
 
 from clarinav.language import ground
-from clarinav.language.grounding.colours import colour_name, distance, family
+from clarinav.language.grounding.colours import colour_name, contradicts, family
 from clarinav.language.grounding.index import index_of
-from clarinav.language.grounding.matching import ASK_DISTANCE
 from clarinav.world import load_world
 
 WORLDS = Path(__file__).resolve().parents[3] / "data" / "referring" / "worlds"
@@ -27,8 +26,7 @@ def _fits_colour(said: str, region_colours: frozenset[str], shades: tuple[str, .
     assert name is not None
     if said in region_colours or name in region_colours or family(name) in region_colours:
         return True
-    gaps = [d for shade in shades if (d := distance(name, shade)) is not None]
-    return bool(gaps) and min(gaps) <= ASK_DISTANCE
+    return any(not contradicts(name, shade) for shade in shades)
 
 
 @pytest.mark.parametrize("world_name", ["painted_house", "loft_office"])

@@ -21,7 +21,7 @@ from clarinav.world import World, load_world
 spot = pytest.importorskip("spot")
 
 DATA = Path(__file__).resolve().parents[3] / "data" / "referring"
-RECORDS = [json.loads(line) for name in ("wild.jsonl", "wild_check.jsonl", "scope.jsonl")
+RECORDS = [json.loads(line) for name in ("wild.jsonl", "wild_check.jsonl", "scope.jsonl", "hues.jsonl")
            for line in (DATA / name).read_text(encoding="utf-8").splitlines() if line]
 
 

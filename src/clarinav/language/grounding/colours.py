@@ -9,11 +9,21 @@ that ship them (scikit-image, colour-science) would be heavy dependencies for on
 
 Why CIEDE2000 and not the plain Euclidean CIE76 distance: CIE76 over-weights lightness, so "crimson" comes out
 nearer to brown than to red and "turquoise" nearest to grey; CIEDE2000 puts both where people do.
+
+CIEDE2000 is made for small differences: past about 30 it flattens, so teal is as far from blue (43) as
+scarlet is (44), and lime nearer yellow than green. Which basic colour a name is a shade of comes instead
+from the survey's own words (`membership`): the XKCD names that hold a basic colour word ("lime green",
+"bright yellow green", "teal blue", "blue green") vote, by nearness, for the basic colours of the names
+around a colour, so lime is green (0.88) and a little yellow, teal green (0.68) and blue (0.32), scarlet
+red only. `affinity` is how much two colours share (the overlap of their votes), and `choose` decides
+what a colour word means among the places of a category by distance first and by affinity next.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
+from dataclasses import dataclass
 from functools import lru_cache
 
 from matplotlib.colors import CSS4_COLORS, XKCD_COLORS, to_rgb
@@ -46,6 +56,9 @@ SHADE_WORDS = frozenset({"deep", "dark", "light", "pale", "bright", "soft", "ric
 # Words that turn a word into a colour frame when glued after it ("green-toned", "mustard-coloured").
 COLOUR_SUFFIXES = frozenset({"toned", "hued", "colored", "coloured", "tinted", "painted", "themed", "shaded",
                              "tone", "hue", "color", "colour", "walled", "tinged"})
+# Words that hedge a colour without changing it ("kinda rosy", "sort of lime-ish", "a bit pink").
+HEDGES = frozenset({"kinda", "kind", "sort", "sorta", "of", "somewhat", "a", "bit", "little", "slightly", "rather",
+                    "quite", "very", "really", "mostly", "fairly", "pretty", "ish", "more", "like", "sorta"})
 # Nouns that follow a colour in a frame ("with a green theme", "of a rosy hue", "in a pink shade").
 COLOUR_NOUNS = frozenset({"color", "colour", "hue", "shade", "tone", "tint", "theme", "paint", "walls", "wall",
                           "scheme", "finish", "decor", "palette", "accent", "accents", "paintwork", "coat"})
@@ -147,33 +160,6 @@ def family(name: str) -> str | None:
     return None
 
 
-FAMILY_DISTANCE = 20.0  # a colour this close to one basic colour's table value ...
-FAMILY_LEAD = 15.0  # ... and this much closer to it than to any other basic colour belongs to its family
-
-
-@lru_cache(maxsize=4096)
-def nearest_family(name: str) -> str | None:
-    """The basic colour a name clearly belongs to by where it lies ("tangerine" -> orange, "lemon" -> yellow,
-    "emerald" -> green), or None when it lies between two ("crimson": red or brown; "lavender": pink or
-    purple; "teal": green or grey): the family by name first, else the nearest basic colour by CIEDE2000
-    when within FAMILY_DISTANCE and FAMILY_LEAD nearer than the next."""
-    named = family(name)
-    if named is not None:
-        return named
-    said = lab_of(name)
-    if said is None:
-        return None
-    ranked = sorted((ciede2000(said, lab), basic) for basic, lab in _basic_labs())
-    (best, basic), (second, _) = ranked[0], ranked[1]
-    return basic if best <= FAMILY_DISTANCE and second - best >= FAMILY_LEAD else None
-
-
-@lru_cache(maxsize=1)
-def _basic_labs() -> tuple[tuple[str, Lab], ...]:
-    found = ((basic, lab_of(basic)) for basic in sorted(BASIC_COLOURS - {"grey"}))
-    return tuple((basic, lab) for basic, lab in found if lab is not None)
-
-
 def ciede2000(first: Lab, second: Lab) -> float:
     """The CIEDE2000 colour difference (kL = kC = kH = 1)."""
     l1, a1, b1 = first
@@ -212,3 +198,139 @@ def distance(said: str, recorded: str) -> float | None:
         return None
     return ciede2000(first, second)
 
+
+
+NEIGHBOURS = 12  # survey names that vote on the basic colour of a colour without a basic word in its name
+
+
+@lru_cache(maxsize=1)
+def _voters() -> tuple[tuple[Lab, str], ...]:
+    """(L*a*b*, basic colour) of every XKCD survey name that ends in a basic colour word ("lime green")."""
+    found = []
+    for name in XKCD_COLORS:
+        compact = _compact(name.removeprefix("xkcd:"))
+        basic, lab = family(compact), lab_of(XKCD_COLORS[name])
+        if basic is not None and lab is not None:
+            found.append((lab, basic))
+    return tuple(found)
+
+
+@lru_cache(maxsize=4096)
+def membership(name: str) -> tuple[tuple[str, float], ...]:
+    """How much a colour is each basic colour, shares summing to 1, largest first: a name with a basic word
+    is that colour ("navyblue" -> blue 1.0); another is voted on by the NEIGHBOURS nearest survey names with
+    a basic word, each weighted 1 / (1 + distance) ("lime" -> green 0.88, yellow 0.12)."""
+    named = family(name)
+    if named is not None:
+        return ((named, 1.0),)
+    said = lab_of(name)
+    if said is None:
+        return ()
+    nearest = sorted((ciede2000(said, lab), basic) for lab, basic in _voters())[:NEIGHBOURS]
+    votes: dict[str, float] = {}
+    for gap, basic in nearest:
+        votes[basic] = votes.get(basic, 0.0) + 1 / (1 + gap)
+    total = sum(votes.values())
+    return tuple(sorted(((basic, vote / total) for basic, vote in votes.items()), key=lambda kv: -kv[1]))
+
+
+@lru_cache(maxsize=8192)
+def affinity(said: str, recorded: str) -> float:
+    """How much two colours are the same basic colour, 0 to 1: the overlap of their memberships ("green" and
+    "lime" 0.88, "blue" and "teal" 0.32, "blue" and "scarlet" 0)."""
+    other = dict(membership(recorded))
+    return sum(min(share, other.get(basic, 0.0)) for basic, share in membership(said))
+
+
+# What a colour word means among the coloured places of a category (`choose`); calibrated on
+# data/referring/hues.jsonl (benchmarks/referring.py, docs/grounding.md "Colours").
+GROUND_DISTANCE = 20.0  # CIEDE2000: a colour this close to the nearest place's colour means it ...
+TIE_MARGIN = 8.0  # ... unless another place's colour is within this much more (a near tie: ask)
+LEAD_DISTANCE = 26.0  # a little farther still means the nearest when it shares some of its basic colour ...
+CLEAR_LEAD = 15.0  # ... and every other place's colour is this much farther ("aqua": teal, not blue)
+GROUND_AFFINITY = 0.30  # else a place whose colour shares this much of the basic colour said ...
+AFFINITY_LEAD = 0.30  # ... and this much more than any other place's colour means it ("lime" is the green one)
+SET_AFFINITY = 0.75  # a plural or quantified phrase means every place whose colour is clearly the colour said
+CONFIRM_AFFINITY = 0.90  # when the colour alone names the place ("the lime room"), only this much grounds
+ASK_AFFINITY = 0.10  # a place sharing this much, or ...
+ASK_DISTANCE = 35.0  # ... this close, is a near miss to ask about; a place neither shares nor is near contradicts
+
+
+@dataclass(frozen=True)
+class Choice:
+    """The places a colour word means (`soft`: only near them, so the robot asks; none: a contradiction)."""
+
+    regions: frozenset[str]
+    soft: bool = False
+
+
+def choose(name: str, word: str, shades: Mapping[str, tuple[str, ...]], words: Mapping[str, frozenset[str]],
+           confirm: bool = False, several: bool = False) -> Choice:
+    """What the colour `name` (said as `word`) means among places with colours (`shades`: table names,
+    `words`: the words of their colour values). In order:
+
+    1. the places that record it ("navy" for "navy blue", "teal" for teal; a basic word counts here only as
+       the whole colour: "green" is exact for green, not for forest green);
+    2. the nearest by CIEDE2000 when within GROUND_DISTANCE and no other is within TIE_MARGIN of it, or
+       within LEAD_DISTANCE, sharing ASK_AFFINITY of its basic colour, with every other CLEAR_LEAD farther;
+    3. the place whose colour shares most of the basic colour said (`affinity`), at least GROUND_AFFINITY
+       and AFFINITY_LEAD more than any other ("lime" for the green kitchen beside a yellow one; "blue" for the
+       teal bathroom beside a scarlet one);
+    4. else the places that share at least ASK_AFFINITY or lie within ASK_DISTANCE are near misses (soft:
+       the robot asks, naming them); none: what was said contradicts every place.
+
+    A basic colour said ("purple") never grounds by distance to a place recorded in another basic colour
+    ("blue"), nor to one of several places of its own ("green" for sage green beside forest green: ask). With `confirm` (the colour is all that names the place: "the crimson chamber"), steps 2 and 3
+    need a place that shares CONFIRM_AFFINITY of the colour, as in the paper's Table II ("Do you mean the red room?").
+    With `several` (a plural or quantified phrase: "any blue room", "the green rooms"), the colour is a set:
+    the places that record it or share SET_AFFINITY of it, before the steps above."""
+    exact = frozenset(r for r, said in shades.items() if name in said or (
+        word not in BASIC_COLOURS and (word in words[r] or name in words[r])))
+    shared = {r: max((affinity(name, shade) for shade in said), default=0.0) for r, said in shades.items()}
+    if several and (members := exact | {r for r in shades if shared[r] >= SET_AFFINITY}):
+        return Choice(frozenset(members))
+    if exact:
+        return Choice(exact)
+    gaps = {r: min((d for shade in said if (d := distance(name, shade)) is not None), default=math.inf)
+            for r, said in shades.items()}
+    by_gap = sorted(gaps, key=lambda r: (gaps[r], r))
+    nearest = by_gap[0]
+    sure = (not confirm or shared[nearest] >= CONFIRM_AFFINITY) and not (name in BASIC_COLOURS and any(
+        shared[r] > shared[nearest] - AFFINITY_LEAD for r in by_gap[1:]))  # "green": every green place alike
+    if (sure and gaps[nearest] <= GROUND_DISTANCE and not _other_basic(name, shades[nearest])
+            and all(gaps[r] > gaps[nearest] + TIE_MARGIN for r in by_gap[1:])):
+        return Choice(frozenset({nearest}))
+    if (sure and len(by_gap) > 1 and gaps[nearest] <= LEAD_DISTANCE and shared[nearest] >= ASK_AFFINITY
+            and not _other_basic(name, shades[nearest]) and gaps[by_gap[1]] >= gaps[nearest] + CLEAR_LEAD):
+        return Choice(frozenset({nearest}))
+    by_share = sorted(shared, key=lambda r: (-shared[r], gaps[r], r))
+    best = by_share[0]
+    runner_up = shared[by_share[1]] if len(by_share) > 1 else 0.0
+    if shared[best] >= (CONFIRM_AFFINITY if confirm else GROUND_AFFINITY) and shared[best] - runner_up >= AFFINITY_LEAD:
+        return Choice(frozenset({best}))
+    strong = frozenset(r for r in shades if shared[r] >= GROUND_AFFINITY and shared[best] - shared[r] < AFFINITY_LEAD)
+    if strong and all(shared[r] >= CONFIRM_AFFINITY for r in strong):
+        return Choice(strong)  # several places of that very colour ("the blue room": navy and sky blue): which?
+    near = strong or frozenset(r for r in shades if shared[r] >= ASK_AFFINITY or gaps[r] <= ASK_DISTANCE)
+    return Choice(near, soft=True)
+
+
+def nearness(name: str, recorded: tuple[str, ...]) -> tuple[float, float]:
+    """A sort key of how near a place's colours are to a colour said: most shared basic colour, then
+    smallest CIEDE2000 (a place with no known colour last)."""
+    if not recorded:
+        return 0.0, 1000.0
+    return (-max(affinity(name, shade) for shade in recorded),
+            min((d for shade in recorded if (d := distance(name, shade)) is not None), default=1000.0))
+
+
+def _other_basic(name: str, recorded: tuple[str, ...]) -> bool:
+    """ "purple" said, "blue" recorded: two basic colour terms are two categories, never one another's shade."""
+    return name in BASIC_COLOURS and any(family(shade) not in (None, family(name)) for shade in recorded)
+
+
+def contradicts(said: str, recorded: str) -> bool:
+    """Whether a colour said contradicts a place's recorded colour: they share less than ASK_AFFINITY of a
+    basic colour and lie farther apart than ASK_DISTANCE (both table names or hex values)."""
+    gap = distance(said, recorded)
+    return affinity(said, recorded) < ASK_AFFINITY and (gap is None or gap > ASK_DISTANCE)

@@ -15,7 +15,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
 from clarinav.language.grounding.attachments import relative_copula
-from clarinav.language.grounding.colours import BASIC_COLOURS, colour_name, distance, family, framed, nearest_family
+from clarinav.language.grounding.colours import HEDGES, choose, colour_name, framed, nearness
 from clarinav.language.grounding.index import COLOUR_KEYS, WorldIndex, is_designator, is_generic
 from clarinav.language.grounding.model import Status
 from clarinav.language.grounding.phrases import Phrase
@@ -37,11 +37,6 @@ from clarinav.language.grounding.vocabulary import (
     VAGUE_MODIFIERS,
 )
 
-GROUND_DISTANCE = 20.0  # CIEDE2000: a colour this close to the nearest region's colour means it ...
-TIE_MARGIN = 8.0  # ... unless another region's colour is within this much more (a near tie: ask)
-ASK_DISTANCE = 35.0  # up to here a colour is a near miss to ask about; beyond it contradicts the region
-LEAD_DISTANCE = 26.0  # a colour a little past GROUND_DISTANCE still means the nearest region ...
-CLEAR_LEAD = 20.0  # ... when every other coloured candidate is at least this much farther ("salmon": pink, not green)
 _CHOICE = frozenset({"indefinite", "any", "universal", "collective"})
 
 
@@ -94,61 +89,26 @@ class Fit:
     colour: bool = False
 
 
-def _nearest_shade(index: WorldIndex, name: str, region: str) -> float | None:
-    found = [d for shade in index.by_id[region].shades if (d := distance(name, shade)) is not None]
-    return min(found, default=None)
-
-
-def _other_basic(index: WorldIndex, name: str, region: str) -> bool:
-    """ "purple" said, "blue" recorded: two basic colour terms are two categories, never one another's shade."""
-    return name in BASIC_COLOURS and any(family(shade) not in (None, family(name)) for shade in index.by_id[region].shades)
-
-
-def colour_fit(index: WorldIndex, word: str, among: frozenset[str], confirm: bool = False) -> Fit | None:
-    """Which regions of `among` a colour word means; None when `word` is no colour or no region has one.
-
-    The colour a region records by that word ("blue" for "navy blue") fits; else a colour of the same basic
-    family ("light blue" for "sky blue", `nearest_family`: "tangerine" for orange), the nearest by CIEDE2000
-    when several; else the nearest colour when it is within GROUND_DISTANCE and no other is within TIE_MARGIN
-    of it (or within LEAD_DISTANCE with every other colour at least CLEAR_LEAD farther: "salmon" for a pink
-    bedroom beside a green one); a near tie or a colour within ASK_DISTANCE is a soft fit (the robot asks); farther colours contradict what was said. A basic colour term
-    ("purple") never grounds to a region of another basic colour ("blue", "navy blue"): it is confirmed. With `confirm`
-    (the colour is all that names the place: "the crimson chamber"), a colour that is not the recorded one or
-    of its family is always a soft fit, as in the paper's Table II.
-    """
+def colour_fit(index: WorldIndex, word: str, among: frozenset[str], confirm: bool = False, several: bool = False
+               ) -> Fit | None:
+    """Which regions of `among` a colour word means (`colours.choose`: exact, nearest, most of its basic
+    colour, else near misses to ask about or a contradiction); None when `word` is no colour or no region
+    of `among` has one. With `confirm` (the colour is all that names the place: "the crimson chamber"),
+    only the recorded colour or one nearly all of its basic colour grounds, as in the paper's Table II. With
+    `several` (a plural or quantified phrase: "any blue room", "the green rooms"), every place of that colour."""
     name = colour_name(word)
     if name is None:
         return None
     coloured = [r for r in among if index.by_id[r].colours]
     if not coloured:
         return None
-    exact = frozenset(r for r in coloured if word in index.by_id[r].colours or name in index.by_id[r].colours)
-    if exact:
-        return Fit(exact, colour=True)
-    hue = nearest_family(name)
-    kin = [r for r in coloured if hue is not None and hue in index.by_id[r].colours]
-    ranked = sorted((d, r) for r in (kin or coloured) if (d := _nearest_shade(index, name, r)) is not None)
-    if not ranked:
-        return Fit(frozenset(kin), colour=True)
-    best = ranked[0][0]
-    close = frozenset(r for d, r in ranked if d <= best + TIE_MARGIN)
-    if kin:
-        return Fit(close, colour=True)
-    clear = len(ranked) > 1 and best <= LEAD_DISTANCE and ranked[1][0] >= best + CLEAR_LEAD
-    if (
-        (best <= GROUND_DISTANCE or clear)
-        and len(close) == 1
-        and not confirm
-        and not _other_basic(index, name, ranked[0][1])
-    ):
-        return Fit(close, colour=True)
-    if best <= ASK_DISTANCE:
-        return Fit(close, soft=True, colour=True)
-    return Fit(frozenset(), colour=True)
+    choice = choose(name, word, {r: index.by_id[r].shades for r in coloured},
+                    {r: index.by_id[r].colours for r in coloured}, confirm, several)
+    return Fit(choice.regions, soft=choice.soft, colour=True)
 
 
-def fit(index: WorldIndex, word: str, among: frozenset[str], confirm: bool = False, framed_too: bool = False
-        ) -> Fit | None:
+def fit(index: WorldIndex, word: str, among: frozenset[str], confirm: bool = False, framed_too: bool = False,
+        several: bool = False) -> Fit | None:
     """Regions of `among` that a modifier holds for; None when no attribute of `among` speaks about it.
 
     With `framed_too` (a modifier before a place noun), a word that is a colour only in a frame ("plum",
@@ -157,9 +117,9 @@ def fit(index: WorldIndex, word: str, among: frozenset[str], confirm: bool = Fal
     if word not in SIZE_WORD and not _names_other_than_colour(index, word):
         found = None
         if colour_name(word) is not None:
-            found = colour_fit(index, word, among, confirm)
+            found = colour_fit(index, word, among, confirm, several)
         elif framed_too and colour_name(word, framed=True) is not None:
-            found = colour_fit(index, framed(word), among, confirm=True)
+            found = colour_fit(index, framed(word), among, confirm=True, several=several)
         if found is not None:
             return found
     words = _word_holders(index, word, among)
@@ -196,16 +156,21 @@ def _word_holders(index: WorldIndex, word: str, among: frozenset[str]) -> frozen
     return None
 
 
-def select(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str]) -> Selection:
-    """Filter the category of `head` by `modifiers`."""
+def _is_colour(word: str) -> bool:
+    return colour_name(word, framed=True) is not None
+
+
+def select(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str], several: bool = False) -> Selection:
+    """Filter the category of `head` by `modifiers` (`several`: the phrase is plural or quantified)."""
     category = index.category(head, alone=not modifiers)
     candidates, failed, vague, soft, ignored = category, False, False, False, 0
     generic = len(head) == 1 and is_generic(head[0])
-    for word in modifiers:
+    for word in sorted(modifiers, key=_is_colour):  # a colour chooses among what the other words leave
         if word in VAGUE_MODIFIERS:
             vague = True
             continue
-        found = fit(index, word, category, confirm=generic, framed_too=True)
+        among = candidates if candidates and _is_colour(word) else category
+        found = fit(index, word, among, confirm=generic, framed_too=True, several=several)
         fits = None if found is None else found.regions
         if fits is None or (not fits and index.is_head(word) and not found.colour and head[-1] not in LOOSE_HEADS
                             and not index.proper_word(word)):  # "the Verizon kiosk" is no other place's kiosk
@@ -252,7 +217,7 @@ def _clause_filter(index: WorldIndex, phrase: Phrase, among: frozenset[str]) -> 
     if named:
         return among - set(named) if negated else among & set(named)
     either = "or" in rest or "nor" in rest
-    described = [w for w in rest if w not in ("or", "and", "nor", "not")]
+    described = [w for w in rest if w not in ("or", "and", "nor", "not") and w not in HEDGES]
     fitting = [holders(index, word, among) for word in described]
     if not described or any(fits is None for fits in fitting):
         return None
@@ -281,8 +246,9 @@ def _by_distance(index: WorldIndex, modifiers: Sequence[str], candidates: tuple[
     category (the user may have meant another one)."""
     names = [name for word in modifiers if (name := colour_name(word)) is not None]
 
-    def gap(region: str) -> float:
-        return sum(_nearest_shade(index, name, region) or 1000.0 for name in names)
+    def gap(region: str) -> tuple[float, float]:
+        keys = [nearness(name, index.by_id[region].shades) for name in names]
+        return sum(k[0] for k in keys), sum(k[1] for k in keys)
 
     rest = [r for r in category if r not in candidates]
     return (*sorted(candidates, key=gap), *sorted(rest, key=gap))
@@ -512,7 +478,7 @@ def read(index: WorldIndex, phrase: Phrase) -> Reading:
         return Reading((index.world.start_region,), "resolved")
     head, modifiers = split_head(index, words)
     modifiers = index.levels(modifiers)
-    selection = select(index, head, modifiers)
+    selection = select(index, head, modifiers, several=phrase.plural or phrase.quantifier in _CHOICE)
     if not selection.category or (selection.failed and head[-1] in LOOSE_HEADS):
         by_name = _by_name_words(index, head, modifiers)
         if by_name is not None:

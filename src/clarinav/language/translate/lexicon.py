@@ -103,7 +103,7 @@ LEXICON: tuple[tuple[str, str], ...] = (
       r"|being careful(?: to)?|try to|kindly|yo|hey|pls|plz|(?:you )?(?:gotta|wanna)|could ya|can ya"
       r"|the|a|an|you|now|just|directly|straight|quickly|eventually|will|can|could|go ahead and"
       r"|real (?:quick|fast)|right (?:now|away)|asap|for me|for a (?:sec|second|minute|bit)|when you get a chance"
-      r"|if you (?:can|could|would)|cheers|thanks|thank you|ok|okay|real quick"
+      r"|if you (?:can|could|would)|cheers|thanks|thank you"
       r"|you have (?:been|gone)|have been|been|has been|have|are|is|there|here|it|way|your|ll|ve|s|t"), "FILLER"),
 )
 
