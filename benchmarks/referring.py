@@ -1,14 +1,20 @@
-"""Referring expressions translated end to end, per kind and per style: right / wrong / asked.
+"""Referring expressions translated end to end, per kind and per style: right / wrong / asked, and how many
+places were grounded against an attribute the instruction states.
 
-    python benchmarks/referring.py [--data data/referring/wild.jsonl] [--show]
+    python benchmarks/referring.py [--data data/referring/wild.jsonl ...] [--show] [--colour NAME=VALUE ...]
 
 Each record is {"id", "world", "kind", "style", "text"} with "ltl" (the gold formula, Spot syntax over the
 region ids of data/referring/worlds/WORLD.yaml) or "expect": "ask" (two places fit, or none has all that was
 said, or the place is not on the map). For a gold formula: right = a Spot-equivalent formula, wrong = another
 formula (a confident wrong answer), asked = the robot refused (a `ClarinavError`) or the analyzer reports
 ambiguity, so it would ask instead of acting. For an "ask" record: right = asked, wrong = a formula with no
-ambiguity reported. `--show` prints every record that is not right. The data was written for this benchmark,
-on worlds written for it (cedar_house, quay_offices, elm_district); it is not a blind set.
+ambiguity reported. "contradicts" counts the records where grounding settled a mention (resolved,
+collective, any) on a place whose recorded colour or size contradicts one the mention states
+(`colours.contradicts`: sharing no basic colour and farther than ASK_DISTANCE, or two basic colour names that
+differ); it must stay 0. `--show` prints every record that is not right; `--colour GROUND_AFFINITY=0.2`
+overrides a threshold of `colours.choose` for the run (how docs/grounding.md calibrates them). Several --data files are scored
+together and per file. The data was written for this benchmark, on worlds written for it; it is not a
+blind set.
 """
 
 from __future__ import annotations
@@ -21,11 +27,18 @@ from pathlib import Path
 import spot
 
 from clarinav.errors import ClarinavError
+from clarinav.language import ground
 from clarinav.language.ambiguity import AmbiguityDetector
+from clarinav.language.grounding import colours
+from clarinav.language.grounding.colours import colour_name, contradicts, family
+from clarinav.language.grounding.index import index_of
+from clarinav.language.grounding.tokens import tokenize
+from clarinav.language.grounding.vocabulary import SIZE_WORD
 from clarinav.language.translate import translate
 from clarinav.world import World, load_world
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "referring"
+SETTLED = ("resolved", "collective", "any")
 
 
 def verdict(record: dict, world: World, detector: AmbiguityDetector) -> tuple[str, str]:
@@ -44,36 +57,82 @@ def verdict(record: dict, world: World, detector: AmbiguityDetector) -> tuple[st
     return ("asked" if asked else "wrong"), said
 
 
+def _clashes(said: str, shades: tuple[str, ...]) -> bool:
+    if not shades:
+        return False
+    named = family(said)
+    return all((named is not None and family(shade) not in (None, named)) or contradicts(said, shade)
+               for shade in shades)
+
+
+def contradiction(text: str, world: World) -> str | None:
+    """The first settled mention grounded on a place whose colour or size contradicts one it states."""
+    index = index_of(world)
+    for mention in ground(text, world).mentions:
+        if mention.status not in SETTLED:
+            continue
+        words = [t.norm for t in tokenize(mention.text)]
+        colours = [name for w in words if (name := colour_name(w)) is not None]
+        sizes = [SIZE_WORD[w] for w in words if w in SIZE_WORD]
+        for region in mention.candidates:
+            entry = index.by_id[region]
+            name_words = {w for label in (entry.id, world.region(region).name) for w in label.lower().replace("_", " ").split()}
+            for said in colours:
+                if said not in name_words and _clashes(said, entry.shades):
+                    return f"{mention.text!r} -> {region} ({', '.join(entry.shades)})"
+            if entry.size is not None and any(size != entry.size for size in sizes):
+                return f"{mention.text!r} -> {region} (size {entry.size})"
+    return None
+
+
+def table(title: str, rows: dict[str, collections.Counter]) -> None:
+    total: collections.Counter = collections.Counter()
+    print(f"\n{title:<12} {'n':>4} {'(ask)':>6} {'right':>6} {'wrong':>6} {'asked':>6} {'right %':>8} {'contradicts':>12}")
+    for key in [*sorted(rows), "OVERALL"]:
+        row = total if key == "OVERALL" else rows[key]
+        if key != "OVERALL":
+            total.update(row)
+        n = row["right"] + row["wrong"] + row["asked"]
+        print(f"{key:<12} {n:>4} {row['ask items']:>6} {row['right']:>6} {row['wrong']:>6} {row['asked']:>6} "
+              f"{row['right'] / n:>8.1%} {row['contradicts']:>12}")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--data", type=Path, default=DATA / "wild.jsonl", help="records to score (jsonl)")
+    parser.add_argument("--data", type=Path, nargs="+", default=[DATA / "wild.jsonl"], help="records to score (jsonl)")
     parser.add_argument("--show", action="store_true", help="print every record that is not right")
+    parser.add_argument("--colour", action="append", default=[], metavar="NAME=VALUE",
+                        help="override a colour threshold (colours.GROUND_AFFINITY, ...) for this run")
     args = parser.parse_args()
-    records = [json.loads(line) for line in args.data.read_text(encoding="utf-8").splitlines() if line.strip()]
+    for setting in args.colour:
+        name, _, value = setting.partition("=")
+        if not hasattr(colours, name) or not name.isupper():
+            parser.error(f"--colour {setting}: colours has no threshold {name!r}")
+        setattr(colours, name, float(value))
     worlds: dict[str, World] = {}
     detector = AmbiguityDetector.load_default()
-    by_kind: dict[str, collections.Counter] = collections.defaultdict(collections.Counter)
-    by_style: dict[str, collections.Counter] = collections.defaultdict(collections.Counter)
+    tables: dict[str, dict[str, collections.Counter]] = {
+        name: collections.defaultdict(collections.Counter) for name in ("file", "kind", "style")}
     shown = []
-    for record in records:
-        if record["world"] not in worlds:
-            worlds[record["world"]] = load_world(DATA / "worlds" / f"{record['world']}.yaml")
-        outcome, said = verdict(record, worlds[record["world"]], detector)
-        for table, key in ((by_kind, record["kind"]), (by_style, record["style"])):
-            table[key][outcome] += 1
-            table[key]["ask items"] += record.get("expect") == "ask"
-        if outcome != "right":
-            shown.append(f"{outcome:>5}  {record['id']:<18} {record['text']!r}\n       gold {record.get('ltl', 'ask')}; got {said}")
-    for title, table in (("kind", by_kind), ("style", by_style)):
-        total: collections.Counter = collections.Counter()
-        print(f"\n{title:<12} {'n':>4} {'(ask)':>6} {'right':>6} {'wrong':>6} {'asked':>6} {'right %':>8}")
-        for key in [*sorted(table), "OVERALL"]:
-            row = total if key == "OVERALL" else table[key]
-            if key != "OVERALL":
-                total.update(row)
-            n = row["right"] + row["wrong"] + row["asked"]
-            print(f"{key:<12} {n:>4} {row['ask items']:>6} {row['right']:>6} {row['wrong']:>6} {row['asked']:>6} "
-                  f"{row['right'] / n:>8.1%}")
+    for path in args.data:
+        for line in path.read_text(encoding="utf-8").splitlines():
+            if not line.strip():
+                continue
+            record = json.loads(line)
+            if record["world"] not in worlds:
+                worlds[record["world"]] = load_world(DATA / "worlds" / f"{record['world']}.yaml")
+            place = worlds[record["world"]]
+            outcome, said = verdict(record, place, detector)
+            clash = contradiction(record["text"], place)
+            for name, key in (("file", path.stem), ("kind", record["kind"]), ("style", record["style"])):
+                tables[name][key][outcome] += 1
+                tables[name][key]["ask items"] += record.get("expect") == "ask"
+                tables[name][key]["contradicts"] += clash is not None
+            if outcome != "right" or clash:
+                shown.append(f"{outcome:>5}  {record['id']:<18} {record['text']!r}\n       gold {record.get('ltl', 'ask')}; "
+                             f"got {said}" + (f"\n       CONTRADICTS {clash}" if clash else ""))
+    for name in ("file", "kind", "style") if len(args.data) > 1 else ("kind", "style"):
+        table(name, tables[name])
     if args.show:
         print("\n" + "\n".join(shown))
 

@@ -42,6 +42,14 @@ def test_perceptual_neighbours():
     assert distance("rose", "pink") < distance("rose", "red")
 
 
+def test_a_colour_belongs_to_a_basic_family_only_when_it_lies_clearly_in_it():
+    from clarinav.language.grounding.colours import nearest_family
+
+    assert [nearest_family(n) for n in ("tangerine", "lemon", "emerald", "navyblue")] == [
+        "orange", "yellow", "green", "blue"]
+    assert [nearest_family(n) for n in ("crimson", "lavender", "teal", "salmon")] == [None] * 4
+
+
 def test_the_survey_names_say_which_basic_colour_a_colour_is():
     from clarinav.language.grounding.colours import membership
 
@@ -58,14 +66,15 @@ def test_affinity_is_what_two_colours_share_of_a_basic_colour():
 
     assert affinity("green", "green") == pytest.approx(1.0)
     assert affinity("green", "lime") > 0.8 > affinity("yellow", "lime")
-    assert affinity("blue", "teal") > 0.3 > affinity("blue", "scarlet") == 0.0
+    assert affinity("blue", "teal") > 0.2 > affinity("blue", "scarlet") == 0.0
     assert contradicts("pink", "scarlet") and contradicts("blue", "scarlet") and not contradicts("blue", "teal")
     assert not contradicts("purple", "plum") and not contradicts("navy", "blue")
 
 
 @pytest.mark.parametrize(("said", "shades", "regions", "soft"), [
     ("blue", {"b": ("blue",), "t": ("teal",), "s": ("scarlet",)}, {"b"}, False),  # exact
-    ("blue", {"t": ("teal",), "s": ("scarlet",)}, {"t"}, False),  # clearly nearest in kind
+    ("blue", {"t": ("teal",), "s": ("scarlet",)}, {"t"}, True),  # teal is only partly blue: ask, naming it
+    ("aqua", {"t": ("teal",), "b": ("blue",)}, {"t"}, False),  # clearly nearest
     ("lime", {"g": ("green",), "y": ("yellow",)}, {"g"}, False),  # lime is a green, though nearer yellow
     ("navy", {"b": ("blue",), "t": ("teal",), "s": ("scarlet",)}, {"b"}, False),
     ("green", {"l": ("lime",), "f": ("forestgreen",)}, {"l", "f"}, True),  # two greens: ask
@@ -82,13 +91,16 @@ def test_what_a_colour_word_means_among_places(said, shades, regions, soft):
     assert (set(choice.regions), choice.soft or not choice.regions) == (regions, soft)
 
 
-def test_a_colour_alone_names_a_place_only_when_nearly_all_of_it_or_confirmed():
+def test_a_colour_alone_names_a_place_only_when_clearly_of_one_basic_colour():
     from clarinav.language.grounding.colours import choose
 
     shades = {"r": ("red",), "g": ("green",), "b": ("blue",)}
     words = {r: frozenset(names) for r, names in shades.items()}
     assert choose("crimson", "crimson", shades, words, confirm=True).soft  # the paper's Table II
-    assert choose("emerald", "emerald", shades, words, confirm=True) == choose("green", "green", shades, words)
+    assert choose("scarlet", "scarlet", shades, words, confirm=True).soft  # red, but not clearly: confirmed
+    assert choose("emerald", "emerald", shades, words, confirm=True).regions == {"g"}  # clearly green
+    assert choose("lightgreen", "lightgreen", shades, words, confirm=True).regions == {"g"}
+    assert not choose("lightgreen", "lightgreen", shades, words, confirm=True).soft
 
 
 def test_a_plural_colour_is_every_place_clearly_of_it():

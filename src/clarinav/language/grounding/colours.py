@@ -160,6 +160,33 @@ def family(name: str) -> str | None:
     return None
 
 
+FAMILY_DISTANCE = 20.0  # a colour this close to one basic colour's table value ...
+FAMILY_LEAD = 15.0  # ... and this much closer to it than to any other basic colour belongs to its family
+
+
+@lru_cache(maxsize=4096)
+def nearest_family(name: str) -> str | None:
+    """The basic colour a name clearly belongs to by where it lies ("tangerine" -> orange, "lemon" -> yellow,
+    "emerald" -> green), or None when it lies between two ("crimson": red or brown; "lavender": pink or
+    purple; "teal": green or grey): the family by name first, else the nearest basic colour by CIEDE2000
+    when within FAMILY_DISTANCE and FAMILY_LEAD nearer than the next."""
+    named = family(name)
+    if named is not None:
+        return named
+    said = lab_of(name)
+    if said is None:
+        return None
+    ranked = sorted((ciede2000(said, lab), basic) for basic, lab in _basic_labs())
+    (best, basic), (second, _) = ranked[0], ranked[1]
+    return basic if best <= FAMILY_DISTANCE and second - best >= FAMILY_LEAD else None
+
+
+@lru_cache(maxsize=1)
+def _basic_labs() -> tuple[tuple[str, Lab], ...]:
+    found = ((basic, lab_of(basic)) for basic in sorted(BASIC_COLOURS - {"grey"}))
+    return tuple((basic, lab) for basic, lab in found if lab is not None)
+
+
 def ciede2000(first: Lab, second: Lab) -> float:
     """The CIEDE2000 colour difference (kL = kC = kH = 1)."""
     l1, a1, b1 = first
@@ -200,7 +227,8 @@ def distance(said: str, recorded: str) -> float | None:
 
 
 
-NEIGHBOURS = 12  # survey names that vote on the basic colour of a colour without a basic word in its name
+NEIGHBOURS = 12  # survey names that vote on the basic colour of a colour without a basic word in its name ...
+VOTE_RADIUS = 10.0  # ... those of them this close (CIEDE2000); the nearest alone when none is
 
 
 @lru_cache(maxsize=1)
@@ -219,14 +247,16 @@ def _voters() -> tuple[tuple[Lab, str], ...]:
 def membership(name: str) -> tuple[tuple[str, float], ...]:
     """How much a colour is each basic colour, shares summing to 1, largest first: a name with a basic word
     is that colour ("navyblue" -> blue 1.0); another is voted on by the NEIGHBOURS nearest survey names with
-    a basic word, each weighted 1 / (1 + distance) ("lime" -> green 0.88, yellow 0.12)."""
+    a basic word within VOTE_RADIUS, each weighted 1 / (1 + distance) ("lime" -> green 0.88, yellow 0.12), so
+    a pale colour is voted on by its pale neighbours only ("cream": yellow and white, not pale green)."""
     named = family(name)
     if named is not None:
         return ((named, 1.0),)
     said = lab_of(name)
     if said is None:
         return ()
-    nearest = sorted((ciede2000(said, lab), basic) for lab, basic in _voters())[:NEIGHBOURS]
+    ranked = sorted((ciede2000(said, lab), basic) for lab, basic in _voters())[:NEIGHBOURS]
+    nearest = [vote for vote in ranked if vote[0] <= VOTE_RADIUS] or ranked[:1]
     votes: dict[str, float] = {}
     for gap, basic in nearest:
         votes[basic] = votes.get(basic, 0.0) + 1 / (1 + gap)
@@ -280,8 +310,11 @@ def choose(name: str, word: str, shades: Mapping[str, tuple[str, ...]], words: M
        the robot asks, naming them); none: what was said contradicts every place.
 
     A basic colour said ("purple") never grounds by distance to a place recorded in another basic colour
-    ("blue"), nor to one of several places of its own ("green" for sage green beside forest green: ask). With `confirm` (the colour is all that names the place: "the crimson chamber"), steps 2 and 3
-    need a place that shares CONFIRM_AFFINITY of the colour, as in the paper's Table II ("Do you mean the red room?").
+    ("blue"), nor to one of several places of its own ("green" for sage green beside forest green: ask).
+    With `confirm` (the colour is all that names the place: "the crimson chamber"), steps 2 and 3 need a
+    colour that lies clearly in one basic colour (`nearest_family`: "light blue", "purple", "emerald",
+    "lemon") and a place sharing CONFIRM_AFFINITY of it; any other colour is confirmed, as in the paper's
+    Table II ("Do you mean the red room?").
     With `several` (a plural or quantified phrase: "any blue room", "the green rooms"), the colour is a set:
     the places that record it or share SET_AFFINITY of it, before the steps above."""
     exact = frozenset(r for r, said in shades.items() if name in said or (
@@ -295,7 +328,8 @@ def choose(name: str, word: str, shades: Mapping[str, tuple[str, ...]], words: M
             for r, said in shades.items()}
     by_gap = sorted(gaps, key=lambda r: (gaps[r], r))
     nearest = by_gap[0]
-    sure = (not confirm or shared[nearest] >= CONFIRM_AFFINITY) and not (name in BASIC_COLOURS and any(
+    named = not confirm or nearest_family(name) is not None  # alone, only a colour clearly of one basic colour
+    sure = named and (not confirm or shared[nearest] >= CONFIRM_AFFINITY) and not (name in BASIC_COLOURS and any(
         shared[r] > shared[nearest] - AFFINITY_LEAD for r in by_gap[1:]))  # "green": every green place alike
     if (sure and gaps[nearest] <= GROUND_DISTANCE and not _other_basic(name, shades[nearest])
             and all(gaps[r] > gaps[nearest] + TIE_MARGIN for r in by_gap[1:])):
@@ -306,10 +340,10 @@ def choose(name: str, word: str, shades: Mapping[str, tuple[str, ...]], words: M
     by_share = sorted(shared, key=lambda r: (-shared[r], gaps[r], r))
     best = by_share[0]
     runner_up = shared[by_share[1]] if len(by_share) > 1 else 0.0
-    if shared[best] >= (CONFIRM_AFFINITY if confirm else GROUND_AFFINITY) and shared[best] - runner_up >= AFFINITY_LEAD:
+    if named and shared[best] >= (CONFIRM_AFFINITY if confirm else GROUND_AFFINITY) and shared[best] - runner_up >= AFFINITY_LEAD:
         return Choice(frozenset({best}))
     strong = frozenset(r for r in shades if shared[r] >= GROUND_AFFINITY and shared[best] - shared[r] < AFFINITY_LEAD)
-    if strong and all(shared[r] >= CONFIRM_AFFINITY for r in strong):
+    if named and strong and all(shared[r] >= CONFIRM_AFFINITY for r in strong):
         return Choice(strong)  # several places of that very colour ("the blue room": navy and sky blue): which?
     near = strong or frozenset(r for r in shades if shared[r] >= ASK_AFFINITY or gaps[r] <= ASK_DISTANCE)
     return Choice(near, soft=True)
