@@ -4,7 +4,8 @@ parts.
 data/combination_wordings.jsonl holds combination wordings with slots by writers who wrote blind (data/README.md).
 Each wording is filled with real place names on maps with short and long proper names (data/patterns/, two
 example worlds, two maps of data/referring/worlds/), and the whole embedded translator (grounding, the
-combination reader, the single-pattern readers, the final check) translates it. A translation is right when it
+combination reader, the single-pattern readers, the final check) translates it, with the decision of one pattern
+or several (combination_decision.py) trained without the scored writer's wordings. A translation is right when it
 is equivalent to the parts' formula under Spot (infinite traces); a refusal is counted apart, as it is not a
 wrong plan. The shipped translator learns nothing from these wordings, so every writer is unseen (with
 `--hold-out`, the mission model also learns the other writers' lines as its class "other", each writer read by
@@ -35,6 +36,7 @@ from clarinav.language.translate.combination_wordings import (  # noqa: E402
     lifted,
     load_combination_wordings,
 )
+from clarinav.language.translate.combination_decision import train_classifier  # noqa: E402
 from clarinav.language.translate.embedded import EmbeddedTranslator  # noqa: E402
 from clarinav.ltl import Atom, to_spot  # noqa: E402
 from clarinav.world import World, load_world  # noqa: E402
@@ -107,7 +109,8 @@ def main() -> int:
     details = args.details.open("w") if args.details else None
     shipped = None if args.hold_out else EmbeddedTranslator().load()
     for writer in writers:
-        translator = shipped or EmbeddedTranslator(mission=model_without(writer, wordings)).load()
+        mission = model_without(writer, wordings) if args.hold_out else shipped.mission
+        translator = EmbeddedTranslator(mission=mission, decider=train_classifier(exclude_writers=[writer])).load()
         scored = [w for w in wordings if w.writer == writer]
         for wording, text, world, gold in commands(scored, args.per_wording):
             try:

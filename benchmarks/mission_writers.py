@@ -1,12 +1,13 @@
 """Leave-one-writer-out accuracy of the embedded translator on mission-pattern commands.
 
 Each writer of data/pattern_wordings.jsonl wrote wordings for the 22 patterns in their own style. For each
-writer, the mission-pattern model is trained on the other writers only, and the whole embedded translator
-(grounding, recogniser, grammar, models, final check) translates that writer's wordings, rendered with real
-place names on the maps of data/patterns/ and two example worlds. A translation is right when it is
-equivalent to the pattern's formula under Spot (infinite traces); a refusal is counted apart, as it is not
-a wrong plan. This is how a command worded by someone new is read; it is also how the model's probability
-threshold is chosen (the table's last part: what each threshold trades).
+writer, the mission-pattern model and the decision of one pattern or several (combination_decision.py) are
+trained on the other writers only, and the whole embedded translator (grounding, recogniser, grammar, models,
+final check) translates that writer's wordings, rendered with real place names on the maps of data/patterns/
+and two example worlds. A translation is right when it is equivalent to the pattern's formula under Spot
+(infinite traces); a refusal is counted apart, as it is not a wrong plan. This is how a command worded by
+someone new is read; it is also how the model's probability threshold is chosen (the table's last part: what
+each threshold trades).
 
     .venv/bin/python benchmarks/mission_writers.py [--per-wording 1] [--writers w1,w2,w3] [--quick]
         [--details out.jsonl] [--wordings file.jsonl] [--unseen new_writer.jsonl ...]
@@ -33,6 +34,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
 
 from clarinav.language.translate import patterns  # noqa: E402
+from clarinav.language.translate.combination_decision import train_classifier  # noqa: E402
 from clarinav.language.translate.embedded import EmbeddedTranslator  # noqa: E402
 from clarinav.language.translate.lifting import fill, lift_instruction  # noqa: E402
 from clarinav.language.translate.mission_training import (  # noqa: E402
@@ -117,10 +119,11 @@ def main() -> int:
     for writer in writers:
         train = [w for w in wordings if w.writer != writer and w.split not in ("test", "unseen")]
         model = train_mission_model(train, embeddings=uses_embeddings(), combinations=combinations)
-        translator = EmbeddedTranslator(mission=model)
-        without = EmbeddedTranslator(mission=model, mission_min_probability=2.0)
-        variants = {} if args.quick else {over: EmbeddedTranslator(mission=model, mission_over_cues=over)
-                                          for over in OVER_CUES}
+        decider = train_classifier(exclude_writers=[writer])
+        translator = EmbeddedTranslator(mission=model, decider=decider)
+        without = EmbeddedTranslator(mission=model, mission_min_probability=2.0, decider=decider)
+        variants = {} if args.quick else {
+            over: EmbeddedTranslator(mission=model, mission_over_cues=over, decider=decider) for over in OVER_CUES}
         for text, world, gold, pattern, named in commands([w for w in wordings if w.writer == writer],
                                                          args.per_wording):
             answer, why = None, ""

@@ -32,6 +32,7 @@ from clarinav.language.translate.validation import problem
 
 if TYPE_CHECKING:
     from clarinav.language.grounding import Grounding
+    from clarinav.language.translate.combination_decision import CombinationClassifier
     from clarinav.language.translate.mission_model import MissionModel
     from clarinav.language.translate.model import TemplateModel
     from clarinav.ltl import Formula
@@ -44,6 +45,7 @@ ANY_CLAUSE = ("visit", "patrolling", "global_avoidance")  # "go to ph0, but a de
 MISSION_NO_REWRITE = 0.5  # from this probability of one pattern, negated clauses are not rewritten as "avoid"
 MISSION_RULE_AGREEMENT = 0.3  # a cue rule's reading is offered only when the mission model gives it this much
 COMBINATION_MARGIN = 0.2  # parts read this much surer than the whole sentence's one pattern go first: docs/translation.md
+COMBINATION_FROM = 0.8  # from this probability of several patterns, no one-pattern reading is offered: docs/translation.md
 
 
 @dataclass(frozen=True)
@@ -69,9 +71,12 @@ class EmbeddedTranslator:
                  min_margin: float = MODEL_MIN_MARGIN, mission: MissionModel | None = None,
                  mission_min_probability: float = MISSION_MIN_PROBABILITY,
                  mission_over_cues: float = MISSION_OVER_CUES,
-                 mission_rule_agreement: float = MISSION_RULE_AGREEMENT) -> None:
+                 mission_rule_agreement: float = MISSION_RULE_AGREEMENT,
+                 decider: CombinationClassifier | None = None, combination_from: float = COMBINATION_FROM) -> None:
         self._model = model
         self._mission = mission
+        self._decider = decider
+        self.combination_from = combination_from
         self.mission_min_probability = mission_min_probability
         self.mission_over_cues = mission_over_cues
         self.mission_rule_agreement = mission_rule_agreement
@@ -95,6 +100,19 @@ class EmbeddedTranslator:
             self._mission = default_mission_model()
         return self._mission
 
+    @property
+    def decider(self) -> CombinationClassifier:
+        if self._decider is None:
+            from clarinav.language.translate.combination_decision import default_classifier
+
+            self._decider = default_classifier()
+        return self._decider
+
+    def several(self, lifted: str) -> bool:
+        """Whether the one-pattern-or-several decision (combination_decision.py) calls the lifted sentence a
+        combination, with at least `combination_from`: then no reading of one pattern is offered."""
+        return self.use_model and self.decider.probability(lifted) >= self.combination_from
+
     def load(self) -> EmbeddedTranslator:
         """Train or load the models now rather than on the first sentences (about a second from the cache;
         reading one sentence also loads the MiniLM weights the mission model embeds with): servers call this
@@ -102,12 +120,21 @@ class EmbeddedTranslator:
         if self.use_model:
             _ = self.model
             self.mission.read("go to ph0 and then ph1")
+            self.several("go to ph0 and then ph1")
         return self
 
     def candidates(self, lifted: LiftedInstruction, world: str = "") -> Iterator[LiftedAnswer]:
         """The readings of a lifted sentence on the map named `world`, best first (see the module doc)."""
         from clarinav.language.translate.mission_model import OTHER, reading_label
 
+        if self.several(lifted.lifted):  # several patterns: no one-pattern reading explains every clause
+            parsed = parse_lifted(lifted.lifted)
+            if parsed.confident:
+                yield LiftedAnswer(parsed.formula, "grammar")
+            combined = self._combination(lifted.lifted)
+            if combined is not None:
+                yield combined
+            return
         reading = recognise(lifted.lifted)
         probabilities = self._probabilities(lifted.lifted)
         mission = self.mission.read(lifted.lifted, probabilities) if probabilities else None
@@ -250,7 +277,7 @@ class EmbeddedTranslator:
     def _best_guess(self, lifted: LiftedInstruction, world: World) -> Translation | None:
         """The mission model's reading below its threshold, when it passes the final check: what a dialog
         asks the user to confirm."""
-        if not self.use_model:
+        if not self.use_model or self.several(lifted.lifted):
             return None
         reading = self.mission.read(lifted.lifted)
         if reading is None:
