@@ -51,7 +51,10 @@ def _outcome(expected: dict, mention: Mention | None) -> str:
 
 
 def _aligned(expected: list[dict], mentions: tuple[Mention, ...]) -> tuple[list[Mention | None], int]:
-    """Each expected mention's found mention (in text order, by the regions they share) and the spurious count."""
+    """Each expected mention's found mention and the spurious count: in text order one to one when there are
+    as many as expected, else by the regions they share."""
+    if len(mentions) == len(expected):
+        return list(mentions), 0
     out: list[Mention | None] = []
     k = 0
     for item in expected:

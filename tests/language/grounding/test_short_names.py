@@ -1,4 +1,4 @@
-"""Short forms of long proper names (data/referring/short_names.jsonl, benchmarks/short_names.py).
+"""Short forms of long proper names (data/referring/short_names*.jsonl, benchmarks/short_names.py).
 
 Each record lists the place mentions its text must have: a short form that fits one place is resolved to it
 ("the Kroger", "Main and 3rd", "3rd and Main", "the corner of Oak and Elm", "Sisters"); one that fits several
@@ -18,7 +18,11 @@ from clarinav.language import ground, match_answer
 from clarinav.world import World, load_world
 
 DATA = Path(__file__).resolve().parents[3] / "data" / "referring"
-RECORDS = [json.loads(line) for line in (DATA / "short_names.jsonl").read_text(encoding="utf-8").splitlines() if line]
+RECORDS = [
+    json.loads(line)
+    for name in ("short_names.jsonl", "short_names_check.jsonl")  # the second was written after the rules
+    for line in (DATA / name).read_text(encoding="utf-8").splitlines() if line
+]
 ASKING = ("unknown", "ambiguous")
 
 
@@ -27,7 +31,9 @@ def world(name: str) -> World:
     return load_world(DATA / "worlds" / f"{name}.yaml")
 
 
-@pytest.mark.parametrize("record", RECORDS, ids=[r["id"] for r in RECORDS])
+@pytest.mark.parametrize("record", [
+    pytest.param(r, marks=pytest.mark.xfail(strict=True, reason=r["open"])) if "open" in r else r for r in RECORDS
+], ids=[r["id"] for r in RECORDS])
 def test_short_form(record):
     place = world(record["world"])
     mentions = ground(record["text"], place).mentions
@@ -59,3 +65,23 @@ def test_a_name_word_of_another_place_is_not_ignored_before_a_head():
     place = world("brookfield_mall")
     (mention,) = ground("go to the Verizon kiosk", place).mentions
     assert mention.status == "unknown"  # the kiosk is the Sunglass Hut's: ask, never ground it
+
+
+def test_initials_in_capitals_name_a_place_and_in_lower_case_nothing():
+    place = world("alder_campus")
+    assert [m.candidates for m in ground("go to OSHC, then the CMS", place).mentions] == [
+        ("health_center",), ("marine_sciences",)]
+    assert ground("go to the caps", place).mentions == () or all(
+        m.candidates != ("college_and_pine",) for m in ground("go to the caps", place).mentions)
+
+
+def test_a_word_of_a_name_word_s_stem_is_asked_about():
+    place = world("harwick_waterfront")
+    (mention,) = ground("swing by the dentist", place).mentions
+    assert (mention.status, mention.candidates[:1]) == ("unknown", ("patel_dental",))
+
+
+def test_a_checkpoint_is_no_place():
+    place = world("fairmont_district")
+    mentions = ground("reach a checkpoint at City Hall, then the library", place).mentions
+    assert [m.candidates for m in mentions] == [("city_hall",), ("library",)]

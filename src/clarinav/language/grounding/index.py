@@ -9,6 +9,7 @@ grounding a sentence costs only dictionary look-ups.
 
 from __future__ import annotations
 
+import re
 import weakref
 from collections import defaultdict
 from collections.abc import Iterable, Sequence
@@ -35,6 +36,7 @@ from clarinav.language.grounding.vocabulary import (
     SIZE_WORD,
     SYNONYM_KINSHIP,
     STOP_WORDS,
+    STREET_WORDS,
     SYNONYM_HEADS,
     SYNONYM_WORDS,
     SYNONYMS,
@@ -43,6 +45,7 @@ from clarinav.language.grounding.vocabulary import (
 from clarinav.world import Place, World
 
 COLOUR_KEYS = ("color", "colour")
+STEM = 4  # letters two words must share to be of one stem ("dent-ist", "dent-al")
 COLOUR_WORDS = COLOUR_NOUNS | COLOUR_SUFFIXES
 SIZE_KEYS = ("size",)
 _GLUED = ("and", "then")
@@ -100,6 +103,7 @@ class RegionWords:
     size: str | None
     keyed: frozenset[str] = frozenset()
     shades: tuple[str, ...] = ()  # colour-table names of its colours, for perceptual distance
+    name_words: frozenset[str] = frozenset()  # the words of its names and aliases (not of its id)
 
     @property
     def categories_words(self) -> frozenset[str]:
@@ -135,15 +139,17 @@ def _spellings(words: tuple[str, ...]) -> tuple[tuple[str, ...], ...]:
 
 
 def _region_words(region: Place) -> RegionWords:
-    spelled = (*region.labels, *(label.replace("'", "").replace("’", "") for label in region.labels), region.id)
+    written = [phrase_words(label) for label in region.labels]
+    written += [phrase_words(label.replace("'", "").replace("’", "")) for label in region.labels]
     # "Salt & Pine" is also said "Salt and Pine", "Quay Rd @ Mill Ln" "Quay Rd at Mill Ln".
-    spelled += tuple(
-        label.replace("&", " and ").replace("@", " at ") for label in region.labels if "&" in label or "@" in label
-    )
-    named = [words for words in (phrase_words(label) for label in spelled) if words]
-    named += [variant for words in named for variant in _spellings(words)]
-    # "The Lofts at Mill Creek" is also "Lofts at Mill Creek": the text's "the" is read as a determiner.
-    named += [words[1:] for words in named if len(words) > 2 and words[0] == "the"]
+    joined = [phrase_words(label.replace("&", " and ").replace("@", " at "))
+              for label in region.labels if "&" in label or "@" in label]
+    named = [words for words in (*written, phrase_words(region.id), *joined) if words]
+    said = [words for words in (*written, *joined) if words]  # its names, not its id
+    for found in (named, said):
+        found += [variant for words in found for variant in _spellings(words)]
+        # "The Lofts at Mill Creek" is also "Lofts at Mill Creek": the text's "the" is read as a determiner.
+        found += [words[1:] for words in found if len(words) > 2 and words[0] == "the"]
     labels = tuple(dict.fromkeys(named))
     categories = tuple(
         phrase_words(str(v)) for key in TYPE_KEYS for v in _listify(region.attributes.get(key)) if phrase_words(str(v))
@@ -178,6 +184,7 @@ def _region_words(region: Place) -> RegionWords:
         size=size,
         keyed=keyed,
         shades=shades,
+        name_words=frozenset(word for words in said for word in words),
     )
 
 
@@ -200,15 +207,39 @@ def _shades(region: Place) -> tuple[str, ...]:
     return tuple(dict.fromkeys(found))
 
 
-def _label_breaks(world: World) -> dict[tuple[str, ...], frozenset[int]]:
+def _label_breaks(world: World) -> tuple[dict[tuple[str, ...], frozenset[int]], frozenset[str]]:
     """Word positions where a label itself has punctuation ("Seabreeze Suites - Harbourside - Conv. Ctr."), so
-    the same punctuation in the text does not cut the name short."""
+    the same punctuation in the text does not cut the name short; and the plural words labels hold as written
+    ("The Commons", "Five Guys", "Restrooms - North Wing"), which said so name that place, not several."""
     breaks: dict[tuple[str, ...], set[int]] = defaultdict(set)
+    plurals: set[str] = set()
     for region in world.places:
         for label in region.labels:
             tokens = tokenize(label.replace("_", " "))
             breaks[tuple(t.norm for t in tokens)].update(k for k, t in enumerate(tokens) if t.boundary_before)
-    return {words: frozenset(positions) for words, positions in breaks.items() if positions}
+            plurals.update(t.lower for t in tokens if t.plural)
+    return {words: frozenset(positions) for words, positions in breaks.items() if positions}, frozenset(plurals)
+
+
+_NOT_INITIALLED = frozenset({"of", "the", "and", "for", "at", "in", "on", "a", "an"})
+
+
+def _initials(world: World, world_words: tuple[str, ...], words: frozenset[str]) -> dict[str, tuple[str, ...]]:
+    """Initials that stand for a name, said in capitals: "MFA" for "Museum of Fine Arts Fairmont" (the map's
+    own name left out), "OSHC" for "Okafor Student Health Center"; of the whole name and of its first part
+    ("Fairmont Public Library - Main Branch" -> FPL), three to five letters, never a word the map or the
+    grammar has."""
+    found: dict[str, list[str]] = defaultdict(list)
+    for region in world.places:
+        for label in region.labels:
+            first = re.split(r"\s[-–]\s|[,(#@/]", label)[0]
+            for part in dict.fromkeys((label, first)):
+                said = [w for w in re.findall(r"[A-Za-z0-9]+", part) if w.lower() not in _NOT_INITIALLED]
+                for kept in (said, [w for w in said if w.lower() not in world_words]):
+                    letters = "".join(w if w.isupper() else w[0] for w in kept).lower()
+                    if 3 <= len(letters) <= 5 and letters not in words and letters not in CLOSED_CLASS and letters.isalpha():
+                        found[letters].append(region.id)
+    return {letters: tuple(dict.fromkeys(ids)) for letters, ids in found.items()}
 
 
 def _storeys(entries: Iterable[RegionWords]) -> tuple[str, str] | None:
@@ -261,24 +292,23 @@ class WorldIndex:
         self.labels = {key: tuple(dict.fromkeys(ids)) for key, ids in labels.items()}
         # Every word of a region's names and aliases (not its id), in all their spellings: a short form's
         # words read as a set.
-        said_names = {region.id: {phrase_words(label) for label in region.labels} for region in world.places}
-        self.name_words = {
-            entry.id: frozenset(
-                w for label in entry.labels
-                if label != phrase_words(entry.id) or label in said_names[entry.id] for w in label)
-            for entry in self.entries
-        }
+        self.name_words = {entry.id: entry.name_words for entry in self.entries}
         # "OR" for the operating room: an all-capital alias that is also an English word is only that alias
         # when written in capitals ("sooner or later" names no place).
         self.acronyms = frozenset(
             phrase_words(label) for region in world.places for label in region.labels
             if label.isupper() and len(label) > 1 and phrase_words(label) and phrase_words(label)[0] in STOP_WORDS
         )
-        self.label_breaks = _label_breaks(world)
-        # Plural words as names write them ("The Commons", "Five Guys", "Restrooms - North Wing"): said so, they
-        # name that place, not several.
-        self.plural_names = frozenset(
-            t.lower for region in world.places for label in region.labels for t in tokenize(label) if t.plural)
+        for initials, owners in _initials(world, phrase_words(world.name), frozenset(descriptors)).items():
+            self.labels.setdefault((initials,), owners)
+            self.acronyms |= {(initials,)}
+        self.label_breaks, self.plural_names = _label_breaks(world)
+        stems: dict[str, set[str]] = defaultdict(set)
+        for words in self.name_words.values():
+            for word in words:
+                if len(word) >= STEM and word.isalpha() and word not in CLOSED_CLASS and word not in STREET_WORDS:
+                    stems[word[:STEM]].add(word)
+        self._stems = {key: tuple(sorted(found)) for key, found in stems.items()}
         self.longest_label = max((len(label) for label in self.labels), default=0)
         self.parts = {key: frozenset(ids) for key, ids in parts.items()}
         self.endings = {key: frozenset(ids) for key, ids in endings.items()}
@@ -406,6 +436,19 @@ class WorldIndex:
             and word not in self.world_words
             and not any(word in self.by_id[r].categories_words for r in owners)
         )
+
+    def kin(self, word: str) -> frozenset[str]:
+        """Regions with a name word of the same stem as `word`, a word the map does not have ("dentist" for
+        "Dr. Patel's Family Dental", "baker" for "Sisters Bakery"): the two share their first `STEM` letters or
+        more, and at most two letters of the shorter word are left over. A guess, so only ever asked about."""
+        if len(word) < STEM or word in self.descriptors or not word.isalpha():
+            return frozenset()
+        found: set[str] = set()
+        for other in self._stems.get(word[:STEM], ()):
+            shared = next((k for k, (a, b) in enumerate(zip(word, other)) if a != b), min(len(word), len(other)))
+            if shared >= min(len(word), len(other)) - 2:
+                found |= self.descriptors[other]
+        return frozenset(found)
 
     def proper_word(self, word: str) -> bool:
         """True when `word` is a word of a few regions' names that says which place, not what kind ("verizon",

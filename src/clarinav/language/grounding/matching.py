@@ -207,6 +207,8 @@ def select(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str]) -
             continue
         found = fit(index, word, category, confirm=generic, framed_too=True)
         fits = None if found is None else found.regions
+        if fits is None and category and index.kin(word) and not index.kin(word) & category:
+            fits = frozenset()  # "the dentist's office" beside a post office: a word of another place's kind
         if fits is None or (not fits and index.is_head(word) and not found.colour and head[-1] not in LOOSE_HEADS
                             and not index.proper_word(word)):  # "the Verizon kiosk" is no other place's kiosk
             ignored += 1  # "the office kitchen"; but "the coffee shop" is not the print shop: a shop of coffee
@@ -272,7 +274,9 @@ def _near_misses(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[s
         wider = select(index, head[-1:], modifiers)
         if not wider.failed:
             near |= wider.candidates
-    return index.sort(near)
+    named = [r for w in modifiers for r in (index.kin(w) or (index.descriptors.get(w, ()) if index.proper_word(w)
+                                                               else ()))]
+    return (*index.sort(named), *index.sort(near - set(named)))  # "the dental office": Dr. Patel's first
 
 
 def _by_distance(index: WorldIndex, modifiers: Sequence[str], candidates: tuple[str, ...],
@@ -363,6 +367,9 @@ def by_meaning(index: WorldIndex, phrase: Phrase, reading: Reading) -> Reading:
     head, _ = split_head(index, phrase.words)
     if index.names(head) and not (len(head) == 1 and is_generic(head[0])):
         return reading  # "the Greek gallery": the map names the kind, an unknown word does not change it
+    kin = index.sort(r for w in phrase.words for r in index.kin(w))
+    if kin:  # "the dentist" for "Dr. Patel's Family Dental": a word of the same stem, asked about
+        return Reading((*kin, *(r for r in reading.candidates if r not in kin)), "unknown")
     from clarinav.language.grounding.synonyms import similar
 
     described = [w for w in phrase.words if colour_name(w, framed=True) is not None or w in SIZE_WORD]

@@ -302,6 +302,10 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
         named = _name_part(index, tokens, i, j, kind)
         if named is not None and named.stop > end:  # "St. Anne's" is the hospital, not a street ("st")
             return named
+    if end > label_end:
+        named = _name_part(index, tokens, i, j, kind)
+        if named is not None and named.stop == end and tuple(named.words) in index.labels:
+            return named  # "pier 39 real quick": Pier 39 Ferry Terminal, not a pier numbered 39
     as_set = _name_set(index, tokens, i, j, kind, end, label_end)
     if as_set is not None:
         return as_set
@@ -310,13 +314,16 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
     is_label = is_label and end == label_end
     words = [
         _UNKNOWN_PERSON if t.possessive and t.raw.islower() and t.norm not in index.descriptors
-        and tuple(u.norm for u in tokens[k : end]) not in SYNONYMS else t.norm  # "the baby's room": a nursery
+        and tuple(u.norm for u in tokens[k : end]) not in SYNONYMS  # "the baby's room": a nursery
+        and not index.kin(t.norm) else t.norm  # "the dentist's office": a kind of place, not a person
         for k, t in enumerate(tokens[j:end], start=j)
     ]
     if _anaphoric_one(index, tokens, end - 1):
         words[-1] = "one"
     if tuple(words) == index.world_words and not index.parts.get(tuple(words)):
         return None
+    if tuple(words) in index.acronyms and not tokens[j].raw.isupper():
+        return None  # "the caps" is no "College Ave & Pine St"; "CAPS" is
     if len(words) == 1 and words[0] in NON_PLACE_NOUNS and not is_label and (
             kind in _CHOICE_KINDS or (i > 0 and tokens[i - 1].lower in _QUANTIFIERS)):
         return None  # "at any point", "every time", "a moment": "point" as in "Harbor Point" is no place here
@@ -326,7 +333,8 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
     ):
         return None  # "grab a coffee at Blue Bottle": a thing, though "Starbucks Coffee #4471" ends with it
     cued = i > 0 and tokens[i - 1].lower in BARE_PLACE_CUES
-    guessed = any(t.corrected for t in tokens[j:end]) or not any(w in index.descriptors for w in words)
+    guessed = any(t.corrected for t in tokens[j:end]) or not (
+        any(w in index.descriptors for w in words) or tuple(words) in index.acronyms)
     if kind == "bare" and guessed and not cued:
         return None
     if (
@@ -487,7 +495,7 @@ def _name_part(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str
         if after < len(tokens) and tokens[after].norm in LOOSE_HEADS and not tokens[after].boundary_before and not (
                 _goes_on(tokens, after + 1)):
             after += 1  # "the engineering building" for "Harriet Lowell Hall of Engineering"
-        if _goes_on(tokens, after):
+        if _goes_on(tokens, after, index, _proper(span)):
             return None  # "the parking lot": the phrase goes on, so it names something else
         if shared:
             return Phrase(first=i, stop=after, quantifier=kind, words=words, plural=False)
@@ -499,7 +507,7 @@ def _name_part(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str
     if as_set is not None:  # "Main and 3rd", "the Lake Ave Walgreens": the name's words in another order
         end, region = as_set
         label = _unique_label(index, region)
-        if _goes_on(tokens, end) or label is None:
+        if _goes_on(tokens, end, index, _proper(tokens[j:end])) or label is None:
             return None
         return Phrase(first=i, stop=end, quantifier=kind, words=label, plural=False)
     return None
@@ -517,7 +525,7 @@ def _name_set(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str,
         return None
     stop, region = found
     label = _unique_label(index, region)
-    if _goes_on(tokens, stop) or label is None:
+    if _goes_on(tokens, stop, index, _proper(tokens[j:stop])) or label is None:
         return None
     return Phrase(first=i, stop=stop, quantifier=kind, words=label, plural=False)
 
@@ -530,10 +538,20 @@ def _unique_label(index: WorldIndex, region: str) -> tuple[str, ...] | None:
 _GRAMMAR_WORDS = STOP_WORDS | frozenset(ORDINALS) | {"last", "next", "twice", "thrice", "once"}
 
 
-def _goes_on(tokens: list[Token], k: int) -> bool:
+def _goes_on(tokens: list[Token], k: int, index: WorldIndex | None = None, named: bool = False) -> bool:
     """True when the noun phrase goes on at k ("the parking lot"), not when a grammar or order word follows
-    ("O'Toole's first", "Main and 3rd then")."""
-    return k < len(tokens) and not tokens[k].boundary_before and tokens[k].lower not in _GRAMMAR_WORDS
+    ("O'Toole's first", "Main and 3rd then"). After a run that is `named` as proper names are (a capital or a
+    number: "pier 39 real quick"), only a word of the map or a capitalised word goes on."""
+    if k >= len(tokens) or tokens[k].boundary_before or tokens[k].lower in _GRAMMAR_WORDS:
+        return False
+    if named and index is not None:
+        return tokens[k].norm in index.vocabulary or tokens[k].raw[:1].isupper()
+    return True
+
+
+def _proper(span: list[Token]) -> bool:
+    """A run written as a proper name: a capitalised word or a number in it."""
+    return any(t.raw[:1].isupper() or t.raw.isdigit() for t in span)
 
 
 def _contains(label: tuple[str, ...], words: tuple[str, ...]) -> bool:

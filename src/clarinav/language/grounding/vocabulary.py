@@ -85,6 +85,7 @@ NON_PLACE_NOUNS = frozenset({
     "east", "west", "top", "bottom", "front", "back", "side", "way", "order", "sequence", "rest", "one",
     "following", "list", "plan", "instruction", "process", "case", "event", "total",
     "lead", "finish", "point", "extent", "degree", "fact", "mood", "direction", "opposite",
+    "checkpoint", "waypoint", "milestone", "step",  # "reach a checkpoint at X", "the next step is X"
     "object", "item", "thing", "stuff", "obstacle", "door", "wall", "window",
     # how a routine is spoken of: "in the sense that", "a maximum of 3", "each round", "in a fair manner"
     "sense", "maximum", "minimum", "limit", "circuit", "cycle", "loop", "lap", "round", "turn", "rotation",
