@@ -52,7 +52,7 @@ def with_context(index: WorldIndex, phrase: Phrase, before: list[Settled], who: 
     """The phrase with what earlier words supply: the head for "one", the speaker for "my"."""
     if phrase.words and phrase.words[-1] == "one" and before:
         head, _ = split_head(index, before[-1][0].words)
-        named = len(index.category(head)) <= 1 and all(w in LIST_ORDER_WORDS for w in phrase.words[:-1])
+        named = len(index.category(head[-1:])) <= 1 and all(w in LIST_ORDER_WORDS for w in phrase.words[:-1])
         if head != ("one",) and not named:  # "Subway, then the next one": a stop of the route, not a Subway
             phrase = replace(phrase, words=(*phrase.words[:-1], head[-1]))
     if who is not None and phrase.quantifier == "self":

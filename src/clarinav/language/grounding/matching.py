@@ -274,7 +274,7 @@ def _near_misses(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[s
         wider = select(index, head[-1:], modifiers)
         if not wider.failed:
             near |= wider.candidates
-    named = [r for w in modifiers for r in (index.kin(w) or (index.descriptors.get(w, ()) if index.proper_word(w)
+    named = [r for w in modifiers for r in (index.kin(w) or (index.descriptors.get(w, ()) if index.distinctive(w)
                                                                else ()))]
     return (*index.sort(named), *index.sort(near - set(named)))  # "the dental office": Dr. Patel's first
 

@@ -476,7 +476,7 @@ def _name_part(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str
     the robot asks, unless what follows it ("on Elm") tells them apart (`located`)."""
     if i == 0 or tokens[i - 1].lower not in _NAME_CUES or tokens[i].boundary_before:
         return None
-    as_set = name_set_end(index, tokens, j)
+    as_set = name_set_end(index, tokens, j) if kind in ("definite", "bare") else None
     for length in range(min(index.longest_label, len(tokens) - j), 0, -1):
         span = tokens[j : j + length]
         if any(t.boundary_before for t in span[1:]) or any(t.corrected for t in span) or (

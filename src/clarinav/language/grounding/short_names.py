@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from clarinav.language.grounding.index import WorldIndex, is_generic
 from clarinav.language.grounding.tokens import Token
-from clarinav.language.grounding.vocabulary import CLOSED_CLASS, STREET_WORDS
+from clarinav.language.grounding.vocabulary import CLOSED_CLASS, STOP_WORDS, STREET_WORDS
 
 _JOINERS = frozenset({"and", "at"})  # "&", "@" and "/" leave no token: "Oak & Elm" is two words in a row
 _CORNERS = (("corner", "of"), ("intersection", "of"), ("junction", "of"), ("crossing", "of"))
@@ -47,12 +47,16 @@ def name_set_end(index: WorldIndex, tokens: list[Token], j: int) -> tuple[int, s
         if (m > start and token.boundary_before) or token.corrected:
             break
         joiner = token.lower in _JOINERS and m > start
-        if not joiner and token.norm not in index.descriptors:
+        if not joiner and (
+            token.norm not in index.descriptors
+            or ((token.norm,) in index.acronyms and not token.raw.isupper())  # "or" is no "OR" (operating room)
+            or (token.plural and token.lower not in index.plural_names)  # "all three classrooms" is a set
+        ):
             break
         run.append(token)
     for length in range(len(run), MIN_WORDS - 1, -1):
         span = run[:length]
-        if span[-1].lower in _JOINERS:
+        if span[-1].lower in _JOINERS or span[-1].lower in STOP_WORDS:
             continue
         said = tuple(t.norm for t in span)
         words = {t.norm for t in span if t.lower not in _JOINERS or t is span[0]}
