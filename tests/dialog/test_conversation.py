@@ -200,27 +200,33 @@ def test_the_conversation_round_trips_through_its_stored_state(make_session, sto
     assert resumed.reply("go back")[0].ltl == "F kitchen"
 
 
-def test_each_version_of_the_instruction_is_grounded_once(make_session, monkeypatch):
-    import clarinav.language
-    import clarinav.language.grounding
+@pytest.mark.parametrize("world, turns", [
+    ("paper", ["Go to the room, then my favourite room, and avoid the blue room", "the green one", "the red room",
+               "yes"]),
+    ("office", ["Go to the meeting room and then come back to the lobby", "the big one", "yes"]),
+])
+def test_each_text_of_a_conversation_is_grounded_once(make_session, monkeypatch, world, turns):
+    """Every version of the instruction and every answer is grounded exactly once, however `ground` was imported:
+    the count is taken inside ground() itself (its one call of the tokeniser)."""
+    import sys
 
+    import clarinav.language.grounding  # noqa: F401  (loads the module the next line looks up)
+
+    module = sys.modules["clarinav.language.grounding.ground"]
     grounded: list[str] = []
-    original = clarinav.language.ground
+    tokenize = module.tokenize
 
-    def counting(text, world):
+    def counting(text):
         grounded.append(text)
-        return original(text, world)
+        return tokenize(text)
 
-    monkeypatch.setattr(clarinav.language, "ground", counting)
-    monkeypatch.setattr(clarinav.language.grounding, "ground", counting)
-    session = make_session(confirm=True)
-    session.reply("Go to the room, then my favourite room, and avoid the blue room")
-    session.reply("the green one")
-    session.reply("the red room")
-    session.reply("yes")
+    monkeypatch.setattr(module, "tokenize", counting)
+    session = make_session(world, confirm=True)
+    for turn in turns:
+        session.reply(turn)
     assert session.outcome == "plan"
-    versions = [session.instruction, *session.rewrites]
-    assert Counter(grounded) == Counter(dict.fromkeys(versions, 1)), grounded
+    assert {session.instruction, *session.rewrites} <= set(grounded)
+    assert [text for text, times in Counter(grounded).items() if times > 1] == [], grounded
 
 
 class PatrolTranslator:

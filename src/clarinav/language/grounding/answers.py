@@ -19,6 +19,7 @@ from itertools import pairwise
 from clarinav.language.grounding.ground import ground
 from clarinav.language.grounding.index import COLOUR_KEYS, WorldIndex, index_of
 from clarinav.language.grounding.matching import holders
+from clarinav.language.grounding.model import Mention
 from clarinav.language.grounding.spatial import nearest
 from clarinav.language.grounding.tokens import Token, tokenize
 from clarinav.language.grounding.vocabulary import ORDINALS, STOP_WORDS
@@ -49,19 +50,20 @@ _NEAR = frozenset(
 _LAST = frozenset({"last", "latter", "final"})
 
 
-def _spatial(world: World, answer: str, candidates: Sequence[str], tokens: list[Token]) -> tuple[str, ...] | None:
+def _spatial(index: WorldIndex, mentions: Sequence[Mention], candidates: Sequence[str],
+             tokens: list[Token]) -> tuple[str, ...] | None:
     """The candidates closest to a place the answer names after "near"/"next to"; None when it names none."""
-    for mention in ground(answer, world).mentions:
+    for mention in mentions:
         before = [t for t in tokens if t.end <= mention.start][-3:]
         if mention.status == "resolved" and any(t.lower in _NEAR for t in before):
-            near = set(nearest(index_of(world), candidates, mention.candidates))
+            near = set(nearest(index, candidates, mention.candidates))
             return tuple(c for c in candidates if c in near)
     return None
 
 
-def _named(world: World, answer: str, candidates: Sequence[str]) -> tuple[str, ...]:
+def _named(mentions: Sequence[Mention], candidates: Sequence[str]) -> tuple[str, ...]:
     chosen: list[str] = []
-    for mention in ground(answer, world).mentions:
+    for mention in mentions:
         if mention.status == "unknown":
             continue
         inside = [c for c in mention.candidates if c in candidates]
@@ -120,20 +122,21 @@ def _leaves_it_open(tokens: list[Token]) -> bool:
 
 
 def _pick(
-    world: World, index: WorldIndex, answer: str, candidates: tuple[str, ...], tokens: list[Token]
+    index: WorldIndex, mentions: Sequence[Mention], candidates: tuple[str, ...], tokens: list[Token]
 ) -> tuple[str, ...] | None:
-    spatial = _spatial(world, answer, candidates, tokens)
+    spatial = _spatial(index, mentions, candidates, tokens)
     if spatial is not None:
         return spatial
-    return _named(world, answer, candidates) or _described(index, tokens, candidates) or _ordinal(tokens, candidates)
+    return _named(mentions, candidates) or _described(index, tokens, candidates) or _ordinal(tokens, candidates)
 
 
 def match_answer(answer: str, candidates: Sequence[str], world: World) -> tuple[str, ...]:
-    """Which candidates the answer picks (possibly regions outside them that it names explicitly)."""
+    """Which candidates the answer picks (possibly regions outside them that it names explicitly); the answer
+    is grounded once."""
     options = tuple(dict.fromkeys(c for c in candidates if world.has(c)))
     index = index_of(world)
     tokens = index.canonical(tokenize(answer))
-    picked = _pick(world, index, answer, options, tokens)
+    picked = _pick(index, ground(answer, world).mentions, options, tokens)
     if picked:
         return tuple(c for c in options if c not in picked) if _rejects(tokens) else picked
     if _leaves_it_open(tokens):
