@@ -58,13 +58,15 @@ def _point(text: str) -> tuple[float, float]:
 def _plan(args: argparse.Namespace) -> int:
     from clarinav.errors import InputError
     from clarinav.planning import plan, plot_plan
+    from clarinav.planning.spec import resolve_formula
 
     if args.plot and not args.plot.lower().endswith((".png", ".svg")):
         raise InputError(f"--plot must end in .png or .svg, got '{args.plot}'")
     if args.export and args.export[0] != "nav2":
         raise InputError(f"--export supports 'nav2', got '{args.export[0]}'")
     world = load_world_arg(args.world, warn=False)   # map warnings are `clarinav world show`'s business
-    result = plan(world, args.ltl, method=args.method, smooth=not args.no_smooth, start_region=args.start,
+    formula = resolve_formula(world, args.ltl)   # the one reading of the text: the plan and the export share it
+    result = plan(world, formula, method=args.method, smooth=not args.no_smooth, start_region=args.start,
                   start_point=args.start_point)
     for message in result.warnings:
         report_warning(message)
@@ -74,7 +76,7 @@ def _plan(args: argparse.Namespace) -> int:
     if args.export and result.satisfiable:
         from clarinav.ros import export_nav2
 
-        exported = export_nav2(world, result, args.export[1], mcap=args.mcap)
+        exported = export_nav2(world, result, args.export[1], formula=formula, mcap=args.mcap)
     if args.json:
         print_json(result.to_json())
     elif result.satisfiable:

@@ -22,7 +22,7 @@ import zipfile
 from dataclasses import dataclass
 from itertools import pairwise
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import yaml
@@ -33,6 +33,9 @@ from clarinav.ros import messages
 from clarinav.ros.keepout import grid_geometry, keepout_cells, kept_out_places
 from clarinav.world import World
 from clarinav.world.occupancy import OCCUPIED, save_map
+
+if TYPE_CHECKING:
+    from clarinav.ltl import Formula
 
 SCRIPT = Path(__file__).with_name("nav2_script.py")
 FILES = ("path.yaml", "waypoints.yaml", "keepout.yaml", "keepout.pgm", "send_to_nav2.py", "plan.json")
@@ -50,8 +53,10 @@ class ExportedPlan:
     repeat: bool
 
 
-def export_nav2(world: World, plan: Plan, directory: str | Path, *, mcap: bool = False) -> ExportedPlan:
-    """Write the Nav2 files of a satisfiable `plan` on `world` into `directory` (created if missing)."""
+def export_nav2(world: World, plan: Plan, directory: str | Path, *, formula: Formula | None = None,
+                mcap: bool = False) -> ExportedPlan:
+    """Write the Nav2 files of a satisfiable `plan` on `world` into `directory` (created if missing).
+    `formula` is what was planned; without it (a plan read back from storage) it is read from `plan.ltl`."""
     if not plan.satisfiable:
         raise InputError(f"there is no plan to export: {plan.reason}")
     directory = Path(directory)
@@ -67,7 +72,7 @@ def export_nav2(world: World, plan: Plan, directory: str | Path, *, mcap: bool =
     if cycle is not None:
         _write_message(directory / "cycle.yaml", cycle, "one lap of the ongoing task's loop, repeated forever")
         files.append("cycle.yaml")
-    kept = kept_out_places(world, plan.ltl, ongoing=cycle is not None)
+    kept = kept_out_places(world, plan.ltl if formula is None else formula, ongoing=cycle is not None)
     cells = keepout_cells(world, kept)
     resolution, origin, _, _ = grid_geometry(world)
     save_map(cells == OCCUPIED, directory / "keepout.yaml", resolution, origin, image_name="keepout.pgm")
