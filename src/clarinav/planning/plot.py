@@ -28,26 +28,14 @@ def plot_plan(world: World, plan: Plan, output_path: str | Path) -> Path:
 
 
 def _save_lasso(world: World, plan: Plan, output: Path, title: str) -> Path:
-    import matplotlib.pyplot as plt
+    from clarinav.world.plot import draw_path, save_world_plot
 
-    from clarinav.world.plot import draw_path, draw_world
-
-    (x0, y0), (x1, y1) = world.bounds
-    width = 8.0
-    height = max(3.0, min(12.0, width * (y1 - y0) / max(x1 - x0, 1e-9)))
-    fig, ax = plt.subplots(figsize=(width, height))
-    try:
-        draw_world(world, ax)
+    def lasso(ax) -> None:
         draw_path(ax, plan.waypoints, label="prefix (once)")
         _draw_loop(ax, plan.cycle_waypoints)
         ax.legend(loc="upper right", fontsize=7)
-        ax.set_title(title, fontsize=9, parse_math=False)   # names and formulas are not maths
-        fig.tight_layout()
-        output.parent.mkdir(parents=True, exist_ok=True)
-        fig.savefig(output, dpi=120)
-    finally:
-        plt.close(fig)
-    return output
+
+    return save_world_plot(world, output, title=title, draw=lasso)
 
 
 def _draw_loop(ax, waypoints: Sequence[Sequence[float]]) -> None:

@@ -6,7 +6,7 @@ and matplotlib would otherwise read `$...$` in them as maths, failing on names s
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import matplotlib
@@ -100,8 +100,9 @@ def draw_path(ax: Axes, waypoints: Sequence[Sequence[float]], label: str | None 
 
 
 def save_world_plot(world: World, output: str | Path, waypoints: Sequence[Sequence[float]] | None = None,
-                    title: str | None = None) -> Path:
-    """Write the map (and path, if given) as PNG or SVG, chosen by the file suffix."""
+                    title: str | None = None, *, draw: Callable[[Axes], None] | None = None) -> Path:
+    """Write the map (and path, if given) as PNG or SVG, chosen by the file suffix; `draw` adds more to the
+    axes after the path (a plan's loop and its legend)."""
     (x0, y0), (x1, y1) = world.bounds
     width = 8.0
     height = max(3.0, min(12.0, width * (y1 - y0) / max(x1 - x0, 1e-9)))
@@ -110,6 +111,8 @@ def save_world_plot(world: World, output: str | Path, waypoints: Sequence[Sequen
         draw_world(world, ax)
         if waypoints is not None:
             draw_path(ax, waypoints)
+        if draw is not None:
+            draw(ax)
         if title:
             ax.set_title(title, fontsize=9, parse_math=False)
         fig.tight_layout()
