@@ -30,6 +30,7 @@ from clarinav.language.grounding.attachments import (
 )
 from clarinav.language.grounding.colours import colour_name
 from clarinav.language.grounding.index import WorldIndex, is_designator
+from clarinav.language.grounding.short_names import name_set_end
 from clarinav.language.grounding.tokens import Token
 from clarinav.language.grounding.unlisted import unlisted_name_end, unlisted_place_end
 from clarinav.language.grounding.vocabulary import (
@@ -37,6 +38,8 @@ from clarinav.language.grounding.vocabulary import (
     DEFINITE,
     GENERIC_PLACE_NOUNS,
     INDEFINITE,
+    LOOSE_HEADS,
+    NON_PLACE_NOUNS,
     ORDINALS,
     OWNERSHIP_VERBS,
     PARTITIVE,
@@ -53,6 +56,8 @@ from clarinav.language.grounding.vocabulary import (
 )
 
 MAX_UNKNOWN_WORDS = 3
+_CHOICE_KINDS = frozenset({"any", "universal", "indefinite"})
+_QUANTIFIERS = UNIVERSAL | INDEFINITE | {"no", "some", "any"}
 _UNKNOWN_PERSON = "other"  # "my colleague's office": someone the map does not name, so one of several
 _NEAR_WORDS = frozenset(
     {
@@ -297,25 +302,39 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
         named = _name_part(index, tokens, i, j, kind)
         if named is not None and named.stop > end:  # "St. Anne's" is the hospital, not a street ("st")
             return named
+    if end > label_end:
+        named = _name_part(index, tokens, i, j, kind)
+        if named is not None and named.stop == end and tuple(named.words) in index.labels:
+            return named  # "pier 39 real quick": Pier 39 Ferry Terminal, not a pier numbered 39
+    as_set = _name_set(index, tokens, i, j, kind, end, label_end)
+    if as_set is not None:
+        return as_set
     is_label = end == label_end
     end = _designator_end(tokens, end)
     is_label = is_label and end == label_end
     words = [
         _UNKNOWN_PERSON if t.possessive and t.raw.islower() and t.norm not in index.descriptors
-        and tuple(u.norm for u in tokens[k : end]) not in SYNONYMS else t.norm  # "the baby's room": a nursery
+        and tuple(u.norm for u in tokens[k : end]) not in SYNONYMS  # "the baby's room": a nursery
+        and not index.kin(t.norm) else t.norm  # "the dentist's office": a kind of place, not a person
         for k, t in enumerate(tokens[j:end], start=j)
     ]
     if _anaphoric_one(index, tokens, end - 1):
         words[-1] = "one"
     if tuple(words) == index.world_words and not index.parts.get(tuple(words)):
         return None
+    if tuple(words) in index.acronyms and not tokens[j].raw.isupper():
+        return None  # "the caps" is no "College Ave & Pine St"; "CAPS" is
+    if len(words) == 1 and words[0] in NON_PLACE_NOUNS and not is_label and (
+            kind in _CHOICE_KINDS or (i > 0 and tokens[i - 1].lower in _QUANTIFIERS)):
+        return None  # "at any point", "every time", "a moment": "point" as in "Harbor Point" is no place here
     if (
         len(words) == 1 and j > 0 and tokens[j - 1].lower in ("a", "an") and not tokens[j].possessive
         and words[0] not in PLACE_NOUNS and words[0] not in index.type_heads
     ):
         return None  # "grab a coffee at Blue Bottle": a thing, though "Starbucks Coffee #4471" ends with it
     cued = i > 0 and tokens[i - 1].lower in BARE_PLACE_CUES
-    guessed = any(t.corrected for t in tokens[j:end]) or not any(w in index.descriptors for w in words)
+    guessed = any(t.corrected for t in tokens[j:end]) or not (
+        any(w in index.descriptors for w in words) or tuple(words) in index.acronyms)
     if kind == "bare" and guessed and not cued:
         return None
     if (
@@ -331,7 +350,8 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
     count = 0 if is_label else count_words(tokens, j, end)
     if count:
         words = words[count:]
-    plural = tokens[end - 1].plural
+    # "the Commons", "Sisters": a plural word that a name holds as it is is that name, not several places
+    plural = tokens[end - 1].plural and not (kind in ("definite", "bare") and tokens[end - 1].lower in index.plural_names)
     end, owner = possessor_end(index, tokens, end)
     end, located = attribute_end(index, tokens, end)
     while located:  # "the restroom in the east wing on the second floor"
@@ -456,18 +476,26 @@ def _name_part(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str
     the robot asks, unless what follows it ("on Elm") tells them apart (`located`)."""
     if i == 0 or tokens[i - 1].lower not in _NAME_CUES or tokens[i].boundary_before:
         return None
+    as_set = name_set_end(index, tokens, j) if kind in ("definite", "bare") else None
     for length in range(min(index.longest_label, len(tokens) - j), 0, -1):
         span = tokens[j : j + length]
-        if any(t.boundary_before for t in span[1:]) or any(t.corrected for t in span):
+        if any(t.boundary_before for t in span[1:]) or any(t.corrected for t in span) or (
+                length > 1 and span[-1].lower in STOP_WORDS):  # "the Holiday Inn Express and ...": not "and"
             continue
+        if as_set is not None and as_set[0] > j + length:
+            break
         words = tuple(t.norm for t in span)
         owners = index.parts.get(words, frozenset())
-        unique = len(owners) == 1 and any(index.distinctive(word) for word in words)
+        unique = len(owners) == 1 and any(
+            index.distinctive(word, common=token.raw[:1].isupper()) for word, token in zip(words, span))
         shared = len(owners) > 1 and index.name_word(words[0])
         if not (unique or shared):
             continue
         after = j + length
-        if after < len(tokens) and not tokens[after].boundary_before and tokens[after].lower not in STOP_WORDS:
+        if after < len(tokens) and tokens[after].norm in LOOSE_HEADS and not tokens[after].boundary_before and not (
+                _goes_on(tokens, after + 1)):
+            after += 1  # "the engineering building" for "Harriet Lowell Hall of Engineering"
+        if _goes_on(tokens, after, index, _proper(span)):
             return None  # "the parking lot": the phrase goes on, so it names something else
         if shared:
             return Phrase(first=i, stop=after, quantifier=kind, words=words, plural=False)
@@ -476,7 +504,54 @@ def _name_part(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str
         if label is None:  # part of a type ("master bedroom"), not of a name
             continue
         return Phrase(first=i, stop=after, quantifier=kind, words=label, plural=False)
+    if as_set is not None:  # "Main and 3rd", "the Lake Ave Walgreens": the name's words in another order
+        end, region = as_set
+        label = _unique_label(index, region)
+        if _goes_on(tokens, end, index, _proper(tokens[j:end])) or label is None:
+            return None
+        return Phrase(first=i, stop=end, quantifier=kind, words=label, plural=False)
     return None
+
+
+def _name_set(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str, end: int,
+              label_end: int) -> Phrase | None:
+    """ "Oak & Elm" for "Elm St & Oak Blvd", "the airport Holiday Inn": a run of one region's name words in
+    another order (`short_names`) that reaches at least as far as the phrase read word by word, and farther
+    than an exact name; said as one definite place, after a cue when it has no determiner."""
+    if kind not in ("definite", "bare") or (kind == "bare" and (i == 0 or tokens[i - 1].lower not in _NAME_CUES)):
+        return None
+    found = name_set_end(index, tokens, j)
+    if found is None or found[0] < end or found[0] <= label_end or tokens[found[0] - 1].plural:
+        return None
+    stop, region = found
+    label = _unique_label(index, region)
+    if _goes_on(tokens, stop, index, _proper(tokens[j:stop])) or label is None:
+        return None
+    return Phrase(first=i, stop=stop, quantifier=kind, words=label, plural=False)
+
+
+def _unique_label(index: WorldIndex, region: str) -> tuple[str, ...] | None:
+    """A label of `region` that names no other region."""
+    return next((label for label in index.by_id[region].labels if index.labels.get(label) == (region,)), None)
+
+
+_GRAMMAR_WORDS = STOP_WORDS | frozenset(ORDINALS) | {"last", "next", "twice", "thrice", "once"}
+
+
+def _goes_on(tokens: list[Token], k: int, index: WorldIndex | None = None, named: bool = False) -> bool:
+    """True when the noun phrase goes on at k ("the parking lot"), not when a grammar or order word follows
+    ("O'Toole's first", "Main and 3rd then"). After a run that is `named` as proper names are (a capital or a
+    number: "pier 39 real quick"), only a word of the map or a capitalised word goes on."""
+    if k >= len(tokens) or tokens[k].boundary_before or tokens[k].lower in _GRAMMAR_WORDS:
+        return False
+    if named and index is not None:
+        return tokens[k].norm in index.vocabulary or tokens[k].raw[:1].isupper()
+    return True
+
+
+def _proper(span: list[Token]) -> bool:
+    """A run written as a proper name: a capitalised word or a number in it."""
+    return any(t.raw[:1].isupper() or t.raw.isdigit() for t in span)
 
 
 def _contains(label: tuple[str, ...], words: tuple[str, ...]) -> bool:
