@@ -234,7 +234,7 @@ def _initials(world: World, world_words: tuple[str, ...], words: frozenset[str])
         for label in region.labels:
             first = re.split(r"\s[-–]\s|[,(#@/]", label)[0]
             for part in dict.fromkeys((label, first)):
-                said = [w for w in re.findall(r"[A-Za-z0-9]+", part) if w.lower() not in _NOT_INITIALLED]
+                said = [w for w in re.findall(r"[A-Za-z0-9]+(?:['’][A-Za-z]+)?", part) if w.lower() not in _NOT_INITIALLED]
                 for kept in (said, [w for w in said if w.lower() not in world_words]):
                     letters = "".join(w if w.isupper() else w[0] for w in kept).lower()
                     if 3 <= len(letters) <= 5 and letters not in words and letters not in CLOSED_CLASS and letters.isalpha():

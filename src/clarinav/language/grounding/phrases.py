@@ -486,8 +486,10 @@ def _name_part(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str
             break
         words = tuple(t.norm for t in span)
         owners = index.parts.get(words, frozenset())
+        said_as_name = tokens[i - 1].lower in _PLACE_VERBS and i == j  # "go to sisters", "avoid target"
         unique = len(owners) == 1 and any(
-            index.distinctive(word, common=token.raw[:1].isupper()) for word, token in zip(words, span))
+            index.distinctive(word, common=token.raw[:1].isupper() or token.quoted or said_as_name)
+            for word, token in zip(words, span))
         shared = len(owners) > 1 and index.name_word(words[0])
         if not (unique or shared):
             continue
@@ -572,6 +574,10 @@ def _modifier_phrase(index: WorldIndex, tokens: list[Token], i: int, j: int, kin
 
 _NAME_CUES = BARE_PLACE_CUES | {"and", "or", "then", "nor", "either", "neither", "go", "head", "walk", "drive", "except",
                                  "excluding", "by", "skip", "see", "hit", "up"}  # "drop by P.S. 41", "hit up Ben's"
+# Words right after which a common word that is one place's name is that name ("go to sisters"): motion,
+# visit and avoidance.
+_PLACE_VERBS = frozenset({"to", "into", "visit", "visiting", "avoid", "avoiding", "enter", "entering", "reach",
+                          "reaching", "skip", "by"})
 SEQUENCE_CUES = frozenset({"then", "next", "finally", "lastly", "afterwards", "first"})
 
 

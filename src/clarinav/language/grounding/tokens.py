@@ -17,6 +17,7 @@ from clarinav.language.text import SPLIT_NEGATIONS, normalise_word, singular
 __all__ = ["Token", "normalise_word", "phrase_words", "singular", "tokenize"]
 
 _WORD = re.compile(r"[^\W_]+(?:['’][^\W\d_]+)*(?:(?<=[sS])['’](?![^\W_]))?")
+_QUOTES = re.compile(r"[\"“”]")
 _BREAK = re.compile(r"[.,;:!?()\[\]{}\"“”>→⇒➔]")  # ">" ends "->" and "=>": "A -> B -> C" is a list
 
 
@@ -33,6 +34,7 @@ class Token:
     possessive: bool = False
     corrected: bool = False
     boundary_before: bool = False
+    quoted: bool = False  # inside quotation marks: 'go to "the Commons"' says it is a name
 
     @property
     def is_upper_letter(self) -> bool:
@@ -56,6 +58,7 @@ def tokenize(text: str) -> list[Token]:
     """
     tokens: list[Token] = []
     previous_end = 0
+    quoting = False
     for match in _WORD.finditer(text):
         raw = match.group()
         norm, plural, possessive = normalise_word(raw)
@@ -65,6 +68,11 @@ def tokenize(text: str) -> list[Token]:
         gap = text[previous_end : match.start()]
         if gap.strip() == "." and tokens and (tokens[-1].lower in _ABBREVIATIONS or _in_initialism(text, tokens[-1], gap)):
             gap = " "
+        opens = False
+        for mark in _QUOTES.findall(gap):
+            opens = quoting = mark != "”" and (mark == "“" or not quoting)
+        if opens and gap.lstrip().startswith(("\"", "“")) and not _BREAK.search(gap.strip()[1:].lstrip()):
+            gap = " "  # 'go to "Sisters"': an opening quotation mark is no break before the name it opens
         tokens.append(
             Token(
                 raw=raw,
@@ -75,6 +83,7 @@ def tokenize(text: str) -> list[Token]:
                 plural=plural,
                 possessive=possessive,
                 boundary_before=bool(tokens) and bool(_BREAK.search(gap)),
+                quoted=quoting,
             )
         )
         previous_end = match.end()
