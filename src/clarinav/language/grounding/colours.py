@@ -70,10 +70,10 @@ _NAMES = _table()
 
 def joined_name(words: tuple[str, ...]) -> str | None:
     """The table name of a two- or three-word colour ("light pink", "true blue"), whose last word is a colour."""
+    if len(words) not in (2, 3) or _compact(words[-1]) not in _NAMES:   # most spans end in no colour: cheap test first
+        return None
     compact = "".join(_compact(word) for word in words)
-    if len(words) in (2, 3) and compact in _NAMES and _compact(words[-1]) in _NAMES:
-        return compact
-    return None
+    return compact if compact in _NAMES else None
 
 
 def _srgb_to_lab(rgb: tuple[float, float, float]) -> Lab:
