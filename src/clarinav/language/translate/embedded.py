@@ -45,7 +45,7 @@ ANY_CLAUSE = ("visit", "patrolling", "global_avoidance")  # "go to ph0, but a de
 MISSION_NO_REWRITE = 0.5  # from this probability of one pattern, negated clauses are not rewritten as "avoid"
 MISSION_RULE_AGREEMENT = 0.3  # a cue rule's reading is offered only when the mission model gives it this much
 COMBINATION_MARGIN = 0.2  # parts read this much surer than the whole sentence's one pattern go first: docs/translation.md
-COMBINATION_FROM = 0.8  # from this probability of several patterns, no one-pattern reading is offered: docs/translation.md
+COMBINATION_FROM = 0.9  # from this probability of several patterns, no one-pattern reading is offered: docs/translation.md
 
 
 @dataclass(frozen=True)
