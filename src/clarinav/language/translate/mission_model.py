@@ -28,7 +28,7 @@ import numpy as np
 from clarinav.language.text import CORRELATIVE_NEGATORS, NEGATION_WORDS, alternation
 from clarinav.language.text import normalise_text as normalise
 from clarinav.language.translate import patterns
-from clarinav.language.translate.recognise import says_when
+from clarinav.language.translate.recognise import says_every_place, says_order, says_when, stated_trigger
 from clarinav.ltl import Atom, Formula
 
 PLACEHOLDER = re.compile(r"\bph(\d+)\b")
@@ -105,6 +105,7 @@ def read_count(lifted: str, pattern: str = "exact_restricted_avoidance") -> int 
 SAID_IN_TIME = frozenset({"past_avoidance", "wait"})
 ASKS_FOR_ONE = frozenset({"past_avoidance", "future_avoidance"})  # of their two places, they require one at most
 ORDER_FREE = frozenset({"visit", "patrolling", "global_avoidance", "bound_reaction"})
+TRIGGERED = frozenset({"instantaneous_reaction", "delayed_reaction", "prompt_reaction", "future_avoidance"})
 ORDERS_BY_BEFORE = frozenset({"sequenced_visit", "ordered_visit", "strictly_ordered_visit"})
 _BEFORE = re.compile(r"^(?:please )?(?:\w+ ){0,3}?(?:visit|go to|reach|see|stop by|head to|get to|check) (ph\d+) "
                      r"(?:\w+ )?before (?:(?:you )?(?:\w+ ){0,2}?)?(ph\d+)\b")
@@ -299,6 +300,10 @@ class MissionModel:
             ordered = [c for c in self.ordered_ if readings.get(c, 0.0) > 1e-4]
             lateness = (self._late(features, ordered) if stated is None
                         else [float(stated[0] != f"ph{places[0]}")] * len(ordered))
+            trigger = stated_trigger(lifted)
+            if trigger is not None:  # "go to ph0 whenever you have been to ph1": the condition's place triggers
+                lateness = [float(trigger != f"p{places[0]}") if p in TRIGGERED else late
+                            for p, late in zip(ordered, lateness)]
             for pattern, p_late in zip(ordered, lateness):
                 p_reversed = p_late if pattern not in LATER_FIRST else 1.0 - p_late
                 readings[pattern + REVERSED] = readings[pattern] * p_reversed
@@ -345,6 +350,10 @@ def _fits(label: str, place_count: int, lifted: str) -> bool:
         return False
     if pattern.name in SAID_IN_TIME and not says_when(lifted):
         return False
+    if pattern.name in ("visit", "patrolling") and says_order(lifted):
+        return False  # "drop by ph0 and then ph1" is no visit in any order
+    if pattern.name in ASKS_FOR_ONE and says_every_place(lifted):
+        return False  # "do not go to ph0 until ph1, and make sure you go to both" is an ordered visit
     if pattern.kind == "pair":
         return place_count == 2
     if pattern.kind == "count":

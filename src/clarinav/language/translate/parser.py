@@ -8,6 +8,7 @@ learned model. The semantics build `clarinav.ltl` formulas over the lifted atoms
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from functools import lru_cache
 from importlib import resources
@@ -16,6 +17,7 @@ from lark import Lark, Token, Transformer
 from lark.exceptions import LarkError, VisitError
 from lark.visitors import CollapseAmbiguities
 
+from clarinav.language.text import normalise_text as normalise
 from clarinav.language.translate.lexicon import simplify, tokens
 from clarinav.ltl import Always, Atom, Eventually, Formula, Not, Until, conj, disj, to_spot
 
@@ -56,12 +58,25 @@ AVOID_WORDS = frozenset({"AVOID", "NOTGO", "WITHOUT", "NOTFIRST"})
 _IN_GROUP = frozenset({"AND", "OR", "COMMA", "EITHER", "BOTH"})
 
 
+# A list of places said before its prohibition: "ph0 , ph1 and ph2 are never visited", "ph0 , ph1 never be
+# entered", "ph0 and ph1 are completely off limits".
+_LIST_PROHIBITED = re.compile(
+    r"((?:ph\d+ (?:, )?(?:and |or |nor )?)+)(?:\w+ ){0,2}?(?:(?:should|must|are|is|shall|will|to) )?(?:never|not) "
+    r"(?:ever )?(?:be )?(?:visited|entered|reached|approached|gone to)\b"
+    r"|((?:ph\d+ (?:, )?(?:and |or )?)+)(?:are|is|be|remain|stay) (?:\w+ )?(?:off limits|out of bounds|forbidden"
+    r"|prohibited|banned)\b")
+
+
 def avoided_places(lifted: str) -> frozenset[str]:
-    """Lifted atoms of the places named right after an avoid word ("never enter ph0 or ph1": p0, p1),
-    which no reading of the sentence may require visiting without also keeping out of them. In "avoid
-    going to ph0 through ph1" the place avoided is the one gone through."""
+    """Lifted atoms of the places named right after an avoid word ("never enter ph0 or ph1": p0, p1), or
+    listed before a prohibition ("ph0 , ph1 and ph2 are never visited"), which no reading of the sentence
+    may require visiting without also keeping out of them. In "avoid going to ph0 through ph1" the place
+    avoided is the one gone through."""
     sequence = tokens(lifted, skip_unknown=True) or []
     found: set[str] = set()
+    text = " ".join(normalise(lifted).replace(",", " , ").split())
+    for match in _LIST_PROHIBITED.finditer(text):
+        found |= {_atom(p) for p in re.findall(r"ph\d+", match.group(1) or match.group(2))}
     for index, token in enumerate(sequence):
         if token in AVOID_WORDS:
             group, after = _group_at(sequence, index + 1)

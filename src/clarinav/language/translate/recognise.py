@@ -55,7 +55,10 @@ PATROL = _re(r"keep(?:s|ing)? (?:on )?\w+ing(?= (?:\w+ ){0,2}?ph\d)|never (?:eve
              r"|circuit)|(?:per|each|every|the current|within a) (?:round|lap|loop|cycle|circuit)"
              r"|make the rounds|rounds|laps|loops?|circuits?|cyclic\w*|in cycles|start over|begin again|then again"
              r"|on and on|never[ -]?ending|no end|without ending|unending|surveillance|persistent\w*"
-             r"|(?:then|and|keep|keeps|keeping) repeat\w*(?! (?:\w+ )?(?:once|twice|thrice|\w+ times))")
+             r"|(?:then|and|keep|keeps|keeping) repeat\w*(?! (?:\w+ )?(?:once|twice|thrice|\w+ times))"
+             r"|(?:shift|day|night|week|hour|beat) after (?:shift|day|night|week|hour|beat)"
+             r"|until the end of time|for all time|(?:at no (?:point|time)|under no circumstances)"
+             r" (?:\w+ ){0,3}?(?:stop|cease|quit)\w*")
 
 # How strictly: no place twice before its successor.
 STRICT = _re(r"(?:only|exactly|just|precisely) (?:once(?! (?:you|we|they|i|it|the|there|having|ph\d+)\b)|one time)|once (?:each|only|and only once)|one time only"
@@ -73,7 +76,9 @@ ORDERED = _re(r"only then|and only then|only (?:after|once|when|if)|not (?:until
               r"|(?:specific|strict|strictly|exact|particular|given|precise|fixed|right|correct|same) (?:order|sequence)"
               r"|strict(?:ly)? (?:in )?(?:this |that |the )?(?:order|sequence)|out of (?:turn|order|sequence)"
               r"|without skipping|skip\w*|in turn|successor|predecessor|preced\w*"
-              rf"|{alternation(VERB_NEGATORS)} (?:\w+ ){{0,3}}?before|prior to"
+              rf"|{alternation(VERB_NEGATORS)} (?:\w+ ){{0,4}}?before|prior to|ahead of (?:its|their|the|schedule)"
+              r"|before (?:its|their) turn|(?:reach\w*|get\w*|arriv\w*|visit\w*|hit\w*|show\w* up|turn\w* up)"
+              r" (?:\w+ ){0,3}?early\b"
               r"|in the (?:order|sequence) (?:given|listed|stated|written|named)")
 
 SEQUENCE = _re(r"then|after|afterwards?|followed by|follow(?:ed)? up|next|later|subsequently|before|finally|lastly"
@@ -88,12 +93,13 @@ IN_ORDER = _re(r"in (?:\w+ )?(?:this|that|the (?:given|same|listed|following)|th
                r"|one after (?:another|the other)|sequential\w*|consecutive\w*|in succession|successively")
 ANY_ORDER = _re(r"(?:any|no|whatever|arbitrary|no particular|no specific|an arbitrary|random|either|whichever)"
                 r" (?:\w+ )?order|order (?:is not|does not|doesn t|isn t)|(?:not|no) (?:\w+ )?(?:important|matter)"
-                r"|regardless of (?:the )?order|order is up to you|you choose the order")
+                r"|regardless of (?:the )?order|order is up to you|you choose the order"
+                r"|not necessarily (?:in )?(?:the |this |that |any )?(?:\w+ )?(?:order|sequence)")
 
 # Permissions that loosen an order: other or early visits in between ("detours in between are fine", "passing
 # through ph1 out of turn is allowed") make a sequence, not an ordered visit; repeats ("revisits are ok") rule
 # out the strict forms.
-_LOOSENED = (r"(?:detours?|side trips?|(?:other|listed) (?:places|stops|spots|locations|waypoints)|early (?:visits?|stops?"
+_LOOSENED = (r"(?:detours?|side trips?|early|ahead of schedule|before (?:its|their) turn|(?:other|listed) (?:places|stops|spots|locations|waypoints)|early (?:visits?|stops?"
              r"|passes|arrivals?)|(?:visits?|stops?|passes) (?:in between|in-between)|in-between visits|out of (?:turn"
              r"|order)|ahead of time|beforehand|earlier (?:visits?|passes)|(?:passing|going|passes|pass) through)")
 _REPEATS = r"(?:repeats?|repeat visits|repeated visits|revisit\w*|extra visits|visiting (?:\w+ )?again|(?:going|coming) back)"
@@ -105,8 +111,8 @@ _SPARED = re.compile(r"not (?:a problem|forbidden|prohibited|banned)|(?:do|does)
 
 def _permitted(things: str, text: str) -> bool:
     """Whether the sentence allows `things` ("repeats are fine", "no ban on detours"), not "are not allowed"."""
-    said = _re(rf"{things}(?: \w+){{0,6}}? {_FINE}|(?:no need to avoid|without worrying about|no ban on"
-               rf"|not forbidden from|free to)(?: \w+){{0,4}}? {things}")
+    said = _re(rf"{things}(?: (?:\w+|,)){{0,8}}? {_FINE}|(?:no need to avoid|without worrying about|no ban on"
+               rf"|not forbidden from|free to|(?<!not )(?<!never )(?:allowed|permitted) to)(?: \w+){{0,4}}? {things}")
     return any(not _UNFINE.search(_SPARED.sub(" ", match.group(0))) for match in said.finditer(text))
 
 
@@ -115,7 +121,8 @@ def loosened(text: str) -> tuple[bool, bool]:
     return _permitted(_LOOSENED, text), _permitted(_REPEATS, text)
 
 
-FAIR = _re(r"alternat\w*|equally|the same number of times|as often as|fair\w*|evenly|in turns|tak\w* turns")
+FAIR = _re(r"alternat\w*|equally|the same number of times|as often as|fair\w*|evenly|in turns|tak\w* turns"
+           r"|turn ?taking|by turns|(?:twice|two times) in a row|back to back")
 
 NEG = (rf"(?:{alternation(NEGATION_WORDS)}|avoid\w*|none(?: of| among)?|stay\w* (?:away|out|clear)"
        r"|keep\w* (?:away|out|clear|off|(?:your |its |a )?distance)|steer\w* clear|bypass\w*|prohibit\w*|forbid\w*"
@@ -124,7 +131,8 @@ _NEG_CUE = _re(NEG)
 # Words that follow a negation word without negating a place: "never stop visiting", "without returning".
 _NOT_PLACE_NEGATION = _re(rf"{alternation(NEGATION_WORDS, but=('cannot', 'neither', 'nor'))} (?:ever )?(?:stop\w*|ceas\w*|skip\w*|quit\w*|limits?|end\w*"
                           r"|re ?\w+|go\w* back|com\w* back|leav\w*|exit\w*|stay\w*|remain\w*|fewer|less|more"
-                          r"|finite|infinite\w*|only|once|twice|just|until|till|before|allowed to (?:cease|stop))"
+                          r"|finite|infinite\w*|only|once(?! (?:set|enter|visit|go|step|stop|pass|walk|reach|set)\w*)|twice|just|until"
+                          r"|till|before|allowed to (?:cease|stop))"
                           rf"|{alternation(NOT_WORDS, NEGATING_DETERMINER, but=('cannot',))} (?:ever )?\w+ (?:away from|outside|out of|off of)"
                           r"|prohibited from not|not allowed to (?:cease|stop|quit)|cannot (?:stop|cease)")
 # "cannot" is read as the modal "can" and "not".
@@ -153,7 +161,7 @@ MODAL = _re(r"must|have to|has to|had to|need to|needs to|should|shall|required|
             r"|necessary|obliged|obligated|mandatory|expected to|means")
 LATER = _re(r"later|in the future|afterwards?|at some point|sometime|some time|eventually|at least once|after that"
             r"|too|also|as well|ever|happen\w*|occur\w*|observ\w*|see|seen|sees|in turn|subsequently")
-PROMPT = _re(r"immediately|right after|right away|as soon as|next (?:time )?(?:step|instant|moment|time instant)"
+PROMPT = _re(r"(?<!not )(?<!necessarily )immediately|right after|right away|as soon as|next (?:time )?(?:step|instant|moment|time instant)"
              r"|very next|nowhere (?:else )?but|anywhere (?:else )?but|no ?where (?:else )?(?:except|other than)"
              r"|directly after|straight after|straight to|without delay|instantly|at once|right to|the moment"
              r"|just after|right next|promptly|the instant|the very next|next move|directly afterwards|right then")
@@ -169,7 +177,7 @@ SAME_TIME = _re(r"at the same time|simultaneous\w*|same (?:time|moment|instant)|
 NOT_AFTER_CUE = _re(r"after (?:that|this|which|those|these|it|each|every)|afterwards?")
 ONLY_BEFORE = re.compile(r"(?:only|but only|not|but not|but never) $")
 PERMISSION = _re(r"(?<!not )(?<!never )(?:you (?:can|may|could|are allowed to|are permitted to|are free to|re allowed to|re free to)"
-                 r"(?! (?:never|not|no longer))|(?<!not )(?:allowed|permitted) to(?! (?:never|not))"
+                 r"(?! (?:never|not|no longer|only))|(?<!not )(?<!only )(?:allowed|permitted) to(?! (?:never|not|only))"
                  r"|free to|it (?:is|s) (?:ok|okay|fine|alright|all right)|unlocks?|is allowed|or (?:just )?(?:stay|remain|wait)"
                  r"|is fine|(?:can|may) (?:now |then |also )?(?:go|enter|visit|proceed|continue|travel|move)"
                  r"|stay (?:\w+ ){0,4}?or (?:continue|go|proceed|move|travel|head))")
@@ -327,13 +335,15 @@ _EXACT = _re(r"exactly|precisely|only and only|no more and no less|no more or le
              r"|any more or any fewer|any fewer or any more|greater or fewer|fewer or greater|more or fewer|fewer or more"
              r"|exceed or fall short|at most and at least|at least and at most|neither more nor less|not more or less"
              r"|no more no less|no less and no more|no fewer and no more|no fewer or greater|no fewer or more"
-             r"|no less or more|no more and no fewer|not more and not less|not fewer and not more|just")
+             r"|no less or more|no more and no fewer|not more and not less|not fewer and not more|just"
+             r"|neither more nor fewer|neither fewer nor more|more nor fewer")
 _UPPER = _re(r"at most|no more than|not more than|up to|(?:a )?maximum|max|or fewer|or less|equal (?:to )?or less"
              r"|less than or equal|fewer than or equal|at the most|tops|no greater than|not exceed\w*|lock\w*"
              rf"|no longer|{alternation(VERB_NEGATORS)} (?:\w+ ){{0,4}}?(?:again|re ?enter\w*|re ?visit\w*|come back"
              r"|go back|return)|limit\w*")
 _LOWER = _re(r"at least|(?:a )?minimum|no fewer than|no less than|not less than|or more|equal (?:to )?or more"
-             r"|more than or equal|at minimum|or greater|not fewer than|as many as you (?:like|want)")
+             r"|more than or equal|at minimum|or greater|not fewer than|as many as you (?:like|want)|or higher|or above"
+             r"|or over")
 _CAP = _re(rf"lock\w*|no longer|{alternation(VERB_NEGATORS)} (?:\w+ ){{0,5}}?(?:again|re ?enter\w*|re ?visit\w*"
            r"|come back|go back|return\w*)")
 _NEGATED = _re(rf"{alternation(VERB_NEGATORS, NEGATING_DETERMINER)}|prohibited|forbidden|disallowed")
@@ -641,7 +651,8 @@ def past_reading(sentence: _Sentence, places: list[str], negated: set[int]) -> R
     if unlocks:
         gated = "p" + unlocks.group(2)[2:]
     else:
-        permitted_only = bool(PERMISSION.search(text) and re.search(r"\bonly\b", text))
+        permitted_only = bool(PERMISSION.search(text) and re.search(r"\bonly\b", text)
+                              or re.search(r"\b(?:can|may|could|allowed to|permitted to) only\b", text))
         cues = r"|after|once|when|if" if permitted_only else ""
         for match in re.finditer(r"\b(?:until|till|unless|before|prior to|only after|but only after|only once"
                                  r"|only when|only if|not until" + cues + r")\b", text):
@@ -667,8 +678,11 @@ def past_reading(sentence: _Sentence, places: list[str], negated: set[int]) -> R
                     later = [sentence.atom(i) for i in sentence.occurrences if i > word]
                     if len(set(later)) == 2 and _NEG_CUE.search(after):
                         gated = later[-1]
-                elif left_negated or PERMISSION.search(clause):
+                elif left_negated or PERMISSION.search(clause) and re.search(r"\bonly\b", clause):
                     gated = left
+                elif PERMISSION.search(clause) or PERMITTED_AFTER.search(clause + " " + match.group(0)):
+                    # "ph0 is fine until you have been to ph1": allowed until then, kept out of afterwards
+                    return Reading("future_avoidance", (right[0], left), weak=True)
                 else:
                     continue
             else:
@@ -808,6 +822,25 @@ def _sequence_between(sentence: _Sentence) -> bool:
     return bool(_re(r"then|followed by|after that|afterwards?|next|before|and later").search(between))
 
 
+def says_order(lifted: str) -> bool:
+    """Whether the sentence orders its places ("ph0 and then ph1", "keeping to the listed order", "ph0
+    followed by ph1") and says no "any order": a reading that visits them in any order contradicts it."""
+    sentence = _sentence(lifted)
+    if len(sentence.places) < 2 or ANY_ORDER.search(sentence.text):
+        return False
+    return bool(IN_ORDER.search(sentence.text) or _sequence_between(sentence))
+
+
+_EVERY_PLACE = _re(r"both|all (?:two|three|four|five|of them|the places|places)|each of them|every one of them"
+                   r"|the two of them")
+
+
+def says_every_place(lifted: str) -> bool:
+    """Whether the sentence asks for all of its places ("and make sure you do go to both", "get to all
+    three"): an avoidance, which requires one of two places at most, contradicts it."""
+    return bool(_EVERY_PLACE.search(_sentence(lifted).text))
+
+
 def _one_list(sentence: _Sentence) -> bool:
     """The places form one list: only commas, "and", "as well as", "plus" between them."""
     first, last = sentence.occurrences[0], sentence.occurrences[-1]
@@ -848,8 +881,8 @@ def permitted_places(lifted: str) -> frozenset[str]:
             continue  # "wait in ph0 until you can go to ph1": the place is a condition, not a permission
         start = sentence.char_to_word(match.end())
         for i in range(start, min(start + 7, len(sentence.words))):
-            if sentence.words[i] in {".", ";", "but", "and", "just"}:
-                break
+            if sentence.words[i] in {".", ";", "but", "and", "just"} or _TIME_LIMIT.fullmatch(sentence.words[i]):
+                break  # "you may visit ph0 before ph1": ph1 bounds the permission in time, it is no permission
             if PLACE.match(sentence.words[i]) and i not in negated:
                 allowed.add(sentence.atom(i))
     allowed.update(sentence.atom(i) for i in _postposed_permission(sentence) if i not in negated)
@@ -879,13 +912,30 @@ def _postposed_permission(sentence: _Sentence) -> set[int]:
 CLAUSE_END = {".", ";", ",", "but", "just"}
 
 
+_TIME_LIMIT = _re(r"until|till|before|after|once|unless|since|prior|as long as")
+
+
+def _limited_in_time(sentence: _Sentence) -> bool:
+    """A permission bounded in time by another place ("you may visit ph0 before ph1", "ph0 is fine until you
+    have been to ph1"): a rule of one place against another (future or past avoidance), not a permission
+    the task can be read without."""
+    for match in (*PERMISSION.finditer(sentence.text), *PERMITTED_AFTER.finditer(sentence.text)):
+        rest = sentence.words[sentence.char_to_word(match.end()):]
+        end = next((i for i, word in enumerate(rest) if word in {".", ";", "but"}), len(rest))
+        limit = _TIME_LIMIT.search(" ".join(rest[:end]))
+        if limit and any(PLACE.match(word) for word in " ".join(rest[:end])[limit.end():].split()):
+            return True
+    return False
+
+
 def without_permissions(lifted: str) -> str | None:
     """The sentence with its permission clauses about places left out ("head to ph0, and feel free to cut
-    through ph1" is "head to ph0"), or None when it has none: what is only allowed asks for nothing, so the
-    rest of the sentence is the task."""
+    through ph1" is "head to ph0"), or None when it has none, or when a permission is bounded in time by
+    another place (`_limited_in_time`): what is only allowed asks for nothing, so the rest of the sentence is
+    the task."""
     sentence = _sentence(lifted)
     permitted = permitted_places(lifted)
-    if not permitted:
+    if not permitted or _limited_in_time(sentence):
         return None
     words = sentence.words
     drop: set[int] = set()
@@ -924,6 +974,45 @@ def without_permissions(lifted: str) -> str | None:
     return task if any(PLACE.match(w) for w in kept) else None
 
 
+# A condition that governs the place right after it: "whenever you have dropped by ph1", "every visit to ph0",
+# "at any moment you are in ph0" (not "at once", nor "at moments when", which "only" restricts).
+_GOVERNING = _re(r"whenever|every time|each time|any ?time|if|when|(?<!at )once|as soon as|upon|the moment|the instant"
+                 r"|(?:each|every|any) (?:visit|arrival|trip|stop) (?:to|at|in)|(?:at )?(?:any|each|every) (?:moment"
+                 r"|time|point|instant|step)")
+_UNGOVERNED = _re(r"only|not|never|no|nor|without|unless|even")
+_TRIGGER_CLAUSE_END = frozenset({".", ";", ",", "but", "then", "and", "while", "so", "because", "otherwise", "though",
+                                 "or"})
+
+
+def stated_trigger(lifted: str) -> str | None:
+    """The lifted atom of the place a condition governs, when the sentence names two places and a condition
+    word governs exactly one of them in its clause, within four words ("go to ph0 later whenever you have
+    dropped by ph1": p1): English fixes which place triggers a reaction, while a bag of n-grams can swap
+    them. A clause with "only" or a negation before the place is left out ("you may be at ph0 only when
+    you are at ph1", "never be at ph0 when you are not at ph1" turn the condition round). None otherwise."""
+    sentence = _sentence(lifted)
+    if len(sentence.places) != 2:
+        return None
+    words = sentence.words
+    governed: set[str] = set()
+    for i in sentence.occurrences:
+        start = i - 1
+        while start >= 0 and words[start] not in _TRIGGER_CLAUSE_END:
+            start -= 1
+        if _UNGOVERNED.search(" ".join(words[start + 1:i])):
+            continue
+        near = i - 1
+        while near > start and not PLACE.match(words[near]) and i - near <= 7:
+            near -= 1
+        window = " ".join(words[near + 1:i])
+        last = None
+        for last in _GOVERNING.finditer(window):
+            pass
+        if last is not None and len(window[last.end():].split()) <= 4:
+            governed.add(sentence.atom(i))
+    return next(iter(governed)) if len(governed) == 1 else None
+
+
 _LEFT_OVER = frozenset({",", ".", ";", "but", "and", "though", "however", "yet", "so"})
 _ON_THE_WAY = _re(r"^(?:on (?:your|its|the) way|en route|while (?:going|heading|you go|you head)"
                   r"|as you (?:go|head)|when (?:going|heading)) (?:to|towards?|for)")
@@ -932,13 +1021,17 @@ _ON_THE_WAY = _re(r"^(?:on (?:your|its|the) way|en route|while (?:going|heading|
 _GOAL = re.compile(rf"\b(?:{_VISIT}) (?:(?:to|at|into|by|in|on|over to|for) )?(?:the )?({PH})\b")
 
 
+_EMPHATIC_COMMA = re.compile(r"\b(never|ever|not|no|at any (?:point|time|moment)|under no circumstances) ,")
+
+
 def stated_goals(lifted: str) -> frozenset[str]:
     """Lifted atoms of places named right after a verb of going ("go to ph0", "visit ph1", "head to ph2")
     with no negation earlier in the clause: places the sentence plainly asks to reach."""
     sentence = _sentence(lifted)
     goals = set()
     for match in _GOAL.finditer(sentence.text):
-        clause = re.split(r"[,.;]| but | and then | then ", sentence.text[:match.start()])[-1]
+        before = _EMPHATIC_COMMA.sub(r"\1", sentence.text[:match.start()])  # "never , ever , enter ph0"
+        clause = re.split(r"[,.;]| but | and then | then ", before)[-1]
         if not _NEG_CUE.search(clause) and not _NEG_CUE.search(match.group(0)):
             goals.add("p" + match.group(1)[2:])
     return frozenset(goals) - negated_places(lifted)
