@@ -89,6 +89,8 @@ SEQUENCE = _re(r"then|after|afterwards?|followed by|follow(?:ed)? up|next|later|
                r"|thereafter|afterward|finish\w*|final destination|last stop|first stop|en route|on to|onwards?")
 
 IN_ORDER = _re(r"in (?:\w+ )?(?:this|that|the (?:given|same|listed|following)|the|my) (?:\w+ )?(?:order|sequence)"
+               r"|(?:keep\w*|stick\w*|follow\w*|respect\w*|by|per) (?:to )?(?:the|this|that|my|your) (?:\w+ )?(?:\w+ )?"
+               r"(?:order|sequence)"
                r"|in order|in sequence|the order (?:i|you|we|they) (?:\w+ )?(?:listed|gave|said|named|wrote|mentioned)"
                r"|one after (?:another|the other)|sequential\w*|consecutive\w*|in succession|successively")
 ANY_ORDER = _re(r"(?:any|no|whatever|arbitrary|no particular|no specific|an arbitrary|random|either|whichever)"
