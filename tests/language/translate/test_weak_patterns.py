@@ -17,6 +17,7 @@ from clarinav.language.translate.mission_model import _fits
 from clarinav.language.translate.parser import avoided_places
 from clarinav.language.translate.recognise import (
     permitted_places,
+    says_a_bound,
     says_every_place,
     says_order,
     stated_goals,
@@ -136,3 +137,11 @@ def test_prohibitions_said_with_commas_or_after_a_list() -> None:
     assert avoided_places("ensure that ph0 , ph1 , and ph2 are never visited") == {"p0", "p1", "p2"}
     assert avoided_places("ph0 and ph1 are completely off limits") == {"p0", "p1"}
     assert avoided_places("visit ph0 and ph1") == frozenset()
+
+
+def test_a_plain_count_is_no_upper_bound() -> None:
+    assert not says_a_bound("stop at ph0 twice")
+    assert not _fits("upper_restricted_avoidance", 1, "stop at ph0 twice")
+    for lifted in ("visit ph0 at most twice", "no more than 3 trips to ph0", "ph0 : 2 visits tops",
+                   "upper bound on ph0 : two entries", "going to ph0 is fine, just not more than twice"):
+        assert says_a_bound(lifted), lifted

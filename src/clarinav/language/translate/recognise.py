@@ -824,6 +824,18 @@ def _sequence_between(sentence: _Sentence) -> bool:
     return bool(_re(r"then|followed by|after that|afterwards?|next|before|and later").search(between))
 
 
+_BOUND_WORDS = _re(r"only|just|fewer|less|under|below|exceed\w*|beyond|cap\w*|ceiling|budget|allow\w*|permit\w*|may"
+                   r"|can|could|ok|okay|fine|most|up to|zero|none|upto|bound")
+
+
+def says_a_bound(lifted: str) -> bool:
+    """Whether the sentence bounds a number of visits from above in any way ("at most", "no more than",
+    "never again", "only", "is fine", "up to", "a cap"): "stop at ph0 twice" says none, so it is no "at most
+    twice" (in no wording of that pattern)."""
+    text = _sentence(lifted).text
+    return any(cue.search(text) for cue in (_UPPER, _CAP, _NEGATED, _NEG_CUE, _BOUND_WORDS))
+
+
 def says_order(lifted: str) -> bool:
     """Whether the sentence orders its places ("ph0 and then ph1", "keeping to the listed order", "ph0
     followed by ph1") and says no "any order": a reading that visits them in any order contradicts it."""
