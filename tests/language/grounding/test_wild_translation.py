@@ -1,8 +1,8 @@
 """Instructions in four styles on worlds written for them (data/referring/wild.jsonl, and wild_check.jsonl,
 written after the grounding changes on a fourth world), translated end to end: a record with "ltl" must give a Spot-equivalent formula, one with "expect": "ask" must be refused or
 reported ambiguous. Records marked "open" say why they still fail and are strict xfails, so one that starts
-passing is noticed; "unstable" ones (read by a learned model near its threshold) are counted by the benchmark
-but not tested. `benchmarks/referring.py` prints the same records as a table per kind and style.
+passing is noticed; "unstable" ones (read by a learned model near its threshold) may be refused
+but never translated wrong. `benchmarks/referring.py` prints the same records as a table per kind and style.
 """
 
 from __future__ import annotations
@@ -46,14 +46,15 @@ def _param(record: dict) -> object:
 def test_wild_record(record):
     if _embedder() is None and record["kind"] == "synonym":
         pytest.skip("the MiniLM model package is not installed")
-    if "unstable" in record:
-        pytest.skip(record["unstable"])
     place = world(record["world"])
     try:
         got = translate(record["text"], place).ltl
     except ClarinavError:
         got = None
-    if "ltl" in record:
+    if "ltl" in record and "unstable" in record:
+        # read near the model's threshold (the record says why): a refusal is allowed, a wrong formula never
+        assert got is None or spot.are_equivalent(spot.formula(got), spot.formula(record["ltl"])), got
+    elif "ltl" in record:
         assert got is not None and spot.are_equivalent(spot.formula(got), spot.formula(record["ltl"])), got
     else:
         assert got is None or detector().analyze(record["text"], place).ambiguous, got
