@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pytest
 
-from clarinav.language import ground, match_answer
+from clarinav.language import ground
 from clarinav.world import World, load_world
 
 DATA = Path(__file__).resolve().parents[3] / "data" / "referring"
@@ -23,7 +23,6 @@ RECORDS = [
     for name in ("short_names.jsonl", "short_names_check.jsonl")  # the second was written after the rules
     for line in (DATA / name).read_text(encoding="utf-8").splitlines() if line
 ]
-ASKING = ("unknown", "ambiguous")
 
 
 @cache
@@ -34,19 +33,8 @@ def world(name: str) -> World:
 @pytest.mark.parametrize("record", [
     pytest.param(r, marks=pytest.mark.xfail(strict=True, reason=r["open"])) if "open" in r else r for r in RECORDS
 ], ids=[r["id"] for r in RECORDS])
-def test_short_form(record):
-    place = world(record["world"])
-    mentions = ground(record["text"], place).mentions
-    got = [(m.text, m.status, m.candidates) for m in mentions]
-    assert len(mentions) == len(record["mentions"]), got
-    for mention, expected in zip(mentions, record["mentions"]):
-        assert mention.negated == expected.get("negated", False), got
-        if expected["status"] == "ask":
-            assert mention.status in ASKING, got
-            assert set(expected["offers"]) <= set(mention.candidates), got
-            assert match_answer(record["answer"], mention.candidates, place) == (record["settles"],)
-        else:
-            assert (mention.status, set(mention.candidates)) == (expected["status"], set(expected["regions"])), got
+def test_short_form(record, check_mentions):
+    check_mentions(record)
 
 
 def test_a_name_words_in_another_order_span_the_whole_short_form():
