@@ -82,6 +82,9 @@ def main() -> int:
     parser.add_argument("--per-wording", type=int, default=1)
     parser.add_argument("--writers", default="")
     parser.add_argument("--quick", action="store_true")
+    parser.add_argument("--min-probabilities", default="",
+                        help="comma-separated MISSION_MIN_PROBABILITY values to score the shipped translator at "
+                             "besides the shipped one (e.g. 0.5)")
     parser.add_argument("--details", type=Path)
     parser.add_argument("--wordings", type=Path, help="the wordings file (default: data/pattern_wordings.jsonl)")
     parser.add_argument("--unseen", type=Path, nargs="*", default=[],
@@ -114,6 +117,8 @@ def main() -> int:
     outcomes: list[tuple[str, str, float, str, bool, str]] = []  # writer, outcome without the model, p,
     # the model's outcome, whether the two readings agree, pattern
     shipped: list[tuple[str, str, str]] = []  # writer, pattern, outcome: right / wrong / refused / places
+    alternatives = [float(p) for p in args.min_probabilities.split(",") if p]
+    at_threshold: dict[float, list[tuple[str, str, str]]] = {p: [] for p in alternatives}
     details = args.details.open("w") if args.details else None
     combinations = combination_sentences()
     for writer in writers:
@@ -122,6 +127,7 @@ def main() -> int:
         decider = train_classifier(exclude_writers=[writer])
         translator = EmbeddedTranslator(mission=model, decider=decider)
         without = EmbeddedTranslator(mission=model, mission_min_probability=2.0, decider=decider)
+        at = {p: EmbeddedTranslator(mission=model, mission_min_probability=p, decider=decider) for p in alternatives}
         variants = {} if args.quick else {
             over: EmbeddedTranslator(mission=model, mission_over_cues=over, decider=decider) for over in OVER_CUES}
         for text, world, gold, pattern, named in commands([w for w in wordings if w.writer == writer],
@@ -140,6 +146,12 @@ def main() -> int:
             except TranslationError:
                 pass
             places_misread = found != named
+            for p, variant in at.items():
+                try:
+                    result = "right" if right(variant.translate(text, world).ltl, gold) else "wrong"
+                except TranslationError:
+                    result = "refused"
+                at_threshold[p].append((writer, pattern, result))
             shipped.append((writer, pattern, f"{outcome}:places" if places_misread and outcome != "right"
                             else outcome))
             if details is not None:
@@ -172,6 +184,9 @@ def main() -> int:
                     ordered[over]["refused"] += 1
         print(f"  {writer}: {sum(o[0] == writer for o in shipped)} commands", file=sys.stderr)
     shipped_table(shipped, writers)
+    for p, rows in at_threshold.items():
+        print(f"\nMISSION_MIN_PROBABILITY {p} instead of the shipped {EmbeddedTranslator().mission_min_probability}")
+        shipped_table(rows, writers)
     if args.quick:
         return 0
 
