@@ -66,8 +66,12 @@ def test_unlisted_place_keeps_the_known_places_around_it():
         "put the cup in the dishwasher",
         "visit every room in the building",
         "go to the kitchn",
-        "go to the green rpom",
     ],
 )
 def test_phrases_that_are_not_new_places_are_left_alone(text):
     assert all(m.status != "unknown" or m.candidates for m in ground(text, OFFICE).mentions), readings(text)
+
+
+def test_a_misspelt_place_the_map_cannot_read_is_asked_about_not_dropped():
+    assert [(words, status) for words, status, _, _ in readings("go to the green rpom")] == [
+        ("the green rpom", "unknown")]

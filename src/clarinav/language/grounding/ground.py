@@ -18,6 +18,7 @@ from clarinav.language.grounding.matching import Reading, settle
 from clarinav.language.grounding.model import Grounding, Mention
 from clarinav.language.grounding.negation import negated_flags
 from clarinav.language.grounding.phrases import Phrase, find_phrases
+from clarinav.language.grounding.retractions import retracted
 from clarinav.language.grounding.tokens import tokenize
 from clarinav.world import World
 
@@ -28,7 +29,10 @@ def ground(text: str, world: World) -> Grounding:
     tokens = distribute(index, index.canonical(tokenize(text)), text)
     who = speaker(index, tokens)
     settled: list[tuple[Phrase, Reading]] = []
-    for phrase in find_phrases(index, tokens):
+    found = find_phrases(index, tokens)
+    taken_back = retracted(text, tokens, found)
+    withdrawn = tuple((tokens[found[k].first].start, tokens[found[k + 1].first].start) for k in taken_back)
+    for phrase in (p for k, p in enumerate(found) if k not in taken_back):
         if settled and phrase.first < settled[-1][0].stop:
             continue
         settled.append(settle(index, with_context(index, phrase, settled, who)))
@@ -48,4 +52,4 @@ def ground(text: str, world: World) -> Grounding:
             negated=negated,
         )
         mentions.append(enterable_only(mention, index))
-    return Grounding(text=text, mentions=tuple(mentions))
+    return Grounding(text=text, mentions=tuple(mentions), retracted=withdrawn)

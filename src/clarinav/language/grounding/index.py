@@ -349,7 +349,8 @@ class WorldIndex:
             | (frozenset(LEVEL_KEYS) & self.attribute_keys)
         )
         self.compounds = {
-            a + b: (a, b) for label in self.labels for a, b in pairwise(label) if a.isalpha() and b.isalpha()
+            a + b: (a, b) for label in self.labels for a, b in pairwise(label)
+            if a.isalpha() and b.isalpha() and len(a) > 1 and len(b) > 1  # "children s wing" is no "swing"
         }
         self._typos = TypoCorrector(frozenset(self.descriptors) | (CLOSED_CLASS - COMMON_WORDS))
         self._known = TypoCorrector(self.vocabulary | NON_PLACE_NOUNS)

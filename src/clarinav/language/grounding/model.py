@@ -32,6 +32,8 @@ class Grounding:
 
     text: str
     mentions: tuple[Mention, ...]
+    retracted: tuple[tuple[int, int], ...] = ()  # character spans of places said and taken back, with the cue
+    # ("the stadium — no wait, " in "go to the stadium — no wait, the observatory"): no part of the instruction
 
     @property
     def resolved(self) -> dict[str, str]:

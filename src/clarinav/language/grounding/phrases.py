@@ -15,6 +15,7 @@ Unknown words are admitted only after a determiner, so sentences without places 
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 
 from clarinav.language.grounding.attachments import (
@@ -32,7 +33,7 @@ from clarinav.language.grounding.colours import colour_name
 from clarinav.language.grounding.index import WorldIndex, is_designator
 from clarinav.language.grounding.short_names import name_set_end
 from clarinav.language.grounding.tokens import Token
-from clarinav.language.grounding.unlisted import unlisted_name_end, unlisted_place_end
+from clarinav.language.grounding.unlisted import unlisted_name_end, unlisted_place_end, unplaced_spans
 from clarinav.language.grounding.vocabulary import (
     COLOURS,
     DEFINITE,
@@ -257,11 +258,16 @@ def _content_end(index: WorldIndex, tokens: list[Token], j: int, determined: boo
     return head_end
 
 
+_CODE = re.compile(r"[A-Z]{1,3}-?\d+[A-Za-z]?|\d+[A-Z]")  # "B3", "L1-08", "12B": a code, like a number
+
+
 def _designator_end(tokens: list[Token], end: int) -> int:
-    """After a head noun, a number or capital letter completes a name: "room 101", "room C", "room A"."""
+    """After a head noun, a number, a code or a capital letter completes a name: "room 101", "lab B3",
+    "room C"."""
     if end < len(tokens) and not tokens[end].boundary_before:
         token = tokens[end]
-        if token.norm.isdigit() or (token.is_upper_letter and token.raw != "I" and _ends_phrase(tokens, end + 1)):
+        if token.norm.isdigit() or _CODE.fullmatch(token.raw) or (
+                token.is_upper_letter and token.raw != "I" and _ends_phrase(tokens, end + 1)):
             return end + 1
     return end
 
@@ -468,13 +474,14 @@ def _coordination(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: 
     )
 
 
-def _name_part(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str) -> Phrase | None:
+def _name_part(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str, cued: bool = False) -> Phrase | None:
     """ "go to O'Toole's" for "O'Toole's Tavern", "Quay Rd" for "Quay Rd @ Mill Ln": the longest run of words
     from j that is part of the names of one region only and holds a word no other region's names hold, right
     after a word that puts a place next ("to", "visit", "avoid", "then"...). It reads as that full name. A run that is a proper-name part of a few regions' names ("peets"
     for "Peet's Coffee @ Elm St" and "Peet's Coffee @ Oak Ave") is a mention of those regions: ambiguous, so
-    the robot asks, unless what follows it ("on Elm") tells them apart (`located`)."""
-    if i == 0 or tokens[i - 1].lower not in _NAME_CUES or tokens[i].boundary_before:
+    the robot asks, unless what follows it ("on Elm") tells them apart (`located`). `cued`: the phrase is known
+    to stand in a place position though no cue word is right before it (`unlisted.unplaced_spans`)."""
+    if not cued and (i == 0 or tokens[i - 1].lower not in _NAME_CUES or tokens[i].boundary_before):
         return None
     as_set = name_set_end(index, tokens, j) if kind in ("definite", "bare") else None
     for length in range(min(index.longest_label, len(tokens) - j), 0, -1):
@@ -486,7 +493,7 @@ def _name_part(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str
             break
         words = tuple(t.norm for t in span)
         owners = index.parts.get(words, frozenset())
-        said_as_name = tokens[i - 1].lower in _PLACE_VERBS and i == j  # "go to sisters", "avoid target"
+        said_as_name = i > 0 and tokens[i - 1].lower in _PLACE_VERBS and i == j  # "go to sisters", "avoid target"
         unique = len(owners) == 1 and any(
             index.distinctive(word, common=token.raw[:1].isupper() or token.quoted or said_as_name)
             for word, token in zip(words, span))
@@ -537,7 +544,10 @@ def _unique_label(index: WorldIndex, region: str) -> tuple[str, ...] | None:
     return next((label for label in index.by_id[region].labels if index.labels.get(label) == (region,)), None)
 
 
-_GRAMMAR_WORDS = STOP_WORDS | frozenset(ORDINALS) | {"last", "next", "twice", "thrice", "once"}
+_GRAMMAR_WORDS = STOP_WORDS | frozenset(ORDINALS) | {"last", "next", "twice", "thrice", "once", "forever", "again",
+                                                     "repeatedly", "indefinitely", "continuously", "endlessly",
+                                                     "nonstop", "later", "afterwards", "sorry", "more",
+                                                     "less", "fewer"}
 
 
 def _goes_on(tokens: list[Token], k: int, index: WorldIndex | None = None, named: bool = False) -> bool:
@@ -546,6 +556,8 @@ def _goes_on(tokens: list[Token], k: int, index: WorldIndex | None = None, named
     number: "pier 39 real quick"), only a word of the map or a capitalised word goes on."""
     if k >= len(tokens) or tokens[k].boundary_before or tokens[k].lower in _GRAMMAR_WORDS:
         return False
+    if len(tokens[k].lower) > 4 and tokens[k].lower.endswith("ly"):
+        return False  # "go to alvarez exactly twice": an adverb ends the name
     if named and index is not None:
         return tokens[k].norm in index.vocabulary or tokens[k].raw[:1].isupper()
     return True
@@ -628,4 +640,11 @@ def find_phrases(index: WorldIndex, tokens: list[Token]) -> list[Phrase]:
         else:
             phrases.append(phrase)
             i = phrase.stop
-    return phrases
+    for first, j, stop in unplaced_spans(index, tokens, [(p.first, p.stop) for p in phrases]):
+        kind = "definite" if j > first else "bare"
+        named = _name_part(index, tokens, first, j, kind, cued=True)
+        words = tuple(t.norm for t in tokens[j:stop])
+        phrases.append(named if named is not None and named.stop <= stop else Phrase(
+            first=first, stop=stop, quantifier=kind, words=words, plural=tokens[stop - 1].plural,
+            unlisted=not any(index.looks_misspelt(word) for word in words)))  # "the green rpom": asked about
+    return sorted(phrases, key=lambda phrase: phrase.first)

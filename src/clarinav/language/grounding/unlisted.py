@@ -9,12 +9,23 @@ times ("in the morning"), directions ("to the left"), order words ("in the same 
 the building itself ("in the house"), doors and things ("through the door", "any other objects"), a
 thing that the sentence also handles ("go to the chair and push the chair into the blue room"),
 and words one edit from a known word ("the green rpom" is a misspelt room, not a new place).
+
+A last pass (`unplaced_spans`) makes sure no place a sentence names is dropped: a noun phrase in a place
+position that no phrase covers is handed back to the chunker, which reads it as a map name when it is part of
+one ("patrol the deli" for "Greenleaf Deli & Bakery"), else as an unknown place. Place positions: the object
+of a motion, visit, patrol or avoidance word or preposition ("patrol", "until", "stay in", "finish at"), a
+member of a list whose neighbour is a place ("visit security, the deli and track 9"), the subject of a
+prohibition or of a reached trigger ("the kiosk should never be visited", "once the kiosk is reached"), and
+the next step after a sequence word ("First, the lounge. After that, the pier.").
 """
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+
 from clarinav.language.grounding.attachments import CLAUSE_ENDS
 from clarinav.language.grounding.index import WorldIndex
+from clarinav.language.grounding.retractions import corrects
 from clarinav.language.grounding.tokens import Token
 from clarinav.language.grounding.vocabulary import (
     CLOSED_CLASS,
@@ -193,3 +204,245 @@ def _not_a_place_after(tokens: list[Token], end: int) -> bool:
     if end >= len(tokens) or tokens[end].boundary_before:
         return False
     return tokens[end].norm in _ABSTRACT_HEADS or tokens[end].lower in _EVENT_OBJECT_PREPOSITIONS
+
+
+_FILLERS = frozenset({"uh", "um", "er", "erm", "uhm", "hmm", "ah", "eh", "umm", "uhh"})
+_LIST_WORDS = frozenset({"and", "or", "then", "nor", "plus", "also"})
+_SEQUENCE_WORDS = frozenset({"then", "next", "finally", "lastly", "afterwards", "first", "later", "last"})
+_POSITION_CUES = _PLACE_OBJECT_CUES | frozenset({
+    "patrol", "patrols", "patrolling", "guard", "guarding", "monitor", "monitoring", "inspect", "tour",
+    "circle", "frequent", "survey", "revisit", "until", "till", "leave", "leaving", "exit", "exiting", "past",
+    "reached", "entered", "visited", "avoided", "onto",
+})
+# "finish at X", "wait at X": "at" after these names a place; elsewhere it is "at least", "at any point"...
+_AT_VERBS = frozenset({"arrive", "arriving", "stop", "stopping", "wait", "waiting", "stay", "staying", "remain",
+                       "be", "start", "begin", "end", "finish", "finishing", "ending", "park", "pause", "halt",
+                       "look", "call", "up"})
+_BY_VERBS = frozenset({"stop", "drop", "swing", "come", "pop", "pass", "go", "passing", "going"})
+_AUXILIARIES = frozenset({"should", "must", "shall", "will", "can", "may", "is", "are", "has", "have", "been",
+                          "be", "never", "not", "no", "ever", "at", "all", "to", "get", "gets", "cannot", "ought",
+                          "t", "nt", "dont", "shouldnt", "mustnt", "isnt", "arent"})
+_PLACE_PREDICATES = frozenset({"visited", "entered", "avoided", "reached", "observed", "seen", "approached",
+                               "crossed", "off", "forbidden", "prohibited", "banned", "closed", "restricted",
+                               "patrolled", "skipped", "touched", "detected"})
+_NOT_NAMES = frozenset({"patrol", "patrolling", "forever", "indefinitely", "repeatedly", "continuously", "twice",
+                        "thrice", "once", "times", "time", "again", "please", "pls", "plz", "thanks", "ok",
+                        "okay", "first", "last", "next", "second", "third", "each", "every", "rest", "other",
+                        "same", "whole", "entire", "nonstop", "ever", "anyway", "instead", "sometime", "someday",
+                        # what a speaker says around a correction: "the deli, sorry, the bookshop"
+                        "sorry", "wait", "actually", "rather", "mean", "meant", "oops", "yes", "yeah", "correction",
+                        "scratch",
+                        # how many times: "the newsagent more than four times"
+                        "more", "less", "fewer", "most", "least", "than",
+                        # no place of their own: "and none is fine too", "one visit apiece", "cheers"
+                        "none", "nothing", "anything", "everything", "somewhere", "anywhere", "everywhere",
+                        "nowhere", "elsewhere", "apiece", "cheers", "thx", "ta", "quick", "quickly", "asap",
+                        "now", "today", "tonight", "tomorrow", "soon"})
+# Lower-case words that a list goes on with as verbs, not places: "then the pier, and repeat indefinitely".
+_VERBS = frozenset({"repeat", "continue", "loop", "circle", "cycle", "finish", "begin", "start", "resume", "hit",
+                    "swing", "pop", "hurry", "hover", "remain", "linger", "wander", "roam", "explore", "exit",
+                    "patrol", "guard", "monitor", "inspect", "tour", "revisit", "end", "rest", "head", "reach",
+                    "enter", "avoid", "visit", "leave", "return", "come", "go", "wait", "stay"})
+# Lower-case words after a motion word that are activities, not places: "go to sleep", "get to work".
+_ACTIVITIES = frozenset({"work", "sleep", "rest", "charge", "lunch", "dinner", "breakfast", "it", "sit"})
+_CLAUSE_OPENERS = frozenset({"once", "when", "whenever", "after", "before", "until", "till", "if", "unless", "as",
+                             "and", "but", "then", "soon", "because", "while", "time", "moment"})
+_ITEM_FOLLOWERS = _LIST_WORDS | _NOT_NAMES | _CLAUSE_OPENERS | frozenset({
+    "in", "at", "on", "by", "for", "from", "to", "with", "without", "within", "during", "so", "no", "i", "all",
+    "both", "each", "too", "should", "must", "are", "is", "has", "have", "will", "can", "may", "need", "needs"})
+# Who does the task, never where: "as long as the robot has not reached the lab".
+_AGENTS = frozenset({"robot", "bot", "drone", "rover", "vehicle", "machine", "unit", "agent", "system", "user"})
+# "Do not enter A before B": a place after these words when it ends there ("before the shift ends" is no place).
+_ENDED_CUES = frozenset({"before", "after", "between"})
+
+
+def _skip_back(tokens: list[Token], k: int) -> int:
+    """The token before k, past fillers and a determiner left dangling before one ("the, uh, the stadium");
+    -1 at the start."""
+    m = k - 1
+    while m >= 0 and (tokens[m].lower in _FILLERS or (tokens[m].lower in DEFINITE and m + 1 < len(tokens)
+                                                      and tokens[m + 1].lower in _FILLERS)):
+        m -= 1
+    return m
+
+
+def _broken(tokens: list[Token], m: int, k: int) -> bool:
+    """Whether punctuation separates token m from token k."""
+    return any(tokens[t].boundary_before for t in range(m + 1, k + 1))
+
+
+def _verb_cued(tokens: list[Token], k: int, stop: int) -> bool:
+    """The phrase [k, stop) is the object of a place word: "patrol X", "until X", "finish at X", "stop by X",
+    "before X," (ending there)."""
+    m = _skip_back(tokens, k)
+    if m < 0 or (_broken(tokens, m, k) and m == k - 1):
+        return False
+    cue = tokens[m].lower
+    before = tokens[m - 1].lower if m >= 1 else ""
+    if cue in _ENDED_CUES:
+        return _item_ends(tokens, stop)
+    if cue == "at":
+        return before in _AT_VERBS
+    if cue == "by":
+        return before in _BY_VERBS
+    if cue in _PAIRED_CUES:
+        return before in _PAIRED_CUES[cue]
+    if cue == "to" and before in _NOT_DESTINATION_BEFORE_TO:
+        return False
+    if cue in _CONTAINER_CUES and _after_container_verb(tokens, m):
+        return False
+    return cue in _POSITION_CUES
+
+
+def _sequence_cued(tokens: list[Token], k: int) -> bool:
+    """ "First, the lounge. After that, the pier. Then security.": the next step of a route."""
+    m = _skip_back(tokens, k)
+    if m < 0:
+        return False
+    if tokens[m].lower == "that" and m >= 1 and tokens[m - 1].lower == "after":
+        m -= 1
+    elif tokens[m].lower not in _SEQUENCE_WORDS:
+        return False
+    return m == 0 or tokens[m].boundary_before or tokens[m - 1].lower in _LIST_WORDS
+
+
+def _predicate_follows(tokens: list[Token], stop: int) -> bool:
+    """ "X should never be visited", "X is off limits", "once X is reached": a place said as a subject."""
+    while stop < len(tokens) and tokens[stop].boundary_before and tokens[stop].raw[:1].isupper() and (
+            _name_token(tokens[stop])):
+        stop += 1  # "Smith & Sons (East) is reached"
+    for m in range(stop, min(stop + 6, len(tokens))):
+        if m > stop and tokens[m].boundary_before:
+            return False
+        if tokens[m].lower in _PLACE_PREDICATES:
+            said = {t.lower for t in tokens[stop:m]}
+            return m > stop and not ({"has", "have"} & said and "been" not in said)  # "the robot has reached"
+        if tokens[m].lower not in _AUXILIARIES and not tokens[m].lower.endswith("n't"):
+            return False
+    return False
+
+
+def _list_link(tokens: list[Token], stop: int, start: int) -> bool:
+    """Whether the words between a phrase ending at `stop` and one starting at `start` join two members of
+    a list: "and", "or", "then" (with fillers), or punctuation alone when the second member ends there too
+    ("starbucks, the food court, P3.")."""
+    between = tokens[stop:start]
+    if corrects(tokens, stop, start):
+        return True
+    if any(t.lower not in _LIST_WORDS | _FILLERS | DEFINITE for t in between):
+        return False
+    return any(t.lower in _LIST_WORDS for t in between) or _broken(tokens, stop - 1, start)
+
+
+def _item_ends(tokens: list[Token], stop: int) -> bool:
+    """A list member ends at `stop`: the sentence, punctuation, a list word, an adverb of the routine
+    ("forever") or a word that starts another clause follows; not a verb ("the robot should...")."""
+    if stop >= len(tokens) or tokens[stop].boundary_before or tokens[stop].lower in _ITEM_FOLLOWERS:
+        return True
+    return len(tokens[stop].lower) > 4 and tokens[stop].lower.endswith("ly")  # "security fairly"
+
+
+def _name_token(token: Token) -> bool:
+    word = token.lower
+    return (
+        token.raw.isalnum()
+        and word not in STOP_WORDS
+        and word not in _PHRASE_BREAKS
+        and not (word in _FILLERS and token.raw.islower())  # "uh", not "the ER"
+        and word not in _NOT_NAMES
+        and word not in _CALENDAR
+        and not (len(word) > 4 and word.endswith("ly"))
+    )
+
+
+def _proper_word(token: Token) -> bool:
+    return token.raw[:1].isupper() or any(c.isdigit() for c in token.raw)
+
+
+def _extent(index: WorldIndex, tokens: list[Token], k: int, taken: set[int]) -> tuple[int, int] | None:
+    """(start of the words, end) of the noun phrase at k, or None when none can be a place there."""
+    j = k + 1 if tokens[k].lower == "the" else k
+    proper = j == k and _proper_word(tokens[k])  # "Ridley", "P9": no determiner, so a name goes on in capitals
+    end = j
+    while (end < len(tokens) and end not in taken and end - j < MAX_NAME_WORDS
+           and (end == j or not tokens[end].boundary_before) and _name_token(tokens[end])
+           and (not proper or _proper_word(tokens[end]))):
+        end += 1
+    if end == j or j in taken or (j > k and tokens[j].boundary_before):
+        return None
+    while end > j + 1 and tokens[end - 1].norm in _NOT_HEADS and not tokens[end - 1].raw[:1].isupper():
+        end -= 1  # "reach the arcade right after ...": the name ends before a modifier
+    span = tokens[j:end]
+    words = [t.norm for t in span]
+    if words[-1] in NON_PLACE_NOUNS | _NOT_HEADS | _ABSTRACT_HEADS or words[0].isdigit():
+        return None
+    if tuple(words) == index.world_words or _PREFERENCE_WORDS & set(words) or words[-1] in _AGENTS:
+        return None
+    if j == k and not any(t.raw[:1].isupper() or any(c.isdigit() for c in t.raw) for t in span):
+        if len(span) > 2 or words[0] in _ACTIVITIES | _VERBS or any(w.endswith(("ing", "ed")) for w in words):
+            return None
+        if not _item_ends(tokens, end):  # "to hit the deli": a verb before its object
+            return None
+    if any(_handled(tokens, word) for word in words) or _not_a_place_after(tokens, end):
+        return None
+    return j, end
+
+
+def unplaced_spans(index: WorldIndex, tokens: list[Token],
+                   found: list[tuple[int, int]]) -> list[tuple[int, int, int]]:
+    """(first, start of the words, end) of each noun phrase in a place position that no phrase in `found`
+    (token ranges) covers, in text order: the chunker reads it as a name or an unknown place, so no place
+    the sentence names is dropped (see the module doc)."""
+    taken = {t for first, stop in found for t in range(first, stop)}
+    places = list(found)
+    extra: list[tuple[int, int, int]] = []
+    for _ in range(len(tokens)):
+        found_one = next((span for span in _candidates(index, tokens, taken)
+                          if _in_place_position(tokens, span, places)), None)
+        if found_one is None:
+            break
+        extra.append(found_one)
+        places.append((found_one[0], found_one[2]))
+        taken |= set(range(found_one[0], found_one[2]))
+    return sorted(extra)
+
+
+def _candidates(index: WorldIndex, tokens: list[Token], taken: set[int]) -> Iterator[tuple[int, int, int]]:
+    for k in range(len(tokens)):
+        inside = k > 0 and not _broken(tokens, k - 1, k) and (
+            k - 1 in taken or tokens[k - 1].lower == "the" or _name_token(tokens[k - 1]))
+        if k in taken or inside:
+            continue
+        extent = _extent(index, tokens, k, taken)
+        if extent is not None:
+            yield k, *extent
+
+
+def _in_place_position(tokens: list[Token], span: tuple[int, int, int], places: list[tuple[int, int]]) -> bool:
+    """Whether the phrase stands where a place goes (see the module doc). A bare lower-case word is a place
+    in a list only between two places, or after "and" / "or" / "then" at the end of the sentence or clause
+    ("visit the deli and security"): "the library, cheers", "then crash in the bedroom" are no places."""
+    k, j, stop = span
+    before = any(end <= k and _list_link(tokens, end, k) for _, end in places)
+    after = any(start >= stop and _list_link(tokens, stop, start) for start, _ in places)
+    subject = (k == 0 or tokens[k].boundary_before or tokens[k - 1].lower in _CLAUSE_OPENERS) and (
+        _predicate_follows(tokens, stop))
+    if j == k and not _proper_word(tokens[k]):
+        listed = (before and after) or (before and _joined(tokens, k) and _clause_ends(tokens, stop))
+        return listed or subject or _verb_cued(tokens, k, stop)
+    listed = _item_ends(tokens, stop) and (before or after)
+    return listed or subject or _verb_cued(tokens, k, stop) or _sequence_cued(tokens, k)
+
+
+def _clause_ends(tokens: list[Token], stop: int) -> bool:
+    """Nothing but punctuation, a list word, an adverb of the routine or a new clause follows `stop`."""
+    if stop >= len(tokens) or tokens[stop].boundary_before:
+        return True
+    word = tokens[stop].lower
+    return word in _LIST_WORDS | _NOT_NAMES | _CLAUSE_OPENERS or (len(word) > 4 and word.endswith("ly"))
+
+
+def _joined(tokens: list[Token], k: int) -> bool:
+    """A list word ("and", "or", "then") right before token k, fillers aside."""
+    m = _skip_back(tokens, k)
+    return m >= 0 and tokens[m].lower in _LIST_WORDS

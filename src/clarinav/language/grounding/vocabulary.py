@@ -173,6 +173,7 @@ COMMON_WORDS = frozenset({
     "using", "wants", "watch", "whose", "without", "write", "years", "young", "choose", "decide",
     # places in their own right, one edit from a place noun (roof / room, desk / deck, lot / loft)
     "roof", "hill", "desk", "lot", "car", "cave", "park", "bank", "farm", "lake", "boat", "pier", "bed",
+    "swing",  # "swing by the cafeteria", not a misspelt "wing"
 })
 
 # Words the typo corrector must leave alone: they are English words the grounder already understands.

@@ -12,7 +12,7 @@ if TYPE_CHECKING:
     from clarinav.language.grounding import Grounding
     from clarinav.world import World
 
-__all__ = ["EmbeddedTranslator", "Translation", "TranslationError", "Translator", "default_translator",
+__all__ = ["EmbeddedTranslator", "Translation", "TranslationError", "Translator", "checked", "default_translator",
            "translate"]
 
 _DEFAULT: list[Translator] = []
@@ -39,6 +39,21 @@ def translate(text: str, world: World, *, translator: Translator | None = None,
         raise InputError(f"the instruction is too long ({len(text)} characters, at most {MAX_INSTRUCTION_CHARS})",
                          Location(field="TEXT"))
     chosen = translator or default_translator()
-    if grounding is not None and isinstance(chosen, EmbeddedTranslator):
-        return chosen.translate(text, world, grounding=grounding)
-    return chosen.translate(text, world)
+    if isinstance(chosen, EmbeddedTranslator):  # its own final check (validation.problem) keeps every place
+        return chosen.translate(text, world, grounding=grounding) if grounding is not None else chosen.translate(
+            text, world)
+    return checked(chosen.translate(text, world), text, world, grounding)
+
+
+def checked(translation: Translation, text: str, world: World, grounding: Grounding | None = None) -> Translation:
+    """Any translator's answer, refused (`TranslationError`) when it drops a place the grounding found:
+    no place the instruction names is ever left out of a plan (docs/translation.md, "No place is dropped")."""
+    from clarinav.language import ground
+    from clarinav.language.translate.validation import dropped_places
+
+    if grounding is None or grounding.text != text:
+        grounding = ground(text, world)
+    reason = dropped_places(translation.formula, grounding, world)
+    if reason is not None:
+        raise TranslationError(f"could not translate the instruction '{text}' ({reason})")
+    return translation

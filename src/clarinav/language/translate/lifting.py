@@ -25,6 +25,8 @@ if TYPE_CHECKING:
 SlotMode = Literal["one", "all", "any"]
 LIFTED_ATOM = re.compile(r"([pw])(\d+)|home")
 MAX_COLLECTIVE_EXPANSIONS = 256
+_FILLERS = re.compile(r"(?<![\w-])(?:u+h+|u+m+|e+r+m*|h+m+|a+h+)(?![\w-])\s*,?", re.IGNORECASE)  # "patrol ph0 and, um, ph1"
+_DANGLING = re.compile(r"\b(?:the|a|an)\s*[,.—–-]*\s*(?:(?:u+h+|u+m+|e+r+m*)\s*[,.—–-]*\s*)+(?=ph\d)", re.IGNORECASE)
 ARROW = re.compile(r"\s*(?:-+>|=+>|[→⇒➔➜⟶])\s*")  # "A -> B -> C" is a route: the translator reads "then"
 
 
@@ -67,6 +69,7 @@ def lift_instruction(text: str, world: World, skip_unknown: bool = False,
     slots: list[Slot] = []
     pieces: list[str] = []
     cursor = 0
+    said = _without(text, grounding.retracted)
     for mention in sorted(grounding.mentions, key=lambda m: m.start):
         ids = tuple(dict.fromkeys(mention.candidates))
         if _names_movable_object(mention.text, ids, world):
@@ -87,14 +90,29 @@ def lift_instruction(text: str, world: World, skip_unknown: bool = False,
             slots.append(Slot(token=token, text=mention.text, ids=ids, mode=mode, negated=negated))
         elif same.negated and not negated:
             slots[slots.index(same)] = replace(same, negated=False)
-        pieces.append(text[cursor:mention.start])
+        pieces.append(said[cursor:mention.start])
         pieces.append(f" {words.format(token) if words else token} ")
-        cursor = mention.end - _trailing_count(mention.text, ids, world)
+        cursor = mention.end - _trailing_count(mention.text, ids, world) + _closing(text, mention.end, mention.text)
     if problems and not (skip_unknown and slots):
         raise TranslationError("; ".join(problems))
-    pieces.append(text[cursor:])
-    lifted = ARROW.sub(" then ", "".join(pieces))
+    pieces.append(said[cursor:])
+    lifted = ARROW.sub(" then ", _FILLERS.sub(" ", _DANGLING.sub(" ", "".join(pieces))))
     return LiftedInstruction(text=text, lifted=" ".join(lifted.split()), slots=tuple(slots))
+
+
+def _without(text: str, spans: tuple[tuple[int, int], ...]) -> str:
+    """The text with the places the speaker took back, and their correction cue, blanked out (same length,
+    so the mentions' offsets still hold): "go to the stadium — no wait, the observatory" is lifted as "go to
+    ph0"."""
+    for start, end in spans:
+        text = text[:start] + " " * (end - start) + text[end:]
+    return text
+
+
+def _closing(text: str, end: int, words: str) -> int:
+    """1 when the name's closing parenthesis follows the mention ("Main Cafeteria (Level 1)"): it belongs to
+    the name, not to the sentence the translator reads."""
+    return int(text[end:end + 1] == ")" and words.count("(") > words.count(")"))
 
 
 COUNT_WORD = re.compile(r"\s+(?:one|two|three|four|five|six|once|twice|thrice|\d+)$", re.IGNORECASE)
@@ -104,7 +122,7 @@ def _trailing_count(words: str, ids: tuple[str, ...], world: World) -> int:
     """How many characters at the end of a mention are a number of visits the grounding took into the
     name ("Alumni Stadium four" in "reach Alumni Stadium four times"): they go back to the sentence."""
     match = COUNT_WORD.search(words)
-    if not match or any(match.group(0).strip().lower() in world.region(i).name.lower().split() for i in ids):
+    if not match or any(match.group(0).strip().lower() in re.findall(r"\w+", world.region(i).name.lower()) for i in ids):
         return 0
     return len(match.group(0))
 

@@ -31,6 +31,7 @@ from clarinav.language.translate.recognise import (
 from clarinav.ltl import Always, And, Atom, Eventually, Formula, FormulaTooComplexError, Not, Or, conj, nnf, to_dfa
 
 if TYPE_CHECKING:
+    from clarinav.language.grounding import Grounding
     from clarinav.world import World
 
 
@@ -146,4 +147,19 @@ def problem(formula: Formula, lifted: LiftedInstruction, world: World, keep_ever
         slot = lifted.slots[index] if index < len(lifted.slots) else None
         if slot is not None and set(slot.ids) & kept_out and _forbids(formula, slot.ids, world):
             return f"the instruction asks to go to {slot.text}, but the reading forbids it"
+    return None
+
+
+def dropped_places(formula: Formula, grounding: Grounding, world: World) -> str | None:
+    """Why a formula from any translator drops a place the grounding found in the instruction, or None: a
+    place the map does not have cannot be in any formula (the robot must ask, not plan without it), and
+    every place it does have must occur (one of its candidates, or the region with the object in it)."""
+    unknown = [m.text for m in grounding.mentions if not m.candidates]
+    if unknown:
+        return "; ".join(f"no region called '{words}'" for words in unknown)
+    atoms = formula.atoms()
+    missing = [m.text for m in grounding.mentions
+               if not {*m.candidates, *(v for region in m.candidates for v in object_variants(region, world))} & atoms]
+    if missing:
+        return f"the formula leaves out places the instruction names: {', '.join(missing)}"
     return None
