@@ -65,8 +65,8 @@ def test_initials_in_capitals_name_a_place_and_in_lower_case_nothing():
 
 def test_a_word_of_a_name_word_s_stem_is_asked_about():
     place = world("harwick_waterfront")
-    (mention,) = ground("swing by the dentist", place).mentions
-    assert (mention.status, mention.candidates[:1]) == ("unknown", ("patel_dental",))
+    (mention,) = ground("swing by the aquarist", place).mentions
+    assert (mention.status, mention.candidates[:1]) == ("unknown", ("aquarium",))
 
 
 def test_a_checkpoint_is_no_place():

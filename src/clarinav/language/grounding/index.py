@@ -476,7 +476,9 @@ class WorldIndex:
     def looks_misspelt(self, word: str) -> bool:
         """True when `word` is one edit from a word this map or the grammar knows ("rpom", "odrer"), unless
         it is a frequent English word in its own right ("roof")."""
-        return word not in COMMON_WORDS and self._known.near(word)
+        from clarinav.language.grounding.kinds import said_words
+
+        return word not in COMMON_WORDS and word not in said_words() and self._known.near(word)
 
     def is_head(self, word: str) -> bool:
         return word in self.head_words
@@ -591,11 +593,14 @@ class WorldIndex:
         return [token]
 
     def _corrected(self, token: Token, min_length: int) -> Token:
+        from clarinav.language.grounding.kinds import said_words
+
         if (
             token.lower in CLOSED_CLASS
             or token.norm in self.vocabulary
             or token.norm in COLOUR_WORDS
             or colour_name(token.norm, framed=True)
+            or token.norm in said_words()  # "the shoe store", "the info desk": words of the kind lexicon
         ):
             return token
         fixed = self._typos.correct(token.norm, min_length)

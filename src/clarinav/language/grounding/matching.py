@@ -264,7 +264,7 @@ def _names_the_start(phrase: Phrase) -> bool:
     return "you" in words and any(w.startswith(("start", "began", "begin", "begun")) for w in words)
 
 
-def _by_quantifier(phrase: Phrase, candidates: tuple[str, ...]) -> Status:
+def by_quantifier(phrase: Phrase, candidates: tuple[str, ...]) -> Status:
     if not candidates:
         return "unknown"
     if len(candidates) == 1:
@@ -303,7 +303,7 @@ def _read_anchored(index: WorldIndex, phrase: Phrase, anchor: Phrase) -> Reading
     ):
         return base
     found = nearest(index, base.candidates, near.candidates)
-    return Reading(found, _by_quantifier(phrase, found))
+    return Reading(found, by_quantifier(phrase, found))
 
 
 def _unknown_words(index: WorldIndex, words: Sequence[str]) -> list[str]:
@@ -358,14 +358,16 @@ def by_meaning(index: WorldIndex, phrase: Phrase, reading: Reading) -> Reading:
     found_ids = index.sort(candidates)
     if soft:
         return Reading(found_ids, "unknown")
-    return Reading(found_ids, _by_quantifier(phrase, found_ids))
+    return Reading(found_ids, by_quantifier(phrase, found_ids))
 
 
 def settle(index: WorldIndex, phrase: Phrase) -> tuple[Phrase, Reading]:
     """The phrase as finally read: "the nurse station of ward A" is one mention when "ward A" narrows the
     nurse stations, else "the nurse station" and "ward A" are two."""
+    from clarinav.language.grounding.kinds import by_kind
+
     base = replace(phrase, part_of=None)
-    reading = by_meaning(index, base, read(index, base))
+    reading = by_meaning(index, base, by_kind(index, base, read(index, base)))
     inner = phrase.part_of
     if inner is None or reading.status in ("resolved", "unknown") or len(reading.candidates) < 2:
         return base, reading
@@ -394,7 +396,7 @@ def _by_use(index: WorldIndex, phrase: Phrase, head_text: str, candidates: tuple
     if match is None or not match.asks:
         return Reading(candidates, "ambiguous")
     if match.grounds:
-        return Reading(match.kind, _by_quantifier(phrase, match.kind))
+        return Reading(match.kind, by_quantifier(phrase, match.kind))
     likely = [r for r in match.regions if r in candidates]
     return Reading((*likely, *(r for r in candidates if r not in likely)), "ambiguous")
 
@@ -415,7 +417,7 @@ def _read_label(index: WorldIndex, phrase: Phrase, exact: tuple[str, ...], words
     pink") filters that kind, so a named region that contradicts the clause is never the answer."""
     quantified = phrase.plural or phrase.quantifier in _CHOICE
     if not quantified and not phrase.clause:
-        return Reading(exact, _by_quantifier(phrase, exact))
+        return Reading(exact, by_quantifier(phrase, exact))
     head, _ = split_head(index, words)
     pool = frozenset(exact) | (index.category(head) if len(head) == len(words) else frozenset())
     if phrase.clause:
@@ -424,10 +426,10 @@ def _read_label(index: WorldIndex, phrase: Phrase, exact: tuple[str, ...], words
             return Reading(index.sort(pool), "unknown")
         if kept is not None:
             found = index.sort(kept)
-            return Reading(found, _by_quantifier(phrase, found))
+            return Reading(found, by_quantifier(phrase, found))
         pool = pool if phrase.quantifier in ("universal", "collective") else frozenset(exact)
     found = index.sort(pool if quantified else exact)
-    return Reading(found, _by_quantifier(phrase, found))
+    return Reading(found, by_quantifier(phrase, found))
 
 
 def _by_name_words(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str]) -> Reading | None:
@@ -473,7 +475,7 @@ def read(index: WorldIndex, phrase: Phrase) -> Reading:
         return _read_anchored(index, phrase, phrase.anchor)
     if phrase.modifier_only:
         found = index.sort(index.descriptors.get(phrase.words[0], ()))
-        return Reading(found, _by_quantifier(phrase, found))
+        return Reading(found, by_quantifier(phrase, found))
     preference, words = modifier_preference(phrase.words)
     exact = index.labels.get(tuple(words))
     if not exact and any(w in index.world_words for w in words[:-1]):
@@ -511,11 +513,11 @@ def read(index: WorldIndex, phrase: Phrase) -> Reading:
             return Reading(candidates, "unknown")  # "the kitchen that belongs to Ana": ask, naming the near misses
         if kept is not None:
             found = index.sort(kept)
-            return Reading(found, _by_quantifier(phrase, found))
+            return Reading(found, by_quantifier(phrase, found))
         if phrase.quantifier in _CHOICE and leaves_the_choice(phrase.clause):
-            return Reading(candidates, _by_quantifier(phrase, candidates))
+            return Reading(candidates, by_quantifier(phrase, candidates))
         if phrase.quantifier in ("universal", "collective"):
-            return Reading(candidates, _by_quantifier(phrase, candidates))  # "every room you come across"
+            return Reading(candidates, by_quantifier(phrase, candidates))  # "every room you come across"
         key = clause_preference(phrase.clause, "room" if phrase.headless else head_text)
         if key is not None and (len(candidates) != 1 or phrase.headless):
             return Reading(candidates, "preference", key)
@@ -524,7 +526,7 @@ def read(index: WorldIndex, phrase: Phrase) -> Reading:
     if phrase.quantifier == "self" and not exact and not selection.vague:
         return Reading(candidates, "preference", f"my {head_text}") if candidates else Reading((), "unknown")
     if "other" in modifiers and phrase.quantifier in _CHOICE:
-        return Reading(candidates, _by_quantifier(phrase, candidates), excludes_others=True)
+        return Reading(candidates, by_quantifier(phrase, candidates), excludes_others=True)
     if selection.vague and len(candidates) > 1:
         return Reading(candidates, "ambiguous")
-    return Reading(candidates, _by_quantifier(phrase, candidates))
+    return Reading(candidates, by_quantifier(phrase, candidates))

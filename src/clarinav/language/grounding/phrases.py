@@ -30,6 +30,7 @@ from clarinav.language.grounding.attachments import (
 )
 from clarinav.language.grounding.colours import colour_name
 from clarinav.language.grounding.index import WorldIndex, is_designator
+from clarinav.language.grounding.kinds import bare_kind_end
 from clarinav.language.grounding.short_names import name_set_end
 from clarinav.language.grounding.tokens import Token
 from clarinav.language.grounding.unlisted import unlisted_name_end, unlisted_place_end
@@ -295,6 +296,7 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
         return (
             _modifier_phrase(index, tokens, i, j, kind)
             or _name_part(index, tokens, i, j, kind)
+            or _bare_kind(tokens, i, j, kind)
             or _headless(index, tokens, i)
             or _unlisted(index, tokens, i, j, kind)
         )
@@ -598,6 +600,18 @@ def _headless(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
         clause=tuple(tokens[i:stop]),
         headless=True,
     )
+
+
+def _bare_kind(tokens: list[Token], i: int, j: int, kind: str) -> Phrase | None:
+    """ "go to security", "head to baggage claim", "avoid admissions": what people call a kind of place
+    (`kinds.bare_kind_end`), without a determiner, right after a word that puts a place next."""
+    if kind != "bare" or i == 0 or tokens[i - 1].lower not in BARE_PLACE_CUES or tokens[i].boundary_before:
+        return None
+    end = bare_kind_end(tokens, j)
+    if end == j:
+        return None
+    words = tuple(t.norm for t in tokens[j:end])
+    return Phrase(first=i, stop=end, quantifier="definite", words=words, plural=False)
 
 
 def _unlisted(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str) -> Phrase | None:

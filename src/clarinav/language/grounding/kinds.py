@@ -1,0 +1,330 @@
+"""Places named by their kind or function: "the hotel" for "Holiday Inn Express & Suites - Airport Rd.".
+
+People name a place by what it is ("the hotel", "the bank", "the burger place", "the dorm", "security") while
+maps from mapping services give proper names that do not say it ("Wells Fargo ATM", "Five Guys", "Pemberton
+Hall (Residence Hall)"). The grounding rules of `matching` only see the map's own words, so such a phrase was
+an unknown place, or worse, a confident wrong one ("the grocery store" was the only store: The UPS Store).
+
+A kind lexicon, shipped as data (`kinds.yaml`), says what people call each kind of place and which words of
+a name signal it: inn / suites / Marriott -> hotel, ATM / credit union / bank brands -> bank, "Residence
+Hall" -> dorm. A phrase that ends with what people call a kind ("the airport hotel", "the rental car
+center", "the pizza place") names the places whose names, aliases or `type` carry a signal of that kind or
+of a narrower one (a burger restaurant is a restaurant). The decision is three-way:
+- **ground** when exactly one place carries a strong signal and the modifiers fit it;
+- **ask** when several places fit ("Do you mean ... or ...?"), or only a weak hint fits (a "Commons" may be
+  a dining hall), or a modifier says something the map does not record;
+- **unknown** when the lexicon knows the kind and nothing on the map carries it. A phrase the map's own
+  rules read confidently by ignoring the kind word ("the grocery store" read as "the store") is asked
+  about instead of grounded.
+The map's own reading wins when the map itself names the kind ("the bank" for "PNC Bank" stays grounded),
+unless the lexicon finds more places of that kind, when the robot asks.
+
+Why a lexicon and not MiniLM alone (measured with benchmarks/kinds.py, docs/grounding.md): all-MiniLM-L6-v2
+is a sentence model whose cosine between a kind noun and a brand name is low and flat ("the bank" vs "Wells
+Fargo ATM"), so on data/referring/kinds*.jsonl it grounds far fewer phrases at any threshold that grounds none
+wrong; the lexicon names brands and name words directly. WordNet (through nltk or wn) knows common nouns (inn
+is a hotel) but no brands, and its data is a separate download, so it was not used. MiniLM stays the last
+resort for phrases the lexicon does not know (`synonyms.similar`, asked about only).
+"""
+
+from __future__ import annotations
+
+import re
+import weakref
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from functools import lru_cache
+from importlib.resources import files
+from typing import TYPE_CHECKING
+
+import yaml
+
+from clarinav.language.grounding.index import WorldIndex, is_designator
+from clarinav.language.grounding.tokens import Token, phrase_words
+from clarinav.language.grounding.vocabulary import STOP_WORDS, VAGUE_MODIFIERS
+from clarinav.world import World
+
+if TYPE_CHECKING:
+    from clarinav.language.grounding.matching import Reading
+    from clarinav.language.grounding.phrases import Phrase
+
+KIND_KEYS = ("type", "category", "kind", "function", "use", "amenity", "shop")
+# A place noun that may follow what a kind is called without changing it: "the pizza place", "the burger
+# joint", "the bagel spot".
+LOOSE_TAILS = frozenset({"place", "spot", "joint", "shop", "store", "stand", "counter"})
+_MIN_SIGNAL = 3  # a one-word name signal of fewer letters ("bp", "er") says too little on its own
+
+
+@dataclass(frozen=True)
+class Kind:
+    """One kind of place: what people call it, the name words that signal it, the kinds it is one of."""
+
+    key: str
+    say: frozenset[tuple[str, ...]]
+    names: frozenset[tuple[str, ...]]
+    weak: frozenset[tuple[str, ...]]
+    broader: tuple[str, ...]
+
+
+def _phrases(items: Iterable[object]) -> frozenset[tuple[str, ...]]:
+    found = (phrase_words(str(item)) for item in items)
+    return frozenset(words for words in found if words and (len(words) > 1 or len(words[0]) >= _MIN_SIGNAL))
+
+
+@lru_cache(maxsize=1)
+def lexicon() -> dict[str, Kind]:
+    """The kinds of `kinds.yaml`, each with the kinds narrower than it folded into its `names`."""
+    raw = yaml.safe_load(files("clarinav.language.grounding").joinpath("kinds.yaml").read_text(encoding="utf-8"))
+    kinds = {
+        key: Kind(key=key, say=_phrases((key, *entry.get("say", ()))), names=_phrases((key, *entry.get("names", ()))),
+                  weak=_phrases(entry.get("weak", ())), broader=tuple(entry.get("broader", ())))
+        for key, entry in raw.items()
+    }
+    unknown = {b for kind in kinds.values() for b in kind.broader} - set(kinds)
+    if unknown:
+        raise ValueError(f"kinds.yaml: broader kinds that are not defined: {sorted(unknown)}")
+    return kinds
+
+
+@lru_cache(maxsize=1)
+def _said() -> dict[tuple[str, ...], frozenset[str]]:
+    """What people say -> the kinds it may mean ("lounge" is an airport lounge or a break room)."""
+    table: dict[tuple[str, ...], set[str]] = {}
+    for kind in lexicon().values():
+        for words in kind.say:
+            table.setdefault(words, set()).add(kind.key)
+    return {words: frozenset(keys) for words, keys in table.items()}
+
+
+@lru_cache(maxsize=1)
+def said_words() -> frozenset[str]:
+    """Every word of what people call a kind: English words, never typos of a map word ("shoe", "info")."""
+    return frozenset(word for words in _said() for word in words)
+
+
+# Words that say a kind but are verbs or everyday words when said without a determiner: "go to stop",
+# "remember to check", "go to bed", "to park".
+_NOT_BARE = frozenset({"stop", "park", "exit", "check", "lift", "post", "train", "shop", "store", "stage", "dock",
+                       "claim", "court", "field", "market", "house", "lodge", "rest", "wait", "play", "work", "bus",
+                       "gas", "food", "rec", "info", "information", "lot", "bar", "pub", "green", "common",
+                       "square", "plaza", "gate", "stand", "cart", "booth", "branch", "plant", "mill", "assembly",
+                       "unit", "ward", "emergency", "surgery", "doctor", "office", "admin", "lobby", "flat",
+                       "residence", "housing", "union", "garden", "gardens", "boat", "cab", "taxi", "stairs",
+                       "entry", "customs", "immigration", "screening", "dining", "storage", "receiving", "uber",
+                       "lyft", "sleep", "bed", "home", "school", "class", "lunch", "dinner", "breakfast", "brunch",
+                       "coffee", "movies", "pictures", "gallery", "print", "printer", "wc", "ladies", "gents",
+                       "mess", "stores", "works", "fab", "cafe", "bank", "reception"})
+
+
+def bare_kind_end(tokens: Sequence[Token], j: int) -> int:
+    """End of the longest run of at most three words from j that is what people call a kind, said without a
+    determiner ("security", "baggage claim"); j when none. A single word that is also a verb or an everyday
+    word ("stop", "park", "bed") needs a determiner."""
+    table = _said()
+    for length in (3, 2, 1):
+        span = tokens[j : j + length]
+        if len(span) < length or any(t.boundary_before for t in span[1:]) or not all(t.raw.isalpha() for t in span):
+            continue
+        words = tuple(t.norm for t in span)
+        if words in table and not (length == 1 and (words[0] in _NOT_BARE or words[0] in STOP_WORDS)):
+            return j + length
+    return j
+
+
+@lru_cache(maxsize=None)
+def narrower(key: str) -> frozenset[str]:
+    """`key` and every kind that is one of it, directly or not (restaurant -> burger, pizza, ...)."""
+    kinds = lexicon()
+    found, todo = {key}, [key]
+    while todo:
+        current = todo.pop()
+        for kind in kinds.values():
+            if current in kind.broader and kind.key not in found:
+                found.add(kind.key)
+                todo.append(kind.key)
+    return frozenset(found)
+
+
+@dataclass(frozen=True)
+class KindPhrase:
+    """A phrase read as naming a kind: the kinds it may mean, the words that say it, the modifiers before."""
+
+    kinds: frozenset[str]
+    said: tuple[str, ...]
+    modifiers: tuple[str, ...]
+
+
+def kind_phrase(words: Sequence[str]) -> KindPhrase | None:
+    """The longest final part of `words` that says a kind ("airport hotel" -> hotel, modifier "airport";
+    "burger place" -> burger), or None."""
+    table = _said()
+    body = tuple(words)
+    for tail in (body, body[:-1] if len(body) > 1 and body[-1] in LOOSE_TAILS else None):
+        if not tail:
+            continue
+        for k in range(len(tail)):
+            if tail[k:] in table:
+                return KindPhrase(kinds=table[tail[k:]], said=body[k:], modifiers=tail[:k])
+    return None
+
+
+def _holds(words: tuple[str, ...], signal: tuple[str, ...]) -> bool:
+    n = len(signal)
+    return any(words[k : k + n] == signal for k in range(len(words) - n + 1))
+
+
+@dataclass(frozen=True)
+class Evidence:
+    """Per region, the kinds its names, aliases or type signal: strongly, or only as a hint."""
+
+    strong: dict[str, frozenset[str]]
+    weak: dict[str, frozenset[str]]
+
+
+_STREETS = frozenset({"st", "street", "ave", "avenue", "av", "rd", "road", "blvd", "boulevard", "ln", "lane", "dr",
+                      "drive", "pkwy", "parkway", "hwy", "highway"})  # not "court", "square": a "Food Court"
+_PART_BREAK = re.compile(r"\s[-–—|]\s|[,()#@/:;]")
+
+
+def _parts(label: str) -> tuple[tuple[str, ...], ...]:
+    """The parts of a name between its separators ("Hertz Car Rental, Terminal B" -> hertz car rental,
+    terminal b), street addresses left out ("Walgreens - Lake Ave.")."""
+    found = []
+    for part in _PART_BREAK.split(label):
+        for variant in dict.fromkeys((part, part.replace("&", " and "), part.replace("'", ""))):
+            words = phrase_words(variant)
+            if words and not (len(words) > 1 and words[-1] in _STREETS):
+                found.append(words)
+    return tuple(found)
+
+
+def _signalled(kinds: Iterable[Kind], parts: Sequence[tuple[str, ...]], field: str) -> set[str]:
+    return {k.key for k in kinds if any(_holds(words, s) for words in parts for s in getattr(k, field))}
+
+
+def _evidence(world: World) -> Evidence:
+    """A name's first part says what the place is ("Hertz Car Rental"); a later part is where it is
+    ("Terminal B", "(Food Court)"), so its signals are only hints, unless the first part signals nothing
+    ("Pemberton Hall (Residence Hall)"). A `type` (or category, kind, function, use) value is a strong signal."""
+    kinds = tuple(lexicon().values())
+    strong: dict[str, frozenset[str]] = {}
+    weak: dict[str, frozenset[str]] = {}
+    for region in world.places:
+        split = [_parts(label) for label in region.labels]
+        heads = [parts[0] for parts in split if parts]
+        rest = [part for parts in split for part in parts[1:]]
+        types = [phrase_words(str(v)) for key in KIND_KEYS for v in _listify(region.attributes.get(key))]
+        found = _signalled(kinds, heads, "names") | {
+            k.key for k in kinds if any(t in k.say or t in k.names for t in types if t)}
+        later = _signalled(kinds, rest, "names")
+        if not found:
+            found, later = later, set()
+        hinted = (later | _signalled(kinds, heads + rest, "weak")) - found
+        strong[region.id] = frozenset(found)
+        weak[region.id] = frozenset(hinted)
+    return Evidence(strong=strong, weak=weak)
+
+
+def _listify(value: object) -> tuple[object, ...]:
+    if value is None:
+        return ()
+    return tuple(value) if isinstance(value, tuple | list) else (value,)
+
+
+_EVIDENCE: weakref.WeakKeyDictionary[World, Evidence] = weakref.WeakKeyDictionary()
+
+
+def evidence(world: World) -> Evidence:
+    """The kind evidence of `world`'s regions, computed once per world."""
+    found = _EVIDENCE.get(world)
+    if found is None:
+        found = _EVIDENCE[world] = _evidence(world)
+    return found
+
+
+@dataclass(frozen=True)
+class KindMatch:
+    """The places of a map a kind phrase may mean: those with a strong signal, those with only a hint."""
+
+    strong: frozenset[str]
+    weak: frozenset[str]
+
+
+def places_of(world: World, kinds: Iterable[str]) -> KindMatch:
+    """The regions of `world` of any of `kinds` (or of a narrower kind)."""
+    wanted = frozenset().union(*(narrower(k) for k in kinds))
+    found = evidence(world)
+    strong = frozenset(r for r, keys in found.strong.items() if keys & wanted)
+    weak = frozenset(r for r, keys in found.weak.items() if keys & wanted) - strong
+    return KindMatch(strong=strong, weak=weak)
+
+
+def _filtered(index: WorldIndex, modifiers: Sequence[str], pool: frozenset[str]) -> tuple[frozenset[str], bool]:
+    """(the places of `pool` every modifier fits, sure): a word of their names ("the airport hotel") or an
+    attribute ("the blue hotel") narrows them; a contradicting attribute leaves none; a word the map does not
+    record ("the fancy hotel") or a vague one ("the other hotel") makes the reading unsure, so it is asked."""
+    from clarinav.language.grounding.matching import fit
+
+    sure = True
+    for word in modifiers:
+        if word in STOP_WORDS or word in index.world_words or is_designator(word):
+            continue
+        if word in VAGUE_MODIFIERS:
+            sure = False
+            continue
+        found = fit(index, word, pool)
+        if found is None:
+            sure = False
+            continue
+        pool = pool & found.regions
+        sure = sure and not found.soft
+    return pool, sure
+
+
+def by_kind(index: WorldIndex, phrase: Phrase, reading: Reading) -> Reading:
+    """`reading` of a phrase that names a kind of place, decided with the kind lexicon (module docstring).
+
+    The map's own reading stands when its rules understand what was said (a name, type or synonym-table
+    name: "the bank" for "PNC Bank", "the break room" for a lounge), and when it matched words of a name
+    ("the Kowalski shop"); the only exception is a bare kind noun that one name holds while the lexicon finds
+    other places of that kind ("the hotel" with a "Grand Hotel" and a "Holiday Inn"): then the robot asks.
+    A confident reading that only ignored the kind's words ("the grocery store" as the only store) gives way
+    to the lexicon's places, or is asked about when there are none."""
+    from clarinav.language.grounding.matching import Reading, by_quantifier
+
+    if (reading.status == "preference" or phrase.modifier_only or phrase.headless or phrase.alternatives
+            or phrase.anchor is not None or phrase.favourite_attribute is not None or phrase.clause):
+        return reading
+    words = tuple(phrase.words)
+    if not words or words in index.labels or is_designator(words[-1]):
+        return reading
+    said = kind_phrase(words)
+    if said is None:
+        return reading
+    match = places_of(index.world, said.kinds)
+    strong, sure = _filtered(index, said.modifiers, match.strong)
+    weak, _ = _filtered(index, said.modifiers, match.weak)
+    mapped = frozenset(reading.candidates) if reading.status != "unknown" else frozenset()
+    if mapped:
+        understood = bool(index.category(said.said)) or all(
+            all(w in index.name_words[r] for r in mapped) for w in said.modifiers)
+        if understood:
+            extra = match.strong - mapped - index.category(said.said)
+            if said.modifiers or reading.status != "resolved" or not extra or not index.names(said.said):
+                return reading
+            return Reading(index.sort(mapped | extra), "ambiguous")  # "the hotel": Grand Hotel or Holiday Inn?
+        if not strong:
+            return Reading(index.sort(mapped), "unknown")  # "the grocery store" read as the only store: ask
+    if strong:
+        found = index.sort(strong)
+        if not sure:  # "the fancy hotel": a word the map does not record, asked about
+            return Reading(found, "unknown")
+        return Reading(found, by_quantifier(phrase, found))
+    asked = reading.candidates if reading.status == "unknown" else ()
+    if weak:
+        return Reading(index.sort(weak) + tuple(r for r in asked if r not in weak), "unknown")
+    if asked:
+        return reading  # the map's rules already ask, naming their near misses
+    if match.strong or match.weak:  # places of the kind exist, but not with what was said: ask about them
+        return Reading(index.sort(match.strong | match.weak), "unknown")
+    return reading
