@@ -295,8 +295,8 @@ def by_kind(index: WorldIndex, phrase: Phrase, reading: Reading) -> Reading:
     if (reading.status == "preference" or phrase.modifier_only or phrase.headless or phrase.alternatives
             or phrase.anchor is not None or phrase.favourite_attribute is not None or phrase.clause):
         return reading
-    words = tuple(phrase.words)
-    if not words or words in index.labels or is_designator(words[-1]):
+    words = phrase.said or tuple(phrase.words)
+    if not words or (words in index.labels and not phrase.said) or is_designator(words[-1]):
         return reading
     said = kind_phrase(words)
     if said is None:
@@ -306,7 +306,7 @@ def by_kind(index: WorldIndex, phrase: Phrase, reading: Reading) -> Reading:
     weak, _ = _filtered(index, said.modifiers, match.weak)
     mapped = frozenset(reading.candidates) if reading.status != "unknown" else frozenset()
     if mapped:
-        understood = bool(index.category(said.said)) or all(
+        understood = bool(index.category(said.said)) or bool(said.modifiers) and all(
             all(w in index.name_words[r] for r in mapped) for w in said.modifiers)
         if understood:
             extra = match.strong - mapped - index.category(said.said)

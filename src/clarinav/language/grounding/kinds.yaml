@@ -14,9 +14,13 @@
 # Written for general places and brands of North American and British maps; no map of the data sets was
 # consulted for it.
 
+motel:
+  say: [motel, motor inn, motor lodge, motor hotel]
+  names: [motel, motor inn, motor lodge, motor hotel, motel 6, super 8, red roof, econo lodge, travelodge]
+  broader: [hotel]
 hotel:
-  say: [hotel, motel, inn, lodging, lodge, accommodation, place to stay, hostel, resort, guesthouse, guest house, b and b, bed and breakfast, bnb]
-  names: [hotel, motel, inn, suites, suite hotel, lodge, hostel, resort, guesthouse, guest house, bed and breakfast, marriott, hilton, hyatt, sheraton, westin, radisson, ramada, days inn, super 8, motel 6, best western, comfort inn, quality inn, sleep inn, hampton, doubletree, embassy suites, homewood, holiday inn, crowne plaza, intercontinental, four seasons, ritz carlton, fairfield, residence inn, springhill, la quinta, red roof, extended stay, candlewood, staybridge, wyndham, kimpton, loews, motel, travelodge, premier inn, novotel, ibis, mercure, sofitel, hotel indigo, aloft, moxy, hostelling]
+  say: [hotel, inn, lodging, lodge, accommodation, place to stay, hostel, resort, guesthouse, guest house, b and b, bed and breakfast, bnb]
+  names: [hotel, inn, suites, suite hotel, lodge, hostel, resort, guesthouse, guest house, bed and breakfast, marriott, hilton, hyatt, sheraton, westin, radisson, ramada, days inn, super 8, motel 6, best western, comfort inn, quality inn, sleep inn, hampton, doubletree, embassy suites, homewood, holiday inn, crowne plaza, intercontinental, four seasons, ritz carlton, fairfield, residence inn, springhill, la quinta, extended stay, candlewood, staybridge, wyndham, kimpton, loews, premier inn, novotel, ibis, mercure, sofitel, hotel indigo, aloft, moxy, hostelling]
   weak: [courtyard, plaza]
 apartment:
   say: [apartment, apartment building, flat, condo, condominium, apartment complex, residence, housing]
@@ -377,7 +381,7 @@ apartment amenity:
   names: [clubhouse, club house, amenity, party room, common room, residents lounge, rec room, recreation room, game room, games room]
 cemetery:
   say: [cemetery, graveyard, churchyard, burial ground, memorial park, columbarium]
-  names: [cemetery, graveyard, churchyard, burial, memorial park, columbarium, mausoleum]
+  names: [cemetery, graveyard, churchyard, burial, columbarium, mausoleum]
 landmark:
   say: [monument, memorial, statue, fountain, clock tower, tower, landmark, obelisk, arch]
   weak: [tower]

@@ -174,6 +174,7 @@ class Phrase:
     favourite_attribute: str | None = None
     possessor: bool = False
     unlisted: bool = False
+    said: tuple[str, ...] = ()  # the words of a short form read as a full name ("the hotel" -> "Grand Hotel")
 
 
 def _prefix(tokens: list[Token], i: int) -> tuple[str, int]:
@@ -507,7 +508,7 @@ def _name_part(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str
         label = next((label for label in index.by_id[region].labels if _contains(label, words)), None)
         if label is None:  # part of a type ("master bedroom"), not of a name
             continue
-        return Phrase(first=i, stop=after, quantifier=kind, words=label, plural=False)
+        return Phrase(first=i, stop=after, quantifier=kind, words=label, plural=False, said=words)
     if as_set is not None:  # "Main and 3rd", "the Lake Ave Walgreens": the name's words in another order
         end, region = as_set
         label = _unique_label(index, region)
