@@ -31,6 +31,7 @@ from clarinav.language.grounding.attachments import (
 )
 from clarinav.language.grounding.colours import colour_name
 from clarinav.language.grounding.index import WorldIndex, is_designator
+from clarinav.language.grounding.kinds import bare_kind_end
 from clarinav.language.grounding.short_names import name_set_end
 from clarinav.language.grounding.tokens import Token
 from clarinav.language.grounding.unlisted import unlisted_name_end, unlisted_place_end, unplaced_spans
@@ -174,6 +175,7 @@ class Phrase:
     favourite_attribute: str | None = None
     possessor: bool = False
     unlisted: bool = False
+    said: tuple[str, ...] = ()  # the words of a short form read as a full name ("the hotel" -> "Grand Hotel")
 
 
 def _prefix(tokens: list[Token], i: int) -> tuple[str, int]:
@@ -301,6 +303,7 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
         return (
             _modifier_phrase(index, tokens, i, j, kind)
             or _name_part(index, tokens, i, j, kind)
+            or _bare_kind(tokens, i, j, kind)
             or _headless(index, tokens, i)
             or _unlisted(index, tokens, i, j, kind)
         )
@@ -512,7 +515,7 @@ def _name_part(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str
         label = next((label for label in index.by_id[region].labels if _contains(label, words)), None)
         if label is None:  # part of a type ("master bedroom"), not of a name
             continue
-        return Phrase(first=i, stop=after, quantifier=kind, words=label, plural=False)
+        return Phrase(first=i, stop=after, quantifier=kind, words=label, plural=False, said=words)
     if as_set is not None:  # "Main and 3rd", "the Lake Ave Walgreens": the name's words in another order
         end, region = as_set
         label = _unique_label(index, region)
@@ -610,6 +613,18 @@ def _headless(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
         clause=tuple(tokens[i:stop]),
         headless=True,
     )
+
+
+def _bare_kind(tokens: list[Token], i: int, j: int, kind: str) -> Phrase | None:
+    """ "go to security", "head to baggage claim", "avoid admissions": what people call a kind of place
+    (`kinds.bare_kind_end`), without a determiner, right after a word that puts a place next."""
+    if kind != "bare" or i == 0 or tokens[i - 1].lower not in BARE_PLACE_CUES or tokens[i].boundary_before:
+        return None
+    end = bare_kind_end(tokens, j)
+    if end == j:
+        return None
+    words = tuple(t.norm for t in tokens[j:end])
+    return Phrase(first=i, stop=end, quantifier="definite", words=words, plural=False)
 
 
 def _unlisted(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str) -> Phrase | None:
