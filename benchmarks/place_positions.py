@@ -5,8 +5,9 @@ and short forms), then with one role at a time filled by a short form the map do
 
     .venv/bin/python benchmarks/place_positions.py [--details out.jsonl] [--seed 0]
 
-An answer *drops a place* when it is returned although its formula leaves out a place the sentence names:
-every answer to a sentence naming an unknown place does, since that place has no region. A sentence with an
+An answer *drops a place* when it is returned although its formula leaves out a place the sentence names
+(for a sentence naming an unknown place: when it has no region for it; one that reads the unknown words as
+some other region of the map is a guess, counted wrong). A sentence with an
 unknown place is right when the translator refuses and the grounding reports that place as unknown (the dialog
 asks about it); a sentence whose places are all on the map is right when the formula is equivalent to the
 gold one under Spot. A self-correction is right when the place taken back is neither kept nor asked about.
@@ -135,7 +136,10 @@ def main() -> int:
                     asked = any(m.status == "unknown" and unknown.lower() in text[m.start:m.end].lower()
                                 or text[m.start:m.end].lower() in unknown.lower() and m.status == "unknown"
                                 for m in mentions)
-                    outcome = "dropped" if answer else ("right" if asked else "refused")
+                    regions = set(answer.formula.atoms()) & {r.id for r in world.regions} if answer else set()
+                    guessed = answer is not None and set(gold.values()) <= regions and len(regions) > len(
+                        set(gold.values()))  # the unknown words read as some region of the map: a guess
+                    outcome = ("wrong" if guessed else "dropped") if answer else ("right" if asked else "refused")
                 else:
                     atoms = set(answer.formula.atoms()) if answer else set()
                     named = set(gold.values())

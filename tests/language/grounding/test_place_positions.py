@@ -25,9 +25,9 @@ def statuses(text: str, world=STATION) -> list[tuple[str, str]]:
     ("patrol Marlow Bookshop and the chemist forever", "the chemist"),
     ("visit security, Quayside Taxi Stand and track 9", "security"),
     ("Visit Marlow Bookshop, security and track 9.", "security"),
-    ("Quayside Taxi Stand, the kiosk and Marlow Bookshop should never be visited.", "the kiosk"),
-    ("Once the kiosk is reached, go to Marlow Bookshop.", "the kiosk"),
-    ("stay in the lounge until you reach Quayside Taxi Stand", "the lounge"),
+    ("Quayside Taxi Stand, the cloakroom and Marlow Bookshop should never be visited.", "the cloakroom"),
+    ("Once the arcade is reached, go to Marlow Bookshop.", "the arcade"),
+    ("stay in the cloakroom until you reach Quayside Taxi Stand", "the cloakroom"),
     ("Stay in Quayside Taxi Stand until the arcade.", "the arcade"),
     ("First, Pier 3. After that, the cloakroom. Finish at Marlow Bookshop.", "the cloakroom"),
     ("Go to Marlow Bookshop, then finish at the cloakroom.", "the cloakroom"),
@@ -46,7 +46,7 @@ def test_an_unknown_place_in_a_place_position_is_an_unknown_mention(text: str, u
 @pytest.mark.parametrize("text, unknown", [
     ("patrol the ER and Lab A14", "the ER"),
     ("visit Lab B3 and Lab A14", "Lab B3"),
-    ("Lab A14 and radiology should never be visited", "radiology"),
+    ("Lab A14 and admissions should never be visited", "admissions"),
 ])
 def test_codes_and_capitals_are_places_too(text: str, unknown: str) -> None:
     assert (unknown, "unknown") in statuses(text, CLINIC)
@@ -80,7 +80,7 @@ def test_words_that_are_no_place_stay_out(text: str) -> None:
     ("patrol Quayside Taxi Stand and, um, P9 — wait, no, Pier 3", ["Quayside Taxi Stand", "Pier 3"]),
     ("go to Marlow Bookshop, no, Pier 3", ["Pier 3"]),
     ("avoid Marlow Bookshop, sorry, Pier 3", ["Pier 3"]),
-    ("Go to the kiosk — I mean Pier 3 — and then Marlow Bookshop.", ["Pier 3", "Marlow Bookshop"]),
+    ("Go to the arcade — I mean Pier 3 — and then Marlow Bookshop.", ["Pier 3", "Marlow Bookshop"]),
 ])
 def test_a_place_taken_back_is_no_mention(text: str, kept: list[str]) -> None:
     grounding = ground(text, STATION)

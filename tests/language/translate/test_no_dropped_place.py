@@ -20,19 +20,19 @@ STATION_PATH = ROOT / "data" / "place_positions" / "harbor_central.yaml"
 STATION = load_world(STATION_PATH)
 
 UNKNOWN_IN_EVERY_ROLE = [
-    ("Patrol Marlow Bookshop, the kiosk and Pier 3 forever.", "the kiosk"),
+    ("Patrol Marlow Bookshop, the chemist and Pier 3 forever.", "the chemist"),
     ("keep visiting security and the bookshop", "security"),
     ("Visit Pier 3, then Gate B12, then Marlow Bookshop.", "Gate B12"),
     ("First, the cloakroom. After that, Pier 3. Finish at Marlow Bookshop.", "the cloakroom"),
     ("Go to Marlow Bookshop, but only after you've been to the arcade.", "the arcade"),
     ("Stay out of P9 until you reach Marlow Bookshop.", "P9"),
     ("Marlow Bookshop and the chemist should never be visited.", "the chemist"),
-    ("Once you reach the lounge, never go to Pier 3 again.", "the lounge"),
+    ("Once you reach the newsagent, never go to Pier 3 again.", "the newsagent"),
     ("once u go to Pier 3 dont go to the newsagent after that", "the newsagent"),
     ("Visit Lost & Found at least three times.", "Lost & Found"),
-    ("Whenever you visit the kiosk, go to Marlow Bookshop afterwards.", "the kiosk"),
+    ("Whenever you visit the cloakroom, go to Marlow Bookshop afterwards.", "the cloakroom"),
     ("As soon as you reach Pier 3, go to platform #6 at the next step.", "platform #6"),
-    ("Stay in the lounge until you reach Marlow Bookshop.", "the lounge"),
+    ("Stay in the arcade until you reach Marlow Bookshop.", "the arcade"),
     ("Wait in Marlow Bookshop until the arcade.", "the arcade"),
     ("Go to Pier 3 first. After that, keep visiting Marlow Bookshop and security.", "security"),
 ]
@@ -52,7 +52,7 @@ def test_the_cli_refuses_with_exit_3_and_the_reason(capsys: pytest.CaptureFixtur
 
 
 @pytest.mark.parametrize("text, kept, gone", [
-    ("Go to the kiosk — no wait, Pier 3 — and then Marlow Bookshop.", ["pier", "marlow"], "kiosk"),
+    ("Go to the cloakroom — no wait, Pier 3 — and then Marlow Bookshop.", ["pier", "marlow"], "cloakroom"),
     ("patrol Marlow Bookshop and, um, Quayside Taxi Stand — wait, no, Pier 3", ["pier", "marlow"], "taxi"),
 ])
 def test_a_place_taken_back_is_neither_kept_nor_asked_about(text: str, kept: list[str], gone: str) -> None:
@@ -79,6 +79,6 @@ def test_any_translator_that_drops_a_place_is_refused() -> None:
 
 
 def test_any_translator_is_refused_on_a_place_the_map_lacks() -> None:
-    answer = _ForgetfulTranslator().translate("go to Marlow Bookshop and then the kiosk", STATION)
-    with pytest.raises(TranslationError, match="no region called 'the kiosk'"):
-        checked(answer, "go to Marlow Bookshop and then the kiosk", STATION)
+    answer = _ForgetfulTranslator().translate("go to Marlow Bookshop and then the cloakroom", STATION)
+    with pytest.raises(TranslationError, match="no region called 'the cloakroom'"):
+        checked(answer, "go to Marlow Bookshop and then the cloakroom", STATION)

@@ -212,7 +212,7 @@ _SEQUENCE_WORDS = frozenset({"then", "next", "finally", "lastly", "afterwards", 
 _POSITION_CUES = _PLACE_OBJECT_CUES | frozenset({
     "patrol", "patrols", "patrolling", "guard", "guarding", "monitor", "monitoring", "inspect", "tour",
     "circle", "frequent", "survey", "revisit", "until", "till", "leave", "leaving", "exit", "exiting", "past",
-    "reached", "entered", "visited", "avoided", "onto",
+    "reached", "entered", "visited", "avoided", "onto", "round", "around",
 })
 # "finish at X", "wait at X": "at" after these names a place; elsewhere it is "at least", "at any point"...
 _AT_VERBS = frozenset({"arrive", "arriving", "stop", "stopping", "wait", "waiting", "stay", "staying", "remain",
@@ -316,7 +316,8 @@ def _predicate_follows(tokens: list[Token], stop: int) -> bool:
             return False
         if tokens[m].lower in _PLACE_PREDICATES:
             said = {t.lower for t in tokens[stop:m]}
-            return m > stop and not ({"has", "have"} & said and "been" not in said)  # "the robot has reached"
+            active = {"has", "have"} & said and not {"be", "been", "is", "are", "get", "gets"} & said
+            return m > stop and not active  # "the robot has reached the lab"; not "X has to be visited"
         if tokens[m].lower not in _AUXILIARIES and not tokens[m].lower.endswith("n't"):
             return False
     return False
@@ -378,6 +379,8 @@ def _extent(index: WorldIndex, tokens: list[Token], k: int, taken: set[int]) -> 
         return None
     if tuple(words) == index.world_words or _PREFERENCE_WORDS & set(words) or words[-1] in _AGENTS:
         return None
+    if j == k and not proper and len(span) > 2:
+        return None  # "make sure platform 6": a bare lower-case name is short
     if j == k and not any(t.raw[:1].isupper() or any(c.isdigit() for c in t.raw) for t in span):
         if len(span) > 2 or words[0] in _ACTIVITIES | _VERBS or any(w.endswith(("ing", "ed")) for w in words):
             return None
@@ -394,41 +397,46 @@ def unplaced_spans(index: WorldIndex, tokens: list[Token],
     (token ranges) covers, in text order: the chunker reads it as a name or an unknown place, so no place
     the sentence names is dropped (see the module doc)."""
     taken = {t for first, stop in found for t in range(first, stop)}
+    pending = list(_candidates(index, tokens, taken))
     places = list(found)
     extra: list[tuple[int, int, int]] = []
-    for _ in range(len(tokens)):
-        found_one = next((span for span in _candidates(index, tokens, taken)
-                          if _in_place_position(tokens, span, places)), None)
+    while True:  # a list is read member by member: "X, left luggage, and Smith & Sons" from X on
+        others = [(k, stop) for k, _, stop in pending]
+        found_one = next((span for span in pending if _in_place_position(tokens, span, places, others)), None)
         if found_one is None:
-            break
+            return sorted(extra)
+        pending.remove(found_one)
         extra.append(found_one)
         places.append((found_one[0], found_one[2]))
-        taken |= set(range(found_one[0], found_one[2]))
-    return sorted(extra)
 
 
 def _candidates(index: WorldIndex, tokens: list[Token], taken: set[int]) -> Iterator[tuple[int, int, int]]:
-    for k in range(len(tokens)):
-        inside = k > 0 and not _broken(tokens, k - 1, k) and (
-            k - 1 in taken or tokens[k - 1].lower == "the" or _name_token(tokens[k - 1]))
-        if k in taken or inside:
+    """The noun phrases no phrase covers, left to right, none inside another."""
+    k = 0
+    while k < len(tokens):
+        inside = k > 0 and not _broken(tokens, k - 1, k) and (k - 1 in taken or tokens[k - 1].lower == "the")
+        extent = None if k in taken or inside else _extent(index, tokens, k, taken)
+        if extent is None:
+            k += 1
             continue
-        extent = _extent(index, tokens, k, taken)
-        if extent is not None:
-            yield k, *extent
+        yield k, *extent
+        k = extent[1]
 
 
-def _in_place_position(tokens: list[Token], span: tuple[int, int, int], places: list[tuple[int, int]]) -> bool:
+def _in_place_position(tokens: list[Token], span: tuple[int, int, int], places: list[tuple[int, int]],
+                       others: list[tuple[int, int]]) -> bool:
     """Whether the phrase stands where a place goes (see the module doc). A bare lower-case word is a place
-    in a list only between two places, or after "and" / "or" / "then" at the end of the sentence or clause
-    ("visit the deli and security"): "the library, cheers", "then crash in the bedroom" are no places."""
+    in a list only after a place and before another list member (`others`: the phrases not read yet), or
+    after "and" / "or" / "then" at the end of the sentence or clause ("visit the deli and security"): "the
+    library, cheers", "then crash in the bedroom" are no places."""
     k, j, stop = span
     before = any(end <= k and _list_link(tokens, end, k) for _, end in places)
     after = any(start >= stop and _list_link(tokens, stop, start) for start, _ in places)
     subject = (k == 0 or tokens[k].boundary_before or tokens[k - 1].lower in _CLAUSE_OPENERS) and (
         _predicate_follows(tokens, stop))
-    if j == k and not _proper_word(tokens[k]):
-        listed = (before and after) or (before and _joined(tokens, k) and _clause_ends(tokens, stop))
+    if j == k and not any(_proper_word(t) for t in tokens[j:stop]):
+        member_after = after or any(start >= stop and _list_link(tokens, stop, start) for start, _ in others)
+        listed = (before and member_after) or (before and _joined(tokens, k) and _clause_ends(tokens, stop))
         return listed or subject or _verb_cued(tokens, k, stop)
     listed = _item_ends(tokens, stop) and (before or after)
     return listed or subject or _verb_cued(tokens, k, stop) or _sequence_cued(tokens, k)
