@@ -203,7 +203,8 @@ def _left_out(reading: Reading, pool: set[str]) -> set[str] | None:
 
 
 def subtract_exceptions(tokens: list[Token], settled: list[Settled]) -> list[Settled]:
-    """ "all the bedrooms except the main bedroom", "every room but not the kitchen or the den": a set of places
+    """ "all the bedrooms except the main bedroom", "every room but not the kitchen or the den", "any room but the
+    kitchen" (one of the rest): a set of places
     without the places it leaves out is a mention of the rest; the places left out are no mention (the
     sentence neither sends the robot there nor forbids them), and the mention spans them ("every bedroom
     except Kai's" is one mention)."""
@@ -212,7 +213,7 @@ def subtract_exceptions(tokens: list[Token], settled: list[Settled]) -> list[Set
     while k < len(settled):
         phrase, reading = settled[k]
         m, pool = k + 1, set(reading.candidates)
-        if reading.status == "collective" and m < len(settled) and _exception_cue(tokens, phrase.stop, settled[m][0].first):
+        if reading.status in ("collective", "any") and m < len(settled) and _exception_cue(tokens, phrase.stop, settled[m][0].first):
             while m < len(settled):
                 gone = _left_out(settled[m][1], pool)
                 if gone is None or gone == pool:
@@ -224,7 +225,7 @@ def subtract_exceptions(tokens: list[Token], settled: list[Settled]) -> list[Set
         if m > k + 1 and pool != set(reading.candidates):
             rest = tuple(r for r in reading.candidates if r in pool)
             phrase = replace(phrase, stop=settled[m - 1][0].stop)  # the mention spans its exceptions
-            out.append((phrase, Reading(rest, "resolved" if len(rest) == 1 else "collective", reading.preference_key)))
+            out.append((phrase, Reading(rest, "resolved" if len(rest) == 1 else reading.status, reading.preference_key)))
             k = m
             continue
         out.append((phrase, reading))

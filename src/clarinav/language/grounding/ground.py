@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from clarinav.language.grounding.access import enterable_only
+from clarinav.language.grounding.corrections import without_retractions
 from clarinav.language.grounding.designators import distribute
 from clarinav.language.grounding.discourse import (
     drop_back_references,
@@ -23,20 +24,26 @@ from clarinav.world import World
 
 
 def ground(text: str, world: World) -> Grounding:
-    """Ground every referring expression of `text` against `world` (see docs/grounding.md)."""
+    """Ground every referring expression of `text` against `world` (see docs/grounding.md); words a
+    self-correction takes back ("the pink — sorry, the blue room") are not read (corrections.py)."""
     index = index_of(world)
-    tokens = distribute(index, index.canonical(tokenize(text)), text)
+    said = without_retractions(text)
+    tokens = distribute(index, index.canonical(tokenize(said)), said)
     who = speaker(index, tokens)
     settled: list[tuple[Phrase, Reading]] = []
     for phrase in find_phrases(index, tokens):
         if settled and phrase.first < settled[-1][0].stop:
             continue
-        settled.append(settle(index, with_context(index, phrase, settled, who)))
-    settled = drop_list_references(index, merge_located(index, tokens, text, settled))
+        read = settle(index, with_context(index, phrase, settled, who))
+        if read[1].status == "unknown" and read[0] != phrase:  # "the kitchen, then the blue ones": no blue
+            alone = settle(index, phrase)  # kitchen, so "ones" are places of any kind
+            read = alone if alone[1].status != "unknown" else read
+        settled.append(read)
+    settled = drop_list_references(index, merge_located(index, tokens, said, settled))
     settled = drop_back_references(index, tokens, subtract_exceptions(tokens, link(tokens, settled)))
     phrases = [phrase for phrase, _ in settled]
     mentions = []
-    for (phrase, reading), negated in zip(settled, negated_flags(tokens, phrases, text)):
+    for (phrase, reading), negated in zip(settled, negated_flags(tokens, phrases, said)):
         start, end = tokens[phrase.first].start, tokens[phrase.stop - 1].end
         mention = Mention(
             text=text[start:end],

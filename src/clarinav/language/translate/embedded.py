@@ -23,6 +23,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
+from clarinav.language.translate.framing import reframe
 from clarinav.language.translate.lifting import LiftedInstruction, fill, lift_instruction
 from clarinav.language.translate.negation import as_avoidance, negated_slots, unread_negations
 from clarinav.language.translate.parser import avoided_places, parse_lifted
@@ -205,7 +206,10 @@ class EmbeddedTranslator:
         raise TranslationError(f"could not understand the instruction '{text}'{why}", self._best_guess(lifted, world))
 
     def _lift(self, text: str, world: World, grounding: Grounding | None) -> LiftedInstruction:
-        return lift_instruction(text, world, grounding=grounding)
+        """The lifted sentence with its framing said plainly (framing.py: "if you haven't been to ph0, don't
+        go into ph1" is read, and checked, as "don't go into ph1 until you have been to ph0")."""
+        lifted = lift_instruction(text, world, grounding=grounding)
+        return replace(lifted, lifted=reframe(lifted.lifted))
 
     def _probabilities(self, lifted: str) -> dict[str, float]:
         """The mission model's reading probabilities of a lifted sentence ({} without the model, or when the

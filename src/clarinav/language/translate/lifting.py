@@ -14,6 +14,7 @@ import re
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING, Literal
 
+from clarinav.language.grounding.corrections import without_retractions
 from clarinav.language.text import negates_description, normalise_text
 from clarinav.language.translate.types import TranslationError
 
@@ -63,6 +64,7 @@ def lift_instruction(text: str, world: World, skip_unknown: bool = False,
 
     if grounding is None or grounding.text != text:
         grounding = ground(text, world)
+    said = without_retractions(text)  # the words a self-correction takes back, blanked as grounding does
     problems: list[str] = []
     slots: list[Slot] = []
     pieces: list[str] = []
@@ -87,12 +89,12 @@ def lift_instruction(text: str, world: World, skip_unknown: bool = False,
             slots.append(Slot(token=token, text=mention.text, ids=ids, mode=mode, negated=negated))
         elif same.negated and not negated:
             slots[slots.index(same)] = replace(same, negated=False)
-        pieces.append(text[cursor:mention.start])
+        pieces.append(said[cursor:mention.start])
         pieces.append(f" {words.format(token) if words else token} ")
         cursor = mention.end - _trailing_count(mention.text, ids, world)
     if problems and not (skip_unknown and slots):
         raise TranslationError("; ".join(problems))
-    pieces.append(text[cursor:])
+    pieces.append(said[cursor:])
     lifted = ARROW.sub(" then ", "".join(pieces))
     return LiftedInstruction(text=text, lifted=" ".join(lifted.split()), slots=tuple(slots))
 

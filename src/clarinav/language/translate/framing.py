@@ -1,0 +1,104 @@
+"""Framing said around a task, rewritten into the plain wording every reader of a lifted sentence knows.
+
+People wrap a task in words that are not the task: a polite request ("I'd be grateful if at some point you
+could stop by ph0"), an order framed by its ends ("your final destination is ph0, but visit ph1 first",
+"before anything else, go to ph0"), idioms with a negation word that negate nothing ("last but not least
+ph2", "not only ph0 but also ph1"), a condition said before its rule ("if you haven't been to ph0, don't go
+into ph1", "unless you've visited ph0, stay out of ph1"). The grammar, the cue rules and the learned mission
+model read the plain forms ("visit ph1 first, then finally ph0", "don't go into ph1 until you have been to
+ph0"), so the translator reads `reframe(lifted)` instead of learning each wrapping; a rewrite never adds,
+drops or reorders a place except as the framing says.
+
+Rules, not a model: each frame is a closed class of phrasings, and a rewrite is checked by the same final
+validation as any reading (every grounded place kept, every negated place kept out of).
+"""
+
+from __future__ import annotations
+
+import re
+
+_PH = r"ph\d+"
+_SUBJECT = r"(?:you|we|it|the robot)"
+# A polite request around the task: "I'd be grateful if ... you could", "it would be lovely if you would".
+_REQUEST = re.compile(
+    r"\b(?:i(?:'d| would| d)|we(?:'d| would| d)) (?:be |really |very |so |truly |most |much |greatly )*"
+    r"(?:grateful|thankful|obliged|happy|glad|delighted|appreciate it|love it|like it)"
+    r"|\bit would (?:be|mean) (?:\w+ ){0,3}?(?:great|nice|wonderful|lovely|helpful|good|fantastic|amazing|awesome"
+    r"|perfect|brilliant|a lot|a great deal|the world)(?: to me| to us)?", re.IGNORECASE)
+_REQUESTED = re.compile(r"\b(?:if|when)\b(?P<between>[^.;]*?)\b(?:you|the robot) (?:could|would|can|might)"
+                        r"(?: (?:please|kindly|possibly|maybe|perhaps))?\b", re.IGNORECASE)
+_REQUEST_END = re.compile(r",? (?:that|it) would be (?:\w+ ){0,2}?(?:great|nice|wonderful|lovely|helpful|good"
+                          r"|fantastic|amazing|awesome|perfect|brilliant|appreciated)\b", re.IGNORECASE)
+# "If you could find the time to make your way to ph0, that would be lovely."
+_IF_COULD = re.compile(r"^\s*if (?:you|the robot) (?:could|would|can)(?: please| kindly)?"
+                       r"(?: (?:find|take|spare) (?:the |a )?(?:time|moment|minute|second) to)?\b", re.IGNORECASE)
+
+# Order framed by its first step.
+_FIRST = re.compile(r"\b(?:before (?:anything|everything) else|first things first|first and foremost|first off"
+                    r"|to begin with|for starters|first up|to kick things off|to kick off)\b", re.IGNORECASE)
+# Idioms with a negation word that negate nothing.
+_LAST = re.compile(r"\b(?:and )?last but (?:not|by no means) least\b", re.IGNORECASE)
+_NOT_ONLY = re.compile(rf"\bnot (?:only|just|merely|simply) ({_PH}(?: (?:and|or|,) {_PH})*)\s*,?\s*but (?:also )?",
+                       re.IGNORECASE)
+_NO_TROUBLE = re.compile(r"\b(?:if (?:it|that|this) (?:is|'s|s) (?:not|n't) (?:too much |a )?(?:trouble|bother|problem)"
+                         r"|if (?:it|that|this) (?:is|'s|s) no (?:trouble|bother|problem)|if you (?:do not|don't|don t) mind)"
+                         r"\s*,?\s*", re.IGNORECASE)
+# "your final destination is ph0, but visit ph1 first": the end said first is moved to the end.
+_FINAL_FIRST = re.compile(rf"^\s*(?:and )?(?:your|the) (?:final|last|ultimate) (?:stop|destination|port of call)"
+                          rf" (?:is|should be|will be|must be|:) (?:the )?({_PH})\s*[,;.]?\s*(?:but|and|though|however)?"
+                          rf"\s*(?P<rest>.*\b{_PH}\b.*?)\s*[.!]?\s*$", re.IGNORECASE)
+_BEFORE_THAT = re.compile(r"\b(?:before (?:that|then|this)|first)\b\s*,?\s*", re.IGNORECASE)
+
+# A condition on the past said before its rule: "if you haven't been to ph0, don't go into ph1".
+_NOT_YET = (rf"(?:if|as long as|so long as|while|whilst|when) {_SUBJECT}? ?(?:have |has |had |did |do |'ve )?"
+            rf"(?:not|never|n't|n t|haven't|haven t|hasn't|hasn t|didn't|didn t) (?:yet |even |already )?"
+            rf"(?:been (?:to|in|at|into|inside)|visited|reached|seen|gone (?:to|into)|got (?:to|into)|made it (?:to|into)"
+            rf"|entered|checked|stopped (?:by|at)|passed through|hit)")
+_UNLESS = (rf"(?:unless|until) {_SUBJECT}? ?(?:have |has |'ve |ve |already |first )*"
+           rf"(?:been (?:to|in|at|into|inside)|visited|reached|seen|gone (?:to|into)|got (?:to|into)|made it (?:to|into)"
+           rf"|entered|checked|stopped (?:by|at)|passed through|hit|visit|reach|see|go to|get to)")
+_CONDITION_FIRST = re.compile(rf"^\s*(?:please |and |also |but )?(?:{_NOT_YET}|{_UNLESS}) (?:the )?({_PH})"
+                              rf"(?: yet| first| already)?\s*,?\s*(?:then )?(?P<rule>[^.;]*?)\s*(?P<end>[.!]?)\s*$",
+                              re.IGNORECASE)
+_PROHIBITION = re.compile(r"\b(?:don't|dont|don t|do not|never|not|avoid|stay (?:out of|away from|clear of)"
+                          r"|keep (?:out of|away from|clear of|off)|steer clear of|no|can't|cannot|can t|may not"
+                          r"|must not|mustn't|shouldn't|should not)\b", re.IGNORECASE)
+
+
+def _reframe_request(lifted: str) -> str:
+    frame = _REQUEST.search(lifted)
+    if frame is not None:
+        asked = _REQUESTED.search(lifted, frame.end())
+        if asked is not None and not re.search(r"[.;!?]", lifted[frame.end():asked.start()]):
+            between = asked.group("between").strip(" ,")
+            lifted = f"{lifted[:frame.start()]}{between + ' ' if between else ''}{lifted[asked.end():]}"
+    if _IF_COULD.search(lifted) and _REQUEST_END.search(lifted):
+        lifted = _REQUEST_END.sub("", _IF_COULD.sub("", lifted, count=1), count=1)
+    return lifted
+
+
+def _reframe_condition(lifted: str) -> str:
+    condition = _CONDITION_FIRST.match(lifted)
+    if condition is None or not _PROHIBITION.search(condition.group("rule")) or re.search(
+            rf"\b{condition.group(1)}\b", condition.group("rule")):
+        return lifted
+    return f"{condition.group('rule')} until you have been to {condition.group(1)}{condition.group('end')}"
+
+
+def _reframe_final(lifted: str) -> str:
+    final = _FINAL_FIRST.match(lifted)
+    if final is None:
+        return lifted
+    rest = _BEFORE_THAT.sub("", final.group("rest")).strip(" ,;")
+    return f"{rest} , then finally go to {final.group(1)}"
+
+
+def reframe(lifted: str) -> str:
+    """The lifted sentence with its framing said plainly (module doc); unchanged when it has none."""
+    reframed = _reframe_request(_NO_TROUBLE.sub("", lifted))
+    reframed = _FIRST.sub("first", reframed)
+    reframed = _LAST.sub("and finally", reframed)
+    reframed = _NOT_ONLY.sub(lambda m: f"{m.group(1)} and ", reframed)
+    reframed = _reframe_final(reframed)
+    reframed = _reframe_condition(reframed)
+    return " ".join(reframed.split())
