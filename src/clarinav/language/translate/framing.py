@@ -3,11 +3,11 @@
 People wrap a task in words that are not the task: a polite request ("I'd be grateful if at some point you
 could stop by ph0"), an order framed by its ends ("your final destination is ph0, but visit ph1 first",
 "before anything else, go to ph0"), idioms with a negation word that negate nothing ("last but not least
-ph2", "not only ph0 but also ph1"), a condition said before its rule ("if you haven't been to ph0, don't go
-into ph1", "unless you've visited ph0, stay out of ph1"). The grammar, the cue rules and the learned mission
-model read the plain forms ("visit ph1 first, then finally ph0", "don't go into ph1 until you have been to
-ph0"), so the translator reads `reframe(lifted)` instead of learning each wrapping; a rewrite never adds,
-drops or reorders a place except as the framing says.
+ph2", "not only ph0 but also ph1") or that mean "avoid" ("don't bother with ph0"), a condition said before
+its rule ("if you haven't been to ph0, don't go into ph1", "unless you've visited ph0, stay out of ph1").
+The grammar, the cue rules and the learned mission model read the plain forms ("visit ph1, then finally go
+to ph0", "don't go into ph1 until you have been to ph0"), so the translator reads `reframe(lifted)` instead
+of learning each wrapping; a rewrite never adds, drops or reorders a place except as the framing says.
 
 Rules, not a model: each frame is a closed class of phrasings, and a rewrite is checked by the same final
 validation as any reading (every grounded place kept, every negated place kept out of).
@@ -36,6 +36,9 @@ _IF_COULD = re.compile(r"^\s*if (?:you|the robot) (?:could|would|can)(?: please|
 # Order framed by its first step.
 _FIRST = re.compile(r"\b(?:before (?:anything|everything) else|first things first|first and foremost|first off"
                     r"|to begin with|for starters|first up|to kick things off|to kick off)\b", re.IGNORECASE)
+# Idioms of skipping a place: "don't bother with ph0" is "avoid ph0".
+_NO_BOTHER = re.compile(r"\b(?:don't|dont|don t|do not|no need to|needn't|needn t) (?:even )?bother(?: with| going to"
+                        r"| visiting| checking(?: out)?| about| stopping (?:by|at))?\b", re.IGNORECASE)
 # Idioms with a negation word that negate nothing.
 _LAST = re.compile(r"\b(?:and )?last but (?:not|by no means) least\b", re.IGNORECASE)
 _NOT_ONLY = re.compile(rf"\bnot (?:only|just|merely|simply) ({_PH}(?: (?:and|or|,) {_PH})*)\s*,?\s*but (?:also )?",
@@ -97,6 +100,7 @@ def reframe(lifted: str) -> str:
     """The lifted sentence with its framing said plainly (module doc); unchanged when it has none."""
     reframed = _reframe_request(_NO_TROUBLE.sub("", lifted))
     reframed = _FIRST.sub("first", reframed)
+    reframed = _NO_BOTHER.sub("avoid", reframed)
     reframed = _LAST.sub("and finally", reframed)
     reframed = _NOT_ONLY.sub(lambda m: f"{m.group(1)} and ", reframed)
     reframed = _reframe_final(reframed)
