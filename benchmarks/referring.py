@@ -32,7 +32,7 @@ from clarinav.language.ambiguity import AmbiguityDetector
 from clarinav.language.grounding import colours
 from clarinav.language.grounding.colours import colour_name, contradicts, family
 from clarinav.language.grounding.index import index_of
-from clarinav.language.grounding.tokens import tokenize
+from clarinav.language.text import tokenize
 from clarinav.language.grounding.vocabulary import SIZE_WORD
 from clarinav.language.translate import translate
 from clarinav.world import World, load_world

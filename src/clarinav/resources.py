@@ -69,7 +69,7 @@ def find_world(name_or_path: str | os.PathLike[str]) -> Path:
 
 def source_digest(packages: tuple[str, ...]) -> hashlib._Hash:
     """A running hash of clarinav's version, the library versions a pickled model depends on, and the code of
-    `packages` (folders or modules of clarinav, e.g. "language/grounding", "language/text.py"): a model cache
+    `packages` (folders or modules of clarinav, e.g. "language/grounding", "language/text"): a model cache
     keyed by it is rebuilt exactly when that code, scikit-learn or NumPy changes, and a pickle from another
     version is never loaded."""
     import numpy

@@ -13,7 +13,7 @@ from clarinav.llm.stub import StubLLMServer
 
 pytest.importorskip("openai")
 
-ROOM = Issue("clarify", "the room", 6, 14, ("red_room", "green_room", "blue_room"), "ambiguous")
+ROOM = Issue("clarify", "the room", 6, 14, ("red_room", "green_room", "blue_room"), "ambiguous", head="room")
 TEXT = "Go to the room and then pass by the red room, but never enter the blue room"
 
 

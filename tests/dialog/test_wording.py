@@ -6,7 +6,8 @@ import pytest
 
 from clarinav.dialog.answers import read_region_answer, read_yes_no
 from clarinav.dialog.issues import Issue
-from clarinav.dialog.wording import clarify_question, embedded_rewrite, head_phrase, preference_question
+from clarinav.dialog.phrases import head_phrase
+from clarinav.dialog.wording import clarify_question, embedded_rewrite, preference_question
 
 
 @pytest.mark.parametrize("span, head", [("the room", "room"), ("the meeting room", "meeting room"),
@@ -16,7 +17,8 @@ def test_head_phrase(span, head):
 
 
 def test_question_quotes_a_long_phrase(worlds):
-    issue = Issue("clarify", "the room where we had the meeting", 6, 39, ("red_room", "green_room"), "ambiguous")
+    issue = Issue("clarify", "the room where we had the meeting", 6, 39, ("red_room", "green_room"), "ambiguous",
+                  head="room")
     assert clarify_question(issue, worlds["paper"]).text == (
         "Which room do you mean by 'the room where we had the meeting': the red room or the green room?")
 
@@ -42,7 +44,7 @@ def test_rewrite_replaces_the_span_and_adds_to_before_there(worlds):
     issue = Issue("clarify", "there", 3, 8, ("kitchen", "garden"), "ambiguous")
     assert embedded_rewrite(text, issue, ("kitchen",), worlds["house"]) == "Go to the kitchen and pick up the tray"
     text = "The room is where you go"
-    issue = Issue("clarify", "The room", 0, 8, ("red_room", "blue_room"), "ambiguous")
+    issue = Issue("clarify", "The room", 0, 8, ("red_room", "blue_room"), "ambiguous", head="room")
     assert embedded_rewrite(text, issue, ("red_room",), worlds["paper"]).startswith("The red room is")
 
 

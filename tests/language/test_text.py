@@ -32,7 +32,7 @@ def test_word_forms():
 @pytest.mark.parametrize("contraction", ["isn't", "isn t", "isnt", "doesn’t", "doesnt", "don't", "dont", "can't",
                                          "cant", "can t", "won't", "wont", "shouldn't", "shouldnt"])
 def test_both_tokenisers_read_a_contraction_as_a_negation(contraction):
-    from clarinav.language.grounding.tokens import tokenize
+    from clarinav.language.text import tokenize
 
     text = f"you {contraction} enter the lab"
     words, norms = normalise_text(text).split(), [token.norm for token in tokenize(text)]
@@ -100,3 +100,27 @@ def test_negation_at_a_position():
 )
 def test_yes_no(answer, expected):
     assert read_yes_no(answer) is expected
+
+
+@pytest.mark.parametrize(
+    ("text", "sentence"),
+    [("Isn't it Ana's?", "is not it ana s ."), ("go to St. Brendan's, then the drop-off", "go to st brendan s , then the drop off"),
+     ("H&M #3 — “quoted”", "h m 3 quoted"), ("O'Toole's; then P.S. 118!", "otoole s . then p s 118 ."),
+     ("can t go, cant go, won t", "cannot go , cannot go , will not")],
+)
+def test_the_sentence_is_the_tokens_said_words(text, sentence):
+    """`normalise_text` is `tokenize`'s words as said, with the sentence marks between them: one tokenizer."""
+    from clarinav.language.text import tokenize
+
+    assert normalise_text(text) == sentence
+    assert [w for t in tokenize(text) for w in t.said] == [w for w in sentence.split() if w not in ",."]
+
+
+@pytest.mark.parametrize("text", ["the lab isn't open", "the lab isn t open", "the lab isnt open", "the lab is not open",
+                                  "the lab isn’t open"])
+def test_both_views_of_a_contraction_agree(text):
+    from clarinav.language.text import tokenize
+
+    tokens = tokenize(text)
+    assert normalise_text(text) == "the lab is not open"
+    assert "not" in [t.norm for t in tokens] and [w for t in tokens for w in t.said] == "the lab is not open".split()

@@ -75,7 +75,7 @@ def _ungrounded_place(text: str, world: World, origin: str | None) -> list[Issue
 def _widened(world: World, mention: Mention) -> tuple[str, ...]:
     """A generic place word ("the place where we keep the bikes", "there") may mean any region, free space
     such as a hallway included, not only the rooms the grounding lists."""
-    head = head_phrase(mention.text).lower().split()
+    head = mention.head.lower().split()
     if mention.status == "ambiguous" and (not head or head[-1] in GENERIC_PLACE_WORDS):
         return tuple(dict.fromkeys([*mention.candidates, *world.atoms]))
     return mention.candidates
@@ -105,7 +105,7 @@ def clarification_issues(grounding: Grounding, world: World, origin: str | None 
             everything = _options(world, _widened(world, m), m.negated, origin)
             offered = _without_avoided(everything, avoided, m.negated)
             issues.append(Issue("clarify", m.text, m.start, m.end, offered, m.status, negated=m.negated,
-                                avoided=tuple(r for r in everything if r not in offered), head=head_phrase(m.text)))
+                                avoided=tuple(r for r in everything if r not in offered), head=m.head))
     return issues
 
 
@@ -119,5 +119,5 @@ def preference_issues(grounding: Grounding, world: World, origin: str | None = N
         everything = _options(world, m.candidates, m.negated, origin)
         offered = _without_avoided(everything, avoided, m.negated)
         issues.append(Issue("preference", m.text, m.start, m.end, offered, m.status, key, m.negated,
-                            avoided=tuple(r for r in everything if r not in offered), head=head_phrase(m.text)))
+                            avoided=tuple(r for r in everything if r not in offered), head=m.head))
     return issues

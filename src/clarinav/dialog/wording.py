@@ -11,7 +11,7 @@ from collections.abc import Sequence
 
 from clarinav.dialog.events import Question
 from clarinav.dialog.issues import Issue
-from clarinav.dialog.phrases import DEICTIC, head_phrase, words
+from clarinav.dialog.phrases import DEICTIC, words
 from clarinav.language import describe
 from clarinav.world import World
 
@@ -52,7 +52,7 @@ def clarify_question(issue: Issue, world: World, options: Sequence[str] | None =
     if issue.status == "unknown" and not follow_up:
         return Question(f"I don't know a place called '{issue.text}' here. Do you mean {listed}?", "clarify",
                         options)
-    head = issue.head or head_phrase(issue.text)
+    head = issue.head
     plain = " ".join(words(issue.text)).lower() in (f"the {head}".lower(), head.lower())
     if follow_up:
         text = f"{_apology(world, named_outside)} Which one do you mean: {listed}?"

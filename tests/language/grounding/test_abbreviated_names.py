@@ -8,7 +8,7 @@ import re
 import pytest
 
 from clarinav.language import ground
-from clarinav.language.grounding.tokens import tokenize
+from clarinav.language.text import tokenize
 from clarinav.language.translate import TranslationError, translate
 from clarinav.world import load_world
 

@@ -356,3 +356,23 @@ def test_a_plural_noun_with_a_list_of_designators_names_each_place(text, spans):
     mentions = ground(text, OFFICE).mentions
     assert [(m.text, m.candidates[0]) for m in mentions] == spans
     assert all(text[m.start:m.end] == m.text and m.status == "resolved" for m in mentions)
+
+
+@pytest.mark.parametrize(
+    ("world", "text", "head"),
+    [
+        (PAPER, "Go to the room.", "room"),
+        (OFFICE, "go to the big meeting room", "big meeting room"),
+        (PAPER, "go to the room where we had the meeting", "room"),
+        (HOUSE, "go to the kids' bedroom", "kids' bedroom"),
+        (HOUSE, "go to the bedroom that isn't blue", "bedroom"),
+        (OFFICE, "go to every office", "office"),
+        (OFFICE, "Go to the same meeting room as yesterday.", "same meeting room"),
+        (PAPER, "go there", ""),
+        (OFFICE, "go where I usually read", ""),
+    ],
+)
+def test_mentions_carry_their_head_noun_phrase(world, text, head):
+    """The noun phrase a mention is about, as written, without its determiner and what follows the noun:
+    what a clarifying question names ("Which room do you mean ...?")."""
+    assert only(ground(text, world)).head == head

@@ -21,7 +21,7 @@ from clarinav.world import World, load_world
 
 LABELS = ("ambiguous", "clear", "preference")
 PUBLIC_CLEAR_PER_SET = 300
-CODE_PACKAGES = ("language/text.py", "language/grounding", "language/ambiguity", "language/embedders")
+CODE_PACKAGES = ("language/text", "language/grounding", "language/ambiguity", "language/embedders")
 
 
 @dataclass(frozen=True)

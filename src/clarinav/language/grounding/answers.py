@@ -21,7 +21,7 @@ from clarinav.language.grounding.index import COLOUR_KEYS, WorldIndex, index_of
 from clarinav.language.grounding.matching import holders
 from clarinav.language.grounding.model import Mention
 from clarinav.language.grounding.spatial import nearest
-from clarinav.language.grounding.tokens import Token, tokenize
+from clarinav.language.text import Token, tokenize
 from clarinav.language.grounding.vocabulary import ORDINALS, STOP_WORDS
 from clarinav.language.text import read_yes_no
 from clarinav.world import Place, World

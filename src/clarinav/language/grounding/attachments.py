@@ -11,7 +11,7 @@ from collections.abc import Sequence
 
 from clarinav.language.grounding.colours import COLOUR_NOUNS, colour_name, framed
 from clarinav.language.grounding.index import WorldIndex, keyed_value
-from clarinav.language.grounding.tokens import Token
+from clarinav.language.text import Token
 from clarinav.language.grounding.vocabulary import (
     COLOURS,
     DEFINITE,

@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from clarinav.language.grounding.index import WorldIndex
-from clarinav.language.grounding.tokens import Token
+from clarinav.language.text import Token
 
 _JOINERS = frozenset({"and", "or"})
 

@@ -18,7 +18,7 @@ from clarinav.language.grounding.attachments import copula_at
 from clarinav.language.grounding.index import WorldIndex
 from clarinav.language.grounding.matching import Reading, split_head
 from clarinav.language.grounding.phrases import Phrase
-from clarinav.language.grounding.tokens import Token
+from clarinav.language.text import Token
 from clarinav.language.grounding.vocabulary import (
     ANAPHORIC_PLACE_NOUNS,
     LIST_ORDER_WORDS,

@@ -17,8 +17,8 @@ from clarinav.language.grounding.located import merge_located
 from clarinav.language.grounding.matching import Reading, settle
 from clarinav.language.grounding.model import Grounding, Mention
 from clarinav.language.grounding.negation import negated_flags
-from clarinav.language.grounding.phrases import Phrase, find_phrases
-from clarinav.language.grounding.tokens import tokenize
+from clarinav.language.grounding.phrases import Phrase, find_phrases, head_span
+from clarinav.language.text import tokenize
 from clarinav.world import World
 
 
@@ -38,6 +38,7 @@ def ground(text: str, world: World) -> Grounding:
     mentions = []
     for (phrase, reading), negated in zip(settled, negated_flags(tokens, phrases, text)):
         start, end = tokens[phrase.first].start, tokens[phrase.stop - 1].end
+        first, stop = head_span(tokens, phrase)
         mention = Mention(
             text=text[start:end],
             start=start,
@@ -46,6 +47,7 @@ def ground(text: str, world: World) -> Grounding:
             status=reading.status,
             preference_key=reading.preference_key,
             negated=negated,
+            head=text[tokens[first].start : tokens[stop - 1].end] if stop > first else "",
         )
         mentions.append(enterable_only(mention, index))
     return Grounding(text=text, mentions=tuple(mentions))

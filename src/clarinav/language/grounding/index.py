@@ -18,7 +18,7 @@ from itertools import pairwise
 
 from clarinav.language.grounding.colours import COLOUR_NOUNS, COLOUR_SUFFIXES, SHADE_WORDS, colour_name, framed, joined_name, lab_of
 from clarinav.language.grounding.spelling import MIN_TYPO_LENGTH, TypoCorrector
-from clarinav.language.grounding.tokens import Token, phrase_words, tokenize
+from clarinav.language.text import Token, phrase_words, tokenize
 from clarinav.language.grounding.vocabulary import (
     CLOSED_CLASS,
     COLOURS,

@@ -14,7 +14,7 @@ from dataclasses import replace
 from clarinav.language.grounding.index import WorldIndex
 from clarinav.language.grounding.matching import Reading
 from clarinav.language.grounding.phrases import Phrase
-from clarinav.language.grounding.tokens import Token
+from clarinav.language.text import Token
 from clarinav.language.grounding.vocabulary import DEFINITE, STREET_WORDS
 
 Settled = tuple[Phrase, Reading]

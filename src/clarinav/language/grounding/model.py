@@ -14,7 +14,8 @@ class Mention:
 
     `candidates` are region ids, best first: the one region when resolved, the regions it could be when
     ambiguous or a preference, all of them when collective, the options when any, the category (or nothing)
-    when unknown.
+    when unknown. `head` is the noun phrase the mention is about, as written: "meeting room" for "the meeting
+    room on floor 2", "room" for "the room where I forgot my keys", "" for "there"; questions name it.
     """
 
     text: str
@@ -24,6 +25,7 @@ class Mention:
     status: Status
     preference_key: str | None = None
     negated: bool = False
+    head: str = ""
 
 
 @dataclass(frozen=True)

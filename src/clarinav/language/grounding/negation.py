@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from clarinav.language.grounding.attachments import CLAUSE_ENDS
 from clarinav.language.grounding.phrases import Phrase
-from clarinav.language.grounding.tokens import Token
+from clarinav.language.text import Token
 from clarinav.language.grounding.vocabulary import DEFINITE
 from clarinav.language.text import negation_at
 

@@ -15,7 +15,7 @@ Unknown words are admitted only after a determiner, so sentences without places 
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from clarinav.language.grounding.attachments import (
     attribute_end,
@@ -31,7 +31,7 @@ from clarinav.language.grounding.attachments import (
 from clarinav.language.grounding.colours import colour_name
 from clarinav.language.grounding.index import WorldIndex, is_designator
 from clarinav.language.grounding.short_names import name_set_end
-from clarinav.language.grounding.tokens import Token
+from clarinav.language.text import Token
 from clarinav.language.grounding.unlisted import unlisted_name_end, unlisted_place_end
 from clarinav.language.grounding.vocabulary import (
     COLOURS,
@@ -173,6 +173,7 @@ class Phrase:
     favourite_attribute: str | None = None
     possessor: bool = False
     unlisted: bool = False
+    head_stop: int | None = None  # where the noun phrase ends, before what follows it ("of Ben", "that is red")
 
 
 def _prefix(tokens: list[Token], i: int) -> tuple[str, int]:
@@ -352,6 +353,7 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
         words = words[count:]
     # "the Commons", "Sisters": a plural word that a name holds as it is is that name, not several places
     plural = tokens[end - 1].plural and not (kind in ("definite", "bare") and tokens[end - 1].lower in index.plural_names)
+    head_stop = end
     end, owner = possessor_end(index, tokens, end)
     end, located = attribute_end(index, tokens, end)
     while located:  # "the restroom in the east wing on the second floor"
@@ -386,6 +388,7 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
     return Phrase(
         first=i,
         stop=end,
+        head_stop=head_stop,
         quantifier=kind,
         words=(*owner, *words),
         plural=plural or count > 0,
@@ -597,6 +600,7 @@ def _headless(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
         plural=False,
         clause=tuple(tokens[i:stop]),
         headless=True,
+        head_stop=i,
     )
 
 
@@ -613,7 +617,15 @@ def _deictic(tokens: list[Token], i: int) -> Phrase | None:
     """ "go there" with no place named before it: some room the robot cannot tell."""
     if tokens[i].lower != "there" or i == 0 or tokens[i - 1].lower not in MOTION_CUES | {"it"}:
         return None
-    return Phrase(first=i, stop=i + 1, quantifier="definite", words=("room",), plural=False)
+    return Phrase(first=i, stop=i + 1, quantifier="definite", words=("room",), plural=False, head_stop=i)
+
+
+def head_span(tokens: list[Token], phrase: Phrase) -> tuple[int, int]:
+    """The tokens [first, stop) of the phrase's head noun phrase: "meeting room" in "the meeting room on floor 2",
+    "room" in "the room where I forgot my keys", nothing for "there" or "where I usually read"."""
+    first = _prefix(tokens, phrase.first)[1]
+    stop = phrase.stop if phrase.head_stop is None else phrase.head_stop
+    return first, max(first, min(stop, phrase.stop))
 
 
 def find_phrases(index: WorldIndex, tokens: list[Token]) -> list[Phrase]:
@@ -626,6 +638,6 @@ def find_phrases(index: WorldIndex, tokens: list[Token]) -> list[Phrase]:
         if phrase is None:
             i += 1
         else:
-            phrases.append(phrase)
+            phrases.append(phrase if phrase.head_stop is not None else replace(phrase, head_stop=phrase.stop))
             i = phrase.stop
     return phrases

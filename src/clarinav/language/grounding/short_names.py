@@ -13,7 +13,7 @@ reading to the contiguous rules (which ask when a proper-name word is shared).
 from __future__ import annotations
 
 from clarinav.language.grounding.index import WorldIndex, is_generic
-from clarinav.language.grounding.tokens import Token
+from clarinav.language.text import Token
 from clarinav.language.grounding.vocabulary import CLOSED_CLASS, STOP_WORDS, STREET_WORDS
 
 _JOINERS = frozenset({"and", "at"})  # "&", "@" and "/" leave no token: "Oak & Elm" is two words in a row

@@ -22,7 +22,7 @@ from functools import lru_cache
 import numpy as np
 
 from clarinav.language.grounding.index import TYPE_KEYS, WorldIndex
-from clarinav.language.grounding.tokens import phrase_words
+from clarinav.language.text import phrase_words
 from clarinav.language.grounding.vocabulary import SYNONYM_GROUPS
 from clarinav.world import World
 

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from clarinav.language.grounding.attachments import CLAUSE_ENDS
 from clarinav.language.grounding.index import WorldIndex
-from clarinav.language.grounding.tokens import Token
+from clarinav.language.text import Token
 from clarinav.language.grounding.vocabulary import (
     CLOSED_CLASS,
     COLOURS,

@@ -19,7 +19,7 @@ from clarinav.language.translate.wordings import WORDINGS_FILE, Wording, load_wo
 
 MODEL_VERSION = "mission-1"
 PER_WORDING = 3
-CODE_PACKAGES = ("language/translate",)
+CODE_PACKAGES = ("language/text", "language/translate")  # the text layer cuts the words it learns from
 
 
 def train_mission_model(wordings: Iterable[Wording], embeddings: bool, seed: int = 0,

@@ -57,7 +57,7 @@ def available_examples() -> list[Example]:
     return examples
 
 
-CODE_PACKAGES = ("language/text.py", "language/translate", "language/grounding", "ltl", "world", "datasets")
+CODE_PACKAGES = ("language/text", "language/translate", "language/grounding", "ltl", "world", "datasets")
 
 
 def default_model_path() -> Path:
