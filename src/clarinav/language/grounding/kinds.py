@@ -40,7 +40,7 @@ from typing import TYPE_CHECKING
 import yaml
 
 from clarinav.language.grounding.index import WorldIndex, is_designator
-from clarinav.language.grounding.tokens import Token, phrase_words
+from clarinav.language.text import Token, phrase_words
 from clarinav.language.grounding.vocabulary import STOP_WORDS, VAGUE_MODIFIERS
 from clarinav.world import World
 

@@ -16,7 +16,7 @@ Unknown words are admitted only after a determiner, so sentences without places 
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from clarinav.language.grounding.attachments import (
     attribute_end,
@@ -33,8 +33,8 @@ from clarinav.language.grounding.colours import colour_name
 from clarinav.language.grounding.index import WorldIndex, is_designator
 from clarinav.language.grounding.kinds import bare_kind_end
 from clarinav.language.grounding.short_names import name_set_end
-from clarinav.language.grounding.tokens import Token
 from clarinav.language.grounding.unlisted import unlisted_name_end, unlisted_place_end, unplaced_spans
+from clarinav.language.text import Token
 from clarinav.language.grounding.vocabulary import (
     COLOURS,
     DEFINITE,
@@ -176,6 +176,7 @@ class Phrase:
     possessor: bool = False
     unlisted: bool = False
     said: tuple[str, ...] = ()  # the words of a short form read as a full name ("the hotel" -> "Grand Hotel")
+    head_stop: int | None = None  # where the noun phrase ends, before what follows it ("of Ben", "that is red")
 
 
 def _prefix(tokens: list[Token], i: int) -> tuple[str, int]:
@@ -361,6 +362,7 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
         words = words[count:]
     # "the Commons", "Sisters": a plural word that a name holds as it is is that name, not several places
     plural = tokens[end - 1].plural and not (kind in ("definite", "bare") and tokens[end - 1].lower in index.plural_names)
+    head_stop = end
     end, owner = possessor_end(index, tokens, end)
     end, located = attribute_end(index, tokens, end)
     while located:  # "the restroom in the east wing on the second floor"
@@ -395,6 +397,7 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
     return Phrase(
         first=i,
         stop=end,
+        head_stop=head_stop,
         quantifier=kind,
         words=(*owner, *words),
         plural=plural or count > 0,
@@ -612,6 +615,7 @@ def _headless(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
         plural=False,
         clause=tuple(tokens[i:stop]),
         headless=True,
+        head_stop=i,
     )
 
 
@@ -640,7 +644,15 @@ def _deictic(tokens: list[Token], i: int) -> Phrase | None:
     """ "go there" with no place named before it: some room the robot cannot tell."""
     if tokens[i].lower != "there" or i == 0 or tokens[i - 1].lower not in MOTION_CUES | {"it"}:
         return None
-    return Phrase(first=i, stop=i + 1, quantifier="definite", words=("room",), plural=False)
+    return Phrase(first=i, stop=i + 1, quantifier="definite", words=("room",), plural=False, head_stop=i)
+
+
+def head_span(tokens: list[Token], phrase: Phrase) -> tuple[int, int]:
+    """The tokens [first, stop) of the phrase's head noun phrase: "meeting room" in "the meeting room on floor 2",
+    "room" in "the room where I forgot my keys", nothing for "there" or "where I usually read"."""
+    first = _prefix(tokens, phrase.first)[1]
+    stop = phrase.stop if phrase.head_stop is None else phrase.head_stop
+    return first, max(first, min(stop, phrase.stop))
 
 
 def find_phrases(index: WorldIndex, tokens: list[Token]) -> list[Phrase]:
@@ -653,7 +665,7 @@ def find_phrases(index: WorldIndex, tokens: list[Token]) -> list[Phrase]:
         if phrase is None:
             i += 1
         else:
-            phrases.append(phrase)
+            phrases.append(phrase if phrase.head_stop is not None else replace(phrase, head_stop=phrase.stop))
             i = phrase.stop
     for first, j, stop in unplaced_spans(index, tokens, [(p.first, p.stop) for p in phrases]):
         kind = "definite" if j > first else "bare"

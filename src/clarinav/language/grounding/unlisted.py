@@ -25,8 +25,7 @@ from collections.abc import Iterator
 
 from clarinav.language.grounding.attachments import CLAUSE_ENDS
 from clarinav.language.grounding.index import WorldIndex
-from clarinav.language.grounding.retractions import corrects
-from clarinav.language.grounding.tokens import Token
+from clarinav.language.text import Token
 from clarinav.language.grounding.vocabulary import (
     CLOSED_CLASS,
     COLOURS,
@@ -328,8 +327,6 @@ def _list_link(tokens: list[Token], stop: int, start: int) -> bool:
     a list: "and", "or", "then" (with fillers), or punctuation alone when the second member ends there too
     ("starbucks, the food court, P3.")."""
     between = tokens[stop:start]
-    if corrects(tokens, stop, start):
-        return True
     if any(t.lower not in _LIST_WORDS | _FILLERS | DEFINITE for t in between):
         return False
     return any(t.lower in _LIST_WORDS for t in between) or _broken(tokens, stop - 1, start)

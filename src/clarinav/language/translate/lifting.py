@@ -14,6 +14,7 @@ import re
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING, Literal
 
+from clarinav.language.grounding.corrections import without_retractions
 from clarinav.language.text import negates_description, normalise_text
 from clarinav.language.translate.types import TranslationError
 
@@ -65,11 +66,11 @@ def lift_instruction(text: str, world: World, skip_unknown: bool = False,
 
     if grounding is None or grounding.text != text:
         grounding = ground(text, world)
+    said = without_retractions(text)  # the words a self-correction takes back, blanked as grounding does
     problems: list[str] = []
     slots: list[Slot] = []
     pieces: list[str] = []
     cursor = 0
-    said = _without(text, grounding.retracted)
     for mention in sorted(grounding.mentions, key=lambda m: m.start):
         ids = tuple(dict.fromkeys(mention.candidates))
         if _names_movable_object(mention.text, ids, world):
@@ -98,15 +99,6 @@ def lift_instruction(text: str, world: World, skip_unknown: bool = False,
     pieces.append(said[cursor:])
     lifted = ARROW.sub(" then ", _FILLERS.sub(" ", _DANGLING.sub(" ", "".join(pieces))))
     return LiftedInstruction(text=text, lifted=" ".join(lifted.split()), slots=tuple(slots))
-
-
-def _without(text: str, spans: tuple[tuple[int, int], ...]) -> str:
-    """The text with the places the speaker took back, and their correction cue, blanked out (same length,
-    so the mentions' offsets still hold): "go to the stadium — no wait, the observatory" is lifted as "go to
-    ph0"."""
-    for start, end in spans:
-        text = text[:start] + " " * (end - start) + text[end:]
-    return text
 
 
 def _closing(text: str, end: int, words: str) -> int:
