@@ -91,10 +91,10 @@ def variants(frame: dict, world: str, places: dict, rng: random.Random):
     yield "lower-case", text(names, "").lower(), gold, None, None, count
     if frame["pattern"] == "nonplace":
         return
-    for slot in slots if size <= 3 else [s for s in slots if s in (f"L0", f"L{size // 2}", f"L{size - 1}")
+    for slot in slots if size <= 3 else [s for s in slots if s in ("L0", f"L{size // 2}", f"L{size - 1}")
                                          or not s.startswith("L")]:
         word = rng.choice(places["unknown"])
-        yield f"unknown", text({**names, slot: word}, ""), gold, word, None, count
+        yield "unknown", text({**names, slot: word}, ""), {s: r for s, r in gold.items() if s != slot}, word, None, count
 
 
 def gold_formula(frame: dict, gold: dict[str, str], count: int | None):
@@ -125,7 +125,7 @@ def main() -> int:
     for frame in frames:
         for name, world in worlds.items():
             for variant, text, gold, unknown, taken_back, count in variants(frame, name, places[name], rng):
-                expected = gold_formula(frame, gold, count)
+                expected = gold_formula(frame, gold, count) if unknown is None else None
                 answer, why = None, ""
                 try:
                     answer = translator.translate(text, world)
@@ -155,7 +155,8 @@ def main() -> int:
                 rows.append((variant, frame["pattern"], outcome))
                 if details is not None:
                     details.write(json.dumps({"variant": variant, "pattern": frame["pattern"], "world": name,
-                                              "text": text, "gold": to_spot(expected), "outcome": outcome,
+                                              "text": text, "gold": to_spot(expected) if expected else None,
+                                              "outcome": outcome,
                                               "answer": answer.ltl if answer else None, "refusal": why,
                                               "unknown": unknown, "taken_back": taken_back,
                                               "mentions": [[m.text, m.status] for m in mentions]}) + "\n")

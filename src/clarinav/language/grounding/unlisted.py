@@ -236,7 +236,8 @@ _NOT_NAMES = frozenset({"patrol", "patrolling", "forever", "indefinitely", "repe
                         # no place of their own: "and none is fine too", "one visit apiece", "cheers"
                         "none", "nothing", "anything", "everything", "somewhere", "anywhere", "everywhere",
                         "nowhere", "elsewhere", "apiece", "cheers", "thx", "ta", "quick", "quickly", "asap",
-                        "now", "today", "tonight", "tomorrow", "soon"})
+                        "now", "today", "tonight", "tomorrow", "soon",
+                        "clock", "corner", "bend"})  # "around the clock", "round the corner"
 # Lower-case words that a list goes on with as verbs, not places: "then the pier, and repeat indefinitely".
 _VERBS = frozenset({"repeat", "continue", "loop", "circle", "cycle", "finish", "begin", "start", "resume", "hit",
                     "swing", "pop", "hurry", "hover", "remain", "linger", "wander", "roam", "explore", "exit",
