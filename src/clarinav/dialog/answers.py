@@ -16,7 +16,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from clarinav.language import match_answer
-from clarinav.language.text import read_yes_no
+from clarinav.language.text import read_yes_no, tokenize
 from clarinav.world import World
 
 MAX_COMPLETING_WORDS = 3
@@ -40,7 +40,7 @@ class Reading:
 def _pick(answer: str, options: Sequence[str], world: World, head: str
           ) -> tuple[str | None, tuple[str, ...], tuple[str, ...]]:
     picked = match_answer(answer, tuple(options), world)
-    if not picked and head and len(answer.split()) <= MAX_COMPLETING_WORDS:
+    if not picked and head and len(tokenize(answer)) <= MAX_COMPLETING_WORDS:
         picked = match_answer(f"{head} {answer}", tuple(options), world)
     inside = tuple(r for r in picked if r in options)
     outside = tuple(r for r in picked if r not in options)

@@ -1,12 +1,13 @@
 """Words of a phrase the dialog talks about: its head noun, for questions, answers and references.
 
-Shared by the issues (which place words are generic), the wording (how a question names the phrase) and
-the conversation (which earlier place "the other one" is the other of); kept apart so none imports another.
+Shared by the issues (the head of a phrase the grounding found no place in) and the wording (how a question
+and a rewrite name the phrase); kept apart so neither imports the other. Words are cut by the one tokenizer
+of `clarinav.language.text`.
 """
 
 from __future__ import annotations
 
-import re
+from clarinav.language.text import tokenize
 
 DETERMINERS = frozenset({"the", "a", "an", "this", "that", "these", "those", "my", "our", "your", "some", "any"})
 CLAUSE_START = frozenset({"where", "that", "which", "who", "whose", "i", "we", "you", "they", "he", "she",
@@ -15,17 +16,18 @@ DEICTIC = frozenset({"there", "here", "where", "somewhere", "anywhere", "everywh
 
 
 def words(text: str) -> list[str]:
-    return re.findall(r"[\w'’-]+", text)
+    """The written words of `text`, as the one tokenizer cuts them."""
+    return [token.raw for token in tokenize(text)]
 
 
 def head_phrase(span: str) -> str:
-    """The noun phrase a span is about: "the room where I forgot my keys" -> "room"; "there" -> ""."""
-    head: list[str] = []
-    for word in words(span):
-        lower = word.lower()
-        if not head and lower in DETERMINERS:
+    """The noun phrase of a span the grounding did not read as a mention ("the four-bed riom in waed A" ->
+    "four-bed riom"; "there" -> ""); a mention carries its own (`Mention.head`)."""
+    head = []
+    for token in tokenize(span):
+        if not head and token.lower in DETERMINERS:
             continue
-        if lower in CLAUSE_START or lower in DEICTIC:
+        if token.lower in CLAUSE_START or token.lower in DEICTIC:
             break
-        head.append(word)
-    return " ".join(head)
+        head.append(token)
+    return span[head[0].start : head[-1].end] if head else ""

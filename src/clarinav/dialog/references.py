@@ -20,6 +20,7 @@ from collections.abc import Callable, Sequence
 from clarinav.dialog.conversation import Choice, Errand, Place, mentioned
 from clarinav.dialog.issues import Issue
 from clarinav.language import Grounding, describe
+from clarinav.language.text import tokenize
 from clarinav.world import World
 
 Grounder = Callable[[str], Grounding]
@@ -76,8 +77,8 @@ def places_in_words(text: str, trail: Sequence[Place], world: World) -> str:
 
 
 def _here_words(text: str, match: re.Match[str], here: str, world: World) -> str:
-    previous = re.findall(r"[\w']+", text[:match.start()])
-    needs_to = not previous or previous[-1].lower() not in ("to", "into", "from", "in", "at", "through", "by",
+    previous = tokenize(text[:match.start()])
+    needs_to = not previous or previous[-1].lower not in ("to", "into", "from", "in", "at", "through", "by",
                                                           "near", "leave", "reach", "visit", "past", "avoid")
     return f"{'to ' if needs_to else ''}{name_of(here, world)}"
 
@@ -114,14 +115,18 @@ def _same_for(errand: Errand, place: str, world: World, ground: Grounder) -> str
     return errand.text[:target.start] + place + errand.text[target.end:]
 
 
+def _name_words(name: str) -> list[str]:
+    return [token.norm for token in tokenize(name)]
+
+
 def alternatives(region: str, world: World) -> tuple[str, ...]:
     """The places one would call "the other one" of `region`: its kind of place on this map, the regions
     whose names end in the same noun ("Ana's office", "Ben's office") or differ only in their last word
     ("meeting room A", "meeting room B"), itself included."""
-    name = world.region(region).name.lower().split()
+    name = _name_words(world.region(region).name)
     found = []
     for other in world.regions:
-        words = other.name.lower().split()
+        words = _name_words(other.name)
         if other.kind != world.region(region).kind or not words:
             continue
         same_noun = words[-1] == name[-1] and len(words) > 1 and len(name) > 1

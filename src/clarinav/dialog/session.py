@@ -28,6 +28,7 @@ from clarinav.dialog.references import follow_up, name_of, places_in_words, reca
 from clarinav.dialog.understanding import Detector, Reader, Understanding
 from clarinav.dialog.wording import clarify_question, embedded_rewrite, preference_question
 from clarinav.errors import InputError
+from clarinav.language.text import tokenize
 from clarinav.memory import PreferenceStore
 from clarinav.timing import phase
 from clarinav.world import World
@@ -720,13 +721,13 @@ def _upgraded_state(value: str) -> str:
 
 def _names_a_place(phrase: str) -> bool:
     """A correction's words are a place ("the small one", "meeting room B"), not a whole new instruction."""
-    first = phrase.split()[0].lower() if phrase.split() else ""
+    first = next((token.lower for token in tokenize(phrase)), "")
     return first not in {"go", "come", "head", "drive", "visit", "move", "take", "bring", "walk", "return",
                          "navigate", "get", "pass", "avoid", "stay", "patrol", "deliver", "fetch", "check"}
 
 
 def _asks_for_other(phrase: str) -> bool:
-    return bool(phrase) and any(w in phrase.lower().split() for w in ("other", "another", "different"))
+    return any(token.lower in ("other", "another", "different") for token in tokenize(phrase))
 
 
 def _goal_choice(errand: Errand, world: World) -> Choice | None:

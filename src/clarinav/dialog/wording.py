@@ -53,7 +53,8 @@ def clarify_question(issue: Issue, world: World, options: Sequence[str] | None =
         return Question(f"I don't know a place called '{issue.text}' here. Do you mean {listed}?", "clarify",
                         options)
     head = issue.head
-    plain = " ".join(words(issue.text)).lower() in (f"the {head}".lower(), head.lower())
+    said, named = [w.lower() for w in words(issue.text)], [w.lower() for w in words(head)]
+    plain = said in (named, ["the", *named])
     if follow_up:
         text = f"{_apology(world, named_outside)} Which one do you mean: {listed}?"
     elif not head:
@@ -92,8 +93,8 @@ def embedded_rewrite(text: str, issue: Issue, regions: Sequence[str], world: Wor
     """The instruction with the span replaced by the chosen region's name ("there" -> "to the kitchen")."""
     name = region_phrase(regions, world)
     before = text[:issue.start]
-    previous = words(before)[-1].lower() if words(before) else ""
-    first = words(issue.text)[0].lower() if words(issue.text) else ""
+    previous = next(reversed(words(before)), "").lower()
+    first = next(iter(words(issue.text)), "").lower()
     if first in DEICTIC and previous not in _PREPOSITIONS:
         name = f"to {name}"
     if issue.text[:1].isupper() and not before.strip():

@@ -15,7 +15,7 @@ Unknown words are admitted only after a determiner, so sentences without places 
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 from clarinav.language.grounding.attachments import (
     attribute_end,
@@ -174,6 +174,10 @@ class Phrase:
     possessor: bool = False
     unlisted: bool = False
     head_stop: int | None = None  # where the noun phrase ends, before what follows it ("of Ben", "that is red")
+
+    def __post_init__(self) -> None:
+        if self.head_stop is None:  # the whole phrase is its noun phrase; a later extension ("..., the big one") is not
+            object.__setattr__(self, "head_stop", self.stop)
 
 
 def _prefix(tokens: list[Token], i: int) -> tuple[str, int]:
@@ -624,8 +628,8 @@ def head_span(tokens: list[Token], phrase: Phrase) -> tuple[int, int]:
     """The tokens [first, stop) of the phrase's head noun phrase: "meeting room" in "the meeting room on floor 2",
     "room" in "the room where I forgot my keys", nothing for "there" or "where I usually read"."""
     first = _prefix(tokens, phrase.first)[1]
-    stop = phrase.stop if phrase.head_stop is None else phrase.head_stop
-    return first, max(first, min(stop, phrase.stop))
+    stop = phrase.stop if phrase.head_stop is None else min(phrase.head_stop, phrase.stop)
+    return first, max(first, stop)
 
 
 def find_phrases(index: WorldIndex, tokens: list[Token]) -> list[Phrase]:
@@ -638,6 +642,6 @@ def find_phrases(index: WorldIndex, tokens: list[Token]) -> list[Phrase]:
         if phrase is None:
             i += 1
         else:
-            phrases.append(phrase if phrase.head_stop is not None else replace(phrase, head_stop=phrase.stop))
+            phrases.append(phrase)
             i = phrase.stop
     return phrases

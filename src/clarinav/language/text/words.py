@@ -112,6 +112,8 @@ def said_words(word: str) -> tuple[str, ...]:
     "is", "has" or a possessive, "'d" "would" or "had", so it is not expanded); a name's apostrophe joins it
     ("O'Toole" -> "otoole")."""
     lower = _lower(word)
+    if "'" not in lower and not lower.endswith("t"):
+        return (lower,)
     stem = _negated_stem(lower)
     if stem is not None:
         return negated_verb(stem)

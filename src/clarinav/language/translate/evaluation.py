@@ -87,7 +87,7 @@ class DatasetTranslator(EmbeddedTranslator):
         otherwise, when sure or when it is the labels' usual answer for this reading; wording learned on
         another set does not carry over: model overrides lost 3 points across sets). A convention may leave
         a place out ("go from a to b" is F b in CleanUp) but never flip its role."""
-        conventions = self.model.conventions
+        conventions = self.model.conventions_
         share = SEEN_MAP_CONVENTION_SHARE if conventions.knows(world) else 0.5
         usual = conventions.usual(world, construction(lifted.lifted), reading, share)
         if usual is not None and fits(usual, len(lifted.slots)) and roles(usual) <= roles(reading):

@@ -24,7 +24,7 @@ from clarinav.language.translate.corpus import (
 )
 from clarinav.language.translate.model import TemplateModel
 
-MODEL_VERSION = "templates-8"  # 8: templates and conventions are formulas, not text
+MODEL_VERSION = "templates-9"  # 9: fitted attributes end in an underscore (scikit-learn contract)
 
 
 def lifted_examples(examples: Iterable[Example], progress: str | None = None) -> list[LiftedExample]:
@@ -44,8 +44,8 @@ def train(examples: Sequence[LiftedExample], corrected: bool = True, seed: int =
     templates = [corrected_template(e.template) if corrected else e.template for e in examples]
     lifted = [e.lifted.lifted for e in examples]
     model = TemplateModel(seed=seed).fit(lifted, templates)
-    model.conventions.learn([e.example.world for e in examples], [construction(text) for text in lifted],
-                            [parse_lifted(text).formula for text in lifted], templates)
+    model.conventions_.learn([e.example.world for e in examples], [construction(text) for text in lifted],
+                             [parse_lifted(text).formula for text in lifted], templates)
     return model
 
 
