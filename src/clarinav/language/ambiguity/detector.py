@@ -17,7 +17,7 @@ import sys
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -34,7 +34,10 @@ from clarinav.language.ambiguity.inputs import clean_instruction, looks_english,
 from clarinav.language.embedders import Embedder, cache_dir, default_embedder, get_embedder
 from clarinav.world import World
 
-Grounder = Callable[[str, World], Any]
+if TYPE_CHECKING:
+    from clarinav.language.grounding import Grounding
+
+Grounder = Callable[[str, World], "Grounding"]
 TextModel = CompiledForest | CompiledLogistic
 TEXT_MODELS = ("logistic", "forest")
 TEXT_LOGISTIC_C = 4.0
@@ -224,14 +227,14 @@ class AmbiguityDetector:
                                 sign * float(fitted.estimator_.intercept_[0]))
 
     # ---- answering ------------------------------------------------------------------------------------
-    def analyze(self, text: str, world: World, grounding: Any = None) -> Analysis:
+    def analyze(self, text: str, world: World, grounding: Grounding | None = None) -> Analysis:
         """The verdict on one instruction; InputError for text that cannot be an instruction. `grounding`:
         the caller's grounding of the text (the dialog grounds each version once), read instead of grounding
         again when it is of the cleaned text."""
         return self.analyze_many([text], [world], None if grounding is None else [grounding])[0]
 
     def analyze_many(self, texts: Sequence[str], worlds: Sequence[World],
-                     groundings: Sequence[Any] | None = None) -> list[Analysis]:
+                     groundings: Sequence[Grounding] | None = None) -> list[Analysis]:
         if self.ambiguity_stack is None:
             raise RuntimeError("AmbiguityDetector.analyze called before fit or load")
         cleaned = [clean_instruction(text) for text in texts]

@@ -9,9 +9,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from clarinav.language.grounding import Grounding
 
 FEATURE_NAMES = ("grounding_ambiguous", "ambiguous_mentions", "unknown_mentions", "preference_mentions",
                  "resolved_mentions", "collective_mentions", "log_max_candidates", "grounding_needs_preference",
@@ -33,7 +36,7 @@ class Span:
         return {"text": self.text, "start": self.start, "end": self.end, "candidates": list(self.candidates)}
 
 
-def grounding_features(grounding: Any) -> np.ndarray:
+def grounding_features(grounding: Grounding) -> np.ndarray:
     """One row of FEATURE_NAMES for a `clarinav.language.Grounding`."""
     statuses = [mention.status for mention in grounding.mentions]
     ambiguous = [m for m in grounding.mentions if m.status == "ambiguous"]
@@ -51,16 +54,16 @@ def grounding_features(grounding: Any) -> np.ndarray:
     ], dtype=np.float64)
 
 
-def uncertain_spans(grounding: Any) -> tuple[Span, ...]:
+def uncertain_spans(grounding: Grounding) -> tuple[Span, ...]:
     """The mentions that make the instruction ambiguous on the map, in reading order."""
     spans = [Span(m.text, int(m.start), int(m.end), tuple(m.candidates), m.status)
              for m in grounding.mentions if m.status in UNCERTAIN_STATUSES]
     return tuple(sorted(spans, key=lambda span: (span.start, span.end)))
 
 
-def preference_key(grounding: Any) -> str | None:
+def preference_key(grounding: Grounding) -> str | None:
     """The key of the first preference the instruction depends on, if any."""
     for mention in grounding.mentions:
-        if mention.status == "preference" and getattr(mention, "preference_key", None):
-            return str(mention.preference_key)
+        if mention.status == "preference" and mention.preference_key:
+            return mention.preference_key
     return None
