@@ -41,7 +41,7 @@ import yaml
 
 from clarinav.language.grounding.index import WorldIndex, is_designator
 from clarinav.language.grounding.tokens import Token, phrase_words
-from clarinav.language.grounding.vocabulary import STOP_WORDS, VAGUE_MODIFIERS
+from clarinav.language.grounding.vocabulary import COMMON_WORDS, NON_PLACE_NOUNS, STOP_WORDS, VAGUE_MODIFIERS
 from clarinav.world import World
 
 if TYPE_CHECKING:
@@ -52,6 +52,7 @@ KIND_KEYS = ("type", "category", "kind", "function", "use", "amenity", "shop")
 # A place noun that may follow what a kind is called without changing it: "the pizza place", "the burger
 # joint", "the bagel spot".
 LOOSE_TAILS = frozenset({"place", "spot", "joint", "shop", "store", "stand", "counter"})
+MAX_KIND_WORDS = 4
 _MIN_SIGNAL = 3  # a one-word name signal of fewer letters ("bp", "er") says too little on its own
 
 
@@ -76,7 +77,7 @@ def lexicon() -> dict[str, Kind]:
     """The kinds of `kinds.yaml`, each with the kinds narrower than it folded into its `names`."""
     raw = yaml.safe_load(files("clarinav.language.grounding").joinpath("kinds.yaml").read_text(encoding="utf-8"))
     kinds = {
-        key: Kind(key=key, say=_phrases((key, *entry.get("say", ()))), names=_phrases((key, *entry.get("names", ()))),
+        key: Kind(key=key, say=_phrases((key, *entry.get("say", ()))), names=_phrases(entry.get("names", ())),
                   weak=_phrases(entry.get("weak", ())), broader=tuple(entry.get("broader", ())))
         for key, entry in raw.items()
     }
@@ -110,24 +111,35 @@ _NOT_BARE = frozenset({"stop", "park", "exit", "check", "lift", "post", "train",
                        "square", "plaza", "gate", "stand", "cart", "booth", "branch", "plant", "mill", "assembly",
                        "unit", "ward", "emergency", "surgery", "doctor", "office", "admin", "lobby", "flat",
                        "residence", "housing", "union", "garden", "gardens", "boat", "cab", "taxi", "stairs",
-                       "entry", "customs", "immigration", "screening", "dining", "storage", "receiving", "uber",
+                       "entry", "screening", "dining", "storage", "receiving", "uber",
                        "lyft", "sleep", "bed", "home", "school", "class", "lunch", "dinner", "breakfast", "brunch",
                        "coffee", "movies", "pictures", "gallery", "print", "printer", "wc", "ladies", "gents",
                        "mess", "stores", "works", "fab", "cafe", "bank", "reception"})
 
 
-def bare_kind_end(tokens: Sequence[Token], j: int) -> int:
-    """End of the longest run of at most three words from j that is what people call a kind, said without a
-    determiner ("security", "baggage claim"); j when none. A single word that is also a verb or an everyday
-    word ("stop", "park", "bed") needs a determiner."""
+# One word that names a kind but, alone, is more often a thing or a notion: "grab a coffee", "a checkpoint".
+_THINGS = COMMON_WORDS | NON_PLACE_NOUNS
+
+
+def kind_noun_end(tokens: Sequence[Token], j: int, determined: bool = False) -> int:
+    """End of the run of words from j that ends with what people call a kind ("security", "baggage claim";
+    after a determiner also with words before it: "the freshman dorm"); j when none. Without a determiner a
+    single word that is also a verb or an everyday word ("stop", "park", "bed") is no place."""
     table = _said()
-    for length in (3, 2, 1):
-        span = tokens[j : j + length]
-        if len(span) < length or any(t.boundary_before for t in span[1:]) or not all(t.raw.isalpha() for t in span):
-            continue
-        words = tuple(t.norm for t in span)
-        if words in table and not (length == 1 and (words[0] in _NOT_BARE or words[0] in STOP_WORDS)):
-            return j + length
+    run: list[Token] = []
+    for token in tokens[j : j + MAX_KIND_WORDS]:
+        if (run and token.boundary_before) or not token.raw.isalpha() or token.lower in STOP_WORDS:
+            break
+        run.append(token)
+    for length in range(len(run), 0, -1):
+        words = tuple(t.norm for t in run[:length])
+        for k in range(len(words) if determined else 1):
+            said = words[k:]
+            if said in table and (len(said) > 1 or (said[0] not in _THINGS and (determined or said[0] not in _NOT_BARE))):
+                return j + length
+            tail = said[:-1]
+            if determined and len(said) > 1 and said[-1] in LOOSE_TAILS and tail in table:
+                return j + length
     return j
 
 
@@ -288,6 +300,7 @@ def by_kind(index: WorldIndex, phrase: Phrase, reading: Reading) -> Reading:
     name: "the bank" for "PNC Bank", "the break room" for a lounge), and when it matched words of a name
     ("the Kowalski shop"); the only exception is a bare kind noun that one name holds while the lexicon finds
     other places of that kind ("the hotel" with a "Grand Hotel" and a "Holiday Inn"): then the robot asks.
+    A phrase of several words that a name holds ("the assembly line" for "Assembly Line 3") stays that name.
     A confident reading that only ignored the kind's words ("the grocery store" as the only store) gives way
     to the lexicon's places, or is asked about when there are none."""
     from clarinav.language.grounding.matching import Reading, by_quantifier
@@ -310,7 +323,8 @@ def by_kind(index: WorldIndex, phrase: Phrase, reading: Reading) -> Reading:
             all(w in index.name_words[r] for r in mapped) for w in said.modifiers)
         if understood:
             extra = match.strong - mapped - index.category(said.said)
-            if said.modifiers or reading.status != "resolved" or not extra or not index.names(said.said):
+            if said.modifiers or len(said.said) > 1 or reading.status != "resolved" or not extra or not index.names(
+                    said.said):  # a phrase of several words that a name holds is that name ("the assembly line")
                 return reading
             return Reading(index.sort(mapped | extra), "ambiguous")  # "the hotel": Grand Hotel or Holiday Inn?
         if not strong:

@@ -20,8 +20,8 @@ motel:
   broader: [hotel]
 hotel:
   say: [hotel, inn, lodging, lodge, accommodation, place to stay, hostel, resort, guesthouse, guest house, b and b, bed and breakfast, bnb]
-  names: [hotel, inn, suites, suite hotel, lodge, hostel, resort, guesthouse, guest house, bed and breakfast, marriott, hilton, hyatt, sheraton, westin, radisson, ramada, days inn, super 8, motel 6, best western, comfort inn, quality inn, sleep inn, hampton, doubletree, embassy suites, homewood, holiday inn, crowne plaza, intercontinental, four seasons, ritz carlton, fairfield, residence inn, springhill, la quinta, extended stay, candlewood, staybridge, wyndham, kimpton, loews, premier inn, novotel, ibis, mercure, sofitel, hotel indigo, aloft, moxy, hostelling]
-  weak: [courtyard, plaza]
+  names: [hotel, inn, inn and suite, all suite, suite hotel, lodge, hostel, resort, guesthouse, guest house, bed and breakfast, marriott, hilton, hyatt, sheraton, westin, radisson, ramada, days inn, super 8, motel 6, best western, comfort inn, quality inn, sleep inn, hampton, doubletree, embassy suites, homewood, holiday inn, crowne plaza, intercontinental, four seasons, ritz carlton, fairfield, residence inn, springhill, la quinta, extended stay, candlewood, staybridge, wyndham, kimpton, loews, premier inn, novotel, ibis, mercure, sofitel, hotel indigo, aloft, moxy, hostelling]
+  weak: [courtyard, plaza, suite]
 apartment:
   say: [apartment, apartment building, flat, condo, condominium, apartment complex, residence, housing]
   names: [apartment, apartments, apt, flat, condominium, condo, lofts, residences, tower apartments, housing]
@@ -31,7 +31,7 @@ dorm:
   names: [residence hall, dormitory, dorm, res hall, student housing, student residence, hall of residence, residential college, student apartments]
   broader: [apartment]
 bank:
-  say: [bank, atm, cash machine, cashpoint, credit union, branch, cash point, money machine]
+  say: [bank, credit union, bank branch, savings bank]
   names: [bank, atm, credit union, savings, federal credit, chase, wells fargo, bank of america, citibank, citi, pnc, us bank, td bank, capital one, hsbc, barclays, santander, regions, truist, fifth third, key bank, keybank, bmo, huntington, ally, citizens bank, navy federal, first national, trust, lloyds, natwest, halifax, scotiabank, rbc, cibc, desjardins]
 atm:
   say: [atm, cash machine, cashpoint, cash point, money machine, atm machine]
@@ -54,7 +54,7 @@ gas station:
   names: [gas, petrol, fuel, filling station, service station, shell, exxon, mobil, chevron, bp, texaco, sunoco, valero, marathon, arco, citgo, phillips 66, conoco, speedway, esso, gulf]
 restaurant:
   say: [restaurant, place to eat, eatery, food place, somewhere to eat, dining spot, bistro, brasserie, food, lunch place, dinner place]
-  names: [restaurant, ristorante, trattoria, bistro, brasserie, eatery, kitchen, grill, grille, diner, cafe, tavern, steakhouse, chophouse, bar and grill, cantina, taqueria, pizzeria, osteria, brewpub, gastropub, dining, canteen]
+  names: [chili, applebee, tgi friday, olive garden, cheesecake factory, p f chang, buffalo wild wings, ruby tuesday, cracker barrel, panera, nando, wagamama, pizza express, texas roadhouse, red robin, bj restaurant, yard house, california pizza kitchen, noodles and company, restaurant, ristorante, trattoria, bistro, brasserie, eatery, kitchen, grill, grille, diner, cafe, tavern, steakhouse, chophouse, bar and grill, cantina, taqueria, pizzeria, osteria, brewpub, gastropub, dining, canteen]
 fast food:
   say: [fast food, fast food place, fast food restaurant, drive thru, drive through, takeout, takeaway]
   names: [mcdonald, burger king, wendy, taco bell, kfc, popeyes, chick fil a, subway, arby, sonic, jack in the box, carl jr, hardee, in n out, whataburger, five guys, shake shack, culver, dairy queen, panda express, chipotle, qdoba, jimmy john, jersey mike, firehouse sub, wingstop, raising cane, white castle, del taco, el pollo loco, zaxby, bojangles, checkers, steak n shake, smashburger]
@@ -105,11 +105,15 @@ diner:
   broader: [restaurant]
 cafe:
   say: [cafe, coffee shop, coffee place, coffeehouse, coffee house, coffee, espresso bar, tea room, tea shop, coffee bar, coffee stand, coffee spot]
-  names: [cafe, coffee, coffeehouse, espresso, roasters, roastery, starbucks, dunkin, peet, tim hortons, costa, caribou, dutch bros, blue bottle, tea, teahouse, caffe, cafeteria]
+  names: [cafe, coffee, coffeehouse, espresso, roasters, roastery, starbucks, dunkin, peet, tim hortons, costa, caribou, dutch bros, blue bottle, tea, teahouse, caffe]
   broader: [restaurant]
 bakery:
   say: [bakery, bakeshop, bake shop, pastry shop, patisserie, donut shop, doughnut shop, cupcake shop, bagel shop, bread shop]
   names: [bakery, bakeshop, bake, bakehouse, patisserie, pastry, donut, doughnut, cupcake, bagel, bread, krispy kreme, dunkin, boulangerie, cinnabon, pretzel, auntie anne]
+  broader: [restaurant]
+juice bar:
+  say: [juice bar, smoothie place, smoothie shop, juice place, juice shop, smoothie bar, juice]
+  names: [juice, juices, smoothie, smoothies, jamba, smoothie king, tropical smoothie, robeks, booster juice, pressed juice]
   broader: [restaurant]
 dessert:
   say: [ice cream place, ice cream shop, ice cream parlor, dessert place, froyo place, frozen yogurt place, gelato place, sweet shop, candy store]
@@ -117,7 +121,7 @@ dessert:
   broader: [restaurant]
 bar:
   say: [bar, pub, tavern, saloon, brewery, taproom, beer garden, wine bar, cocktail bar, lounge bar, watering hole, sports bar, brewpub, alehouse, drinks place, place for a drink]
-  names: [bar, pub, tavern, saloon, brewery, brewing, taproom, tap room, taphouse, beer garden, alehouse, ale house, wine bar, cocktail, speakeasy, gastropub, brewpub, inn pub, arms, tap]
+  names: [bar, pub, tavern, saloon, brewery, brewing, brewhouse, brew house, bierhaus, beer hall, taproom, tap room, taphouse, beer garden, alehouse, ale house, wine bar, cocktail, speakeasy, gastropub, brewpub, inn pub, arms, tap]
 dining hall:
   say: [dining hall, dining commons, cafeteria, canteen, mess hall, refectory, dining center, food hall, student dining, caf, lunchroom, lunch room, dining room, buttery]
   names: [dining hall, dining commons, dining center, dining centre, dining, cafeteria, canteen, refectory, mess hall, food hall, eatery, commissary, lunchroom]
@@ -145,7 +149,7 @@ newsstand:
   say: [newsstand, news stand, newsagent, newsagents, newsstand kiosk, magazine stand, kiosk for newspapers, paper shop, news shop, newspaper stand]
   names: [news, newsstand, newsagent, newspaper, magazine, magazines, periodicals, relay, wh smith, whsmith, press]
   broader: [shop]
-convenience kiosk:
+kiosk:
   say: [kiosk, stand, booth, cart]
   names: [kiosk, stand, booth, cart]
 shop:
@@ -218,8 +222,7 @@ hospital:
   names: [hospital, medical center, medical centre, infirmary, health system, general hospital, memorial hospital, childrens hospital, emergency, trauma, er]
 clinic:
   say: [clinic, doctor, doctors, doctor office, doctors office, medical office, health center, health centre, urgent care, walk in clinic, gp, surgery, health clinic, student health, infirmary, medical clinic, physician]
-  names: [clinic, urgent care, health center, health centre, medical, medical group, family medicine, practice, physicians, health services, wellness, minuteclinic, walk in, gp, surgery, infirmary]
-  broader: [hospital]
+  names: [clinic, urgent care, immediate care, express care, convenient care, health center, health centre, medical clinic, medical group, family medicine, practice, physicians, health services, wellness, minuteclinic, walk in, gp, surgery, infirmary]
 dentist:
   say: [dentist, dental office, dental clinic, dentists, orthodontist, dental surgery]
   names: [dental, dentist, dentistry, orthodontics, orthodontist, smile, smiles, teeth, dds]
@@ -228,8 +231,11 @@ church:
   say: [church, chapel, cathedral, place of worship, mosque, synagogue, temple, basilica, parish, kirk, meeting house, shrine, oratory, abbey, minster]
   names: [church, chapel, cathedral, basilica, parish, mosque, masjid, synagogue, temple, shul, kirk, meeting house, abbey, minster, shrine, oratory, tabernacle, congregation, fellowship, ministries, gurdwara, mandir]
 school:
-  say: [school, elementary school, primary school, high school, middle school, academy, kindergarten, preschool, daycare, nursery school, day care, creche]
-  names: [school, elementary, primary, high school, middle school, academy, kindergarten, preschool, daycare, day care, nursery school, montessori, learning center, creche, childcare, child care]
+  say: [school, elementary school, primary school, high school, middle school, academy, grade school, secondary school]
+  names: [school, elementary, primary school, high school, middle school, academy, secondary school]
+daycare:
+  say: [daycare, day care, childcare, child care, creche, nursery school, preschool, kindergarten, childcare center, daycare center, kids club]
+  names: [daycare, day care, childcare, child care, creche, nursery school, preschool, pre school, kindergarten, montessori, bright horizons, kindercare, learning center, child development center]
 university:
   say: [university, college, campus, uni]
   names: [university, college, institute, polytechnic, univ]
@@ -238,7 +244,7 @@ academic building:
   names: [lecture hall, academic, classroom, classrooms, science, sciences, engineering, humanities, arts and sciences, school of, faculty of, department of, institute, laboratory, laboratories]
 lab:
   say: [lab, laboratory, research lab, research center, research building]
-  names: [lab, laboratory, laboratories, labs, research, research center, institute]
+  names: [lab, laboratory, laboratories, labs, research, research center]
 admissions:
   say: [admissions, admissions office, admission office, welcome center, visitor center, visitors center, visitor centre, tourist information, tourist office, registrar, enrollment office, student services]
   names: [admissions, admission, welcome center, welcome centre, visitor center, visitors center, visitor centre, visitor information, tourist information, registrar, enrollment, enrolment, student services, one stop]
@@ -277,7 +283,7 @@ zoo:
 park:
   say: [park, playground, garden, gardens, botanical garden, common, recreation ground, commons, open space, lawn, quad, square, plaza, nature reserve, trail, dog park]
   weak: [commons, square, plaza, green]
-  names: [park, playground, garden, gardens, botanical, arboretum, recreation ground, reserve, preserve, quad, quadrangle, lawn, meadow, trail, greenway]
+  names: [park, playground, garden, gardens, botanical, arboretum, recreation ground, nature reserve, nature preserve, quad, quadrangle, lawn, meadow, trail, greenway]
 playground:
   say: [playground, play area, play park, jungle gym, tot lot]
   names: [playground, play area, play park, tot lot, playscape]
@@ -287,14 +293,18 @@ beach:
   names: [beach, boardwalk, pier, marina, harbor, harbour, boat launch, dock, docks, wharf, quay, landing, seafront, promenade, jetty]
 parking:
   say: [parking lot, car park, parking garage, parking, parking deck, parking structure, garage, parking area, lot, parking ramp, multi storey, car lot]
-  names: [parking, car park, garage, lot, deck, parking structure, park and ride, parkade, valet]
+  names: [car park, garage, lot, deck, parking structure, parking lot, parking garage, parking deck, parking ramp, park and ride, parkade, valet parking]
+  weak: [parking]
 bus stop:
-  say: [bus stop, bus, stop, shuttle stop, bus shelter, tram stop, streetcar stop, transit stop, shuttle, bus bay, bus station, bus terminal, coach station]
-  names: [bus, stop, shuttle, tram, streetcar, trolley, transit, bus bay, bus station, bus terminal, coach, greyhound, megabus, trailways]
+  say: [bus stop, bus, stop, shuttle stop, bus shelter, tram stop, streetcar stop, transit stop, shuttle, bus bay]
+  names: [bus, stop, shuttle, tram, streetcar, trolley, transit, bus bay]
+bus station:
+  say: [bus station, bus terminal, bus depot, coach station, transit center, bus interchange]
+  names: [bus station, bus terminal, bus depot, coach station, transit center, greyhound, megabus, trailways, flixbus, national express]
 train station:
-  say: [train station, railway station, station, subway station, metro station, underground station, tube station, light rail, railroad station, train, subway, metro, tube]
+  say: [train station, railway station, station, subway station, metro station, underground station, tube station, light rail, railroad station, train, subway, metro, tube, people mover, airport train, tram, monorail, skytrain]
   weak: [terminal, metro, underground]
-  names: [station, rail, railway, railroad, train, amtrak, light rail, commuter rail, transit center, union station, central station, depot]
+  names: [station, rail, railway, railroad, train, people mover, monorail, skytrain, amtrak, light rail, commuter rail, transit center, union station, central station, depot]
 airport:
   say: [airport, airfield, airstrip, aerodrome, terminal]
   weak: [terminal, concourse]
@@ -355,28 +365,64 @@ warehouse:
 data center:
   say: [data center, server room, server farm, computer room, it room, network room, data hall]
   names: [data center, data centre, server, servers, data hall, computing, network operations, noc, it]
-cafeteria workplace:
+staff canteen:
   say: [cafeteria, canteen, lunchroom, break room, staff canteen, kitchen, kitchenette, pantry, coffee point, mess]
   names: [cafeteria, canteen, lunchroom, break room, kitchen, kitchenette, pantry, mess, galley, dining]
-hospital ward:
-  say: [ward, unit, icu, intensive care, emergency room, er, maternity ward, maternity, pediatrics, children ward, operating room, operating theater, surgery, radiology, x ray, imaging, pharmacy, lab, blood lab, cardiology, oncology, outpatient clinic, outpatients, day surgery]
-  names: [ward, unit, icu, intensive care, critical care, emergency, er, maternity, obstetrics, labor and delivery, pediatric, pediatrics, operating, surgery, surgical, radiology, imaging, x ray, mri, ct, cardiology, oncology, outpatient, inpatient, nicu, picu, recovery]
+emergency:
+  say: [er, emergency room, emergency department, emergency, a and e, accident and emergency, ed, trauma center, casualty]
+  names: [emergency, er, trauma, accident and emergency, casualty]
+intensive care:
+  say: [icu, intensive care, intensive care unit, critical care, sicu, micu, ccu]
+  names: [icu, intensive care, critical care, sicu, micu, ccu]
+neonatal care:
+  say: [nicu, neonatal icu, neonatal intensive care, special care nursery, picu, pediatric icu]
+  names: [nicu, neonatal, picu, special care nursery]
+  broader: [intensive care]
+maternity:
+  say: [maternity, maternity ward, labor and delivery, delivery room, birthing center, obstetrics, women's center, womens center, l and d]
+  names: [maternity, labor and delivery, obstetrics, birthing, birth center, women and infant, womens, newborn]
+pediatrics:
+  say: [pediatrics, pediatric ward, children ward, childrens ward, kids ward, pediatric unit, peds]
+  names: [pediatric, pediatrics, childrens hospital]
+surgery:
+  say: [surgery, operating room, operating theater, operating theatre, or, surgical ward, surgical unit, surgery center, pre op, post op]
+  names: [surgery, surgical, operating, pre op, post op, perioperative]
+radiology:
+  say: [radiology, imaging, x ray, x ray department, mri, ct scan, ct, ultrasound, scan room, radiology department, imaging center]
+  names: [radiology, imaging, x ray, xray, mri, ct scan, ultrasound, sonography, mammography, nuclear medicine]
+cardiology:
+  say: [cardiology, heart clinic, heart center, cardiac unit, cardiac, heart unit, cath lab]
+  names: [cardiology, cardiac, heart, vascular, cath lab, cardiovascular]
+oncology:
+  say: [oncology, cancer center, cancer ward, cancer clinic, chemo, chemotherapy, infusion center]
+  names: [oncology, cancer, chemotherapy, infusion, tumor]
+physical therapy:
+  say: [physical therapy, physiotherapy, physio, pt, rehab, rehabilitation, rehab center, therapy gym, occupational therapy]
+  names: [physical therapy, physiotherapy, rehab, rehabilitation, occupational therapy, therapy]
+dialysis:
+  say: [dialysis, dialysis center, dialysis unit, renal unit, kidney center]
+  names: [dialysis, renal, kidney, nephrology]
+psychiatry:
+  say: [psychiatric ward, psych ward, mental health unit, behavioral health, psychiatry, mental health center]
+  names: [psychiatric, psychiatry, behavioral health, mental health, psych]
+blood lab:
+  say: [blood draw, blood draw station, blood test, phlebotomy, lab draw, blood lab]
+  names: [blood draw, lab draw, phlebotomy, blood, specimen collection]
+  broader: [lab]
 waiting room:
   say: [waiting room, waiting area, waiting lounge, reception area, lobby]
-  names: [waiting, waiting room, waiting area, lobby, reception]
-chapel hospital:
-  say: [chapel, prayer room, quiet room]
-  names: [chapel, prayer, meditation, sanctuary]
+  names: [waiting, waiting room, waiting area]
+  weak: [lobby, reception]
 laundry:
   say: [laundry, laundromat, dry cleaner, dry cleaners, cleaners, launderette, wash house]
   names: [laundry, laundromat, launderette, dry clean, dry cleaner, dry cleaners, cleaners, wash and fold, washateria]
-car service:
+auto service:
   say: [car wash, mechanic, auto shop, garage, auto repair, tire shop, body shop, car dealer, dealership, auto parts store, car repair]
   names: [car wash, auto, automotive, mechanic, tire, tires, body shop, repair, collision, dealership, motors, jiffy lube, midas, pep boys, autozone, o reilly, napa, car care, lube, service center]
 community center:
   say: [community center, community centre, rec hall, village hall, civic hall, senior center, youth center, community hall, neighborhood center]
   names: [community center, community centre, community hall, village hall, senior center, youth center, neighborhood center, civic hall, community]
-apartment amenity:
+clubhouse:
   say: [clubhouse, club house, amenity room, party room, common room, residents lounge, rec room, recreation room, game room, games room]
   names: [clubhouse, club house, amenity, party room, common room, residents lounge, rec room, recreation room, game room, games room]
 cemetery:

@@ -30,7 +30,7 @@ from clarinav.language.grounding.attachments import (
 )
 from clarinav.language.grounding.colours import colour_name
 from clarinav.language.grounding.index import WorldIndex, is_designator
-from clarinav.language.grounding.kinds import bare_kind_end
+from clarinav.language.grounding.kinds import kind_noun_end
 from clarinav.language.grounding.short_names import name_set_end
 from clarinav.language.grounding.tokens import Token
 from clarinav.language.grounding.unlisted import unlisted_name_end, unlisted_place_end
@@ -297,7 +297,7 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
         return (
             _modifier_phrase(index, tokens, i, j, kind)
             or _name_part(index, tokens, i, j, kind)
-            or _bare_kind(tokens, i, j, kind)
+            or _kind_noun(tokens, i, j, kind)
             or _headless(index, tokens, i)
             or _unlisted(index, tokens, i, j, kind)
         )
@@ -603,16 +603,21 @@ def _headless(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
     )
 
 
-def _bare_kind(tokens: list[Token], i: int, j: int, kind: str) -> Phrase | None:
-    """ "go to security", "head to baggage claim", "avoid admissions": what people call a kind of place
-    (`kinds.bare_kind_end`), without a determiner, right after a word that puts a place next."""
-    if kind != "bare" or i == 0 or tokens[i - 1].lower not in BARE_PLACE_CUES or tokens[i].boundary_before:
-        return None
-    end = bare_kind_end(tokens, j)
+def _kind_noun(tokens: list[Token], i: int, j: int, kind: str) -> Phrase | None:
+    """ "hit up the church real quick", "go to security", "Oncology.": what people call a kind of place
+    (`kinds.kind_noun_end`) after a determiner; without one, right after a word that puts a place next, or as
+    the whole sentence."""
+    if kind == "bare":
+        cued = i > 0 and tokens[i - 1].lower in BARE_PLACE_CUES and not tokens[i].boundary_before
+        whole = i == 0 and (len(tokens) <= 4 and all(not t.boundary_before for t in tokens[1:]))
+        if not (cued or whole):
+            return None
+    end = kind_noun_end(tokens, j, determined=kind != "bare")
     if end == j:
         return None
     words = tuple(t.norm for t in tokens[j:end])
-    return Phrase(first=i, stop=end, quantifier="definite", words=words, plural=False)
+    quantifier = "definite" if kind == "bare" else kind
+    return Phrase(first=i, stop=end, quantifier=quantifier, words=words, plural=tokens[end - 1].plural)
 
 
 def _unlisted(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str) -> Phrase | None:
