@@ -11,8 +11,8 @@ Each record (data/README.md, "Kind nouns") is one instruction naming one place b
   nothing fits (a needless question);
 - wrong: grounded (resolved, collective, any) to another place, or to one place where several fit or none;
 - dropped: no mention at all, or an unknown mention offering nothing when a place fits.
-Methods, all in one process: `system` (clarinav's grounding as shipped), `no-lexicon` (the same without the
-kind lexicon: clarinav before it), and with --sweep `minilm` alone (all-MiniLM-L6-v2 cosine between "a <phrase>"
+Methods, all in one process: `system` (clarinav's grounding as shipped), `no-lexicon` (the same with the
+lexicon's decision switched off; its chunking of kind nouns stays), and with --sweep `minilm` alone (all-MiniLM-L6-v2 cosine between "a <phrase>"
 and each region's name and its parts; ground at or above the threshold with MARGIN over the next place, ask
 from ASK, else unknown) over a range of thresholds: the calibration table of docs/grounding.md.
 """
@@ -30,9 +30,13 @@ from unittest import mock
 import numpy as np
 
 from clarinav.language import ground
-from clarinav.language.grounding import kinds
 from clarinav.language.grounding.model import Mention
 from clarinav.world import World, load_world
+
+try:
+    from clarinav.language.grounding import kinds
+except ImportError:  # a checkout from before the kind lexicon: score its grounding as `system` only
+    kinds = None  # type: ignore[assignment]
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "referring"
 OUTCOMES = ("right", "asked", "wrong", "dropped")
@@ -161,9 +165,10 @@ def main() -> None:
     worlds = {name: load_world(DATA / "worlds" / f"{name}.yaml") for name in sorted({r["world"] for r in records})}
     print(f"{len(records)} records on {len(worlds)} maps ({', '.join(worlds)})")
     print(f"{'method':<22} {'n':>5} " + " ".join(f"{o:>7}" for o in OUTCOMES))
-    with mock.patch.object(kinds, "by_kind", lambda index, phrase, reading: reading):
-        before, _, _ = score_system(records, {n: load_world(DATA / "worlds" / f"{n}.yaml") for n in worlds})
-    print(_row("no-lexicon", before))
+    if kinds is not None:
+        with mock.patch.object(kinds, "by_kind", lambda index, phrase, reading: reading):
+            before, _, _ = score_system(records, {n: load_world(DATA / "worlds" / f"{n}.yaml") for n in worlds})
+        print(_row("no-lexicon", before))
     counts, shown, times = score_system(records, worlds)
     print(_row("system", counts))
     print(f"median ground {sorted(times)[len(times) // 2] * 1000:.2f} ms per instruction")

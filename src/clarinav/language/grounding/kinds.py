@@ -318,11 +318,13 @@ def by_kind(index: WorldIndex, phrase: Phrase, reading: Reading) -> Reading:
     strong, sure = _filtered(index, said.modifiers, match.strong)
     weak, _ = _filtered(index, said.modifiers, match.weak)
     mapped = frozenset(reading.candidates) if reading.status != "unknown" else frozenset()
+    if mapped and not sure and said.said[-1] in LOOSE_TAILS:
+        return Reading(index.sort(mapped), "unknown")  # "the sneaker store" read as the only store: ask
     if mapped:
         understood = bool(index.category(said.said)) or bool(said.modifiers) and all(
             all(w in index.name_words[r] for r in mapped) for w in said.modifiers)
         if understood:
-            extra = match.strong - mapped - index.category(said.said)
+            extra = match.strong - mapped
             if said.modifiers or len(said.said) > 1 or reading.status != "resolved" or not extra or not index.names(
                     said.said):  # a phrase of several words that a name holds is that name ("the assembly line")
                 return reading

@@ -42,7 +42,7 @@ pharmacy:
   names: [pharmacy, drug, drugs, chemist, apothecary, walgreens, cvs, rite aid, duane reade, boots, superdrug, rx, apotheke]
 grocery:
   say: [grocery store, grocery, grocer, supermarket, market, food store, grocery shop, food market, groceries]
-  names: [grocery, grocer, supermarket, market, marketplace, foods, food mart, kroger, safeway, publix, whole foods, trader joe, aldi, lidl, albertsons, wegmans, costco, sam club, meijer, heb, h e b, food lion, stop and shop, winco, tesco, sainsbury, asda, morrisons, waitrose, fresh market, piggly wiggly, ralphs, vons, harris teeter, hy vee, fred meyer]
+  names: [grocery, grocer, supermarket, market, marketplace, food mart, kroger, safeway, publix, whole foods, trader joe, aldi, lidl, albertsons, wegmans, costco, sam club, meijer, heb, h e b, food lion, stop and shop, winco, tesco, sainsbury, asda, morrisons, waitrose, fresh market, piggly wiggly, ralphs, vons, harris teeter, hy vee, fred meyer]
   weak: [mart, fresh]
 convenience:
   say: [convenience store, corner shop, corner store, bodega, mini mart, minimart, quick stop, 24 hour store]
@@ -165,7 +165,7 @@ clothing store:
   broader: [shop]
 electronics store:
   say: [electronics store, electronics shop, phone store, phone shop, computer store, tech store, mobile phone shop, cell phone store, gadget shop]
-  names: [electronics, electronic, apple store, best buy, verizon, at and t, t mobile, sprint, radioshack, game stop, gamestop, micro center, currys, wireless, mobile, phone, cellular, computer, computers, tech]
+  names: [electronics, electronic, apple store, apple, samsung, microsoft store, best buy, verizon, at and t, t mobile, sprint, radioshack, game stop, gamestop, micro center, currys, wireless, mobile, phone, cellular, computer, computers, tech]
   broader: [shop]
 hardware store:
   say: [hardware store, hardware shop, home improvement store, diy store, home store, tool shop, lumber yard, builders merchant]
@@ -191,9 +191,13 @@ liquor store:
   say: [liquor store, off licence, off license, bottle shop, wine shop, wine store, package store, offie]
   names: [liquor, liquors, wine, wines, spirits, beer and wine, bottle shop, off licence, total wine, bevmo, package store]
   broader: [shop]
-beauty:
-  say: [salon, hair salon, barber, barbershop, barber shop, hairdresser, nail salon, beauty salon, spa, day spa, beauty shop, makeup store, cosmetics store]
-  names: [salon, hair, barber, barbershop, hairdresser, nails, nail, beauty, spa, cosmetics, sephora, ulta, supercuts, great clips, lush, mac cosmetics, bath and body works, perfume, fragrance, massage, wax]
+hair salon:
+  say: [salon, hair salon, barber, barbershop, barber shop, hairdresser, hairdressers, nail salon, nail bar, beauty salon, spa, day spa, hair place, haircut place, massage place]
+  names: [salon, hair, barber, barbershop, hairdresser, hairdressers, nails, nail, spa, supercuts, great clips, sport clips, massage, wax, blowout, cuts, hair studio]
+  broader: [shop]
+cosmetics:
+  say: [makeup store, cosmetics store, cosmetics shop, beauty store, beauty shop, makeup shop, perfume shop, perfumery, beauty supply, skincare store]
+  names: [cosmetics, makeup, beauty, sephora, ulta, lush, mac cosmetics, bath and body works, perfume, perfumery, fragrance, fragrances, skincare, kiehl, sally beauty, the body shop, superdrug, boots]
   broader: [shop]
 jewelry:
   say: [jewelry store, jeweler, jewelry shop, jewellers, watch shop]
