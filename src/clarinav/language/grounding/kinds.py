@@ -49,9 +49,11 @@ if TYPE_CHECKING:
     from clarinav.language.grounding.phrases import Phrase
 
 KIND_KEYS = ("type", "category", "kind", "function", "use", "amenity", "shop")
-# A place noun that may follow what a kind is called without changing it: "the pizza place", "the burger
-# joint", "the bagel spot".
-LOOSE_TAILS = frozenset({"place", "spot", "joint", "shop", "store", "stand", "counter"})
+# Heads that only say "a business" ("the sneaker store"): the word before says the kind.
+BUSINESS_HEADS = frozenset({"place", "spot", "joint", "shop", "store", "stand", "counter"})
+# A place noun that may follow what a kind is called without changing it: "the pizza place", "the dentist
+# office", "the cancer center".
+LOOSE_TAILS = BUSINESS_HEADS | {"office", "building", "center", "centre", "department", "room", "area"}
 MAX_KIND_WORDS = 4
 _MIN_SIGNAL = 3  # a one-word name signal of fewer letters ("bp", "er") says too little on its own
 
@@ -164,20 +166,21 @@ class KindPhrase:
     kinds: frozenset[str]
     said: tuple[str, ...]
     modifiers: tuple[str, ...]
+    loose: bool = False  # a loose head follows the kind ("the pizza place", "the museum shop")
 
 
 def kind_phrase(words: Sequence[str]) -> KindPhrase | None:
     """The longest final part of `words` that says a kind ("airport hotel" -> hotel, modifier "airport";
-    "burger place" -> burger), or None."""
+    "burger place" -> burger), or None. A loose head after a kind ("the dentist office", "the pizza place")
+    is that kind, not the kind of the head alone (an office)."""
     table = _said()
     body = tuple(words)
-    for tail in (body, body[:-1] if len(body) > 1 and body[-1] in LOOSE_TAILS else None):
-        if not tail:
-            continue
-        for k in range(len(tail)):
-            if tail[k:] in table:
-                return KindPhrase(kinds=table[tail[k:]], said=body[k:], modifiers=tail[:k])
-    return None
+    found = [KindPhrase(kinds=table[tail[k:]], said=body[k:], modifiers=tail[:k], loose=tail != body)
+             for tail in (body, body[:-1] if len(body) > 1 and body[-1] in LOOSE_TAILS else ())
+             for k in range(len(tail)) if tail[k:] in table][:2]  # the longest said part of each reading
+    if len(found) == 2 and len(found[0].said) == 1 and found[0].said[0] in LOOSE_TAILS:
+        return found[1]
+    return found[0] if found else None
 
 
 def _holds(words: tuple[str, ...], signal: tuple[str, ...]) -> bool:
@@ -318,10 +321,11 @@ def by_kind(index: WorldIndex, phrase: Phrase, reading: Reading) -> Reading:
     strong, sure = _filtered(index, said.modifiers, match.strong)
     weak, _ = _filtered(index, said.modifiers, match.weak)
     mapped = frozenset(reading.candidates) if reading.status != "unknown" else frozenset()
-    if mapped and not sure and said.said[-1] in LOOSE_TAILS:
+    if mapped and not sure and said.said[-1] in BUSINESS_HEADS:
         return Reading(index.sort(mapped), "unknown")  # "the sneaker store" read as the only store: ask
     if mapped:
-        understood = bool(index.category(said.said)) or bool(said.modifiers) and all(
+        understood = bool(index.category(said.said)) or (said.loose and index.names(said.said[-1:])) or bool(
+            said.modifiers) and all(
             all(w in index.name_words[r] for r in mapped) for w in said.modifiers)
         if understood:
             extra = match.strong - mapped
