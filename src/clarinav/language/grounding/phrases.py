@@ -16,7 +16,7 @@ Unknown words are admitted only after a determiner, so sentences without places 
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 from clarinav.language.grounding.attachments import (
     attribute_end,
@@ -31,7 +31,7 @@ from clarinav.language.grounding.attachments import (
 )
 from clarinav.language.grounding.colours import colour_name
 from clarinav.language.grounding.index import WorldIndex, is_designator
-from clarinav.language.grounding.kinds import bare_kind_end
+from clarinav.language.grounding.kinds import kind_noun_end
 from clarinav.language.grounding.short_names import name_set_end
 from clarinav.language.grounding.unlisted import unlisted_name_end, unlisted_place_end, unplaced_spans
 from clarinav.language.text import Token
@@ -178,6 +178,10 @@ class Phrase:
     said: tuple[str, ...] = ()  # the words of a short form read as a full name ("the hotel" -> "Grand Hotel")
     head_stop: int | None = None  # where the noun phrase ends, before what follows it ("of Ben", "that is red")
 
+    def __post_init__(self) -> None:
+        if self.head_stop is None:  # the whole phrase is its noun phrase; a later extension ("..., the big one") is not
+            object.__setattr__(self, "head_stop", self.stop)
+
 
 def _prefix(tokens: list[Token], i: int) -> tuple[str, int]:
     """(quantifier kind, index after it): 'definite', 'indefinite', 'universal', 'self', 'any', 'collective'
@@ -304,7 +308,7 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
         return (
             _modifier_phrase(index, tokens, i, j, kind)
             or _name_part(index, tokens, i, j, kind)
-            or _bare_kind(tokens, i, j, kind)
+            or _kind_noun(tokens, i, j, kind)
             or _headless(index, tokens, i)
             or _unlisted(index, tokens, i, j, kind)
         )
@@ -619,16 +623,21 @@ def _headless(index: WorldIndex, tokens: list[Token], i: int) -> Phrase | None:
     )
 
 
-def _bare_kind(tokens: list[Token], i: int, j: int, kind: str) -> Phrase | None:
-    """ "go to security", "head to baggage claim", "avoid admissions": what people call a kind of place
-    (`kinds.bare_kind_end`), without a determiner, right after a word that puts a place next."""
-    if kind != "bare" or i == 0 or tokens[i - 1].lower not in BARE_PLACE_CUES or tokens[i].boundary_before:
-        return None
-    end = bare_kind_end(tokens, j)
+def _kind_noun(tokens: list[Token], i: int, j: int, kind: str) -> Phrase | None:
+    """ "hit up the church real quick", "go to security", "Oncology.": what people call a kind of place
+    (`kinds.kind_noun_end`) after a determiner; without one, right after a word that puts a place next, or as
+    the whole sentence."""
+    if kind == "bare":
+        cued = i > 0 and tokens[i - 1].lower in BARE_PLACE_CUES and not tokens[i].boundary_before
+        whole = i == 0 and (len(tokens) <= 4 and all(not t.boundary_before for t in tokens[1:]))
+        if not (cued or whole):
+            return None
+    end = kind_noun_end(tokens, j, determined=kind != "bare")
     if end == j:
         return None
     words = tuple(t.norm for t in tokens[j:end])
-    return Phrase(first=i, stop=end, quantifier="definite", words=words, plural=False)
+    quantifier = "definite" if kind == "bare" else kind
+    return Phrase(first=i, stop=end, quantifier=quantifier, words=words, plural=tokens[end - 1].plural)
 
 
 def _unlisted(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str) -> Phrase | None:
@@ -651,8 +660,8 @@ def head_span(tokens: list[Token], phrase: Phrase) -> tuple[int, int]:
     """The tokens [first, stop) of the phrase's head noun phrase: "meeting room" in "the meeting room on floor 2",
     "room" in "the room where I forgot my keys", nothing for "there" or "where I usually read"."""
     first = _prefix(tokens, phrase.first)[1]
-    stop = phrase.stop if phrase.head_stop is None else phrase.head_stop
-    return first, max(first, min(stop, phrase.stop))
+    stop = phrase.stop if phrase.head_stop is None else min(phrase.head_stop, phrase.stop)
+    return first, max(first, stop)
 
 
 def find_phrases(index: WorldIndex, tokens: list[Token]) -> list[Phrase]:
@@ -665,7 +674,7 @@ def find_phrases(index: WorldIndex, tokens: list[Token]) -> list[Phrase]:
         if phrase is None:
             i += 1
         else:
-            phrases.append(phrase if phrase.head_stop is not None else replace(phrase, head_stop=phrase.stop))
+            phrases.append(phrase)
             i = phrase.stop
     for first, j, stop in unplaced_spans(index, tokens, [(p.first, p.stop) for p in phrases]):
         kind = "definite" if j > first else "bare"
