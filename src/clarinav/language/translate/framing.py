@@ -2,12 +2,13 @@
 
 People wrap a task in words that are not the task: a polite request ("I'd be grateful if at some point you
 could stop by ph0"), an order framed by its ends ("your final destination is ph0, but visit ph1 first",
-"before anything else, go to ph0"), idioms with a negation word that negate nothing ("last but not least
-ph2", "not only ph0 but also ph1") or that mean "avoid" ("don't bother with ph0"), a condition said before
-its rule ("if you haven't been to ph0, don't go into ph1", "unless you've visited ph0, stay out of ph1").
-The grammar, the cue rules and the learned mission model read the plain forms ("visit ph1, then finally go
-to ph0", "don't go into ph1 until you have been to ph0"), so the translator reads `reframe(lifted)` instead
-of learning each wrapping; a rewrite never adds, drops or reorders a place except as the framing says.
+"before anything else, go to ph0", "go to ph0, but first stop by ph1"), idioms with a negation word that
+negate nothing ("last but not least ph2", "not only ph0 but also ph1") or that mean "avoid" ("don't bother
+with ph0"), a condition said before its rule ("if you haven't been to ph0, don't go into ph1", "unless
+you've visited ph0, stay out of ph1"). The grammar, the cue rules and the learned mission model read the
+plain forms ("first visit ph1, then go to ph0", "don't go into ph1 until you have been to ph0"), so the
+translator reads `reframe(lifted)` instead of learning each wrapping; a rewrite never adds, drops or
+reorders a place except as the framing says.
 
 Rules, not a model: each frame is a closed class of phrasings, and a rewrite is checked by the same final
 validation as any reading (every grounded place kept, every negated place kept out of).
@@ -43,23 +44,25 @@ _NO_BOTHER = re.compile(r"\b(?:don't|dont|don t|do not|no need to|needn't|needn 
 _LAST = re.compile(r"\b(?:and )?last but (?:not|by no means) least\b", re.IGNORECASE)
 _NOT_ONLY = re.compile(rf"\bnot (?:only|just|merely|simply) ({_PH}(?: (?:and|or|,) {_PH})*)\s*,?\s*but (?:also )?",
                        re.IGNORECASE)
-_NO_TROUBLE = re.compile(r"\b(?:if (?:it|that|this) (?:is|'s|s) (?:not|n't) (?:too much |a )?(?:trouble|bother|problem)"
-                         r"|if (?:it|that|this) (?:is|'s|s) no (?:trouble|bother|problem)|if you (?:do not|don't|don t) mind)"
-                         r"\s*,?\s*", re.IGNORECASE)
+_NO_TROUBLE = re.compile(r"\bif (?:(?:it|that|this) (?:is|'s|s) (?:(?:not|n't) (?:too much |a )?|no )"
+                         r"(?:trouble|bother|problem)|you (?:do not|don't|don t) mind)\s*,?\s*", re.IGNORECASE)
 # "your final destination is ph0, but visit ph1 first": the end said first is moved to the end.
 _FINAL_FIRST = re.compile(rf"^\s*(?:and )?(?:your|the) (?:final|last|ultimate) (?:stop|destination|port of call)"
-                          rf" (?:is|should be|will be|must be|:) (?:the )?({_PH})\s*[,;.]?\s*(?:but|and|though|however)?"
-                          rf"\s*(?P<rest>.*\b{_PH}\b.*?)\s*[.!]?\s*$", re.IGNORECASE)
+                          rf" (?:is|should be|will be|must be|:) (?:the )?({_PH})\s*[,;.]?\s*"
+                          rf"(?:but|and|though|however)?\s*(?P<rest>.*\b{_PH}\b.*?)\s*[.!]?\s*$", re.IGNORECASE)
+# "go to ph0, but first stop by ph1", "go to ph0 but stop by ph1 first": the step marked first comes first.
+_FIRST_SAID_LAST = re.compile(rf"^\s*(?P<a>[^,;.]*?\b{_PH}\b[^,;.]*?)\s*,?\s*(?:but|and|though)\s*,?\s+"
+                              rf"(?:first\s*,?\s*(?P<b1>[^,;.]*?\b{_PH}\b[^,;.]*?)|(?P<b2>[^,;.]*?\b{_PH}\b[^,;.]*?)"
+                              rf"\s+first)\s*(?P<end>[.!]?)\s*$", re.IGNORECASE)
 _BEFORE_THAT = re.compile(r"\b(?:before (?:that|then|this)|first)\b\s*,?\s*", re.IGNORECASE)
 
 # A condition on the past said before its rule: "if you haven't been to ph0, don't go into ph1".
+_REACHED = (r"(?:been (?:to|in|at|into|inside)|visited|reached|seen|gone (?:to|into)|got (?:to|into)"
+            r"|made it (?:to|into)|entered|checked|stopped (?:by|at)|passed through|hit)")
 _NOT_YET = (rf"(?:if|as long as|so long as|while|whilst|when) {_SUBJECT}? ?(?:have |has |had |did |do |'ve )?"
-            rf"(?:not|never|n't|n t|haven't|haven t|hasn't|hasn t|didn't|didn t) (?:yet |even |already )?"
-            rf"(?:been (?:to|in|at|into|inside)|visited|reached|seen|gone (?:to|into)|got (?:to|into)|made it (?:to|into)"
-            rf"|entered|checked|stopped (?:by|at)|passed through|hit)")
+            rf"(?:not|never|n't|n t|haven't|haven t|hasn't|hasn t|didn't|didn t) (?:yet |even |already )?{_REACHED}")
 _UNLESS = (rf"(?:unless|until) {_SUBJECT}? ?(?:have |has |'ve |ve |already |first )*"
-           rf"(?:been (?:to|in|at|into|inside)|visited|reached|seen|gone (?:to|into)|got (?:to|into)|made it (?:to|into)"
-           rf"|entered|checked|stopped (?:by|at)|passed through|hit|visit|reach|see|go to|get to)")
+           rf"(?:{_REACHED}|visit|reach|see|go to|get to)")
 _CONDITION_FIRST = re.compile(rf"^\s*(?:please |and |also |but )?(?:{_NOT_YET}|{_UNLESS}) (?:the )?({_PH})"
                               rf"(?: yet| first| already)?\s*,?\s*(?:then )?(?P<rule>[^.;]*?)\s*(?P<end>[.!]?)\s*$",
                               re.IGNORECASE)
@@ -78,6 +81,13 @@ def _reframe_request(lifted: str) -> str:
     if _IF_COULD.search(lifted) and _REQUEST_END.search(lifted):
         lifted = _REQUEST_END.sub("", _IF_COULD.sub("", lifted, count=1), count=1)
     return lifted
+
+
+def _reframe_first(lifted: str) -> str:
+    said = _FIRST_SAID_LAST.match(lifted)
+    if said is None or re.search(r"\b(?:first|then|after|before|not|never|avoid)\b", said.group("a"), re.IGNORECASE):
+        return lifted
+    return f"first {said.group('b1') or said.group('b2')} , then {said.group('a')}{said.group('end')}"
 
 
 def _reframe_condition(lifted: str) -> str:
@@ -103,6 +113,6 @@ def reframe(lifted: str) -> str:
     reframed = _NO_BOTHER.sub("avoid", reframed)
     reframed = _LAST.sub("and finally", reframed)
     reframed = _NOT_ONLY.sub(lambda m: f"{m.group(1)} and ", reframed)
-    reframed = _reframe_final(reframed)
+    reframed = _reframe_first(_reframe_final(reframed))
     reframed = _reframe_condition(reframed)
     return " ".join(reframed.split())
