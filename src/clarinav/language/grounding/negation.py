@@ -17,16 +17,26 @@ from clarinav.language.text import negation_at
 _CONNECTORS = frozenset({"and", "or", "nor", "either", "neither", "also"}) | DEFINITE
 _POSTPOSED_REACH = 5
 _PASSIVE_WORDS = frozenset({"should", "must", "is", "are", "be", "will", "shall", "has", "have", "to", "always",
-                            "remain", "remains", "stay", "stays", "strictly", "completely", "entirely", "can", "may"})
+                            "remain", "remains", "stay", "stays", "strictly", "completely", "entirely", "can", "may",
+                            "left", "kept", "totally", "fully"})
 _PROHIBITED = frozenset({"avoided", "excluded", "forbidden", "prohibited", "banned", "skipped", "bypassed",
-                         "off-limits", "disallowed"})
+                         "off-limits", "disallowed", "unvisited", "untouched", "unentered"})
 _PROHIBITED_PHRASES = frozenset({("off", "limits"), ("out", "of", "bounds"), ("no", "go"), ("a", "no", "go"),
                                  ("not", "allowed"), ("not", "permitted"), ("strictly", "forbidden")})
 _PASSIVE_AFTER_NOT = frozenset({"be", "visited", "entered", "reached", "approached", "crossed", "allowed",
                                 "permitted"})
 
 
+# Idioms whose negation word negates nothing: "last but not least the den", "not only A but also B", "not to
+# mention B", "no problem if you cross A", "without fail".
+_IDIOMS = (("not", "least"), ("not", "only"), ("not", "just"), ("not", "merely"), ("not", "to", "mention"),
+           ("not", "a", "problem"), ("no", "problem"), ("no", "doubt"), ("without", "a", "doubt"), ("without", "fail"),
+           ("without", "delay"), ("without", "hesitation"), ("no", "matter"))
+
+
 def _is_cue(tokens: list[Token], words: list[str], m: int) -> bool:
+    if any(tuple(words[m:m + len(idiom)]) == idiom for idiom in _IDIOMS):
+        return False
     return negation_at(words, m)
 
 

@@ -5,7 +5,8 @@ could stop by ph0"), an order framed by its ends ("your final destination is ph0
 "before anything else, go to ph0", "go to ph0, but first stop by ph1"), idioms with a negation word that
 negate nothing ("last but not least ph2", "not only ph0 but also ph1") or that mean "avoid" ("don't bother
 with ph0"), a condition said before its rule ("if you haven't been to ph0, don't go into ph1", "unless
-you've visited ph0, stay out of ph1"). The grammar, the cue rules and the learned mission model read the
+you've visited ph0, stay out of ph1"), a permission that takes back an earlier prohibition ("avoid ph0.
+Actually, you may go through ph0": the prohibition is dropped). The grammar, the cue rules and the learned mission model read the
 plain forms ("first visit ph1, then go to ph0", "don't go into ph1 until you have been to ph0"), so the
 translator reads `reframe(lifted)` instead of learning each wrapping; a rewrite never adds, drops or
 reorders a place except as the framing says.
@@ -37,6 +38,21 @@ _IF_COULD = re.compile(r"^\s*if (?:you|the robot) (?:could|would|can)(?: please|
 # Order framed by its first step.
 _FIRST = re.compile(r"\b(?:before (?:anything|everything) else|first things first|first and foremost|first off"
                     r"|to begin with|for starters|first up|to kick things off|to kick off)\b", re.IGNORECASE)
+# Steps by number: "as a first step, visit ph0; as a second step, ph1".
+_STEP_FIRST = re.compile(r"\b(?:as (?:a|the|your|my) )?(?:very )?(?:first|1st) (?:step|thing|task|order of business)"
+                         r"(?: (?:is|will be|should be) to)?\b", re.IGNORECASE)
+_STEP_NEXT = re.compile(r"\bas (?:a|the|your) (?:second|2nd|third|3rd|next|following|subsequent) (?:step|thing|task)\b",
+                        re.IGNORECASE)
+_STEP_LAST = re.compile(r"\bas (?:a|the|your) (?:final|last|closing) (?:step|thing|task)\b", re.IGNORECASE)
+# A motion verb after "before" / "after" names the place it goes to: "before heading to ph1" is "before ph1".
+_GERUND = re.compile(r"\b(before|after|prior to|ahead of) (?:you )?(?:go|head|get|going|heading|moving|proceeding"
+                     r"|travell?ing|getting|walking|driving|visiting|reaching|entering|stopping|making your way|popping"
+                     r"|swinging|dropping)(?: (?:on|over|back|off|down|up))?(?: (?:to|into|at|by|in|over to))? (?=ph\d)",
+                     re.IGNORECASE)
+# Permissions said with a negation word or as a welcome: "it's not a problem to cross ph0" is "you may cross ph0".
+_NO_PROBLEM = re.compile(r"\b(?:(?:it|that) (?:is|'s|s|would be|will be) )?(?:no|not a|not any) (?:problem|issue|big deal)"
+                         r"(?: at all)? (?:if you|to|for you to|when you)\b|\byou(?: are| re|'re) (?:more than |very )?"
+                         r"welcome to\b", re.IGNORECASE)
 # Idioms of skipping a place: "don't bother with ph0" is "avoid ph0".
 _NO_BOTHER = re.compile(r"\b(?:don't|dont|don t|do not|no need to|needn't|needn t) (?:even )?bother(?: with| going to"
                         r"| visiting| checking(?: out)?| about| stopping (?:by|at))?\b", re.IGNORECASE)
@@ -63,12 +79,41 @@ _NOT_YET = (rf"(?:if|as long as|so long as|while|whilst|when) {_SUBJECT}? ?(?:ha
             rf"(?:not|never|n't|n t|haven't|haven t|hasn't|hasn t|didn't|didn t) (?:yet |even |already )?{_REACHED}")
 _UNLESS = (rf"(?:unless|until) {_SUBJECT}? ?(?:have |has |'ve |ve |already |first )*"
            rf"(?:{_REACHED}|visit|reach|see|go to|get to)")
+# The same with the place as subject: "if ph0 hasn't been visited yet, stay away from ph1".
+_NOT_YET_PASSIVE = re.compile(rf"^\s*(?:please |and |also |but )?(?:if|as long as|so long as|while|whilst|when|until"
+                              rf"|unless) (?:the )?({_PH}) (?:has|have|is|was)(?: not|n't| n t|nt)?(?: yet| already)? "
+                              rf"(?:been )?(?:visited|reached|seen|entered|checked)(?: yet| already| first)?\s*,?\s*"
+                              rf"(?:then )?(?P<rule>[^.;]*?)\s*(?P<end>[.!]?)\s*$", re.IGNORECASE)
 _CONDITION_FIRST = re.compile(rf"^\s*(?:please |and |also |but )?(?:{_NOT_YET}|{_UNLESS}) (?:the )?({_PH})"
                               rf"(?: yet| first| already)?\s*,?\s*(?:then )?(?P<rule>[^.;]*?)\s*(?P<end>[.!]?)\s*$",
                               re.IGNORECASE)
 _PROHIBITION = re.compile(r"\b(?:don't|dont|don t|do not|never|not|avoid|stay (?:out of|away from|clear of)"
+                          r"|off[ -]limits|out of bounds|forbidden|prohibited|banned|not allowed|no[ -]go"
                           r"|keep (?:out of|away from|clear of|off)|steer clear of|no|can't|cannot|can t|may not"
                           r"|must not|mustn't|shouldn't|should not)\b", re.IGNORECASE)
+
+
+# A permission that lifts an earlier prohibition: "avoid ph0. actually, you may go through ph0 if you need to".
+_SENTENCES = re.compile(r"(?<=[.;!?])\s+")
+_ALLOWS = re.compile(r"\b(?:you (?:may|can|are allowed to|re allowed to|'re allowed to|are free to)|feel free to"
+                     r"|it(?: is|'s| s) (?:ok|okay|fine|alright) to)\b(?! not| never)", re.IGNORECASE)
+
+
+_SECOND_THOUGHT = re.compile(r"(?:^|(?<=[.;!?,]))\s*(?:actually|on second thoughts?|come to think of it|in fact)\s*,?\s*",
+                             re.IGNORECASE)
+
+
+def _lift_restriction(lifted: str) -> str:
+    sentences = _SENTENCES.split(lifted)
+    for n, sentence in enumerate(sentences):
+        allowed = _ALLOWS.search(sentence)
+        if allowed is None:
+            continue
+        for place in re.findall(rf"\b{_PH}\b", sentence[allowed.end():]):
+            for k in range(n):
+                if re.findall(rf"\b{_PH}\b", sentences[k]) == [place] and _PROHIBITION.search(sentences[k]):
+                    sentences[k] = ""
+    return " ".join(sentence for sentence in sentences if sentence)
 
 
 def _reframe_request(lifted: str) -> str:
@@ -91,7 +136,7 @@ def _reframe_first(lifted: str) -> str:
 
 
 def _reframe_condition(lifted: str) -> str:
-    condition = _CONDITION_FIRST.match(lifted)
+    condition = _CONDITION_FIRST.match(lifted) or _NOT_YET_PASSIVE.match(lifted)
     if condition is None or not _PROHIBITION.search(condition.group("rule")) or re.search(
             rf"\b{condition.group(1)}\b", condition.group("rule")):
         return lifted
@@ -108,9 +153,12 @@ def _reframe_final(lifted: str) -> str:
 
 def reframe(lifted: str) -> str:
     """The lifted sentence with its framing said plainly (module doc); unchanged when it has none."""
-    reframed = _reframe_request(_NO_TROUBLE.sub("", lifted))
+    reframed = _lift_restriction(_reframe_request(_SECOND_THOUGHT.sub(" ", _NO_TROUBLE.sub("", lifted))))
+    reframed = _STEP_LAST.sub("finally", _STEP_NEXT.sub("then", _STEP_FIRST.sub("first", reframed)))
     reframed = _FIRST.sub("first", reframed)
+    reframed = _GERUND.sub(lambda m: f"{m.group(1)} ", reframed)
     reframed = _NO_BOTHER.sub("avoid", reframed)
+    reframed = _NO_PROBLEM.sub("you may", reframed)
     reframed = _LAST.sub("and finally", reframed)
     reframed = _NOT_ONLY.sub(lambda m: f"{m.group(1)} and ", reframed)
     reframed = _reframe_first(_reframe_final(reframed))

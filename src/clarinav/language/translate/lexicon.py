@@ -29,7 +29,8 @@ LEXICON: tuple[tuple[str, str], ...] = (
     ((rf"(?:(?:(?:{_GO}|pass(?:ing)?|cross(?:ing)?) )?(?:only )?(?:{_THROUGH}|using|use)|{_GO} {_INTO}|{_ENTER}) "
       r"(?:the |a |any |only )?(?:rooms? )?(?:that|which) (?:is|are) not"), "AVOID"),
     ((r"(?:then )?you (?:can|may|are (?:free|allowed|permitted|welcome) to)(?: then| now| also)?|feel free to"
-      r"|it is (?:ok|okay|fine|alright) to|(?:it is )?(?:no|not a) problem (?:if|when) you"), "PERMIT"),
+      r"|it is (?:ok|okay|fine|alright) to|(?:it is )?(?:no|not a) problem (?:if|when) you"
+      r"|it is (?:no|not a) problem to"), "PERMIT"),
     (r"(?:only )?if|as soon as|provided(?: that)?", "IF"),
     (r"or (?:just |simply )?(?:stay(?: put| there| here)?|remain(?: there)?|be done|stop(?: there)?|wait(?: there)?)",
      "ORSTAY"),

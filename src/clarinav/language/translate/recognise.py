@@ -181,7 +181,8 @@ ONLY_BEFORE = re.compile(r"(?:only|but only|not|but not|but never) $")
 PERMISSION = _re(r"(?<!not )(?<!never )(?:you (?:can|may|could|are allowed to|are permitted to|are free to|re allowed to|re free to)"
                  r"(?! (?:never|not|no longer|only))|(?<!not )(?<!only )(?:allowed|permitted) to(?! (?:never|not|only))"
                  r"|free to|it (?:is|s) (?:ok|okay|fine|alright|all right)|unlocks?|is allowed|or (?:just )?(?:stay|remain|wait)"
-                 r"|(?:it (?:is|s) |that (?:is|s) )?(?:no|not a) problem (?:if|when) you|you (?:are|re) (?:more than )?welcome to"
+                 r"|(?:it (?:is|s) |that (?:is|s) )?(?:no|not a) problem (?:if|when) you|(?:is|s) (?:no|not a) problem to"
+                 r"|you (?:are|re) (?:more than )?welcome to"
                  r"|is fine|(?:can|may) (?:now |then |also )?(?:go|enter|visit|proceed|continue|travel|move)"
                  r"|stay (?:\w+ ){0,4}?or (?:continue|go|proceed|move|travel|head))")
 # A permission said after its place ("passing through ph1 is fine", "ph1 is allowed too").
