@@ -1,5 +1,6 @@
 """Instructions in four styles on worlds written for them (data/referring/wild.jsonl, and wild_check.jsonl,
-written after the grounding changes on a fourth world), translated end to end: a record with "ltl" must give a Spot-equivalent formula, one with "expect": "ask" must be refused or
+written after the grounding changes on a fourth world; phrasing.jsonl and its held-out phrasing_check.jsonl for
+colloquial, verbose, permission, order, negated-condition, quantifier and self-correction wording), translated end to end: a record with "ltl" must give a Spot-equivalent formula, one with "expect": "ask" must be refused or
 reported ambiguous. Records marked "open" say why they still fail and are strict xfails, so one that starts
 passing is noticed; "unstable" ones (read by a learned model near its threshold) may be refused
 but never translated wrong. `benchmarks/referring.py` prints the same records as a table per kind and style.
@@ -21,7 +22,8 @@ from clarinav.world import World, load_world
 spot = pytest.importorskip("spot")
 
 DATA = Path(__file__).resolve().parents[3] / "data" / "referring"
-RECORDS = [json.loads(line) for name in ("wild.jsonl", "wild_check.jsonl", "scope.jsonl", "hues.jsonl")
+RECORDS = [json.loads(line) for name in ("wild.jsonl", "wild_check.jsonl", "scope.jsonl", "hues.jsonl", "phrasing.jsonl",
+                                         "phrasing_check.jsonl")
            for line in (DATA / name).read_text(encoding="utf-8").splitlines() if line]
 
 

@@ -50,7 +50,7 @@ _GERUND = re.compile(r"\b(before|after|prior to|ahead of) (?:you )?(?:go|head|ge
                      r"|swinging|dropping)(?: (?:on|over|back|off|down|up))?(?: (?:to|into|at|by|in|over to))? (?=ph\d)",
                      re.IGNORECASE)
 # Permissions said with a negation word or as a welcome: "it's not a problem to cross ph0" is "you may cross ph0".
-_NO_PROBLEM = re.compile(r"\b(?:(?:it|that) (?:is|'s|s|would be|will be) )?(?:no|not a|not any) (?:problem|issue|big deal)"
+_NO_PROBLEM = re.compile(r"\b(?:(?:it|that)(?: is|'s| s| would be| will be) )?(?:no|not a|not any) (?:problem|issue|big deal)"
                          r"(?: at all)? (?:if you|to|for you to|when you)\b|\byou(?: are| re|'re) (?:more than |very )?"
                          r"welcome to\b", re.IGNORECASE)
 # Idioms of skipping a place: "don't bother with ph0" is "avoid ph0".

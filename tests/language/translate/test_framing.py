@@ -1,0 +1,60 @@
+"""Framing said plainly (framing.py): each rewrite of a lifted sentence, and the translations it gives on a map,
+including the ones that must not change (no place added, dropped or reordered beyond what the framing says)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from clarinav.language.translate import translate
+from clarinav.language.translate.framing import reframe
+from clarinav.world import load_world
+
+spot = pytest.importorskip("spot")
+WORLD = load_world(Path(__file__).resolve().parents[3] / "data" / "referring" / "worlds" / "maple_house.yaml")
+
+
+@pytest.mark.parametrize(("lifted", "plain"), [
+    ("I'd be grateful if at some point during your run you could stop by ph0.", "at some point during your run stop by ph0."),
+    ("If you could find the time to make your way to ph0, that would be lovely.", "make your way to ph0."),
+    ("your final destination is ph0 , but visit ph1 first", "visit ph1 , then finally go to ph0"),
+    ("go to ph0 , but before anything else stop by ph1", "first stop by ph1 , then go to ph0"),
+    ("go to ph0 , then ph1 , and last but not least ph2", "go to ph0 , then ph1 , and finally ph2"),
+    ("visit not only ph0 but also ph1", "visit ph0 and ph1"),
+    ("if you haven't been to ph0 , don't go into ph1", "don't go into ph1 until you have been to ph0"),
+    ("unless you've visited ph0 , stay out of ph1", "stay out of ph1 until you have been to ph0"),
+    ("if ph0 hasn't been visited yet , stay away from ph1", "stay away from ph1 until you have been to ph0"),
+    ("don't bother with ph0 , just hit ph1", "avoid ph0 , just hit ph1"),
+    ("it's not a problem to go through ph0 , just reach ph1", "you may go through ph0 , just reach ph1"),
+    ("avoid ph0 . actually, you may go through ph0 , but end in ph1", "you may go through ph0 , but end in ph1"),
+])
+def test_framing_is_said_plainly(lifted, plain):
+    assert reframe(lifted) == plain
+
+
+@pytest.mark.parametrize("lifted", [
+    "go to ph0 , then ph1",
+    "if you reach ph0 , you may go to ph1",
+    "avoid ph0 . you may go through ph1 , but end in ph2",  # the permission is about another place
+    "if you haven't been to ph0 , go to ph1",  # no prohibition: not a past-avoidance rule
+    "avoid ph0 but visit ph1 first",
+])
+def test_a_sentence_without_framing_is_unchanged(lifted):
+    assert reframe(lifted) == " ".join(lifted.split())
+
+
+@pytest.mark.parametrize(("text", "ltl"), [
+    ("if you haven't been to the kitchen, don't go into the garage", "!garage U kitchen"),
+    ("Until you have visited the kitchen, the garage is off limits.", "!garage U kitchen"),
+    ("I'd be grateful if at some point during your run you could stop by the dining room.", "F dining_room"),
+    ("go to the garage, but before anything else stop by the kitchen", "F(kitchen & F garage)"),
+    ("go to the kitchen, then the lounge, and last but not least the nursery", "F(kitchen & F(living_room & F nursery))"),
+    ("no problem if you go through the kitchen, just reach the dining room", "F dining_room"),
+    ("avoid the garage. actually, you may go through the garage if you need to, but end in the study", "F study"),
+    ("I must insist that the garage remains unvisited.", "G !garage"),
+    ("you may not enter the garage", "G !garage"),
+])
+def test_framed_instructions_translate(text, ltl):
+    got = translate(text, WORLD).ltl
+    assert spot.are_equivalent(spot.formula(got), spot.formula(ltl)), got
