@@ -2,12 +2,14 @@
 
 People wrap a task in words that are not the task: a polite request ("I'd be grateful if at some point you
 could stop by ph0"), an order framed by its ends ("your final destination is ph0, but visit ph1 first",
-"before anything else, go to ph0"), idioms with a negation word that negate nothing ("last but not least
-ph2", "not only ph0 but also ph1") or that mean "avoid" ("don't bother with ph0"), a condition said before
-its rule ("if you haven't been to ph0, don't go into ph1", "unless you've visited ph0, stay out of ph1").
-The grammar, the cue rules and the learned mission model read the plain forms ("visit ph1, then finally go
-to ph0", "don't go into ph1 until you have been to ph0"), so the translator reads `reframe(lifted)` instead
-of learning each wrapping; a rewrite never adds, drops or reorders a place except as the framing says.
+"before anything else, go to ph0", "go to ph0, but first stop by ph1"), idioms with a negation word that
+negate nothing ("last but not least ph2", "not only ph0 but also ph1") or that mean "avoid" ("don't bother
+with ph0"), a condition said before its rule ("if you haven't been to ph0, don't go into ph1", "unless
+you've visited ph0, stay out of ph1"), a permission that takes back an earlier prohibition ("avoid ph0.
+Actually, you may go through ph0": the prohibition is dropped). The grammar, the cue rules and the learned mission model read the
+plain forms ("first visit ph1, then go to ph0", "don't go into ph1 until you have been to ph0"), so the
+translator reads `reframe(lifted)` instead of learning each wrapping; a rewrite never adds, drops or
+reorders a place except as the framing says.
 
 Rules, not a model: each frame is a closed class of phrasings, and a rewrite is checked by the same final
 validation as any reading (every grounded place kept, every negated place kept out of).
@@ -36,6 +38,21 @@ _IF_COULD = re.compile(r"^\s*if (?:you|the robot) (?:could|would|can)(?: please|
 # Order framed by its first step.
 _FIRST = re.compile(r"\b(?:before (?:anything|everything) else|first things first|first and foremost|first off"
                     r"|to begin with|for starters|first up|to kick things off|to kick off)\b", re.IGNORECASE)
+# Steps by number: "as a first step, visit ph0; as a second step, ph1".
+_STEP_FIRST = re.compile(r"\b(?:as (?:a|the|your|my) )?(?:very )?(?:first|1st) (?:step|thing|task|order of business)"
+                         r"(?: (?:is|will be|should be) to)?\b", re.IGNORECASE)
+_STEP_NEXT = re.compile(r"\bas (?:a|the|your) (?:second|2nd|third|3rd|next|following|subsequent) (?:step|thing|task)\b",
+                        re.IGNORECASE)
+_STEP_LAST = re.compile(r"\bas (?:a|the|your) (?:final|last|closing) (?:step|thing|task)\b", re.IGNORECASE)
+# A motion verb after "before" / "after" names the place it goes to: "before heading to ph1" is "before ph1".
+_GERUND = re.compile(r"\b(before|after|prior to|ahead of) (?:you )?(?:go|head|get|going|heading|moving|proceeding"
+                     r"|travell?ing|getting|walking|driving|visiting|reaching|entering|stopping|making your way|popping"
+                     r"|swinging|dropping)(?: (?:on|over|back|off|down|up))?(?: (?:to|into|at|by|in|over to))? (?=ph\d)",
+                     re.IGNORECASE)
+# Permissions said with a negation word or as a welcome: "it's not a problem to cross ph0" is "you may cross ph0".
+_NO_PROBLEM = re.compile(r"\b(?:(?:it|that)(?: is|'s| s| would be| will be) )?(?:no|not a|not any) (?:problem|issue|big deal)"
+                         r"(?: at all)? (?:if you|to|for you to|when you)\b|\byou(?: are| re|'re) (?:more than |very )?"
+                         r"welcome to\b", re.IGNORECASE)
 # Idioms of skipping a place: "don't bother with ph0" is "avoid ph0".
 _NO_BOTHER = re.compile(r"\b(?:don't|dont|don t|do not|no need to|needn't|needn t) (?:even )?bother(?: with| going to"
                         r"| visiting| checking(?: out)?| about| stopping (?:by|at))?\b", re.IGNORECASE)
@@ -43,29 +60,60 @@ _NO_BOTHER = re.compile(r"\b(?:don't|dont|don t|do not|no need to|needn't|needn 
 _LAST = re.compile(r"\b(?:and )?last but (?:not|by no means) least\b", re.IGNORECASE)
 _NOT_ONLY = re.compile(rf"\bnot (?:only|just|merely|simply) ({_PH}(?: (?:and|or|,) {_PH})*)\s*,?\s*but (?:also )?",
                        re.IGNORECASE)
-_NO_TROUBLE = re.compile(r"\b(?:if (?:it|that|this) (?:is|'s|s) (?:not|n't) (?:too much |a )?(?:trouble|bother|problem)"
-                         r"|if (?:it|that|this) (?:is|'s|s) no (?:trouble|bother|problem)|if you (?:do not|don't|don t) mind)"
-                         r"\s*,?\s*", re.IGNORECASE)
+_NO_TROUBLE = re.compile(r"\bif (?:(?:it|that|this) (?:is|'s|s) (?:(?:not|n't) (?:too much |a )?|no )"
+                         r"(?:trouble|bother|problem)|you (?:do not|don't|don t) mind)\s*,?\s*", re.IGNORECASE)
 # "your final destination is ph0, but visit ph1 first": the end said first is moved to the end.
 _FINAL_FIRST = re.compile(rf"^\s*(?:and )?(?:your|the) (?:final|last|ultimate) (?:stop|destination|port of call)"
-                          rf" (?:is|should be|will be|must be|:) (?:the )?({_PH})\s*[,;.]?\s*(?:but|and|though|however)?"
-                          rf"\s*(?P<rest>.*\b{_PH}\b.*?)\s*[.!]?\s*$", re.IGNORECASE)
+                          rf" (?:is|should be|will be|must be|:) (?:the )?({_PH})\s*[,;.]?\s*"
+                          rf"(?:but|and|though|however)?\s*(?P<rest>.*\b{_PH}\b.*?)\s*[.!]?\s*$", re.IGNORECASE)
+# "go to ph0, but first stop by ph1", "go to ph0 but stop by ph1 first": the step marked first comes first.
+_FIRST_SAID_LAST = re.compile(rf"^\s*(?P<a>[^,;.]*?\b{_PH}\b[^,;.]*?)\s*,?\s*(?:but|and|though)\s*,?\s+"
+                              rf"(?:first\s*,?\s*(?P<b1>[^,;.]*?\b{_PH}\b[^,;.]*?)|(?P<b2>[^,;.]*?\b{_PH}\b[^,;.]*?)"
+                              rf"\s+first)\s*(?P<end>[.!]?)\s*$", re.IGNORECASE)
 _BEFORE_THAT = re.compile(r"\b(?:before (?:that|then|this)|first)\b\s*,?\s*", re.IGNORECASE)
 
 # A condition on the past said before its rule: "if you haven't been to ph0, don't go into ph1".
+_REACHED = (r"(?:been (?:to|in|at|into|inside)|visited|reached|seen|gone (?:to|into)|got (?:to|into)"
+            r"|made it (?:to|into)|entered|checked|stopped (?:by|at)|passed through|hit)")
 _NOT_YET = (rf"(?:if|as long as|so long as|while|whilst|when) {_SUBJECT}? ?(?:have |has |had |did |do |'ve )?"
-            rf"(?:not|never|n't|n t|haven't|haven t|hasn't|hasn t|didn't|didn t) (?:yet |even |already )?"
-            rf"(?:been (?:to|in|at|into|inside)|visited|reached|seen|gone (?:to|into)|got (?:to|into)|made it (?:to|into)"
-            rf"|entered|checked|stopped (?:by|at)|passed through|hit)")
+            rf"(?:not|never|n't|n t|haven't|haven t|hasn't|hasn t|didn't|didn t) (?:yet |even |already )?{_REACHED}")
 _UNLESS = (rf"(?:unless|until) {_SUBJECT}? ?(?:have |has |'ve |ve |already |first )*"
-           rf"(?:been (?:to|in|at|into|inside)|visited|reached|seen|gone (?:to|into)|got (?:to|into)|made it (?:to|into)"
-           rf"|entered|checked|stopped (?:by|at)|passed through|hit|visit|reach|see|go to|get to)")
+           rf"(?:{_REACHED}|visit|reach|see|go to|get to)")
+# The same with the place as subject: "if ph0 hasn't been visited yet, stay away from ph1".
+_NOT_YET_PASSIVE = re.compile(rf"^\s*(?:please |and |also |but )?(?:if|as long as|so long as|while|whilst|when|until"
+                              rf"|unless) (?:the )?({_PH}) (?:has|have|is|was)(?: not|n't| n t|nt)?(?: yet| already)? "
+                              rf"(?:been )?(?:visited|reached|seen|entered|checked)(?: yet| already| first)?\s*,?\s*"
+                              rf"(?:then )?(?P<rule>[^.;]*?)\s*(?P<end>[.!]?)\s*$", re.IGNORECASE)
 _CONDITION_FIRST = re.compile(rf"^\s*(?:please |and |also |but )?(?:{_NOT_YET}|{_UNLESS}) (?:the )?({_PH})"
                               rf"(?: yet| first| already)?\s*,?\s*(?:then )?(?P<rule>[^.;]*?)\s*(?P<end>[.!]?)\s*$",
                               re.IGNORECASE)
 _PROHIBITION = re.compile(r"\b(?:don't|dont|don t|do not|never|not|avoid|stay (?:out of|away from|clear of)"
+                          r"|off[ -]limits|out of bounds|forbidden|prohibited|banned|not allowed|no[ -]go"
                           r"|keep (?:out of|away from|clear of|off)|steer clear of|no|can't|cannot|can t|may not"
                           r"|must not|mustn't|shouldn't|should not)\b", re.IGNORECASE)
+
+
+# A permission that lifts an earlier prohibition: "avoid ph0. actually, you may go through ph0 if you need to".
+_SENTENCES = re.compile(r"(?<=[.;!?])\s+")
+_ALLOWS = re.compile(r"\b(?:you (?:may|can|are allowed to|re allowed to|'re allowed to|are free to)|feel free to"
+                     r"|it(?: is|'s| s) (?:ok|okay|fine|alright) to)\b(?! not| never)", re.IGNORECASE)
+
+
+_SECOND_THOUGHT = re.compile(r"(?:^|(?<=[.;!?,]))\s*(?:actually|on second thoughts?|come to think of it|in fact)\s*,?\s*",
+                             re.IGNORECASE)
+
+
+def _lift_restriction(lifted: str) -> str:
+    sentences = _SENTENCES.split(lifted)
+    for n, sentence in enumerate(sentences):
+        allowed = _ALLOWS.search(sentence)
+        if allowed is None:
+            continue
+        for place in re.findall(rf"\b{_PH}\b", sentence[allowed.end():]):
+            for k in range(n):
+                if re.findall(rf"\b{_PH}\b", sentences[k]) == [place] and _PROHIBITION.search(sentences[k]):
+                    sentences[k] = ""
+    return " ".join(sentence for sentence in sentences if sentence)
 
 
 def _reframe_request(lifted: str) -> str:
@@ -80,8 +128,15 @@ def _reframe_request(lifted: str) -> str:
     return lifted
 
 
+def _reframe_first(lifted: str) -> str:
+    said = _FIRST_SAID_LAST.match(lifted)
+    if said is None or re.search(r"\b(?:first|then|after|before|not|never|avoid)\b", said.group("a"), re.IGNORECASE):
+        return lifted
+    return f"first {said.group('b1') or said.group('b2')} , then {said.group('a')}{said.group('end')}"
+
+
 def _reframe_condition(lifted: str) -> str:
-    condition = _CONDITION_FIRST.match(lifted)
+    condition = _CONDITION_FIRST.match(lifted) or _NOT_YET_PASSIVE.match(lifted)
     if condition is None or not _PROHIBITION.search(condition.group("rule")) or re.search(
             rf"\b{condition.group(1)}\b", condition.group("rule")):
         return lifted
@@ -98,11 +153,14 @@ def _reframe_final(lifted: str) -> str:
 
 def reframe(lifted: str) -> str:
     """The lifted sentence with its framing said plainly (module doc); unchanged when it has none."""
-    reframed = _reframe_request(_NO_TROUBLE.sub("", lifted))
+    reframed = _lift_restriction(_reframe_request(_SECOND_THOUGHT.sub(" ", _NO_TROUBLE.sub("", lifted))))
+    reframed = _STEP_LAST.sub("finally", _STEP_NEXT.sub("then", _STEP_FIRST.sub("first", reframed)))
     reframed = _FIRST.sub("first", reframed)
+    reframed = _GERUND.sub(lambda m: f"{m.group(1)} ", reframed)
     reframed = _NO_BOTHER.sub("avoid", reframed)
+    reframed = _NO_PROBLEM.sub("you may", reframed)
     reframed = _LAST.sub("and finally", reframed)
     reframed = _NOT_ONLY.sub(lambda m: f"{m.group(1)} and ", reframed)
-    reframed = _reframe_final(reframed)
+    reframed = _reframe_first(_reframe_final(reframed))
     reframed = _reframe_condition(reframed)
     return " ".join(reframed.split())
