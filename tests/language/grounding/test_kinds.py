@@ -97,3 +97,21 @@ def test_lexicon_shape():
     said = kind_phrase(("airport", "hotel"))
     assert said is not None and "hotel" in said.kinds and said.modifiers == ("airport",)
     assert kind_phrase(("pizza", "place")) is not None and kind_phrase(("green", "area")) is None
+
+
+HUB = _world([
+    {"id": "lockers", "name": "Left Luggage Lockers"},
+    {"id": "waiting", "name": "Waiting Room (North)"},
+    {"id": "taxi", "name": "Quayside Taxi Stand"},
+])
+
+
+def test_a_neighbouring_function_is_not_the_kind_said():
+    """Baggage claim is not the left-luggage lockers, a lounge is not a waiting room, a kiosk is not a taxi
+    stand: a place that only shares a neighbouring word is never grounded."""
+    for text, neighbour in (("go to baggage claim", "lockers"), ("go to the lounge", "waiting"),
+                            ("go to the kiosk", "taxi")):
+        status, candidates = only(text, HUB)
+        assert status != "resolved", (text, candidates)
+    assert only("go to the lockers", HUB) == ("resolved", ("lockers",))
+    assert only("go to the taxi stand", HUB) == ("resolved", ("taxi",))

@@ -150,8 +150,8 @@ newsstand:
   names: [news, newsstand, newsagent, newspaper, magazine, magazines, periodicals, relay, wh smith, whsmith, press]
   broader: [shop]
 kiosk:
-  say: [kiosk, stand, booth, cart]
-  names: [kiosk, stand, booth, cart]
+  say: [kiosk, booth, cart]
+  names: [kiosk, booth, cart]
 shop:
   say: [shop, store, retailer, boutique, outlet, shops, shopping]
   names: [shop, store, boutique, outlet, emporium, mart, retail, retailer]
@@ -317,8 +317,11 @@ gate:
   say: [gate, departure gate, boarding gate, gates, concourse, departure lounge]
   names: [gate, gates, concourse, boarding, departure, departures, pier]
 baggage:
-  say: [baggage claim, baggage, luggage, bag claim, luggage claim, carousel, baggage carousel, lost luggage]
-  names: [baggage, luggage, bag claim, carousel, claim]
+  say: [baggage claim, baggage, bag claim, luggage claim, carousel, baggage carousel]
+  names: [baggage, bag claim, luggage claim, carousel, claim]
+left luggage:
+  say: [left luggage, luggage storage, luggage lockers, lockers, bag storage, baggage storage, luggage room]
+  names: [left luggage, luggage storage, locker, lockers, bag storage, baggage storage]
 check in:
   say: [check in, check in desk, check in counter, ticket counter, ticketing, bag drop, ticket desk, ticket office, box office]
   names: [check in, ticket, tickets, ticketing, bag drop, box office, ticket office]
@@ -332,9 +335,9 @@ ferry:
   say: [ferry, ferry terminal, ferry dock, boat, water taxi, ferry landing, ferry port]
   names: [ferry, ferries, water taxi, boat, ferry terminal, port, cruise]
 lounge:
-  say: [lounge, airport lounge, vip lounge, club lounge, members lounge, first class lounge, business lounge, waiting room, waiting area, rest area, break room, sitting area, lobby]
-  names: [lounge, club, waiting room, waiting area, admirals club, sky club, united club, centurion, priority pass, rest area, break room, salon]
-  weak: [lobby]
+  say: [lounge, airport lounge, vip lounge, club lounge, members lounge, first class lounge, business lounge]
+  names: [lounge, club, admirals club, sky club, united club, centurion, priority pass, salon]
+  weak: [lobby, waiting room, waiting area, rest area, break room]
 restroom:
   say: [restroom, bathroom, toilet, toilets, washroom, lavatory, loo, wc, restrooms, mens room, ladies room, gents, ladies, public toilet, comfort station, water closet, powder room]
   names: [restroom, restrooms, bathroom, bathrooms, toilet, toilets, washroom, washrooms, lavatory, lavatories, wc, loo, mens room, womens room, ladies, gents, comfort station, family restroom]
