@@ -40,8 +40,7 @@ def translate(text: str, world: World, *, translator: Translator | None = None,
                          Location(field="TEXT"))
     chosen = translator or default_translator()
     if isinstance(chosen, EmbeddedTranslator):  # its own final check (validation.problem) keeps every place
-        return chosen.translate(text, world, grounding=grounding) if grounding is not None else chosen.translate(
-            text, world)
+        return chosen.translate(text, world, grounding=grounding)
     return checked(chosen.translate(text, world), text, world, grounding)
 
 
