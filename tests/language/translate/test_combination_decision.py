@@ -84,11 +84,8 @@ NEW = [
      conj(catalogue.patrolling([k, g]), catalogue.global_avoidance([y]))),
     (HOUSE, f"Two things: visit {K} exactly twice, and stay away from {G} the whole time.",
      conj(catalogue.exact_restricted_avoidance(k, 2), catalogue.global_avoidance([g]))),
-    pytest.param(HOUSE, f"first drop by {L} three times; once that's done, go on to {B}",
-                 then(catalogue.lower_restricted_avoidance(lv, 3), Eventually(bd)),
-                 marks=pytest.mark.xfail(strict=True, reason="known miss: the decision calls it a combination "
-                                         "with less than COMBINATION_FROM (0.9), and the mission model reads a "
-                                         "sequenced visit, dropping the count (docs/translation.md)")),
+    (HOUSE, f"first drop by {L} three times; once that's done, go on to {B}",
+     then(catalogue.lower_restricted_avoidance(lv, 3), Eventually(bd))),  # a count of one of two places: parts
     (HARBOR, f"whenever {CAT} gets visited, head to {MKT} afterwards; on top of that, keep making rounds of {LIB}",
      conj(catalogue.delayed_reaction(cat, mkt), catalogue.patrolling([lib]))),
     (HARBOR, f"- never set foot in {BAK}\n- go by {LIB}, {CAT} and {MKT} in whatever order",

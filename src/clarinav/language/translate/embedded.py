@@ -27,7 +27,7 @@ from clarinav.language.translate.framing import reframe
 from clarinav.language.translate.lifting import LiftedInstruction, fill, lift_instruction
 from clarinav.language.translate.negation import as_avoidance, negated_slots, unread_negations
 from clarinav.language.translate.parser import avoided_places, parse_lifted
-from clarinav.language.translate.recognise import negated_places, recognise, without_permissions
+from clarinav.language.translate.recognise import counts_one_place, negated_places, recognise, without_permissions
 from clarinav.language.translate.types import Translation, TranslationError
 from clarinav.language.translate.validation import problem
 
@@ -111,8 +111,9 @@ class EmbeddedTranslator:
 
     def several(self, lifted: str) -> bool:
         """Whether the one-pattern-or-several decision (combination_decision.py) calls the lifted sentence a
-        combination, with at least `combination_from`: then no reading of one pattern is offered."""
-        return self.use_model and self.decider.probability(lifted) >= self.combination_from
+        combination, with at least `combination_from`, or the sentence counts the visits of one of several places
+        (`recognise.counts_one_place`): then no reading of one pattern is offered."""
+        return counts_one_place(lifted) or self.use_model and self.decider.probability(lifted) >= self.combination_from
 
     def load(self) -> EmbeddedTranslator:
         """Train or load the models now rather than on the first sentences (about a second from the cache;

@@ -124,7 +124,7 @@ def loosened(text: str) -> tuple[bool, bool]:
 
 
 FAIR = _re(r"alternat\w*|equally|the same number of times|as often as|fair\w*|evenly|in turns|tak\w* turns"
-           r"|turn ?taking|by turns|(?:twice|two times) in a row|back to back")
+           r"|turn ?taking|by turns|(?:twice|two times) in a row|back to back|back and forth|to and fro|shuttl\w* (?:between|from)")
 
 NEG = (rf"(?:{alternation(NEGATION_WORDS)}|avoid\w*|none(?: of| among)?|stay\w* (?:away|out|clear)"
        r"|keep\w* (?:away|out|clear|off|(?:your |its |a )?distance)|steer\w* clear|bypass\w*|prohibit\w*|forbid\w*"
@@ -811,6 +811,8 @@ def recognise(lifted: str) -> Reading | None:
     if len(goals) == 1 and STRICT.search(text) and not only_negated:
         return _restricted("exact_restricted_avoidance", goals[0], 1)
     any_order = ANY_ORDER.search(text)
+    if any_order and _ordered_after(text, any_order.end()):
+        return None  # "ph0 and ph1 in any order, then ph2": no reading of one pattern (combinations.py)
     sequenced = len(goals) > 1 and SEQUENCE.search(text) and not any_order
     said = bool(any_order) if not sequenced else bool(IN_ORDER.search(text))
     late_first = re.search(r"\bph\d+\b.*\b(?:first|firstly|initially)\b", text)
@@ -838,12 +840,54 @@ def says_a_bound(lifted: str) -> bool:
     return any(cue.search(text) for cue in (_UPPER, _CAP, _NEGATED, _NEG_CUE, _BOUND_WORDS))
 
 
+_MANY = (r"(?:(?:at least|at most|no more than|no fewer than|no less than|not more than|a minimum of|a maximum of"
+         r"|exactly|precisely|up to) )?(?:(?:two|three|four|five|[2-5]) (?:separate |different |distinct |more |total )?"
+         r"(?:times|visits|occasions|trips|passes|stops)|twice|thrice|(?:at most|no more than|not more than|a maximum of)"
+         r" once|once at most|once (?:or less|or fewer|tops|max))(?: (?:or more|or fewer|or less|at most|at least|minimum"
+         r"|maximum|tops|max|min|or above|or higher|exactly))?")
+_COUNT_AFTER_PLACE = re.compile(
+    rf"(?<!, )(?<!and )(?<!or )\b({PH})\b((?: (?!ph\d)[a-z]+){{0,3}}?) (?:: )?(?:{_MANY})(?! (?:in a row|before|back to back"
+    r"|consecutive|in succession|running|straight|as often|per|each|apiece|in (?:a|the same|one|any) round|within"
+    r"|without|ahead))")
+_COUNT_BEFORE_PLACE = re.compile(rf"(?<!between )\b(?:{_MANY}) (?:\w+ )?(?:to|at|in|of|into|through|by) (?:the )?{PH}\b")
+_NOT_ONE_PLACE = re.compile(r"\b(?:each|every|any|all|both|same|either|neither|none|another|other|place|one)\b")
+
+
+def counts_one_place(lifted: str) -> bool:
+    """Whether the sentence says how often to visit one of its places while naming others ("visit ph0 at least
+    twice and ph1 at some point", "at most one visit to ph2", "hit ph0 five or more times, then ph1"): no
+    single pattern of two or more places counts the visits of one of them, so the command states several
+    patterns. A count of every place ("each exactly once", "no place twice in a round", "any of ph0, ph1
+    twice"), of turns ("twice in a row", "two visits to ph0 before ...") and a plain "once" (which also makes
+    the strict forms: "ph0 exactly once, then ph1") are not counted: on the single-pattern wordings of
+    data/pattern_wordings.jsonl it fires on none of those."""
+    text = _sentence(lifted).text
+    if len(set(re.findall(rf"\b{PH}\b", text))) < 2:
+        return False
+    return any(not _NOT_ONE_PLACE.search(m.group(2)) for m in _COUNT_AFTER_PLACE.finditer(text)) or bool(
+        _COUNT_BEFORE_PLACE.search(text))
+
+
+_THEN_AFTER = _re(r"then|after that|afterwards?|thereafter|finally|lastly|subsequently|followed by|next|once (?:that is|that s|"
+                  r"you are|you re|you have|you ve) (?:\w+ )?(?:done|finished|through)")
+
+
+def _ordered_after(text: str, start: int) -> bool:
+    """A sequence word after `start` (the end of an "any order") that leads to a place: "ph0 and ph1 in any
+    order, and then ph2" orders ph2 after the others, so the "any order" is not for every place."""
+    return any(re.search(rf"\b{PH}\b", text[m.end():]) for m in _THEN_AFTER.finditer(text, start))
+
+
 def says_order(lifted: str) -> bool:
     """Whether the sentence orders its places ("ph0 and then ph1", "keeping to the listed order", "ph0
-    followed by ph1") and says no "any order": a reading that visits them in any order contradicts it."""
+    followed by ph1") and says no "any order" for all of them: a reading that visits them in any order
+    contradicts it."""
     sentence = _sentence(lifted)
-    if len(sentence.places) < 2 or ANY_ORDER.search(sentence.text):
+    if len(sentence.places) < 2:
         return False
+    any_order = ANY_ORDER.search(sentence.text)
+    if any_order:
+        return _ordered_after(sentence.text, any_order.end())
     return bool(IN_ORDER.search(sentence.text) or _sequence_between(sentence))
 
 
