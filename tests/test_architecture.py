@@ -160,3 +160,42 @@ def test_base_modules_import_no_package():
     for module in MODULES:
         if _package(module) in BASE:
             assert {_package(t) for t in IMPORTS[module][1]} <= BASE | {"clarinav"}, module
+
+
+# Where formula text may be read back into a formula: the edges, where text comes from outside (files, stored
+# states, the command line and the API, LLM answers). Everywhere else formulas are `clarinav.ltl` objects.
+FORMULA_TEXT_EDGES = {
+    "clarinav.planning.spec": "resolve_formula: --ltl of `clarinav plan` and formulas given to the API as text",
+    "clarinav.dialog.session": "a stored dialog state (JSON) holds its task as text",
+    "clarinav.dialog.scenarios": "data/dialogs.jsonl states the expected formulas as text",
+    "clarinav.language.translate.corpus": "the data sets' formulas (CleanUp, Drone, data/instructions.jsonl)",
+    "clarinav.language.translate.llm": "an LLM's answer",
+}
+
+
+def _formula_parsers(module: str) -> list[int]:
+    """Lines of `module` that call `clarinav.ltl.parse` (under any name it was imported as)."""
+    tree = ast.parse(MODULES[module].read_text(encoding="utf-8"))
+    names = {alias.asname or alias.name for node in ast.walk(tree) if isinstance(node, ast.ImportFrom)
+             and node.module in ("clarinav.ltl", "clarinav.ltl.parse") for alias in node.names
+             if alias.name == "parse"}
+    return [node.lineno for node in ast.walk(tree) if isinstance(node, ast.Call)
+            and isinstance(node.func, ast.Name) and node.func.id in names]
+
+
+def test_formula_text_is_parsed_only_at_the_edges():
+    parsing = {module: lines for module in MODULES if not module.startswith("clarinav.ltl")
+               and (lines := _formula_parsers(module))}
+    assert set(parsing) <= set(FORMULA_TEXT_EDGES), {m: parsing[m] for m in set(parsing) - set(FORMULA_TEXT_EDGES)}
+
+
+# Folders of tests/ that test no one package: whole-system acceptance, the docs' code blocks, the built wheel.
+CROSS_CUTTING_TESTS = {"acceptance", "docs", "packaging"}
+
+
+def test_tests_mirror_the_package_tree():
+    tests = Path(__file__).resolve().parent
+    packages = {".".join(m.split(".")[1:]) for m, path in MODULES.items() if path.name == "__init__.py"}
+    folders = {".".join(d.relative_to(tests).parts) for d in tests.rglob("*") if d.is_dir() and any(d.glob("test_*.py"))}
+    strays = {f for f in folders if f.split(".")[0] not in CROSS_CUTTING_TESTS and f not in packages}
+    assert strays == set(), f"test folders that name no package of src/clarinav: {sorted(strays)}"

@@ -1,6 +1,7 @@
 """Training and test data: our labelled instructions (data/instructions.jsonl) and the public NL-to-LTL sets."""
 
 from clarinav.datasets.instructions import DEFAULT_INSTRUCTIONS, load_instructions
+from clarinav.datasets.jsonl import read_jsonl
 from clarinav.datasets.public import (
     SET_FOLDERS,
     Pair,
@@ -28,6 +29,7 @@ __all__ = [
     "load_cleanup",
     "load_drone",
     "load_instructions",
+    "read_jsonl",
     "read_pairs",
     "set_files",
 ]

@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
+from clarinav.datasets.jsonl import read_jsonl
 from clarinav.datasets.schema import Instruction, instruction_from_dict
 from clarinav.errors import InputError, Location
 from clarinav.resources import data_file
@@ -19,26 +19,12 @@ def load_instructions(path: str | Path | None = None) -> list[Instruction]:
     duplicate id.
     """
     file = Path(path) if path is not None else DEFAULT_INSTRUCTIONS
-    try:
-        lines = file.read_text(encoding="utf-8").split("\n")
-    except FileNotFoundError:
-        raise InputError(f"instruction file not found: {file}") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"cannot read instruction file {file}: {exc}") from None
     records: list[Instruction] = []
     seen: set[str] = set()
-    for number, line in enumerate(lines, start=1):
-        if not line.strip():
-            continue
-        try:
-            data = json.loads(line)
-        except json.JSONDecodeError as exc:
-            raise InputError(
-                f"invalid JSON: {exc.msg}", Location(file=str(file), line=number, column=exc.colno)
-            ) from None
-        record = instruction_from_dict(data, file=str(file), line=number)
+    for where, data in read_jsonl(file, "instruction file"):
+        record = instruction_from_dict(data, file=where.file, line=where.line)
         if record.id in seen:
-            raise InputError(f"duplicate id {record.id!r}", Location(file=str(file), line=number, field="id"))
+            raise InputError(f"duplicate id {record.id!r}", Location(file=where.file, line=where.line, field="id"))
         seen.add(record.id)
         records.append(record)
     return records

@@ -12,13 +12,13 @@ listed, when given. Conversations are reported separately.
 
 from __future__ import annotations
 
-import json
 import tempfile
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from clarinav.datasets.jsonl import read_jsonl
 from clarinav.errors import InputError, Location
 from clarinav.resources import data_file
 from clarinav.world import World
@@ -134,21 +134,14 @@ def _session(data: Any, world: str, where: Location) -> ScriptedSession:
 def load_scenarios(path: Path | str = DEFAULT_SCENARIOS) -> list[Scenario]:
     """Read and check the scenario file; InputError names the file, line and field of a bad record."""
     scenarios = []
-    with open(path, encoding="utf-8") as stream:
-        for number, line in enumerate(stream, start=1):
-            if not line.strip():
-                continue
-            where = Location(file=str(path), line=number)
-            try:
-                data = json.loads(line)
-                sessions = tuple(_session(s, data["world"], Location(str(path), number, field=f"sessions[{i}]"))
-                                 for i, s in enumerate(data["sessions"]))
-                scenarios.append(Scenario(str(data["id"]), str(data["world"]), str(data.get("description", "")),
-                                          sessions))
-            except json.JSONDecodeError as error:
-                raise InputError(f"not JSON: {error.msg}", where) from error
-            except (KeyError, TypeError) as error:
-                raise InputError(f"a scenario needs id, world and sessions ({error})", where) from error
+    for where, data in read_jsonl(path, "scenario file"):
+        try:
+            sessions = tuple(_session(s, data["world"], Location(where.file, where.line, field=f"sessions[{i}]"))
+                             for i, s in enumerate(data["sessions"]))
+            scenarios.append(Scenario(str(data["id"]), str(data["world"]), str(data.get("description", "")),
+                                      sessions))
+        except (KeyError, TypeError) as error:
+            raise InputError(f"a scenario needs id, world and sessions ({error})", where) from error
     ids = [s.id for s in scenarios]
     if len(set(ids)) != len(ids):
         raise InputError(f"duplicate scenario ids in {path}")

@@ -1,11 +1,15 @@
-"""Checks on an instruction before analysis: clear answers for empty, huge, binary or non-English input."""
+"""Checks on an instruction before analysis: clear answers for empty, huge, binary or non-English input.
+
+Words are the said words of the one tokenizer (`clarinav.language.text`), the instruction's and the map's
+labels alike, so "don't" counts as "do not" here as everywhere else.
+"""
 
 from __future__ import annotations
 
-import re
 import unicodedata
 
 from clarinav.errors import InputError
+from clarinav.language.text import tokenize
 from clarinav.world import World
 
 MAX_CHARACTERS = 2000
@@ -47,7 +51,7 @@ def clean_instruction(text: str) -> str:
 
 def looks_english(text: str, map_words: frozenset[str] = frozenset()) -> bool:
     """False when under a quarter of the words are common English instruction words or words of the map."""
-    words = re.findall(r"[^\W\d_]+", text.lower())
+    words = _words(text)
     known = sum(word in ENGLISH_HINTS or word in map_words for word in words)
     return len(words) < 3 or known >= ENGLISH_SHARE * len(words)
 
@@ -55,4 +59,9 @@ def looks_english(text: str, map_words: frozenset[str] = frozenset()) -> bool:
 def map_words(world: World) -> frozenset[str]:
     """Lower-case words of the map's region ids, names and aliases."""
     labels = [part for region in world.places for part in (region.id, region.name, *region.aliases)]
-    return frozenset(re.findall(r"[^\W\d_]+", " ".join(labels).lower().replace("_", " ")))
+    return frozenset(_words(" ".join(labels).replace("_", " ")))
+
+
+def _words(text: str) -> list[str]:
+    """The words the text says, lower case, without numbers ("Don't go to room 2" -> do, not, go, to, room)."""
+    return [word for token in tokenize(text) for word in token.said if word.isalpha()]

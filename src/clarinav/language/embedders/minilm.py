@@ -92,10 +92,12 @@ def read_verified(path: Path) -> bytes:
 
 
 def _layer_norm(x: np.ndarray, weight: np.ndarray, bias: np.ndarray, eps: float) -> np.ndarray:
-    mean = x.mean(axis=-1, keepdims=True)
-    centred = x - mean
-    variance = np.mean(centred * centred, axis=-1, keepdims=True)
-    return centred / np.sqrt(variance + eps) * weight + bias
+    centred = x - x.mean(axis=-1, keepdims=True)
+    variance = np.mean(np.square(centred), axis=-1, keepdims=True)
+    centred /= np.sqrt(variance + eps)   # in place: the same operations in the same order, fewer temporaries
+    centred *= weight
+    centred += bias
+    return centred
 
 
 _FIXED_THREADS: list[int] = []
@@ -138,16 +140,29 @@ def _erf(x: np.ndarray) -> np.ndarray:
 
     Written out because scipy.special alone takes ~0.3 s to import, a sixth of the cold-start budget.
     """
-    sign = np.sign(x)
     a = np.abs(x)
-    t = 1.0 / (1.0 + 0.3275911 * a)
-    poly = t * (0.254829592 + t * (-0.284496736 + t * (1.421413741 + t * (-1.453152027 + t * 1.061405429))))
-    return sign * (1.0 - poly * np.exp(-a * a))
+    t = 0.3275911 * a
+    t += 1.0
+    np.reciprocal(t, out=t)
+    poly = t * 1.061405429
+    for coefficient in (-1.453152027, 1.421413741, -0.284496736, 0.254829592):  # Horner, innermost first
+        poly += coefficient
+        poly *= t
+    a *= a
+    np.negative(a, out=a)
+    np.exp(a, out=a)
+    poly *= a
+    np.subtract(1.0, poly, out=poly)
+    poly *= np.sign(x)
+    return poly
 
 
 def _gelu(x: np.ndarray) -> np.ndarray:
     """BERT's exact (erf) GELU."""
-    return 0.5 * x * (1.0 + _erf(x * np.float32(1.0 / np.sqrt(2.0))))
+    erf = _erf(x * np.float32(1.0 / np.sqrt(2.0)))
+    erf += 1.0
+    erf *= 0.5 * x
+    return erf
 
 
 class _Layer:

@@ -64,6 +64,7 @@ COLOUR_NOUNS = frozenset({"color", "colour", "hue", "shade", "tone", "tint", "th
                           "scheme", "finish", "decor", "palette", "accent", "accents", "paintwork", "coat"})
 
 
+@lru_cache(maxsize=8192)  # asked for every two- and three-word span of every text
 def _compact(name: str) -> str:
     return "".join(ch for ch in name.lower() if ch.isalpha())
 

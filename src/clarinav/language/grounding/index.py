@@ -534,9 +534,8 @@ class WorldIndex:
                 span = tokens[i : i + length]
                 if len(span) < length or any(t.boundary_before for t in span[1:]):
                     continue
-                words = tuple(t.norm for t in span)
                 name = joined_name(tuple(t.lower for t in span))
-                if name is not None and words not in self.parts:
+                if name is not None and tuple(t.norm for t in span) not in self.parts:
                     token = replace(token, raw=" ".join(t.raw for t in span), norm=name, end=span[-1].end,
                                     plural=False, possessive=span[-1].possessive)
                     i += length - 1

@@ -9,6 +9,7 @@ contraction table below, so a negation means the same to the grounding and to th
 from __future__ import annotations
 
 import unicodedata
+from functools import lru_cache
 
 from clarinav.spelling import american
 
@@ -85,6 +86,7 @@ def _joined(lower: str) -> str:
     return head + tail.replace("'", "") if len(head) == 1 and tail.isalpha() else head
 
 
+@lru_cache(maxsize=16384)  # a pure function of the word, asked for every word of every text and map label
 def normalise_word(word: str) -> tuple[str, bool, bool]:
     """(canonical form, was plural, was possessive) of one word."""
     lower = without_accents(_lower(word))
@@ -105,6 +107,7 @@ def normalise_word(word: str) -> tuple[str, bool, bool]:
     return single, single != lower, possessive
 
 
+@lru_cache(maxsize=16384)
 def said_words(word: str) -> tuple[str, ...]:
     """The words one written word says in a sentence, lower case: a negated contraction is its verb and "not"
     ("isn't", "isn t", "isnt" -> "is not"; "can't" -> "cannot"; "won't" -> "will not"); any other clitic is a

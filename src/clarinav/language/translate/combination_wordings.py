@@ -11,13 +11,13 @@ combinations.py for "then", so the gold of a benchmark and the translator's answ
 
 from __future__ import annotations
 
-import json
 import re
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from clarinav.datasets.jsonl import read_jsonl
 from clarinav.errors import InputError
 from clarinav.language.translate import patterns
 from clarinav.language.translate.combinations import then
@@ -68,14 +68,8 @@ def load_combination_wordings(path: Path | None = None) -> list[CombinationWordi
     """Every line of the file; a line that is not valid is an InputError naming the file, line and field."""
     path = path or data_file(COMBINATIONS_FILE)
     wordings = []
-    for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
-        if not line.strip():
-            continue
-        where = f"{path}, line {number}"
-        try:
-            record = json.loads(line)
-        except json.JSONDecodeError as error:
-            raise InputError(f"{where}: not JSON ({error.msg}, column {error.colno})") from None
+    for location, record in read_jsonl(path, "combination wordings file"):
+        where = f"{path}, line {location.line}"
         parts = record.get("parts")
         if not isinstance(parts, list) or not parts or not isinstance(record.get("wording"), str):
             raise InputError(f"{where}: a line has 'parts' (a list) and 'wording' (text)")

@@ -14,13 +14,14 @@ order, or the two roles of a pair pattern); `{P}` the place of a counting patter
 
 from __future__ import annotations
 
-import json
 import random
 import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from clarinav.datasets.jsonl import read_jsonl
+from clarinav.errors import InputError
 from clarinav.language.translate import patterns
 from clarinav.resources import data_file
 
@@ -53,15 +54,11 @@ class Rendered:
 
 
 def load_wordings(path: Path | None = None) -> list[Wording]:
-    """Every wording of the file; a line that is not a valid wording is an error naming the line."""
-    path = path or data_file(WORDINGS_FILE)
+    """Every wording of the file; a line that is not a valid wording is an InputError naming the file and line."""
     wordings = []
-    for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
-        if not line.strip():
-            continue
-        record = json.loads(line)
+    for where, record in read_jsonl(path or data_file(WORDINGS_FILE), "wordings file"):
         if record.get("pattern") not in patterns.PATTERNS or not isinstance(record.get("wording"), str):
-            raise ValueError(f"{path}:{number}: not a wording of a catalogue pattern")
+            raise InputError("not a wording of a catalogue pattern", where)
         wordings.append(Wording(record["pattern"], record["wording"], record.get("writer", ""),
                                 record.get("split", "train")))
     return wordings
