@@ -44,7 +44,7 @@ def test_an_unknown_place_in_a_place_position_is_an_unknown_mention(text: str, u
 
 
 @pytest.mark.parametrize("text, unknown", [
-    ("patrol the ER and Lab A14", "the ER"),
+    ("patrol the ICU and Lab A14", "the ICU"),
     ("visit Lab B3 and Lab A14", "Lab B3"),
     ("Lab A14 and admissions should never be visited", "admissions"),
 ])

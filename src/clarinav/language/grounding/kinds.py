@@ -69,20 +69,76 @@ class Kind:
     broader: tuple[str, ...]
 
 
-def _phrases(items: Iterable[object]) -> frozenset[tuple[str, ...]]:
-    found = (phrase_words(str(item)) for item in items)
-    return frozenset(words for words in found if words and (len(words) > 1 or len(words[0]) >= _MIN_SIGNAL))
+def _words(item: object) -> tuple[str, ...]:
+    return phrase_words(str(item))
+
+
+def _phrases(items: Iterable[object], short: bool = False) -> frozenset[tuple[str, ...]]:
+    """Normalised phrases; one word of fewer than `_MIN_SIGNAL` letters only when `short` (what people say:
+    "ER", "PT", kept for upper-case use, `kind_noun_end`). "l and d" is also ("l", "d"): "&" leaves no word."""
+    found: set[tuple[str, ...]] = set()
+    for item in items:
+        words = _words(item)
+        if "and" in words and len(words) > 2:
+            found.add(tuple(w for w in words if w != "and"))
+        found.add(words)
+    return frozenset(w for w in found if w and (len(w) > 1 or len(w[0]) >= _MIN_SIGNAL or (short and w[0].isalpha())))
+
+
+_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml: the brand list parses in milliseconds
+
+
+def _resource(name: str) -> dict:
+    return yaml.load(files("clarinav.language.grounding").joinpath(name).read_text(encoding="utf-8"), _LOADER) or {}
+
+
+def _brand_entries(raw: dict) -> list[tuple[str, str, tuple[str, ...], tuple[str, ...], tuple[str, ...]]]:
+    """(kind, brand, its other spellings, nicknames, kinds it only hints at) per entry of `brands.yaml`."""
+    out = []
+    for kind, entries in raw.items():
+        for entry in entries or ():
+            if isinstance(entry, str | int):
+                out.append((kind, str(entry), (), (), ()))
+                continue
+            if not isinstance(entry, dict) or "brand" not in entry:
+                raise ValueError(f"brands.yaml: kind {kind!r}: an entry must be a name or have 'brand': {entry!r}")
+            out.append((kind, str(entry["brand"]), tuple(entry.get("spelled", ())), tuple(entry.get("aka", ())),
+                        tuple(entry.get("also", ()))))
+    return out
 
 
 @lru_cache(maxsize=1)
 def lexicon() -> dict[str, Kind]:
-    """The kinds of `kinds.yaml`, each with the kinds narrower than it folded into its `names`."""
-    raw = yaml.safe_load(files("clarinav.language.grounding").joinpath("kinds.yaml").read_text(encoding="utf-8"))
+    """The kinds of `kinds.yaml` with the brands of `brands.yaml` folded in: a brand's names are strong
+    signals of its kinds and hints of its `also` kinds (a supermarket with a pharmacy is asked about as "the
+    pharmacy"); a brand with nicknames is a kind of its own, narrower than its kinds, that people say by them
+    ("Mickey D's", "the golden arches")."""
+    raw = _resource("kinds.yaml")
+    names = {key: set(_phrases(entry.get("names", ()))) for key, entry in raw.items()}
+    weak = {key: set(_phrases(entry.get("weak", ()))) for key, entry in raw.items()}
+    brands: dict[str, tuple[set[str], set[str], set[str]]] = {}  # brand -> spellings, nicknames, kinds
+    for kind, brand, spelled, aka, also in _brand_entries(_resource("brands.yaml")):
+        for key in (kind, *also):
+            if key not in raw:
+                raise ValueError(f"brands.yaml: {brand!r}: kind {key!r} is not defined in kinds.yaml")
+        signals = _phrases((brand, *spelled), short=True)  # a brand of two letters is one: "BP", "EE"
+        names[kind] |= signals
+        for key in also:
+            weak[key] |= signals
+        found = brands.setdefault(brand, (set(), set(), set()))
+        found[0].update((brand, *spelled))
+        found[1].update(aka)
+        found[2].add(kind)
     kinds = {
-        key: Kind(key=key, say=_phrases((key, *entry.get("say", ()))), names=_phrases(entry.get("names", ())),
-                  weak=_phrases(entry.get("weak", ())), broader=tuple(entry.get("broader", ())))
+        key: Kind(key=key, say=_phrases((key, *entry.get("say", ())), short=True), names=frozenset(names[key]),
+                  weak=frozenset(weak[key] - names[key]), broader=tuple(entry.get("broader", ())))
         for key, entry in raw.items()
     }
+    for brand, (spelled, aka, of) in brands.items():
+        if aka:
+            kinds[f"brand {brand}"] = Kind(key=f"brand {brand}", say=_phrases(aka, short=True),
+                                           names=_phrases(spelled, short=True), weak=frozenset(),
+                                           broader=tuple(sorted(of)))
     unknown = {b for kind in kinds.values() for b in kind.broader} - set(kinds)
     if unknown:
         raise ValueError(f"kinds.yaml: broader kinds that are not defined: {sorted(unknown)}")
@@ -130,13 +186,16 @@ def kind_noun_end(tokens: Sequence[Token], j: int, determined: bool = False) -> 
     table = _said()
     run: list[Token] = []
     for token in tokens[j : j + MAX_KIND_WORDS]:
-        if (run and token.boundary_before) or not token.raw.isalpha() or token.lower in STOP_WORDS:
+        if (run and token.boundary_before) or not token.raw.isalpha() or (
+                token.lower in STOP_WORDS and not (len(token.raw) > 1 and token.raw.isupper())):  # "the OR"
             break
         run.append(token)
     for length in range(len(run), 0, -1):
         words = tuple(t.norm for t in run[:length])
         for k in range(len(words) if determined else 1):
             said = words[k:]
+            if len(said) == 1 and len(said[0]) < _MIN_SIGNAL and not run[k].raw.isupper():
+                continue  # "er", "or" are words; "the ER", "the OR", "PT" are places
             if said in table and (len(said) > 1 or (said[0] not in _THINGS and (determined or said[0] not in _NOT_BARE))):
                 return j + length
             tail = said[:-1]
@@ -169,7 +228,7 @@ class KindPhrase:
     loose: bool = False  # a loose head follows the kind ("the pizza place", "the museum shop")
 
 
-def kind_phrase(words: Sequence[str]) -> KindPhrase | None:
+def kind_phrase(words: Sequence[str], swap: bool = True) -> KindPhrase | None:
     """The longest final part of `words` that says a kind ("airport hotel" -> hotel, modifier "airport";
     "burger place" -> burger), or None. A loose head after a kind ("the dentist office", "the pizza place")
     is that kind, not the kind of the head alone (an office)."""
@@ -180,12 +239,13 @@ def kind_phrase(words: Sequence[str]) -> KindPhrase | None:
              for k in range(len(tail)) if tail[k:] in table][:2]  # the longest said part of each reading
     if len(found) == 2 and len(found[0].said) == 1 and found[0].said[0] in LOOSE_TAILS:
         return found[1]
-    return found[0] if found else None
-
-
-def _holds(words: tuple[str, ...], signal: tuple[str, ...]) -> bool:
-    n = len(signal)
-    return any(words[k : k + n] == signal for k in range(len(words) - n + 1))
+    best = found[0] if found else None
+    if swap and len(body) > 1 and body[-1] in BUSINESS_HEADS and (best is None or best.said == body[-1:]):
+        for head in sorted(BUSINESS_HEADS - {body[-1]}):  # "the donut place" is what "donut shop" says
+            other = kind_phrase((*body[:-1], head), swap=False)
+            if other is not None and len(other.said) > 1:
+                return other
+    return best
 
 
 @dataclass(frozen=True)
@@ -203,25 +263,67 @@ _PART_BREAK = re.compile(r"\s[-–—|]\s|[,()#@/:;]")
 
 def _parts(label: str) -> tuple[tuple[str, ...], ...]:
     """The parts of a name between its separators ("Hertz Car Rental, Terminal B" -> hertz car rental,
-    terminal b), street addresses left out ("Walgreens - Lake Ave.")."""
+    terminal b), later parts that are street addresses left out ("Walgreens - Lake Ave."); the first part
+    stays ("Courtyard by Marriott Dayton Street" is a hotel)."""
     found = []
     for part in _PART_BREAK.split(label):
         for variant in dict.fromkeys((part, part.replace("&", " and "), part.replace("'", ""))):
             words = phrase_words(variant)
-            if words and not (len(words) > 1 and words[-1] in _STREETS):
+            if words and not (found and len(words) > 1 and words[-1] in _STREETS):
                 found.append(words)
     return tuple(found)
 
 
-def _signalled(kinds: Iterable[Kind], parts: Sequence[tuple[str, ...]], field: str) -> set[str]:
-    return {k.key for k in kinds if any(_holds(words, s) for words in parts for s in getattr(k, field))}
+@lru_cache(maxsize=1)
+def _signal_index() -> dict[str, tuple[tuple[tuple[str, ...], frozenset[str], frozenset[str]], ...]]:
+    """First word -> (signal, kinds it is a name signal of, kinds it hints at), longest signal first: a name
+    is read once, left to right, so a lexicon of many brands costs a few dictionary look-ups per word."""
+    table: dict[tuple[str, ...], tuple[set[str], set[str]]] = {}
+    for kind in lexicon().values():
+        for field, slot in (("names", 0), ("weak", 1)):
+            for signal in getattr(kind, field):
+                table.setdefault(signal, (set(), set()))[slot].add(kind.key)
+    by_first: dict[str, list[tuple[tuple[str, ...], frozenset[str], frozenset[str]]]] = {}
+    for signal, (strong, weak) in table.items():
+        by_first.setdefault(signal[0], []).append((signal, frozenset(strong), frozenset(weak)))
+    return {w: tuple(sorted(items, key=lambda item: -len(item[0]))) for w, items in by_first.items()}
+
+
+@lru_cache(maxsize=1)
+def _type_index() -> dict[tuple[str, ...], frozenset[str]]:
+    """A `type` value -> the kinds it says or names."""
+    table: dict[tuple[str, ...], set[str]] = {}
+    for kind in lexicon().values():
+        for words in kind.say | kind.names:
+            table.setdefault(words, set()).add(kind.key)
+    return {words: frozenset(keys) for words, keys in table.items()}
+
+
+def _signalled(parts: Sequence[tuple[str, ...]]) -> tuple[set[str], set[str]]:
+    """(kinds the parts' words name, kinds they hint at). The longest signal at a word wins and its words are
+    not read again: "Hilton Garden Inn" is a hotel brand, not a garden; "Car Park" is no park."""
+    index = _signal_index()
+    strong: set[str] = set()
+    weak: set[str] = set()
+    for words in parts:
+        i = 0
+        while i < len(words):
+            step = 1
+            for signal, named, hinted in index.get(words[i], ()):
+                if words[i : i + len(signal)] == signal:
+                    strong |= named
+                    weak |= hinted
+                    step = len(signal)
+                    break
+            i += step
+    return strong, weak
 
 
 def _evidence(world: World) -> Evidence:
     """A name's first part says what the place is ("Hertz Car Rental"); a later part is where it is
     ("Terminal B", "(Food Court)"), so its signals are only hints, unless the first part signals nothing
     ("Pemberton Hall (Residence Hall)"). A `type` (or category, kind, function, use) value is a strong signal."""
-    kinds = tuple(lexicon().values())
+    types_of = _type_index()
     strong: dict[str, frozenset[str]] = {}
     weak: dict[str, frozenset[str]] = {}
     for region in world.places:
@@ -229,12 +331,12 @@ def _evidence(world: World) -> Evidence:
         heads = [parts[0] for parts in split if parts]
         rest = [part for parts in split for part in parts[1:]]
         types = [phrase_words(str(v)) for key in KIND_KEYS for v in _listify(region.attributes.get(key))]
-        found = _signalled(kinds, heads, "names") | {
-            k.key for k in kinds if any(t in k.say or t in k.names for t in types if t)}
-        later = _signalled(kinds, rest, "names")
+        found, head_hints = _signalled(heads)
+        found |= {k for t in types if t for k in types_of.get(t, ())}
+        later, rest_hints = _signalled(rest)
         if not found:
             found, later = later, set()
-        hinted = (later | _signalled(kinds, heads + rest, "weak")) - found
+        hinted = (later | head_hints | rest_hints) - found
         strong[region.id] = frozenset(found)
         weak[region.id] = frozenset(hinted)
     return Evidence(strong=strong, weak=weak)
@@ -312,11 +414,11 @@ def by_kind(index: WorldIndex, phrase: Phrase, reading: Reading) -> Reading:
             or phrase.anchor is not None or phrase.favourite_attribute is not None or phrase.clause):
         return reading
     words = phrase.said or tuple(phrase.words)
-    if not words or (words in index.labels and not phrase.said) or is_designator(words[-1]):
+    if not words or (words in index.labels and not phrase.said):
         return reading
     said = kind_phrase(words)
-    if said is None:
-        return reading
+    if said is None or (is_designator(words[-1]) and said.said != words[-len(said.said):]):
+        return reading  # "gate B" is a name; "L&D", "Mickey D's" are what people call a place
     match = places_of(index.world, said.kinds)
     strong, sure = _filtered(index, said.modifiers, match.strong)
     weak, _ = _filtered(index, said.modifiers, match.weak)
@@ -341,10 +443,14 @@ def by_kind(index: WorldIndex, phrase: Phrase, reading: Reading) -> Reading:
             return Reading(found, "unknown")
         return Reading(found, by_quantifier(phrase, found))
     asked = reading.candidates if reading.status == "unknown" else ()
+    if said.said[-1] in BUSINESS_HEADS:  # "the pizza place" offers no place only because it is a place
+        asked = tuple(r for r in asked if index.name_words[r] & set(said.said[:-1]))
+        if not asked and not (match.strong or match.weak):
+            return Reading((), "unknown")
     if weak:
         return Reading(index.sort(weak) + tuple(r for r in asked if r not in weak), "unknown")
     if asked:
-        return reading  # the map's rules already ask, naming their near misses
+        return Reading(asked, "unknown")  # the map's rules already ask, naming their near misses
     if match.strong or match.weak:  # places of the kind exist, but not with what was said: ask about them
         return Reading(index.sort(match.strong | match.weak), "unknown")
     return reading

@@ -39,7 +39,8 @@ atm:
   broader: [bank]
 pharmacy:
   say: [pharmacy, drugstore, drug store, chemist, chemists, apothecary, place to get medicine, prescription counter]
-  names: [pharmacy, drug, drugs, chemist, apothecary, walgreens, cvs, rite aid, duane reade, boots, superdrug, rx, apotheke]
+  names: [pharmacy, drug, drugs, chemist, apothecary, walgreens, cvs, rite aid, duane reade, boots, rx, apotheke]
+  weak: [superdrug]
 grocery:
   say: [grocery store, grocery, grocer, supermarket, market, food store, grocery shop, food market, groceries]
   names: [grocery, grocer, supermarket, market, marketplace, food mart, kroger, safeway, publix, whole foods, trader joe, aldi, lidl, albertsons, wegmans, costco, sam club, meijer, heb, h e b, food lion, stop and shop, winco, tesco, sainsbury, asda, morrisons, waitrose, fresh market, piggly wiggly, ralphs, vons, harris teeter, hy vee, fred meyer]
@@ -51,7 +52,7 @@ convenience:
   broader: [grocery]
 gas station:
   say: [gas station, petrol station, filling station, service station, gas, fuel station, garage for gas]
-  names: [gas, petrol, fuel, filling station, service station, shell, exxon, mobil, chevron, bp, texaco, sunoco, valero, marathon, arco, citgo, phillips 66, conoco, speedway, esso, gulf]
+  names: [gas, petrol, fuel, filling station, service station, charging station, ev charging, charging point, shell, exxon, mobil, chevron, bp, texaco, sunoco, valero, marathon, arco, citgo, phillips 66, conoco, speedway, esso, gulf]
 restaurant:
   say: [restaurant, place to eat, eatery, food place, somewhere to eat, dining spot, bistro, brasserie, food, lunch place, dinner place]
   names: [chili, applebee, tgi friday, olive garden, cheesecake factory, p f chang, buffalo wild wings, ruby tuesday, cracker barrel, panera, nando, wagamama, pizza express, texas roadhouse, red robin, bj restaurant, yard house, california pizza kitchen, noodles and company, restaurant, ristorante, trattoria, bistro, brasserie, eatery, kitchen, grill, grille, diner, cafe, tavern, steakhouse, chophouse, bar and grill, cantina, taqueria, pizzeria, osteria, brewpub, gastropub, dining, canteen]
@@ -211,8 +212,12 @@ mall:
   say: [mall, shopping mall, shopping center, shopping centre, plaza, arcade, galleria, outlet mall, strip mall, retail park]
   names: [mall, shopping center, shopping centre, galleria, arcade, outlets, outlet mall, town center, town centre, shopping plaza, retail park]
 post office:
-  say: [post office, mail center, mailroom, mail room, postal office, shipping store, shipping center, mail drop, post, place to mail a package]
-  names: [post office, postal, usps, mail, ups store, ups, fedex, dhl, shipping, ship center, pack and ship, royal mail, parcel]
+  say: [post office, mail center, mailroom, mail room, postal office, mail drop, post, place to mail a letter, postal service]
+  names: [post office, postal, usps, mail, royal mail, mailroom, mail room, mail center]
+  weak: [ups store, ups, fedex, dhl, shipping, ship center, pack and ship, parcel]
+shipping store:
+  say: [shipping store, shipping center, shipping place, pack and ship, courier, courier office, parcel shop, parcel service, place to ship a package, place to mail a package, shipping]
+  names: [shipping, ship center, pack and ship, parcel, courier, packaging, ups store, ups, fedex, dhl, mail boxes]
 print shop:
   say: [print shop, copy shop, copy center, printing place, print center, printer]
   names: [print, printing, copy, copies, fedex office, kinko, staples, office depot, officemax, ship center]
@@ -250,8 +255,8 @@ lab:
   say: [lab, laboratory, research lab, research center, research building]
   names: [lab, laboratory, laboratories, labs, research, research center]
 admissions:
-  say: [admissions, admissions office, admission office, welcome center, visitor center, visitors center, visitor centre, tourist information, tourist office, registrar, enrollment office, student services]
-  names: [admissions, admission, welcome center, welcome centre, visitor center, visitors center, visitor centre, visitor information, tourist information, registrar, enrollment, enrolment, student services, one stop]
+  say: [admissions, admissions office, admission office, admitting, registration, patient registration, check in desk for patients, welcome center, visitor center, visitors center, visitor centre, tourist information, tourist office, registrar, enrollment office, student services]
+  names: [admissions, admission, admitting, patient registration, registration, welcome center, welcome centre, visitor center, visitors center, visitor centre, visitor information, tourist information, registrar, enrollment, enrolment, student services, one stop]
 information:
   say: [info desk, information desk, information, info, help desk, information counter, info booth, information booth, guest services, customer service, concierge, helpdesk, inquiries, enquiries, service desk, front desk, reception, reception desk, lost and found]
   names: [information, info, help desk, helpdesk, guest services, customer service, customer services, concierge, inquiries, enquiries, service desk, front desk, reception, guest relations, visitor services, lost and found, ask me]
@@ -365,7 +370,7 @@ student center:
   weak: [hub, commons]
 factory:
   say: [factory, plant, mill, works, manufacturing plant, production floor, assembly line, shop floor, production hall, assembly hall, assembly, foundry, workshop, machine shop, fabrication shop, fab]
-  names: [factory, plant, mill, manufacturing, production, assembly, foundry, workshop, machine shop, fabrication, fab, shop floor, press shop, paint shop, welding, forge, refinery, cannery, bottling]
+  names: [power station, pumping station, power plant, substation, factory, plant, mill, manufacturing, production, assembly, foundry, workshop, machine shop, fabrication, fab, shop floor, press shop, paint shop, welding, forge, refinery, cannery, bottling]
 warehouse:
   say: [warehouse, storage, store room, stockroom, depot, distribution center, fulfillment center, storehouse, loading dock, loading bay, dock, shipping and receiving, receiving, shipping dock, stores]
   names: [warehouse, storage, stockroom, depot, distribution, fulfillment, fulfilment, logistics, storehouse, loading dock, loading bay, receiving, dispatch, inventory]
@@ -442,3 +447,45 @@ landmark:
 sports facility:
   say: [tennis court, basketball court, court, sports field, soccer field, football field, baseball field, track, running track, golf course, driving range, bowling alley, skate park, climbing wall, field]
   names: [tennis, basketball, soccer, football, baseball, softball, golf, driving range, bowling, skate, climbing, rink, velodrome]
+vitamin store:
+  say: [vitamin store, vitamin shop, supplement store, supplements store, supplement shop, nutrition store, health food store, health store]
+  names: [vitamin, vitamins, supplement, supplements, nutrition, health food, protein]
+  broader: [shop]
+craft store:
+  say: [craft store, crafts store, craft shop, art supply store, art supplies, fabric store, hobby store, yarn shop]
+  names: [craft, crafts, art supply, art supplies, fabric, fabrics, yarn, hobby, sewing]
+  broader: [shop]
+furniture store:
+  say: [furniture store, furniture shop, mattress store, home goods store, homeware store, home decor store, bed store]
+  names: [furniture, furnishings, mattress, mattresses, sofa, sofas, home decor, homeware, homewares, home goods, interiors, bedding]
+  broader: [shop]
+urgent care:
+  say: [urgent care, walk in clinic, urgent care center, minute clinic, immediate care]
+  names: [urgent care, immediate care, walk in, express care, convenient care, minuteclinic]
+  broader: [clinic]
+currency exchange:
+  say: [currency exchange, money exchange, exchange bureau, bureau de change, foreign exchange, forex, money changer]
+  names: [currency exchange, currency, bureau de change, foreign exchange, forex, money exchange, exchange bureau]
+key cutting:
+  say: [key cutting, key cutter, key shop, locksmith, shoe repair, key cutting place, cobbler]
+  names: [key cutting, keys cut, locksmith, locksmiths, shoe repair, cobbler, heel bar]
+  broader: [shop]
+bike share:
+  say: [bike share, bike dock, bike rack, bike station, cycle hire, bike rental, scooter dock, bike share station]
+  names: [bike share, bikeshare, bike dock, cycle hire, bike rental, bicycle rental, bike station, docking station]
+coworking:
+  say: [coworking space, coworking, co working space, shared office, workspace, hot desk, business center, business centre]
+  names: [coworking, co working, shared office, business center, business centre, serviced office, flex office]
+self storage:
+  say: [self storage, storage units, storage facility, storage unit, mini storage]
+  names: [self storage, storage units, mini storage, storage facility]
+gastroenterology:
+  say: [gi, gi lab, gi clinic, endoscopy, endoscopy suite, gastroenterology, digestive health, colonoscopy, gi unit]
+  names: [gastroenterology, endoscopy, digestive, gastrointestinal, colonoscopy, gi lab, gi unit, hepatology]
+first aid:
+  say: [first aid, first aid station, first aid room, first aid post, sick bay, nurse station, nurses station, nurse office, nurses office, medical station, medical room]
+  names: [first aid, first aid station, first aid post, sick bay, nurse station, nurses station, nurse office, medical station, medical room]
+paint store:
+  say: [paint store, paint shop, paint supply store, decorating store, decorator centre, decorators merchant]
+  names: [paint, paints, paint store, decorating, decorator centre, decorator center, coatings]
+  broader: [shop]

@@ -1,0 +1,1993 @@
+# Chains a robot meets on maps of the US, Canada, the UK and Europe, per kind of place (a key of kinds.yaml).
+# clarinav.language.grounding.kinds folds them into the kind lexicon: a brand in a place's name is a strong
+# signal of the kind it is listed under ("Walgreens #04471" is a pharmacy), read longest first ("Hilton
+# Garden Inn" is a hotel, not a garden; "Ace Hotel" not Ace hardware).
+#
+# An entry is the brand as people write it, or a mapping:
+#   brand:   the brand;
+#   spelled: other ways maps write it ("Wal-Mart", "Macy's" is read as "macy");
+#   aka:     nicknames people say for it ("Mickey D's", "the golden arches"): said, they mean the places of
+#            this brand only, never another place of its kind;
+#   also:    kinds it has a department of (a supermarket with a pharmacy): only a hint of those kinds, so
+#            "the pharmacy" with only that supermarket on the map is asked about, never grounded.
+# A brand listed under two kinds is both (Subway is a sandwich shop and fast food). Written from general
+# knowledge for session 9; no map of the data sets was consulted for it.
+
+hotel:
+  - marriott
+  - {brand: jw marriott, aka: []}
+  - courtyard by marriott
+  - fairfield inn
+  - residence inn
+  - springhill suites
+  - towneplace suites
+  - ac hotel
+  - moxy
+  - aloft
+  - element hotel
+  - w hotel
+  - westin
+  - sheraton
+  - le meridien
+  - st regis
+  - ritz carlton
+  - renaissance hotel
+  - four points
+  - delta hotels
+  - gaylord
+  - hilton
+  - hilton garden inn
+  - hampton inn
+  - homewood suites
+  - home2 suites
+  - embassy suites
+  - doubletree
+  - conrad
+  - waldorf astoria
+  - curio collection
+  - tru by hilton
+  - canopy by hilton
+  - hyatt
+  - hyatt regency
+  - hyatt place
+  - hyatt house
+  - grand hyatt
+  - park hyatt
+  - andaz
+  - holiday inn
+  - holiday inn express
+  - crowne plaza
+  - intercontinental
+  - kimpton
+  - hotel indigo
+  - staybridge suites
+  - candlewood suites
+  - avid hotel
+  - even hotel
+  - wyndham
+  - ramada
+  - days inn
+  - super 8
+  - la quinta
+  - microtel
+  - baymont
+  - howard johnson
+  - travelodge
+  - wingate
+  - hawthorn suites
+  - choice hotels
+  - comfort inn
+  - comfort suites
+  - quality inn
+  - sleep inn
+  - clarion
+  - cambria
+  - mainstay suites
+  - econo lodge
+  - rodeway inn
+  - best western
+  - radisson
+  - park inn
+  - country inn and suites
+  - extended stay america
+  - woodspring suites
+  - red lion
+  - drury inn
+  - omni hotel
+  - loews
+  - fairmont
+  - four seasons
+  - mandarin oriental
+  - peninsula hotel
+  - ace hotel
+  - citizenm
+  - yotel
+  - premier inn
+  - hub by premier inn
+  - novotel
+  - ibis
+  - mercure
+  - sofitel
+  - pullman
+  - accor
+  - motel one
+  - nh hotel
+  - melia
+  - scandic
+  - best western plus
+  - jurys inn
+  - leonardo hotel
+  - hostelling international
+  - yha
+  - generator hostel
+  - selina
+  - st giles
+  - the hoxton
+motel:
+  - motel 6
+  - super 8
+  - red roof
+  - red roof inn
+  - econo lodge
+  - americas best value inn
+  - knights inn
+bank:
+  - chase
+  - jpmorgan chase
+  - wells fargo
+  - {brand: bank of america, aka: [bofa, b of a, boa]}
+  - citibank
+  - citi
+  - us bank
+  - pnc
+  - truist
+  - td bank
+  - capital one
+  - goldman sachs
+  - fifth third
+  - keybank
+  - huntington
+  - regions
+  - m and t bank
+  - citizens bank
+  - bmo
+  - bmo harris
+  - santander
+  - first republic
+  - charles schwab
+  - navy federal
+  - pentagon federal
+  - penfed
+  - usaa
+  - bbva
+  - comerica
+  - zions
+  - first citizens
+  - frost bank
+  - synovus
+  - webster bank
+  - umpqua
+  - rbc
+  - royal bank
+  - td canada trust
+  - scotiabank
+  - cibc
+  - desjardins
+  - national bank
+  - hsbc
+  - barclays
+  - lloyds
+  - natwest
+  - halifax
+  - nationwide
+  - tsb
+  - metro bank
+  - monzo
+  - virgin money
+  - santander uk
+  - royal bank of scotland
+  - bank of scotland
+  - deutsche bank
+  - commerzbank
+  - sparkasse
+  - volksbank
+  - bnp paribas
+  - societe generale
+  - credit agricole
+  - ing
+  - abn amro
+  - rabobank
+  - unicredit
+  - intesa sanpaolo
+  - bbva
+  - caixabank
+  - credit suisse
+  - ubs
+  - western union
+  - moneygram
+atm:
+  - allpoint
+  - cardtronics
+  - link atm
+  - notemachine
+  - euronet
+pharmacy:
+  - walgreens
+  - {brand: cvs, spelled: [cvs pharmacy, cvs health], aka: []}
+  - rite aid
+  - duane reade
+  - {brand: boots, also: [cosmetics]}
+  - lloyds pharmacy
+  - well pharmacy
+  - superdrug pharmacy
+  - shoppers drug mart
+  - pharmaprix
+  - rexall
+  - london drugs
+  - jean coutu
+  - uniprix
+  - familiprix
+  - guardian pharmacy
+  - good neighbor pharmacy
+  - health mart
+  - medicine shoppe
+  - kinney drugs
+  - bartell drugs
+  - walgreens pharmacy
+  - dm drogerie
+  - rossmann
+  - kruidvat
+  - apotheke
+  - farmacia
+  - pharmacie
+grocery:
+  - {brand: kroger, also: [pharmacy]}
+  - {brand: walmart, spelled: [wal mart, walmart supercenter], aka: [wally world], also: [pharmacy, electronics store, clothing store]}
+  - {brand: costco, also: [pharmacy, gas station]}
+  - {brand: sam's club, also: [pharmacy]}
+  - {brand: safeway, also: [pharmacy]}
+  - {brand: albertsons, also: [pharmacy]}
+  - {brand: publix, also: [pharmacy]}
+  - {brand: h e b, spelled: [heb], also: [pharmacy]}
+  - {brand: meijer, also: [pharmacy]}
+  - {brand: hy vee, also: [pharmacy]}
+  - {brand: wegmans, also: [pharmacy]}
+  - {brand: giant eagle, also: [pharmacy]}
+  - {brand: giant food, also: [pharmacy]}
+  - {brand: stop and shop, also: [pharmacy]}
+  - {brand: food lion, also: [pharmacy]}
+  - {brand: harris teeter, also: [pharmacy]}
+  - {brand: ralphs, also: [pharmacy]}
+  - {brand: vons, also: [pharmacy]}
+  - {brand: jewel osco, also: [pharmacy]}
+  - {brand: fred meyer, also: [pharmacy]}
+  - {brand: king soopers, also: [pharmacy]}
+  - {brand: shoprite, also: [pharmacy]}
+  - {brand: winn dixie, also: [pharmacy]}
+  - {brand: kroger marketplace, also: [pharmacy]}
+  - {brand: whole foods, spelled: [whole foods market], aka: [whole paycheck]}
+  - trader joe's
+  - aldi
+  - lidl
+  - sprouts
+  - fresh market
+  - the fresh market
+  - natural grocers
+  - winco
+  - food 4 less
+  - save a lot
+  - piggly wiggly
+  - market basket
+  - hannaford
+  - acme markets
+  - tops markets
+  - price chopper
+  - smart and final
+  - stater bros
+  - foodland
+  - grocery outlet
+  - h mart
+  - 99 ranch
+  - fairway market
+  - key food
+  - gristedes
+  - morton williams
+  - food bazaar
+  - {brand: loblaws, also: [pharmacy]}
+  - {brand: real canadian superstore, also: [pharmacy]}
+  - no frills
+  - {brand: sobeys, also: [pharmacy]}
+  - foodland
+  - {brand: safeway canada}
+  - freshco
+  - food basics
+  - iga
+  - provigo
+  - save on foods
+  - t and t supermarket
+  - farm boy
+  - longo's
+  - {brand: tesco, spelled: [tesco extra, tesco superstore], also: [pharmacy]}
+  - tesco express
+  - tesco metro
+  - {brand: sainsbury's, also: [pharmacy]}
+  - sainsbury's local
+  - {brand: asda, also: [pharmacy]}
+  - morrisons
+  - waitrose
+  - little waitrose
+  - {brand: m and s food, spelled: [m and s simply food, marks and spencer food]}
+  - aldi uk
+  - budgens
+  - ocado
+  - carrefour
+  - carrefour express
+  - auchan
+  - leclerc
+  - intermarche
+  - monoprix
+  - franprix
+  - casino supermarche
+  - rewe
+  - edeka
+  - kaufland
+  - netto
+  - penny markt
+  - albert heijn
+  - jumbo supermarkt
+  - plus supermarkt
+  - colruyt
+  - delhaize
+  - mercadona
+  - eroski
+  - esselunga
+  - conad
+  - migros
+  - billa
+  - spar
+  - hofer
+  - biedronka
+  - zabka
+  - ica
+  - rema 1000
+convenience:
+  - 7 eleven
+  - {brand: 7 11, aka: [sev]}
+  - circle k
+  - wawa
+  - sheetz
+  - quiktrip
+  - qt
+  - casey's
+  - kwik trip
+  - kum and go
+  - racetrac
+  - cumberland farms
+  - stewart's shops
+  - royal farms
+  - speedway
+  - am pm
+  - ampm
+  - couche tard
+  - hasty market
+  - costcutter
+  - londis
+  - premier stores
+  - nisa
+  - mccolls
+  - co op
+  - the co operative
+  - lifestyle express
+  - family mart
+  - duane reade
+  - cvs express
+gas station:
+  - shell
+  - exxon
+  - mobil
+  - exxonmobil
+  - chevron
+  - texaco
+  - bp
+  - arco
+  - sunoco
+  - valero
+  - marathon
+  - citgo
+  - phillips 66
+  - conoco
+  - gulf
+  - sunoco
+  - speedway
+  - murphy usa
+  - murphy express
+  - love's travel stop
+  - pilot flying j
+  - pilot travel center
+  - flying j
+  - ta travel center
+  - petro stopping center
+  - buc ee's
+  - holiday stationstores
+  - maverik
+  - esso
+  - petro canada
+  - husky
+  - ultramar
+  - co op gas
+  - texaco uk
+  - totalenergies
+  - aral
+  - agip
+  - eni
+  - repsol
+  - cepsa
+  - galp
+  - q8
+  - omv
+  - orlen
+  - lukoil
+  - avia
+  - tesla supercharger
+  - chargepoint
+  - electrify america
+  - evgo
+  - ionity
+burger:
+  - {brand: mcdonald's, spelled: [mcdonalds, mc donald's], aka: [mickey d's, mickey ds, micky d's, mcd's, mcds, maccas, maccies, macky d's, golden arches, the golden arches, mickey dees]}
+  - {brand: burger king, aka: [bk, burger king's]}
+  - {brand: wendy's, aka: []}
+  - five guys
+  - shake shack
+  - in n out
+  - in n out burger
+  - whataburger
+  - culver's
+  - white castle
+  - carl's jr
+  - hardee's
+  - jack in the box
+  - sonic drive in
+  - steak n shake
+  - smashburger
+  - fatburger
+  - red robin
+  - habit burger
+  - burgerfi
+  - checkers
+  - rally's
+  - krystal
+  - freddy's
+  - a and w
+  - fuddruckers
+  - umami burger
+  - bareburger
+  - mooyah
+  - elevation burger
+  - hungry jack's
+  - harvey's
+  - johnny rockets
+  - gbk
+  - gourmet burger kitchen
+  - honest burgers
+  - patty and bun
+  - burger and lobster
+  - wahlburgers
+fast food:
+  - taco bell
+  - kfc
+  - popeyes
+  - chick fil a
+  - subway
+  - arby's
+  - sonic
+  - dairy queen
+  - panda express
+  - chipotle
+  - qdoba
+  - jimmy john's
+  - jersey mike's
+  - firehouse subs
+  - wingstop
+  - raising cane's
+  - del taco
+  - el pollo loco
+  - zaxby's
+  - bojangles
+  - church's chicken
+  - long john silver's
+  - captain d's
+  - papa john's
+  - domino's
+  - pizza hut
+  - little caesars
+  - tim hortons
+  - a and w
+  - greggs
+  - itsu
+  - wasabi
+  - tortilla
+  - pret a manger
+  - nordsee
+  - telepizza
+  - nando's
+  - freshii
+  - mary brown's
+  - mcdonald's
+  - burger king
+  - wendy's
+  - carl's jr
+  - jack in the box
+  - white castle
+  - checkers
+pizza:
+  - domino's
+  - pizza hut
+  - papa john's
+  - little caesars
+  - papa murphy's
+  - marco's
+  - sbarro
+  - mod pizza
+  - blaze pizza
+  - pieology
+  - round table
+  - cici's
+  - hungry howie's
+  - jet's pizza
+  - godfather's
+  - mountain mike's
+  - chuck e cheese
+  - and pizza
+  - uno pizzeria
+  - giordano's
+  - lou malnati's
+  - bertucci's
+  - california pizza kitchen
+  - cpk
+  - pizza express
+  - pizzaexpress
+  - franco manca
+  - zizzi
+  - pizza pilgrims
+  - papa murphys
+  - pizza pizza
+  - pizza nova
+  - 241 pizza
+  - boston pizza
+  - panago
+  - pizza 73
+sandwich:
+  - subway
+  - jimmy john's
+  - jersey mike's
+  - firehouse subs
+  - potbelly
+  - quiznos
+  - jason's deli
+  - mcalister's
+  - which wich
+  - schlotzsky's
+  - wawa
+  - pret a manger
+  - pret
+  - panera bread
+  - au bon pain
+  - cosi
+  - primo hoagies
+  - capriotti's
+  - penn station
+  - erbert and gerbert's
+  - togo's
+  - blimpie
+  - jimmy johns
+  - mr sub
+  - tim hortons
+  - le pain quotidien
+mexican:
+  - chipotle
+  - {brand: chipotle mexican grill, aka: [chipotle's]}
+  - qdoba
+  - taco bell
+  - del taco
+  - moe's southwest grill
+  - baja fresh
+  - rubio's
+  - on the border
+  - chuy's
+  - el torito
+  - chevys
+  - taco john's
+  - taco cabana
+  - tijuana flats
+  - torchy's tacos
+  - cafe rio
+  - costa vida
+  - barberitos
+  - tropical smoothie
+  - wahaca
+  - tortilla
+  - barburrito
+  - mucho burrito
+  - guac
+  - chipotle mexican
+chinese:
+  - panda express
+  - pf chang's
+  - p f chang's
+  - pei wei
+  - manchu wok
+  - leeann chin
+  - din tai fung
+  - ping pong
+  - wok to walk
+  - mr chow
+  - yang's
+asian:
+  - wagamama
+  - {brand: itsu}
+  - wasabi
+  - yo sushi
+  - benihana
+  - kona grill
+  - noodles and company
+  - pho hoa
+  - sarku japan
+  - sansei
+  - sushi samba
+  - nobu
+  - tokyo joe's
+  - bibibop
+  - bonchon
+  - cava
+  - dishoom
+  - tortilla
+  - banana tree
+  - busaba
+  - giggling squid
+  - wasabi sushi and bento
+  - kokoro
+italian:
+  - olive garden
+  - carrabba's
+  - maggiano's
+  - buca di beppo
+  - bertucci's
+  - fazoli's
+  - romano's macaroni grill
+  - macaroni grill
+  - spaghetti factory
+  - old spaghetti factory
+  - zizzi
+  - prezzo
+  - bella italia
+  - ask italian
+  - carluccio's
+  - vapiano
+  - east side mario's
+  - eataly
+seafood:
+  - red lobster
+  - long john silver's
+  - captain d's
+  - bonefish grill
+  - joe's crab shack
+  - bubba gump
+  - legal sea foods
+  - landry's
+  - mccormick and schmick's
+  - chuck e cheese's
+  - harry ramsden's
+  - poke bar
+steakhouse:
+  - texas roadhouse
+  - outback steakhouse
+  - longhorn steakhouse
+  - ruth's chris
+  - morton's
+  - capital grille
+  - fleming's
+  - del frisco's
+  - the keg
+  - saltgrass
+  - logan's roadhouse
+  - sizzler
+  - golden corral
+  - fogo de chao
+  - hawksmoor
+  - miller and carter
+  - gaucho
+  - famous dave's
+  - dickey's barbecue
+  - sonny's bbq
+  - smokey bones
+chicken:
+  - kfc
+  - popeyes
+  - chick fil a
+  - raising cane's
+  - wingstop
+  - buffalo wild wings
+  - {brand: buffalo wild wings, aka: [bdubs, b dubs, bww]}
+  - zaxby's
+  - bojangles
+  - church's chicken
+  - el pollo loco
+  - pollo tropical
+  - boston market
+  - slim chickens
+  - dave's hot chicken
+  - wing stop
+  - hooters
+  - nando's
+  - chicken cottage
+  - morley's
+  - swiss chalet
+  - st hubert
+  - mary brown's
+  - pdq
+  - golden chick
+diner:
+  - ihop
+  - denny's
+  - waffle house
+  - cracker barrel
+  - bob evans
+  - perkins
+  - first watch
+  - huddle house
+  - village inn
+  - original pancake house
+  - another broken egg
+  - eggs up grill
+  - le peep
+  - the breakfast club
+  - frankie and benny's
+  - toby carvery
+  - harvester
+  - eggsmart
+restaurant:
+  - applebee's
+  - chili's
+  - chili's too
+  - tgi friday's
+  - fridays
+  - ruby tuesday
+  - olive garden
+  - cheesecake factory
+  - the cheesecake factory
+  - red robin
+  - bj's restaurant
+  - bj's restaurant and brewhouse
+  - yard house
+  - dave and buster's
+  - hooters
+  - twin peaks
+  - bar louie
+  - o'charley's
+  - bob evans
+  - denny's
+  - outback
+  - p f chang's
+  - california pizza kitchen
+  - cheddar's
+  - seasons 52
+  - bahama breeze
+  - houlihan's
+  - 54th street
+  - black bear diner
+  - panera bread
+  - sweetgreen
+  - cava
+  - chopt
+  - just salad
+  - tender greens
+  - mendocino farms
+  - zoe's kitchen
+  - noodles and company
+  - wagamama
+  - nando's
+  - pizza express
+  - harvester
+  - beefeater
+  - brewers fayre
+  - toby carvery
+  - table table
+  - frankie and benny's
+  - prezzo
+  - cote brasserie
+  - cafe rouge
+  - dishoom
+  - wetherspoon
+  - the keg
+  - cactus club
+  - moxies
+  - kelseys
+  - montana's
+  - the old spaghetti factory
+  - boston pizza
+  - swiss chalet
+  - vapiano
+  - hard rock cafe
+  - rainforest cafe
+  - planet hollywood
+cafe:
+  - {brand: starbucks, spelled: [starbucks coffee, starbucks reserve], aka: [starbies, sbux, bucks, the bucks, starbs]}
+  - {brand: dunkin, spelled: [dunkin donuts, dunkin'], aka: [dunks, dd, dunkies, dunkin donuts]}
+  - {brand: tim hortons, spelled: [tim horton's], aka: [timmies, timmy's, tims, timmy ho's]}
+  - peet's coffee
+  - peet's
+  - caribou coffee
+  - dutch bros
+  - the coffee bean and tea leaf
+  - coffee bean
+  - blue bottle
+  - intelligentsia
+  - la colombe
+  - stumptown
+  - philz
+  - gregorys coffee
+  - joe and the juice
+  - think coffee
+  - biggby
+  - scooter's coffee
+  - black rifle
+  - tully's
+  - second cup
+  - balzac's
+  - {brand: costa, spelled: [costa coffee], aka: []}
+  - caffe nero
+  - nero
+  - pret
+  - pret a manger
+  - black sheep coffee
+  - gail's
+  - caffe ritazza
+  - esquires
+  - coffee republic
+  - starbucks evolution fresh
+  - tchibo
+  - segafredo
+  - illy
+  - lavazza
+  - costa express
+  - espresso house
+  - wayne's coffee
+  - coffee fellows
+  - einstein bros
+  - panera bread
+  - mccafe
+  - teavana
+  - david's tea
+  - davids tea
+  - kung fu tea
+  - gong cha
+  - chatime
+  - coco bubble tea
+  - boba guys
+  - tiger sugar
+bakery:
+  - dunkin
+  - dunkin donuts
+  - krispy kreme
+  - tim hortons
+  - panera bread
+  - einstein bros
+  - bruegger's
+  - cinnabon
+  - auntie anne's
+  - wetzel's pretzels
+  - pretzelmaker
+  - great american cookies
+  - mrs fields
+  - insomnia cookies
+  - crumbl
+  - nothing bundt cakes
+  - paris baguette
+  - tous les jours
+  - la madeleine
+  - la boulangerie
+  - au bon pain
+  - greggs
+  - gail's
+  - ole and steen
+  - konditor
+  - patisserie valerie
+  - ben's cookies
+  - millie's cookies
+  - cooplands
+  - birds bakery
+  - coffee and donuts
+  - winchell's
+  - shipley do nuts
+  - duck donuts
+  - voodoo doughnut
+  - honey dew donuts
+  - country style
+juice bar:
+  - jamba
+  - jamba juice
+  - smoothie king
+  - tropical smoothie cafe
+  - robeks
+  - nekter
+  - clean juice
+  - pressed juicery
+  - joe and the juice
+  - booster juice
+  - planet smoothie
+  - surf city squeeze
+  - orange julius
+  - crussh
+dessert:
+  - baskin robbins
+  - cold stone
+  - cold stone creamery
+  - dairy queen
+  - ben and jerry's
+  - haagen dazs
+  - carvel
+  - menchie's
+  - yogurtland
+  - pinkberry
+  - red mango
+  - 16 handles
+  - sweetfrog
+  - marble slab
+  - bruster's
+  - rita's
+  - andy's frozen custard
+  - kilwins
+  - rocky mountain chocolate
+  - godiva
+  - lindt
+  - see's candies
+  - sugar factory
+  - it'sugar
+  - dylan's candy bar
+  - hotel chocolat
+  - thorntons
+  - kaspa's
+  - grom
+  - amorino
+  - cinnabon
+bar:
+  - wetherspoon
+  - {brand: jd wetherspoon, aka: [spoons, wetherspoons, spoons pub, the spoons]}
+  - {brand: wetherspoons, aka: [spoons]}
+  - o'neill's
+  - all bar one
+  - slug and lettuce
+  - greene king
+  - nicholson's
+  - fuller's
+  - samuel smith's
+  - brewdog
+  - the botanist
+  - be at one
+  - dave and buster's
+  - yard house
+  - bar louie
+  - tilted kilt
+  - world of beer
+  - miller's ale house
+  - topgolf
+  - the keg
+  - craft beer market
+  - brewhouse
+cinema:
+  - amc
+  - amc theatres
+  - regal
+  - regal cinemas
+  - cinemark
+  - marcus theatres
+  - harkins
+  - alamo drafthouse
+  - showcase cinemas
+  - landmark theatres
+  - angelika
+  - studio movie grill
+  - cinepolis
+  - emagine
+  - reading cinemas
+  - b and b theatres
+  - megaplex
+  - ipic
+  - cineplex
+  - cineplex odeon
+  - landmark cinemas
+  - odeon
+  - vue
+  - cineworld
+  - picturehouse
+  - everyman cinema
+  - curzon
+  - showcase
+  - empire cinemas
+  - imax
+  - pathe
+  - gaumont
+  - ugc
+  - kinepolis
+  - cinestar
+  - uci
+  - cinesa
+  - yelmo
+  - the space cinema
+  - filmhouse
+gym:
+  - planet fitness
+  - la fitness
+  - 24 hour fitness
+  - gold's gym
+  - anytime fitness
+  - {brand: ymca, spelled: [ywca, the ymca], aka: [y, the y]}
+  - equinox
+  - soulcycle
+  - orangetheory
+  - orangetheory fitness
+  - crunch
+  - crunch fitness
+  - lifetime fitness
+  - ufc gym
+  - blink fitness
+  - snap fitness
+  - retro fitness
+  - eos fitness
+  - chuze fitness
+  - youfit
+  - crossfit
+  - f45
+  - barry's
+  - barry's bootcamp
+  - pure barre
+  - club pilates
+  - corepower yoga
+  - cyclebar
+  - solidcore
+  - goodlife fitness
+  - fit4less
+  - la fitness canada
+  - movati
+  - puregym
+  - the gym group
+  - the gym
+  - david lloyd
+  - virgin active
+  - nuffield health
+  - bannatyne
+  - anytime fitness uk
+  - jd gyms
+  - fitness first
+  - everyone active
+  - better gym
+  - 1rebel
+  - third space
+  - mcfit
+  - basic fit
+  - clever fit
+  - sportcity
+  - fitx
+  - holmes place
+bookstore:
+  - barnes and noble
+  - {brand: barnes and noble, aka: [b and n, bn]}
+  - books a million
+  - {brand: books a million, aka: [bam]}
+  - half price books
+  - powell's
+  - powell's books
+  - strand bookstore
+  - hudson booksellers
+  - indigo
+  - chapters
+  - waterstones
+  - foyles
+  - blackwell's
+  - wh smith books
+  - daunt books
+  - hatchards
+  - fnac
+  - thalia
+  - hugendubel
+  - feltrinelli
+  - casa del libro
+  - bertrand
+  - akademibokhandeln
+newsstand:
+  - hudson
+  - hudson news
+  - wh smith
+  - whsmith
+  - relay
+  - inmotion news
+  - cnbc news
+  - ny times news
+  - paradies
+  - paradies lagardere
+  - marshall rousso
+  - press and books
+  - smith news
+department store:
+  - {brand: target, aka: [tarjay, tar zhay], also: [grocery, pharmacy, clothing store, electronics store, toy store]}
+  - {brand: walmart, also: [grocery, pharmacy]}
+  - {brand: macy's, aka: []}
+  - nordstrom
+  - {brand: jcpenney, spelled: [jc penney, j c penney], aka: [penney's, penneys, jcp]}
+  - kohl's
+  - dillard's
+  - bloomingdale's
+  - {brand: bloomingdale's, aka: [bloomies]}
+  - neiman marcus
+  - saks fifth avenue
+  - saks
+  - lord and taylor
+  - belk
+  - boscov's
+  - von maur
+  - sears
+  - kmart
+  - big lots
+  - burlington
+  - {brand: costco, also: [grocery]}
+  - bj's wholesale
+  - {brand: sam's club, also: [grocery]}
+  - ikea
+  - hudson's bay
+  - canadian tire
+  - giant tiger
+  - john lewis
+  - {brand: marks and spencer, spelled: [m and s], aka: [marks and sparks, marks, m and s]}
+  - debenhams
+  - house of fraser
+  - selfridges
+  - harrods
+  - harvey nichols
+  - fenwick
+  - tk maxx
+  - primark
+  - argos
+  - b and m
+  - home bargains
+  - wilko
+  - galeries lafayette
+  - printemps
+  - le bon marche
+  - kadewe
+  - galeria kaufhof
+  - karstadt
+  - el corte ingles
+  - la rinascente
+  - de bijenkorf
+  - hema
+  - globus
+  - stockmann
+  - dollar tree
+  - dollar general
+  - family dollar
+  - five below
+  - poundland
+  - dollarama
+  - tuesday morning
+clothing store:
+  - gap
+  - old navy
+  - banana republic
+  - h and m
+  - zara
+  - uniqlo
+  - forever 21
+  - american eagle
+  - aerie
+  - abercrombie and fitch
+  - abercrombie
+  - hollister
+  - j crew
+  - madewell
+  - ann taylor
+  - talbots
+  - chico's
+  - white house black market
+  - lululemon
+  - athleta
+  - nike
+  - adidas
+  - under armour
+  - puma
+  - the north face
+  - patagonia
+  - levi's
+  - tommy hilfiger
+  - ralph lauren
+  - polo ralph lauren
+  - calvin klein
+  - urban outfitters
+  - anthropologie
+  - free people
+  - victoria's secret
+  - torrid
+  - lane bryant
+  - hot topic
+  - zumiez
+  - pacsun
+  - tillys
+  - men's wearhouse
+  - jos a bank
+  - brooks brothers
+  - tj maxx
+  - marshalls
+  - ross dress for less
+  - ross
+  - nordstrom rack
+  - saks off 5th
+  - burlington coat factory
+  - century 21
+  - foot locker
+  - finish line
+  - champs sports
+  - famous footwear
+  - dsw
+  - payless
+  - skechers
+  - converse
+  - clarks
+  - aldo
+  - steve madden
+  - carter's
+  - oshkosh
+  - children's place
+  - gymboree
+  - claire's
+  - aritzia
+  - reitmans
+  - le chateau
+  - sport chek
+  - sporting life
+  - river island
+  - topshop
+  - new look
+  - marks and spencer
+  - primark
+  - tk maxx
+  - jd sports
+  - sports direct
+  - schuh
+  - office shoes
+  - clarks
+  - fat face
+  - white stuff
+  - joules
+  - superdry
+  - ted baker
+  - reiss
+  - hobbs
+  - whistles
+  - jigsaw
+  - monsoon
+  - accessorize
+  - bershka
+  - pull and bear
+  - stradivarius
+  - massimo dutti
+  - c and a
+  - peek and cloppenburg
+  - kiabi
+  - celio
+  - deichmann
+  - humanic
+  - zalando
+  - arket
+  - weekday
+  - monki
+  - lindex
+  - kappahl
+electronics store:
+  - {brand: apple store, spelled: [apple], aka: []}
+  - best buy
+  - {brand: best buy, aka: [bby]}
+  - micro center
+  - b and h
+  - b and h photo
+  - gamestop
+  - game stop
+  - radioshack
+  - fry's electronics
+  - microsoft store
+  - samsung experience
+  - bose
+  - sony store
+  - brookstone
+  - inmotion
+  - inmotion entertainment
+  - verizon
+  - verizon wireless
+  - at and t
+  - t mobile
+  - sprint
+  - metro by t mobile
+  - cricket wireless
+  - boost mobile
+  - us cellular
+  - xfinity
+  - xfinity store
+  - spectrum store
+  - mint mobile
+  - telus
+  - fido
+  - koodo
+  - virgin plus
+  - freedom mobile
+  - videotron
+  - currys
+  - currys pc world
+  - pc world
+  - argos
+  - ee
+  - o2 store
+  - vodafone
+  - three store
+  - carphone warehouse
+  - cex
+  - apple store uk
+  - media markt
+  - mediamarkt
+  - saturn
+  - fnac
+  - darty
+  - boulanger
+  - elgiganten
+  - euronics
+  - unieuro
+  - worten
+  - orange store
+  - telekom
+  - telekom shop
+  - movistar
+  - swisscom
+  - proximus
+  - kpn
+hardware store:
+  - home depot
+  - the home depot
+  - lowe's
+  - {brand: ace hardware, spelled: [ace], aka: []}
+  - true value
+  - menards
+  - do it best
+  - harbor freight
+  - northern tool
+  - tractor supply
+  - orchard supply
+  - 84 lumber
+  - home hardware
+  - rona
+  - canadian tire
+  - home depot canada
+  - kent building supplies
+  - b and q
+  - homebase
+  - screwfix
+  - toolstation
+  - wickes
+  - travis perkins
+  - jewson
+  - selco
+  - robert dyas
+  - leroy merlin
+  - castorama
+  - bricomarche
+  - obi
+  - bauhaus
+  - hornbach
+  - toom
+  - praxis
+  - gamma
+  - brico
+  - bricodepot
+  - brico depot
+  - clas ohlson
+  - jula
+  - biltema
+  - bauhaus
+sporting goods:
+  - {brand: dick's sporting goods, aka: [dick's, dicks]}
+  - academy sports
+  - academy sports and outdoors
+  - rei
+  - bass pro shops
+  - cabela's
+  - big 5
+  - big 5 sporting goods
+  - scheels
+  - dunham's
+  - hibbett sports
+  - modell's
+  - sportsman's warehouse
+  - golf galaxy
+  - pga tour superstore
+  - dick's
+  - mec
+  - sport chek
+  - decathlon
+  - go outdoors
+  - cotswold outdoor
+  - millets
+  - halfords
+  - evans cycles
+  - intersport
+  - sport 2000
+  - go sport
+  - decathlon
+toy store:
+  - toys r us
+  - build a bear
+  - build a bear workshop
+  - lego store
+  - the lego store
+  - lego
+  - fao schwarz
+  - learning express
+  - disney store
+  - mastermind toys
+  - hamleys
+  - the entertainer
+  - smyths
+  - smyths toys
+  - king jouet
+  - la grande recre
+  - jouets
+  - game stop
+  - gamestop
+florist:
+  - ftd
+  - teleflora
+  - 1 800 flowers
+  - interflora
+  - moyses stevens
+  - bloom and wild
+  - flower station
+pet store:
+  - petco
+  - petsmart
+  - pet supplies plus
+  - pet valu
+  - petland
+  - pet supermarket
+  - banfield
+  - vca animal hospital
+  - pets at home
+  - jollyes
+  - fressnapf
+  - zooplus
+  - maxi zoo
+  - jardiland
+  - tom and co
+liquor store:
+  - total wine
+  - total wine and more
+  - bevmo
+  - spec's
+  - abc fine wine
+  - binny's
+  - liquor barn
+  - lcbo
+  - saq
+  - bc liquor
+  - the beer store
+  - beer store
+  - wine rack
+  - majestic wine
+  - oddbins
+  - bargain booze
+  - nicolas
+  - systembolaget
+  - alko
+  - vinmonopolet
+hair salon:
+  - supercuts
+  - great clips
+  - sport clips
+  - fantastic sams
+  - regis salon
+  - cost cutters
+  - smartstyle
+  - hair cuttery
+  - floyd's barbershop
+  - drybar
+  - european wax center
+  - massage envy
+  - hand and stone
+  - toni and guy
+  - toni guy
+  - rush hair
+  - headmasters
+  - first choice haircutters
+  - xpresspa
+  - be relax
+  - benefit brow bar
+cosmetics:
+  - sephora
+  - ulta
+  - ulta beauty
+  - sally beauty
+  - mac cosmetics
+  - lush
+  - bath and body works
+  - the body shop
+  - kiehl's
+  - aveda
+  - clinique
+  - estee lauder
+  - kiko
+  - kiko milano
+  - l'occitane
+  - yves rocher
+  - rituals
+  - jo malone
+  - le labo
+  - diptyque
+  - glossier
+  - fenty
+  - charlotte tilbury
+  - space nk
+  - the perfume shop
+  - fragrance direct
+  - {brand: superdrug, also: [pharmacy]}
+  - nocibe
+  - marionnaud
+  - sephora canada
+  - yankee candle
+  - bath and body
+  - the white company
+vitamin store:
+  - gnc
+  - vitamin shoppe
+  - the vitamin shoppe
+  - vitamin world
+  - holland and barrett
+  - grape tree
+  - nutrition warehouse
+  - popeyes supplements
+  - nutrition house
+jewelry:
+  - kay
+  - kay jewelers
+  - zales
+  - jared
+  - pandora
+  - tiffany
+  - tiffany and co
+  - cartier
+  - swarovski
+  - helzberg
+  - blue nile
+  - alex and ani
+  - james avery
+  - david yurman
+  - charm diamond
+  - peoples jewellers
+  - michael hill
+  - h samuel
+  - ernest jones
+  - goldsmiths
+  - beaverbrooks
+  - links of london
+  - thomas sabo
+  - bijou brigitte
+  - claire's
+  - rolex
+  - watch station
+  - swatch
+optician:
+  - lenscrafters
+  - pearle vision
+  - visionworks
+  - america's best
+  - eyeglass world
+  - warby parker
+  - sunglass hut
+  - target optical
+  - costco optical
+  - walmart vision
+  - for eyes
+  - cohen's fashion optical
+  - specsavers
+  - vision express
+  - boots opticians
+  - optical express
+  - leightons
+  - hakim optical
+  - fielmann
+  - apollo optik
+  - alain afflelou
+  - optic 2000
+  - krys
+  - grandvision
+  - pearle
+  - hans anders
+mall:
+  - westfield
+  - taubman
+  - brookfield place
+  - cadillac fairview
+  - intu
+  - bullring
+  - premium outlets
+  - tanger outlets
+post office:
+  - usps
+  - united states postal service
+  - us post office
+  - canada post
+  - postes canada
+  - royal mail
+  - post office ltd
+  - la poste
+  - deutsche post
+  - postnl
+  - correos
+  - poste italiane
+  - an post
+  - postnord
+  - swiss post
+shipping store:
+  - {brand: the ups store, spelled: [ups store, ups customer center, ups access point], aka: [ups]}
+  - {brand: fedex, spelled: [fedex office, fedex ship center, fedex kinkos, fedex print and ship], aka: [kinko's, kinkos]}
+  - dhl
+  - dhl express
+  - postnet
+  - pak mail
+  - mail boxes etc
+  - the mailbox
+  - pack and ship
+  - purolator
+  - canpar
+  - parcelforce
+  - parcel shop
+  - evri
+  - dpd
+  - gls
+  - yodel
+  - inpost
+print shop:
+  - fedex office
+  - fedex kinkos
+  - kinko's
+  - staples print
+  - office depot
+  - officemax
+  - minuteman press
+  - sir speedy
+  - alphagraphics
+  - allegra
+  - kwik kopy
+  - the ups store
+  - ups store
+  - vistaprint
+  - staples copy and print
+  - prontaprint
+  - ryman
+  - snappy snaps
+  - timpson photo
+  - cewe
+paint store:
+  - sherwin williams
+  - benjamin moore
+  - dulux
+  - dulux decorator centre
+  - farrow and ball
+  - crown paints
+  - ppg paints
+  - behr
+  - kelly moore
+  - dunn edwards
+  - glidden
+  - little greene
+craft store:
+  - michaels
+  - hobby lobby
+  - joann
+  - jo ann fabrics
+  - a c moore
+  - hobbycraft
+office supply:
+  - staples
+  - office depot
+  - officemax
+  - ryman
+  - viking
+  - bureau vallee
+  - mcpaper
+  - grand and toy
+  - paper source
+  - muji
+  - paperchase
+  - dealz
+parking:
+  - laz
+  - laz parking
+  - sp plus
+  - sp+
+  - spplus
+  - impark
+  - abm parking
+  - towne park
+  - premier parking
+  - park mobile
+  - parkmobile
+  - spothero
+  - parkwhiz
+  - icon parking
+  - central parking
+  - propark
+  - ace parking
+  - diamond parking
+  - standard parking
+  - citizens parking
+  - indigo parking
+  - green p
+  - ncp
+  - q park
+  - apcoa
+  - euro car parks
+  - ringgo
+  - justpark
+  - saemes
+  - contipark
+  - interparking
+  - easypark
+  - park and fly
+  - the parking spot
+  - parking spot
+  - way parking
+car rental:
+  - hertz
+  - avis
+  - enterprise
+  - enterprise rent a car
+  - budget
+  - alamo
+  - national car rental
+  - dollar rent a car
+  - thrifty
+  - sixt
+  - europcar
+  - fox rent a car
+  - advantage rent a car
+  - payless car rental
+  - zipcar
+  - turo
+  - getaround
+  - u haul
+  - penske truck rental
+  - ryder
+  - discount car and truck
+  - green motion
+  - goldcar
+  - avis budget
+  - hertz gold
+taxi:
+  - uber
+  - lyft
+  - yellow cab
+  - free now
+  - addison lee
+  - gett
+  - blacklane
+  - checker cab
+  - beck taxi
+auto service:
+  - jiffy lube
+  - valvoline
+  - valvoline instant oil change
+  - midas
+  - meineke
+  - pep boys
+  - firestone
+  - firestone complete auto care
+  - goodyear
+  - discount tire
+  - les schwab
+  - ntb
+  - monro
+  - mavis
+  - big o tires
+  - take 5 oil change
+  - maaco
+  - caliber collision
+  - safelite
+  - autozone
+  - o'reilly auto parts
+  - advance auto parts
+  - napa auto parts
+  - carquest
+  - kal tire
+  - mr lube
+  - speedy auto
+  - kwik fit
+  - halfords autocentre
+  - ats euromaster
+  - national tyres
+  - norauto
+  - feu vert
+  - atu
+  - carmax
+  - carvana
+  - mister car wash
+  - tommy's express
+  - zips car wash
+laundry:
+  - tide cleaners
+  - zips dry cleaners
+  - martinizing
+  - johnson cleaners
+  - timpson dry cleaning
+  - laundryheap
+  - speed queen
+bus station:
+  - greyhound
+  - megabus
+  - flixbus
+  - trailways
+  - peter pan
+  - boltbus
+  - national express
+  - coach usa
+  - ourbus
+  - jefferson lines
+  - citylink
+  - eurolines
+  - blablabus
+  - ouibus
+train station:
+  - amtrak
+  - via rail
+  - go transit
+  - metra
+  - lirr
+  - metro north
+  - nj transit
+  - septa
+  - marta
+  - bart
+  - caltrain
+  - metrolink
+  - trimet
+  - network rail
+  - national rail
+  - tfl
+  - london underground
+  - overground
+  - elizabeth line
+  - eurostar
+  - sncf
+  - deutsche bahn
+  - sbb
+  - renfe
+  - trenitalia
+  - italo
+  - obb
+lounge:
+  - delta sky club
+  - sky club
+  - admirals club
+  - united club
+  - united polaris lounge
+  - alaska lounge
+  - centurion lounge
+  - the centurion lounge
+  - capital one lounge
+  - chase sapphire lounge
+  - plaza premium
+  - priority pass
+  - escape lounge
+  - no1 lounge
+  - aspire lounge
+  - club aspire
+  - galleries lounge
+  - concorde room
+  - maple leaf lounge
+  - lufthansa lounge
+  - air france lounge
+  - klm crown lounge
+  - clubrooms
+  - airspace lounge
+  - minute suites
+bike share:
+  - citi bike
+  - divvy
+  - capital bikeshare
+  - bay wheels
+  - bluebikes
+  - indego
+  - metro bike share
+  - bixi
+  - santander cycles
+  - velib
+  - nextbike
+  - call a bike
+  - voi
+coworking:
+  - wework
+  - regus
+  - convene
+  - knotel
+  - servcorp
+  - iwg
+  - mindspace
+self storage:
+  - public storage
+  - extra space storage
+  - cubesmart
+  - life storage
+  - u haul moving and storage
+  - storquest
+  - securcare
+  - big yellow
+  - safestore
+  - access self storage
+  - shurgard
+  - lok n store
+currency exchange:
+  - travelex
+  - ice currency exchange
+  - currency exchange international
+  - cxi
+  - no1 currency
+  - eurochange
+  - ramsdens
+  - moneycorp
+  - change group
+key cutting:
+  - timpson
+  - mister minit
+  - minit
+  - kwik key
+  - keyme
+urgent care:
+  - minuteclinic
+  - concentra
+  - citymd
+  - medexpress
+  - patient first
+  - carbon health
+  - gohealth
+  - nextcare
+  - fastmed
+  - american family care
+  - afc urgent care
+  - one medical
+furniture store:
+  - ikea
+  - ashley homestore
+  - ethan allen
+  - pottery barn
+  - west elm
+  - crate and barrel
+  - restoration hardware
+  - la z boy
+  - rooms to go
+  - havertys
+  - raymour and flanigan
+  - bob's discount furniture
+  - mattress firm
+  - sleep number
+  - structube
+  - dfs
+  - sofology
+  - furniture village
+  - conforama
+  - maisons du monde
+  - xxxlutz
+  - jysk
+  - bed bath and beyond
+  - homegoods
+  - home goods
+  - tuesday morning
+  - kirkland's
+  - pier 1
+  - world market
+  - cost plus world market
+  - dunelm
+  - wayfair
