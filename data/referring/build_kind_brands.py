@@ -50,6 +50,22 @@ CALIBRATION = {
         ("the post office", A, ["fedex_office"]), ("the Y", U, []), ("the pizza place", U, []),
         ("the park", U, []), ("the library", U, []),
     ],
+    "bayside_university": [
+        ("the rec center", R, ["rsf"]), ("the gym", R, ["rsf"]), ("admissions", R, ["admissions"]),
+        ("the chem building", R, ["chemistry"]), ("chem", R, ["chemistry"]), ("the union", R, ["union"]),
+        ("the student union", R, ["union"]), ("admin", R, ["sproul"]), ("the admin building", R, ["sproul"]),
+        ("the library", R, ["doe"]), ("the engineering building", A, ["bechtel", "soda"]),
+        ("the psych building", R, ["psychology"]), ("psych", R, ["psychology"]),
+        ("the business school", R, ["haas"]), ("health services", R, ["tang"]),
+        ("the health center", R, ["tang"]), ("the dining hall", R, ["crossroads"]),
+        ("campus police", R, ["ucpd"]), ("the cops", R, ["ucpd"]), ("career services", R, ["career"]),
+        ("financial aid", R, ["finaid"]), ("the registrar", R, ["registrar"]),
+        ("the CS building", R, ["soda"]), ("comp sci", R, ["soda"]), ("the math building", R, ["evans"]),
+        ("math", R, ["evans"]), ("the theater", R, ["greek"]), ("the stadium", R, ["stadium"]),
+        ("the bookstore", R, ["student_store"]), ("I-House", R, ["ihouse"]), ("the music building", R, ["music"]),
+        ("the bio building", R, ["biology"]), ("econ", R, ["economics"]), ("the parking office", R, ["parking"]),
+        ("the pool", U, []), ("the art museum", U, []),
+    ],
     "mercy_general": [
         ("the ER", A, ["adult_ed", "peds_ed"]), ("the adult ER", R, ["adult_ed"]),
         ("the pediatric ER", R, ["peds_ed"]), ("the peds ER", R, ["peds_ed"]), ("the ED", A, ["adult_ed", "peds_ed"]),
@@ -68,6 +84,16 @@ CALIBRATION = {
     ],
 }
 HELD_OUT = {
+    "st_brendan_regional": [
+        ("the ER", R, ["ed"]), ("the ED", R, ["ed"]), ("the ICU", R, ["icu"]), ("the SICU", R, ["icu"]),
+        ("the CCU", R, ["ccu"]), ("PACU", R, ["pacu"]), ("recovery", R, ["pacu"]), ("ortho", R, ["ortho"]),
+        ("neuro", R, ["neuro"]), ("derm", R, ["derm"]), ("peds", R, ["peds"]), ("OB/GYN", R, ["ob"]),
+        ("the OB clinic", R, ["ob"]), ("ENT", R, ["ent"]), ("IR", R, ["ir"]), ("the MRI", R, ["mri"]),
+        ("the lab", R, ["lab"]), ("the pharmacy", R, ["rx"]), ("OT", R, ["ot"]), ("wound care", R, ["wound"]),
+        ("the cafe", R, ["cafe"]), ("the gift shop", R, ["gift"]), ("registration", R, ["registration"]),
+        ("medical records", R, ["records"]), ("the chapel", R, ["chapel"]), ("the NICU", U, []),
+        ("the cath lab", U, []), ("dialysis", U, []),
+    ],
     "kingsway_high_street": [
         ("the hotel", A, ["premier_inn", "travelodge"]), ("the bank", A, ["natwest", "hsbc"]),
         ("the chemist", R, ["boots"]), ("the pharmacy", R, ["boots"]), ("the bakery", R, ["greggs"]),
