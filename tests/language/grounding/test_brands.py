@@ -95,3 +95,15 @@ def test_every_brand_kind_is_defined() -> None:
     lexicon = kinds.lexicon()
     assert len([k for k in lexicon if k.startswith("brand ")]) >= 10
     assert all(b in lexicon for kind in lexicon.values() for b in kind.broader)
+
+
+@pytest.mark.parametrize("text, said", [
+    ("visit the atrium and radiology in this order", "radiology"),
+    ("First, the atrium. After that, baggage claim.", "baggage claim"),
+])
+def test_a_bare_kind_noun_in_a_list_is_a_place(text: str, said: str) -> None:
+    assert said in [m.text for m in ground(text, BLOCK).mentions]
+
+
+def test_a_verb_after_and_stays_a_verb() -> None:
+    assert [m.text for m in ground("go to the gym and park the car", BLOCK).mentions] == ["the gym"]

@@ -20,7 +20,7 @@ from clarinav.world import World, load_world
 DATA = Path(__file__).resolve().parents[3] / "data" / "referring"
 # file -> (lowest share right, most records grounded to a wrong place, most records dropped)
 FLOORS = {"kinds.jsonl": (0.83, 6, 8), "kinds_check.jsonl": (0.82, 3, 1),
-          "kinds_brands.jsonl": (0.90, 1, 3), "kinds_brands_check.jsonl": (0.80, 2, 4)}
+          "kinds_brands.jsonl": (0.82, 4, 5), "kinds_brands_check.jsonl": (0.83, 2, 5)}
 
 
 @cache

@@ -179,6 +179,21 @@ _NOT_BARE = frozenset({"stop", "park", "exit", "check", "lift", "post", "train",
 _THINGS = COMMON_WORDS | NON_PLACE_NOUNS
 
 
+# Words after which a bare kind noun is the next item of a list or a sequence: "the atrium and radiology",
+# "After that, baggage claim."
+_LIST_WORDS = frozenset({"and", "or", "nor", "then"})
+_SEQUENCE_WORDS = frozenset({"that", "then", "next", "first", "finally", "lastly", "afterwards", "afterward", "last"})
+
+
+def listed(tokens: Sequence[Token], i: int) -> bool:
+    """Whether a bare word at i comes where a list or a sequence puts its next place."""
+    if i == 0:
+        return False
+    before = tokens[i - 1].lower
+    return (before in _LIST_WORDS and not tokens[i].boundary_before) or (
+        before in _SEQUENCE_WORDS and tokens[i].boundary_before)
+
+
 def kind_noun_end(tokens: Sequence[Token], j: int, determined: bool = False) -> int:
     """End of the run of words from j that ends with what people call a kind ("security", "baggage claim";
     after a determiner also with words before it: "the freshman dorm"); j when none. Without a determiner a
@@ -194,8 +209,9 @@ def kind_noun_end(tokens: Sequence[Token], j: int, determined: bool = False) -> 
         words = tuple(t.norm for t in run[:length])
         for k in range(len(words) if determined else 1):
             said = words[k:]
-            if len(said) == 1 and len(said[0]) < _MIN_SIGNAL and not run[k].raw.isupper():
-                continue  # "er", "or" are words; "the ER", "the OR", "PT" are places
+            if len(said) == 1 and len(said[0]) < _MIN_SIGNAL and not run[k].raw.isupper() and not (
+                    determined and said[0] not in STOP_WORDS):
+                continue  # "er", "or" are words; "the ER", "the er", "the OR", "PT" are places
             if said in table and (len(said) > 1 or (said[0] not in _THINGS and (determined or said[0] not in _NOT_BARE))):
                 return j + length
             tail = said[:-1]

@@ -31,7 +31,7 @@ from clarinav.language.grounding.attachments import (
 )
 from clarinav.language.grounding.colours import colour_name
 from clarinav.language.grounding.index import WorldIndex, is_designator
-from clarinav.language.grounding.kinds import kind_noun_end
+from clarinav.language.grounding.kinds import kind_noun_end, listed
 from clarinav.language.grounding.short_names import name_set_end
 from clarinav.language.grounding.unlisted import unlisted_name_end, unlisted_place_end, unplaced_spans
 from clarinav.language.text import Token
@@ -628,7 +628,7 @@ def _kind_noun(tokens: list[Token], i: int, j: int, kind: str) -> Phrase | None:
     (`kinds.kind_noun_end`) after a determiner; without one, right after a word that puts a place next, or as
     the whole sentence."""
     if kind == "bare":
-        cued = i > 0 and tokens[i - 1].lower in BARE_PLACE_CUES and not tokens[i].boundary_before
+        cued = (i > 0 and tokens[i - 1].lower in BARE_PLACE_CUES and not tokens[i].boundary_before) or listed(tokens, i)
         whole = i == 0 and (len(tokens) <= 4 and all(not t.boundary_before for t in tokens[1:]))
         if not (cued or whole):
             return None
