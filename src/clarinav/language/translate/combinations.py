@@ -189,6 +189,10 @@ def _weak_cuts(sentence: str) -> list[int]:
     for match in _ELLIPTIC_CUT.finditer(sentence):
         if _COUNT_SAID.search(sentence[:match.start()]):
             cuts.add(match.start())
+    for pattern in (_COMMA_JOIN, _WORD_JOIN):
+        for match in pattern.finditer(sentence):
+            if _counted_apart(sentence[max(c for c in cuts if c <= match.start()):match.start()], sentence[match.end():]):
+                cuts.add(match.start())
     for match in re.finditer(r"(?:,\s*|\s+)(?:and\s+)?(?=then\s)", sentence, re.IGNORECASE):
         if not any(match.start() <= c < match.end() for c in cuts):
             cuts.add(match.start())
@@ -245,7 +249,7 @@ def _sentence_parts(sentence: str) -> list[tuple[bool, str]]:
             continue
         text = carry + piece
         carry = ""
-        elliptic = bool(_ELLIPTIC.match(rest)) and after_then == rest
+        elliptic = bool(_ELLIPTIC.match(rest)) and after_then == rest or bool(out) and _counted_apart(out[-1][1], text)
         if out and _dangling(out[-1][1]):
             out[-1][1] += text
         elif out and not elliptic and (_REFERS_BACK.search(after_then) or _modified_list(after_then)
@@ -267,6 +271,21 @@ _ELLIPTIC = re.compile(rf"^(?:to |also )?(?:the )?ph\d+ (?:[\w-]+ ){{0,2}}?{_COU
 _ELLIPTIC_CUT = re.compile(rf"\s+and\s+(?=(?:to |also )?(?:the )?ph\d+ (?:[\w-]+ ){{0,2}}?{_COUNT_WORDS}\b)",
                            re.IGNORECASE)
 _COUNT_SAID = re.compile(rf"\b{_COUNT_WORDS}\b", re.IGNORECASE)
+
+
+def _counted_apart(before: str, rest: str) -> bool:
+    """A clause that counts the visits of its one place next to a clause about other places ("go to ph0, next
+    ph1, and somewhere along the way hit ph2 at least two times"; "ph0 at least twice, and ph1 at some point"):
+    the count is a pattern of its own, so the two are parts even when the second opens with no verb."""
+    from clarinav.language.translate.recognise import counts_a_place, sentence_words
+
+    after = re.split(r"\s*,\s*|\s+(?:and|but|while|whilst)\s+", _LEADING_JOINERS.sub("", rest.strip()), maxsplit=1)[0]
+    mine, theirs = set(PLACE.findall(before)), set(PLACE.findall(after))
+    if not mine or not theirs or mine & theirs or PLACE.match(after) and PLACE.search(before.split()[-1]):
+        return False  # "any of ph0, ph1, ph2 twice": one list, counted as a whole
+    normalised = [sentence_words(clause).text for clause in (before, after)]
+    return any(len(places) == 1 and counts_a_place(text)
+               for places, text in zip((mine, theirs), normalised))
 
 
 def _modified_list(clause: str) -> bool:

@@ -862,8 +862,12 @@ def counts_one_place(lifted: str) -> bool:
     the strict forms: "ph0 exactly once, then ph1") are not counted: on the single-pattern wordings of
     data/pattern_wordings.jsonl it fires on none of those."""
     text = _sentence(lifted).text
-    if len(set(re.findall(rf"\b{PH}\b", text))) < 2:
-        return False
+    return len(set(re.findall(rf"\b{PH}\b", text))) >= 2 and counts_a_place(text)
+
+
+def counts_a_place(text: str) -> bool:
+    """Whether the (normalised) words say how often to visit a place named next to the count ("ph0 at least
+    twice", "three visits to ph0"), as `counts_one_place` reads them."""
     return any(not _NOT_ONE_PLACE.search(m.group(2)) for m in _COUNT_AFTER_PLACE.finditer(text)) or bool(
         _COUNT_BEFORE_PLACE.search(text))
 
