@@ -74,6 +74,8 @@ _CLAUSE_START = re.compile(rf"^(?:also |additionally |then )?(?:{_NEGATION}|{_TR
                            rf"|{_PLACES} (?:{_FINITE}))\b", re.IGNORECASE)
 # Joins that are a sequence: the clause after them starts when the one before is done.
 _THEN_WORDS = (r"(?:and )?(?:(?:only )?then|after that|after this|afterwards?|thereafter|next|later|finally|lastly"
+               r"|(?:finish(?:es|ed|ing)?|end(?:s|ed|ing)?|wrap(?:s|ped|ping)?) (?:up |off |things up |the (?:trip|route"
+               r"|run|tour|day|errands?) )?(?:at|in|by|with)"
                r"|subsequently|having (?:done|completed|finished|covered|visited) (?:that|this|so|both|all \w+|them|those|these)"
                r"(?: (?:sequence|route|part|task|round|list|visits?))?|(?:and )?(?:only )?(?:once|when|after) (?:[\w']+ ){0,4}?"
                r"(?:done|finished|complete|completed|over|through)(?: with (?:that|this|it|them|those|both|all \w+))?)")
