@@ -152,7 +152,7 @@ def _with_article(name: str) -> str:
     possessive = "'" in name or "’" in name
     designated = len(words) > 1 and (words[-1].isdigit() or (len(words[-1]) == 1 and words[-1].isupper()))
     proper = all(w[:1].isupper() and not w.isupper() for w in words)
-    return name if possessive or designated or proper else f"the {name}"
+    return name if possessive or designated or proper or words[0].lower() == "the" else f"the {name}"
 
 
 def _colour_of(world: World, region_id: str) -> str | None:

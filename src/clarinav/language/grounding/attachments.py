@@ -16,6 +16,7 @@ from clarinav.language.grounding.vocabulary import (
     COLOURS,
     DEFINITE,
     FAVOURITE_WORDS,
+    HONORIFICS,
     LEVEL_KEYS,
     ORDINALS,
     RELATIVE_WORDS,
@@ -171,6 +172,8 @@ def possessor_end(index: WorldIndex, tokens: list[Token], end: int) -> tuple[int
     if end >= len(tokens) or tokens[end].lower != "of":
         return end, ()
     k = end + 1 + (end + 1 < len(tokens) and tokens[end + 1].lower in DEFINITE)
+    if k + 1 < len(tokens) and tokens[k].lower in HONORIFICS and tokens[k + 1].norm in index.descriptors:
+        k += 1  # "the classroom of Mrs Ito"
     owner: list[str] = []
     while (
         k < len(tokens)
@@ -220,8 +223,10 @@ def _colour_at(tokens: list[Token], k: int) -> str | None:
 
 
 def _frame_done(tokens: list[Token], k: int) -> bool:
-    """True when the colour frame ends at k: nothing more of the phrase follows, or a colour noun ("hue")."""
-    return k >= len(tokens) or tokens[k].boundary_before or tokens[k].lower in STOP_WORDS | _CLAUSE_JOINERS
+    """True when the colour frame ends at k: nothing more of the phrase follows, or a colour noun ("hue"), or
+    where the place is ("in navy blue upstairs")."""
+    return (k >= len(tokens) or tokens[k].boundary_before or tokens[k].lower in STOP_WORDS | _CLAUSE_JOINERS
+            or tokens[k].lower in _LEVELS)
 
 
 def described_end(tokens: list[Token], end: int) -> tuple[int, tuple[str, ...]]:

@@ -14,7 +14,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
-from clarinav.language.grounding.attachments import relative_copula
+from clarinav.language.grounding.attachments import attribute_end, relative_copula
 from clarinav.language.grounding.colours import HEDGES, choose, colour_name, framed, nearness
 from clarinav.language.grounding.index import COLOUR_KEYS, WorldIndex, is_designator, is_generic
 from clarinav.language.grounding.model import Status
@@ -27,6 +27,8 @@ from clarinav.language.grounding.vocabulary import (
     COLOURS,
     DEFINITE,
     LOOSE_HEADS,
+    ORDINALS,
+    OWNER_KEYS,
     OWNERSHIP_VERBS,
     PLACE_NOUNS,
     SELF_POSSESSIVE,
@@ -73,7 +75,8 @@ def split_head(index: WorldIndex, words: Sequence[str]) -> tuple[tuple[str, ...]
         if (
             head in index.endings
             or head in index.parts
-            or (len(head) > 1 and head in SYNONYMS)
+            or (len(head) > 1 and head in SYNONYMS  # "the computer room" with no server room: a room of computers
+                and (index.category(head) or not (index.is_head(head[-1]) or is_generic(head[-1]))))
             or (len(head) == 1 and (index.is_head(head[0]) or is_generic(head[0])))
         ):
             return head, (*body[:k], *trailing)
@@ -205,9 +208,14 @@ def _clause_filter(index: WorldIndex, phrase: Phrase, among: frozenset[str]) -> 
             and t.norm not in COLOURS
             and t.norm not in SIZE_WORD
             and not t.lower.startswith(OWNERSHIP_VERBS)
+            and index.level(t.lower) is None  # "that belongs to Alex upstairs": where, not whose
             and (said or t.raw[:1].isupper())  # "where Ana works" names Ana; "where the cat is sleeping" no one
         ]
         kept = frozenset(r for r in among if all(w in index.by_id[r].descriptors for w in owners))
+        clause = list(phrase.clause)  # "that belongs to Alex on the first floor": where it is counts too
+        for word in index.levels([w for k in range(len(clause)) for w in attribute_end(index, clause, k)[1]]):
+            found = holders(index, word, kept)
+            kept = kept if found is None else kept & found
         return kept if owners else None  # none kept: whose place was said, and it is none of these
     copula = relative_copula(phrase.clause, 0)
     if copula is None or copula[0] >= len(phrase.clause):
@@ -256,6 +264,11 @@ def _by_distance(index: WorldIndex, modifiers: Sequence[str], candidates: tuple[
 
     rest = [r for r in category if r not in candidates]
     return (*sorted(candidates, key=gap), *sorted(rest, key=gap))
+
+
+def _owned(index: WorldIndex, region: str) -> bool:
+    """True when the map says whose place `region` is (an `owner` attribute or the like)."""
+    return any(value.partition("=")[0] in OWNER_KEYS for value in index.by_id[region].keyed)
 
 
 def _names_the_start(phrase: Phrase) -> bool:
@@ -367,7 +380,15 @@ def settle(index: WorldIndex, phrase: Phrase) -> tuple[Phrase, Reading]:
     from clarinav.language.grounding.kinds import by_kind
 
     base = replace(phrase, part_of=None)
-    reading = by_meaning(index, base, by_kind(index, base, read(index, base)))
+    own = read(index, base)
+    reading = by_meaning(index, base, by_kind(index, base, own))
+    said = split_head(index, base.words)[0]
+    if own.status == "unknown" and own.candidates and reading.status != "unknown" and not set(
+            reading.candidates) & set(own.candidates) and index.names(said) and not _narrower(index, said, reading):
+        # "the kitchenette on the ground floor" with the kitchenette upstairs: the map names the kind, so a
+        # place of another kind (the kitchen downstairs) is only offered beside it; "the little kitchen
+        # upstairs" may be the kitchenette, a kitchen of a kind its name says
+        reading = Reading((*own.candidates, *reading.candidates), "unknown")
     inner = phrase.part_of
     if inner is None or reading.status in ("resolved", "unknown") or len(reading.candidates) < 2:
         return base, reading
@@ -376,6 +397,13 @@ def settle(index: WorldIndex, phrase: Phrase) -> tuple[Phrase, Reading]:
     if narrowed.status != "unknown" and set(narrowed.candidates) < set(reading.candidates):
         return whole, narrowed
     return base, reading
+
+
+def _narrower(index: WorldIndex, head: tuple[str, ...], reading: Reading) -> bool:
+    """True when every place of `reading` is named or typed as a kind of `head` by the word itself
+    ("kitchenette" for "kitchen")."""
+    return all(any(w != head[-1] and w.startswith(head[-1]) for w in index.by_id[r].categories_words
+                   | index.by_id[r].name_words) for r in reading.candidates)
 
 
 _GIVEN_TO = ("belong", "owned", "used", "assigned", "reserved")  # "that belongs to the kids": any owner word
@@ -417,6 +445,9 @@ def _read_label(index: WorldIndex, phrase: Phrase, exact: tuple[str, ...], words
     pink") filters that kind, so a named region that contradicts the clause is never the answer."""
     quantified = phrase.plural or phrase.quantifier in _CHOICE
     if not quantified and not phrase.clause:
+        numbered = _numbered_siblings(index, exact, words) if phrase.quantifier in ("definite", "bare") else ()
+        if numbered:  # "the restroom" beside a "second restroom": which one?
+            return Reading((*exact, *numbered), "ambiguous")
         return Reading(exact, by_quantifier(phrase, exact))
     head, _ = split_head(index, words)
     pool = frozenset(exact) | (index.category(head) if len(head) == len(words) else frozenset())
@@ -430,6 +461,28 @@ def _read_label(index: WorldIndex, phrase: Phrase, exact: tuple[str, ...], words
         pool = pool if phrase.quantifier in ("universal", "collective") else frozenset(exact)
     found = index.sort(pool if quantified else exact)
     return Reading(found, by_quantifier(phrase, found))
+
+
+def _numbered_siblings(index: WorldIndex, exact: tuple[str, ...], words: Sequence[str]) -> tuple[str, ...]:
+    """Regions named as `words` plus only a number, letter or ordinal ("second restroom", "restroom 2" beside
+    "restroom"): the plain name is then one of a series, not a name of its own."""
+    if len(exact) != 1:
+        return ()
+    said = tuple(words)
+    return index.sort(
+        entry.id for entry in index.entries if entry.id not in exact and any(
+            len(label) > len(said) and _is_part(said, label)
+            and all(w in ORDINALS or is_designator(w) for w in _without(label, said)) for label in entry.labels)
+    )
+
+
+def _is_part(part: tuple[str, ...], whole: tuple[str, ...]) -> bool:
+    return any(whole[k : k + len(part)] == part for k in range(len(whole) - len(part) + 1))
+
+
+def _without(label: tuple[str, ...], part: tuple[str, ...]) -> tuple[str, ...]:
+    k = next(k for k in range(len(label) - len(part) + 1) if label[k : k + len(part)] == part)
+    return (*label[:k], *label[k + len(part):])
 
 
 def _by_name_words(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str]) -> Reading | None:
@@ -503,6 +556,8 @@ def read(index: WorldIndex, phrase: Phrase) -> Reading:
         return Reading(category or index.sort(index.rooms), "preference", "my " + " ".join(words))
     if selection.failed:
         return Reading(_near_misses(index, head, modifiers, selection), "unknown")
+    if phrase.stranger and len(candidates) == 1 and _owned(index, candidates[0]):
+        return Reading(candidates, "unknown")  # "the nurse's office" when the one office is Lane's: is Lane the nurse?
     if selection.soft:
         return Reading(_by_distance(index, modifiers, candidates, category), "unknown")
     if (phrase.headless or (len(head) == 1 and is_generic(head[0]))) and phrase.clause and _names_the_start(phrase):

@@ -39,6 +39,7 @@ from clarinav.language.grounding.vocabulary import (
     COLOURS,
     DEFINITE,
     GENERIC_PLACE_NOUNS,
+    HONORIFICS,
     INDEFINITE,
     LOOSE_HEADS,
     NON_PLACE_NOUNS,
@@ -174,6 +175,7 @@ class Phrase:
     part_of: Phrase | None = None
     favourite_attribute: str | None = None
     possessor: bool = False
+    stranger: bool = False  # whose place it is names no one the map knows ("the nurse's office")
     unlisted: bool = False
     said: tuple[str, ...] = ()  # the words of a short form read as a full name ("the hotel" -> "Grand Hotel")
     head_stop: int | None = None  # where the noun phrase ends, before what follows it ("of Ben", "that is red")
@@ -248,7 +250,8 @@ def _content_end(index: WorldIndex, tokens: list[Token], j: int, determined: boo
             break
         if token.lower in STOP_WORDS:
             break
-        known = token.norm in index.vocabulary or token.possessive or colour_name(token.norm) is not None
+        known = (token.norm in index.vocabulary or token.possessive or colour_name(token.norm) is not None
+                 or _titles(index, tokens, m))
         if _anaphoric_one(index, tokens, m) and (m > j or tokens[m - 1].lower in ("the", "that")):
             head_end = m + 1
             break
@@ -282,6 +285,18 @@ def _designator_end(tokens: list[Token], end: int) -> int:
 def _ends_phrase(tokens: list[Token], k: int) -> bool:
     """True when no noun phrase continues at k (so a capital "A" before it is a name, not an article)."""
     return k >= len(tokens) or tokens[k].boundary_before or tokens[k].lower in STOP_WORDS
+
+
+def _titles(index: WorldIndex, tokens: list[Token], k: int) -> bool:
+    """True when token k is a title before a name the map knows ("Mr" in "Mr Okafor's classroom")."""
+    return (
+        tokens[k].lower in HONORIFICS
+        and tokens[k].norm not in index.descriptors
+        and k + 1 < len(tokens)
+        and not tokens[k + 1].boundary_before
+        and tokens[k + 1].raw[:1].isupper()
+        and tokens[k + 1].norm in index.descriptors
+    )
 
 
 def _parse_at(index: WorldIndex, tokens: list[Token], i: int, memo: dict[int, Phrase | None]) -> Phrase | None:
@@ -326,11 +341,15 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
     is_label = end == label_end
     end = _designator_end(tokens, end)
     is_label = is_label and end == label_end
-    words = [
-        _UNKNOWN_PERSON if t.possessive and t.raw.islower() and t.norm not in index.descriptors
+    strangers = {
+        k for k, t in enumerate(tokens[j:end], start=j)
+        if t.possessive and t.raw.islower() and t.norm not in index.descriptors
         and tuple(u.norm for u in tokens[k : end]) not in SYNONYMS  # "the baby's room": a nursery
-        and not index.kin(t.norm) else t.norm  # "the dentist's office": a kind of place, not a person
-        for k, t in enumerate(tokens[j:end], start=j)
+        and not index.kin(t.norm)  # "the dentist's office": a kind of place, not a person
+    }
+    words = [
+        _UNKNOWN_PERSON if k in strangers else t.norm
+        for k, t in enumerate(tokens[j:end], start=j) if not _titles(index, tokens, k)
     ]
     if _anaphoric_one(index, tokens, end - 1):
         words[-1] = "one"
@@ -368,13 +387,19 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
     plural = tokens[end - 1].plural and not (kind in ("definite", "bare") and tokens[end - 1].lower in index.plural_names)
     head_stop = end
     end, owner = possessor_end(index, tokens, end)
-    end, located = attribute_end(index, tokens, end)
-    while located:  # "the restroom in the east wing on the second floor"
+    located: tuple[str, ...] = ()
+    described: tuple[str, ...] = ()
+    while True:  # "the restroom in the east wing on the second floor", "the meeting room in navy blue upstairs"
         more, also = attribute_end(index, tokens, end)
         if not also:
-            break
+            more, colour = described_end(tokens, end)
+            if not colour:
+                break
+            described = (*described, *colour)
         end, located = more, (*located, *also)
-    end, described = described_end(tokens, end)
+    if (described or located) and end + 1 < len(tokens) and tokens[end].lower == "and" and not tokens[
+            end].boundary_before and clause_starts(tokens, end + 1) and relative_copula(tokens, end + 1) is not None:
+        end += 1  # "the room painted brown and that is big": one description
     end, side = side_end(tokens, end)
     end, favourite = favourite_attribute_end(tokens, end)
     owner = (*described, *owner, *located, *side)
@@ -410,6 +435,7 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
         part_of=part_of,
         favourite_attribute=favourite,
         possessor=any(t.possessive for t in tokens[j:end]),
+        stranger=bool(strangers),
     )
 
 

@@ -90,6 +90,7 @@ NON_PLACE_NOUNS = frozenset({
     # how a routine is spoken of: "in the sense that", "a maximum of 3", "each round", "in a fair manner"
     "sense", "maximum", "minimum", "limit", "circuit", "cycle", "loop", "lap", "round", "turn", "rotation",
     "schedule", "manner", "fashion", "rule",
+    "convenience", "leisure", "discretion",  # "at your earliest convenience", "at your leisure"
 })
 # Verbs whose direct object is a thing being handled ("push the chair"), never the place to go.
 HANDLING_VERBS = frozenset({
@@ -189,6 +190,11 @@ CLOSED_CLASS = (STOP_WORDS | VAGUE_MODIFIERS | FAVOURITE_WORDS | HABIT_WORDS | H
 # Verb stems of a clause that says whose place it is: "that belongs to Kai", "where Ana works", "that Tom uses".
 OWNERSHIP_VERBS = ("belong", "owned", "used", "assigned", "reserved", "work", "sleep", "sit", "live", "stay", "use",
                    "occup", "own", "stud")
+
+# Titles before a person's name ("Mr Okafor's classroom", "the office of Prof. Ito"): the name says whose place.
+HONORIFICS = frozenset({"mr", "mrs", "ms", "miss", "mx", "dr", "prof", "professor", "sir", "dame", "coach"})
+# Attribute keys that say whose place a region is: "the nurse's office" is not the office a map gives to Lane.
+OWNER_KEYS = ("owner", "owners", "occupant", "occupants", "belongs to", "assigned to", "user", "teacher")
 
 SYNONYM_GROUPS = (
     ("corridor", "hallway", "hall", "passage", "passageway", "walkway"),

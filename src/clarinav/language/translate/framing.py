@@ -99,6 +99,13 @@ _ALLOWS = re.compile(r"\b(?:you (?:may|can|are allowed to|re allowed to|'re allo
                      r"|it(?: is|'s| s) (?:ok|okay|fine|alright) to)\b(?! not| never)", re.IGNORECASE)
 
 
+# When the errand fits in, said around it: "during your rounds", "at your earliest convenience". One visit at some
+# point, not a patrol: the mission model would read "rounds" as one.
+_WHENEVER = re.compile(r"\s*,?\s*\b(?:(?:sometime |at some point )?(?:during|on|in the course of) your (?:next |usual |daily )?"
+                       r"rounds|while (?:you(?: are|'re| re) )?(?:out )?on your rounds|at your (?:earliest )?(?:convenience"
+                       r"|leisure))\b\s*,?", re.IGNORECASE)
+
+
 _SECOND_THOUGHT = re.compile(r"(?:^|(?<=[.;!?,]))\s*(?:actually|on second thoughts?|come to think of it|in fact)\s*,?\s*",
                              re.IGNORECASE)
 
@@ -153,7 +160,8 @@ def _reframe_final(lifted: str) -> str:
 
 def reframe(lifted: str) -> str:
     """The lifted sentence with its framing said plainly (module doc); unchanged when it has none."""
-    reframed = _lift_restriction(_reframe_request(_SECOND_THOUGHT.sub(" ", _NO_TROUBLE.sub("", lifted))))
+    reframed = _WHENEVER.sub(" ", lifted)
+    reframed = _lift_restriction(_reframe_request(_SECOND_THOUGHT.sub(" ", _NO_TROUBLE.sub("", reframed))))
     reframed = _STEP_LAST.sub("finally", _STEP_NEXT.sub("then", _STEP_FIRST.sub("first", reframed)))
     reframed = _FIRST.sub("first", reframed)
     reframed = _GERUND.sub(lambda m: f"{m.group(1)} ", reframed)
