@@ -28,6 +28,9 @@ WORLD = load_world(Path(__file__).resolve().parents[3] / "data" / "referring" / 
     ("don't bother with ph0 , just hit ph1", "avoid ph0 , just hit ph1"),
     ("it's not a problem to go through ph0 , just reach ph1", "you may go through ph0 , just reach ph1"),
     ("avoid ph0 . actually, you may go through ph0 , but end in ph1", "you may go through ph0 , but end in ph1"),
+    ("stop by ph0 during your rounds", "stop by ph0"),  # one visit, not a patrol
+    ("during your rounds , please check ph0", "please check ph0"),
+    ("go to ph0 at your earliest convenience", "go to ph0"),
 ])
 def test_framing_is_said_plainly(lifted, plain):
     assert reframe(lifted) == plain
