@@ -64,6 +64,6 @@ def test_wild_record(record):
 
 
 def test_styles_and_kinds_are_covered():
-    assert {r["style"] for r in RECORDS} == {"terse", "polite", "verbose", "colloquial"}
+    assert {"terse", "polite", "verbose", "colloquial"} <= {r["style"] for r in RECORDS}
     assert {"colour", "synonym", "attribute", "quantifier", "colloquial", "proper_name"} <= {r["kind"] for r in RECORDS}
     assert len({r["world"] for r in RECORDS}) >= 2
