@@ -72,14 +72,15 @@ def contradiction(text: str, world: World) -> str | None:
         if mention.status not in SETTLED:
             continue
         words = [t.norm for t in tokenize(mention.text)]
+        either = "or" in words  # "whichever room is maroon or sage": a place needs one of the colours said
         colours = [name for w in words if (name := colour_name(w)) is not None]
         sizes = [SIZE_WORD[w] for w in words if w in SIZE_WORD]
         for region in mention.candidates:
             entry = index.by_id[region]
             name_words = {w for label in (entry.id, world.region(region).name) for w in label.lower().replace("_", " ").split()}
-            for said in colours:
-                if said not in name_words and _clashes(said, entry.shades):
-                    return f"{mention.text!r} -> {region} ({', '.join(entry.shades)})"
+            clashing = [said for said in colours if said not in name_words and _clashes(said, entry.shades)]
+            if clashing and (not either or len(clashing) == len(colours)):
+                return f"{mention.text!r} -> {region} ({', '.join(entry.shades)})"
             if entry.size is not None and any(size != entry.size for size in sizes):
                 return f"{mention.text!r} -> {region} (size {entry.size})"
     return None

@@ -86,6 +86,13 @@ def test_a_soft_match_is_asked_and_the_answer_settles_it(session, detector, kind
         ("two_storey_cottage", "go to the room that belongs to Alex upstairs", "bedroom_main"),
         ("painted_house", "go to the second restroom", "restroom_2"),
         ("painted_house", "go to the bedroom", "bedroom"),  # "master bedroom" is no numbered sibling
+        ("larkspur_office", "go to the larger of the two navy meeting rooms on the ground floor", "aspen"),
+        ("hollis_school", "go to the smaller of the purple rooms", "studio"),
+        ("larkspur_office", "go to whichever restroom is upstairs", "wc_2"),
+        ("larkspur_office", "keep away from the kitchenette", "snack_bar"),  # the map types the Galley a kitchen
+        ("larkspur_office", "avoid the room where the servers are kept", "rack_room"),
+        ("hollis_school", "go to the room in burgundy", "stacks"),
+        ("hollis_school", "go to the classroom in a pale blue that's small", "room_201"),
     ],
 )
 def test_resolved(name, text, region):
@@ -126,3 +133,8 @@ def test_a_short_word_before_a_place_noun_is_not_corrected_into_a_grammar_word()
 )
 def test_framing_of_when_is_no_place(text):
     assert [m.candidates for m in ground(text, world("larkspur_office")).mentions] == [("reception",)]
+
+
+def test_an_order_word_after_a_place_is_no_modifier_of_the_next():
+    mentions = ground("check on Li's office first and Ana's office afterwards", world("larkspur_office")).mentions
+    assert [(m.status, m.candidates) for m in mentions] == [("resolved", ("office_li",)), ("resolved", ("office_ana",))]

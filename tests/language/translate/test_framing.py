@@ -31,6 +31,12 @@ WORLD = load_world(Path(__file__).resolve().parents[3] / "data" / "referring" / 
     ("stop by ph0 during your rounds", "stop by ph0"),  # one visit, not a patrol
     ("during your rounds , please check ph0", "please check ph0"),
     ("go to ph0 at your earliest convenience", "go to ph0"),
+    ("ph0 is locked today. Avoid it. Go to ph1 .", "Avoid ph0. Go to ph1 ."),  # one place before "it"
+    ("ph0 is next to ph1. Avoid it.", "ph0 is next to ph1. Avoid it."),  # two: "it" stays unread
+    ("kick off in ph0 and round things out in ph1", "kick off in ph0 and finish in ph1"),
+    ("your job today is to check ph0 , and to stay out of ph1", "check ph0 , and stay out of ph1"),
+    ("when you have finished in ph0 , go up to ph1", "first go to ph0 , then go up to ph1"),
+    ("first go to ph0 , then i'd like you to go up to ph1", "first go to ph0 , then go up to ph1"),
 ])
 def test_framing_is_said_plainly(lifted, plain):
     assert reframe(lifted) == plain

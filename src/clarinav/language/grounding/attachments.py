@@ -110,7 +110,9 @@ def relative_copula(tokens: Sequence[Token], start: int) -> tuple[int, bool] | N
     if tokens[start].lower in _RELATIVE_COPULAS:
         negated = start + 1 < len(tokens) and tokens[start + 1].norm == "not"
         return start + 1 + negated, negated
-    return copula_at(tokens, start + 1) if tokens[start].lower in ("that", "which") else None
+    if tokens[start].lower in ("that", "which"):
+        return copula_at(tokens, start + 1)
+    return copula_at(tokens, start) if tokens[start].lower in ("is", "are") else None  # "whichever room is red"
 
 
 def clause_end(index: WorldIndex, tokens: list[Token], start: int) -> int:
@@ -226,7 +228,7 @@ def _frame_done(tokens: list[Token], k: int) -> bool:
     """True when the colour frame ends at k: nothing more of the phrase follows, or a colour noun ("hue"), or
     where the place is ("in navy blue upstairs")."""
     return (k >= len(tokens) or tokens[k].boundary_before or tokens[k].lower in STOP_WORDS | _CLAUSE_JOINERS
-            or tokens[k].lower in _LEVELS)
+            or tokens[k].lower in _LEVELS | _RELATIVE_COPULAS)
 
 
 def described_end(tokens: list[Token], end: int) -> tuple[int, tuple[str, ...]]:

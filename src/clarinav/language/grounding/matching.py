@@ -220,7 +220,7 @@ def _clause_filter(index: WorldIndex, phrase: Phrase, among: frozenset[str]) -> 
     copula = relative_copula(phrase.clause, 0)
     if copula is None or copula[0] >= len(phrase.clause):
         return None
-    rest, negated = [t.norm for t in phrase.clause[copula[0] :]], copula[1]
+    rest, negated = [index.level(t.lower) or t.norm for t in phrase.clause[copula[0] :]], copula[1]  # "is upstairs"
     if rest and rest[0] in DEFINITE | SELF_POSSESSIVE:
         rest = rest[1:]
     named = index.labels.get(tuple(rest))
@@ -389,6 +389,9 @@ def settle(index: WorldIndex, phrase: Phrase) -> tuple[Phrase, Reading]:
         # place of another kind (the kitchen downstairs) is only offered beside it; "the little kitchen
         # upstairs" may be the kitchenette, a kitchen of a kind its name says
         reading = Reading((*own.candidates, *reading.candidates), "unknown")
+    elif own.status in ("resolved", "collective", "any") and set(own.candidates) < set(reading.candidates) and _typed(
+            index, said, own, reading):
+        reading = own  # "the kitchenette" when the map types one place a kitchenette and another a kitchen
     inner = phrase.part_of
     if inner is None or reading.status in ("resolved", "unknown") or len(reading.candidates) < 2:
         return base, reading
@@ -406,7 +409,20 @@ def _narrower(index: WorldIndex, head: tuple[str, ...], reading: Reading) -> boo
                    | index.by_id[r].name_words) for r in reading.candidates)
 
 
+def _typed(index: WorldIndex, head: tuple[str, ...], own: Reading, wider: Reading) -> bool:
+    """True when the map's `type` of every place of `own` is `head` and the places `wider` adds have another
+    type, not a narrower kind by its word: the map itself says they are not what was said."""
+    def types(region: str) -> set[tuple[str, ...]]:
+        return set(index.by_id[region].categories)
+
+    added = Reading(tuple(r for r in wider.candidates if r not in own.candidates), wider.status)
+    return (all(head in types(r) for r in own.candidates) and all(types(r) and head not in types(r)
+                                                                  for r in added.candidates)
+            and not _narrower(index, head, added))
+
+
 _GIVEN_TO = ("belong", "owned", "used", "assigned", "reserved")  # "that belongs to the kids": any owner word
+_STORED = frozenset({"kept", "stored", "housed", "held", "taught", "served", "printed", "cooked", "done"})  # of things
 _ANYONE = frozenset({"we", "you", "people", "one", "everyone", "everybody", "they", "folks", "guests", "visitors"})
 
 
@@ -416,7 +432,7 @@ def _by_use(index: WorldIndex, phrase: Phrase, head_text: str, candidates: tuple
     MARGIN): the places of the best kind; else still ambiguous, the likely places first so the question
     offers them first. A clause about one person ("where my sister reads") is a fact the robot cannot know."""
     words = [t.lower for t in phrase.clause]
-    if not words or not (_ANYONE & set(words[:3]) or "used" in words[:4]):  # not "where the cat is sleeping"
+    if not words or not (_ANYONE & set(words[:3]) or "used" in words[:4] or _STORED & set(words[:5])):
         return Reading(candidates, "ambiguous")
     from clarinav.language.grounding.synonyms import similar
 

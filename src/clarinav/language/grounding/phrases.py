@@ -16,7 +16,7 @@ Unknown words are admitted only after a determiner, so sentences without places 
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from clarinav.language.grounding.attachments import (
     attribute_end,
@@ -299,6 +299,18 @@ def _titles(index: WorldIndex, tokens: list[Token], k: int) -> bool:
     )
 
 
+def _compared(index: WorldIndex, tokens: list[Token], i: int, memo: dict[int, Phrase | None]) -> Phrase | None:
+    """ "the larger of the two navy meeting rooms", "the smaller of the restrooms": one place of that set, the
+    size word said of it."""
+    if not (i + 3 < len(tokens) and tokens[i].lower in DEFINITE and tokens[i + 1].norm in SIZE_WORD
+            and tokens[i + 2].lower == "of" and not any(t.boundary_before for t in tokens[i + 1 : i + 4])):
+        return None
+    inner = _parse_at(index, tokens, i + 3, memo)
+    if inner is None or inner.alternatives or inner.anchor is not None or inner.unlisted or not inner.plural:
+        return None
+    return replace(inner, first=i, quantifier="definite", plural=False, words=(tokens[i + 1].norm, *inner.words))
+
+
 def _parse_at(index: WorldIndex, tokens: list[Token], i: int, memo: dict[int, Phrase | None]) -> Phrase | None:
     """The phrase starting at token i, parsed once: nested phrases ("the room in the room in ...") are
     looked at again from several places."""
@@ -308,11 +320,17 @@ def _parse_at(index: WorldIndex, tokens: list[Token], i: int, memo: dict[int, Ph
 
 
 def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[int, Phrase | None]) -> Phrase | None:
+    compared = _compared(index, tokens, i, memo)
+    if compared is not None:
+        return compared
     if tokens[i].lower in _COORDINATING and i + 1 < len(tokens) and tokens[i + 1].lower in DEFINITE | SELF_POSSESSIVE:
         return None
     kind, j = _prefix(tokens, i)
     if j >= len(tokens) or tokens[j].boundary_before and j > i:
         return None
+    if kind == "bare" and tokens[i].norm in ORDINALS and i > 0 and not tokens[i].boundary_before and index.is_head(
+            tokens[i - 1].norm):
+        return None  # "check Li's office first and Ana's office": "first" says when, not which office
     determined = kind != "bare"
     coordinated = _coordination(index, tokens, i, j, kind)
     if coordinated is not None:
@@ -377,6 +395,7 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
         and tokens[end].lower in _CONTAINERS
         and not tokens[end].boundary_before
         and attribute_end(index, tokens, end)[0] == end  # "every room in the east wing" is one set of places
+        and described_end(tokens, end)[0] == end  # "the room in burgundy" is the burgundy room
         and _contains_a_place(index, tokens, end + 1, memo)
     ):
         return None
@@ -408,11 +427,14 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
         relative_copula(tokens, end) is not None
         or any(t.lower.startswith(OWNERSHIP_VERBS) for t in tokens[end : end + 4])  # "that belongs to Ana"
     )
+    chosen = tokens[i].lower == "whichever" and end < len(tokens) and tokens[end].lower in ("is", "are") and not tokens[
+        end].boundary_before  # "whichever restroom is upstairs": the copula says which
+    describing = describing or chosen
     one_region = is_label and not owner and not describing and len(index.labels[tuple(words)]) == 1
     anchor = None if one_region else _anchor(index, tokens, end, memo)
     if anchor is not None:
         end = anchor.stop
-    elif not one_region and clause_starts(tokens, end):
+    elif not one_region and (clause_starts(tokens, end) or chosen):
         stop = clause_end(index, tokens, end)
         clause, end = tuple(tokens[end:stop]), stop
         joined = end < len(tokens) and tokens[end].lower == "and" and not tokens[end].boundary_before

@@ -56,6 +56,19 @@ _NO_PROBLEM = re.compile(r"\b(?:(?:it|that)(?: is|'s| s| would be| will be) )?(?
 # Idioms of skipping a place: "don't bother with ph0" is "avoid ph0".
 _NO_BOTHER = re.compile(r"\b(?:don't|dont|don t|do not|no need to|needn't|needn t) (?:even )?bother(?: with| going to"
                         r"| visiting| checking(?: out)?| about| stopping (?:by|at))?\b", re.IGNORECASE)
+# A wish that frames the order: "then i'd like you to go up to ph1" is "then go up to ph1".
+_WISH = re.compile(r"\b(?:(?:i|we)(?:'d| d| would) (?:really |very much |just |also )?(?:like|love|want)|(?:i|we) "
+                   r"(?:really |just |also )?(?:want|need)) (?:you|the robot|for you) to\b\s*", re.IGNORECASE)
+# A task said as a duty: "your job today is to check ph0" is "check ph0".
+_DUTY = re.compile(r"\b(?:your|the robot's|the robot s) (?:job|task|mission|assignment|goal|errand|duty)"
+                   r"(?: (?:for )?(?:today|tonight|this (?:morning|afternoon|evening)|now|here))? (?:is|will be) to\b",
+                   re.IGNORECASE)
+# "when you have finished in ph0, go to ph1": ph0 first, then the rest.
+_DONE_IN = re.compile(rf"^\s*(?:once|when|after) (?:you(?:'ve| have| are| re|'re)? )?(?:finished|done|through|been)"
+                      rf" (?:in|at|with) (?:the )?({_PH})\s*,\s*", re.IGNORECASE)
+# "round things out in ph1" ends the route as "finish in ph1" does.
+_ROUND_OUT = re.compile(r"\bround(?:s|ed|ing)? (?:things|it|everything|the (?:day|trip|tour|route)) (?:out|off)\b",
+                        re.IGNORECASE)
 # Idioms with a negation word that negate nothing.
 _LAST = re.compile(r"\b(?:and )?last but (?:not|by no means) least\b", re.IGNORECASE)
 _NOT_ONLY = re.compile(rf"\bnot (?:only|just|merely|simply) ({_PH}(?: (?:and|or|,) {_PH})*)\s*,?\s*but (?:also )?",
@@ -104,6 +117,26 @@ _ALLOWS = re.compile(r"\b(?:you (?:may|can|are allowed to|re allowed to|'re allo
 _WHENEVER = re.compile(r"\s*,?\s*\b(?:(?:sometime |at some point )?(?:during|on|in the course of) your (?:next |usual |daily )?"
                        r"rounds|while (?:you(?: are|'re| re) )?(?:out )?on your rounds|at your (?:earliest )?(?:convenience"
                        r"|leisure))\b\s*,?", re.IGNORECASE)
+
+
+# A sentence that only says how a place is, then a task about "it" / "there": "ph0 is locked today. Avoid it." is
+# "Avoid ph0." (one place before the pronoun, so it can mean nothing else).
+_STATE = re.compile(rf"^\s*(?:the )?({_PH}) (?:is|are|was|were|has been|will be|s|'s|gets|got|needs|seems|looks)\b"
+                    rf"(?P<state>[^.;!?]*)[.;!]\s+(?P<rest>.+)$", re.IGNORECASE)
+_IT = re.compile(r"\b(?:it|(?<=\bgo )there|(?<=\bhead )there|(?<=\bget )there)\b", re.IGNORECASE)
+
+
+def _resolve_it(lifted: str) -> str:
+    state = _STATE.match(lifted)
+    if state is None or re.search(_PH, state.group("state")):
+        return lifted
+    rest = state.group("rest")
+    first = re.split(r"(?<=[.;!?])\s+", rest, maxsplit=1)[0]
+    pronoun = _IT.search(first)
+    if pronoun is None or re.search(_PH, first[: pronoun.start()]):
+        return lifted
+    said = state.group(1) if pronoun.group(0).lower() == "it" else f"to {state.group(1)}"
+    return rest[: pronoun.start()] + said + rest[pronoun.end():]
 
 
 _SECOND_THOUGHT = re.compile(r"(?:^|(?<=[.;!?,]))\s*(?:actually|on second thoughts?|come to think of it|in fact)\s*,?\s*",
@@ -160,12 +193,16 @@ def _reframe_final(lifted: str) -> str:
 
 def reframe(lifted: str) -> str:
     """The lifted sentence with its framing said plainly (module doc); unchanged when it has none."""
-    reframed = _WHENEVER.sub(" ", lifted)
+    reframed = _resolve_it(_WHENEVER.sub(" ", lifted))
     reframed = _lift_restriction(_reframe_request(_SECOND_THOUGHT.sub(" ", _NO_TROUBLE.sub("", reframed))))
     reframed = _STEP_LAST.sub("finally", _STEP_NEXT.sub("then", _STEP_FIRST.sub("first", reframed)))
     reframed = _FIRST.sub("first", reframed)
     reframed = _GERUND.sub(lambda m: f"{m.group(1)} ", reframed)
-    reframed = _NO_BOTHER.sub("avoid", reframed)
+    if _DUTY.search(reframed):  # "... is to check ph0 , and to stay out of ph1": each duty said as an order
+        reframed = re.sub(r"\b(and|then) to (?!ph\d)", r"\1 ", _DUTY.sub("", reframed))
+    reframed = _NO_BOTHER.sub("avoid", _ROUND_OUT.sub("finish", reframed))
+    reframed = _WISH.sub("", reframed)
+    reframed = _DONE_IN.sub(lambda m: f"first go to {m.group(1)} , then ", reframed)
     reframed = _NO_PROBLEM.sub("you may", reframed)
     reframed = _LAST.sub("and finally", reframed)
     reframed = _NOT_ONLY.sub(lambda m: f"{m.group(1)} and ", reframed)
