@@ -606,7 +606,7 @@ class WorldIndex:
         fixed = self._typos.correct(token.norm, min_length)
         if fixed is None:
             return token
-        if fixed in STOP_WORDS and min_length < MIN_TYPO_LENGTH:
+        if fixed in STOP_WORDS and len(token.norm) < MIN_TYPO_LENGTH:
             return token  # "the band room" is no "the and room": a short word before a place noun describes it
         if fixed in CLOSED_CLASS:
             return replace(token, norm=fixed, lower=fixed, corrected=True)

@@ -287,6 +287,11 @@ def _ends_phrase(tokens: list[Token], k: int) -> bool:
     return k >= len(tokens) or tokens[k].boundary_before or tokens[k].lower in STOP_WORDS
 
 
+def _recorded(index: WorldIndex, token: Token) -> bool:
+    """True when the map records what `token` says of a place (a word of its attributes, a colour, a storey)."""
+    return token.norm in index.descriptors or colour_name(token.norm) is not None or index.level(token.lower) is not None
+
+
 def _titles(index: WorldIndex, tokens: list[Token], k: int) -> bool:
     """True when token k is a title before a name the map knows ("Mr" in "Mr Okafor's classroom")."""
     return (
@@ -427,8 +432,8 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
         relative_copula(tokens, end) is not None
         or any(t.lower.startswith(OWNERSHIP_VERBS) for t in tokens[end : end + 4])  # "that belongs to Ana"
     )
-    chosen = tokens[i].lower == "whichever" and end < len(tokens) and tokens[end].lower in ("is", "are") and not tokens[
-        end].boundary_before  # "whichever restroom is upstairs": the copula says which
+    chosen = tokens[i].lower == "whichever" and end + 1 < len(tokens) and tokens[end].lower in ("is", "are") and not tokens[
+        end].boundary_before and _recorded(index, tokens[end + 1])  # "whichever restroom is upstairs", not "is free"
     describing = describing or chosen
     one_region = is_label and not owner and not describing and len(index.labels[tuple(words)]) == 1
     anchor = None if one_region else _anchor(index, tokens, end, memo)
