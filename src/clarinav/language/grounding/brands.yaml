@@ -1616,9 +1616,7 @@ mall:
   - premium outlets
   - tanger outlets
 post office:
-  - usps
-  - united states postal service
-  - us post office
+  - {brand: usps, spelled: [united states postal service, us post office, us postal service, u s post office], aka: [usps, the usps, us mail]}
   - canada post
   - postes canada
   - royal mail

@@ -594,8 +594,12 @@ class WorldIndex:
         return [token]
 
     def _corrected(self, token: Token, min_length: int) -> Token:
+        from clarinav.language.grounding.clippings import full_word
         from clarinav.language.grounding.kinds import said_words
 
+        full = full_word(token.norm, token.raw, self.descriptors)
+        if full is not None:  # "chem" for Chemistry, "peds" for Pediatrics: a clipping, not a typo
+            return replace(token, norm=full, plural=False)
         if (
             token.lower in CLOSED_CLASS
             or token.norm in self.vocabulary

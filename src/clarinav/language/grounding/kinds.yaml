@@ -132,8 +132,8 @@ food court:
   names: [food court, food hall, eatery, dining area]
   broader: [restaurant]
 gym:
-  say: [gym, gymnasium, fitness center, fitness centre, health club, workout place, rec center, recreation center, athletic center, sports center, leisure center, fitness club, weight room, rec, wellness center, rec centre]
-  names: [gym, gymnasium, fitness, recreation, rec center, athletic center, athletics center, sports center, leisure center, health club, wellness center, crossfit, planet fitness, la fitness, gold gym, anytime fitness, equinox, ymca, ywca, 24 hour fitness, orangetheory, field house, fieldhouse, natatorium]
+  say: [gym, gymnasium, fitness center, fitness centre, health club, workout place, rec center, recreation center, recreational center, recreational facility, rec facility, recreation facility, athletic center, sports center, leisure center, fitness club, weight room, rec, wellness center, rec centre]
+  names: [gym, gymnasium, fitness, recreation, recreational sports, recreational center, recreational facility, rec sports, rec center, athletic center, athletics center, sports center, leisure center, health club, wellness center, crossfit, planet fitness, la fitness, gold gym, anytime fitness, equinox, ymca, ywca, 24 hour fitness, orangetheory, field house, fieldhouse, natatorium]
 pool:
   say: [pool, swimming pool, natatorium, aquatic center, aquatics center, swim center, lido, baths, swimming baths, leisure pool]
   names: [pool, swimming, swim, aquatic, aquatics, natatorium, lido, water park, splash]
@@ -145,7 +145,7 @@ library:
   names: [library, libraries, learning commons, reading room, bibliotheque, athenaeum, archive, archives, media center]
 bookstore:
   say: [bookstore, bookshop, book store, book shop, bookseller, booksellers, campus store, college store]
-  names: [book, books, bookstore, bookshop, bookseller, booksellers, barnes and noble, waterstones, borders, powell, half price books, university store, campus store, college store]
+  names: [book, books, bookstore, bookshop, bookseller, booksellers, barnes and noble, waterstones, borders, powell, half price books, university store, campus store, college store, student store, university bookstore, co op bookstore]
 newsstand:
   say: [newsstand, news stand, newsagent, newsagents, newsstand kiosk, magazine stand, kiosk for newspapers, paper shop, news shop, newspaper stand]
   names: [news, newsstand, newsagent, newspaper, magazine, magazines, periodicals, relay, wh smith, whsmith, press]
@@ -359,8 +359,12 @@ entrance:
   say: [entrance, entry, main entrance, front door, exit, way in, way out, doors, lobby, foyer, gatehouse, main gate]
   names: [entrance, entry, exit, door, doors, gate, gatehouse, portal, lobby, foyer, atrium, vestibule]
 office:
-  say: [office, offices, headquarters, hq, administration, admin, admin building, administration building, main office, front office, management office, leasing office]
-  names: [office, offices, headquarters, hq, administration, admin, administrative, management, leasing, executive, corporate]
+  say: [office, offices, headquarters, hq, main office, front office, management office, leasing office]
+  names: [office, offices, headquarters, hq, management, leasing, executive, corporate]
+administration:
+  say: [administration, admin, admin building, administration building, admin office, administrative office, administration office, admin block, administration block]
+  names: [administration, admin, administrative]
+  broader: [office]
 conference:
   say: [conference room, meeting room, boardroom, board room, conference center, convention center, meeting space, event space, event hall, ballroom, banquet hall, function room]
   names: [conference, meeting, boardroom, board room, convention, convention center, expo, event, events, ballroom, banquet, function room, summit]

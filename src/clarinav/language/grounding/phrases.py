@@ -557,7 +557,9 @@ def _unique_label(index: WorldIndex, region: str) -> tuple[str, ...] | None:
 _GRAMMAR_WORDS = STOP_WORDS | frozenset(ORDINALS) | {"last", "next", "twice", "thrice", "once", "forever", "again",
                                                      "repeatedly", "indefinitely", "continuously", "endlessly",
                                                      "nonstop", "later", "afterwards", "sorry", "more",
-                                                     "less", "fewer"}
+                                                     "less", "fewer", "now", "asap", "please", "pls", "plz",
+                                                     "today", "tonight", "tomorrow", "soon", "thanks", "thx",
+                                                     "ok", "okay"}  # "financial aid asap" ends the name
 
 
 def _goes_on(tokens: list[Token], k: int, index: WorldIndex | None = None, named: bool = False) -> bool:
