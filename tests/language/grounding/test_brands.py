@@ -93,7 +93,7 @@ def test_the_lexicon_is_indexed() -> None:
 
 def test_every_brand_kind_is_defined() -> None:
     lexicon = kinds.lexicon()
-    assert len([k for k in lexicon if k.startswith("brand ")]) >= 10
+    assert len([k for k in lexicon if k.startswith(kinds.BRAND)]) >= 10
     assert all(b in lexicon for kind in lexicon.values() for b in kind.broader)
 
 
@@ -107,3 +107,9 @@ def test_a_bare_kind_noun_in_a_list_is_a_place(text: str, said: str) -> None:
 
 def test_a_verb_after_and_stays_a_verb() -> None:
     assert [m.text for m in ground("go to the gym and park the car", BLOCK).mentions] == ["the gym"]
+
+
+def test_a_one_word_nickname_is_a_name_only_when_written_as_one() -> None:
+    pub = _world(["The Shakespeare's Head - JD Wetherspoon", "Kitchen"])
+    assert only("go to Spoons", pub) == ("resolved", ("r0",))
+    assert [m.text for m in ground("bring the spoons to the kitchen", pub).mentions] == ["the kitchen"]

@@ -135,7 +135,7 @@ bank:
   - chase
   - jpmorgan chase
   - wells fargo
-  - {brand: bank of america, aka: [bofa, b of a, boa]}
+  - {brand: bank of america, aka: [bofa, b of a]}
   - citibank
   - citi
   - us bank
@@ -220,7 +220,7 @@ pharmacy:
   - lloyds pharmacy
   - well pharmacy
   - superdrug pharmacy
-  - shoppers drug mart
+  - {brand: shoppers drug mart, aka: [shoppers, sdm]}
   - pharmaprix
   - rexall
   - london drugs
@@ -310,7 +310,7 @@ grocery:
   - {brand: tesco, spelled: [tesco extra, tesco superstore], also: [pharmacy]}
   - tesco express
   - tesco metro
-  - {brand: sainsbury's, also: [pharmacy]}
+  - {brand: sainsbury's, aka: [sainsbos, sainos, sainsburys], also: [pharmacy]}
   - sainsbury's local
   - {brand: asda, also: [pharmacy]}
   - morrisons
@@ -439,7 +439,7 @@ burger:
   - {brand: wendy's, aka: []}
   - five guys
   - shake shack
-  - in n out
+  - {brand: in n out, spelled: [in and out burger, in n out burger], aka: [in and out, in n out]}
   - in n out burger
   - whataburger
   - culver's
@@ -477,11 +477,11 @@ fast food:
   - taco bell
   - kfc
   - popeyes
-  - chick fil a
+  - {brand: chick fil a, spelled: [chickfila, chick fila], aka: [chick fil a's, chickfila]}
   - subway
   - arby's
   - sonic
-  - dairy queen
+  - {brand: dairy queen, aka: [dq]}
   - panda express
   - chipotle
   - qdoba
@@ -812,9 +812,9 @@ restaurant:
   - rainforest cafe
   - planet hollywood
 cafe:
-  - {brand: starbucks, spelled: [starbucks coffee, starbucks reserve], aka: [starbies, sbux, bucks, the bucks, starbs]}
+  - {brand: starbucks, spelled: [starbucks coffee, starbucks reserve], aka: [starbies, sbux, starbs]}
   - {brand: dunkin, spelled: [dunkin donuts, dunkin'], aka: [dunks, dd, dunkies, dunkin donuts]}
-  - {brand: tim hortons, spelled: [tim horton's], aka: [timmies, timmy's, tims, timmy ho's]}
+  - {brand: tim hortons, spelled: [tim horton's], aka: [timmies, timmy ho's, timmy hos]}
   - peet's coffee
   - peet's
   - caribou coffee
@@ -1072,9 +1072,8 @@ gym:
   - holmes place
 bookstore:
   - barnes and noble
-  - {brand: barnes and noble, aka: [b and n, bn]}
+  - {brand: barnes and noble, aka: [b and n]}
   - books a million
-  - {brand: books a million, aka: [bam]}
   - half price books
   - powell's
   - powell's books
@@ -1135,10 +1134,10 @@ department store:
   - {brand: sam's club, also: [grocery]}
   - ikea
   - hudson's bay
-  - canadian tire
+  - {brand: canadian tire, aka: [crappy tire], also: [hardware store, auto service, sporting goods]}
   - giant tiger
   - john lewis
-  - {brand: marks and spencer, spelled: [m and s], aka: [marks and sparks, marks, m and s]}
+  - {brand: marks and spencer, spelled: [m and s], aka: [marks and sparks, m and s, marks and sparks food]}
   - debenhams
   - house of fraser
   - selfridges
@@ -1146,7 +1145,7 @@ department store:
   - harvey nichols
   - fenwick
   - tk maxx
-  - primark
+  - {brand: primark, aka: [primani]}
   - argos
   - b and m
   - home bargains
@@ -1348,8 +1347,7 @@ electronics store:
   - proximus
   - kpn
 hardware store:
-  - home depot
-  - the home depot
+  - {brand: home depot, spelled: [the home depot], aka: [homer depot]}
   - lowe's
   - {brand: ace hardware, spelled: [ace], aka: []}
   - true value
@@ -1391,7 +1389,7 @@ hardware store:
   - biltema
   - bauhaus
 sporting goods:
-  - {brand: dick's sporting goods, aka: [dick's, dicks]}
+  - {brand: dick's sporting goods, spelled: [dick's, dicks sporting goods], aka: [dsg]}
   - academy sports
   - academy sports and outdoors
   - rei

@@ -55,6 +55,7 @@ BUSINESS_HEADS = frozenset({"place", "spot", "joint", "shop", "store", "stand", 
 # office", "the cancer center".
 LOOSE_TAILS = BUSINESS_HEADS | {"office", "building", "center", "centre", "department", "room", "area"}
 MAX_KIND_WORDS = 4
+BRAND = "brand "  # the key of a brand's own kind: "brand mcdonald's"
 _MIN_SIGNAL = 3  # a one-word name signal of fewer letters ("bp", "er") says too little on its own
 
 
@@ -136,7 +137,7 @@ def lexicon() -> dict[str, Kind]:
     }
     for brand, (spelled, aka, of) in brands.items():
         if aka:
-            kinds[f"brand {brand}"] = Kind(key=f"brand {brand}", say=_phrases(aka, short=True),
+            kinds[BRAND + brand] = Kind(key=BRAND + brand, say=_phrases(aka, short=True),
                                            names=_phrases(spelled, short=True), weak=frozenset(),
                                            broader=tuple(sorted(of)))
     unknown = {b for kind in kinds.values() for b in kind.broader} - set(kinds)
@@ -212,6 +213,9 @@ def kind_noun_end(tokens: Sequence[Token], j: int, determined: bool = False) -> 
             if len(said) == 1 and len(said[0]) < _MIN_SIGNAL and not run[k].raw.isupper() and not (
                     determined and said[0] not in STOP_WORDS):
                 continue  # "er", "or" are words; "the ER", "the er", "the OR", "PT" are places
+            if len(said) == 1 and not run[k].raw[:1].isupper() and all(
+                    key.startswith(BRAND) for key in table.get(said, ())):
+                continue  # a brand's one-word nickname is a name: "Spoons", "Timmies", not "the spoons"
             if said in table and (len(said) > 1 or (said[0] not in _THINGS and (determined or said[0] not in _NOT_BARE))):
                 return j + length
             tail = said[:-1]
