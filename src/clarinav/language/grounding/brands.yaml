@@ -1147,9 +1147,6 @@ department store:
   - tk maxx
   - {brand: primark, aka: [primani]}
   - argos
-  - b and m
-  - home bargains
-  - wilko
   - galeries lafayette
   - printemps
   - le bon marche
@@ -1162,12 +1159,6 @@ department store:
   - hema
   - globus
   - stockmann
-  - dollar tree
-  - dollar general
-  - family dollar
-  - five below
-  - poundland
-  - dollarama
   - tuesday morning
 clothing store:
   - gap
@@ -1445,15 +1436,36 @@ florist:
   - moyses stevens
   - bloom and wild
   - flower station
+discount store:
+  - dollar tree
+  - dollar general
+  - family dollar
+  - five below
+  - 99 cents only
+  - poundland
+  - poundstretcher
+  - b and m
+  - home bargains
+  - wilko
+  - dollarama
+  - tedi
+  - big lots
+veterinarian:
+  - banfield
+  - vca animal hospital
+  - vca
+  - bluepearl
+  - medivet
+  - vets4pets
+  - pets at home vets
 pet store:
+  - {brand: petsmart, also: [veterinarian]}
   - petco
   - petsmart
   - pet supplies plus
   - pet valu
   - petland
   - pet supermarket
-  - banfield
-  - vca animal hospital
   - pets at home
   - jollyes
   - fressnapf
@@ -1987,3 +1999,36 @@ furniture store:
   - cost plus world market
   - dunelm
   - wayfair
+betting shop:
+  - william hill
+  - ladbrokes
+  - paddy power
+  - betfred
+  - boylesports
+  - betway
+  - star sports
+thrift store:
+  - goodwill
+  - salvation army family store
+  - salvation army thrift
+  - savers
+  - value village
+  - plato's closet
+  - oxfam
+  - oxfam books
+  - british heart foundation
+  - cancer research uk
+  - sue ryder
+  - barnardo's
+  - st vincent de paul
+  - habitat for humanity restore
+kebab:
+  - german doner kebab
+  - shawarma press
+  - halal guys
+  - the halal guys
+  - zaatar w zeit
+  - osmow's
+  - pita pit
+  - pita jungle
+  - naf naf

@@ -39,11 +39,11 @@ atm:
   broader: [bank]
 pharmacy:
   say: [pharmacy, drugstore, drug store, chemist, chemists, apothecary, place to get medicine, prescription counter]
-  names: [pharmacy, drug, drugs, chemist, apothecary, walgreens, cvs, rite aid, duane reade, boots, rx, apotheke]
+  names: [pharmacy, drug, drugs, chemist, apothecary, walgreens, cvs, rite aid, duane reade, boots, rx, apotheke, apotheek, farmacia, pharmacie, apteka, drogerie]
   weak: [superdrug]
 grocery:
   say: [grocery store, grocery, grocer, supermarket, market, food store, grocery shop, food market, groceries]
-  names: [grocery, grocer, supermarket, market, marketplace, food mart, kroger, safeway, publix, whole foods, trader joe, aldi, lidl, albertsons, wegmans, costco, sam club, meijer, heb, h e b, food lion, stop and shop, winco, tesco, sainsbury, asda, morrisons, waitrose, fresh market, piggly wiggly, ralphs, vons, harris teeter, hy vee, fred meyer]
+  names: [grocery, grocer, supermarket, supermarkt, supermarche, supermercado, supermercato, lebensmittel, epicerie, alimentation, market, marketplace, food mart, kroger, safeway, publix, whole foods, trader joe, aldi, lidl, albertsons, wegmans, costco, sam club, meijer, heb, h e b, food lion, stop and shop, winco, tesco, sainsbury, asda, morrisons, waitrose, fresh market, piggly wiggly, ralphs, vons, harris teeter, hy vee, fred meyer]
   weak: [mart, fresh]
 convenience:
   say: [convenience store, corner shop, corner store, bodega, mini mart, minimart, quick stop, 24 hour store]
@@ -101,7 +101,7 @@ chicken:
   names: [chicken, kfc, popeyes, chick fil a, raising cane, wingstop, zaxby, bojangles, el pollo loco, nando]
   broader: [restaurant, fast food]
 diner:
-  say: [diner, breakfast place, brunch place, pancake house, waffle house]
+  say: [diner, breakfast place, brunch place, pancake house, waffle house, greasy spoon, caff]
   names: [diner, pancake, waffle, ihop, denny, waffle house, cracker barrel, breakfast, brunch, bob evans, perkins]
   broader: [restaurant]
 cafe:
@@ -110,7 +110,7 @@ cafe:
   broader: [restaurant]
 bakery:
   say: [bakery, bakeshop, bake shop, pastry shop, patisserie, donut shop, doughnut shop, cupcake shop, bagel shop, bread shop]
-  names: [bakery, bakeshop, bake, bakehouse, patisserie, pastry, donut, doughnut, cupcake, bagel, bread, krispy kreme, dunkin, boulangerie, cinnabon, pretzel, auntie anne]
+  names: [bakery, backerei, backstube, panaderia, panetteria, bakkerij, bakeshop, bake, bakehouse, patisserie, pastry, donut, doughnut, cupcake, bagel, bread, krispy kreme, dunkin, boulangerie, cinnabon, pretzel, auntie anne]
   broader: [restaurant]
 juice bar:
   say: [juice bar, smoothie place, smoothie shop, juice place, juice shop, smoothie bar, juice]
@@ -185,8 +185,8 @@ florist:
   names: [florist, flower, flowers, floral, blooms, garden center, garden centre, greenhouse, nursery]
   broader: [shop]
 pet store:
-  say: [pet store, pet shop, pet supply store, vet, veterinarian, animal hospital, vet clinic, veterinary clinic]
-  names: [pet, pets, petco, petsmart, pet supplies, veterinary, vet, animal hospital, animal clinic]
+  say: [pet store, pet shop, pet supply store, pet supplies store, pet food store]
+  names: [pet, pets, petco, petsmart, pet supplies]
   broader: [shop]
 liquor store:
   say: [liquor store, off licence, off license, bottle shop, wine shop, wine store, package store, offie]
@@ -213,7 +213,7 @@ mall:
   names: [mall, shopping center, shopping centre, galleria, arcade, outlets, outlet mall, town center, town centre, shopping plaza, retail park]
 post office:
   say: [post office, mail center, mailroom, mail room, postal office, mail drop, post, place to mail a letter, postal service]
-  names: [post office, postal, usps, mail, royal mail, mailroom, mail room, mail center]
+  names: [post office, postal, postamt, bureau de poste, oficina de correos, usps, mail, royal mail, mailroom, mail room, mail center]
   weak: [ups store, ups, fedex, dhl, shipping, ship center, pack and ship, parcel]
 shipping store:
   say: [shipping store, shipping center, shipping place, pack and ship, courier, courier office, parcel shop, parcel service, place to ship a package, place to mail a package, shipping]
@@ -228,7 +228,7 @@ office supply:
   broader: [shop]
 hospital:
   say: [hospital, medical center, medical centre, infirmary, er, emergency room, a and e, emergency department, emergency, trauma center]
-  names: [hospital, medical center, medical centre, infirmary, health system, general hospital, memorial hospital, childrens hospital, emergency, trauma, er]
+  names: [hospital, krankenhaus, klinikum, hopital, ospedale, ziekenhuis, medical center, medical centre, infirmary, health system, general hospital, memorial hospital, childrens hospital, emergency, trauma, er]
 clinic:
   say: [clinic, doctor, doctors, doctor office, doctors office, medical office, health center, health centre, urgent care, walk in clinic, gp, surgery, health clinic, student health, infirmary, medical clinic, physician]
   names: [clinic, urgent care, immediate care, express care, convenient care, health center, health centre, medical clinic, medical group, family medicine, practice, physicians, health services, wellness, minuteclinic, walk in, gp, surgery, infirmary]
@@ -283,8 +283,8 @@ theater:
   say: [theater, theatre, playhouse, concert hall, opera house, performing arts center, arts center, auditorium, music hall, amphitheater, venue, concert venue, stage]
   names: [theater, theatre, playhouse, concert hall, opera, opera house, performing arts, arts center, auditorium, music hall, amphitheater, amphitheatre, symphony, philharmonic, ballet, stage, pavilion]
 cinema:
-  say: [cinema, movie theater, movie theatre, movies, pictures, multiplex, movie house, flicks, film theater]
-  names: [cinema, cinemas, movie, movies, cineplex, multiplex, amc, regal, cinemark, odeon, vue, imax, picturehouse, film, drive in]
+  say: [cinema, movie theater, movie theatre, movies, pictures, multiplex, movie house, flicks, film theater, movie place, cineplex]
+  names: [cinema, cinemas, kino, cine, movie, movies, cineplex, multiplex, amc, regal, cinemark, odeon, vue, imax, picturehouse, film, drive in]
   broader: [theater]
 zoo:
   say: [zoo, aquarium, wildlife park, safari park, petting zoo]
@@ -302,7 +302,7 @@ beach:
   names: [beach, boardwalk, pier, marina, harbor, harbour, boat launch, dock, docks, wharf, quay, landing, seafront, promenade, jetty]
 parking:
   say: [parking lot, car park, parking garage, parking, parking deck, parking structure, garage, parking area, lot, parking ramp, multi storey, car lot]
-  names: [car park, garage, lot, deck, parking structure, parking lot, parking garage, parking deck, parking ramp, park and ride, parkade, valet parking]
+  names: [car park, parkhaus, tiefgarage, parkplatz, garage, lot, deck, parking structure, parking lot, parking garage, parking deck, parking ramp, park and ride, parkade, valet parking]
   weak: [parking]
 bus stop:
   say: [bus stop, bus, stop, shuttle stop, bus shelter, tram stop, streetcar stop, transit stop, shuttle, bus bay]
@@ -313,7 +313,7 @@ bus station:
 train station:
   say: [train station, railway station, station, subway station, metro station, underground station, tube station, light rail, railroad station, train, subway, metro, tube, people mover, airport train, tram, monorail, skytrain]
   weak: [terminal, metro, underground]
-  names: [station, rail, railway, railroad, train, people mover, monorail, skytrain, amtrak, light rail, commuter rail, transit center, union station, central station, depot]
+  names: [station, bahnhof, hauptbahnhof, gare, estacion, stazione, rail, railway, railroad, train, people mover, monorail, skytrain, amtrak, light rail, commuter rail, transit center, union station, central station, depot]
 airport:
   say: [airport, airfield, airstrip, aerodrome, terminal]
   weak: [terminal, concourse]
@@ -385,8 +385,8 @@ staff canteen:
   say: [cafeteria, canteen, lunchroom, break room, staff canteen, kitchen, kitchenette, pantry, coffee point, mess]
   names: [cafeteria, canteen, lunchroom, break room, kitchen, kitchenette, pantry, mess, galley, dining]
 emergency:
-  say: [er, emergency room, emergency department, emergency, a and e, accident and emergency, ed, trauma center, casualty]
-  names: [emergency, er, trauma, accident and emergency, casualty]
+  say: [er, emergency room, emergency department, emergency, a and e, accident and emergency, ed, trauma center, casualty, triage, trauma bay, emergency ward]
+  names: [emergency, er, trauma, accident and emergency, casualty, triage]
 intensive care:
   say: [icu, intensive care, intensive care unit, critical care, sicu, micu, ccu]
   names: [icu, intensive care, critical care, sicu, micu, ccu]
@@ -396,13 +396,13 @@ neonatal care:
   broader: [intensive care]
 maternity:
   say: [maternity, maternity ward, labor and delivery, delivery room, birthing center, obstetrics, women's center, womens center, l and d]
-  names: [maternity, labor and delivery, obstetrics, birthing, birth center, women and infant, womens, newborn]
+  names: [maternity, labor and delivery, labour and delivery, obstetrics, birthing, birth center, women and infant, womens, newborn, mother baby, postpartum]
 pediatrics:
   say: [pediatrics, pediatric ward, children ward, childrens ward, kids ward, pediatric unit, peds]
   names: [pediatric, pediatrics, childrens hospital]
 surgery:
-  say: [surgery, operating room, operating theater, operating theatre, or, surgical ward, surgical unit, surgery center, pre op, post op]
-  names: [surgery, surgical, operating, pre op, post op, perioperative]
+  say: [surgery, operating room, operating theater, operating theatre, or, surgical ward, surgical unit, surgery center, pre op, post op, recovery room, pacu, post anesthesia care, post anaesthesia care, surgical recovery]
+  names: [surgery, surgical, operating, pre op, post op, perioperative, post anesthesia, post anaesthesia, pacu, recovery room]
 radiology:
   say: [radiology, imaging, x ray, x ray department, mri, ct scan, ct, ultrasound, scan room, radiology department, imaging center]
   names: [radiology, imaging, x ray, xray, mri, ct scan, ultrasound, sonography, mammography, nuclear medicine]
@@ -433,7 +433,7 @@ laundry:
   say: [laundry, laundromat, dry cleaner, dry cleaners, cleaners, launderette, wash house]
   names: [laundry, laundromat, launderette, dry clean, dry cleaner, dry cleaners, cleaners, wash and fold, washateria]
 auto service:
-  say: [car wash, mechanic, auto shop, garage, auto repair, tire shop, body shop, car dealer, dealership, auto parts store, car repair]
+  say: [car wash, mechanic, auto shop, garage, auto repair, tire shop, body shop, car dealer, dealership, auto parts store, car repair, oil change, oil change place, tyre shop, auto parts]
   names: [car wash, auto, automotive, mechanic, tire, tires, body shop, repair, collision, dealership, motors, jiffy lube, midas, pep boys, autozone, o reilly, napa, car care, lube, service center]
 community center:
   say: [community center, community centre, rec hall, village hall, civic hall, senior center, youth center, community hall, neighborhood center]
@@ -492,4 +492,29 @@ first aid:
 paint store:
   say: [paint store, paint shop, paint supply store, decorating store, decorator centre, decorators merchant]
   names: [paint, paints, paint store, decorating, decorator centre, decorator center, coatings]
+  broader: [shop]
+veterinarian:
+  say: [vet, vets, veterinarian, veterinary clinic, vet clinic, animal hospital, animal clinic, pet hospital, vet office]
+  names: [veterinary, veterinarian, vet, vets, animal hospital, animal clinic, pet hospital, animal medical center]
+discount store:
+  say: [dollar store, pound shop, pound store, discount store, variety store, 99 cent store, dollar shop, bargain store, euro shop]
+  names: [dollar store, 99 cent, discount, bargain, bargains, variety store, pound shop, euro shop]
+  broader: [shop]
+sleep center:
+  say: [sleep lab, sleep center, sleep centre, sleep clinic, sleep study, sleep disorders center]
+  names: [sleep, sleep lab, sleep disorders, sleep medicine]
+morgue:
+  say: [morgue, mortuary, funeral home, funeral parlor, funeral parlour, crematorium]
+  names: [morgue, mortuary, funeral, crematorium, crematory, decedent affairs]
+kebab:
+  say: [kebab shop, kebab place, kebab house, kebab, shawarma place, falafel place, gyro place, doner shop, doner place, kebab van]
+  names: [kebab, kebabs, doner, shawarma, falafel, gyro, gyros, souvlaki, halal grill]
+  broader: [restaurant, fast food]
+betting shop:
+  say: [bookies, bookie, bookmaker, bookmakers, betting shop, betting office, bookmakers shop]
+  names: [bookmaker, bookmakers, betting, bookies]
+  broader: [shop]
+thrift store:
+  say: [thrift store, thrift shop, charity shop, second hand shop, secondhand store, second hand store, op shop, consignment store, consignment shop, resale shop]
+  names: [thrift, charity shop, second hand, secondhand, consignment, resale, pre loved]
   broader: [shop]
