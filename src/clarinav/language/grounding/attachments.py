@@ -16,6 +16,7 @@ from clarinav.language.grounding.vocabulary import (
     COLOURS,
     DEFINITE,
     FAVOURITE_WORDS,
+    HONORIFICS,
     LEVEL_KEYS,
     ORDINALS,
     RELATIVE_WORDS,
@@ -109,7 +110,9 @@ def relative_copula(tokens: Sequence[Token], start: int) -> tuple[int, bool] | N
     if tokens[start].lower in _RELATIVE_COPULAS:
         negated = start + 1 < len(tokens) and tokens[start + 1].norm == "not"
         return start + 1 + negated, negated
-    return copula_at(tokens, start + 1) if tokens[start].lower in ("that", "which") else None
+    if tokens[start].lower in ("that", "which"):
+        return copula_at(tokens, start + 1)
+    return copula_at(tokens, start) if tokens[start].lower in ("is", "are") else None  # "whichever room is red"
 
 
 def clause_end(index: WorldIndex, tokens: list[Token], start: int) -> int:
@@ -171,6 +174,8 @@ def possessor_end(index: WorldIndex, tokens: list[Token], end: int) -> tuple[int
     if end >= len(tokens) or tokens[end].lower != "of":
         return end, ()
     k = end + 1 + (end + 1 < len(tokens) and tokens[end + 1].lower in DEFINITE)
+    if k + 1 < len(tokens) and tokens[k].lower in HONORIFICS and tokens[k + 1].norm in index.descriptors:
+        k += 1  # "the classroom of Mrs Ito"
     owner: list[str] = []
     while (
         k < len(tokens)
@@ -220,8 +225,10 @@ def _colour_at(tokens: list[Token], k: int) -> str | None:
 
 
 def _frame_done(tokens: list[Token], k: int) -> bool:
-    """True when the colour frame ends at k: nothing more of the phrase follows, or a colour noun ("hue")."""
-    return k >= len(tokens) or tokens[k].boundary_before or tokens[k].lower in STOP_WORDS | _CLAUSE_JOINERS
+    """True when the colour frame ends at k: nothing more of the phrase follows, or a colour noun ("hue"), or
+    where the place is ("in navy blue upstairs")."""
+    return (k >= len(tokens) or tokens[k].boundary_before or tokens[k].lower in STOP_WORDS | _CLAUSE_JOINERS
+            or tokens[k].lower in _LEVELS | _RELATIVE_COPULAS)
 
 
 def described_end(tokens: list[Token], end: int) -> tuple[int, tuple[str, ...]]:
