@@ -117,8 +117,8 @@ class AmbiguityDetector:
         self.inner_folds = inner_folds
         self.random_state = random_state
         self.learn_preference = learn_preference
-        self.ambiguity_stack: _Stack | None = None
-        self.preference_stack: _Stack | None = None
+        self.ambiguity_stack_: _Stack | None = None
+        self.preference_stack_: _Stack | None = None
 
     @property
     def embedder(self) -> Embedder:
@@ -141,7 +141,7 @@ class AmbiguityDetector:
         """A copy of this fitted detector that embeds with `embedder` (same model, e.g. without the cache)."""
         copy = AmbiguityDetector(embedder, self._grounder, **{k: v for k, v in self.settings().items()
                                                               if k != "format"})
-        copy.ambiguity_stack, copy.preference_stack = self.ambiguity_stack, self.preference_stack
+        copy.ambiguity_stack_, copy.preference_stack_ = self.ambiguity_stack_, self.preference_stack_
         return copy
 
     # ---- training -------------------------------------------------------------------------------------
@@ -166,13 +166,13 @@ class AmbiguityDetector:
         embeddings = self.embedder.embed(texts + extra)
         steps.update()
         steps.set_postfix_str("ambiguity model")
-        self.ambiguity_stack = self._fit_stack(embeddings, features, labels == "ambiguous", groups, len(extra))
+        self.ambiguity_stack_ = self._fit_stack(embeddings, features, labels == "ambiguous", groups, len(extra))
         steps.update()
         steps.set_postfix_str("preference model")
         enough = int((labels == "preference").sum()) >= MIN_PREFERENCE_EXAMPLES
-        self.preference_stack = None
+        self.preference_stack_ = None
         if self.learn_preference and enough:
-            self.preference_stack = self._fit_stack(embeddings, features, labels == "preference", groups,
+            self.preference_stack_ = self._fit_stack(embeddings, features, labels == "preference", groups,
                                                     len(extra))
         steps.update(2)
         steps.close()
@@ -235,7 +235,7 @@ class AmbiguityDetector:
 
     def analyze_many(self, texts: Sequence[str], worlds: Sequence[World],
                      groundings: Sequence[Grounding] | None = None) -> list[Analysis]:
-        if self.ambiguity_stack is None:
+        if self.ambiguity_stack_ is None:
             raise RuntimeError("AmbiguityDetector.analyze called before fit or load")
         cleaned = [clean_instruction(text) for text in texts]
         if not cleaned:
@@ -245,9 +245,9 @@ class AmbiguityDetector:
                       for text, world, g in zip(cleaned, worlds, given)]
         features = np.stack([grounding_features(g) for g in groundings])
         embeddings = self.embedder.embed(cleaned)
-        text_ambiguity, ambiguity = self.ambiguity_stack.predict(embeddings, features)
-        if self.preference_stack is not None:
-            _, preference = self.preference_stack.predict(embeddings, features)
+        text_ambiguity, ambiguity = self.ambiguity_stack_.predict(embeddings, features)
+        if self.preference_stack_ is not None:
+            _, preference = self.preference_stack_.predict(embeddings, features)
         else:
             preference = features[:, FEATURE_NAMES.index("grounding_needs_preference")]
         results = []
@@ -270,7 +270,7 @@ class AmbiguityDetector:
             raise ValueError("a detector can be saved only when its embedder is a spec (minilm, openai:MODEL) "
                              "or a fitted TF-IDF embedder")
         state = {"format": FORMAT_VERSION, "embedder_spec": self.embedder_spec, "settings": self.settings(),
-                 "ambiguity": self.ambiguity_stack, "preference": self.preference_stack,
+                 "ambiguity": self.ambiguity_stack_, "preference": self.preference_stack_,
                  "fitted_embedder": self._embedder if hasattr(self._embedder, "fit") else None}
         path.parent.mkdir(parents=True, exist_ok=True)
         write_pickle(path, state)
@@ -284,8 +284,8 @@ class AmbiguityDetector:
             raise ValueError(f"{path} is not an ambiguity model of format {FORMAT_VERSION}")
         settings = {k: v for k, v in state["settings"].items() if k != "format"}
         detector = cls(state["fitted_embedder"] or state["embedder_spec"], grounder, **settings)
-        detector.ambiguity_stack = state["ambiguity"]
-        detector.preference_stack = state["preference"]
+        detector.ambiguity_stack_ = state["ambiguity"]
+        detector.preference_stack_ = state["preference"]
         return detector
 
     @classmethod

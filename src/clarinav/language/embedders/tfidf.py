@@ -23,7 +23,7 @@ class TfidfEmbedder:
         self.max_char_features = max_char_features
         self.name = "tfidf (not fitted)"
         self.dim = 0
-        self._union = None
+        self.union_ = None
 
     def fit(self, texts: Sequence[str]) -> TfidfEmbedder:
         from sklearn.feature_extraction.text import TfidfVectorizer
@@ -38,7 +38,7 @@ class TfidfEmbedder:
         union.fit(list(texts))
         vocabulary = [sorted(v.vocabulary_) for _, v in union.transformer_list]
         digest = hashlib.sha256(repr(vocabulary).encode()).hexdigest()[:12]
-        self._union = union
+        self.union_ = union
         self.dim = sum(len(v) for v in vocabulary)
         self.name = f"tfidf-{digest}"
         return self
@@ -53,6 +53,6 @@ class TfidfEmbedder:
         """The same vectors as a SciPy CSR matrix: much faster for forests on thousands of n-grams."""
         from sklearn.preprocessing import normalize
 
-        if self._union is None:
+        if self.union_ is None:
             raise RuntimeError("TfidfEmbedder.embed called before fit")
-        return normalize(self._union.transform(list(texts)).astype(np.float32))
+        return normalize(self.union_.transform(list(texts)).astype(np.float32))

@@ -3,7 +3,8 @@ and of a prohibition after them ("X should be avoided", "A, B and C must never b
 
 A cue scopes over the next mention when no clause boundary ("then", "and go", punctuation) lies between
 them, and over mentions coordinated with it ("avoid the lab and the kitchen"). Negation never changes what a
-mention denotes, only this flag.
+mention denotes, only this flag. The words are the one negation vocabulary's (`clarinav.language.text.negation`):
+this module reads only their scope.
 """
 
 from __future__ import annotations
@@ -12,30 +13,21 @@ from clarinav.language.grounding.attachments import CLAUSE_ENDS
 from clarinav.language.grounding.phrases import Phrase
 from clarinav.language.text import Token
 from clarinav.language.grounding.vocabulary import DEFINITE
-from clarinav.language.text import negation_at
+from clarinav.language.text.negation import (
+    NEGATION_IDIOMS,
+    PASSIVE_AFTER_NOT,
+    PASSIVE_WORDS,
+    PROHIBITED_PHRASES,
+    PROHIBITED_WORDS,
+    negation_at,
+)
 
 _CONNECTORS = frozenset({"and", "or", "nor", "either", "neither", "also"}) | DEFINITE
 _POSTPOSED_REACH = 5
-_PASSIVE_WORDS = frozenset({"should", "must", "is", "are", "be", "will", "shall", "has", "have", "to", "always",
-                            "remain", "remains", "stay", "stays", "strictly", "completely", "entirely", "can", "may",
-                            "left", "kept", "totally", "fully"})
-_PROHIBITED = frozenset({"avoided", "excluded", "forbidden", "prohibited", "banned", "skipped", "bypassed",
-                         "off-limits", "disallowed", "unvisited", "untouched", "unentered"})
-_PROHIBITED_PHRASES = frozenset({("off", "limits"), ("out", "of", "bounds"), ("no", "go"), ("a", "no", "go"),
-                                 ("not", "allowed"), ("not", "permitted"), ("strictly", "forbidden")})
-_PASSIVE_AFTER_NOT = frozenset({"be", "visited", "entered", "reached", "approached", "crossed", "allowed",
-                                "permitted"})
-
-
-# Idioms whose negation word negates nothing: "last but not least the den", "not only A but also B", "not to
-# mention B", "no problem if you cross A", "without fail".
-_IDIOMS = (("not", "least"), ("not", "only"), ("not", "just"), ("not", "merely"), ("not", "to", "mention"),
-           ("not", "a", "problem"), ("no", "problem"), ("no", "doubt"), ("without", "a", "doubt"), ("without", "fail"),
-           ("without", "delay"), ("without", "hesitation"), ("no", "matter"))
 
 
 def _is_cue(tokens: list[Token], words: list[str], m: int) -> bool:
-    if any(tuple(words[m:m + len(idiom)]) == idiom for idiom in _IDIOMS):
+    if any(tuple(words[m:m + len(idiom)]) == idiom for idiom in NEGATION_IDIOMS):
         return False
     return negation_at(words, m)
 
@@ -105,14 +97,14 @@ def _postposed(tokens: list[Token], stop: int) -> bool:
     k = stop
     while k < len(tokens) and k - stop < _POSTPOSED_REACH and not tokens[k].boundary_before:
         word = tokens[k].lower
-        if word in _PROHIBITED or tuple(t.lower for t in tokens[k:k + 3]) in _PROHIBITED_PHRASES or (
-                tuple(t.lower for t in tokens[k:k + 2]) in _PROHIBITED_PHRASES):
+        if word in PROHIBITED_WORDS or tuple(t.lower for t in tokens[k:k + 3]) in PROHIBITED_PHRASES or (
+                tuple(t.lower for t in tokens[k:k + 2]) in PROHIBITED_PHRASES):
             return True
         if (word in ("not", "never") or tokens[k].norm == "not") and k + 1 < len(tokens) and (
-            tokens[k + 1].lower in _PASSIVE_AFTER_NOT
+            tokens[k + 1].lower in PASSIVE_AFTER_NOT
         ):
             return True
-        if word not in _PASSIVE_WORDS:
+        if word not in PASSIVE_WORDS:
             return False
         k += 1
     return False

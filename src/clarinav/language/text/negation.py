@@ -6,7 +6,10 @@ negation ("avoid", "never", "not", "without", "stay out of", "steer clear of"), 
 the translator uses. `negates_description`: a phrase that describes its place by what it is not ("the room
 that isn't red"). `NOT_WORDS`, `VERB_NEGATORS`, `NEGATION_WORDS`, `NEGATED_AUXILIARIES` and `alternation`: the
 same vocabulary as the regex groups of the translator's cues (translate/recognise.py, translate/lexicon.py),
-so a new way of saying "not" is one edit here. Plain tables: the words are a closed class of English.
+so a new way of saying "not" is one edit here. `PROHIBITED_WORDS`, `PROHIBITED_PHRASES`, `PASSIVE_WORDS`,
+`PASSIVE_AFTER_NOT`: a prohibition said after its place ("X should be avoided"); `NEGATION_IDIOMS`: a negation
+word that negates nothing ("not only", "no problem"); grounding's scope reader (grounding/negation.py) reads
+them. Plain tables: the words are a closed class of English.
 """
 
 from __future__ import annotations
@@ -51,6 +54,24 @@ CONDITION_OPENERS = frozenset({("as", "long", "as"), ("so", "long", "as"), ("if"
 _SUBJECTS = frozenset({"you", "we", "i", "it", "they", "he", "she", "robot", "u", "ya", "youve", "ive"})
 _AUXILIARIES = frozenset({"have", "has", "had", "ve", "do", "does", "did", "are", "is", "was", "were", "am", "yet",
                           "still", "already", "will", "would", "ll", "d", "s", "re", "m"})
+
+# A prohibition said after the place, in the passive ("X should be avoided", "X is off limits", "X must not be
+# entered"): the words that may stand between the place and the prohibition, the prohibiting words and phrases,
+# and what a "not" there negates. Grounding's scope reader (grounding/negation.py) reads them.
+PASSIVE_WORDS = frozenset({"should", "must", "is", "are", "be", "will", "shall", "has", "have", "to", "always",
+                           "remain", "remains", "stay", "stays", "strictly", "completely", "entirely", "can", "may",
+                           "left", "kept", "totally", "fully"})
+PROHIBITED_WORDS = frozenset({"avoided", "excluded", "forbidden", "prohibited", "banned", "skipped", "bypassed",
+                              "off-limits", "disallowed", "unvisited", "untouched", "unentered"})
+PROHIBITED_PHRASES = frozenset({("off", "limits"), ("out", "of", "bounds"), ("no", "go"), ("a", "no", "go"),
+                                ("not", "allowed"), ("not", "permitted"), ("strictly", "forbidden")})
+PASSIVE_AFTER_NOT = frozenset({"be", "visited", "entered", "reached", "approached", "crossed", "allowed",
+                               "permitted"})
+# Idioms whose negation word negates nothing: "last but not least the den", "not only A but also B", "not to
+# mention B", "no problem if you cross A", "without fail".
+NEGATION_IDIOMS = (("not", "least"), ("not", "only"), ("not", "just"), ("not", "merely"), ("not", "to", "mention"),
+                   ("not", "a", "problem"), ("no", "problem"), ("no", "doubt"), ("without", "a", "doubt"),
+                   ("without", "fail"), ("without", "delay"), ("without", "hesitation"), ("no", "matter"))
 
 # fmt: on
 
