@@ -16,7 +16,7 @@ Unknown words are admitted only after a determiner, so sentences without places 
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from clarinav.language.grounding.attachments import (
     attribute_end,
@@ -39,6 +39,7 @@ from clarinav.language.grounding.vocabulary import (
     COLOURS,
     DEFINITE,
     GENERIC_PLACE_NOUNS,
+    HONORIFICS,
     INDEFINITE,
     LOOSE_HEADS,
     NON_PLACE_NOUNS,
@@ -174,6 +175,7 @@ class Phrase:
     part_of: Phrase | None = None
     favourite_attribute: str | None = None
     possessor: bool = False
+    stranger: bool = False  # whose place it is names no one the map knows ("the nurse's office")
     unlisted: bool = False
     said: tuple[str, ...] = ()  # the words of a short form read as a full name ("the hotel" -> "Grand Hotel")
     head_stop: int | None = None  # where the noun phrase ends, before what follows it ("of Ben", "that is red")
@@ -248,7 +250,8 @@ def _content_end(index: WorldIndex, tokens: list[Token], j: int, determined: boo
             break
         if token.lower in STOP_WORDS:
             break
-        known = token.norm in index.vocabulary or token.possessive or colour_name(token.norm) is not None
+        known = (token.norm in index.vocabulary or token.possessive or colour_name(token.norm) is not None
+                 or _titles(index, tokens, m))
         if _anaphoric_one(index, tokens, m) and (m > j or tokens[m - 1].lower in ("the", "that")):
             head_end = m + 1
             break
@@ -284,6 +287,35 @@ def _ends_phrase(tokens: list[Token], k: int) -> bool:
     return k >= len(tokens) or tokens[k].boundary_before or tokens[k].lower in STOP_WORDS
 
 
+def _recorded(index: WorldIndex, token: Token) -> bool:
+    """True when the map records what `token` says of a place (a word of its attributes, a colour, a storey)."""
+    return token.norm in index.descriptors or colour_name(token.norm) is not None or index.level(token.lower) is not None
+
+
+def _titles(index: WorldIndex, tokens: list[Token], k: int) -> bool:
+    """True when token k is a title before a name the map knows ("Mr" in "Mr Okafor's classroom")."""
+    return (
+        tokens[k].lower in HONORIFICS
+        and tokens[k].norm not in index.descriptors
+        and k + 1 < len(tokens)
+        and not tokens[k + 1].boundary_before
+        and tokens[k + 1].raw[:1].isupper()
+        and tokens[k + 1].norm in index.descriptors
+    )
+
+
+def _compared(index: WorldIndex, tokens: list[Token], i: int, memo: dict[int, Phrase | None]) -> Phrase | None:
+    """ "the larger of the two navy meeting rooms", "the smaller of the restrooms": one place of that set, the
+    size word said of it."""
+    if not (i + 3 < len(tokens) and tokens[i].lower in DEFINITE and tokens[i + 1].norm in SIZE_WORD
+            and tokens[i + 2].lower == "of" and not any(t.boundary_before for t in tokens[i + 1 : i + 4])):
+        return None
+    inner = _parse_at(index, tokens, i + 3, memo)
+    if inner is None or inner.alternatives or inner.anchor is not None or inner.unlisted or not inner.plural:
+        return None
+    return replace(inner, first=i, quantifier="definite", plural=False, words=(tokens[i + 1].norm, *inner.words))
+
+
 def _parse_at(index: WorldIndex, tokens: list[Token], i: int, memo: dict[int, Phrase | None]) -> Phrase | None:
     """The phrase starting at token i, parsed once: nested phrases ("the room in the room in ...") are
     looked at again from several places."""
@@ -293,11 +325,17 @@ def _parse_at(index: WorldIndex, tokens: list[Token], i: int, memo: dict[int, Ph
 
 
 def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[int, Phrase | None]) -> Phrase | None:
+    compared = _compared(index, tokens, i, memo)
+    if compared is not None:
+        return compared
     if tokens[i].lower in _COORDINATING and i + 1 < len(tokens) and tokens[i + 1].lower in DEFINITE | SELF_POSSESSIVE:
         return None
     kind, j = _prefix(tokens, i)
     if j >= len(tokens) or tokens[j].boundary_before and j > i:
         return None
+    if kind == "bare" and tokens[i].norm in ORDINALS and i > 0 and not tokens[i].boundary_before and index.is_head(
+            tokens[i - 1].norm):
+        return None  # "check Li's office first and Ana's office": "first" says when, not which office
     determined = kind != "bare"
     coordinated = _coordination(index, tokens, i, j, kind)
     if coordinated is not None:
@@ -326,11 +364,15 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
     is_label = end == label_end
     end = _designator_end(tokens, end)
     is_label = is_label and end == label_end
-    words = [
-        _UNKNOWN_PERSON if t.possessive and t.raw.islower() and t.norm not in index.descriptors
+    strangers = {
+        k for k, t in enumerate(tokens[j:end], start=j)
+        if t.possessive and t.raw.islower() and t.norm not in index.descriptors
         and tuple(u.norm for u in tokens[k : end]) not in SYNONYMS  # "the baby's room": a nursery
-        and not index.kin(t.norm) else t.norm  # "the dentist's office": a kind of place, not a person
-        for k, t in enumerate(tokens[j:end], start=j)
+        and not index.kin(t.norm)  # "the dentist's office": a kind of place, not a person
+    }
+    words = [
+        _UNKNOWN_PERSON if k in strangers else t.norm
+        for k, t in enumerate(tokens[j:end], start=j) if not _titles(index, tokens, k)
     ]
     if _anaphoric_one(index, tokens, end - 1):
         words[-1] = "one"
@@ -358,6 +400,7 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
         and tokens[end].lower in _CONTAINERS
         and not tokens[end].boundary_before
         and attribute_end(index, tokens, end)[0] == end  # "every room in the east wing" is one set of places
+        and described_end(tokens, end)[0] == end  # "the room in burgundy" is the burgundy room
         and _contains_a_place(index, tokens, end + 1, memo)
     ):
         return None
@@ -368,13 +411,19 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
     plural = tokens[end - 1].plural and not (kind in ("definite", "bare") and tokens[end - 1].lower in index.plural_names)
     head_stop = end
     end, owner = possessor_end(index, tokens, end)
-    end, located = attribute_end(index, tokens, end)
-    while located:  # "the restroom in the east wing on the second floor"
+    located: tuple[str, ...] = ()
+    described: tuple[str, ...] = ()
+    while True:  # "the restroom in the east wing on the second floor", "the meeting room in navy blue upstairs"
         more, also = attribute_end(index, tokens, end)
         if not also:
-            break
+            more, colour = described_end(tokens, end)
+            if not colour:
+                break
+            described = (*described, *colour)
         end, located = more, (*located, *also)
-    end, described = described_end(tokens, end)
+    if (described or located) and end + 1 < len(tokens) and tokens[end].lower == "and" and not tokens[
+            end].boundary_before and clause_starts(tokens, end + 1) and relative_copula(tokens, end + 1) is not None:
+        end += 1  # "the room painted brown and that is big": one description
     end, side = side_end(tokens, end)
     end, favourite = favourite_attribute_end(tokens, end)
     owner = (*described, *owner, *located, *side)
@@ -383,11 +432,14 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
         relative_copula(tokens, end) is not None
         or any(t.lower.startswith(OWNERSHIP_VERBS) for t in tokens[end : end + 4])  # "that belongs to Ana"
     )
+    chosen = tokens[i].lower == "whichever" and end + 1 < len(tokens) and tokens[end].lower in ("is", "are") and not tokens[
+        end].boundary_before and _recorded(index, tokens[end + 1])  # "whichever restroom is upstairs", not "is free"
+    describing = describing or chosen
     one_region = is_label and not owner and not describing and len(index.labels[tuple(words)]) == 1
     anchor = None if one_region else _anchor(index, tokens, end, memo)
     if anchor is not None:
         end = anchor.stop
-    elif not one_region and clause_starts(tokens, end):
+    elif not one_region and (clause_starts(tokens, end) or chosen):
         stop = clause_end(index, tokens, end)
         clause, end = tuple(tokens[end:stop]), stop
         joined = end < len(tokens) and tokens[end].lower == "and" and not tokens[end].boundary_before
@@ -410,6 +462,7 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
         part_of=part_of,
         favourite_attribute=favourite,
         possessor=any(t.possessive for t in tokens[j:end]),
+        stranger=bool(strangers),
     )
 
 
