@@ -7,6 +7,7 @@ labels alike, so "don't" counts as "do not" here as everywhere else.
 from __future__ import annotations
 
 import unicodedata
+import weakref
 
 from clarinav.errors import InputError
 from clarinav.language.text import tokenize
@@ -56,10 +57,17 @@ def looks_english(text: str, map_words: frozenset[str] = frozenset()) -> bool:
     return len(words) < 3 or known >= ENGLISH_SHARE * len(words)
 
 
+_MAP_WORDS: weakref.WeakKeyDictionary[World, frozenset[str]] = weakref.WeakKeyDictionary()
+
+
 def map_words(world: World) -> frozenset[str]:
-    """Lower-case words of the map's region ids, names and aliases."""
-    labels = [part for region in world.places for part in (region.id, region.name, *region.aliases)]
-    return frozenset(_words(" ".join(labels).replace("_", " ")))
+    """Lower-case words of the map's region ids, names and aliases; kept per World object (worlds are
+    immutable and compared by identity), as tokenizing every label on each analysis cost more than grounding."""
+    words = _MAP_WORDS.get(world)
+    if words is None:
+        labels = [part for region in world.places for part in (region.id, region.name, *region.aliases)]
+        words = _MAP_WORDS[world] = frozenset(_words(" ".join(labels).replace("_", " ")))
+    return words
 
 
 def _words(text: str) -> list[str]:
