@@ -481,6 +481,14 @@ class WorldIndex:
 
         return word not in COMMON_WORDS and word not in said_words() and self._known.near(word)
 
+    def respelt(self, word: str) -> str | None:
+        """The one map or grammar word that `word` is a typo of, however short ("rom", "riom", "dek" in a
+        place position), a place noun first ("rom" is "room", not "from"); None when there is none or several."""
+        near = self._typos.nearest(word, MIN_TYPO_LENGTH - 2)
+        heads = [w for w in near if self.is_head(w)]
+        found = heads or near
+        return found[0] if len(found) == 1 else None
+
     def is_head(self, word: str) -> bool:
         return word in self.head_words
 

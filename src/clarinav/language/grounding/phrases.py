@@ -39,6 +39,7 @@ from clarinav.language.grounding.vocabulary import (
     COLOURS,
     DEFINITE,
     GENERIC_PLACE_NOUNS,
+    HANDLING_VERBS,
     HONORIFICS,
     INDEFINITE,
     LOOSE_HEADS,
@@ -687,6 +688,8 @@ def _kind_noun(tokens: list[Token], i: int, j: int, kind: str) -> Phrase | None:
         whole = i == 0 and (len(tokens) <= 4 and all(not t.boundary_before for t in tokens[1:]))
         if not (cued or whole):
             return None
+    if i > 0 and not tokens[i].boundary_before and tokens[i - 1].norm in HANDLING_VERBS:
+        return None  # "put the groceries in the kitchen", "deliver the test tubes": what is carried, no place
     end = kind_noun_end(tokens, j, determined=kind != "bare")
     if end == j:
         return None
@@ -732,6 +735,10 @@ def find_phrases(index: WorldIndex, tokens: list[Token]) -> list[Phrase]:
             phrases.append(phrase)
             i = phrase.stop
     for first, j, stop in unplaced_spans(index, tokens, [(p.first, p.stop) for p in phrases]):
+        respelt = _respelt(index, tokens, first, j, stop)
+        if respelt is not None:
+            phrases.append(respelt)
+            continue
         kind = "definite" if j > first else "bare"
         named = _name_part(index, tokens, first, j, kind, cued=True)
         words = tuple(t.norm for t in tokens[j:stop])
@@ -739,3 +746,20 @@ def find_phrases(index: WorldIndex, tokens: list[Token]) -> list[Phrase]:
             first=first, stop=stop, quantifier=kind, words=words, plural=tokens[stop - 1].plural,
             unlisted=not any(index.looks_misspelt(word) for word in words)))  # "the green rpom": asked about
     return sorted(phrases, key=lambda phrase: phrase.first)
+
+
+def _respelt(index: WorldIndex, tokens: list[Token], first: int, j: int, stop: int) -> Phrase | None:
+    """ "stay in the living rpom", "enter the green rom": a phrase in a place position that reads as a place of
+    the map once its misspelt words are put right (each to the one map word an edit away) is that place; the
+    canonical pass leaves such short words alone where nothing says a place stands there."""
+    fixed = list(tokens)
+    for t in range(j, stop):
+        if index.looks_misspelt(tokens[t].norm):
+            word = index.respelt(tokens[t].norm)
+            if word is None:
+                return None
+            fixed[t] = replace(tokens[t], norm=word, corrected=True)
+    if fixed == tokens:
+        return None
+    phrase = _parse_at(index, fixed, first, {})
+    return phrase if phrase is not None and phrase.stop == stop and not phrase.unlisted else None

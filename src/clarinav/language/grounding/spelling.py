@@ -37,9 +37,13 @@ class TypoCorrector:
             return False
         return bool(self._one_edit_away(word))
 
+    def nearest(self, word: str, min_length: int = MIN_TYPO_LENGTH) -> list[str]:
+        """The vocabulary words `word` may be a typo of (one edit away, at least min_length - 1 letters)."""
+        if len(word) < min_length or not word.isalpha() or word in self._vocabulary:
+            return []
+        return [t for t in self._one_edit_away(word) if len(t) >= min_length - 1]
+
     def correct(self, word: str, min_length: int = MIN_TYPO_LENGTH) -> str | None:
         """The vocabulary word `word` is a typo of, or None when there is none or several."""
-        if len(word) < min_length or not word.isalpha() or word in self._vocabulary:
-            return None
-        matches = [t for t in self._one_edit_away(word) if len(t) >= min_length - 1]
+        matches = self.nearest(word, min_length)
         return matches[0] if len(matches) == 1 else None

@@ -254,6 +254,9 @@ _ITEM_FOLLOWERS = _LIST_WORDS | _NOT_NAMES | _CLAUSE_OPENERS | frozenset({
 _AGENTS = frozenset({"robot", "bot", "drone", "rover", "vehicle", "machine", "unit", "agent", "system", "user"})
 # "Do not enter A before B": a place after these words when it ends there ("before the shift ends" is no place).
 _ENDED_CUES = frozenset({"before", "after", "between"})
+# "until the meeting is over", "until the call ends": after these a phrase that does not end the clause is the
+# subject of an event clause, no place ("until the kiosk is reached" is read as a subject, see the module doc).
+_UNTIL = frozenset({"until", "till"})
 
 
 def _skip_back(tokens: list[Token], k: int) -> int:
@@ -279,8 +282,8 @@ def _verb_cued(tokens: list[Token], k: int, stop: int) -> bool:
         return False
     cue = tokens[m].lower
     before = tokens[m - 1].lower if m >= 1 else ""
-    if cue in _ENDED_CUES:
-        return _item_ends(tokens, stop)
+    if cue in _ENDED_CUES | _UNTIL:
+        return _clause_ends(tokens, stop) and not _subject_and_verb(tokens, k, stop)
     if cue == "at":
         return before in _AT_VERBS
     if cue == "by":
@@ -292,6 +295,13 @@ def _verb_cued(tokens: list[Token], k: int, stop: int) -> bool:
     if cue in _CONTAINER_CUES and _after_container_verb(tokens, m):
         return False
     return cue in _POSITION_CUES
+
+
+def _subject_and_verb(tokens: list[Token], k: int, stop: int) -> bool:
+    """ "before the bell rings": the phrase's last word is a verb in the present tense after a singular
+    subject (an -s form after a word without one), so the phrase is a clause, not a name."""
+    words = [t for t in tokens[k:stop] if t.lower not in DEFINITE]
+    return len(words) >= 2 and words[-1].plural and not words[-2].plural and words[-1].raw.islower()
 
 
 def _sequence_cued(tokens: list[Token], k: int) -> bool:

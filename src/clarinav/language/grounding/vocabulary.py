@@ -95,7 +95,7 @@ NON_PLACE_NOUNS = frozenset({
 # Verbs whose direct object is a thing being handled ("push the chair"), never the place to go.
 HANDLING_VERBS = frozenset({
     "push", "pull", "move", "carry", "bring", "take", "grab", "fetch", "pick", "put", "place", "drop",
-    "deliver", "lift", "hold", "collect", "get", "drag", "hand", "give", "throw", "kick", "roll",
+    "deliver", "lift", "hold", "collect", "get", "drag", "hand", "give", "throw", "kick", "roll", "water",
 })
 
 # Nouns for the whole building or site the map shows ("every bathroom in the house"), not a region of it.
