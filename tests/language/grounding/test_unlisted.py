@@ -75,3 +75,28 @@ def test_phrases_that_are_not_new_places_are_left_alone(text):
 def test_a_misspelt_place_the_map_cannot_read_is_asked_about_not_dropped():
     assert [(words, status) for words, status, _, _ in readings("go to the green rpom")] == [
         ("the green rpom", "unknown")]
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "wait in the kitchen until the lecture is over",
+        "wait in the lab until the kettle boils",
+        "clean the lab before the alarm sounds",
+        "bring the parcels to the lobby",
+        "patrol the floor and skip the server room",
+        "go to the library and wiat",
+    ],
+)
+def test_events_carried_things_the_storey_and_mistyped_verbs_are_no_places(text):
+    assert all(status == "resolved" for _, status, _, _ in readings(text))
+
+
+@pytest.mark.parametrize(("text", "region"), [("end in the server rom", "server_room"),
+                                              ("then stay in the librry", "library")])
+def test_a_short_typo_in_a_place_position_is_put_right(text, region):
+    assert [(status, candidates) for _, status, candidates, _ in readings(text)] == [("resolved", (region,))]
+
+
+def test_a_plural_place_after_before_is_still_asked_about():
+    assert ("the loading docks", "unknown", (), False) in readings("visit the lab before the loading docks")

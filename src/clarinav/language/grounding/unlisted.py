@@ -16,12 +16,17 @@ one ("patrol the deli" for "Greenleaf Deli & Bakery"), else as an unknown place.
 of a motion, visit, patrol or avoidance word or preposition ("patrol", "until", "stay in", "finish at"), a
 member of a list whose neighbour is a place ("visit security, the deli and track 9"), the subject of a
 prohibition or of a reached trigger ("the kiosk should never be visited", "once the kiosk is reached"), and
-the next step after a sequence word ("First, the lounge. After that, the pier.").
+the next step after a sequence word ("First, the lounge. After that, the pier."). Not places there: the
+subject of an event clause after "until" / "before" ("until the meeting is over", "before the bell rings"),
+the storey itself ("tour the floor"), a mistyped verb ("and wit"); a phrase that reads as a map place once its
+short typos are put right ("the living rpom") is that place (`phrases._respelt`).
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterator
+
+from rapidfuzz.distance import OSA
 
 from clarinav.language.grounding.attachments import CLAUSE_ENDS
 from clarinav.language.grounding.index import WorldIndex
@@ -37,6 +42,7 @@ from clarinav.language.grounding.vocabulary import (
     INDEFINITE,
     NON_PLACE_NOUNS,
     ORDINALS,
+    PLACE_NOUNS,
     RELATIVE_WORDS,
     SELF_POSSESSIVE,
     SIZE_WORD,
@@ -102,6 +108,7 @@ _NOT_HEADS = _MODIFIERS_ONLY | WHOLE_MAP_NOUNS
 _PREFERENCE_WORDS = FAVOURITE_WORDS | HABIT_WORDS
 _PHRASE_BREAKS = DEFINITE | INDEFINITE | UNIVERSAL | SELF_POSSESSIVE | RELATIVE_WORDS | SUBJECT_PRONOUNS | CLAUSE_ENDS
 _OBJECT_REACH = 4
+_STOREY = frozenset({"floor", "level", "storey"})  # "tour the floor": the storey the robot is on, the whole map
 _GRAMMAR = CLOSED_CLASS - COMMON_WORDS
 
 
@@ -164,6 +171,8 @@ def unlisted_place_end(index: WorldIndex, tokens: list[Token], i: int, j: int) -
         end += 1
     words = [t.norm for t in tokens[j:end]]
     if not words or len(words) > MAX_WORDS or words[-1] in _NOT_HEADS or tuple(words) == index.world_words:
+        return j
+    if len(words) == 1 and words[0] in _STOREY:
         return j
     unknown = [w for w in words if w not in index.vocabulary and w not in _GRAMMAR]
     if not unknown or _PREFERENCE_WORDS & set(words) or any(index.looks_misspelt(w) for w in unknown):
@@ -299,9 +308,13 @@ def _verb_cued(tokens: list[Token], k: int, stop: int) -> bool:
 
 def _subject_and_verb(tokens: list[Token], k: int, stop: int) -> bool:
     """ "before the bell rings": the phrase's last word is a verb in the present tense after a singular
-    subject (an -s form after a word without one), so the phrase is a clause, not a name."""
+    subject (an -s form after a word without one, and no place noun: "before the loading docks" is a place),
+    so the phrase is a clause, not a name."""
+    from clarinav.language.grounding.kinds import said_words
+
     words = [t for t in tokens[k:stop] if t.lower not in DEFINITE]
-    return len(words) >= 2 and words[-1].plural and not words[-2].plural and words[-1].raw.islower()
+    return (len(words) >= 2 and words[-1].plural and not words[-2].plural and words[-1].raw.islower()
+            and words[-1].norm not in said_words() and words[-1].norm not in PLACE_NOUNS)
 
 
 def _sequence_cued(tokens: list[Token], k: int) -> bool:
@@ -387,16 +400,30 @@ def _extent(index: WorldIndex, tokens: list[Token], k: int, taken: set[int]) -> 
         return None
     if tuple(words) == index.world_words or _PREFERENCE_WORDS & set(words) or words[-1] in _AGENTS:
         return None
+    if len(words) == 1 and words[0] in _STOREY:
+        return None
     if j == k and not proper and len(span) > 2:
         return None  # "make sure platform 6": a bare lower-case name is short
     if j == k and not any(t.raw[:1].isupper() or any(c.isdigit() for c in t.raw) for t in span):
         if len(span) > 2 or words[0] in _ACTIVITIES | _VERBS or any(w.endswith(("ing", "ed")) for w in words):
             return None
+        if len(span) == 1 and _misspelt_verb(words[0]):
+            return None  # "and wit", "you to drp by": a verb mistyped, no place
         if not _item_ends(tokens, end):  # "to hit the deli": a verb before its object
             return None
     if any(_handled(tokens, word) for word in words) or _not_a_place_after(tokens, end):
         return None
     return j, end
+
+
+def _misspelt_verb(word: str) -> bool:
+    """One edit from a verb of motion or handling ("wit" for "wait", "drp" for "drop") and no word in its own
+    right (not "tower", "pier")."""
+    from clarinav.language.grounding.kinds import said_words
+
+    if len(word) < 3 or word in COMMON_WORDS or word in said_words():
+        return False
+    return any(OSA.distance(word, verb, score_cutoff=1) <= 1 for verb in _VERBS | HANDLING_VERBS)
 
 
 def unplaced_spans(index: WorldIndex, tokens: list[Token],
