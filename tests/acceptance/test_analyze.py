@@ -56,6 +56,14 @@ PREFERENCE = [
     ("apartment", "take me to the room I like the most"),
 ]
 
+# An ambiguous phrase beside a preference phrase: ambiguous (ask which one) and incomplete (ask the preference).
+AMBIGUOUS_AND_PREFERENCE = [
+    ("university", "go to the lab, then to my favourite spot", "lab"),
+    ("university", "take me to the room I like least, then the restroom", "restroom"),
+    ("warehouse", "visit the loading dock and then my favorite aisle", "loading dock"),
+    ("warehouse", "go to my favourite aisle, then to the dock", "dock"),
+]
+
 
 def analyze(world_name: str, *texts: str):
     run = cli("analyze", "--world", world(world_name), "--json", *texts)
@@ -117,6 +125,16 @@ def test_preference_instruction_needs_preference_not_clarification(world_name, t
     check_shape(answer, text)
     assert answer["needs_preference"] is True, answer
     assert answer["ambiguous"] is False, answer
+
+
+@pytest.mark.parametrize(("world_name", "text", "words"), AMBIGUOUS_AND_PREFERENCE)
+def test_ambiguous_phrase_beside_a_preference_is_both(world_name, text, words):
+    """The labelled data holds no instruction that is both, so the stacker must not weigh one against the other."""
+    [answer] = analyze(world_name, text)
+    check_shape(answer, text)
+    assert answer["ambiguous"] is True, answer
+    assert answer["needs_preference"] is True, answer
+    assert any(words in span["text"] for span in answer["spans"]), answer["spans"]
 
 
 def test_same_words_clear_on_one_map_ambiguous_on_another():

@@ -71,6 +71,12 @@ def test_clear_and_preference_instructions(detector, worlds):
     assert preference.to_json()["needs_preference"] is True
 
 
+def test_a_preference_phrase_does_not_settle_another_ambiguous_phrase(detector, worlds):
+    both = detector.analyze("Go to the meeting room, then to the room I like the most", worlds["office"])
+    assert both.ambiguous and both.needs_preference
+    assert [span.text for span in both.spans] == ["the meeting room"]
+
+
 def test_json_shape(detector, worlds):
     data = detector.analyze("Could you visit the meeting room?", worlds["office"]).to_json()
     assert set(data) >= {"text", "ambiguous", "ambiguity", "spans", "needs_preference"}

@@ -43,6 +43,8 @@ TEXT_MODELS = ("logistic", "forest")
 TEXT_LOGISTIC_C = 4.0
 FORMAT_VERSION = 1
 MIN_PREFERENCE_EXAMPLES = 6
+PREFERENCE_COLUMNS = tuple(FEATURE_NAMES.index(name)
+                           for name in ("preference_mentions", "grounding_needs_preference"))
 NOT_ENGLISH = "this does not look like English; clarinav understands English instructions only"
 
 
@@ -79,24 +81,39 @@ class Analysis:
 
 @dataclass
 class _Stack:
-    """Text model + logistic stacker for one yes/no question (ambiguous? needs a preference?)."""
+    """Text model + logistic stacker for one yes/no question (ambiguous? needs a preference?).
+
+    `preference_unless_flagged`: the stacker reads the preference features only where the map flags no phrase
+    (see `stack_inputs`); set for the ambiguity question.
+    """
 
     text_model: TextModel
     stacker: CompiledLogistic
+    preference_unless_flagged: bool = False
 
     def predict(self, embeddings: np.ndarray, features: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         text = self.text_model.predict_positive(embeddings)
-        return text, self.stacker.predict_positive(stack_inputs(text, features))
+        inputs = stack_inputs(text, features, self.preference_unless_flagged)
+        return text, self.stacker.predict_positive(inputs)
 
 
-def stack_inputs(text_probability: np.ndarray, features: np.ndarray) -> np.ndarray:
+def stack_inputs(text_probability: np.ndarray, features: np.ndarray,
+                 preference_unless_flagged: bool = False) -> np.ndarray:
     """The stacker's inputs: text log-odds, map features, and the log-odds split by the map's verdict.
 
     The split lets the stacker trust the text model differently when the map already flags a phrase
-    than when it found every phrase (or none) on the map.
+    than when it found every phrase (or none) on the map. With `preference_unless_flagged` the preference
+    features are zero where the map flags a phrase: a phrase about a preference ("the room I like the most")
+    says nothing about whether another phrase fits several regions. The labels are exclusive (an instruction
+    is ambiguous, clear or a preference), so the data never shows both and a stacker given the raw counts
+    weighs a preference against a flagged phrase by chance (the docs example "Go to the meeting room, then to
+    the room I like the most" moved from 0.60 to 0.42 when 38 unrelated training rows changed).
     """
     text = _logit(text_probability)
     flagged = features[:, FEATURE_NAMES.index("grounding_ambiguous")]
+    if preference_unless_flagged:
+        features = features.copy()
+        features[:, list(PREFERENCE_COLUMNS)] *= (1.0 - flagged)[:, None]
     return np.column_stack([text, features, text * flagged])
 
 
@@ -166,7 +183,8 @@ class AmbiguityDetector:
         embeddings = self.embedder.embed(texts + extra)
         steps.update()
         steps.set_postfix_str("ambiguity model")
-        self.ambiguity_stack_ = self._fit_stack(embeddings, features, labels == "ambiguous", groups, len(extra))
+        self.ambiguity_stack_ = self._fit_stack(embeddings, features, labels == "ambiguous", groups, len(extra),
+                                                preference_unless_flagged=True)
         steps.update()
         steps.set_postfix_str("preference model")
         enough = int((labels == "preference").sum()) >= MIN_PREFERENCE_EXAMPLES
@@ -179,7 +197,7 @@ class AmbiguityDetector:
         return self
 
     def _fit_stack(self, embeddings: np.ndarray, features: np.ndarray, target: np.ndarray, groups: np.ndarray,
-                   n_extra: int) -> _Stack:
+                   n_extra: int, preference_unless_flagged: bool = False) -> _Stack:
         """Out-of-fold text scores (grouped folds) train the stacker; the text model is then refit on everything.
 
         The text model's raw score is used, not a calibrated probability: the stacker is the calibration,
@@ -198,13 +216,13 @@ class AmbiguityDetector:
             model = self._fit_text_model(embeddings, y_all, np.concatenate([train, extra_rows]))
             out_of_fold[test] = model.predict_positive(embeddings[test])
         final = self._fit_text_model(embeddings, y_all, np.arange(n + n_extra))
-        inputs = stack_inputs(out_of_fold, features)
+        inputs = stack_inputs(out_of_fold, features, preference_unless_flagged)
         mean = inputs.mean(axis=0)
         scale = inputs.std(axis=0)
         scale[scale < 1e-9] = 1.0
         logistic = LogisticRegression(C=1.0, max_iter=1000).fit((inputs - mean) / scale, target.astype(int))
         stacker = CompiledLogistic(mean, scale, logistic.coef_[0].astype(np.float64), float(logistic.intercept_[0]))
-        return _Stack(final, stacker)
+        return _Stack(final, stacker, preference_unless_flagged)
 
     def _fit_text_model(self, embeddings: np.ndarray, y: np.ndarray, rows: np.ndarray) -> TextModel:
         """The text model on balanced (upsampled) rows, copied out to NumPy."""
