@@ -164,7 +164,7 @@ def said_words() -> frozenset[str]:
 
 # Words that say a kind but are verbs or everyday words when said without a determiner: "go to stop",
 # "remember to check", "go to bed", "to park".
-_NOT_BARE = frozenset({"stop", "park", "exit", "check", "lift", "post", "train", "shop", "store", "stage", "dock",
+NOT_BARE = frozenset({"stop", "park", "exit", "check", "lift", "post", "train", "shop", "store", "stage", "dock",
                        "claim", "court", "field", "market", "house", "lodge", "rest", "wait", "play", "work", "bus",
                        "gas", "food", "rec", "info", "information", "lot", "bar", "pub", "green", "common",
                        "square", "plaza", "gate", "stand", "cart", "booth", "branch", "plant", "mill", "assembly",
@@ -216,7 +216,7 @@ def kind_noun_end(tokens: Sequence[Token], j: int, determined: bool = False) -> 
             if len(said) == 1 and not run[k].raw[:1].isupper() and all(
                     key.startswith(BRAND) for key in table.get(said, ())):
                 continue  # a brand's one-word nickname is a name: "Spoons", "Timmies", not "the spoons"
-            if said in table and (len(said) > 1 or (said[0] not in _THINGS and (determined or said[0] not in _NOT_BARE))):
+            if said in table and (len(said) > 1 or (said[0] not in _THINGS and (determined or said[0] not in NOT_BARE))):
                 return j + length
             tail = said[:-1]
             if determined and len(said) > 1 and said[-1] in LOOSE_TAILS and tail in table:

@@ -37,6 +37,7 @@ from clarinav.language.grounding.vocabulary import (
     COMMON_WORDS,
     DEFINITE,
     FAVOURITE_WORDS,
+    GENERIC_PLACE_NOUNS,
     HABIT_WORDS,
     HANDLING_VERBS,
     INDEFINITE,
@@ -172,7 +173,7 @@ def unlisted_place_end(index: WorldIndex, tokens: list[Token], i: int, j: int) -
     words = [t.norm for t in tokens[j:end]]
     if not words or len(words) > MAX_WORDS or words[-1] in _NOT_HEADS or tuple(words) == index.world_words:
         return j
-    if len(words) == 1 and words[0] in _STOREY:
+    if len(words) == 1 and words[0] in _STOREY or _notion_first(index, tokens[j:end]):
         return j
     unknown = [w for w in words if w not in index.vocabulary and w not in _GRAMMAR]
     if not unknown or _PREFERENCE_WORDS & set(words) or any(index.looks_misspelt(w) for w in unknown):
@@ -348,12 +349,15 @@ def _predicate_follows(tokens: list[Token], stop: int) -> bool:
 
 def _list_link(tokens: list[Token], stop: int, start: int) -> bool:
     """Whether the words between a phrase ending at `stop` and one starting at `start` join two members of
-    a list: "and", "or", "then" (with fillers), or punctuation alone when the second member ends there too
-    ("starbucks, the food court, P3.")."""
+    a list: "and", "or", "then" (with fillers), or a comma alone when the second member ends there too
+    ("starbucks, the food court, P3."); the end of a sentence or a colon joins no members ("Checklist: A, B",
+    "A and B. Repeat forever")."""
     between = tokens[stop:start]
     if any(t.lower not in _LIST_WORDS | _FILLERS | DEFINITE for t in between):
         return False
-    return any(t.lower in _LIST_WORDS for t in between) or _broken(tokens, stop - 1, start)
+    if any(t.lower in _LIST_WORDS for t in between):
+        return True
+    return _broken(tokens, stop - 1, start) and not any(t.sentence_before for t in tokens[stop:start + 1])
 
 
 def _item_ends(tokens: list[Token], stop: int) -> bool:
@@ -398,6 +402,8 @@ def _extent(index: WorldIndex, tokens: list[Token], k: int, taken: set[int]) -> 
     words = [t.norm for t in span]
     if words[-1] in NON_PLACE_NOUNS | _NOT_HEADS | _ABSTRACT_HEADS or words[0].isdigit():
         return None
+    if _notion_first(index, span):
+        return None
     if tuple(words) == index.world_words or _PREFERENCE_WORDS & set(words) or words[-1] in _AGENTS:
         return None
     if len(words) == 1 and words[0] in _STOREY:
@@ -409,11 +415,43 @@ def _extent(index: WorldIndex, tokens: list[Token], k: int, taken: set[int]) -> 
             return None
         if len(span) == 1 and _misspelt_verb(words[0]):
             return None  # "and wit", "you to drp by": a verb mistyped, no place
+        if not _says_place(index, tokens, j, end):
+            return None  # "in perpetuity", "next in line", "has to happen", "and vice versa"
         if not _item_ends(tokens, end):  # "to hit the deli": a verb before its object
             return None
     if any(_handled(tokens, word) for word in words) or _not_a_place_after(tokens, end):
         return None
     return j, end
+
+
+def _notion_first(index: WorldIndex, span: list[Token]) -> bool:
+    """ "in the order given", "before the list gets done", "any order works": lower-case words that open with a
+    noun that is no place (an order, a list, a visit) and go on without a place word are a notion and what is
+    said of it, not a place ("the back office", "the end room" go on with one)."""
+    if not span or span[0].norm not in NON_PLACE_NOUNS | _ABSTRACT_HEADS or any(_proper_word(t) for t in span):
+        return False
+    return not any(t.norm in index.head_words or t.norm in index.descriptors for t in span[1:])
+
+
+def _says_place(index: WorldIndex, tokens: list[Token], j: int, end: int) -> bool:
+    """Whether a lower-case phrase said without a determiner can name a place: a word of the map's names or a
+    typo of a known word ("go to kitchn"), a place noun a person says bare ("reception", not "place" in "in
+    place" or "store" in "in store"), or a kind of the lexicon said bare ("security", "baggage claim").
+    English names few places by a bare common noun, and those the lexicon knows; any other bare word in a place
+    position is an idiom or a verb ("in perpetuity", "in line", "hand in hand", "to happen")."""
+    from clarinav.language.grounding.kinds import NOT_BARE, kind_noun_end
+
+    words = [t.norm for t in tokens[j:end]]
+    if any(word in index.descriptors or _typo_of_place(index, word) for word in words):
+        return True
+    if words[-1] in PLACE_NOUNS - GENERIC_PLACE_NOUNS - NOT_BARE:
+        return True
+    return any(kind_noun_end(tokens, start) == end for start in range(j, end))
+
+
+def _typo_of_place(index: WorldIndex, word: str) -> bool:
+    fixed = index.respelt(word) if index.looks_misspelt(word) else None
+    return fixed is not None and (fixed in index.descriptors or fixed in index.head_words)
 
 
 def _misspelt_verb(word: str) -> bool:

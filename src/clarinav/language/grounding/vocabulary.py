@@ -25,7 +25,7 @@ GENERIC_PLACE_NOUNS = frozenset({
     "destination", "corner", "nook", "landmark",
 })
 # "visit A, B and C, each landmark only once": a quantified generic noun after named places stands for them.
-ANAPHORIC_PLACE_NOUNS = frozenset({"landmark", "location", "place", "destination", "spot", "site", "stop",
+ANAPHORIC_PLACE_NOUNS = frozenset({"landmark", "location", "place", "destination", "spot", "site", "stop", "post",
                                    "point", "target", "goal", "waypoint", "one", "region", "area"})
 
 # "the next place", "your first destination", "each landmark": a stop of the route, named elsewhere in the
@@ -91,6 +91,7 @@ NON_PLACE_NOUNS = frozenset({
     "sense", "maximum", "minimum", "limit", "circuit", "cycle", "loop", "lap", "round", "turn", "rotation",
     "schedule", "manner", "fashion", "rule",
     "convenience", "leisure", "discretion",  # "at your earliest convenience", "at your leisure"
+    "visit", "route", "ordering", "count", "bounds",  # the task itself: "between the visits", "out of bounds"
 })
 # Verbs whose direct object is a thing being handled ("push the chair"), never the place to go.
 HANDLING_VERBS = frozenset({

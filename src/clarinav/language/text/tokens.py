@@ -25,6 +25,7 @@ _WORD = re.compile(r"[^\W_]+(?:['’][^\W\d_]+)*(?:(?<=[sS])['’](?![^\W_]))?")
 _QUOTES = re.compile(r"[\"“”]")
 _BREAK = re.compile(r"[.,;:!?()\[\]{}\"“”>→⇒➔]")  # ">" ends "->" and "=>": "A -> B -> C" is a list
 _SENTENCE_MARKS = re.compile(r"[.;!?]+|,")
+_SENTENCE_BREAK = re.compile(r"[.:!?]")
 # A polite frame around a request is a "please", not a condition: "I'd love it if you could go to X",
 # "it would be great if you could ...", "I'd be grateful if you would ..." ask for X outright.
 _POLITE_FRAME = re.compile(
@@ -48,6 +49,7 @@ class Token:
     possessive: bool = False
     corrected: bool = False
     boundary_before: bool = False
+    sentence_before: bool = False  # a mark that ends a sentence or opens a list (. : ! ?) precedes the word
     quoted: bool = False  # inside quotation marks: 'go to "the Commons"' says it is a name
     said: tuple[str, ...] = ()
 
@@ -118,6 +120,7 @@ def tokenize(text: str) -> list[Token]:
                 plural=plural,
                 possessive=possessive,
                 boundary_before=bool(tokens) and bool(_BREAK.search(gap)),
+                sentence_before=bool(tokens) and bool(_SENTENCE_BREAK.search(gap)),
                 quoted=quoting,
                 said=said,
             )
