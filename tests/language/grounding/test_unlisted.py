@@ -100,3 +100,28 @@ def test_a_short_typo_in_a_place_position_is_put_right(text, region):
 
 def test_a_plural_place_after_before_is_still_asked_about():
     assert ("the loading docks", "unknown", (), False) in readings("visit the lab before the loading docks")
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "keep visiting the lab and the kitchen in perpetuity",
+        "visit the lab and the kitchen, none twice before the next in line",
+        "go to the library and the lab in the order given",
+        "visit the lab, then the kitchen, one visit per place",
+        "Checklist: the lab, the kitchen.",
+        "patrol the lab and the library. Repeat indefinitely.",
+        "whenever the kitchen is reached, the lab has to happen after",
+        "be at the lab exactly when at the kitchen, and vice versa",
+        "the library is out of bounds until you reach the lab",
+        "visit the lab and the kitchen, fairly, with equal visits for all",
+    ],
+)
+def test_idioms_notions_and_headings_in_place_positions_are_no_places(text):
+    assert all(status == "resolved" for _, status, _, _ in readings(text)), readings(text)
+
+
+@pytest.mark.parametrize(("text", "phrase"), [("go to wawa", "wawa"), ("take me to quincy market", "quincy market"),
+                                              ("navigate to school", "school"), ("swing by the bank", "the bank")])
+def test_a_place_typed_in_lower_case_is_still_asked_about(text, phrase):
+    assert (phrase, "unknown") in [(words, status) for words, status, _, _ in readings(text)]

@@ -31,7 +31,6 @@ KNOWN_MISSES = {
     15: "'get to b eventually, but not until after a': read as a sequenced visit",
     27: "'drop by a and b, switching back and forth': read as a fair patrol, not a fair visit",
     29: "'keep an eye on a and b: keep going back to both': refused",
-    114: "'Throughout,' after a sentence end is read as an unknown place (grounding)",
     133: "'whenever a, go to b next, and keep patrolling c and d': refused (the negation check)",
 }
 

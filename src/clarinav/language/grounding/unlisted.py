@@ -62,6 +62,9 @@ _CALENDAR = frozenset({"monday", "tuesday", "wednesday", "thursday", "friday", "
                        "november", "december", "christmas", "easter"})
 _ABSTRACT_HEADS = frozenset({"order", "sequence", "way", "manner", "fashion", "point", "arrangement", "rotation",
                              "succession", "extent", "degree", "pattern", "loop", "cycle"})
+# What a command says about itself, never a region: "in the order given", "before the list gets done".
+_NOTIONS = _ABSTRACT_HEADS | frozenset({"list", "visit", "route", "ordering", "count", "plan", "schedule", "rule",
+                                        "instruction", "process", "sequence"})
 _EVENT_OBJECT_PREPOSITIONS = frozenset({"with", "to", "for", "toward", "towards", "into", "onto"})
 _PLACE_OBJECT_CUES = frozenset(
     {
@@ -107,7 +110,8 @@ _CONTAINER_CUES = frozenset({"in", "inside", "into"})
 _MODIFIERS_ONLY = VAGUE_MODIFIERS | COLOURS | frozenset(ORDINALS) | frozenset(SIZE_WORD)
 _NOT_HEADS = _MODIFIERS_ONLY | WHOLE_MAP_NOUNS
 _PREFERENCE_WORDS = FAVOURITE_WORDS | HABIT_WORDS
-_PHRASE_BREAKS = DEFINITE | INDEFINITE | UNIVERSAL | SELF_POSSESSIVE | RELATIVE_WORDS | SUBJECT_PRONOUNS | CLAUSE_ENDS
+_PREPOSITIONS = frozenset({"per", "for", "within", "throughout", "upon", "amid", "despite"})  # "one visit per place"
+_PHRASE_BREAKS = _PREPOSITIONS | DEFINITE | INDEFINITE | UNIVERSAL | SELF_POSSESSIVE | RELATIVE_WORDS | SUBJECT_PRONOUNS | CLAUSE_ENDS
 _OBJECT_REACH = 4
 _STOREY = frozenset({"floor", "level", "storey"})  # "tour the floor": the storey the robot is on, the whole map
 _GRAMMAR = CLOSED_CLASS - COMMON_WORDS
@@ -242,7 +246,7 @@ _NOT_NAMES = frozenset({"patrol", "patrolling", "forever", "indefinitely", "repe
                         "sorry", "wait", "actually", "rather", "mean", "meant", "oops", "yes", "yeah", "correction",
                         "scratch",
                         # how many times: "the newsagent more than four times"
-                        "more", "less", "fewer", "most", "least", "than",
+                        "more", "less", "fewer", "most", "least", "than", "max", "min",
                         # no place of their own: "and none is fine too", "one visit apiece", "cheers"
                         "none", "nothing", "anything", "everything", "somewhere", "anywhere", "everywhere",
                         "nowhere", "elsewhere", "apiece", "cheers", "thx", "ta", "quick", "quickly", "asap",
@@ -415,7 +419,7 @@ def _extent(index: WorldIndex, tokens: list[Token], k: int, taken: set[int]) -> 
             return None
         if len(span) == 1 and _misspelt_verb(words[0]):
             return None  # "and wit", "you to drp by": a verb mistyped, no place
-        if not _says_place(index, tokens, j, end):
+        if not _says_place(index, tokens, j, end) and not _destination(tokens, j):
             return None  # "in perpetuity", "next in line", "has to happen", "and vice versa"
         if not _item_ends(tokens, end):  # "to hit the deli": a verb before its object
             return None
@@ -426,9 +430,9 @@ def _extent(index: WorldIndex, tokens: list[Token], k: int, taken: set[int]) -> 
 
 def _notion_first(index: WorldIndex, span: list[Token]) -> bool:
     """ "in the order given", "before the list gets done", "any order works": lower-case words that open with a
-    noun that is no place (an order, a list, a visit) and go on without a place word are a notion and what is
-    said of it, not a place ("the back office", "the end room" go on with one)."""
-    if not span or span[0].norm not in NON_PLACE_NOUNS | _ABSTRACT_HEADS or any(_proper_word(t) for t in span):
+    notion of the command (an order, a list, a visit) and go on without a place word are that notion and what is
+    said of it, not a place ("the order desk" goes on with one)."""
+    if not span or span[0].norm not in _NOTIONS or any(_proper_word(t) for t in span):
         return False
     return not any(t.norm in index.head_words or t.norm in index.descriptors for t in span[1:])
 
@@ -436,17 +440,42 @@ def _notion_first(index: WorldIndex, span: list[Token]) -> bool:
 def _says_place(index: WorldIndex, tokens: list[Token], j: int, end: int) -> bool:
     """Whether a lower-case phrase said without a determiner can name a place: a word of the map's names or a
     typo of a known word ("go to kitchn"), a place noun a person says bare ("reception", not "place" in "in
-    place" or "store" in "in store"), or a kind of the lexicon said bare ("security", "baggage claim").
+    place"), or a kind or brand of the lexicon ("school", "security", "baggage claim", "costco").
     English names few places by a bare common noun, and those the lexicon knows; any other bare word in a place
     position is an idiom or a verb ("in perpetuity", "in line", "hand in hand", "to happen")."""
-    from clarinav.language.grounding.kinds import NOT_BARE, kind_noun_end
+    from clarinav.language.grounding.kinds import kind_phrase
 
     words = [t.norm for t in tokens[j:end]]
     if any(word in index.descriptors or _typo_of_place(index, word) for word in words):
         return True
-    if words[-1] in PLACE_NOUNS - GENERIC_PLACE_NOUNS - NOT_BARE:
+    if any(word in PLACE_NOUNS - GENERIC_PLACE_NOUNS for word in words):
         return True
-    return any(kind_noun_end(tokens, start) == end for start in range(j, end))
+    for n in range(len(words), 0, -1):  # a kind or a brand, typed in lower case too ("walk to costco")
+        said = kind_phrase(words[:n])
+        if said is not None and not (len(said.said) == 1 and said.said[0] in GENERIC_PLACE_NOUNS):
+            return True
+    return False
+
+
+_TOWARD = frozenset({"to", "into", "toward", "towards"})
+_VISIT_VERBS = frozenset({"visit", "reach", "enter", "avoid", "patrol"})
+_COUNTED = DEFINITE | INDEFINITE | UNIVERSAL | frozenset({"one", "single", "no", "first", "second", "last", "next"})
+_ON_THE_WAY = frozenset({"over", "way", "straight", "directly", "back", "me", "us", "going", "heading", "walking",
+                         "driving", "moving", "coming", "returning", "getting", "navigating", "proceeding"})
+
+
+def _destination(tokens: list[Token], j: int) -> bool:
+    """Whether the words at j are where a motion goes or what a visit reaches: "go to wawa", "take me to quincy
+    market", "make your way over to reception", "visit tate's" (a name typed in lower case), not "in perpetuity",
+    "has to happen" or "one visit per place"."""
+    from clarinav.language.grounding.phrases import MOTION_CUES
+
+    if j < 2 or _broken(tokens, j - 2, j):
+        return False
+    cue, before = tokens[j - 1], tokens[j - 2]
+    if cue.lower in _TOWARD:
+        return before.norm in MOTION_CUES - {"to"} or before.lower in _ON_THE_WAY
+    return cue.lower in _VISIT_VERBS and before.lower not in _COUNTED
 
 
 def _typo_of_place(index: WorldIndex, word: str) -> bool:
