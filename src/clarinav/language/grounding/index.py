@@ -242,6 +242,29 @@ def _initials(world: World, world_words: tuple[str, ...], words: frozenset[str])
     return {letters: tuple(dict.fromkeys(ids)) for letters, ids in found.items()}
 
 
+def _numbered(entries: Iterable[RegionWords]) -> dict[tuple[str, ...], frozenset[str]]:
+    """Every part of a label whose other words are only numbers, letters or ordinals ("restroom" of "restroom 2"
+    and of "second restroom"), with the regions so labelled: a plain name said beside such siblings is one of a
+    series. Built once per map, so a definite mention costs one look-up."""
+    found: dict[tuple[str, ...], set[str]] = defaultdict(set)
+    for entry in entries:
+        for label in entry.labels:
+            for i in range(len(label)):
+                for j in range(i + 1, len(label) + 1):
+                    part = label[i:j]
+                    if len(part) < len(label) and all(
+                        w in ORDINALS or is_designator(w) for w in _without(label, part)
+                    ):
+                        found[part].add(entry.id)
+    return {part: frozenset(ids) for part, ids in found.items()}
+
+
+def _without(label: tuple[str, ...], part: tuple[str, ...]) -> tuple[str, ...]:
+    """`label` without the first occurrence of `part`."""
+    k = next(k for k in range(len(label) - len(part) + 1) if label[k : k + len(part)] == part)
+    return (*label[:k], *label[k + len(part):])
+
+
 def _storeys(entries: Iterable[RegionWords]) -> tuple[str, str] | None:
     """The keyed descriptors of the lowest and highest storey, when the map has two storeys or more."""
     for key in LEVEL_KEYS:
@@ -319,6 +342,7 @@ class WorldIndex:
         self.world_words = phrase_words(world.name)
         self.attribute_keys = frozenset(word.split("=")[0] for e in self.entries for word in e.keyed)
         self._levels = _storeys(self.entries)
+        self.numbered = _numbered(self.entries)
         # An id whose last word is one of its region's attribute values ("office_ana", "bath_teal") does not make
         # that word a noun, nor does a colour or size word last in a name: "Ana's reception" and "the teal
         # one" are a head with a modifier, not places called "ana" or "teal".

@@ -27,7 +27,6 @@ from clarinav.language.grounding.vocabulary import (
     COLOURS,
     DEFINITE,
     LOOSE_HEADS,
-    ORDINALS,
     OWNER_KEYS,
     OWNERSHIP_VERBS,
     PLACE_NOUNS,
@@ -481,24 +480,10 @@ def _read_label(index: WorldIndex, phrase: Phrase, exact: tuple[str, ...], words
 
 def _numbered_siblings(index: WorldIndex, exact: tuple[str, ...], words: Sequence[str]) -> tuple[str, ...]:
     """Regions named as `words` plus only a number, letter or ordinal ("second restroom", "restroom 2" beside
-    "restroom"): the plain name is then one of a series, not a name of its own."""
+    "restroom"): the plain name is then one of a series, not a name of its own (one look-up in the index)."""
     if len(exact) != 1:
         return ()
-    said = tuple(words)
-    return index.sort(
-        entry.id for entry in index.entries if entry.id not in exact and any(
-            len(label) > len(said) and _is_part(said, label)
-            and all(w in ORDINALS or is_designator(w) for w in _without(label, said)) for label in entry.labels)
-    )
-
-
-def _is_part(part: tuple[str, ...], whole: tuple[str, ...]) -> bool:
-    return any(whole[k : k + len(part)] == part for k in range(len(whole) - len(part) + 1))
-
-
-def _without(label: tuple[str, ...], part: tuple[str, ...]) -> tuple[str, ...]:
-    k = next(k for k in range(len(label) - len(part) + 1) if label[k : k + len(part)] == part)
-    return (*label[:k], *label[k + len(part):])
+    return index.sort(index.numbered.get(tuple(words), frozenset()) - set(exact))
 
 
 def _by_name_words(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str]) -> Reading | None:
