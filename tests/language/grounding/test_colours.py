@@ -109,3 +109,18 @@ def test_a_plural_colour_is_every_place_clearly_of_it():
     shades = {"s": ("sagegreen",), "f": ("forestgreen",), "t": ("teal",), "r": ("red",)}
     words = {r: frozenset(names) for r, names in shades.items()}
     assert choose("green", "green", shades, words, several=True).regions == {"s", "f"}
+
+
+def test_a_colour_set_holds_only_places_that_match_about_as_well_as_the_best():
+    from clarinav.language.grounding.colours import choose
+
+    shades = {"art": ("purple",), "music": ("purple",), "quiet": ("lilac",), "plum": ("plum",)}
+    words = {r: frozenset(names) for r, names in shades.items()}
+    # lilac is voted purple by the survey but lies 40 from it; plum lies 18 away: one of the purple ones
+    assert choose("purple", "purple", shades, words, several=True).regions == {"art", "music", "plum"}
+    alone = {"quiet": ("lilac",), "lav": ("lavender",), "r": ("red",)}
+    assert choose("purple", "purple", alone, {r: frozenset(n) for r, n in alone.items()},
+                  several=True).regions == {"quiet", "lav"}  # no place records purple: the clear shades of it
+    blues = {"n": ("navyblue",), "s": ("skyblue",), "t": ("turquoise",)}
+    assert choose("blue", "blue", blues, {r: frozenset(n) for r, n in blues.items()},
+                  several=True).regions == {"n", "s"}  # shades named blue; turquoise is voted blue, 54 away

@@ -22,7 +22,7 @@ what a colour word means among the places of a category by distance first and by
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -317,16 +317,18 @@ def choose(name: str, word: str, shades: Mapping[str, tuple[str, ...]], words: M
     "lemon") and a place sharing CONFIRM_AFFINITY of it; any other colour is confirmed, as in the paper's
     Table II ("Do you mean the red room?").
     With `several` (a plural or quantified phrase: "any blue room", "the green rooms"), the colour is a set:
-    the places that record it or share SET_AFFINITY of it, before the steps above."""
+    the places that record it or share SET_AFFINITY of it, before the steps above; when some of them record it
+    (or, for a basic colour, a shade of it by name: "sky blue" for "blue"), only those and the places within
+    GROUND_DISTANCE of it ("all the purple ones" are the purple rooms, not the lilac one beside them)."""
     exact = frozenset(r for r, said in shades.items() if name in said or (
         word not in BASIC_COLOURS and (word in words[r] or name in words[r])))
     shared = {r: max((affinity(name, shade) for shade in said), default=0.0) for r, said in shades.items()}
-    if several and (members := exact | {r for r in shades if shared[r] >= SET_AFFINITY}):
-        return Choice(frozenset(members))
-    if exact:
-        return Choice(exact)
     gaps = {r: min((d for shade in said if (d := distance(name, shade)) is not None), default=math.inf)
             for r, said in shades.items()}
+    if several and (members := exact | {r for r in shades if shared[r] >= SET_AFFINITY}):
+        return Choice(_as_well_as_the_best(name, members, exact, shades, gaps))
+    if exact:
+        return Choice(exact)
     by_gap = sorted(gaps, key=lambda r: (gaps[r], r))
     nearest = by_gap[0]
     named = not confirm or nearest_family(name) is not None  # alone, only a colour clearly of one basic colour
@@ -348,6 +350,17 @@ def choose(name: str, word: str, shades: Mapping[str, tuple[str, ...]], words: M
         return Choice(strong)  # several places of that very colour ("the blue room": navy and sky blue): which?
     near = strong or frozenset(r for r in shades if shared[r] >= ASK_AFFINITY or gaps[r] <= ASK_DISTANCE)
     return Choice(near, soft=True)
+
+
+def _as_well_as_the_best(name: str, members: Iterable[str], exact: frozenset[str],
+                         shades: Mapping[str, tuple[str, ...]], gaps: Mapping[str, float]) -> frozenset[str]:
+    """The members of a colour set that match about as well as the best: a colour voted into the colour said
+    ("lilac" is mostly purple by the survey, 40 away from purple) does not join places that record it."""
+    basic = family(name) if name in BASIC_COLOURS else None
+    named = {r for r in members if r in exact or (basic is not None and any(family(s) == basic for s in shades[r]))}
+    if not named:
+        return frozenset(members)
+    return frozenset(r for r in members if r in named or gaps[r] <= GROUND_DISTANCE)
 
 
 def nearness(name: str, recorded: tuple[str, ...]) -> tuple[float, float]:
