@@ -28,6 +28,8 @@ def same(answer: str, expected: str) -> bool:
     ("Head to the kitchen, and feel free to cut through the lab.", "F kitchen"),
     ("You may use the corridor; just make sure you reach the lab.", "F lab"),
     ("Visit the lab; it is fine to pass the kitchen, but never enter meeting room B.", "F lab & G !meeting_room_b"),
+    ("Feel free to pop into the kitchen and the lab on your way to meeting room B.", "F meeting_room_b"),
+    ("Feel free to pass through the kitchen and the lab, just get to meeting room B.", "F meeting_room_b"),
 ])
 def test_a_permitted_place_is_not_a_goal(text: str, expected: str) -> None:
     assert same(TRANSLATOR.translate(text, OFFICE).ltl, expected)
@@ -37,6 +39,11 @@ def test_a_reading_that_requires_a_permitted_place_is_rejected() -> None:
     lifted = lift_instruction("Head to the kitchen, and feel free to cut through the lab.", OFFICE)
     assert "only allows" in problem(parse("F(lab & F kitchen)"), lifted, OFFICE)
     assert problem(parse("F kitchen"), lifted, OFFICE) is None
+
+
+def test_a_reading_that_forbids_a_permitted_place_is_rejected() -> None:
+    lifted = lift_instruction("You're allowed to peek into the lab.", OFFICE)
+    assert "forbids" in problem(parse("G !lab"), lifted, OFFICE)
 
 
 def test_permission_alone_asks_for_nothing() -> None:

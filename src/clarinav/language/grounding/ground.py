@@ -15,7 +15,7 @@ from clarinav.language.grounding.discourse import (
 )
 from clarinav.language.grounding.index import index_of
 from clarinav.language.grounding.located import merge_located
-from clarinav.language.grounding.matching import Reading, settle
+from clarinav.language.grounding.matching import Reading, settle, shared_plural_name
 from clarinav.language.grounding.model import Grounding, Mention
 from clarinav.language.grounding.negation import negated_flags
 from clarinav.language.grounding.phrases import Phrase, find_phrases, head_span
@@ -46,12 +46,15 @@ def ground(text: str, world: World) -> Grounding:
     for (phrase, reading), negated in zip(settled, negated_flags(tokens, phrases, said)):
         start, end = tokens[phrase.first].start, tokens[phrase.stop - 1].end
         first, stop = head_span(tokens, phrase)
+        status = reading.status
+        if negated and status == "ambiguous" and shared_plural_name(index, tokens, phrase, reading.candidates):
+            status = "collective"  # "steer clear of the lavatories": Lavatories A and B
         mention = Mention(
             text=text[start:end],
             start=start,
             end=end,
             candidates=reading.candidates,
-            status=reading.status,
+            status=status,
             preference_key=reading.preference_key,
             negated=negated,
             head=text[tokens[first].start : tokens[stop - 1].end] if stop > first else "",

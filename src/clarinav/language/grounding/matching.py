@@ -21,7 +21,7 @@ from clarinav.language.grounding.model import Status
 from clarinav.language.grounding.phrases import Phrase
 from clarinav.language.grounding.preferences import clause_preference, leaves_the_choice, modifier_preference
 from clarinav.language.grounding.spatial import nearest
-from clarinav.language.text import british
+from clarinav.language.text import Token, british
 from clarinav.language.grounding.vocabulary import (
     SYNONYMS,
     COLOURS,
@@ -476,6 +476,17 @@ def _read_label(index: WorldIndex, phrase: Phrase, exact: tuple[str, ...], words
         pool = pool if phrase.quantifier in ("universal", "collective") else frozenset(exact)
     found = index.sort(pool if quantified else exact)
     return Reading(found, by_quantifier(phrase, found))
+
+
+def shared_plural_name(index: WorldIndex, tokens: Sequence[Token], phrase: Phrase, candidates: Sequence[str]) -> bool:
+    """ "the lavatories" beside "Lavatories A" and "Lavatories B": a plural word that several names hold, said
+    with "the" and nothing else. To go there it is one of them (ask); to avoid, it is all of them."""
+    last = tokens[phrase.head_stop - 1] if phrase.head_stop else None
+    return (
+        last is not None and phrase.quantifier == "definite" and last.plural and last.lower in index.plural_names
+        and len(candidates) > 1 and phrase.words == (last.norm,)
+        and all(any(last.norm in label for label in index.by_id[r].labels) for r in candidates)
+    )
 
 
 def _numbered_siblings(index: WorldIndex, exact: tuple[str, ...], words: Sequence[str]) -> tuple[str, ...]:

@@ -945,8 +945,10 @@ def permitted_places(lifted: str) -> frozenset[str]:
             continue  # "wait in ph0 until you can go to ph1": the place is a condition, not a permission
         start = sentence.char_to_word(match.end())
         for i in range(start, min(start + 7, len(sentence.words))):
-            if sentence.words[i] in {".", ";", "but", "and", "just"} or _TIME_LIMIT.fullmatch(sentence.words[i]):
+            listed = sentence.words[i] == "and" and i + 1 < len(sentence.words) and PLACE.match(sentence.words[i + 1])
+            if (sentence.words[i] in {".", ";", "but", "and", "just"} and not listed) or _TIME_LIMIT.fullmatch(sentence.words[i]):
                 break  # "you may visit ph0 before ph1": ph1 bounds the permission in time, it is no permission
+            # "feel free to pop into ph0 and ph1 on your way to ph2": a list of places is allowed as a whole
             if PLACE.match(sentence.words[i]) and i not in negated:
                 allowed.add(sentence.atom(i))
     allowed.update(sentence.atom(i) for i in _postposed_permission(sentence) if i not in negated)

@@ -123,6 +123,10 @@ def problem(formula: Formula, lifted: LiftedInstruction, world: World, keep_ever
     kept_out = _kept_out(formula)
     counted = counted_negations(lifted)
     negated = (avoided_places(lifted.lifted) | negated_slots(lifted)) - counted
+    for atom in sorted(permitted - negated) if keep_every_place else ():
+        index = int(atom[1:])
+        if index < len(lifted.slots) and set(lifted.slots[index].ids) <= _globally_avoided(formula):
+            return f"the instruction only allows {lifted.slots[index].text}, but the reading forbids it"
     for atom in sorted(negated):
         index = int(atom[1:])
         if index >= len(lifted.slots):
