@@ -11,7 +11,8 @@ ambiguity, so it would ask instead of acting. For an "ask" record: right = asked
 ambiguity reported. "contradicts" counts the records where grounding settled a mention (resolved,
 collective, any) on a place whose recorded colour or size contradicts one the mention states
 (`colours.contradicts`: sharing no basic colour and farther than ASK_DISTANCE, or two basic colour names that
-differ); it must stay 0. `--show` prints every record that is not right; `--colour GROUND_AFFINITY=0.2`
+differ; a size said that is not the recorded one, or for a comparative, "the larger X", the other end of the
+scale); it must stay 0. `--show` prints every record that is not right; `--colour GROUND_AFFINITY=0.2`
 overrides a threshold of `colours.choose` for the run (how docs/grounding.md calibrates them). Several --data files are scored
 together and per file. The data was written for this benchmark, on worlds written for it; it is not a
 blind set.
@@ -33,7 +34,7 @@ from clarinav.language.grounding import colours
 from clarinav.language.grounding.colours import colour_name, contradicts, family
 from clarinav.language.grounding.index import index_of
 from clarinav.language.text import tokenize
-from clarinav.language.grounding.vocabulary import SIZE_WORD
+from clarinav.language.grounding.vocabulary import RELATIVE_SIZE, SIZE_WORD
 from clarinav.language.translate import translate
 from clarinav.world import World, load_world
 
@@ -74,14 +75,17 @@ def contradiction(text: str, world: World) -> str | None:
         words = [t.norm for t in tokenize(mention.text)]
         either = "or" in words  # "whichever room is maroon or sage": a place needs one of the colours said
         colours = [name for w in words if (name := colour_name(w)) is not None]
-        sizes = [SIZE_WORD[w] for w in words if w in SIZE_WORD]
+        sizes = [SIZE_WORD[w] for w in words if w in SIZE_WORD and w not in RELATIVE_SIZE]
+        # "the larger X" compares the places said: it contradicts only the other end of the scale
+        opposite = [{"large": "small", "small": "large"}[RELATIVE_SIZE[w]] for w in words if w in RELATIVE_SIZE
+                    and RELATIVE_SIZE[w] != "medium"]
         for region in mention.candidates:
             entry = index.by_id[region]
             name_words = {w for label in (entry.id, world.region(region).name) for w in label.lower().replace("_", " ").split()}
             clashing = [said for said in colours if said not in name_words and _clashes(said, entry.shades)]
             if clashing and (not either or len(clashing) == len(colours)):
                 return f"{mention.text!r} -> {region} ({', '.join(entry.shades)})"
-            if entry.size is not None and any(size != entry.size for size in sizes):
+            if entry.size is not None and (any(size != entry.size for size in sizes) or entry.size in opposite):
                 return f"{mention.text!r} -> {region} (size {entry.size})"
     return None
 

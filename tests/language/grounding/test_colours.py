@@ -124,3 +124,18 @@ def test_a_colour_set_holds_only_places_that_match_about_as_well_as_the_best():
     blues = {"n": ("navyblue",), "s": ("skyblue",), "t": ("turquoise",)}
     assert choose("blue", "blue", blues, {r: frozenset(n) for r, n in blues.items()},
                   several=True).regions == {"n", "s"}  # shades named blue; turquoise is voted blue, 54 away
+
+
+def test_one_colour_by_another_name_and_the_one_shade_named_by_a_basic_colour_ground():
+    from clarinav.language.grounding.colours import choose
+
+    shades = {"quiet": ("lilac",), "tv": ("purple",), "bed": ("purple",)}
+    words = {r: frozenset(names) for r, names in shades.items()}
+    # "the lavender room": alone a colour between pink and purple is confirmed, but lilac lies 2 from it
+    assert choose("lavender", "lavender", shades, words, confirm=True) == choose("lavender", "lavender", shades, words)
+    assert choose("lavender", "lavender", shades, words, confirm=True).regions == {"quiet"}
+    baths = {"powder": ("mintgreen",), "ensuite": ("teal",)}
+    found = choose("green", "green", baths, {r: frozenset(n) for r, n in baths.items()})
+    assert found.regions == {"powder"} and not found.soft  # teal is green 0.72 only: the shade named green
+    greens = {"sage": ("sagegreen",), "forest": ("forestgreen",)}
+    assert choose("green", "green", greens, {r: frozenset(n) for r, n in greens.items()}).regions == {"sage", "forest"}

@@ -40,3 +40,11 @@ def test_a_plain_name_beside_numbered_siblings_asks_and_a_numbered_one_does_not(
     assert said["go to the restroom"] == [("ambiguous", ("restroom", "restroom_2"))]
     assert said["go to restroom 2"] == [("resolved", ("restroom_2",))]
     assert said["go to the kitchen"] == [("resolved", ("second_kitchen",))]
+
+
+def test_a_comparative_compares_the_places_the_other_words_leave():
+    assert _mentions("go to the larger bathroom upstairs", "hillcrest_house") == [
+        ("the larger bathroom upstairs", "resolved", ("bathroom",))]  # medium beside a small en-suite
+    assert _mentions("go to the smaller of the yellow classrooms", "ashford_wing")[0][1:] == ("resolved", ("a102",))
+    assert _mentions("go to the larger lab", "ashford_wing")[0][1:] == ("ambiguous", ("chem_lab", "bio_lab"))
+    assert _mentions("go to the large bathroom upstairs", "hillcrest_house")[0][1] == "unknown"  # none is large

@@ -275,6 +275,7 @@ def affinity(said: str, recorded: str) -> float:
 
 # What a colour word means among the coloured places of a category (`choose`); calibrated on
 # data/referring/hues.jsonl (benchmarks/referring.py, docs/grounding.md "Colours").
+SAME_DISTANCE = 6.0  # CIEDE2000: a colour this close to one place's colour is that colour by another name, even alone
 GROUND_DISTANCE = 20.0  # CIEDE2000: a colour this close to the nearest place's colour means it ...
 TIE_MARGIN = 8.0  # ... unless another place's colour is within this much more (a near tie: ask)
 LEAD_DISTANCE = 26.0  # a little farther still means the nearest when it shares some of its basic colour ...
@@ -302,6 +303,9 @@ def choose(name: str, word: str, shades: Mapping[str, tuple[str, ...]], words: M
 
     1. the places that record it ("navy" for "navy blue", "teal" for teal; a basic word counts here only as
        the whole colour: "green" is exact for green, not for forest green);
+    1b. the one place within SAME_DISTANCE of it, even alone ("lavender" for lilac: one colour, two names),
+       and for a basic colour the one place whose colour names it when no other is clearly of it ("green"
+       for mint green beside teal);
     2. the nearest by CIEDE2000 when within GROUND_DISTANCE and no other is within TIE_MARGIN of it, or
        within LEAD_DISTANCE, sharing ASK_AFFINITY of its basic colour, with every other CLEAR_LEAD farther;
     3. the place whose colour shares most of the basic colour said (`affinity`), at least GROUND_AFFINITY
@@ -332,6 +336,12 @@ def choose(name: str, word: str, shades: Mapping[str, tuple[str, ...]], words: M
     by_gap = sorted(gaps, key=lambda r: (gaps[r], r))
     nearest = by_gap[0]
     named = not confirm or nearest_family(name) is not None  # alone, only a colour clearly of one basic colour
+    if (gaps[nearest] <= SAME_DISTANCE and not _other_basic(name, shades[nearest])
+            and all(gaps[r] > gaps[nearest] + TIE_MARGIN for r in by_gap[1:])):
+        return Choice(frozenset({nearest}))  # "lavender" for the lilac room: one colour by two names
+    if (name in BASIC_COLOURS and len(by_name := _named_shades(name, shades)) == 1
+            and all(shared[r] < SET_AFFINITY for r in shades if r not in by_name)):
+        return Choice(by_name)  # "green" for mint green beside teal (green 0.72): the shade named green
     sure = named and (not confirm or shared[nearest] >= CONFIRM_AFFINITY) and not (name in BASIC_COLOURS and any(
         shared[r] > shared[nearest] - AFFINITY_LEAD for r in by_gap[1:]))  # "green": every green place alike
     if (sure and gaps[nearest] <= GROUND_DISTANCE and not _other_basic(name, shades[nearest])
@@ -352,12 +362,17 @@ def choose(name: str, word: str, shades: Mapping[str, tuple[str, ...]], words: M
     return Choice(near, soft=True)
 
 
+def _named_shades(name: str, shades: Mapping[str, tuple[str, ...]]) -> frozenset[str]:
+    """The places whose colour names the basic colour said ("sky blue", "navy blue" for "blue")."""
+    basic = family(name)
+    return frozenset(r for r, said in shades.items() if any(family(shade) == basic for shade in said))
+
+
 def _as_well_as_the_best(name: str, members: Iterable[str], exact: frozenset[str],
                          shades: Mapping[str, tuple[str, ...]], gaps: Mapping[str, float]) -> frozenset[str]:
     """The members of a colour set that match about as well as the best: a colour voted into the colour said
     ("lilac" is mostly purple by the survey, 40 away from purple) does not join places that record it."""
-    basic = family(name) if name in BASIC_COLOURS else None
-    named = {r for r in members if r in exact or (basic is not None and any(family(s) == basic for s in shades[r]))}
+    named = exact | (_named_shades(name, shades) & frozenset(members) if name in BASIC_COLOURS else frozenset())
     if not named:
         return frozenset(members)
     return frozenset(r for r in members if r in named or gaps[r] <= GROUND_DISTANCE)

@@ -31,6 +31,8 @@ from clarinav.language.grounding.vocabulary import (
     OWNERSHIP_VERBS,
     PLACE_NOUNS,
     SELF_POSSESSIVE,
+    RELATIVE_SIZE,
+    SIZE_RANK,
     SIZE_WORD,
     START_HEADS,
     START_WORDS,
@@ -167,7 +169,10 @@ def select(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str], s
     category = index.category(head, alone=not modifiers)
     candidates, failed, vague, soft, ignored = category, False, False, False, 0
     generic = len(head) == 1 and is_generic(head[0])
+    relative = [word for word in modifiers if word in RELATIVE_SIZE]
     for word in sorted(modifiers, key=_is_colour):  # a colour chooses among what the other words leave
+        if word in relative:
+            continue  # "the larger bathroom upstairs": compared among what the other words leave, below
         if word in VAGUE_MODIFIERS:
             vague = True
             continue
@@ -183,6 +188,12 @@ def select(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str], s
         candidates = candidates & fits
         failed = failed or not fits
         soft = soft or (found is not None and found.soft)
+    for word in relative:  # compared when two or more places are left to compare, else said of the place itself
+        compared = _compared(index, word, candidates)
+        if len(compared) < len(candidates):
+            candidates = compared
+        elif (fits := holders(index, word, candidates)) is not None:
+            candidates = candidates & fits
     failed = failed or (bool(category) and not candidates)  # each word fits some place, none fits all
     matched = len(modifiers) - ignored
     specific = not generic
@@ -194,9 +205,27 @@ def select(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str], s
                      soft=soft and not failed)
 
 
+def _compared(index: WorldIndex, word: str, among: frozenset[str]) -> frozenset[str]:
+    """The places of `among` a comparative or superlative picks ("larger": the largest recorded size), or
+    `among` itself when some of them have no size or all have the same."""
+    sizes = {r: SIZE_RANK.get(index.by_id[r].size or "", -1) for r in among}
+    if len(among) < 2 or min(sizes.values(), default=-1) < 0 or len(set(sizes.values())) < 2:
+        return among
+    best = (max if SIZE_RANK[RELATIVE_SIZE[word]] else min)(sizes.values())
+    return frozenset(r for r in among if sizes[r] == best)
+
+
 def _clause_filter(index: WorldIndex, phrase: Phrase, among: frozenset[str]) -> frozenset[str] | None:
     """The candidates a clause keeps: "that is (not) red", "that isn't the master bedroom", "with the chair",
-    "that belongs to the kids"; None when the clause says nothing the map records."""
+    "that belongs to the kids"; None when the clause says nothing the map records. Clauses joined by "and that"
+    each keep their own ("that is big and that belongs to Ana")."""
+    cuts = [k for k in range(1, len(phrase.clause) - 1) if phrase.clause[k].lower == "and"
+            and phrase.clause[k + 1].lower in ("that", "which", "who")]
+    if cuts:
+        parts = [phrase.clause[a + (a > 0):b] for a, b in zip([0, *cuts], [*cuts, len(phrase.clause)])]
+        kept = [_clause_filter(index, replace(phrase, clause=part), among) for part in parts]
+        said = [k for k in kept if k is not None]
+        return frozenset.intersection(*said) if said else None
     said = phrase.clause[0].lower == "with" or any(t.lower.startswith(_GIVEN_TO) for t in phrase.clause)
     if said or any(t.lower.startswith(OWNERSHIP_VERBS) for t in phrase.clause):
         owners = [
@@ -479,13 +508,14 @@ def _read_label(index: WorldIndex, phrase: Phrase, exact: tuple[str, ...], words
 
 
 def shared_plural_name(index: WorldIndex, tokens: Sequence[Token], phrase: Phrase, candidates: Sequence[str]) -> bool:
-    """ "the lavatories" beside "Lavatories A" and "Lavatories B": a plural word that several names hold, said
-    with "the" and nothing else. To go there it is one of them (ask); to avoid, it is all of them."""
+    """ "the lavatories" beside "Lavatories A" and "Lavatories B": a plural word that names a series of places
+    told apart only by a letter or number, said with "the" and nothing else. To go there it is one of them
+    (ask); to avoid, it is all of them."""
     last = tokens[phrase.head_stop - 1] if phrase.head_stop else None
     return (
         last is not None and phrase.quantifier == "definite" and last.plural and last.lower in index.plural_names
         and len(candidates) > 1 and phrase.words == (last.norm,)
-        and all(any(last.norm in label for label in index.by_id[r].labels) for r in candidates)
+        and set(candidates) <= index.numbered.get((last.norm,), frozenset())  # "the Walgreens" are no series
     )
 
 

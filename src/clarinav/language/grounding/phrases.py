@@ -185,6 +185,14 @@ class Phrase:
             object.__setattr__(self, "head_stop", self.stop)
 
 
+def _another_clause(tokens: list[Token], end: int) -> bool:
+    """ "... and that belongs to Ana", "... and which is upstairs": a second describing clause of one place."""
+    return (end + 1 < len(tokens) and tokens[end].lower == "and" and not tokens[end].boundary_before
+            and tokens[end + 1].lower in ("that", "which", "who") and clause_starts(tokens, end + 1) and (
+                relative_copula(tokens, end + 1) is not None
+                or any(t.lower.startswith(OWNERSHIP_VERBS) for t in tokens[end + 1 : end + 5])))
+
+
 def _prefix(tokens: list[Token], i: int) -> tuple[str, int]:
     """(quantifier kind, index after it): 'definite', 'indefinite', 'universal', 'self', 'any', 'collective'
     (partitives "one of the", "all of the") or 'bare'."""
@@ -414,16 +422,24 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
     located: tuple[str, ...] = ()
     described: tuple[str, ...] = ()
     while True:  # "the restroom in the east wing on the second floor", "the meeting room in navy blue upstairs"
-        more, also = attribute_end(index, tokens, end)
-        if not also:
-            more, colour = described_end(tokens, end)
-            if not colour:
+        at = end
+        joined = (described or located) and at + 1 < len(tokens) and tokens[at].lower == "and" and not tokens[
+            at].boundary_before  # "the kitchen on the first floor and painted brown": one description
+        for start in ((at, at + 1) if joined else (at,)):
+            more, also = attribute_end(index, tokens, start)
+            colour: tuple[str, ...] = ()
+            if not also:
+                more, colour = described_end(tokens, start)
+            if also or colour:
                 break
-            described = (*described, *colour)
+        if not also and not colour:
+            break
+        described = (*described, *colour)
         end, located = more, (*located, *also)
-    if (described or located) and end + 1 < len(tokens) and tokens[end].lower == "and" and not tokens[
-            end].boundary_before and clause_starts(tokens, end + 1) and relative_copula(tokens, end + 1) is not None:
-        end += 1  # "the room painted brown and that is big": one description
+    if (described or located) and (_another_clause(tokens, end) or (
+            end + 1 < len(tokens) and tokens[end].lower == "and" and not tokens[end].boundary_before
+            and clause_starts(tokens, end + 1) and relative_copula(tokens, end + 1) is not None)):
+        end += 1  # "the room painted brown and that is big", "... green and that belongs to Tom": one description
     end, side = side_end(tokens, end)
     end, favourite = favourite_attribute_end(tokens, end)
     owner = (*described, *owner, *located, *side)
@@ -442,6 +458,9 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
     elif not one_region and (clause_starts(tokens, end) or chosen):
         stop = clause_end(index, tokens, end)
         clause, end = tuple(tokens[end:stop]), stop
+        while _another_clause(tokens, end):  # "the kitchen that is big and that belongs to Ana": both describe it
+            stop = clause_end(index, tokens, end + 1)
+            clause, end = (*clause, *tokens[end:stop]), stop
         joined = end < len(tokens) and tokens[end].lower == "and" and not tokens[end].boundary_before
         more, colour = described_end(tokens, end + joined)  # "the den that is small (and) painted cream"
         if colour:

@@ -120,6 +120,10 @@ SIZE_SYNONYMS = {
     "medium": frozenset({"medium", "mid", "middle", "average", "midsize", "midsized", "moderate"}),
 }
 SIZE_WORD = {word: canon for canon, words in SIZE_SYNONYMS.items() for word in words}
+# Comparatives and superlatives compare the places said: "the larger bathroom upstairs" is the bigger of the
+# bathrooms there even when it is recorded as medium.
+SIZE_RANK = {"small": 0, "medium": 1, "large": 2}
+RELATIVE_SIZE = {word: SIZE_WORD[word] for word in SIZE_WORD if word.endswith(("er", "est"))}
 
 # Modifiers that hinge on what the robot cannot judge: they keep a reference open instead of narrowing it.
 VAGUE_MODIFIERS = frozenset({
