@@ -13,6 +13,8 @@ from collections import defaultdict
 from collections.abc import Iterator
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parents[1]
 SOURCE = ROOT / "src"
 PAGE = ROOT / "docs" / "architecture.md"
@@ -163,30 +165,86 @@ def test_base_modules_import_no_package():
 
 
 # Where formula text may be read back into a formula: the edges, where text comes from outside (files, stored
-# states, the command line and the API, LLM answers). Everywhere else formulas are `clarinav.ltl` objects.
+# states, the command line and the API, LLM answers), and Spot, which reads formulas as text. Everywhere else
+# formulas are `clarinav.ltl` objects.
 FORMULA_TEXT_EDGES = {
-    "clarinav.planning.spec": "resolve_formula: --ltl of `clarinav plan` and formulas given to the API as text",
+    "clarinav.planning.spec": "resolve_formula: --ltl of `clarinav plan`, formulas given to the API as text, and "
+                              "a stored plan's formula (ros.export of a plan read back from the server's store)",
     "clarinav.dialog.session": "a stored dialog state (JSON) holds its task as text",
     "clarinav.dialog.scenarios": "data/dialogs.jsonl states the expected formulas as text",
     "clarinav.language.translate.corpus": "the data sets' formulas (CleanUp, Drone, data/instructions.jsonl)",
     "clarinav.language.translate.llm": "an LLM's answer",
+    "clarinav.language.translate.mission_training": "Spot compares two formulas up to the order of & and | "
+                                                    "(spot.formula of their to_spot text), at training time",
 }
+# What reads formula text: clarinav.ltl's `parse` (the function, or the module's functions) and Spot's `formula`.
+_LTL_PARSE = {("clarinav.ltl", "parse"), ("clarinav.ltl.parse", "parse"), ("clarinav.ltl.parse", "_parse_lark"),
+              ("clarinav.ltl.parse", "_parse_cleanup"), ("spot", "formula")}
 
 
-def _formula_parsers(module: str) -> list[int]:
-    """Lines of `module` that call `clarinav.ltl.parse` (under any name it was imported as)."""
-    tree = ast.parse(MODULES[module].read_text(encoding="utf-8"))
-    names = {alias.asname or alias.name for node in ast.walk(tree) if isinstance(node, ast.ImportFrom)
-             and node.module in ("clarinav.ltl", "clarinav.ltl.parse") for alias in node.names
-             if alias.name == "parse"}
-    return [node.lineno for node in ast.walk(tree) if isinstance(node, ast.Call)
-            and isinstance(node.func, ast.Name) and node.func.id in names]
+def _formula_parsers(module: str, source: str | None = None) -> list[int]:
+    """Lines of `module` that call a reader of formula text, however it was imported: `from clarinav.ltl import
+    parse as p` (absolute or relative), `from clarinav import ltl` then `ltl.parse(...)`, `import clarinav.ltl`
+    then `clarinav.ltl.parse(...)`, `import spot` then `spot.formula(...)`."""
+    tree = ast.parse(MODULES[module].read_text(encoding="utf-8") if source is None else source)
+    functions: set[str] = set()          # local names of a reader
+    holders: dict[str, str] = {}         # local name -> the module it is ("clarinav.ltl", "spot")
+    package = module.split(".") if module in MODULES and MODULES[module].name == "__init__.py" \
+        else module.split(".")[:-1]
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            for alias in node.names:
+                if alias.asname:
+                    holders[alias.asname] = alias.name
+                else:
+                    holders[alias.name.split(".")[0]] = alias.name.split(".")[0]
+        elif isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level:
+                base = ".".join(package[:len(package) - node.level + 1] + ([node.module] if node.module else []))
+            for alias in node.names:
+                local = alias.asname or alias.name
+                if (base, alias.name) in _LTL_PARSE:
+                    functions.add(local)
+                elif f"{base}.{alias.name}" in {m for m, _ in _LTL_PARSE}:
+                    holders[local] = f"{base}.{alias.name}"
+
+    def dotted(node: ast.expr) -> str | None:
+        if isinstance(node, ast.Name):
+            return holders.get(node.id)
+        if isinstance(node, ast.Attribute):
+            inner = dotted(node.value)
+            return None if inner is None else f"{inner}.{node.attr}"
+        return None
+
+    lines = []
+    for node in ast.walk(tree):
+        if not isinstance(node, ast.Call):
+            continue
+        func = node.func
+        if isinstance(func, ast.Name) and func.id in functions:
+            lines.append(node.lineno)
+        elif isinstance(func, ast.Attribute) and (dotted(func.value), func.attr) in _LTL_PARSE:
+            lines.append(node.lineno)
+    return lines
+
+
+def test_the_formula_reader_finder_sees_every_way_of_calling_them():
+    ways = ["from clarinav.ltl import parse as read\nread(x)", "from ...ltl import parse\nparse(x)",
+            "from clarinav import ltl\nltl.parse(x)", "import clarinav.ltl\nclarinav.ltl.parse(x)",
+            "import clarinav.ltl as L\nL.parse(x)", "from clarinav.ltl.parse import _parse_lark\n_parse_lark(x, 's')",
+            "import spot\nspot.formula(x)", "from spot import formula\nformula(x)"]
+    for way in ways:
+        assert _formula_parsers("clarinav.language.translate.embedded", way) == [2], way
+    assert _formula_parsers("clarinav.language.translate.embedded", "from clarinav.ltl import to_spot\n"
+                            "parse = str\nparse(to_spot(x))") == []
 
 
 def test_formula_text_is_parsed_only_at_the_edges():
     parsing = {module: lines for module in MODULES if not module.startswith("clarinav.ltl")
                and (lines := _formula_parsers(module))}
     assert set(parsing) <= set(FORMULA_TEXT_EDGES), {m: parsing[m] for m in set(parsing) - set(FORMULA_TEXT_EDGES)}
+    assert set(FORMULA_TEXT_EDGES) <= set(parsing), f"edges that no longer parse: {set(FORMULA_TEXT_EDGES) - set(parsing)}"
 
 
 # Folders of tests/ that test no one package: whole-system acceptance, the docs' code blocks, the built wheel.
@@ -199,3 +257,112 @@ def test_tests_mirror_the_package_tree():
     folders = {".".join(d.relative_to(tests).parts) for d in tests.rglob("*") if d.is_dir() and any(d.glob("test_*.py"))}
     strays = {f for f in folders if f.split(".")[0] not in CROSS_CUTTING_TESTS and f not in packages}
     assert strays == set(), f"test folders that name no package of src/clarinav: {sorted(strays)}"
+
+
+# ---- the walk of an instruction, watched call by call -----------------------------------------------------------
+# `clarinav chat` from the first line to the plan, with the default translator: every call of a clarinav function is
+# seen (`sys.setprofile`), so the page's diagram is checked on what runs, not on what is imported.
+WALKS = {
+    "office": ["Go to the meeting room and then come back to the lobby", "the big one"],
+    "paper": ["Go to the room, then my favourite room, and avoid the blue room", "the green one", "the red room"],
+}
+# Lower modules that run a function handed to them by a higher one (results kept per world): those calls go up
+# the layers by design and are not edges of the walk.
+CALLBACK_RUNNERS = {("clarinav/world/derived.py", "remembered"), ("clarinav/planning/memo.py", "get")}
+
+
+def _unit(filename: str) -> str | None:
+    """The part of clarinav a source file belongs to: its package, and for `language` its subpackage."""
+    if f"{SOURCE}/clarinav/" not in filename:
+        return None
+    parts = Path(filename).relative_to(SOURCE / "clarinav").with_suffix("").parts
+    parts = parts[:-1] if parts[-1] == "__init__" else parts
+    return ".".join(parts[:2] if parts[:1] == ("language",) else parts[:1]) or "clarinav"
+
+
+class _Watch:
+    """Cross-unit calls, and the calls of the functions a turn must run once (by the text they were given)."""
+
+    COUNTED = {("language/grounding/ground.py", "ground"), ("dialog/issues.py", "clarification_issues"),
+               ("dialog/issues.py", "preference_issues"), ("language/translate/__init__.py", "translate"),
+               ("language/verbalize.py", "verbalize"), ("planning/planner.py", "plan"), ("ltl/parse.py", "parse")}
+
+    def __init__(self) -> None:
+        self.edges: dict[str, set[str]] = defaultdict(set)
+        self.entered: list[str] = []
+        self.calls: dict[str, list[str]] = defaultdict(list)
+
+    def __call__(self, frame, event, _arg) -> None:  # noqa: ANN001 - the sys.setprofile signature
+        if event != "call":
+            return
+        code = frame.f_code
+        callee = _unit(code.co_filename)
+        if callee is None:
+            return
+        if callee not in self.entered:
+            self.entered.append(callee)
+        where = code.co_filename.split("/clarinav/", 1)[1]
+        if (where, code.co_name) in self.COUNTED:
+            said = frame.f_locals.get("text", frame.f_locals.get("grounding"))
+            self.calls[code.co_name].append(getattr(said, "text", said) if said is not None else "")
+        caller = frame.f_back
+        while caller is not None and _unit(caller.f_code.co_filename) is None:
+            caller = caller.f_back
+        if caller is None or (f"clarinav/{caller.f_code.co_filename.split('/clarinav/', 1)[1]}",
+                              caller.f_code.co_name) in CALLBACK_RUNNERS:
+            return
+        source = _unit(caller.f_code.co_filename)
+        if source != callee:
+            self.edges[source].add(callee)
+
+
+def _chat(world: str, user: str, memory: Path, watch: _Watch | None = None) -> None:
+    import io
+    import sys
+
+    from clarinav.cli.main import main
+    from clarinav.resources import find_world
+
+    stdin = sys.stdin
+    sys.stdin = io.StringIO("\n".join(WALKS[world]) + "\n")
+    try:
+        sys.setprofile(watch)
+        code = main(["chat", "--world", str(find_world(world)), "--user", user, "--yes", "--memory", str(memory)])
+    finally:
+        sys.setprofile(None)
+        sys.stdin = stdin
+    assert code == 0
+
+
+@pytest.mark.parametrize("world", sorted(WALKS))
+def test_a_walk_from_chat_to_the_plan_visits_each_part_once_in_one_direction(world, tmp_path, capsys):
+    """One errand with a clarifying question (and on `paper` a preference question) through `clarinav chat`: each
+    version of the text is grounded once and its issues derived once, the translator, the read-back and the planner
+    run once, no formula text is parsed, the ambiguity detector is never entered, and the calls between the parts
+    of clarinav go one way only (no circle; each allowed by the page's table)."""
+    _chat(world, "warm-up", tmp_path / "memory.sqlite3")   # models loaded, caches filled: the walk is a warm turn
+    watch = _Watch()
+    _chat(world, "walker", tmp_path / "memory.sqlite3", watch)
+    transcript = capsys.readouterr().out
+    assert "Here is my plan" in transcript, transcript
+
+    grounded = watch.calls["ground"]
+    assert len(grounded) == len(set(grounded)) >= len(WALKS[world]), grounded
+    for check in ("clarification_issues", "preference_issues"):
+        assert sorted(watch.calls[check]) == sorted(set(watch.calls[check])), (check, watch.calls[check])
+        assert set(watch.calls[check]) <= set(grounded)
+    assert [len(watch.calls[name]) for name in ("translate", "verbalize", "plan")] == [1, 1, 1], dict(watch.calls)
+    assert watch.calls["translate"][0] in grounded   # the translator read the one grounding of its text
+    assert watch.calls["parse"] == []
+    assert "language.ambiguity" not in watch.entered
+
+    assert _circles({unit: watch.edges.get(unit, set()) for unit in watch.entered}) == []
+    allowed = _table()
+    upward = {f"{source} -> {target}" for source, targets in watch.edges.items() for target in targets
+              if (package := _package(f"clarinav.{source}")) not in BASE | {"clarinav", "cli"}
+              and allowed[package] is not None and _package(f"clarinav.{target}") not in
+              {package, "clarinav", *BASE, *allowed[package]}}
+    assert upward == set()
+    order = [unit for unit in watch.entered if unit.split(".")[0] in ("dialog", "language", "planning")]
+    assert order.index("dialog") < order.index("language.grounding") < order.index("language.translate") \
+        < order.index("planning"), order

@@ -18,26 +18,51 @@ def free_port() -> int:
         return sock.getsockname()[1]
 
 
+# The server answers /health once its lifespan has loaded the translator and warmed its caches (seconds when the
+# models are cached). Training them is not part of that: `trained_models` does it first, in this process.
+HEALTH_WAIT_S = 120
+
+
+@pytest.fixture(scope="module")
+def trained_models():
+    """Train (or load from the user cache) the models the server loads at start-up, before any server starts:
+    they are cached by a hash of their data and code, so after a change of either the first server would spend
+    its /health wait training them, for minutes when the machine is busy."""
+    from clarinav.language.translate import default_translator
+
+    default_translator().load()
+
+
+def _log_tail(path, lines: int = 20) -> str:
+    text = path.read_text(encoding="utf-8", errors="replace") if path.exists() else ""
+    return "\n".join(text.splitlines()[-lines:]) or "(empty)"
+
+
 @pytest.fixture
-def server(tmp_path):
+def server(tmp_path, trained_models):
     import httpx
 
     port = free_port()
     env = {**os.environ, "CLARINAV_DATABASE_URL": str(tmp_path / "server.sqlite3"), "CLARINAV_WORLDS": str(WORLDS)}
-    process = subprocess.Popen([str(CLARINAV), "serve", "--host", "127.0.0.1", "--port", str(port)], env=env,
-                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    log = tmp_path / "serve.log"
+    with log.open("w", encoding="utf-8") as output:   # a file, not a pipe nobody reads: a full pipe blocks the server
+        process = subprocess.Popen([str(CLARINAV), "serve", "--host", "127.0.0.1", "--port", str(port)], env=env,
+                                   stdout=output, stderr=subprocess.STDOUT, text=True)
     base = f"http://127.0.0.1:{port}"
     try:
-        deadline = time.monotonic() + 60
-        while time.monotonic() < deadline:
+        started = time.monotonic()
+        while True:
             try:
                 if httpx.get(f"{base}/health", timeout=1).status_code == 200:
                     break
             except httpx.HTTPError:
                 time.sleep(0.3)
-            assert process.poll() is None, process.stderr.read()
-        else:
-            pytest.fail("server did not answer /health within 60 s")
+            if process.poll() is not None:
+                pytest.fail(f"clarinav serve exited with {process.returncode} before answering /health; "
+                            f"its log ends:\n{_log_tail(log)}")
+            if time.monotonic() - started > HEALTH_WAIT_S:
+                pytest.fail(f"clarinav serve did not answer /health within {HEALTH_WAIT_S} s with its models "
+                            f"cached (load average {os.getloadavg()[0]:.1f}); its log ends:\n{_log_tail(log)}")
         yield base, env, tmp_path / "server.sqlite3"
     finally:
         process.terminate()

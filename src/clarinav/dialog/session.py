@@ -28,7 +28,7 @@ from clarinav.dialog.references import follow_up, name_of, places_in_words, reca
 from clarinav.dialog.understanding import Detector, Reader, Understanding
 from clarinav.dialog.wording import clarify_question, embedded_rewrite, preference_question
 from clarinav.errors import InputError
-from clarinav.language.text import tokenize
+from clarinav.language.text import clean_instruction, tokenize
 from clarinav.memory import PreferenceStore
 from clarinav.timing import phase
 from clarinav.world import World
@@ -437,8 +437,6 @@ class DialogSession:
 
     # ---- waiting states ---------------------------------------------------------------------------------
     def _on_instruction(self, text: str) -> None:
-        from clarinav.language.ambiguity import clean_instruction
-
         try:
             cleaned = clean_instruction(text)
         except InputError as error:

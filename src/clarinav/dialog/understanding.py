@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from collections import OrderedDict
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Protocol
+from typing import TYPE_CHECKING, Any, Protocol
 
 from clarinav.dialog.issues import Issue, avoided_regions, clarification_issues, preference_issues
 from clarinav.timing import phase
@@ -51,11 +51,12 @@ class Understanding:
 
 
 class Reader:
-    """Grounds each text once per session object and derives its issues from the robot's place."""
+    """Grounds each text once per session object and derives its issues once per place of the robot."""
 
     def __init__(self, world: World) -> None:
         self.world = world
         self._groundings: OrderedDict[str, Grounding] = OrderedDict()
+        self._understood: OrderedDict[tuple[str, str | None], Understanding] = OrderedDict()
 
     def ground(self, text: str) -> Grounding:
         from clarinav.language import ground
@@ -64,14 +65,19 @@ class Reader:
         if found is None:
             with phase("ground"):
                 found = self._groundings[text] = ground(text, self.world)
-            while len(self._groundings) > REMEMBERED_VERSIONS:
-                self._groundings.popitem(last=False)
+            _bound(self._groundings)
         return found
 
     def understand(self, text: str, origin: str | None = None) -> Understanding:
-        grounding = self.ground(text)
-        return Understanding(text, grounding, tuple(clarification_issues(grounding, self.world, origin)),
-                             tuple(preference_issues(grounding, self.world, origin)))
+        """The text's grounding and issues as seen from region `origin` (each state of an errand reads them)."""
+        found = self._understood.get((text, origin))
+        if found is None:
+            grounding = self.ground(text)
+            found = self._understood[text, origin] = Understanding(
+                text, grounding, tuple(clarification_issues(grounding, self.world, origin)),
+                tuple(preference_issues(grounding, self.world, origin)))
+            _bound(self._understood)
+        return found
 
     def likelihood(self, detector: Detector, text: str) -> float:
         """The detector's ambiguity likelihood of this version of the text, from its one grounding."""
@@ -87,3 +93,9 @@ class Reader:
 
         with phase("translate"):
             return translate(understanding.text, self.world, translator=translator, grounding=understanding.grounding)
+
+
+def _bound(remembered: OrderedDict[Any, Any]) -> None:
+    """Keep the `REMEMBERED_VERSIONS` latest entries."""
+    while len(remembered) > REMEMBERED_VERSIONS:
+        remembered.popitem(last=False)

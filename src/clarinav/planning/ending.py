@@ -13,14 +13,12 @@ which a 10,000-region map could not afford.
 
 from __future__ import annotations
 
-import weakref
-
 import numpy as np
 
 from clarinav.world import World
+from clarinav.world.derived import per_world
 
 END_DEPTH = 0.75
-_PADDED: weakref.WeakKeyDictionary[World, tuple[np.ndarray, ...]] = weakref.WeakKeyDictionary()
 
 
 def end_points(world: World, regions: np.ndarray, arrivals: np.ndarray) -> np.ndarray:
@@ -43,12 +41,11 @@ def end_point(world: World, region: str, arrival) -> tuple[float, float]:
     return float(point[0]), float(point[1])
 
 
+@per_world
 def _padded(world: World) -> tuple[np.ndarray, ...]:
     """Every region's half-spaces padded into one array (`World.halfspace_table`), the centroids and their
     depths; kept per world."""
-    if world not in _PADDED:
-        normals, offsets = world.halfspace_table
-        centres = np.array([r.center for r in world.regions], dtype=float)
-        depth = np.min(offsets - np.einsum("rmk,rk->rm", normals, centres), axis=1)
-        _PADDED[world] = (normals, offsets, centres, depth)
-    return _PADDED[world]
+    normals, offsets = world.halfspace_table
+    centres = np.array([r.center for r in world.regions], dtype=float)
+    depth = np.min(offsets - np.einsum("rmk,rk->rm", normals, centres), axis=1)
+    return normals, offsets, centres, depth

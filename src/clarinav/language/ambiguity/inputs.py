@@ -1,4 +1,5 @@
-"""Checks on an instruction before analysis: clear answers for empty, huge, binary or non-English input.
+"""Checks on an instruction before analysis: clear answers for empty, huge, binary or non-English input (the
+first three in `clarinav.language.text.instruction`, shared with the dialog; whether it reads as English here).
 
 Words are the said words of the one tokenizer (`clarinav.language.text`), the instruction's and the map's
 labels alike, so "don't" counts as "do not" here as everywhere else.
@@ -6,14 +7,11 @@ labels alike, so "don't" counts as "do not" here as everywhere else.
 
 from __future__ import annotations
 
-import unicodedata
 import weakref
 
-from clarinav.errors import InputError
-from clarinav.language.text import tokenize
+from clarinav.language.text import MAX_CHARACTERS, clean_instruction, tokenize
 from clarinav.world import World
 
-MAX_CHARACTERS = 2000
 ENGLISH_HINTS = frozenset({
     "a", "an", "the", "to", "go", "head", "visit", "room", "rooms", "and", "then", "avoid", "never", "always",
     "first", "after", "before", "via", "through", "by", "pass", "into", "in", "of", "at", "from", "back",
@@ -28,26 +26,6 @@ ENGLISH_HINTS = frozenset({
     "deliver", "don", "do", "not", "no", "stations", "station", "floor",
 })
 ENGLISH_SHARE = 0.25
-
-
-def clean_instruction(text: str) -> str:
-    """The instruction with control characters replaced by spaces (offsets stay valid), surrounding space kept.
-
-    Raises InputError for text that cannot be an instruction: empty, longer than MAX_CHARACTERS, or
-    written in a non-Latin script (clarinav understands English only).
-    """
-    if len(text) > MAX_CHARACTERS:
-        raise InputError(f"the instruction is {len(text)} characters long; the limit is {MAX_CHARACTERS}")
-    cleaned = "".join(" " if unicodedata.category(ch) in ("Cc", "Cf", "Cs", "Co", "Cn") else ch for ch in text)
-    if not cleaned.strip():
-        raise InputError("the instruction is empty")
-    letters = [ch for ch in cleaned if ch.isalpha()]
-    if not letters:
-        raise InputError("the instruction has no words")
-    latin = sum(1 for ch in letters if "LATIN" in unicodedata.name(ch, ""))
-    if latin < 0.5 * len(letters):
-        raise InputError("clarinav understands instructions in English only")
-    return cleaned
 
 
 def looks_english(text: str, map_words: frozenset[str] = frozenset()) -> bool:

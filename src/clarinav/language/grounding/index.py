@@ -3,14 +3,13 @@
 Every region contributes its name, aliases and id (as words) as exact labels, every contiguous part of those
 labels and of its `type` attribute as a category phrase ("meeting room" names both meeting rooms), and the
 words of all labels and attribute values as descriptors a modifier can test ("big", "blue", "ana", "a").
-The index is cached per World object (a WeakKeyDictionary: worlds are immutable and compared by identity), so
+The index is cached per World object (`world.derived.per_world`: worlds are immutable and compared by identity), so
 grounding a sentence costs only dictionary look-ups.
 """
 
 from __future__ import annotations
 
 import re
-import weakref
 from collections import defaultdict
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, replace
@@ -43,6 +42,7 @@ from clarinav.language.grounding.vocabulary import (
     UPPER_LEVEL_WORDS,
 )
 from clarinav.world import Place, World
+from clarinav.world.derived import per_world
 
 COLOUR_KEYS = ("color", "colour")
 STEM = 4  # letters two words must share to be of one stem ("dent-ist", "dent-al")
@@ -617,12 +617,7 @@ class WorldIndex:
         return replace(token, norm=fixed, corrected=True)
 
 
-_CACHE: weakref.WeakKeyDictionary[World, WorldIndex] = weakref.WeakKeyDictionary()
-
-
+@per_world
 def index_of(world: World) -> WorldIndex:
     """The (cached) index of `world`."""
-    found = _CACHE.get(world)
-    if found is None:
-        found = _CACHE[world] = WorldIndex(world)
-    return found
+    return WorldIndex(world)

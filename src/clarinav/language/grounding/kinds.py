@@ -30,7 +30,6 @@ resort for phrases the lexicon does not know (`synonyms.similar`, asked about on
 from __future__ import annotations
 
 import re
-import weakref
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from functools import lru_cache
@@ -43,6 +42,7 @@ from clarinav.language.grounding.index import WorldIndex, is_designator
 from clarinav.language.text import Token, phrase_words
 from clarinav.language.grounding.vocabulary import COMMON_WORDS, NON_PLACE_NOUNS, STOP_WORDS, VAGUE_MODIFIERS
 from clarinav.world import World
+from clarinav.world.derived import per_world
 
 if TYPE_CHECKING:
     from clarinav.language.grounding.matching import Reading
@@ -368,15 +368,10 @@ def _listify(value: object) -> tuple[object, ...]:
     return tuple(value) if isinstance(value, tuple | list) else (value,)
 
 
-_EVIDENCE: weakref.WeakKeyDictionary[World, Evidence] = weakref.WeakKeyDictionary()
-
-
+@per_world
 def evidence(world: World) -> Evidence:
     """The kind evidence of `world`'s regions, computed once per world."""
-    found = _EVIDENCE.get(world)
-    if found is None:
-        found = _EVIDENCE[world] = _evidence(world)
-    return found
+    return _evidence(world)
 
 
 @dataclass(frozen=True)

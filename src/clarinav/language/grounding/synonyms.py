@@ -15,7 +15,6 @@ unknown, as before.
 
 from __future__ import annotations
 
-import weakref
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -25,6 +24,7 @@ from clarinav.language.grounding.index import TYPE_KEYS, WorldIndex
 from clarinav.language.text import phrase_words
 from clarinav.language.grounding.vocabulary import SYNONYM_GROUPS
 from clarinav.world import World
+from clarinav.world.derived import per_world
 
 GROUND_SIMILARITY = 0.85
 ASK_SIMILARITY = 0.60
@@ -98,7 +98,7 @@ class _RegionTexts:
         return self._vectors
 
 
-_TEXTS: weakref.WeakKeyDictionary[World, _RegionTexts] = weakref.WeakKeyDictionary()
+_texts = per_world(_RegionTexts)
 
 
 def similar(index: WorldIndex, phrase: str, among: frozenset[str] | None = None) -> Match | None:
@@ -106,9 +106,7 @@ def similar(index: WorldIndex, phrase: str, among: frozenset[str] | None = None)
     embedder = _embedder()
     if embedder is None or not phrase.strip():
         return None
-    texts = _TEXTS.get(index.world)
-    if texts is None:
-        texts = _TEXTS[index.world] = _RegionTexts(index.world)
+    texts = _texts(index.world)
     scores = texts.vectors(embedder) @ embedder.embed([phrase])[0]
     best: dict[str, float] = {}
     for owner, score in zip(texts.owners, scores.tolist()):

@@ -12,6 +12,8 @@ Every component that reads words goes through this package, so that "isn't" and 
   words), from one contraction table;
 - `negation`: the one negation vocabulary and reader (`negation_at`, `has_negation`, `negates_description`,
   the word tuples the translator's regexes are built from with `alternation`);
+- `instruction`: what can be an instruction at all (`clean_instruction`: not empty, not huge, Latin
+  script), checked where text enters;
 - `replies`: the one yes/no vocabulary (`read_yes_no`), used by the dialog and by grounding's answers;
 - spelling: `SPELLING`, `american`, `british` from `clarinav.spelling`, the one British -> American table
   (it lives below every package so that preference keys in `clarinav.memory` compare words by it too).
@@ -21,6 +23,7 @@ Plain tables and a regex are enough: the words are closed classes of English, sm
 
 from __future__ import annotations
 
+from clarinav.language.text.instruction import MAX_CHARACTERS, clean_instruction
 from clarinav.language.text.negation import (
     CONDITION_OPENERS,
     CORRELATIVE_NEGATORS,
@@ -56,9 +59,9 @@ from clarinav.spelling import SPELLING, american, british
 
 __all__ = [
     "COLOUR_FORMS", "CONDITION_OPENERS", "CORRELATIVE_NEGATORS", "DESCRIPTION_NEGATIONS",
-    "DESCRIPTION_NEGATION_PAIRS", "IRREGULAR_SINGULARS", "NEGATED_AUXILIARIES", "NEGATING_DETERMINER",
+    "DESCRIPTION_NEGATION_PAIRS", "IRREGULAR_SINGULARS", "MAX_CHARACTERS", "NEGATED_AUXILIARIES", "NEGATING_DETERMINER",
     "NEGATION_CUES", "NEGATION_PAIRS", "NEGATION_WORDS", "NOT_WORDS", "NO_WORDS", "NUMBER_WORDS",
     "ORDINAL_ABBREVIATIONS", "SPELLING", "SPLIT_NEGATIONS", "Token", "VERB_NEGATORS", "WITHOUT", "YES_WORDS",
-    "alternation", "american", "british", "has_negation", "negates_description", "negation_at", "normalise_text",
+    "alternation", "american", "british", "clean_instruction", "has_negation", "negates_description", "negation_at", "normalise_text",
     "normalise_word", "phrase_words", "read_yes_no", "said_words", "singular", "tokenize", "without_accents",
 ]
