@@ -291,6 +291,7 @@ class _Watch:
         self.edges: dict[str, set[str]] = defaultdict(set)
         self.entered: list[str] = []
         self.calls: dict[str, list[str]] = defaultdict(list)
+        self.examples: dict[str, str] = {}     # edge -> the first call seen on it
 
     def __call__(self, frame, event, _arg) -> None:  # noqa: ANN001 - the sys.setprofile signature
         if event != "call":
@@ -312,25 +313,29 @@ class _Watch:
                               caller.f_code.co_name) in CALLBACK_RUNNERS:
             return
         source = _unit(caller.f_code.co_filename)
-        if source != callee:
+        if source != callee and callee not in self.edges[source]:
             self.edges[source].add(callee)
+            self.examples[f"{source} -> {callee}"] = f"{caller.f_code.co_qualname} -> {code.co_qualname}"
 
 
 def _chat(world: str, user: str, memory: Path, watch: _Watch | None = None) -> None:
+    import gc
     import io
     import sys
 
     from clarinav.cli.main import main
     from clarinav.resources import find_world
 
-    stdin = sys.stdin
+    stdin, hooks = sys.stdin, gc.callbacks[:]
     sys.stdin = io.StringIO("\n".join(WALKS[world]) + "\n")
+    gc.callbacks.clear()   # the interpreter calls these wherever a collection starts (a server's GC clock): not the walk
     try:
         sys.setprofile(watch)
         code = main(["chat", "--world", str(find_world(world)), "--user", user, "--yes", "--memory", str(memory)])
     finally:
         sys.setprofile(None)
         sys.stdin = stdin
+        gc.callbacks[:] = hooks
     assert code == 0
 
 
@@ -358,11 +363,11 @@ def test_a_walk_from_chat_to_the_plan_visits_each_part_once_in_one_direction(wor
 
     assert _circles({unit: watch.edges.get(unit, set()) for unit in watch.entered}) == []
     allowed = _table()
-    upward = {f"{source} -> {target}" for source, targets in watch.edges.items() for target in targets
+    upward = {f"{source} -> {target}": watch.examples[f"{source} -> {target}"] for source, targets in watch.edges.items() for target in targets
               if (package := _package(f"clarinav.{source}")) not in BASE | {"clarinav", "cli"}
               and allowed[package] is not None and _package(f"clarinav.{target}") not in
               {package, "clarinav", *BASE, *allowed[package]}}
-    assert upward == set()
+    assert upward == {}
     order = [unit for unit in watch.entered if unit.split(".")[0] in ("dialog", "language", "planning")]
     assert order.index("dialog") < order.index("language.grounding") < order.index("language.translate") \
         < order.index("planning"), order

@@ -145,7 +145,7 @@ def test_one_store_can_be_shared_by_threads(location):
 
 def test_region_id_rule_is_the_world_loaders():
     from clarinav.memory.store import REGION_ID as memory_rule
-    from clarinav.world.loader import REGION_ID as world_rule
+    from clarinav.world.model import REGION_ID as world_rule
 
     assert memory_rule.pattern == world_rule.pattern
 

@@ -29,7 +29,7 @@ from clarinav.memory.model import Preference
 MAX_NAME_LENGTH = 256
 MAX_UTTERANCE_LENGTH = 10_000
 REGION_ID = re.compile(r"^[a-z][a-z0-9_]*$")
-"""The world loader's rule for region ids, repeated so that importing the memory does not import shapely."""
+"""The world model's rule for region ids (`world.model.REGION_ID`), repeated: `memory` sits below `world`."""
 
 
 class PreferenceStore(ABC):

@@ -7,7 +7,6 @@ little more than unpickling it. The file size is capped by `clarinav.world.limit
 
 from __future__ import annotations
 
-import re
 from collections.abc import Mapping
 from pathlib import Path as FilePath
 from typing import Any
@@ -16,8 +15,6 @@ from clarinav.errors import InputError
 from clarinav.world.cache import cached_world
 from clarinav.world.limits import LIMITS
 from clarinav.world.model import World
-
-REGION_ID = re.compile(r"^[a-z][a-z0-9_]*$")
 
 
 def load_world(path: str | FilePath) -> World:

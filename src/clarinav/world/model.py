@@ -17,6 +17,7 @@ a command that only reads the map (`clarinav world show`) imports neither NumPy 
 from __future__ import annotations
 
 import math
+import re
 from collections import deque
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
@@ -31,6 +32,7 @@ if TYPE_CHECKING:
     from shapely.geometry.base import BaseGeometry
 
 PART_SEPARATOR = "__"
+REGION_ID = re.compile(r"^[a-z][a-z0-9_]*$")   # what a region id may be (`memory.store` checks the same)
 RegionKind = Literal["room", "free"]
 AttributeValue = str | int | float | bool | tuple[str | int | float | bool, ...]
 Point2 = tuple[float, float]

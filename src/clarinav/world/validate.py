@@ -28,8 +28,7 @@ from shapely.ops import linemerge
 from clarinav.errors import InputError
 from clarinav.world.convex import convex_parts
 from clarinav.world.limits import LIMITS
-from clarinav.world.loader import REGION_ID
-from clarinav.world.model import PART_SEPARATOR, Door, MapGrid, Region, World
+from clarinav.world.model import PART_SEPARATOR, REGION_ID, Door, MapGrid, Region, World
 from clarinav.world.yaml_source import Path, SourceMap
 
 RESERVED_IDS = frozenset({"true", "false", "xor"})
