@@ -222,7 +222,9 @@ def test_client_side_rate_limit_spaces_requests(stub):
     assert time.monotonic() - started >= 0.3  # the first request is free, then one every 0.1 s
     times = [r.received_at for r in stub.requests]
     gaps = [later - earlier for earlier, later in itertools.pairwise(times)]
-    assert min(gaps) >= 0.05, gaps  # arrival gaps also carry network jitter
+    # Arrivals carry the machine's scheduling jitter (a late arrival shortens the next gap), so the spacing is
+    # checked over the three intervals together: bunched requests would arrive within milliseconds.
+    assert times[-1] - times[0] >= 0.2, gaps
 
 
 def test_missing_credentials_are_bad_input():
