@@ -140,3 +140,29 @@ def test_a_one_pattern_reading_that_leaves_a_clause_or_a_place_out_is_not_return
     assert not result.translator.startswith("embedded:mission")
     expected = conj(catalogue.patrolling([k]), catalogue.delayed_reaction(g, y))
     assert spot.are_equivalent(spot.formula(result.ltl), spot.formula(to_spot(expected)))
+
+
+@pytest.mark.parametrize("lifted", [
+    "Rule: each time you reach ph0, be at ph1 right at the next step. Task: do rounds of ph2 followed by ph3, forever.",
+    "Patrol ph0 and ph1 forever; visit ph2 at least three times.",
+    "Wait at ph0 until you reach ph1. Keep visiting ph2 and ph3 forever.",
+    "whenever you get to ph0 , go to ph1 afterwards ; and keep patrolling ph2 .",
+])
+def test_clauses_of_different_kinds_over_their_own_places_are_several(lifted: str) -> None:
+    from clarinav.language.translate.combination_decision import separate_patterns
+
+    assert separate_patterns(lifted)
+
+
+@pytest.mark.parametrize("lifted", [
+    "every time you stop by ph0 , make sure you swing by ph1 at some point after .",
+    "Stay at ph0 ; the waiting ends when you reach ph1 .",
+    "Once you have reached ph0 , make your way to ph1 ; when you get there , go on to ph2 .",
+    "Keep visiting ph0 and ph1 forever ; whenever you reach ph1 , go to ph0 next .",  # the rule shares the places
+    "Go to ph0 . After that ph1 . Only once each .",
+    "Visit ph0 , then ph1 , then ph2 , and never enter ph3 .",  # a prohibition is no pattern of its own kind here
+])
+def test_one_pattern_in_several_clauses_is_not(lifted: str) -> None:
+    from clarinav.language.translate.combination_decision import separate_patterns
+
+    assert not separate_patterns(lifted)

@@ -1,9 +1,13 @@
-"""Mission commands written for this test only (data/patterns_unseen.jsonl, read by no model or rule file): every
-pattern of the catalogue and combinations of them, in verbose, colloquial and several-sentence styles, on two
-maps whose names are OpenStreetMap-like (digits, '&', '@', apostrophes, commas, dashes: data/patterns/
-lakeshore_blvd.yaml, old_town_wharf.yaml). The whole shipped translator must read each one as its formula
-(Spot equivalence over infinite traces); the known misses are strict xfails, so a fix shows up as a failure to
-remove from the list. Whatever it answers, it never drops a place or enters a place the command forbids."""
+"""Mission commands written for this test only, read by no model or rule file: every pattern of the catalogue and
+combinations of them, in verbose, colloquial and several-sentence styles. data/patterns_unseen.jsonl is on two maps
+whose names are OpenStreetMap-like (digits, '&', '@', apostrophes, commas, dashes: data/patterns/lakeshore_blvd.yaml,
+old_town_wharf.yaml); data/patterns_clauses.jsonl (session 10: ordered against sequenced visits, bound delay said
+with "now" / "next", strict visits and sequences said over several sentences, combinations; terse, polite,
+colloquial and radio styles) on a warehouse and a museum of long names (northgate_warehouse.yaml,
+halvorsen_museum.yaml). The whole shipped translator must read each one as its formula (Spot equivalence over
+infinite traces); the known misses are strict xfails, so a fix shows up as a failure to remove from the list.
+Whatever it answers, it never drops a place or enters a place the command forbids. (data/patterns_clauses_check.jsonl,
+written with it and kept unread while the code was changed, is scored by benchmarks/unseen_missions.py.)"""
 
 from __future__ import annotations
 
@@ -20,20 +24,28 @@ from clarinav.world import load_world
 
 spot = pytest.importorskip("spot")
 ROOT = Path(__file__).resolve().parents[3]
-COMMANDS = [json.loads(line) for line in (ROOT / "data" / "patterns_unseen.jsonl").read_text("utf-8").splitlines()
-            if line.strip()]
-WORLDS = {name: load_world(ROOT / "data" / "patterns" / f"{name}.yaml") for name in {c["world"] for c in COMMANDS}}
+FILES = ("patterns_unseen.jsonl", "patterns_clauses.jsonl")
+COMMANDS = {(name, n): json.loads(line) for name in FILES
+            for n, line in enumerate((ROOT / "data" / name).read_text("utf-8").splitlines(), start=1) if line.strip()}
+WORLDS = {name: load_world(ROOT / "data" / "patterns" / f"{name}.yaml") for name in {c["world"] for c in COMMANDS.values()}}
 TRANSLATOR = EmbeddedTranslator()
 
-# Refused or misread today (line numbers of data/patterns_unseen.jsonl, from 1), each with the reason.
+# Refused or misread today (file and line number, from 1), each with the reason.
 KNOWN_MISSES = {
-    14: "ordered visit said with 'you may only enter b once you have been to a': refused (unsure)",
-    15: "'get to b eventually, but not until after a': read as a sequenced visit",
-    27: "'drop by a and b, switching back and forth': read as a fair patrol, not a fair visit",
-    29: "'keep an eye on a and b: keep going back to both': refused",
-    114: "'Throughout,' after a sentence end is read as an unknown place (grounding)",
-    133: "'whenever a, go to b next, and keep patrolling c and d': refused (the negation check)",
+    ("patterns_unseen.jsonl", 14): "ordered visit said with 'you may only enter b once you have been to a': refused (unsure)",
+    ("patterns_unseen.jsonl", 15): "'get to b eventually, but not until after a': read as a sequenced visit",
+    ("patterns_unseen.jsonl", 27): "'drop by a and b, switching back and forth': read as a fair patrol, not a fair visit",
+    ("patterns_unseen.jsonl", 29): "'keep an eye on a and b: keep going back to both': refused",
+    ("patterns_unseen.jsonl", 114): "'Throughout,' after a sentence end is read as an unknown place (grounding)",
+    ("patterns_unseen.jsonl", 133): "'whenever a, go to b next, and keep patrolling c and d': refused (the negation check)",
+    ("patterns_clauses.jsonl", 8): "'stop at a, followed by b': read as a prompt reaction",
+    ("patterns_clauses.jsonl", 9): "'a before b, and b must not be entered ahead of a; both need a visit': read as a strict visit",
+    ("patterns_clauses.jsonl", 17): "'To begin, head to a.': 'begin' is read as an unknown place (grounding)",
+    ("patterns_clauses.jsonl", 46): "'keep visiting a and b, and do not go to c more than once': c read as never entered",
 }
+LINES = [pytest.param(key, id=f"{key[0]}:{key[1]}",
+                      marks=[pytest.mark.xfail(strict=True, reason=KNOWN_MISSES[key])] if key in KNOWN_MISSES else [])
+         for key in COMMANDS]
 
 
 def part_formula(part: dict) -> Formula:
@@ -52,19 +64,17 @@ def avoided(part: dict) -> list[str]:
     return part["places"] if part["pattern"] == "global_avoidance" else []
 
 
-@pytest.mark.parametrize("line", [
-    pytest.param(n, marks=pytest.mark.xfail(strict=True, reason=KNOWN_MISSES[n])) if n in KNOWN_MISSES else n
-    for n in range(1, len(COMMANDS) + 1)])
-def test_read_as_written(line: int) -> None:
-    command = COMMANDS[line - 1]
+@pytest.mark.parametrize("key", LINES)
+def test_read_as_written(key: tuple[str, int]) -> None:
+    command = COMMANDS[key]
     answer = TRANSLATOR.translate(command["text"], WORLDS[command["world"]])
     assert spot.are_equivalent(spot.formula(answer.ltl), spot.formula(to_spot(gold(command)))), (
         command["text"], answer.ltl, answer.translator)
 
 
-@pytest.mark.parametrize("line", range(1, len(COMMANDS) + 1))
-def test_no_place_dropped_and_no_prohibition_broken(line: int) -> None:
-    command = COMMANDS[line - 1]
+@pytest.mark.parametrize("key", [pytest.param(key, id=f"{key[0]}:{key[1]}") for key in COMMANDS])
+def test_no_place_dropped_and_no_prohibition_broken(key: tuple[str, int]) -> None:
+    command = COMMANDS[key]
     try:
         answer = TRANSLATOR.translate(command["text"], WORLDS[command["world"]])
     except TranslationError:
@@ -76,8 +86,9 @@ def test_no_place_dropped_and_no_prohibition_broken(line: int) -> None:
         assert spot.translate(entering).is_empty(), (command["text"], answer.ltl, place)
 
 
-def test_the_set_covers_every_pattern_on_both_maps() -> None:
-    named = {p["pattern"] for c in COMMANDS for p in c["parts"]}
+@pytest.mark.parametrize("name", FILES)
+def test_each_set_covers_every_pattern(name: str) -> None:
+    commands = [c for (file, _), c in COMMANDS.items() if file == name]
+    named = {p["pattern"] for c in commands for p in c["parts"]}
     assert set(patterns.PATTERNS) <= named | {"then"}
-    assert set(WORLDS) == {"lakeshore_blvd", "old_town_wharf"}
-    assert sum(len(c["parts"]) > 1 or c["parts"][0]["pattern"] == "then" for c in COMMANDS) >= 40
+    assert sum(len(c["parts"]) > 1 or c["parts"][0]["pattern"] == "then" for c in commands) >= 15

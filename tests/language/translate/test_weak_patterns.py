@@ -145,3 +145,14 @@ def test_a_plain_count_is_no_upper_bound() -> None:
     for lifted in ("visit ph0 at most twice", "no more than 3 trips to ph0", "ph0 : 2 visits tops",
                    "upper bound on ph0 : two entries", "going to ph0 is fine, just not more than twice"):
         assert says_a_bound(lifted), lifted
+
+
+def test_colloquial_verbs_and_lists_state_goals() -> None:
+    """A visit read for a part of a combination must name goals of the part ("make it to ph1", "get to ph1 and
+    ph2"), so these are goals; a negated list is not."""
+    assert stated_goals("make it to ph1 .") == {"p1"}
+    assert stated_goals("swing by ph2 at some point") == {"p2"}
+    assert stated_goals("get to ph1 and ph2 , all") == {"p1", "p2"}
+    assert stated_goals("go to ph0 , ph1 and ph2") == {"p0", "p1", "p2"}
+    assert stated_goals("never go to ph0 and ph1") == set()
+    assert stated_goals("visit ph0 and never ph1") == {"p0"}

@@ -139,6 +139,55 @@ def _features(lifted: str) -> dict[str, float]:
     return out
 
 
+# Families that make a pattern of their own, and the places a clause needs for it: a condition relates two places
+# ("whenever ph0, go to ph1"), so a condition clause naming one place is only half of a rule.
+_OWN_PATTERN = {"patrol": 1, "condition": 2, "wait": 2, "fair": 2}
+
+
+def _own_families(part: Part) -> frozenset[str]:
+    from clarinav.language.translate.recognise import counts_a_place, sentence_words
+
+    names = {family for family in _families(part.lifted) & _OWN_PATTERN.keys()
+             if len(part.places) >= _OWN_PATTERN[family]}
+    if counts_a_place(sentence_words(part.lifted).text):
+        names.add("count")
+    return frozenset(names)
+
+
+def _rules_whole(parts: Sequence[Part]) -> list[Part]:
+    """The parts that name places, a condition of one place joined to the clause after it ("each time you reach
+    ph0" + "be at ph1 at the next step"): the rule is one clause."""
+    whole: list[Part] = []
+    pending: Part | None = None
+    for part in parts:
+        if pending is not None:
+            part = Part(f"{pending.lifted}, {part.lifted}", pending.then)
+            pending = None
+        if len(part.places) == 1 and "condition" in _families(part.lifted):
+            pending = part
+        elif part.places:
+            whole.append(part)
+    if pending is not None:
+        whole.append(pending)
+    return whole
+
+
+def separate_patterns(lifted: str) -> bool:
+    """Whether two clauses of the sentence (`split`) each state a pattern of a different family over places of
+    their own ("each time you reach ph0, be at ph1 next. Task: do rounds of ph2 followed by ph3"; "keep patrolling
+    ph0 and ph1; ph2 at least twice"): no single pattern relates places that two clauses of different kinds name
+    apart, so the command states several. A family counts for a clause only when the clause holds what it needs
+    (a condition or a wait two places, a count a number said next to a place: `recognise.counts_a_place`). On
+    the single-pattern wordings of data/pattern_wordings.jsonl, rendered three times, it fires on 3 of 19,059;
+    on the combination wordings on 108 of 499 (docs/translation.md)."""
+    parts = _rules_whole(split(lifted))
+    if len(parts) < 2:
+        return False
+    families = [_own_families(part) for part in parts]
+    return any(families[i] and families[j] and families[i] != families[j] and not parts[i].places & parts[j].places
+               for i in range(len(parts)) for j in range(i + 1, len(parts)))
+
+
 class CombinationClassifier(BaseEstimator, ClassifierMixin):
     """Whether lifted sentences state several patterns: `fit(lifted, labels)` (1 combination, 0 single),
     `predict_proba`, `predict` at `threshold`. `C`: the logistic regression's inverse regularisation."""

@@ -1082,7 +1082,11 @@ _ON_THE_WAY = _re(r"^(?:on (?:your|its|the) way|en route|while (?:going|heading|
                   r"|as you (?:go|head)|when (?:going|heading)) (?:to|towards?|for)")
 
 
-_GOAL = re.compile(rf"\b(?:{_VISIT}) (?:(?:to|at|into|by|in|on|over to|for) )?(?:the )?({PH})\b")
+# Verbs of going, and the colloquial ones that only ever ask to reach a place ("make it to", "swing by", "hit");
+# a list after the verb is goals all through ("get to ph1 and ph2").
+_GOING = rf"(?:{_VISIT}|make it|swing\w*|drop\w* (?:by|in|into)|pop\w* (?:by|in|into|over)|hit\w*|call\w* (?:at|in))"
+_GOAL = re.compile(rf"\b{_GOING} (?:(?:to|at|into|by|in|on|over to|for|past) )?(?:the )?"
+                   rf"({PH}(?:(?: ,| and| , and| as well as| plus) (?:the )?{PH})*)\b")
 
 
 _EMPHATIC_COMMA = re.compile(r"\b(never|ever|not|no|at any (?:point|time|moment)|under no circumstances) ,")
@@ -1097,7 +1101,7 @@ def stated_goals(lifted: str) -> frozenset[str]:
         before = _EMPHATIC_COMMA.sub(r"\1", sentence.text[:match.start()])  # "never , ever , enter ph0"
         clause = re.split(r"[,.;]| but | and then | then ", before)[-1]
         if not _NEG_CUE.search(clause) and not _NEG_CUE.search(match.group(0)):
-            goals.add("p" + match.group(1)[2:])
+            goals.update("p" + place[2:] for place in re.findall(rf"\b{PH}\b", match.group(1)))
     return frozenset(goals) - negated_places(lifted)
 
 
