@@ -38,6 +38,9 @@ _IF_COULD = re.compile(r"^\s*if (?:you|the robot) (?:could|would|can)(?: please|
 # Order framed by its first step.
 _FIRST = re.compile(r"\b(?:before (?:anything|everything) else|first things first|first and foremost|first off"
                     r"|to begin with|for starters|first up|to kick things off|to kick off)\b", re.IGNORECASE)
+# Formal order verbs said plainly: "initiate from ph0 and conclude at ph1" is "start from ph0 and end at ph1".
+_FORMAL_ORDER = re.compile(r"\b(?:(initiat|commenc)e|(conclud)e)(s|d)?"
+                           r"(?= (?:from|at|in|with|by|(?:the |your )?(?:route|trip|journey|tour) )|\s+ph\d)", re.IGNORECASE)
 # Steps by number: "as a first step, visit ph0; as a second step, ph1".
 _STEP_FIRST = re.compile(r"\b(?:as (?:a|the|your|my) )?(?:very )?(?:first|1st) (?:step|thing|task|order of business)"
                          r"(?: (?:is|will be|should be) to)?\b", re.IGNORECASE)
@@ -197,6 +200,8 @@ def reframe(lifted: str) -> str:
     reframed = _lift_restriction(_reframe_request(_SECOND_THOUGHT.sub(" ", _NO_TROUBLE.sub("", reframed))))
     reframed = _STEP_LAST.sub("finally", _STEP_NEXT.sub("then", _STEP_FIRST.sub("first", reframed)))
     reframed = _FIRST.sub("first", reframed)
+    reframed = _FORMAL_ORDER.sub(lambda m: ("start" if m.group(1) else "end") + {"s": "s", "d": "ed"}.get(m.group(3) or "", ""),
+                                 reframed)
     reframed = _GERUND.sub(lambda m: f"{m.group(1)} ", reframed)
     if _DUTY.search(reframed):  # "... is to check ph0 , and to stay out of ph1": each duty said as an order
         reframed = re.sub(r"\b(and|then) to (?!ph\d)", r"\1 ", _DUTY.sub("", reframed))
