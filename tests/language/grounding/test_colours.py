@@ -109,3 +109,33 @@ def test_a_plural_colour_is_every_place_clearly_of_it():
     shades = {"s": ("sagegreen",), "f": ("forestgreen",), "t": ("teal",), "r": ("red",)}
     words = {r: frozenset(names) for r, names in shades.items()}
     assert choose("green", "green", shades, words, several=True).regions == {"s", "f"}
+
+
+def test_a_colour_set_holds_only_places_that_match_about_as_well_as_the_best():
+    from clarinav.language.grounding.colours import choose
+
+    shades = {"art": ("purple",), "music": ("purple",), "quiet": ("lilac",), "plum": ("plum",)}
+    words = {r: frozenset(names) for r, names in shades.items()}
+    # lilac is voted purple by the survey but lies 40 from it; plum lies 18 away: one of the purple ones
+    assert choose("purple", "purple", shades, words, several=True).regions == {"art", "music", "plum"}
+    alone = {"quiet": ("lilac",), "lav": ("lavender",), "r": ("red",)}
+    assert choose("purple", "purple", alone, {r: frozenset(n) for r, n in alone.items()},
+                  several=True).regions == {"quiet", "lav"}  # no place records purple: the clear shades of it
+    blues = {"n": ("navyblue",), "s": ("skyblue",), "t": ("turquoise",)}
+    assert choose("blue", "blue", blues, {r: frozenset(n) for r, n in blues.items()},
+                  several=True).regions == {"n", "s"}  # shades named blue; turquoise is voted blue, 54 away
+
+
+def test_one_colour_by_another_name_and_the_one_shade_named_by_a_basic_colour_ground():
+    from clarinav.language.grounding.colours import choose
+
+    shades = {"quiet": ("lilac",), "tv": ("purple",), "bed": ("purple",)}
+    words = {r: frozenset(names) for r, names in shades.items()}
+    # "the lavender room": alone a colour between pink and purple is confirmed, but lilac lies 2 from it
+    assert choose("lavender", "lavender", shades, words, confirm=True) == choose("lavender", "lavender", shades, words)
+    assert choose("lavender", "lavender", shades, words, confirm=True).regions == {"quiet"}
+    baths = {"powder": ("mintgreen",), "ensuite": ("teal",)}
+    found = choose("green", "green", baths, {r: frozenset(n) for r, n in baths.items()})
+    assert found.regions == {"powder"} and not found.soft  # teal is green 0.72 only: the shade named green
+    greens = {"sage": ("sagegreen",), "forest": ("forestgreen",)}
+    assert choose("green", "green", greens, {r: frozenset(n) for r, n in greens.items()}).regions == {"sage", "forest"}

@@ -3,14 +3,13 @@
 Every region contributes its name, aliases and id (as words) as exact labels, every contiguous part of those
 labels and of its `type` attribute as a category phrase ("meeting room" names both meeting rooms), and the
 words of all labels and attribute values as descriptors a modifier can test ("big", "blue", "ana", "a").
-The index is cached per World object (a WeakKeyDictionary: worlds are immutable and compared by identity), so
+The index is cached per World object (`world.derived.per_world`: worlds are immutable and compared by identity), so
 grounding a sentence costs only dictionary look-ups.
 """
 
 from __future__ import annotations
 
 import re
-import weakref
 from collections import defaultdict
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, replace
@@ -43,6 +42,7 @@ from clarinav.language.grounding.vocabulary import (
     UPPER_LEVEL_WORDS,
 )
 from clarinav.world import Place, World
+from clarinav.world.derived import per_world
 
 COLOUR_KEYS = ("color", "colour")
 STEM = 4  # letters two words must share to be of one stem ("dent-ist", "dent-al")
@@ -242,6 +242,29 @@ def _initials(world: World, world_words: tuple[str, ...], words: frozenset[str])
     return {letters: tuple(dict.fromkeys(ids)) for letters, ids in found.items()}
 
 
+def _numbered(entries: Iterable[RegionWords]) -> dict[tuple[str, ...], frozenset[str]]:
+    """Every part of a label whose other words are only numbers, letters or ordinals ("restroom" of "restroom 2"
+    and of "second restroom"), with the regions so labelled: a plain name said beside such siblings is one of a
+    series. Built once per map, so a definite mention costs one look-up."""
+    found: dict[tuple[str, ...], set[str]] = defaultdict(set)
+    for entry in entries:
+        for label in entry.labels:
+            for i in range(len(label)):
+                for j in range(i + 1, len(label) + 1):
+                    part = label[i:j]
+                    if len(part) < len(label) and all(
+                        w in ORDINALS or is_designator(w) for w in _without(label, part)
+                    ):
+                        found[part].add(entry.id)
+    return {part: frozenset(ids) for part, ids in found.items()}
+
+
+def _without(label: tuple[str, ...], part: tuple[str, ...]) -> tuple[str, ...]:
+    """`label` without the first occurrence of `part`."""
+    k = next(k for k in range(len(label) - len(part) + 1) if label[k : k + len(part)] == part)
+    return (*label[:k], *label[k + len(part):])
+
+
 def _storeys(entries: Iterable[RegionWords]) -> tuple[str, str] | None:
     """The keyed descriptors of the lowest and highest storey, when the map has two storeys or more."""
     for key in LEVEL_KEYS:
@@ -319,6 +342,7 @@ class WorldIndex:
         self.world_words = phrase_words(world.name)
         self.attribute_keys = frozenset(word.split("=")[0] for e in self.entries for word in e.keyed)
         self._levels = _storeys(self.entries)
+        self.numbered = _numbered(self.entries)
         # An id whose last word is one of its region's attribute values ("office_ana", "bath_teal") does not make
         # that word a noun, nor does a colour or size word last in a name: "Ana's reception" and "the teal
         # one" are a head with a modifier, not places called "ana" or "teal".
@@ -625,12 +649,7 @@ class WorldIndex:
         return replace(token, norm=fixed, corrected=True)
 
 
-_CACHE: weakref.WeakKeyDictionary[World, WorldIndex] = weakref.WeakKeyDictionary()
-
-
+@per_world
 def index_of(world: World) -> WorldIndex:
     """The (cached) index of `world`."""
-    found = _CACHE.get(world)
-    if found is None:
-        found = _CACHE[world] = WorldIndex(world)
-    return found
+    return WorldIndex(world)

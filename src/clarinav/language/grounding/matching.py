@@ -21,17 +21,18 @@ from clarinav.language.grounding.model import Status
 from clarinav.language.grounding.phrases import Phrase
 from clarinav.language.grounding.preferences import clause_preference, leaves_the_choice, modifier_preference
 from clarinav.language.grounding.spatial import nearest
-from clarinav.language.text import british
+from clarinav.language.text import Token, british
 from clarinav.language.grounding.vocabulary import (
     SYNONYMS,
     COLOURS,
     DEFINITE,
     LOOSE_HEADS,
-    ORDINALS,
     OWNER_KEYS,
     OWNERSHIP_VERBS,
     PLACE_NOUNS,
     SELF_POSSESSIVE,
+    RELATIVE_SIZE,
+    SIZE_RANK,
     SIZE_WORD,
     START_HEADS,
     START_WORDS,
@@ -168,7 +169,10 @@ def select(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str], s
     category = index.category(head, alone=not modifiers)
     candidates, failed, vague, soft, ignored = category, False, False, False, 0
     generic = len(head) == 1 and is_generic(head[0])
+    relative = [word for word in modifiers if word in RELATIVE_SIZE]
     for word in sorted(modifiers, key=_is_colour):  # a colour chooses among what the other words leave
+        if word in relative:
+            continue  # "the larger bathroom upstairs": compared among what the other words leave, below
         if word in VAGUE_MODIFIERS:
             vague = True
             continue
@@ -184,6 +188,12 @@ def select(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str], s
         candidates = candidates & fits
         failed = failed or not fits
         soft = soft or (found is not None and found.soft)
+    for word in relative:  # compared when two or more places are left to compare, else said of the place itself
+        compared = _compared(index, word, candidates)
+        if len(compared) < len(candidates):
+            candidates = compared
+        elif (fits := holders(index, word, candidates)) is not None:
+            candidates = candidates & fits
     failed = failed or (bool(category) and not candidates)  # each word fits some place, none fits all
     matched = len(modifiers) - ignored
     specific = not generic
@@ -195,9 +205,27 @@ def select(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str], s
                      soft=soft and not failed)
 
 
+def _compared(index: WorldIndex, word: str, among: frozenset[str]) -> frozenset[str]:
+    """The places of `among` a comparative or superlative picks ("larger": the largest recorded size), or
+    `among` itself when some of them have no size or all have the same."""
+    sizes = {r: SIZE_RANK.get(index.by_id[r].size or "", -1) for r in among}
+    if len(among) < 2 or min(sizes.values(), default=-1) < 0 or len(set(sizes.values())) < 2:
+        return among
+    best = (max if SIZE_RANK[RELATIVE_SIZE[word]] else min)(sizes.values())
+    return frozenset(r for r in among if sizes[r] == best)
+
+
 def _clause_filter(index: WorldIndex, phrase: Phrase, among: frozenset[str]) -> frozenset[str] | None:
     """The candidates a clause keeps: "that is (not) red", "that isn't the master bedroom", "with the chair",
-    "that belongs to the kids"; None when the clause says nothing the map records."""
+    "that belongs to the kids"; None when the clause says nothing the map records. Clauses joined by "and that"
+    each keep their own ("that is big and that belongs to Ana")."""
+    cuts = [k for k in range(1, len(phrase.clause) - 1) if phrase.clause[k].lower == "and"
+            and phrase.clause[k + 1].lower in ("that", "which", "who")]
+    if cuts:
+        parts = [phrase.clause[a + (a > 0):b] for a, b in zip([0, *cuts], [*cuts, len(phrase.clause)])]
+        kept = [_clause_filter(index, replace(phrase, clause=part), among) for part in parts]
+        said = [k for k in kept if k is not None]
+        return frozenset.intersection(*said) if said else None
     said = phrase.clause[0].lower == "with" or any(t.lower.startswith(_GIVEN_TO) for t in phrase.clause)
     if said or any(t.lower.startswith(OWNERSHIP_VERBS) for t in phrase.clause):
         owners = [
@@ -479,26 +507,24 @@ def _read_label(index: WorldIndex, phrase: Phrase, exact: tuple[str, ...], words
     return Reading(found, by_quantifier(phrase, found))
 
 
-def _numbered_siblings(index: WorldIndex, exact: tuple[str, ...], words: Sequence[str]) -> tuple[str, ...]:
-    """Regions named as `words` plus only a number, letter or ordinal ("second restroom", "restroom 2" beside
-    "restroom"): the plain name is then one of a series, not a name of its own."""
-    if len(exact) != 1:
-        return ()
-    said = tuple(words)
-    return index.sort(
-        entry.id for entry in index.entries if entry.id not in exact and any(
-            len(label) > len(said) and _is_part(said, label)
-            and all(w in ORDINALS or is_designator(w) for w in _without(label, said)) for label in entry.labels)
+def shared_plural_name(index: WorldIndex, tokens: Sequence[Token], phrase: Phrase, candidates: Sequence[str]) -> bool:
+    """ "the lavatories" beside "Lavatories A" and "Lavatories B": a plural word that names a series of places
+    told apart only by a letter or number, said with "the" and nothing else. To go there it is one of them
+    (ask); to avoid, it is all of them."""
+    last = tokens[phrase.head_stop - 1] if phrase.head_stop else None
+    return (
+        last is not None and phrase.quantifier == "definite" and last.plural and last.lower in index.plural_names
+        and len(candidates) > 1 and phrase.words == (last.norm,)
+        and set(candidates) <= index.numbered.get((last.norm,), frozenset())  # "the Walgreens" are no series
     )
 
 
-def _is_part(part: tuple[str, ...], whole: tuple[str, ...]) -> bool:
-    return any(whole[k : k + len(part)] == part for k in range(len(whole) - len(part) + 1))
-
-
-def _without(label: tuple[str, ...], part: tuple[str, ...]) -> tuple[str, ...]:
-    k = next(k for k in range(len(label) - len(part) + 1) if label[k : k + len(part)] == part)
-    return (*label[:k], *label[k + len(part):])
+def _numbered_siblings(index: WorldIndex, exact: tuple[str, ...], words: Sequence[str]) -> tuple[str, ...]:
+    """Regions named as `words` plus only a number, letter or ordinal ("second restroom", "restroom 2" beside
+    "restroom"): the plain name is then one of a series, not a name of its own (one look-up in the index)."""
+    if len(exact) != 1:
+        return ()
+    return index.sort(index.numbered.get(tuple(words), frozenset()) - set(exact))
 
 
 def _by_name_words(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str]) -> Reading | None:

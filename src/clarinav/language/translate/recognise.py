@@ -945,8 +945,10 @@ def permitted_places(lifted: str) -> frozenset[str]:
             continue  # "wait in ph0 until you can go to ph1": the place is a condition, not a permission
         start = sentence.char_to_word(match.end())
         for i in range(start, min(start + 7, len(sentence.words))):
-            if sentence.words[i] in {".", ";", "but", "and", "just"} or _TIME_LIMIT.fullmatch(sentence.words[i]):
+            listed = sentence.words[i] == "and" and i + 1 < len(sentence.words) and PLACE.match(sentence.words[i + 1])
+            if (sentence.words[i] in {".", ";", "but", "and", "just"} and not listed) or _TIME_LIMIT.fullmatch(sentence.words[i]):
                 break  # "you may visit ph0 before ph1": ph1 bounds the permission in time, it is no permission
+            # "feel free to pop into ph0 and ph1 on your way to ph2": a list of places is allowed as a whole
             if PLACE.match(sentence.words[i]) and i not in negated:
                 allowed.add(sentence.atom(i))
     allowed.update(sentence.atom(i) for i in _postposed_permission(sentence) if i not in negated)
@@ -1082,7 +1084,11 @@ _ON_THE_WAY = _re(r"^(?:on (?:your|its|the) way|en route|while (?:going|heading|
                   r"|as you (?:go|head)|when (?:going|heading)) (?:to|towards?|for)")
 
 
-_GOAL = re.compile(rf"\b(?:{_VISIT}) (?:(?:to|at|into|by|in|on|over to|for) )?(?:the )?({PH})\b")
+# Verbs of going, and the colloquial ones that only ever ask to reach a place ("make it to", "swing by", "hit");
+# a list after the verb is goals all through ("get to ph1 and ph2").
+_GOING = rf"(?:{_VISIT}|make it|swing\w*|drop\w* (?:by|in|into)|pop\w* (?:by|in|into|over)|hit\w*|call\w* (?:at|in))"
+_GOAL = re.compile(rf"\b{_GOING} (?:(?:to|at|into|by|in|on|over to|for|past) )?(?:the )?"
+                   rf"({PH}(?:(?: ,| and| , and| as well as| plus) (?:the )?{PH})*)\b")
 
 
 _EMPHATIC_COMMA = re.compile(r"\b(never|ever|not|no|at any (?:point|time|moment)|under no circumstances) ,")
@@ -1097,7 +1103,7 @@ def stated_goals(lifted: str) -> frozenset[str]:
         before = _EMPHATIC_COMMA.sub(r"\1", sentence.text[:match.start()])  # "never , ever , enter ph0"
         clause = re.split(r"[,.;]| but | and then | then ", before)[-1]
         if not _NEG_CUE.search(clause) and not _NEG_CUE.search(match.group(0)):
-            goals.add("p" + match.group(1)[2:])
+            goals.update("p" + place[2:] for place in re.findall(rf"\b{PH}\b", match.group(1)))
     return frozenset(goals) - negated_places(lifted)
 
 
