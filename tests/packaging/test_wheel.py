@@ -78,3 +78,47 @@ def test_an_unknown_world_name_is_one_line_naming_the_examples(installed: Path, 
     result = _clarinav(installed, tmp_path, "world", "show", "atlantis")
     assert result.returncode == 2
     assert result.stderr.count("\n") == 1 and "office" in result.stderr and "world list" in result.stderr
+
+
+def test_the_installed_cli_translates_and_runs_the_demo(installed: Path, tmp_path: Path) -> None:
+    translation = _clarinav(installed, tmp_path, "translate", "--world", "office", "--json",
+                            "go to the kitchen, then the library, and never enter the lab")
+    assert translation.returncode == 0, translation.stderr
+    assert json.loads(translation.stdout)["ltl"]
+    demo = _clarinav(installed, tmp_path, "demo", "--out", str(tmp_path / "demo"))
+    assert demo.returncode == 0, demo.stderr
+    assert any((tmp_path / "demo").iterdir())
+
+
+def test_the_installed_server_answers_health_and_serves_its_page(installed: Path, tmp_path: Path) -> None:
+    import socket
+    import time
+    import urllib.request
+
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]
+    env = {**os.environ, "PYTHONPATH": str(installed)}
+    env.pop("CLARINAV_WORLDS", None)
+    log = tmp_path / "serve.log"
+    with log.open("w") as output:
+        server = subprocess.Popen([sys.executable, "-c", "import sys; from clarinav.cli.main import main; "
+                                   "sys.exit(main())", "serve", "--port", str(port), "--database",
+                                   str(tmp_path / "server.sqlite3")], cwd=tmp_path, env=env, stdout=output,
+                                  stderr=subprocess.STDOUT)
+    try:
+        started = time.monotonic()
+        while True:
+            try:
+                with urllib.request.urlopen(f"http://127.0.0.1:{port}/health", timeout=2) as answer:
+                    assert json.load(answer)
+                break
+            except OSError:
+                assert server.poll() is None, f"serve exited: {log.read_text()[-2000:]}"
+                assert time.monotonic() - started < 300, f"no /health within 300 s: {log.read_text()[-2000:]}"
+                time.sleep(0.5)
+        with urllib.request.urlopen(f"http://127.0.0.1:{port}/", timeout=10) as page:
+            assert b"<html" in page.read().lower()
+    finally:
+        server.terminate()
+        server.wait(timeout=10)
