@@ -26,7 +26,7 @@ from typing import TYPE_CHECKING
 from clarinav.language.translate.combination_decision import separate_patterns
 from clarinav.language.translate.framing import reframe
 from clarinav.language.translate.lifting import LiftedInstruction, fill, lift_instruction
-from clarinav.language.translate.negation import as_avoidance, negated_slots, unread_negations
+from clarinav.language.translate.negation import as_avoidance, counted_negations, negated_slots, unread_negations
 from clarinav.language.translate.parser import avoided_places, parse_lifted
 from clarinav.language.translate.recognise import counts_one_place, negated_places, recognise, without_permissions
 from clarinav.language.translate.types import Translation, TranslationError
@@ -253,11 +253,12 @@ class EmbeddedTranslator:
         readings = [lifted] if task is None else [lifted, replace(lifted, lifted=task)]
         if self._one_pattern(lifted.lifted):
             return readings
-        unread = unread_negations(lifted, avoided_places(lifted.lifted) | negated_places(lifted.lifted))
+        counted = counted_negations(lifted)  # "do not go to ph2 more than once" is a count, never "avoid ph2"
+        unread = unread_negations(lifted, avoided_places(lifted.lifted) | negated_places(lifted.lifted)) - counted
         plain = as_avoidance(lifted, unread) if unread else None
         if plain is not None:
             readings.insert(0, replace(lifted, lifted=plain))
-        plain = as_avoidance(lifted, negated_slots(lifted))
+        plain = as_avoidance(lifted, negated_slots(lifted) - counted)
         if plain is not None and plain not in (r.lifted for r in readings):
             readings.append(replace(lifted, lifted=plain))
         return readings

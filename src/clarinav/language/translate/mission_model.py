@@ -28,7 +28,14 @@ import numpy as np
 from clarinav.language.text import CORRELATIVE_NEGATORS, NEGATION_WORDS, alternation
 from clarinav.language.text import normalise_text as normalise
 from clarinav.language.translate import patterns
-from clarinav.language.translate.recognise import says_a_bound, says_every_place, says_order, says_when, stated_trigger
+from clarinav.language.translate.recognise import (
+    says_a_bound,
+    says_at_once,
+    says_every_place,
+    says_order,
+    says_when,
+    stated_trigger,
+)
 from clarinav.ltl import Atom, Formula
 
 PLACEHOLDER = re.compile(r"\bph(\d+)\b")
@@ -352,6 +359,8 @@ def _fits(label: str, place_count: int, lifted: str) -> bool:
         return False
     if pattern.name in ("visit", "patrolling") and says_order(lifted):
         return False  # "drop by ph0 and then ph1" is no visit in any order
+    if pattern.name in ("prompt_reaction", "bound_delay") and not says_at_once(lifted):
+        return False  # "stop at ph0, followed by ph1" is a sequence, no prompt reaction
     if pattern.name == "upper_restricted_avoidance" and not says_a_bound(lifted):
         return False  # "stop at ph0 twice" is no "at most twice"
     if pattern.name in ASKS_FOR_ONE and says_every_place(lifted):

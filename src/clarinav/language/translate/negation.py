@@ -37,15 +37,25 @@ _COUNTED = re.compile(r"\b(?:no|not|never|nor|t)\b(?:\s+\w+){0,6}?\s+(?:fewer|le
 
 
 def counted_negations(lifted: LiftedInstruction) -> frozenset[str]:
-    """The negated place of a one-place sentence whose negation is of a number of visits ("no fewer than 3
-    visits to ph0"): the count is the translator's reading of it (`mission_model.read_count` turns "no fewer
-    than 3" into at least 3), so the place is not kept out of for good."""
+    """The negated places whose negation is of a number of visits ("no fewer than 3 visits to ph0", "keep
+    visiting ph0, and do not go to ph1 more than once"): in a one-place sentence, or in a clause of its own
+    (`combinations.split`) that names that place alone. The count is the translator's reading of it
+    (`mission_model.read_count` turns "no fewer than 3" into at least 3), so the place is not kept out of for
+    good."""
+    from clarinav.language.translate.combinations import split
     from clarinav.language.translate.mission_model import read_count
 
     negated = negated_slots(lifted)
-    if len(lifted.slots) != 1 or not negated or not _COUNTED.search(lifted.lifted.replace("'", " ")):
+    if not negated:
         return frozenset()
-    return negated if read_count(lifted.lifted, "exact_restricted_avoidance") is not None else frozenset()
+    clauses = [lifted.lifted] if len(lifted.slots) == 1 else [p.lifted for p in split(lifted.lifted)]
+    counted = set()
+    for clause in clauses:
+        places = {f"p{m.group(1)}" for m in _PLACE.finditer(clause)}
+        if (len(places) == 1 and places <= negated and _COUNTED.search(clause.replace("'", " "))
+                and read_count(clause, "exact_restricted_avoidance") is not None):
+            counted |= places
+    return frozenset(counted)
 
 
 def unread_negations(lifted: LiftedInstruction, read: frozenset[str]) -> frozenset[str]:

@@ -1129,6 +1129,19 @@ def says_when(lifted: str) -> bool:
     return any(cue.search(text) for cue in (UNTILISH, SEQUENCE, COND_WEAK, COND_STRONG, _IN_TIME))
 
 
+_AT_ONCE = _re(r"next|immediate\w*|right (?:after|away|then)|straight|direct\w*|at once|instant\w*|without (?:any )?delay"
+              r"|promptly|without (?:a )?(?:pause|stop|detour|break|wait\w*)|in between|just after|the moment|as soon as"
+              r"|steps?|t ?\+ ?1|t 1|successor|preced\w*|previous|right when|then and there|quickly|soon as")
+
+
+def says_at_once(lifted: str) -> bool:
+    """Whether the sentence says that one place follows another at once ("next", "immediately", "the step
+    after", "straight to", "nothing in between"): a prompt reaction or a bound delay is never said without
+    ("stop at ph0, followed by ph1" is a sequence): every wording of those patterns in
+    data/pattern_wordings.jsonl says one (1,743 of 1,743 renderings)."""
+    return bool(_AT_ONCE.search(_sentence(lifted).text))
+
+
 def says_to_keep_out(lifted: str) -> bool:
     """Whether the sentence holds a negation or prohibition about places ("never, at any point, go to ph0",
     "ph0 : off limits", "refrain from entering ph0"), wherever it stands, and not only one about stopping,
