@@ -74,6 +74,9 @@ _CLAUSE_START = re.compile(rf"^(?:also |additionally |then )?(?:{_NEGATION}|{_TR
                            rf"|{_PLACES} (?:{_FINITE}))\b", re.IGNORECASE)
 # Joins that are a sequence: the clause after them starts when the one before is done.
 _THEN_WORDS = (r"(?:and )?(?:(?:only )?then|after that|after this|afterwards?|thereafter|next|later|finally|lastly"
+               r"|last of all|to (?:finish|end|close|conclude|wrap (?:up|things up))(?: (?:off|up|with))?"
+               r"|(?:second|third|fourth|fifth|next|last|final)(?: \w+)?(?=:)"
+               r"|(?:step|stage|phase|stop|leg|part|task) (?:[2-9]|two|three|four|five|six|ii|iii|iv|v)(?=:)"
                r"|(?:finish(?:es|ed|ing)?|end(?:s|ed|ing)?|wrap(?:s|ped|ping)?) (?:up |off |things up |the (?:trip|route"
                r"|run|tour|day|errands?) )?(?:at|in|by|with)"
                r"|subsequently|having (?:done|completed|finished|covered|visited) (?:that|this|so|both|all \w+|them|those|these)"
@@ -89,7 +92,7 @@ _LEADING_JOINERS = re.compile(r"^(?:(?:um+|uh+|er+|erm|okay|ok|so|well|like|oh|r
                               r"|in addition|at the same time|simultaneously|all the while|throughout(?: (?:the|your) "
                               r"(?:whole |entire )?(?:mission|task|route|run|job|trip|time))?|the whole time"
                               r"|while|whilst|as well|on top of (?:that|this)|beyond that|what is more|and also"
-                              r"|rule \d+|\d+[).:]|[a-e][).]|first|firstly|first of all|to (?:start|begin)(?: with)?)\b[,:]?\s*|\(?(?:\d|[a-e])[).:]\s*|[-*\u2022,:;.]\s*)+", re.IGNORECASE)
+                              r"|rule \d+|\d+[).:]|[a-e][).]|first|firstly|first of all|to (?:start|begin)(?: with)?|(?:step|stage|phase|stop|leg|part|task) (?:1|one|i)(?=:)|first \w+(?=:))\b[,:]?\s*|\(?(?:\d|[a-e])[).:]\s*|[-*\u2022,:;.]\s*)+", re.IGNORECASE)
 # A later part that refers back to the places of an earlier one: its boundary is not a boundary.
 _REFERS_BACK = re.compile(r"\b(?:them|these|those|they|both|all (?:of )?(?:them|these|those|three|four|five|places)"
                           r"|each (?:of them|one|place|location|only|once|exactly|just|visited)|every one"
@@ -209,7 +212,12 @@ def _parts(text: str) -> list[Part]:
     for sentence in (s for chunk in _slices(_MARKER, text, before=True) for s in _slices(_SENTENCE, chunk)):
         body = _LEADING_JOINERS.sub("", sentence.strip())
         pronoun = _PRONOUN.search(body) and len(set(PLACE.findall(sentence))) < 2
-        if sentences and (not PLACE.search(sentence) or pronoun or _modified_list(body) or _dangling(sentences[-1])):
+        if sentences and (not PLACE.search(sentence) or pronoun) and _REFERS_BACK.search(body):
+            # "Go to ph0. After that ph1. Only once each.": about every place of the sequence it ends
+            start = max((n for n, said in enumerate(sentences)
+                         if not _THEN_START.match(_LEADING_JOINERS.sub("", said.strip()))), default=0)
+            sentences[start:] = [" ".join([*sentences[start:], sentence])]
+        elif sentences and (not PLACE.search(sentence) or pronoun or _modified_list(body) or _dangling(sentences[-1])):
             sentences[-1] += " " + sentence
         else:
             sentences.append(sentence)
