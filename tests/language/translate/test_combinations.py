@@ -37,6 +37,10 @@ def same(left, right) -> bool:  # type: ignore[no-untyped-def]
     ("stop at ph0 three times; after that, head to ph1", [("stop at ph0 three times", False), ("head to ph1", True)]),
     ("Keep visiting ph0. Meanwhile, whenever you pass ph1, go to ph2 right after.",
      [("Keep visiting ph0", False), ("whenever you pass ph1, go to ph2 right after", False)]),
+    ("Step one: ph0. Step two: ph1. Step three: ph2.", [("ph0", False), ("ph1", True), ("ph2", True)]),
+    ("First stop: ph0. Second stop: ph1.", [("ph0", False), ("ph1", True)]),
+    ("To start, visit ph0. Once that is done, go on to ph1. To finish, visit ph2.",
+     [("visit ph0", False), ("go on to ph1", True), ("visit ph2", True)]),
 ])
 def test_combinations_split_into_their_parts(lifted: str, parts: list[tuple[str, bool]]) -> None:
     assert [(p.lifted, p.then) for p in split(lifted)] == parts
@@ -55,6 +59,8 @@ def test_combinations_split_into_their_parts(lifted: str, parts: list[tuple[str,
     "Route ph0 then ph1 then ph2; each location one visit only.",
     "At ph0? Then be at ph1 right after.",
     "whenever you are in ph0, be in ph1 at the same time",
+    "Go to ph0. After that ph1. Only once each.",  # the strictness is about the whole sequence
+    "Visit ph0. Then visit ph1. Then visit ph2. Do not visit any of them twice.",
 ])
 def test_single_pattern_sentences_stay_whole(lifted: str) -> None:
     """No split, or only into a sequence of plain visits that means what the sentence means."""
@@ -103,6 +109,10 @@ COMBINATIONS = [
      then(catalogue.visit([lib, cat]), catalogue.patrolling([mkt]))),
     (HOUSE, f"wait in {K} until you get to {G}, and never enter {Y}",
      conj(catalogue.wait(k, g), catalogue.global_avoidance([y]))),
+    (HOUSE, f"keep visiting {K} and {G}, and do not go to {Y} more than once",  # a count, not "avoid"
+     conj(catalogue.patrolling([k, g]), catalogue.upper_restricted_avoidance(y, 1))),
+    (HARBOR, f"Please visit {LIB} exactly two times and also make it to {CAT}.",
+     conj(catalogue.exact_restricted_avoidance(lib, 2), Eventually(cat))),
 ]
 
 

@@ -38,10 +38,7 @@ KNOWN_MISSES = {
     ("patterns_unseen.jsonl", 29): "'keep an eye on a and b: keep going back to both': refused",
     ("patterns_unseen.jsonl", 114): "'Throughout,' after a sentence end is read as an unknown place (grounding)",
     ("patterns_unseen.jsonl", 133): "'whenever a, go to b next, and keep patrolling c and d': refused (the negation check)",
-    ("patterns_clauses.jsonl", 8): "'stop at a, followed by b': read as a prompt reaction",
     ("patterns_clauses.jsonl", 9): "'a before b, and b must not be entered ahead of a; both need a visit': read as a strict visit",
-    ("patterns_clauses.jsonl", 17): "'To begin, head to a.': 'begin' is read as an unknown place (grounding)",
-    ("patterns_clauses.jsonl", 46): "'keep visiting a and b, and do not go to c more than once': c read as never entered",
 }
 LINES = [pytest.param(key, id=f"{key[0]}:{key[1]}",
                       marks=[pytest.mark.xfail(strict=True, reason=KNOWN_MISSES[key])] if key in KNOWN_MISSES else [])

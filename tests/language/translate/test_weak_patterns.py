@@ -156,3 +156,13 @@ def test_colloquial_verbs_and_lists_state_goals() -> None:
     assert stated_goals("go to ph0 , ph1 and ph2") == {"p0", "p1", "p2"}
     assert stated_goals("never go to ph0 and ph1") == set()
     assert stated_goals("visit ph0 and never ph1") == {"p0"}
+
+
+def test_a_prompt_reaction_or_bound_delay_is_said_at_once() -> None:
+    """"stop at ph0, followed by ph1" is a sequence: no word says that ph1 comes at once."""
+    from clarinav.language.translate.recognise import says_at_once
+
+    assert not says_at_once("stop at ph0 , followed by ph1")
+    assert says_at_once("whenever you reach ph0 , go to ph1 next")
+    assert says_at_once("ph0 at step t means ph1 at step t+1")
+    assert says_at_once("every time you hit ph0 , go straight to ph1")
