@@ -945,8 +945,10 @@ def permitted_places(lifted: str) -> frozenset[str]:
             continue  # "wait in ph0 until you can go to ph1": the place is a condition, not a permission
         start = sentence.char_to_word(match.end())
         for i in range(start, min(start + 7, len(sentence.words))):
-            if sentence.words[i] in {".", ";", "but", "and", "just"} or _TIME_LIMIT.fullmatch(sentence.words[i]):
+            listed = sentence.words[i] == "and" and i + 1 < len(sentence.words) and PLACE.match(sentence.words[i + 1])
+            if (sentence.words[i] in {".", ";", "but", "and", "just"} and not listed) or _TIME_LIMIT.fullmatch(sentence.words[i]):
                 break  # "you may visit ph0 before ph1": ph1 bounds the permission in time, it is no permission
+            # "feel free to pop into ph0 and ph1 on your way to ph2": a list of places is allowed as a whole
             if PLACE.match(sentence.words[i]) and i not in negated:
                 allowed.add(sentence.atom(i))
     allowed.update(sentence.atom(i) for i in _postposed_permission(sentence) if i not in negated)
@@ -1127,6 +1129,19 @@ def says_when(lifted: str) -> bool:
     way", "released on arrival"): a rule in time such as "keep out of ph0 until ph1" is never said without."""
     text = _sentence(lifted).text
     return any(cue.search(text) for cue in (UNTILISH, SEQUENCE, COND_WEAK, COND_STRONG, _IN_TIME))
+
+
+_AT_ONCE = _re(r"next|immediate\w*|right (?:after|away|then)|straight|direct\w*|at once|instant\w*|without (?:any )?delay"
+              r"|promptly|without (?:a )?(?:pause|stop|detour|break|wait\w*)|in between|just after|the moment|as soon as"
+              r"|steps?|t ?\+ ?1|t 1|successor|preced\w*|previous|right when|then and there|quickly|soon as")
+
+
+def says_at_once(lifted: str) -> bool:
+    """Whether the sentence says that one place follows another at once ("next", "immediately", "the step
+    after", "straight to", "nothing in between"): a prompt reaction or a bound delay is never said without
+    ("stop at ph0, followed by ph1" is a sequence): every wording of those patterns in
+    data/pattern_wordings.jsonl says one (1,743 of 1,743 renderings)."""
+    return bool(_AT_ONCE.search(_sentence(lifted).text))
 
 
 def says_to_keep_out(lifted: str) -> bool:
