@@ -48,3 +48,15 @@ def test_a_comparative_compares_the_places_the_other_words_leave():
     assert _mentions("go to the smaller of the yellow classrooms", "ashford_wing")[0][1:] == ("resolved", ("a102",))
     assert _mentions("go to the larger lab", "ashford_wing")[0][1:] == ("ambiguous", ("chem_lab", "bio_lab"))
     assert _mentions("go to the large bathroom upstairs", "hillcrest_house")[0][1] == "unknown"  # none is large
+
+
+def test_all_of_an_owners_places_beside_a_place_named_for_the_owner():
+    assert _mentions("visit both of Leo's rooms", "hillcrest_house") == [
+        ("both of Leo's rooms", "collective", ("playroom", "leo_bedroom"))]  # "Leo's room" and his playroom
+    assert _mentions("go to Leo's room", "hillcrest_house") == [("Leo's room", "resolved", ("leo_bedroom",))]
+
+
+def test_every_one_of_is_all_of_them():
+    assert _mentions("check every one of the bathrooms", "hillcrest_house") == [
+        ("every one of the bathrooms", "collective", ("powder_room", "bathroom", "ensuite"))]
+    assert _mentions("go to one of the bathrooms", "hillcrest_house")[0][1] == "any"

@@ -1,7 +1,8 @@
 """Instructions in four styles on worlds written for them (data/referring/wild.jsonl, and wild_check.jsonl,
 written after the grounding changes on a fourth world; phrasing.jsonl and its held-out phrasing_check.jsonl for
 colloquial, verbose, permission, order, negated-condition, quantifier and self-correction wording; office_school.jsonl
-on two attribute-rich maps, written in session 9 before its changes), translated end to end: a record with "ltl" must give a Spot-equivalent formula, one with "expect": "ask" must be refused or
+on two attribute-rich maps, written in session 9 before its changes; house_dorm_wing.jsonl on a two-floor house, a
+residence-hall floor and a two-floor school wing, written in session 10 before its changes), translated end to end: a record with "ltl" must give a Spot-equivalent formula, one with "expect": "ask" must be refused or
 reported ambiguous. Records marked "open" say why they still fail and are strict xfails, so one that starts
 passing is noticed; "unstable" ones (read by a learned model near its threshold) may be refused
 but never translated wrong. `benchmarks/referring.py` prints the same records as a table per kind and style.
@@ -24,7 +25,7 @@ spot = pytest.importorskip("spot")
 
 DATA = Path(__file__).resolve().parents[3] / "data" / "referring"
 RECORDS = [json.loads(line) for name in ("wild.jsonl", "wild_check.jsonl", "scope.jsonl", "hues.jsonl", "phrasing.jsonl",
-                                         "phrasing_check.jsonl", "office_school.jsonl")
+                                         "phrasing_check.jsonl", "office_school.jsonl", "house_dorm_wing.jsonl")
            for line in (DATA / name).read_text(encoding="utf-8").splitlines() if line]
 
 

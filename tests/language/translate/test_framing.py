@@ -27,6 +27,9 @@ WORLD = load_world(Path(__file__).resolve().parents[3] / "data" / "referring" / 
     ("if ph0 hasn't been visited yet , stay away from ph1", "stay away from ph1 until you have been to ph0"),
     ("don't bother with ph0 , just hit ph1", "avoid ph0 , just hit ph1"),
     ("initiate from ph0 and conclude at ph1", "start from ph0 and end at ph1"),
+    ("a detour to ph0 should be avoided while you go to ph1", "avoid ph0 while you go to ph1"),
+    ("ph0 is to be excluded", "avoid ph0"),
+    ("go to ph0 and then come see me in ph1", "go to ph0 and then go to ph1"),
     ("it's not a problem to go through ph0 , just reach ph1", "you may go through ph0 , just reach ph1"),
     ("avoid ph0 . actually, you may go through ph0 , but end in ph1", "you may go through ph0 , but end in ph1"),
     ("stop by ph0 during your rounds", "stop by ph0"),  # one visit, not a patrol

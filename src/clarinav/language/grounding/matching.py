@@ -495,6 +495,9 @@ def _read_label(index: WorldIndex, phrase: Phrase, exact: tuple[str, ...], words
         return Reading(exact, by_quantifier(phrase, exact))
     head, _ = split_head(index, words)
     pool = frozenset(exact) | (index.category(head) if len(head) == len(words) else frozenset())
+    if phrase.possessor and len(words) > 1:  # "both of Leo's rooms" beside a room named "Leo's room": all he owns
+        owned = select(index, tuple(words[1:]), (words[0],), several=True)
+        pool |= frozenset() if owned.failed else owned.candidates
     if phrase.clause:
         kept = _clause_filter(index, phrase, pool)
         if kept is not None and not kept:

@@ -199,6 +199,10 @@ def _prefix(tokens: list[Token], i: int) -> tuple[str, int]:
     (partitives "one of the", "all of the") or 'bare'."""
     n = len(tokens)
     word = tokens[i].lower
+    said = [t.lower for t in tokens[i : i + 4]]
+    if word in ("every", "each") and (said[1:3] == ["one", "of"] or said[1:4] == ["single", "one", "of"]):
+        j = i + said.index("of") + 1  # "every one of the bathrooms", "each single one of Leo's rooms"
+        return "collective", j + (j < n and tokens[j].lower in DEFINITE | SELF_POSSESSIVE)
     if word in PARTITIVE and i + 1 < n and tokens[i + 1].lower == "of":
         j = i + 2
         if j < n and tokens[j].lower in DEFINITE | SELF_POSSESSIVE:

@@ -4,7 +4,7 @@ People wrap a task in words that are not the task: a polite request ("I'd be gra
 could stop by ph0"), an order framed by its ends ("your final destination is ph0, but visit ph1 first",
 "before anything else, go to ph0", "go to ph0, but first stop by ph1"), idioms with a negation word that
 negate nothing ("last but not least ph2", "not only ph0 but also ph1") or that mean "avoid" ("don't bother
-with ph0"), a condition said before its rule ("if you haven't been to ph0, don't go into ph1", "unless
+with ph0", "a detour to ph0 should be avoided"), a condition said before its rule ("if you haven't been to ph0, don't go into ph1", "unless
 you've visited ph0, stay out of ph1"), a permission that takes back an earlier prohibition ("avoid ph0.
 Actually, you may go through ph0": the prohibition is dropped). The grammar, the cue rules and the learned mission model read the
 plain forms ("first visit ph1, then go to ph0", "don't go into ph1 until you have been to ph0"), so the
@@ -59,6 +59,14 @@ _NO_PROBLEM = re.compile(r"\b(?:(?:it|that)(?: is|'s| s| would be| will be) )?(?
 # Idioms of skipping a place: "don't bother with ph0" is "avoid ph0".
 _NO_BOTHER = re.compile(r"\b(?:don't|dont|don t|do not|no need to|needn't|needn t) (?:even )?bother(?: with| going to"
                         r"| visiting| checking(?: out)?| about| stopping (?:by|at))?\b", re.IGNORECASE)
+# A prohibition said in the passive: "a detour to ph0 should be avoided while you go to ph1" is "avoid ph0 while ...".
+_PASSIVE_AVOID = re.compile(rf"\b(?:(?:a|any) (?:detour|trip|visit|stop|excursion|side trip) (?:to|into|through) "
+                            rf"|(?:going|entering|visiting) (?:in ?to )?)?({_PH}) (?:should|must|has to|needs to|ought to"
+                            rf"|is to|are to|will have to) be (?:avoided|skipped|bypassed|excluded|left out|steered clear of"
+                            rf"|stayed out of|kept out of)\b", re.IGNORECASE)
+# Meeting the speaker somewhere is going there: "then come see me in ph1" is "then go to ph1".
+_MEET_ME = re.compile(r"\b(?:come (?:and )?(?:see|find|meet|join) (?:me|us)|(?:meet|join|find) (?:up with )?(?:me|us))"
+                      r" (?:in|at) (?=ph\d)", re.IGNORECASE)
 # A wish that frames the order: "then i'd like you to go up to ph1" is "then go up to ph1".
 _WISH = re.compile(r"\b(?:(?:i|we)(?:'d| d| would) (?:really |very much |just |also )?(?:like|love|want)|(?:i|we) "
                    r"(?:really |just |also )?(?:want|need)) (?:you|the robot|for you) to\b\s*", re.IGNORECASE)
@@ -206,6 +214,8 @@ def reframe(lifted: str) -> str:
     if _DUTY.search(reframed):  # "... is to check ph0 , and to stay out of ph1": each duty said as an order
         reframed = re.sub(r"\b(and|then) to (?!ph\d)", r"\1 ", _DUTY.sub("", reframed))
     reframed = _NO_BOTHER.sub("avoid", _ROUND_OUT.sub("finish", reframed))
+    reframed = _PASSIVE_AVOID.sub(lambda m: f"avoid {m.group(1)}", reframed)
+    reframed = _MEET_ME.sub("go to ", reframed)
     reframed = _WISH.sub("", reframed)
     reframed = _DONE_IN.sub(lambda m: f"first go to {m.group(1)} , then ", reframed)
     reframed = _NO_PROBLEM.sub("you may", reframed)
