@@ -172,6 +172,7 @@ def _rules_whole(parts: Sequence[Part]) -> list[Part]:
     return whole
 
 
+@lru_cache(maxsize=4096)
 def separate_patterns(lifted: str) -> bool:
     """Whether two clauses of the sentence (`split`) each state a pattern of a different family over places of
     their own ("each time you reach ph0, be at ph1 next. Task: do rounds of ph2 followed by ph3"; "keep patrolling

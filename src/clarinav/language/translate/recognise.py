@@ -1136,6 +1136,7 @@ _AT_ONCE = _re(r"next|immediate\w*|right (?:after|away|then)|straight|direct\w*|
               r"|steps?|t ?\+ ?1|t 1|successor|preced\w*|previous|right when|then and there|quickly|soon as")
 
 
+@lru_cache(maxsize=4096)
 def says_at_once(lifted: str) -> bool:
     """Whether the sentence says that one place follows another at once ("next", "immediately", "the step
     after", "straight to", "nothing in between"): a prompt reaction or a bound delay is never said without
