@@ -41,7 +41,8 @@ _SIDES = frozenset({"left", "right", "end", "far", "other", "back", "front", "to
 _LEVELS = frozenset({"upstairs", "downstairs", "overhead", "below", "above"})
 _TIMES = frozenset({"yesterday", "today", "before", "last", "this", "usual", "earlier", "always"})
 _COPULAS = frozenset({"is", "are", "was", "were", "look", "looks", "seem", "seems"})
-_NEGATED_COPULAS = frozenset({"isn't", "aren't", "wasn't", "weren't", "isn’t", "aren’t", "wasn’t", "weren’t"})
+_NEGATED_COPULAS = frozenset({"isn't", "aren't", "wasn't", "weren't", "isn’t", "aren’t", "wasn’t", "weren’t",
+                               "isnt", "arent", "wasnt", "werent"})  # the apostrophe lost: "the room that isnt red"
 CLAUSE_ENDS = frozenset(
     {
         "then",

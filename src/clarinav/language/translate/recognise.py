@@ -143,7 +143,9 @@ _AFTER_NEG = _re(r"(?:should|must|can|could|may|might|will|would|is|are|has to|h
                  r"|hold|happen|occur|go\w*|touch\w*|approach\w*|set foot)|(?:is|are) (?:off limits|forbidden"
                  r"|prohibited|banned|not allowed|out of bounds|closed|to be avoided)|can never")
 CONDITION_BEFORE = re.compile(r"\b(?:until|till|before|when|whenever|once|if|as soon as)\s*$")
-CLAUSE_END = {".", "then", "but", "while", "whilst", ";", "finally", "afterwards", "thereafter", "also"}
+# Where a negation's scope and a clause end ("avoid ph0 then go to ph1" negates ph0 only).
+CLAUSE_END = frozenset({".", "then", "but", "while", "whilst", ";", "finally", "afterwards", "thereafter", "also",
+                        ",", "just"})
 
 STAY = _re(r"stay\w*|remain\w*|wait\w*|linger\w*|keep(?:ing)? (?:going on|being|standing|waiting)|hold\w*|sit"
            rf"|{alternation(VERB_NEGATORS)} (?:\w+ ){{0,2}}?(?:leave|leaving|exit\w*|depart\w*|go (?:\w+ ){{0,2}}?from"
@@ -159,6 +161,10 @@ COND_STRONG = _re(r"whenever|every time|each time|any ?time|at any (?:point|time
                   r"|each occasion|if ever|always (?:once|if|when|after)|upon every|on every")
 COND_WEAK = _re(r"once|after|if|when|as soon as|the moment|immediately after|right after|just after|directly after"
                 r"|upon|following|straight after|soon after|the instant")
+# A condition on the trip towards a place, not on being there ("avoid ph0 when proceeding to ph1"): no trigger.
+_ON_THE_WAY_TO = re.compile(r"(?:(?:you|we|it|the robot) (?:are|is|re|s) )?(?:(?:proceed|go|head|travel|travell|mov|walk"
+                            r"|driv|navigat|return|fly|run|rid|com|mak)ing (?:(?:your|its|the|our) way )?"
+                            r"|(?:on|along) (?:your|its|the|our) way |en route )(?:\w+ )?(?:to|towards?|for|into)\b")
 MODAL = _re(r"must|have to|has to|had to|need to|needs to|should|shall|required|ought to|got to|gotta|are to|is to"
             r"|necessary|obliged|obligated|mandatory|expected to|means")
 LATER = _re(r"later|in the future|afterwards?|at some point|sometime|some time|eventually|at least once|after that"
@@ -586,6 +592,8 @@ def _condition(sentence: _Sentence) -> tuple[str, re.Match[str]] | None:
             word = sentence.char_to_word(match.start())
             if cue == "once" and not _is_conjunction_once(sentence, word):
                 continue
+            if _ON_THE_WAY_TO.match(sentence.text, match.end() + 1):
+                continue
             if cue == "means":
                 place = _nearest_place(sentence, word, -1)
                 if place is not None:
@@ -643,6 +651,13 @@ def _trigger_kind(text: str, trigger: str, response: str, response_negated: bool
     return Reading("delayed_reaction", (trigger, response))
 
 
+# A condition that is a route ("but only if it takes you through ph1", "only if you go through ph1 first"): the
+# grammar's via, which a data set may label as a sequence; the rule cannot tell the precedence from it, so it is weak.
+_ROUTE_CONDITION = re.compile(r"\s*(?:(?:it|that|this|the (?:route|path|way)|your (?:route|path|way)|you|we|the robot)"
+                              r" (?:\w+ )?(?:takes?|leads?|goes|go|pass\w*|runs?|travel\w*|mov\w*|walk\w*|head\w*|cross\w*)"
+                              r"(?: you)? (?:\w+ )?)?(?:through|via|by way of|past|across|passing through)\b")
+
+
 def past_reading(sentence: _Sentence, places: list[str], negated: set[int]) -> Reading | None:
     """"do not go to ph0 until you reach ph1", "you can only enter ph0 after ph1": !ph0 U ph1; when the
     gated place must also be visited ("visit ph1 only after ph0") it is an ordered visit."""
@@ -693,7 +708,8 @@ def past_reading(sentence: _Sentence, places: list[str], negated: set[int]) -> R
                 if left is None:
                     continue
                 gated = left
-            weak = match.group(0) in ("until", "till", "unless", "before", "prior to")
+            weak = match.group(0) in ("until", "till", "unless", "before", "prior to") or bool(
+                _ROUTE_CONDITION.match(text, match.end()))
             break
     if gated is None:
         return None
@@ -742,9 +758,18 @@ def _required(sentence: _Sentence, atom: str, negated: set[int]) -> bool:
         if re.search(rf"(?:^|\b(?:and|but|then|must|to|please|,|first|also|should))\s*{_VISIT}(?: \w+){{0,2}}$",
                      before) or re.search(rf"^{_VISIT}(?: \w+){{0,2}}$", before):
             return True
+        if re.search(rf"(?:^|\b(?:and|but|then|must|please|,|first|also|should))\s*{_VISIT}(?: \w+){{1,3}} (?:to|into)$",
+                     before):  # the destination of a route: "move through the hallway to ph0"
+            return True
         if re.search(r"\b(?:then|after that|finally|afterwards|next|and then)(?: \w+)?$", before):
             return True
     return False
+
+
+def _alternative_goals(sentence: _Sentence, negated: set[int]) -> bool:
+    """Two goals offered as alternatives ("ph1 or ph2", "either ph1 or ph2"), neither of them negated."""
+    occurrences = [i for i in sentence.occurrences if i not in negated]
+    return any(j == i + 2 and sentence.words[i + 1] == "or" for i, j in zip(occurrences, occurrences[1:]))
 
 
 @lru_cache(maxsize=4096)
@@ -782,6 +807,8 @@ def recognise(lifted: str) -> Reading | None:
         return past
     if not goals:
         return Reading("global_avoidance", tuple(only_negated))
+    if _alternative_goals(sentence, negated):
+        return None  # "through ph1 or ph2 first": one of them, which no pattern over every goal says (the grammar's either/or)
     order = mission_order(sentence, goals)
     text = sentence.text
     loose, repeats = loosened(text)
@@ -964,7 +991,7 @@ def _postposed_spans(sentence: _Sentence) -> list[range]:
     for match in PERMITTED_AFTER.finditer(sentence.text):
         at = sentence.char_to_word(match.start())
         start = at
-        while start > 0 and sentence.words[start - 1] not in CLAUSE_END:
+        while start > 0 and sentence.words[start - 1] not in _PERMISSION_CLAUSE_END:
             start -= 1
         spans.append(range(start, sentence.char_to_word(match.end())))
     return spans
@@ -975,7 +1002,8 @@ def _postposed_permission(sentence: _Sentence) -> set[int]:
     return {i for span in _postposed_spans(sentence) for i in span if PLACE.match(sentence.words[i])}
 
 
-CLAUSE_END = {".", ";", ",", "but", "just"}
+# Where a permission's clause ends ("feel free to cut through ph1 then ph2" permits the route to ph2 too).
+_PERMISSION_CLAUSE_END = frozenset({".", ";", ",", "but", "just"})
 
 
 _TIME_LIMIT = _re(r"until|till|before|after|once|unless|since|prior|as long as")
@@ -1008,10 +1036,10 @@ def without_permissions(lifted: str) -> str | None:
     for match in PERMISSION.finditer(sentence.text):
         at = sentence.char_to_word(match.start())
         start = at
-        while start > 0 and words[start - 1] not in CLAUSE_END | {"and"}:
+        while start > 0 and words[start - 1] not in _PERMISSION_CLAUSE_END | {"and"}:
             start -= 1
         end = at
-        while end < len(words) and words[end] not in CLAUSE_END:
+        while end < len(words) and words[end] not in _PERMISSION_CLAUSE_END:
             end += 1
         span = range(start, end)
         allowed = [i for i in span if PLACE.match(words[i]) and sentence.atom(i) in permitted]
