@@ -143,9 +143,7 @@ _AFTER_NEG = _re(r"(?:should|must|can|could|may|might|will|would|is|are|has to|h
                  r"|hold|happen|occur|go\w*|touch\w*|approach\w*|set foot)|(?:is|are) (?:off limits|forbidden"
                  r"|prohibited|banned|not allowed|out of bounds|closed|to be avoided)|can never")
 CONDITION_BEFORE = re.compile(r"\b(?:until|till|before|when|whenever|once|if|as soon as)\s*$")
-# Where a negation's scope and a clause end ("avoid ph0 then go to ph1" negates ph0 only).
-CLAUSE_END = frozenset({".", "then", "but", "while", "whilst", ";", "finally", "afterwards", "thereafter", "also",
-                        ",", "just"})
+CLAUSE_END = {".", "then", "but", "while", "whilst", ";", "finally", "afterwards", "thereafter", "also"}
 
 STAY = _re(r"stay\w*|remain\w*|wait\w*|linger\w*|keep(?:ing)? (?:going on|being|standing|waiting)|hold\w*|sit"
            rf"|{alternation(VERB_NEGATORS)} (?:\w+ ){{0,2}}?(?:leave|leaving|exit\w*|depart\w*|go (?:\w+ ){{0,2}}?from"
@@ -826,7 +824,13 @@ def recognise(lifted: str) -> Reading | None:
         return Reading(name, tuple(order if name != "patrolling" else goals), avoided=tuple(only_negated))
     if len(goals) > 1 and FAIR.search(text):
         return Reading("fair_visit", tuple(goals), avoided=tuple(only_negated))
-    ordered_by_avoidance = any(sentence.atom(i) in goals for i in negated)
+    # a goal kept out of before it is visited ("go to ph0 avoiding ph1, then ph1"); not one said to be avoided only
+    # after it was asked for ("a path which has ph1 ... while avoiding ph1"), which says no order
+    first_visit = {}
+    for i in sentence.occurrences:
+        if i not in negated:
+            first_visit.setdefault(sentence.atom(i), i)
+    ordered_by_avoidance = any(sentence.atom(i) in goals and i < first_visit[sentence.atom(i)] for i in negated)
     if len(goals) > 1 and not ANY_ORDER.search(text) and not loose:
         if STRICT.search(text) and not repeats:
             return Reading("strictly_ordered_visit", tuple(order), avoided=tuple(only_negated))
@@ -991,7 +995,7 @@ def _postposed_spans(sentence: _Sentence) -> list[range]:
     for match in PERMITTED_AFTER.finditer(sentence.text):
         at = sentence.char_to_word(match.start())
         start = at
-        while start > 0 and sentence.words[start - 1] not in _PERMISSION_CLAUSE_END:
+        while start > 0 and sentence.words[start - 1] not in CLAUSE_END:
             start -= 1
         spans.append(range(start, sentence.char_to_word(match.end())))
     return spans
@@ -1002,8 +1006,7 @@ def _postposed_permission(sentence: _Sentence) -> set[int]:
     return {i for span in _postposed_spans(sentence) for i in span if PLACE.match(sentence.words[i])}
 
 
-# Where a permission's clause ends ("feel free to cut through ph1 then ph2" permits the route to ph2 too).
-_PERMISSION_CLAUSE_END = frozenset({".", ";", ",", "but", "just"})
+CLAUSE_END = {".", ";", ",", "but", "just"}
 
 
 _TIME_LIMIT = _re(r"until|till|before|after|once|unless|since|prior|as long as")
@@ -1036,10 +1039,10 @@ def without_permissions(lifted: str) -> str | None:
     for match in PERMISSION.finditer(sentence.text):
         at = sentence.char_to_word(match.start())
         start = at
-        while start > 0 and words[start - 1] not in _PERMISSION_CLAUSE_END | {"and"}:
+        while start > 0 and words[start - 1] not in CLAUSE_END | {"and"}:
             start -= 1
         end = at
-        while end < len(words) and words[end] not in _PERMISSION_CLAUSE_END:
+        while end < len(words) and words[end] not in CLAUSE_END:
             end += 1
         span = range(start, end)
         allowed = [i for i in span if PLACE.match(words[i]) and sentence.atom(i) in permitted]
