@@ -27,6 +27,7 @@ def test_a_condition_on_the_way_to_a_place_is_no_trigger(lifted: str) -> None:
 @pytest.mark.parametrize("lifted, pattern, places", [
     ("once you have reached ph1 , never enter ph0", "future_avoidance", ("p1", "p0")),
     ("whenever you go to ph0 , go to ph1 next", "prompt_reaction", ("p0", "p1")),
+    ("after going to ph0 , you may never set foot in ph1 again", "future_avoidance", ("p0", "p1")),
 ])
 def test_triggers_on_reaching_a_place_still_read(lifted: str, pattern: str, places: tuple[str, ...]) -> None:
     reading = recognise(lifted)
@@ -50,22 +51,26 @@ def test_a_permission_bounded_by_a_place_is_still_past_avoidance() -> None:
 
 
 @pytest.mark.parametrize("lifted", [
-    "go into ph0 but only if you pass ph1 or ph2 first",
-    "keep visiting ph0 or ph1",
+    "go into ph0 but only if you pass through ph1 or ph2 first",
+    "head to ph0 via either ph1 or ph2 , in that order",
 ])
 def test_alternative_goals_get_no_pattern(lifted: str) -> None:
     assert recognise(lifted) is None
 
 
-def test_avoided_alternatives_are_still_a_prohibition() -> None:
+def test_avoided_alternatives_and_conditions_joined_by_or_still_read() -> None:
     reading = recognise("never enter ph0 or ph1")
     assert reading is not None and reading.pattern == "global_avoidance"
+    reading = recognise("go to ph0 , ph1 and ph2 in this order , never reaching ph1 before ph0 or ph2 before ph1")
+    assert reading is not None and reading.pattern == "ordered_visit"
 
 
 def test_a_goal_avoided_only_after_it_was_asked_for_orders_nothing() -> None:
     reading = recognise("reach ph0 by a route that has ph1 in it while avoiding ph1 and ph2")
     assert reading is None or reading.pattern != "ordered_visit"
     reading = recognise("go to ph0 while avoiding ph1 , and after that go to ph1")
+    assert reading is not None and reading.pattern == "ordered_visit" and reading.places == ("p0", "p1")
+    reading = recognise("first ph0 , then ph1 . you may not enter ph1 ahead of ph0")
     assert reading is not None and reading.pattern == "ordered_visit" and reading.places == ("p0", "p1")
 
 

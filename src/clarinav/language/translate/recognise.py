@@ -159,7 +159,9 @@ COND_STRONG = _re(r"whenever|every time|each time|any ?time|at any (?:point|time
                   r"|each occasion|if ever|always (?:once|if|when|after)|upon every|on every")
 COND_WEAK = _re(r"once|after|if|when|as soon as|the moment|immediately after|right after|just after|directly after"
                 r"|upon|following|straight after|soon after|the instant")
-# A condition on the trip towards a place, not on being there ("avoid ph0 when proceeding to ph1"): no trigger.
+# A condition on the trip towards a place, not on being there ("avoid ph0 when proceeding to ph1"): no trigger
+# ("after going to ph0" is one: the trip is over).
+_DURING = frozenset({"when", "whenever", "if", "every time", "each time", "any time", "anytime"})
 _ON_THE_WAY_TO = re.compile(r"(?:(?:you|we|it|the robot) (?:are|is|re|s) )?(?:(?:proceed|go|head|travel|travell|mov|walk"
                             r"|driv|navigat|return|fly|run|rid|com|mak)ing (?:(?:your|its|the|our) way )?"
                             r"|(?:on|along) (?:your|its|the|our) way |en route )(?:\w+ )?(?:to|towards?|for|into)\b")
@@ -590,7 +592,7 @@ def _condition(sentence: _Sentence) -> tuple[str, re.Match[str]] | None:
             word = sentence.char_to_word(match.start())
             if cue == "once" and not _is_conjunction_once(sentence, word):
                 continue
-            if _ON_THE_WAY_TO.match(sentence.text, match.end() + 1):
+            if cue in _DURING and _ON_THE_WAY_TO.match(sentence.text, match.end() + 1):
                 continue
             if cue == "means":
                 place = _nearest_place(sentence, word, -1)
@@ -764,10 +766,20 @@ def _required(sentence: _Sentence, atom: str, negated: set[int]) -> bool:
     return False
 
 
+_AVOIDED_IN_TIME = _re(r"before|ahead|early|earlier|prior|beforehand|until|till|unless|yet|turn|sooner|first|already"
+                       r"|predecessor|previous|preceding|in advance|premature\w*|from the moment|after|once|unvisited")
+
+
 def _alternative_goals(sentence: _Sentence, negated: set[int]) -> bool:
-    """Two goals offered as alternatives ("ph1 or ph2", "either ph1 or ph2"), neither of them negated."""
+    """Two goals offered as alternatives for a route ("through ph1 or ph2", "via either ph1 or ph2"), neither of
+    them negated ("ph1 before ph0 or ph2 before ph1" are two conditions, not alternatives)."""
     occurrences = [i for i in sentence.occurrences if i not in negated]
-    return any(j == i + 2 and sentence.words[i + 1] == "or" for i, j in zip(occurrences, occurrences[1:]))
+    for i, j in zip(occurrences, occurrences[1:]):
+        if j == i + 2 and sentence.words[i + 1] == "or":
+            before = [w for w in sentence.words[max(0, i - 3):i] if w not in ("the", "a", "either")]
+            if before and before[-1] in ("through", "via", "past", "across"):
+                return True
+    return False
 
 
 @lru_cache(maxsize=4096)
@@ -807,8 +819,8 @@ def recognise(lifted: str) -> Reading | None:
         return Reading("global_avoidance", tuple(only_negated))
     if _alternative_goals(sentence, negated):
         return None  # "through ph1 or ph2 first": one of them, which no pattern over every goal says (the grammar's either/or)
-    order = mission_order(sentence, goals)
     text = sentence.text
+    order = mission_order(sentence, goals)
     loose, repeats = loosened(text)
     if PATROL.search(text):
         if FAIR.search(text):
@@ -824,13 +836,16 @@ def recognise(lifted: str) -> Reading | None:
         return Reading(name, tuple(order if name != "patrolling" else goals), avoided=tuple(only_negated))
     if len(goals) > 1 and FAIR.search(text):
         return Reading("fair_visit", tuple(goals), avoided=tuple(only_negated))
-    # a goal kept out of before it is visited ("go to ph0 avoiding ph1, then ph1"); not one said to be avoided only
-    # after it was asked for ("a path which has ph1 ... while avoiding ph1"), which says no order
-    first_visit = {}
+    # a goal kept out of before it is visited ("go to ph0 avoiding ph1, then ph1", "first ph0, then ph1; do not reach
+    # ph1 ahead of ph0"); not one said to be avoided after it was asked for with no word of time ("a path which has
+    # ph1 ... while avoiding ph1"), which says no order
+    first_visit: dict[str, int] = {}
     for i in sentence.occurrences:
         if i not in negated:
             first_visit.setdefault(sentence.atom(i), i)
-    ordered_by_avoidance = any(sentence.atom(i) in goals and i < first_visit[sentence.atom(i)] for i in negated)
+    timed = _AVOIDED_IN_TIME.search(text) is not None
+    ordered_by_avoidance = any(sentence.atom(i) in goals and (timed or i < first_visit[sentence.atom(i)])
+                               for i in negated)
     if len(goals) > 1 and not ANY_ORDER.search(text) and not loose:
         if STRICT.search(text) and not repeats:
             return Reading("strictly_ordered_visit", tuple(order), avoided=tuple(only_negated))
