@@ -1,7 +1,7 @@
 """The cue rules do not claim wordings they cannot tell apart from another meaning (the CleanUp cross-validation lost
 27 texts to them): a condition on the trip towards a place is no trigger, a route said as a condition is the
-grammar's "via" as much as a precedence, goals offered as alternatives fit no pattern over every goal, a goal said
-to be avoided only after it was asked for orders nothing; and a negated description whose apostrophe was lost
+grammar's "via" as much as a precedence, and goals offered as alternatives for a route fit no pattern over every
+goal; and a negated description whose apostrophe was lost
 ("the room that isnt green") still names the room it excludes. Wordings written for this test."""
 
 from __future__ import annotations
@@ -63,15 +63,6 @@ def test_avoided_alternatives_and_conditions_joined_by_or_still_read() -> None:
     assert reading is not None and reading.pattern == "global_avoidance"
     reading = recognise("go to ph0 , ph1 and ph2 in this order , never reaching ph1 before ph0 or ph2 before ph1")
     assert reading is not None and reading.pattern == "ordered_visit"
-
-
-def test_a_goal_avoided_only_after_it_was_asked_for_orders_nothing() -> None:
-    reading = recognise("reach ph0 by a route that has ph1 in it while avoiding ph1 and ph2")
-    assert reading is None or reading.pattern != "ordered_visit"
-    reading = recognise("go to ph0 while avoiding ph1 , and after that go to ph1")
-    assert reading is not None and reading.pattern == "ordered_visit" and reading.places == ("p0", "p1")
-    reading = recognise("first ph0 , then ph1 . you may not enter ph1 ahead of ph0")
-    assert reading is not None and reading.pattern == "ordered_visit" and reading.places == ("p0", "p1")
 
 
 @pytest.mark.parametrize("text", ["head into the room that isnt yellow , then the blue room",

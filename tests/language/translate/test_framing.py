@@ -41,6 +41,10 @@ WORLD = load_world(Path(__file__).resolve().parents[3] / "data" / "referring" / 
     ("your job today is to check ph0 , and to stay out of ph1", "check ph0 , and stay out of ph1"),
     ("when you have finished in ph0 , go up to ph1", "first go to ph0 , then go up to ph1"),
     ("first go to ph0 , then i'd like you to go up to ph1", "first go to ph0 , then go up to ph1"),
+    ("stop at ph0 x3 and ph1 ×2", "stop at ph0 three times and ph1 twice"),  # counts written as multiplication
+    ("do ph0 4x , then 2x ph1", "do ph0 four times , then ph1 twice"),
+    ("check ph0 and ph1 . Keep it up!", "check ph0 and ph1 . Repeat this forever."),  # a last sentence: ongoing
+    ("ph0 then ph1 . and please keep doing that all day", "ph0 then ph1 . Repeat this forever."),
 ])
 def test_framing_is_said_plainly(lifted, plain):
     assert reframe(lifted) == plain
@@ -52,6 +56,8 @@ def test_framing_is_said_plainly(lifted, plain):
     "avoid ph0 . you may go through ph1 , but end in ph2",  # the permission is about another place
     "if you haven't been to ph0 , go to ph1",  # no prohibition: not a past-avoidance rule
     "avoid ph0 but visit ph1 first",
+    "go to ph0 and keep it up with ph1",  # not a sentence of its own
+    "take box 2 x 3 to ph0",  # a multiplication with no place before it
 ])
 def test_a_sentence_without_framing_is_unchanged(lifted):
     assert reframe(lifted) == " ".join(lifted.split())
@@ -67,6 +73,10 @@ def test_a_sentence_without_framing_is_unchanged(lifted):
     ("avoid the garage. actually, you may go through the garage if you need to, but end in the study", "F study"),
     ("I must insist that the garage remains unvisited.", "G !garage"),
     ("you may not enter the garage", "G !garage"),
+    ("Check the study and the garage. Keep it up.", "G F study & G F garage"),
+    ("Go to the kitchen, then the study. Keep doing that.", "G F(kitchen & F study)"),
+    ("the garage x2", "F(garage & (garage U (!garage & (!garage U F garage)))) & !F(garage & (garage U (!garage & (!garage U "
+                      "F(garage & (garage U (!garage & (!garage U F garage)))))))) & F G !garage"),
 ])
 def test_framed_instructions_translate(text, ltl):
     got = translate(text, WORLD).ltl

@@ -6,7 +6,9 @@ could stop by ph0"), an order framed by its ends ("your final destination is ph0
 negate nothing ("last but not least ph2", "not only ph0 but also ph1") or that mean "avoid" ("don't bother
 with ph0", "a detour to ph0 should be avoided"), a condition said before its rule ("if you haven't been to ph0, don't go into ph1", "unless
 you've visited ph0, stay out of ph1"), a permission that takes back an earlier prohibition ("avoid ph0.
-Actually, you may go through ph0": the prohibition is dropped). The grammar, the cue rules and the learned mission model read the
+Actually, you may go through ph0": the prohibition is dropped), a count written as a multiplication ("ph0 x2" is
+"ph0 twice"), a last sentence that only makes the task before it ongoing ("Keep it up.", "Keep doing that." are
+"Repeat this forever."). The grammar, the cue rules and the learned mission model read the
 plain forms ("first visit ph1, then go to ph0", "don't go into ph1 until you have been to ph0"), so the
 translator reads `reframe(lifted)` instead of learning each wrapping; a rewrite never adds, drops or
 reorders a place except as the framing says.
@@ -134,6 +136,18 @@ _WHENEVER = re.compile(r"\s*,?\s*\b(?:(?:sometime |at some point )?(?:during|on|
 # "Avoid ph0." (one place before the pronoun, so it can mean nothing else).
 _STATE = re.compile(rf"^\s*(?:the )?({_PH}) (?:is|are|was|were|has been|will be|s|'s|gets|got|needs|seems|looks)\b"
                     rf"(?P<state>[^.;!?]*)[.;!]\s+(?P<rest>.+)$", re.IGNORECASE)
+# Counts written as multiplication: "ph0 x2", "ph0 (x2)", "ph0 ×2", "ph0 2x", "2x ph0" are "ph0 twice".
+_TIMES_AFTER = re.compile(r"\b(ph\d+)\s*(?:\(\s*)?(?:[x×]\s*([1-9])|([1-9])\s*[x×])\b(?:\s*\))?", re.IGNORECASE)
+_TIMES = {1: "once", 2: "twice", 3: "three times", 4: "four times", 5: "five times", 6: "six times", 7: "seven times",
+          8: "eight times", 9: "nine times"}
+_TIMES_BEFORE = re.compile(r"(?<![\w.])([1-9])\s*[x×]\s+(ph\d+)\b", re.IGNORECASE)
+# A later sentence that only makes the task before it ongoing: "Keep it up.", "Keep doing that.", "On repeat."
+_KEEP_IT_UP = re.compile(
+    r"(?:(?<=[.;!?])|(?<=[.;!?] ))\s*(?:and |then |please |just )*(?:keep (?:it|that|this) (?:up|going)|keep (?:on )?doing (?:it|that|this|so)"
+    r"(?: (?:again|over))?|keep at it|carry on (?:like that|doing (?:it|that|this|so))|(?:and )?so on|rinse and repeat|on repeat"
+    r"|(?:do|repeat) (?:it|that|this|the (?:same|whole thing|lot))(?: (?:again|over))?(?: and again| and over)?)"
+    r"(?: forever| indefinitely| endlessly| all day(?: long)?| from now on| for good| nonstop| non stop| without end"
+    r"| without stopping| over and over| again and again| round the clock)?\s*(?:,?\s*please)?\s*[.!]*\s*$", re.IGNORECASE)
 _IT = re.compile(r"\b(?:it|(?<=\bgo )there|(?<=\bhead )there|(?<=\bget )there)\b", re.IGNORECASE)
 
 
@@ -223,4 +237,7 @@ def reframe(lifted: str) -> str:
     reframed = _NOT_ONLY.sub(lambda m: f"{m.group(1)} and ", reframed)
     reframed = _reframe_first(_reframe_final(reframed))
     reframed = _reframe_condition(reframed)
+    reframed = _TIMES_AFTER.sub(lambda m: f"{m.group(1)} {_TIMES[int(m.group(2) or m.group(3))]}", reframed)
+    reframed = _TIMES_BEFORE.sub(lambda m: f"{m.group(2)} {_TIMES[int(m.group(1))]}", reframed)
+    reframed = _KEEP_IT_UP.sub(" Repeat this forever.", reframed)
     return " ".join(reframed.split())

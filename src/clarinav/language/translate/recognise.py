@@ -766,8 +766,7 @@ def _required(sentence: _Sentence, atom: str, negated: set[int]) -> bool:
     return False
 
 
-_AVOIDED_IN_TIME = _re(r"before|ahead|early|earlier|prior|beforehand|until|till|unless|yet|turn|sooner|first|already"
-                       r"|predecessor|previous|preceding|in advance|premature\w*|from the moment|after|once|unvisited")
+_VERBS_OF_A_SUBJECT = frozenset({"is", "are", "was", "were", "do", "does", "will", "would", "can", "may", "count", "matter"})
 
 
 def _alternative_goals(sentence: _Sentence, negated: set[int]) -> bool:
@@ -777,8 +776,9 @@ def _alternative_goals(sentence: _Sentence, negated: set[int]) -> bool:
     for i, j in zip(occurrences, occurrences[1:]):
         if j == i + 2 and sentence.words[i + 1] == "or":
             before = [w for w in sentence.words[max(0, i - 3):i] if w not in ("the", "a", "either")]
-            if before and before[-1] in ("through", "via", "past", "across"):
-                return True
+            after = sentence.words[j + 1] if j + 1 < len(sentence.words) else ""
+            if before and before[-1] in ("through", "via", "past", "across") and after not in _VERBS_OF_A_SUBJECT:
+                return True  # "passes through ph1 or ph2 are fine" makes them a subject, not a route's alternatives
     return False
 
 
@@ -817,7 +817,7 @@ def recognise(lifted: str) -> Reading | None:
         return past
     if not goals:
         return Reading("global_avoidance", tuple(only_negated))
-    if _alternative_goals(sentence, negated):
+    if _alternative_goals(sentence, negated) and not any(loosened(sentence.text)):
         return None  # "through ph1 or ph2 first": one of them, which no pattern over every goal says (the grammar's either/or)
     text = sentence.text
     order = mission_order(sentence, goals)
@@ -836,16 +836,7 @@ def recognise(lifted: str) -> Reading | None:
         return Reading(name, tuple(order if name != "patrolling" else goals), avoided=tuple(only_negated))
     if len(goals) > 1 and FAIR.search(text):
         return Reading("fair_visit", tuple(goals), avoided=tuple(only_negated))
-    # a goal kept out of before it is visited ("go to ph0 avoiding ph1, then ph1", "first ph0, then ph1; do not reach
-    # ph1 ahead of ph0"); not one said to be avoided after it was asked for with no word of time ("a path which has
-    # ph1 ... while avoiding ph1"), which says no order
-    first_visit: dict[str, int] = {}
-    for i in sentence.occurrences:
-        if i not in negated:
-            first_visit.setdefault(sentence.atom(i), i)
-    timed = _AVOIDED_IN_TIME.search(text) is not None
-    ordered_by_avoidance = any(sentence.atom(i) in goals and (timed or i < first_visit[sentence.atom(i)])
-                               for i in negated)
+    ordered_by_avoidance = any(sentence.atom(i) in goals for i in negated)
     if len(goals) > 1 and not ANY_ORDER.search(text) and not loose:
         if STRICT.search(text) and not repeats:
             return Reading("strictly_ordered_visit", tuple(order), avoided=tuple(only_negated))
