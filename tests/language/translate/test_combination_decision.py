@@ -4,6 +4,7 @@ team's own, in several styles, and in no training data."""
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pytest
@@ -166,3 +167,40 @@ def test_one_pattern_in_several_clauses_is_not(lifted: str) -> None:
     from clarinav.language.translate.combination_decision import separate_patterns
 
     assert not separate_patterns(lifted)
+
+
+@pytest.mark.parametrize("lifted", [
+    "reach ph0 ; and whenever you reach ph0 , be at ph1 next",  # the two share ph0
+    "Go to ph2 . Whenever you are in ph0 , go to ph1 afterwards .",
+    "Head over to ph0 . Once you have been to ph0 , never enter ph1 again .",
+])
+def test_a_visit_beside_a_rule_that_asks_for_none_is_several(lifted: str) -> None:
+    from clarinav.language.translate.combination_decision import visit_beside_rule
+
+    assert visit_beside_rule(lifted)
+
+
+@pytest.mark.parametrize("lifted", [
+    "whenever you reach ph0 , go to ph1 next",
+    "visit ph0 and ph1 , but don't show up at ph1 if you haven't been to ph0 yet",  # a precedence: one ordered visit
+    "Go to ph0 . After that ph1 . Only once each .",
+    "Keep visiting ph0 and ph1 forever ; whenever you reach ph1 , go to ph0 next .",
+])
+def test_a_rule_alone_or_a_precedence_is_not_a_visit_beside_a_rule(lifted: str) -> None:
+    from clarinav.language.translate.combination_decision import visit_beside_rule
+
+    assert not visit_beside_rule(lifted)
+
+
+def test_no_single_pattern_wording_is_a_visit_beside_a_rule() -> None:
+    from clarinav.language.translate.combination_decision import visit_beside_rule
+
+    root = Path(__file__).resolve().parents[3]
+    fired = []
+    for line in (root / "data" / "pattern_wordings.jsonl").read_text("utf-8").splitlines():
+        wording = json.loads(line)["wording"].replace("{L}", "ph0 , ph1 and ph2")
+        for i, slot in enumerate("ABCDE"):
+            wording = wording.replace("{" + slot + "}", f"ph{i}")
+        if visit_beside_rule(wording):
+            fired.append(wording)
+    assert not fired

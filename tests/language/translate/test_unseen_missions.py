@@ -4,10 +4,13 @@ whose names are OpenStreetMap-like (digits, '&', '@', apostrophes, commas, dashe
 old_town_wharf.yaml); data/patterns_clauses.jsonl (session 10: ordered against sequenced visits, bound delay said
 with "now" / "next", strict visits and sequences said over several sentences, combinations; terse, polite,
 colloquial and radio styles) on a warehouse and a museum of long names (northgate_warehouse.yaml,
-halvorsen_museum.yaml). The whole shipped translator must read each one as its formula (Spot equivalence over
+halvorsen_museum.yaml); data/patterns_followups.jsonl (session 11: a visit beside a rule that shares or does not
+share its place, ordered against strictly ordered visits, counts in lists and as "x2", a later sentence that makes the
+task ongoing, errands over several sentences). The whole shipped translator must read each one as its formula (Spot equivalence over
 infinite traces); the known misses are strict xfails, so a fix shows up as a failure to remove from the list.
-Whatever it answers, it never drops a place or enters a place the command forbids. (data/patterns_clauses_check.jsonl,
-written with it and kept unread while the code was changed, is scored by benchmarks/unseen_missions.py.)"""
+Whatever it answers, it never drops a place or enters a place the command forbids. (data/patterns_clauses_check.jsonl
+and data/patterns_followups_check.jsonl, written with them and kept unread while the code was changed, are scored by
+benchmarks/unseen_missions.py.)"""
 
 from __future__ import annotations
 
@@ -24,7 +27,7 @@ from clarinav.world import load_world
 
 spot = pytest.importorskip("spot")
 ROOT = Path(__file__).resolve().parents[3]
-FILES = ("patterns_unseen.jsonl", "patterns_clauses.jsonl")
+FILES = ("patterns_unseen.jsonl", "patterns_clauses.jsonl", "patterns_followups.jsonl")
 COMMANDS = {(name, n): json.loads(line) for name in FILES
             for n, line in enumerate((ROOT / "data" / name).read_text("utf-8").splitlines(), start=1) if line.strip()}
 WORLDS = {name: load_world(ROOT / "data" / "patterns" / f"{name}.yaml") for name in {c["world"] for c in COMMANDS.values()}}
@@ -38,6 +41,9 @@ KNOWN_MISSES = {
     ("patterns_unseen.jsonl", 29): "'keep an eye on a and b: keep going back to both': refused",
     ("patterns_unseen.jsonl", 133): "'whenever a, go to b next, and keep patrolling c and d': refused (the negation check)",
     ("patterns_clauses.jsonl", 9): "'a before b, and b must not be entered ahead of a; both need a visit': read as a strict visit",
+    ("patterns_followups.jsonl", 7): "'a before b, never b ahead of a, and each of them only once': refused",
+    ("patterns_followups.jsonl", 8): "'a, then b, one visit each and b never before a': refused",
+    ("patterns_followups.jsonl", 20): "'Pick up a map at a. Then drop by b. Once that's done, c.': refused",
 }
 LINES = [pytest.param(key, id=f"{key[0]}:{key[1]}",
                       marks=[pytest.mark.xfail(strict=True, reason=KNOWN_MISSES[key])] if key in KNOWN_MISSES else [])

@@ -189,6 +189,37 @@ def separate_patterns(lifted: str) -> bool:
                for i in range(len(parts)) for j in range(i + 1, len(parts)))
 
 
+_RULES_WITHOUT_A_VISIT = frozenset({"instantaneous_reaction", "delayed_reaction", "prompt_reaction", "bound_reaction",
+                                    "bound_delay", "future_avoidance"})
+
+
+_NOT_AN_ERRAND = re.compile(r"\b(?:each|every|any|applies|earlier|early|optional|fine|ok|okay|allowed|no problem)\b")
+_PRECEDENCE = re.compile(r"\b(?:yet|prior|before|until|till|unless|earlier|beforehand)\b"
+                         r"|\b(?:if|when|while|as long as)(?: \w+){0,4}? (?:not|havent|hasnt|t|never)\b")
+
+
+@lru_cache(maxsize=4096)
+def visit_beside_rule(lifted: str) -> bool:
+    """Whether one clause only asks for a visit ("reach ph0", "go to ph0 and ph1") and another states a rule that
+    asks for no visit at all (a reaction, a future avoidance: "and whenever you reach ph0, be at ph1 next"): the
+    visit is a pattern of its own even when the two share a place, and a reading of the rule alone would drop it."""
+    parts = _rules_whole(split(lifted))
+    if len(parts) < 2:
+        return False
+    from clarinav.language.translate.recognise import PERMISSION, loosened, sentence_words, stated_goals
+
+    def asks_a_visit(part: Part) -> bool:
+        text = sentence_words(part.lifted).text
+        return (not _families(part.lifted) and _rule(part.lifted) in ("visit", "sequenced_visit")
+                and bool(stated_goals(part.lifted)) and not any(loosened(text)) and not PERMISSION.search(text)
+                and not _NOT_AN_ERRAND.search(text))
+
+    def rule(part: Part) -> bool:  # not a precedence said as a condition ("if you haven't been to ph0 yet")
+        return _rule(part.lifted) in _RULES_WITHOUT_A_VISIT and not _PRECEDENCE.search(sentence_words(part.lifted).text)
+
+    return any(asks_a_visit(part) for part in parts) and any(rule(part) for part in parts)
+
+
 class CombinationClassifier(BaseEstimator, ClassifierMixin):
     """Whether lifted sentences state several patterns: `fit(lifted, labels)` (1 combination, 0 single),
     `predict_proba`, `predict` at `threshold`. `C`: the logistic regression's inverse regularisation."""

@@ -23,7 +23,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
-from clarinav.language.translate.combination_decision import separate_patterns
+from clarinav.language.translate.combination_decision import separate_patterns, visit_beside_rule
 from clarinav.language.translate.framing import reframe
 from clarinav.language.translate.lifting import LiftedInstruction, fill, lift_instruction
 from clarinav.language.translate.negation import as_avoidance, counted_negations, negated_slots, unread_negations
@@ -114,8 +114,9 @@ class EmbeddedTranslator:
         """Whether the one-pattern-or-several decision (combination_decision.py) calls the lifted sentence a
         combination, with at least `combination_from`, or the sentence counts the visits of one of several places
         (`recognise.counts_one_place`), or two of its clauses state patterns of different kinds over places of
-        their own (`combination_decision.separate_patterns`): then no reading of one pattern is offered."""
-        return (counts_one_place(lifted) or separate_patterns(lifted)
+        their own (`combination_decision.separate_patterns`), or one clause only asks for a visit beside a rule that
+        asks for none (`combination_decision.visit_beside_rule`): then no reading of one pattern is offered."""
+        return (counts_one_place(lifted) or separate_patterns(lifted) or visit_beside_rule(lifted)
                 or self.use_model and self.decider.probability(lifted) >= self.combination_from)
 
     def load(self) -> EmbeddedTranslator:
