@@ -88,7 +88,7 @@ def test_no_place_dropped_and_no_prohibition_broken(key: tuple[str, int]) -> Non
         assert spot.translate(entering).is_empty(), (command["text"], answer.ltl, place)
 
 
-@pytest.mark.parametrize("name", FILES)
+@pytest.mark.parametrize("name", FILES[:2])  # patterns_followups.jsonl is about chosen readings, not every pattern
 def test_each_set_covers_every_pattern(name: str) -> None:
     commands = [c for (file, _), c in COMMANDS.items() if file == name]
     named = {p["pattern"] for c in commands for p in c["parts"]}
