@@ -33,10 +33,14 @@ from clarinav.language import ground
 from clarinav.language.grounding.model import Mention
 from clarinav.world import World, load_world
 
+from clarinav.language.grounding import matching
+
 try:
     from clarinav.language.grounding import kinds
 except ImportError:  # a checkout from before the kind lexicon: score its grounding as `system` only
     kinds = None  # type: ignore[assignment]
+# The module `settle` finds the kind reading step in: matching, or kinds in checkouts from before session 11.
+KIND_STEP = next((module for module in (matching, kinds) if hasattr(module, "by_kind")), None)
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "referring"
 OUTCOMES = ("right", "asked", "wrong", "dropped")
@@ -165,8 +169,8 @@ def main() -> None:
     worlds = {name: load_world(DATA / "worlds" / f"{name}.yaml") for name in sorted({r["world"] for r in records})}
     print(f"{len(records)} records on {len(worlds)} maps ({', '.join(worlds)})")
     print(f"{'method':<22} {'n':>5} " + " ".join(f"{o:>7}" for o in OUTCOMES))
-    if kinds is not None:
-        with mock.patch.object(kinds, "by_kind", lambda index, phrase, reading: reading):
+    if KIND_STEP is not None:
+        with mock.patch.object(KIND_STEP, "by_kind", lambda index, phrase, reading: reading):
             before, _, _ = score_system(records, {n: load_world(DATA / "worlds" / f"{n}.yaml") for n in worlds})
         print(_row("no-lexicon", before))
     counts, shown, times = score_system(records, worlds)

@@ -1,8 +1,9 @@
 """The package structure docs/architecture.md promises: no import circle in src/, and each package imports only
 what its row of the "may import" table lists (read from the page itself, so page and code cannot drift).
 
-Imports are read with `ast`, not by importing: module-level imports make the circle graph (those under
-`if TYPE_CHECKING:` never run, so they are left out); every import, lazy or for typing, counts for the table.
+Imports are read with `ast`, not by importing, and every import statement counts, wherever it is: at module level,
+inside a function (a lazy import that dodges the import-time loop is still a circle of dependencies), or under
+`if TYPE_CHECKING:`.
 """
 
 from __future__ import annotations
@@ -44,36 +45,11 @@ def _targets(node: ast.Import | ast.ImportFrom, module: str) -> Iterator[str]:
     yield from (name for name in names if name == "clarinav" or name.startswith("clarinav."))
 
 
-def _is_type_checking(node: ast.If) -> bool:
-    test = node.test
-    return (isinstance(test, ast.Name) and test.id == "TYPE_CHECKING") or (
-        isinstance(test, ast.Attribute) and test.attr == "TYPE_CHECKING")
-
-
-def _imports(module: str) -> tuple[set[str], set[str]]:
-    """(imports that run when the module is imported, every import in it)."""
-    at_import, every = set(), set()
-
-    def visit(nodes: list[ast.stmt], runs: bool) -> None:
-        for node in nodes:
-            if isinstance(node, (ast.Import, ast.ImportFrom)):
-                names = set(_targets(node, module))
-                every.update(names)
-                if runs:
-                    at_import.update(names)
-            elif isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
-                visit(node.body, False)
-            elif isinstance(node, ast.If) and _is_type_checking(node):
-                visit(node.body, False)
-                visit(node.orelse, runs)
-            else:
-                for field in ("body", "orelse", "finalbody"):
-                    visit(getattr(node, field, []), runs)
-                for handler in getattr(node, "handlers", []):
-                    visit(handler.body, runs)
-
-    visit(ast.parse(MODULES[module].read_text(encoding="utf-8")).body, True)
-    return at_import, every
+def _imports(module: str, source: str | None = None) -> set[str]:
+    """The clarinav modules `module` imports anywhere in its text (`source` instead of its file, for the tests)."""
+    tree = ast.parse(MODULES[module].read_text(encoding="utf-8") if source is None else source)
+    return {name for node in ast.walk(tree) if isinstance(node, (ast.Import, ast.ImportFrom))
+            for name in _targets(node, module)}
 
 
 IMPORTS = {module: _imports(module) for module in MODULES}
@@ -136,8 +112,15 @@ def test_the_circle_finder_finds_a_circle():
     assert _circles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c"]]
 
 
+def test_the_import_reader_counts_imports_inside_functions_and_for_typing():
+    source = ("from typing import TYPE_CHECKING\nif TYPE_CHECKING:\n    from clarinav.world import World\n"
+              "def late():\n    from .kinds import said_words\n    import clarinav.ltl\n")
+    assert _imports("clarinav.language.grounding.index", source) == {
+        "clarinav.world", "clarinav.language.grounding.kinds", "clarinav.ltl"}
+
+
 def test_no_import_circle_in_src():
-    graph = {module: {t for t in IMPORTS[module][0] if t in MODULES and t != module} for module in MODULES}
+    graph = {module: {t for t in IMPORTS[module] if t in MODULES and t != module} for module in MODULES}
     assert _circles(graph) == []
 
 
@@ -146,7 +129,7 @@ def test_each_package_imports_only_what_the_architecture_page_allows():
     packages = {_package(m) for m in MODULES if "." in m} - BASE
     assert packages <= set(allowed), f"packages missing from the table in {PAGE.name}: {packages - set(allowed)}"
     wrong = defaultdict(set)
-    for module, (_, every) in IMPORTS.items():
+    for module, every in IMPORTS.items():
         source = _package(module)
         if source in BASE or source == "clarinav" or allowed.get(source) is None:
             continue
@@ -161,7 +144,7 @@ def test_base_modules_import_no_package():
     assert BASE == {"errors", "spelling", "resources", "files", "timing"}
     for module in MODULES:
         if _package(module) in BASE:
-            assert {_package(t) for t in IMPORTS[module][1]} <= BASE | {"clarinav"}, module
+            assert {_package(t) for t in IMPORTS[module]} <= BASE | {"clarinav"}, module
 
 
 # Where formula text may be read back into a formula: the edges, where text comes from outside (files, stored

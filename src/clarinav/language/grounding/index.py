@@ -15,7 +15,9 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, replace
 from itertools import pairwise
 
+from clarinav.language.grounding.clippings import full_word
 from clarinav.language.grounding.colours import COLOUR_NOUNS, COLOUR_SUFFIXES, SHADE_WORDS, colour_name, framed, joined_name, lab_of
+from clarinav.language.grounding.kinds import said_words
 from clarinav.language.grounding.spelling import MIN_TYPO_LENGTH, TypoCorrector
 from clarinav.language.text import Token, phrase_words, tokenize
 from clarinav.language.grounding.vocabulary import (
@@ -501,8 +503,6 @@ class WorldIndex:
     def looks_misspelt(self, word: str) -> bool:
         """True when `word` is one edit from a word this map or the grammar knows ("rpom", "odrer"), unless
         it is a frequent English word in its own right ("roof")."""
-        from clarinav.language.grounding.kinds import said_words
-
         return word not in COMMON_WORDS and word not in said_words() and self._known.near(word)
 
     def respelt(self, word: str) -> str | None:
@@ -625,9 +625,6 @@ class WorldIndex:
         return [token]
 
     def _corrected(self, token: Token, min_length: int) -> Token:
-        from clarinav.language.grounding.clippings import full_word
-        from clarinav.language.grounding.kinds import said_words
-
         full = full_word(token.norm, token.raw, self.descriptors)
         if full is not None:  # "chem" for Chemistry, "peds" for Pediatrics: a clipping, not a typo
             return replace(token, norm=full, plural=False)

@@ -9,7 +9,8 @@ A kind lexicon, shipped as data (`kinds.yaml`), says what people call each kind 
 a name signal it: inn / suites / Marriott -> hotel, ATM / credit union / bank brands -> bank, "Residence
 Hall" -> dorm. A phrase that ends with what people call a kind ("the airport hotel", "the rental car
 center", "the pizza place") names the places whose names, aliases or `type` carry a signal of that kind or
-of a narrower one (a burger restaurant is a restaurant). The decision is three-way:
+of a narrower one (a burger restaurant is a restaurant). The decision (`matching.by_kind`, a reading
+step beside the map's own rules, so this module stays below the phrase reader that uses it) is three-way:
 - **ground** when exactly one place carries a strong signal and the modifiers fit it;
 - **ask** when several places fit ("Do you mean ... or ...?"), or only a weak hint fits (a "Commons" may be
   a dining hall), or a modifier says something the map does not record;
@@ -34,19 +35,13 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 from importlib.resources import files
-from typing import TYPE_CHECKING
 
 import yaml
 
-from clarinav.language.grounding.index import WorldIndex, is_designator
 from clarinav.language.text import Token, phrase_words
-from clarinav.language.grounding.vocabulary import COMMON_WORDS, NON_PLACE_NOUNS, STOP_WORDS, VAGUE_MODIFIERS
+from clarinav.language.grounding.vocabulary import COMMON_WORDS, NON_PLACE_NOUNS, STOP_WORDS
 from clarinav.world import World
 from clarinav.world.derived import per_world
-
-if TYPE_CHECKING:
-    from clarinav.language.grounding.matching import Reading
-    from clarinav.language.grounding.phrases import Phrase
 
 KIND_KEYS = ("type", "category", "kind", "function", "use", "amenity", "shop")
 # Heads that only say "a business" ("the sneaker store"): the word before says the kind.
@@ -389,83 +384,3 @@ def places_of(world: World, kinds: Iterable[str]) -> KindMatch:
     strong = frozenset(r for r, keys in found.strong.items() if keys & wanted)
     weak = frozenset(r for r, keys in found.weak.items() if keys & wanted) - strong
     return KindMatch(strong=strong, weak=weak)
-
-
-def _filtered(index: WorldIndex, modifiers: Sequence[str], pool: frozenset[str]) -> tuple[frozenset[str], bool]:
-    """(the places of `pool` every modifier fits, sure): a word of their names ("the airport hotel") or an
-    attribute ("the blue hotel") narrows them; a contradicting attribute leaves none; a word the map does not
-    record ("the fancy hotel") or a vague one ("the other hotel") makes the reading unsure, so it is asked."""
-    from clarinav.language.grounding.matching import fit
-
-    sure = True
-    for word in modifiers:
-        if word in STOP_WORDS or word in index.world_words or is_designator(word):
-            continue
-        if word in VAGUE_MODIFIERS:
-            sure = False
-            continue
-        found = fit(index, word, pool)
-        if found is None:
-            sure = False
-            continue
-        pool = pool & found.regions
-        sure = sure and not found.soft
-    return pool, sure
-
-
-def by_kind(index: WorldIndex, phrase: Phrase, reading: Reading) -> Reading:
-    """`reading` of a phrase that names a kind of place, decided with the kind lexicon (module docstring).
-
-    The map's own reading stands when its rules understand what was said (a name, type or synonym-table
-    name: "the bank" for "PNC Bank", "the break room" for a lounge), and when it matched words of a name
-    ("the Kowalski shop"); the only exception is a bare kind noun that one name holds while the lexicon finds
-    other places of that kind ("the hotel" with a "Grand Hotel" and a "Holiday Inn"): then the robot asks.
-    A phrase of several words that a name holds ("the assembly line" for "Assembly Line 3") stays that name.
-    A confident reading that only ignored the kind's words ("the grocery store" as the only store) gives way
-    to the lexicon's places, or is asked about when there are none."""
-    from clarinav.language.grounding.matching import Reading, by_quantifier
-
-    if (reading.status == "preference" or phrase.modifier_only or phrase.headless or phrase.alternatives
-            or phrase.anchor is not None or phrase.favourite_attribute is not None or phrase.clause):
-        return reading
-    words = phrase.said or tuple(phrase.words)
-    if not words or (words in index.labels and not phrase.said):
-        return reading
-    said = kind_phrase(words)
-    if said is None or (is_designator(words[-1]) and said.said != words[-len(said.said):]):
-        return reading  # "gate B" is a name; "L&D", "Mickey D's" are what people call a place
-    match = places_of(index.world, said.kinds)
-    strong, sure = _filtered(index, said.modifiers, match.strong)
-    weak, _ = _filtered(index, said.modifiers, match.weak)
-    mapped = frozenset(reading.candidates) if reading.status != "unknown" else frozenset()
-    if mapped and not sure and said.said[-1] in BUSINESS_HEADS:
-        return Reading(index.sort(mapped), "unknown")  # "the sneaker store" read as the only store: ask
-    if mapped:
-        understood = bool(index.category(said.said)) or (said.loose and index.names(said.said[-1:])) or bool(
-            said.modifiers) and all(
-            all(w in index.name_words[r] for r in mapped) for w in said.modifiers)
-        if understood:
-            extra = match.strong - mapped
-            if said.modifiers or len(said.said) > 1 or reading.status != "resolved" or not extra or not index.names(
-                    said.said):  # a phrase of several words that a name holds is that name ("the assembly line")
-                return reading
-            return Reading(index.sort(mapped | extra), "ambiguous")  # "the hotel": Grand Hotel or Holiday Inn?
-        if not strong:
-            return Reading(index.sort(mapped), "unknown")  # "the grocery store" read as the only store: ask
-    if strong:
-        found = index.sort(strong)
-        if not sure:  # "the fancy hotel": a word the map does not record, asked about
-            return Reading(found, "unknown")
-        return Reading(found, by_quantifier(phrase, found))
-    asked = reading.candidates if reading.status == "unknown" else ()
-    if said.said[-1] in BUSINESS_HEADS:  # "the pizza place" offers no place only because it is a place
-        asked = tuple(r for r in asked if index.name_words[r] & set(said.said[:-1]))
-        if not asked and not (match.strong or match.weak):
-            return Reading((), "unknown")
-    if weak:
-        return Reading(index.sort(weak) + tuple(r for r in asked if r not in weak), "unknown")
-    if asked:
-        return Reading(asked, "unknown")  # the map's rules already ask, naming their near misses
-    if match.strong or match.weak:  # places of the kind exist, but not with what was said: ask about them
-        return Reading(index.sort(match.strong | match.weak), "unknown")
-    return reading

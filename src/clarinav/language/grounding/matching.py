@@ -17,10 +17,12 @@ from dataclasses import dataclass, replace
 from clarinav.language.grounding.attachments import attribute_end, relative_copula
 from clarinav.language.grounding.colours import HEDGES, choose, colour_name, framed, nearness
 from clarinav.language.grounding.index import COLOUR_KEYS, WorldIndex, is_designator, is_generic
+from clarinav.language.grounding.kinds import BUSINESS_HEADS, kind_phrase, places_of
 from clarinav.language.grounding.model import Status
 from clarinav.language.grounding.phrases import Phrase
 from clarinav.language.grounding.preferences import clause_preference, leaves_the_choice, modifier_preference
 from clarinav.language.grounding.spatial import nearest
+from clarinav.language.grounding.synonyms import similar
 from clarinav.language.text import Token, british
 from clarinav.language.grounding.vocabulary import (
     SYNONYMS,
@@ -377,8 +379,6 @@ def by_meaning(index: WorldIndex, phrase: Phrase, reading: Reading) -> Reading:
     kin = index.sort(r for w in phrase.words for r in index.kin(w))
     if kin:  # "the dentist" for "Dr. Patel's Family Dental": a word of the same stem, asked about
         return Reading((*kin, *(r for r in reading.candidates if r not in kin)), "unknown")
-    from clarinav.language.grounding.synonyms import similar
-
     described = [w for w in phrase.words if colour_name(w, framed=True) is not None or w in SIZE_WORD]
     query = " ".join(w for w in phrase.words if w not in described and w != "one")
     match = similar(index, query)
@@ -402,11 +402,85 @@ def by_meaning(index: WorldIndex, phrase: Phrase, reading: Reading) -> Reading:
     return Reading(found_ids, by_quantifier(phrase, found_ids))
 
 
+def _kind_filtered(index: WorldIndex, modifiers: Sequence[str], pool: frozenset[str]) -> tuple[frozenset[str], bool]:
+    """(the places of `pool` every modifier fits, sure): a word of their names ("the airport hotel") or an
+    attribute ("the blue hotel") narrows them; a contradicting attribute leaves none; a word the map does not
+    record ("the fancy hotel") or a vague one ("the other hotel") makes the reading unsure, so it is asked."""
+    sure = True
+    for word in modifiers:
+        if word in STOP_WORDS or word in index.world_words or is_designator(word):
+            continue
+        if word in VAGUE_MODIFIERS:
+            sure = False
+            continue
+        found = fit(index, word, pool)
+        if found is None:
+            sure = False
+            continue
+        pool = pool & found.regions
+        sure = sure and not found.soft
+    return pool, sure
+
+
+def by_kind(index: WorldIndex, phrase: Phrase, reading: Reading) -> Reading:
+    """`reading` of a phrase that names a kind of place, decided with the kind lexicon (module docstring).
+
+    The map's own reading stands when its rules understand what was said (a name, type or synonym-table
+    name: "the bank" for "PNC Bank", "the break room" for a lounge), and when it matched words of a name
+    ("the Kowalski shop"); the only exception is a bare kind noun that one name holds while the lexicon finds
+    other places of that kind ("the hotel" with a "Grand Hotel" and a "Holiday Inn"): then the robot asks.
+    A phrase of several words that a name holds ("the assembly line" for "Assembly Line 3") stays that name.
+    A confident reading that only ignored the kind's words ("the grocery store" as the only store) gives way
+    to the lexicon's places, or is asked about when there are none."""
+    if (reading.status == "preference" or phrase.modifier_only or phrase.headless or phrase.alternatives
+            or phrase.anchor is not None or phrase.favourite_attribute is not None or phrase.clause):
+        return reading
+    words = phrase.said or tuple(phrase.words)
+    if not words or (words in index.labels and not phrase.said):
+        return reading
+    said = kind_phrase(words)
+    if said is None or (is_designator(words[-1]) and said.said != words[-len(said.said):]):
+        return reading  # "gate B" is a name; "L&D", "Mickey D's" are what people call a place
+    match = places_of(index.world, said.kinds)
+    strong, sure = _kind_filtered(index, said.modifiers, match.strong)
+    weak, _ = _kind_filtered(index, said.modifiers, match.weak)
+    mapped = frozenset(reading.candidates) if reading.status != "unknown" else frozenset()
+    if mapped and not sure and said.said[-1] in BUSINESS_HEADS:
+        return Reading(index.sort(mapped), "unknown")  # "the sneaker store" read as the only store: ask
+    if mapped:
+        understood = bool(index.category(said.said)) or (said.loose and index.names(said.said[-1:])) or bool(
+            said.modifiers) and all(
+            all(w in index.name_words[r] for r in mapped) for w in said.modifiers)
+        if understood:
+            extra = match.strong - mapped
+            if said.modifiers or len(said.said) > 1 or reading.status != "resolved" or not extra or not index.names(
+                    said.said):  # a phrase of several words that a name holds is that name ("the assembly line")
+                return reading
+            return Reading(index.sort(mapped | extra), "ambiguous")  # "the hotel": Grand Hotel or Holiday Inn?
+        if not strong:
+            return Reading(index.sort(mapped), "unknown")  # "the grocery store" read as the only store: ask
+    if strong:
+        found = index.sort(strong)
+        if not sure:  # "the fancy hotel": a word the map does not record, asked about
+            return Reading(found, "unknown")
+        return Reading(found, by_quantifier(phrase, found))
+    asked = reading.candidates if reading.status == "unknown" else ()
+    if said.said[-1] in BUSINESS_HEADS:  # "the pizza place" offers no place only because it is a place
+        asked = tuple(r for r in asked if index.name_words[r] & set(said.said[:-1]))
+        if not asked and not (match.strong or match.weak):
+            return Reading((), "unknown")
+    if weak:
+        return Reading(index.sort(weak) + tuple(r for r in asked if r not in weak), "unknown")
+    if asked:
+        return Reading(asked, "unknown")  # the map's rules already ask, naming their near misses
+    if match.strong or match.weak:  # places of the kind exist, but not with what was said: ask about them
+        return Reading(index.sort(match.strong | match.weak), "unknown")
+    return reading
+
+
 def settle(index: WorldIndex, phrase: Phrase) -> tuple[Phrase, Reading]:
     """The phrase as finally read: "the nurse station of ward A" is one mention when "ward A" narrows the
     nurse stations, else "the nurse station" and "ward A" are two."""
-    from clarinav.language.grounding.kinds import by_kind
-
     base = replace(phrase, part_of=None)
     own = read(index, base)
     reading = by_meaning(index, base, by_kind(index, base, own))
@@ -462,8 +536,6 @@ def _by_use(index: WorldIndex, phrase: Phrase, head_text: str, candidates: tuple
     words = [t.lower for t in phrase.clause]
     if not words or not (_ANYONE & set(words[:3]) or "used" in words[:4] or _STORED & set(words[:5])):
         return Reading(candidates, "ambiguous")
-    from clarinav.language.grounding.synonyms import similar
-
     match = similar(index, f"{head_text} {' '.join(t.raw for t in phrase.clause)}", among=frozenset(candidates))
     if match is None or not match.asks:
         return Reading(candidates, "ambiguous")

@@ -43,6 +43,7 @@ from clarinav.language.grounding.vocabulary import (
     HONORIFICS,
     INDEFINITE,
     LOOSE_HEADS,
+    MOTION_CUES,
     NON_PLACE_NOUNS,
     ORDINALS,
     OWNERSHIP_VERBS,
@@ -84,27 +85,6 @@ _NEAR_HEADS = frozenset(
 )
 _CONTAINERS = frozenset({"in", "inside", "within", "of", "on"})
 _COORDINATING = frozenset({"either", "neither", "both"})
-MOTION_CUES = frozenset(
-    {
-        "go",
-        "come",
-        "head",
-        "move",
-        "walk",
-        "drive",
-        "navigate",
-        "return",
-        "back",
-        "travel",
-        "proceed",
-        "run",
-        "to",
-        "get",
-        "take",
-        "bring",
-        "me",
-    }
-)
 BARE_PLACE_CUES = frozenset(
     {
         "to",

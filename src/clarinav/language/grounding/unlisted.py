@@ -30,6 +30,7 @@ from rapidfuzz.distance import OSA
 
 from clarinav.language.grounding.attachments import CLAUSE_ENDS
 from clarinav.language.grounding.index import WorldIndex
+from clarinav.language.grounding.kinds import kind_phrase, said_words
 from clarinav.language.text import Token
 from clarinav.language.grounding.vocabulary import (
     CLOSED_CLASS,
@@ -41,6 +42,7 @@ from clarinav.language.grounding.vocabulary import (
     HABIT_WORDS,
     HANDLING_VERBS,
     INDEFINITE,
+    MOTION_CUES,
     NON_PLACE_NOUNS,
     ORDINALS,
     PLACE_NOUNS,
@@ -315,8 +317,6 @@ def _subject_and_verb(tokens: list[Token], k: int, stop: int) -> bool:
     """ "before the bell rings": the phrase's last word is a verb in the present tense after a singular
     subject (an -s form after a word without one, and no place noun: "before the loading docks" is a place),
     so the phrase is a clause, not a name."""
-    from clarinav.language.grounding.kinds import said_words
-
     words = [t for t in tokens[k:stop] if t.lower not in DEFINITE]
     return (len(words) >= 2 and words[-1].plural and not words[-2].plural and words[-1].raw.islower()
             and words[-1].norm not in said_words() and words[-1].norm not in PLACE_NOUNS)
@@ -443,8 +443,6 @@ def _says_place(index: WorldIndex, tokens: list[Token], j: int, end: int) -> boo
     place"), or a kind or brand of the lexicon ("school", "security", "baggage claim", "costco").
     English names few places by a bare common noun, and those the lexicon knows; any other bare word in a place
     position is an idiom or a verb ("in perpetuity", "in line", "hand in hand", "to happen")."""
-    from clarinav.language.grounding.kinds import kind_phrase
-
     words = [t.norm for t in tokens[j:end]]
     if any(word in index.descriptors or _typo_of_place(index, word) for word in words):
         return True
@@ -468,8 +466,6 @@ def _destination(tokens: list[Token], j: int) -> bool:
     """Whether the words at j are where a motion goes or what a visit reaches: "go to wawa", "take me to quincy
     market", "make your way over to reception", "visit tate's" (a name typed in lower case), not "in perpetuity",
     "has to happen" or "one visit per place"."""
-    from clarinav.language.grounding.phrases import MOTION_CUES
-
     if j < 2 or _broken(tokens, j - 2, j):
         return False
     cue, before = tokens[j - 1], tokens[j - 2]
@@ -486,8 +482,6 @@ def _typo_of_place(index: WorldIndex, word: str) -> bool:
 def _misspelt_verb(word: str) -> bool:
     """One edit from a verb of motion or handling ("wit" for "wait", "drp" for "drop") and no word in its own
     right (not "tower", "pier")."""
-    from clarinav.language.grounding.kinds import said_words
-
     if len(word) < 3 or word in COMMON_WORDS or word in said_words():
         return False
     return any(OSA.distance(word, verb, score_cutoff=1) <= 1 for verb in _VERBS | HANDLING_VERBS)

@@ -99,6 +99,9 @@ HANDLING_VERBS = frozenset({
     "deliver", "lift", "hold", "collect", "get", "drag", "hand", "give", "throw", "kick", "roll", "water",
 })
 
+# Words before a place that say a motion goes there: "go to", "take me to", "head back to".
+MOTION_CUES = frozenset({"go", "come", "head", "move", "walk", "drive", "navigate", "return", "back", "travel",
+                         "proceed", "run", "to", "get", "take", "bring", "me"})
 # Nouns for the whole building or site the map shows ("every bathroom in the house"), not a region of it.
 WHOLE_MAP_NOUNS = frozenset({"building", "house", "home", "premises", "facility", "apartment", "flat", "campus",
                              "complex", "map", "property", "site", "floorplan"})
