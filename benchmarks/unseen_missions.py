@@ -21,18 +21,10 @@ sys.path.insert(0, str(ROOT / "src"))
 
 from clarinav.datasets import read_jsonl  # noqa: E402
 from clarinav.errors import ClarinavError  # noqa: E402
-from clarinav.language.translate import EmbeddedTranslator, patterns  # noqa: E402
-from clarinav.language.translate.combinations import then  # noqa: E402
-from clarinav.ltl import Atom, Formula, conj, to_spot  # noqa: E402
+from clarinav.language.translate import EmbeddedTranslator  # noqa: E402
+from clarinav.language.translate.combination_wordings import part_formula  # noqa: E402
+from clarinav.ltl import Atom, conj, to_spot  # noqa: E402
 from clarinav.world import load_world  # noqa: E402
-
-
-def part_formula(part: dict) -> Formula:
-    if part["pattern"] == "then":
-        formula = then(part_formula(part["first"]), part_formula(part["next"]))
-        assert formula is not None
-        return formula
-    return patterns.build(part["pattern"], [Atom(p) for p in part["places"]], part.get("count"))
 
 
 def forbidden(parts: list[dict]) -> list[str]:
@@ -58,7 +50,8 @@ def main(argv: list[str] | None = None) -> int:
     for path in args.data:
         for where, command in read_jsonl(path):
             world = worlds.setdefault(command["world"], load_world(ROOT / "data" / "patterns" / f"{command['world']}.yaml"))
-            gold = conj(*(part_formula(p) for p in command["parts"]))
+            atoms = {place.id: Atom(place.id) for place in world.places}
+            gold = conj(*(part_formula(p, atoms) for p in command["parts"]))
             row = {"file": path.name, "line": where.line, "text": command["text"], "gold": to_spot(gold)}
             try:
                 answer = translator.translate(command["text"], world)

@@ -18,7 +18,7 @@ import pytest
 
 from clarinav.language.translate import EmbeddedTranslator, TranslationError
 from clarinav.language.translate import patterns
-from clarinav.language.translate.combinations import then
+from clarinav.language.translate.combination_wordings import part_formula
 from clarinav.ltl import Atom, Formula, conj, to_spot
 from clarinav.world import load_world
 
@@ -44,16 +44,10 @@ LINES = [pytest.param(key, id=f"{key[0]}:{key[1]}",
          for key in COMMANDS]
 
 
-def part_formula(part: dict) -> Formula:
-    if part["pattern"] == "then":
-        formula = then(part_formula(part["first"]), part_formula(part["next"]))
-        assert formula is not None
-        return formula
-    return patterns.build(part["pattern"], [Atom(p) for p in part["places"]], part.get("count"))
-
-
 def gold(command: dict) -> Formula:
-    return conj(*(part_formula(p) for p in command["parts"]))
+    """The command's formula: the conjunction of its parts' (the combination wordings' schema) over the map's places."""
+    atoms = {place.id: Atom(place.id) for place in WORLDS[command["world"]].places}
+    return conj(*(part_formula(part, atoms) for part in command["parts"]))
 
 
 def avoided(part: dict) -> list[str]:
