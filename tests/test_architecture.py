@@ -124,6 +124,22 @@ def test_no_import_circle_in_src():
     assert _circles(graph) == []
 
 
+def _initialised(module: str, target: str) -> set[str]:
+    """What importing `target` from `module` runs: `target` and each package above it that is not one of
+    `module`'s own (those are already being imported when `module` runs)."""
+    parts = target.split(".")
+    packages = {".".join(parts[:k]) for k in range(1, len(parts))}
+    return {target} | {p for p in packages if not (module == p or module.startswith(p + "."))}
+
+
+@pytest.mark.xfail(strict=True, reason="verbalize imports translate.patterns, which runs translate/__init__ -> "
+                                       "embedded -> verbalize (embedded and llm import verbalize in a function)")
+def test_no_import_circle_through_a_package_init():
+    graph = {module: {t for target in IMPORTS[module] for t in _initialised(module, target)
+                      if t in MODULES and t != module} for module in MODULES}
+    assert _circles(graph) == []
+
+
 def test_each_package_imports_only_what_the_architecture_page_allows():
     allowed = _table()
     packages = {_package(m) for m in MODULES if "." in m} - BASE
