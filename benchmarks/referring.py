@@ -73,7 +73,8 @@ def contradiction(text: str, world: World) -> str | None:
         if mention.status not in SETTLED:
             continue
         words = [t.norm for t in tokenize(mention.text)]
-        either = "or" in words  # "whichever room is maroon or sage": a place needs one of the colours said
+        # "whichever room is maroon or sage", "the red and purple rooms": a place needs one of the colours said
+        either = "or" in words or "and" in words
         colours = [name for w in words if (name := colour_name(w)) is not None]
         sizes = [SIZE_WORD[w] for w in words if w in SIZE_WORD and w not in RELATIVE_SIZE]
         # "the larger X" compares the places said: it contradicts only the other end of the scale
