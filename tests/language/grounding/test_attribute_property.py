@@ -22,7 +22,8 @@ from clarinav.language.grounding.colours import colour_name, contradicts, family
 from clarinav.world import World, load_world
 
 WORLDS = Path(__file__).resolve().parents[3] / "data" / "referring" / "worlds"
-NAMES = ("cedar_house", "quay_offices", "two_storey_cottage", "loft_office", "painted_house")
+NAMES = ("cedar_house", "quay_offices", "two_storey_cottage", "loft_office", "painted_house", "maplewood_library",
+         "sunbeam_daycare")
 SIZE_WORDS = {"large": ("big", "large", "bigger", "larger", "biggest"), "small": ("small", "little", "smaller", "tiny")}
 ORDINAL = {1: "first", 2: "second", 3: "third"}
 OWNER_KEYS = ("owner", "owners")
@@ -152,3 +153,21 @@ def test_no_grounding_contradicts_a_stated_attribute(drawn):
 def test_a_named_place_that_contradicts_what_was_said_is_asked_about(name, text):
     mentions = ground(text, world(name)).mentions
     assert mentions and all(m.status in ("unknown", "ambiguous") for m in mentions), mentions
+
+
+@pytest.mark.parametrize("name, text, near", [
+    # nothing has all that was said: asked about, naming the places that have the rest of it
+    ("sunbeam_daycare", "go to Rosa's big classroom", {"butterfly_room"}),  # hers is small
+    ("sunbeam_daycare", "go to Ines's yellow room", {"owl_room"}),  # hers is purple
+    ("sunbeam_daycare", "go to Omar's small room", {"bumblebee_room"}),  # his is large
+    ("sunbeam_daycare", "go to the upstairs kitchen", {"kitchen"}),  # the kitchen is downstairs
+    ("sunbeam_daycare", "go to the red toilet", {"kids_toilets", "staff_toilet"}),
+    ("maplewood_library", "go to the pink study room", {"study_a", "study_b"}),
+    ("maplewood_library", "go to the downstairs study room", {"study_a", "study_b"}),
+    ("maplewood_library", "go to Chen's big office", {"chen_office"}),
+    ("maplewood_library", "go to the green restroom", {"restroom_1", "restroom_2"}),
+])
+def test_no_place_with_all_that_was_said_asks_naming_the_near_misses(name, text, near):
+    mentions = ground(text, world(name)).mentions
+    assert len(mentions) == 1 and mentions[0].status == "unknown", mentions
+    assert near <= set(mentions[0].candidates), mentions

@@ -51,9 +51,9 @@ LOOPS = [
      "F booth_2"),
     pytest.param("synonym", "two_storey_cottage", "go to the shower room", {"bath_down", "bath_up"},
                  "the upstairs bathroom", "F bath_up", marks=NEEDS_MINILM),
-    pytest.param("synonym", "hollis_school", "go to the band room", {"mozart"}, "Mozart", "F mozart",
-                 marks=NEEDS_MINILM),
-    ("attribute", "hollis_school", "head to the nurse's office", {"lane_office"}, "yes", "F lane_office"),
+    pytest.param("synonym", "hollis_school", "go to the singing room", {"mozart"}, "Mozart", "F mozart",
+                 marks=NEEDS_MINILM),  # "the band room" is a synonym-table name of a music room: it grounds
+    ("attribute", "hollis_school", "head to Lane's big office", {"lane_office"}, "yes", "F lane_office"),
     ("attribute", "larkspur_office", "go to Tom's lavender office", {"office_tom"}, "Tom's", "F office_tom"),
     ("attribute", "larkspur_office", "visit the kitchenette on the ground floor", {"snack_bar", "galley"},
      "the Snack Bar", "F snack_bar"),
@@ -124,6 +124,7 @@ def test_a_colleagues_office_among_several_stays_a_choice_between_them():
 def test_a_short_word_before_a_place_noun_is_not_corrected_into_a_grammar_word():
     [mention] = ground("go to the band room", world("hollis_school")).mentions
     assert mention.text == "the band room"
+    assert (mention.status, mention.candidates) == ("resolved", ("mozart",))  # a band room is a music room
 
 
 @pytest.mark.parametrize(

@@ -25,7 +25,8 @@ spot = pytest.importorskip("spot")
 
 DATA = Path(__file__).resolve().parents[3] / "data" / "referring"
 RECORDS = [json.loads(line) for name in ("wild.jsonl", "wild_check.jsonl", "scope.jsonl", "hues.jsonl", "phrasing.jsonl",
-                                         "phrasing_check.jsonl", "office_school.jsonl", "house_dorm_wing.jsonl")
+                                         "phrasing_check.jsonl", "office_school.jsonl", "house_dorm_wing.jsonl",
+                                         "library_daycare.jsonl")
            for line in (DATA / name).read_text(encoding="utf-8").splitlines() if line]
 
 

@@ -34,6 +34,8 @@ _RELATIVE_COPULAS = frozenset({"that's", "that’s", "thats", "which's", "it's",
 _ARTICLES = frozenset({"a", "an", "the", "some"})
 _PARTICLES = frozenset({"up", "out", "all", "entirely", "fully", "mostly", "completely", "throughout"})
 _SHADES = frozenset({"shade", "tone", "hue", "color", "tint"})
+# "whose walls are mustard", "whose paint is pink": what of a room carries its colour.
+_SURFACES = frozenset({"wall", "paint", "color", "decor", "paintwork", "interior", "theme"})
 _SHADE_WORDS = frozenset({"soft", "warm", "cool", "lovely", "nice", "gentle", "rich", "muted", "subtle",
                           "bold", "vivid", "strong", "calm", "cheerful", "peaceful", "bright", "deep"})
 _CLAUSE_JOINERS = frozenset({"or", "and", "nor", "not"})
@@ -238,13 +240,22 @@ def described_end(tokens: list[Token], end: int) -> tuple[int, tuple[str, ...]]:
     if k >= len(tokens) or tokens[k].boundary_before:
         return end, ()
     word = tokens[k].lower
+    walls = False
     if word in _RELATIVE_COPULAS:
         k += 1
+        k += k + 1 < len(tokens) and tokens[k].lower == "been"  # "that's been painted"
     elif word in ("that", "which") and k + 1 < len(tokens) and tokens[k + 1].lower in ("is", "are", "was", "were"):
         k += 2
-    participle = k < len(tokens) and tokens[k].lower in _COLOUR_PARTICIPLES
+    elif (word in ("that", "which") and k + 2 < len(tokens) and tokens[k + 1].lower in ("has", "have", "had")
+          and tokens[k + 2].lower == "been"):
+        k += 3  # "the office that has been painted olive green"
+    elif (word == "whose" and k + 2 < len(tokens) and tokens[k + 1].norm in _SURFACES
+          and tokens[k + 2].lower in _COPULAS):
+        k += 3  # "the classroom whose walls are a deep mustard colour"
+        walls = True
+    participle = walls or (k < len(tokens) and tokens[k].lower in _COLOUR_PARTICIPLES)
     if participle:
-        k += 1
+        k += not walls
         while k < len(tokens) and tokens[k].lower in _PARTICLES:  # "done up in cream", "painted all in red"
             k += 1
     frame = tokens[k].lower if k < len(tokens) else ""

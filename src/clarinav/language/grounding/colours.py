@@ -323,7 +323,8 @@ def choose(name: str, word: str, shades: Mapping[str, tuple[str, ...]], words: M
     With `several` (a plural or quantified phrase: "any blue room", "the green rooms"), the colour is a set:
     the places that record it or share SET_AFFINITY of it, before the steps above; when some of them record it
     (or, for a basic colour, a shade of it by name: "sky blue" for "blue"), only those and the places within
-    GROUND_DISTANCE of it ("all the purple ones" are the purple rooms, not the lilac one beside them)."""
+    LEAD_DISTANCE of it ("all the purple ones" are the purple rooms, not the lilac one beside them, 40 away;
+    "the blue ones" are the sky-blue and the navy room, 25 away)."""
     exact = frozenset(r for r, said in shades.items() if name in said or (
         word not in BASIC_COLOURS and (word in words[r] or name in words[r])))
     shared = {r: max((affinity(name, shade) for shade in said), default=0.0) for r, said in shades.items()}
@@ -337,7 +338,9 @@ def choose(name: str, word: str, shades: Mapping[str, tuple[str, ...]], words: M
     nearest = by_gap[0]
     named = not confirm or nearest_family(name) is not None  # alone, only a colour clearly of one basic colour
     if (gaps[nearest] <= SAME_DISTANCE and not _other_basic(name, shades[nearest])
-            and all(gaps[r] > gaps[nearest] + TIE_MARGIN for r in by_gap[1:])):
+            and all(gaps[r] > gaps[nearest] + TIE_MARGIN for r in by_gap[1:])
+            # "yellow" beside lemon yellow and mustard: a basic word said of two places of that very colour asks
+            and not (name in BASIC_COLOURS and any(shared[r] >= CONFIRM_AFFINITY for r in by_gap[1:]))):
         return Choice(frozenset({nearest}))  # "lavender" for the lilac room: one colour by two names
     if (name in BASIC_COLOURS and len(by_name := _named_shades(name, shades)) == 1
             and all(shared[r] < SET_AFFINITY for r in shades if r not in by_name)):
@@ -375,7 +378,7 @@ def _as_well_as_the_best(name: str, members: Iterable[str], exact: frozenset[str
     named = exact | (_named_shades(name, shades) & frozenset(members) if name in BASIC_COLOURS else frozenset())
     if not named:
         return frozenset(members)
-    return frozenset(r for r in members if r in named or gaps[r] <= GROUND_DISTANCE)
+    return frozenset(r for r in members if r in named or gaps[r] <= LEAD_DISTANCE)
 
 
 def nearness(name: str, recorded: tuple[str, ...]) -> tuple[float, float]:

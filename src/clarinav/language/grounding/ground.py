@@ -19,6 +19,7 @@ from clarinav.language.grounding.matching import Reading, settle, shared_plural_
 from clarinav.language.grounding.model import Grounding, Mention
 from clarinav.language.grounding.negation import negated_flags
 from clarinav.language.grounding.phrases import Phrase, find_phrases, head_span
+from clarinav.language.grounding.routes import drop_route_passages
 from clarinav.language.text import tokenize
 from clarinav.world import World
 
@@ -40,6 +41,7 @@ def ground(text: str, world: World) -> Grounding:
             read = alone if alone[1].status != "unknown" else read
         settled.append(read)
     settled = drop_list_references(index, merge_located(index, tokens, said, settled))
+    settled = drop_route_passages(index, tokens, settled)
     settled = drop_back_references(index, tokens, subtract_exceptions(tokens, link(tokens, settled)))
     phrases = [phrase for phrase, _ in settled]
     mentions = []

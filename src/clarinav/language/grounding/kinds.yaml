@@ -382,8 +382,13 @@ data center:
   say: [data center, server room, server farm, computer room, it room, network room, data hall]
   names: [data center, data centre, server, servers, data hall, computing, network operations, noc, it]
 staff canteen:
-  say: [cafeteria, canteen, lunchroom, break room, staff canteen, kitchen, kitchenette, pantry, coffee point, mess]
-  names: [cafeteria, canteen, lunchroom, break room, kitchen, kitchenette, pantry, mess, galley, dining]
+  say: [cafeteria, canteen, lunchroom, staff canteen, coffee point, mess]
+  names: [cafeteria, canteen, lunchroom, mess, dining]
+  # a kitchen or a break room is where staff may eat, not a cafeteria: "the cafeteria" for one is asked about
+  weak: [kitchen, kitchenette, pantry, galley, break room]
+kitchen:
+  say: [kitchen, kitchenette, galley, cooking area]
+  names: [kitchen, kitchenette, galley]
 emergency:
   say: [er, emergency room, emergency department, emergency, a and e, accident and emergency, ed, trauma center, casualty, triage, trauma bay, emergency ward]
   names: [emergency, er, trauma, accident and emergency, casualty, triage]

@@ -179,7 +179,8 @@ SAME_TIME = _re(r"at the same time|simultaneous\w*|same (?:time|moment|instant)|
 NOT_AFTER_CUE = _re(r"after (?:that|this|which|those|these|it|each|every)|afterwards?")
 ONLY_BEFORE = re.compile(r"(?:only|but only|not|but not|but never) $")
 PERMISSION = _re(r"(?<!not )(?<!never )(?:you (?:can|may|could|are allowed to|are permitted to|are free to|re allowed to|re free to)"
-                 r"(?! (?:never|not|no longer|only))|(?<!not )(?<!only )(?:allowed|permitted) to(?! (?:never|not|only))"
+                 r"(?! (?:never|not|no longer|only))|(?<!not )(?<!only )(?:allowed|permitted) (?:to|in|into|inside)"
+                 r"(?! (?:never|not|only))"
                  r"|free to|it (?:is|s) (?:ok|okay|fine|alright|all right)|unlocks?|is allowed|or (?:just )?(?:stay|remain|wait)"
                  r"|(?:it (?:is|s) |that (?:is|s) )?(?:no|not a) problem (?:if|when) you|(?:is|s) (?:no|not a) problem to"
                  r"|you (?:are|re) (?:more than )?welcome to"
@@ -735,6 +736,11 @@ def _required(sentence: _Sentence, atom: str, negated: set[int]) -> bool:
         if sentence.atom(i) != atom or i in negated:
             continue
         if i in _postposed_permission(sentence):
+            continue
+        first = i  # "it's fine to enter ph0 and ph1": a list shares the verb of its first place
+        while first >= 2 and sentence.words[first - 1] == "and" and PLACE.match(sentence.words[first - 2]):
+            first -= 2
+        if PERMISSION.search(" ".join(sentence.words[max(0, first - 6):first])):
             continue
         before = " ".join(sentence.words[max(0, i - 6):i])
         if PERMISSION.search(before) or re.search(r"\b(?:see|seen|observ\w*|unlock\w*|sees)\b", before):
