@@ -99,6 +99,9 @@ HANDLING_VERBS = frozenset({
     "deliver", "lift", "hold", "collect", "get", "drag", "hand", "give", "throw", "kick", "roll", "water",
 })
 
+# Words before a place that say a motion goes there: "go to", "take me to", "head back to".
+MOTION_CUES = frozenset({"go", "come", "head", "move", "walk", "drive", "navigate", "return", "back", "travel",
+                         "proceed", "run", "to", "get", "take", "bring", "me"})
 # Nouns for the whole building or site the map shows ("every bathroom in the house"), not a region of it.
 WHOLE_MAP_NOUNS = frozenset({"building", "house", "home", "premises", "facility", "apartment", "flat", "campus",
                              "complex", "map", "property", "site", "floorplan"})
@@ -225,7 +228,8 @@ SYNONYM_GROUPS = (
     ("entrance", "entryway", "foyer", "vestibule", "entrance hall", "mudroom", "front entrance"),
     ("meeting room", "conference room", "boardroom", "huddle room"),
     ("break room", "staff room", "staff lounge", "lounge", "rest area"),
-    ("storage room", "storeroom", "store room", "stockroom", "storage"),
+    ("storage room", "storeroom", "store room", "stockroom", "storage", "supply closet", "supply room",
+     "supplies room", "storage closet", "stock room"),
     ("garage", "carport"),
     ("garden", "yard", "backyard"),
     ("server room", "data center", "computer room", "it room", "server closet", "data room", "network room"),
@@ -241,12 +245,23 @@ SYNONYM_GROUPS = (
     ("nursery", "baby room", "babys room", "infant room", "baby nursery"),
     ("playroom", "play room", "games room", "game room", "rumpus room", "play area", "toy room"),
     ("gym", "home gym", "gymnasium", "fitness room", "workout room", "exercise room", "weight room",
-     "fitness studio", "training room"),
+     "fitness studio", "training room", "gross motor room", "motor room", "movement room"),
     ("terrace", "patio", "deck", "veranda", "verandah"),
     ("attic", "loft", "garret"),
     ("basement", "cellar"),
     ("library", "book room", "reading room"),
     ("office", "workroom", "work room", "home office", "study"),
+    # schools, daycares and libraries (session 11)
+    ("art room", "art studio", "arts and crafts room", "craft room", "crafts room", "art classroom", "arts room",
+     "art and craft room", "arts and crafts"),
+    ("music room", "band room", "music studio", "rehearsal room", "practice room", "choir room", "orchestra room"),
+    ("first aid room", "health room", "nurse's office", "nurse office", "nurse's room", "sick bay", "sickbay",
+     "infirmary", "sick room", "medical room", "health office"),
+    ("reading corner", "reading nook", "book nook", "reading area", "reading spot", "story corner"),
+    ("periodicals room", "periodicals", "magazine room", "newspaper room", "magazine section",
+     "periodicals section"),
+    ("children's library", "children's section", "kids section", "kids' section", "children's area",
+     "kids library", "kids' library", "children's department"),
 )
 
 
