@@ -58,6 +58,12 @@ LOOPS = [
     ("attribute", "larkspur_office", "visit the kitchenette on the ground floor", {"snack_bar", "galley"},
      "the Snack Bar", "F snack_bar"),
     ("attribute", "hollis_school", "go to Diaz's small classroom", {"room_102"}, "Room 102", "F room_102"),
+    pytest.param("synonym", "sunbeam_daycare", "go to the painting room", {"arts_crafts"}, "yes", "F arts_crafts",
+                 marks=NEEDS_MINILM),  # in the asking band, one kind clearly nearest: offered alone
+    ("colour", "sunbeam_daycare", "go to the yellow room", {"butterfly_room", "bumblebee_room"}, "the mustard one",
+     "F bumblebee_room"),  # "yellow" beside lemon yellow and mustard: both are yellow
+    ("attribute", "sunbeam_daycare", "go to Rosa's big classroom", {"butterfly_room"}, "the Butterfly Room",
+     "F butterfly_room"),
 ]
 
 
@@ -93,6 +99,15 @@ def test_a_soft_match_is_asked_and_the_answer_settles_it(session, detector, kind
         ("larkspur_office", "avoid the room where the servers are kept", "rack_room"),
         ("hollis_school", "go to the room in burgundy", "stacks"),
         ("hollis_school", "go to the classroom in a pale blue that's small", "room_201"),
+        ("sunbeam_daycare", "go to the restroom on level 2", "staff_toilet"),  # the map says floor
+        ("maplewood_library", "go to the office that has been painted olive green", "chen_office"),
+        ("sunbeam_daycare", "visit the classroom whose walls are a deep mustard colour", "bumblebee_room"),
+        ("sunbeam_daycare", "go to the nap room", "sleeping_room"),
+        ("sunbeam_daycare", "go to the arts and crafts room", "arts_crafts"),  # "and" inside a name
+        ("sunbeam_daycare", "go to the nurse's office", "health_room"),
+        ("sunbeam_daycare", "go to the band room", "music_room"),
+        ("maplewood_library", "go to the reading nook", "reading_corner"),
+        ("maplewood_library", "go to the upstairs loo", "restroom_2"),
     ],
 )
 def test_resolved(name, text, region):
@@ -108,6 +123,9 @@ def test_resolved(name, text, region):
         ("hollis_school", "go to the counselor's office", {"lane_office"}),  # the one office is Lane's
         ("two_storey_cottage", "go to the room that belongs to Alex on the first floor", set()),
         ("cedar_house", "go to the room painted chocolate brown and that is big", {"den"}),  # the den is small
+        ("sunbeam_daycare", "go to the cafeteria", {"kitchen"}),  # a kitchen only hints at a canteen
+        ("maplewood_library", "go to the cafeteria", set()),  # nor is a break room one
+        ("maplewood_library", "go to the loo", {"restroom_1", "restroom_2"}),
     ],
 )
 def test_asked(name, text, offered):
@@ -139,3 +157,14 @@ def test_framing_of_when_is_no_place(text):
 def test_an_order_word_after_a_place_is_no_modifier_of_the_next():
     mentions = ground("check on Li's office first and Ana's office afterwards", world("larkspur_office")).mentions
     assert [(m.status, m.candidates) for m in mentions] == [("resolved", ("office_li",)), ("resolved", ("office_ana",))]
+
+
+def test_a_colour_set_takes_every_place_of_that_colour_by_name_or_near():
+    [mention] = ground("stay away from the blue ones", world("maplewood_library")).mentions
+    assert set(mention.candidates) == {"study_a", "study_b"}, mention  # navy (25 away) and sky blue
+
+
+@pytest.mark.skipif(_embedder() is None, reason="the MiniLM model package is not installed")
+def test_a_clear_best_kind_in_the_asking_band_is_offered_alone():
+    [mention] = ground("go to the painting room", world("sunbeam_daycare")).mentions
+    assert (mention.status, mention.candidates) == ("unknown", ("arts_crafts",)), mention

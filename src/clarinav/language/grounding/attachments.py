@@ -207,10 +207,14 @@ def attribute_end(index: WorldIndex, tokens: list[Token], end: int) -> tuple[int
     storey = index.level(pair[0].norm)
     if storey is not None and pair[1].norm in LEVEL_KEYS:
         return k + 2, (storey,)
+    # "on level 2" where the map says floor: one storey by another word
+    storey_key = next((key for key in LEVEL_KEYS if key in index.attribute_keys), None)
     for key, value in ((pair[0], pair[1]), (pair[1], pair[0])):
         number = str(ORDINALS[value.norm]) if value.norm in ORDINALS else value.norm
         if key.norm in index.attribute_keys and number.isdigit():
             return k + 2, (keyed_value(key.norm, number),)
+        if storey_key is not None and key.norm in LEVEL_KEYS and number.isdigit():
+            return k + 2, (keyed_value(storey_key, number),)
         if key is pair[1] and key.norm in index.attribute_keys and keyed_value(key.norm, value.norm) in index.descriptors:
             return k + 2, (keyed_value(key.norm, value.norm),)  # "in the east wing", "in the north block"
     return end, ()

@@ -387,7 +387,7 @@ staff canteen:
   # a kitchen or a break room is where staff may eat, not a cafeteria: "the cafeteria" for one is asked about
   weak: [kitchen, kitchenette, pantry, galley, break room]
 kitchen:
-  say: [kitchen, kitchenette, galley, cooking area]
+  say: [kitchen, kitchenette, galley, cooking area, pantry]
   names: [kitchen, kitchenette, galley]
 emergency:
   say: [er, emergency room, emergency department, emergency, a and e, accident and emergency, ed, trauma center, casualty, triage, trauma bay, emergency ward]

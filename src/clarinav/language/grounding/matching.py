@@ -386,6 +386,8 @@ def by_meaning(index: WorldIndex, phrase: Phrase, reading: Reading) -> Reading:
         return reading
     if not match.grounds:  # ask, the likely places of the category first (a place no list knows keeps none)
         pool = reading.candidates or (match.regions if _absent_synonym(index, phrase.words) else ())
+        if sure := tuple(r for r in match.offers if r in pool and match.offers == match.kind):
+            return Reading(sure, "unknown")  # one kind clearly nearest: the question offers it alone
         likely = [r for r in match.regions if r in pool]
         return Reading((*likely, *(r for r in pool if r not in likely)), "unknown")
     candidates, soft = frozenset(match.kind), False

@@ -6,7 +6,8 @@ all-MiniLM-L6-v2 embeddings (the embedder the project ships). Calibrated on
 data/referring/synonyms.jsonl (benchmarks/synonyms.py prints the table; docs/grounding.md quotes it):
 - at or above GROUND_SIMILARITY, with the next other kind of place at least MARGIN below, the phrase means
   the regions of the best kind (every region whose best label scores within TIE of the best);
-- from ASK_SIMILARITY up, the robot asks, offering the best kinds first ("Do you mean the restroom?");
+- from ASK_SIMILARITY up, the robot asks, offering the best kind alone when it leads the others by MARGIN
+  ("Do you mean the arts and crafts room?"), else the likely places first, then the rest of the category;
 - below, the phrase stays an unknown place.
 MiniLM is a sentence model: on single words it scores unrelated rooms high ("washroom" ~ "laundry room"), so
 the grounding band is narrow and most matches are asked about. Without the model installed the phrase stays
@@ -48,6 +49,12 @@ class Match:
     @property
     def asks(self) -> bool:
         return bool(self.regions) and self.similarity >= ASK_SIMILARITY
+
+    @property
+    def offers(self) -> tuple[str, ...]:
+        """What a question in the asking band offers: the best kind alone when it leads every other by MARGIN
+        ("the painting room": "Do you mean the arts and crafts room?"), else every likely place, best first."""
+        return self.kind if self.kind and self.lead >= MARGIN else self.regions
 
 
 @lru_cache(maxsize=1)
