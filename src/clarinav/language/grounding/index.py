@@ -637,6 +637,7 @@ class WorldIndex:
             or token.norm in COLOUR_WORDS
             or colour_name(token.norm, framed=True)
             or token.norm in said_words()  # "the shoe store", "the info desk": words of the kind lexicon
+            or token.norm in NON_PLACE_NOUNS or token.norm in COMMON_WORDS  # "any order works" is no "border"
         ):
             return token
         fixed = self._typos.correct(token.norm, min_length)

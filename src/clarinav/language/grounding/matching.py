@@ -574,6 +574,9 @@ def read(index: WorldIndex, phrase: Phrase) -> Reading:
     if phrase.modifier_only:
         found = index.sort(index.descriptors.get(phrase.words[0], ()))
         return Reading(found, by_quantifier(phrase, found))
+    if phrase.named:  # "the rail siding": the places whose names hold every word said
+        found = index.sort(phrase.named)
+        return Reading(found, by_quantifier(phrase, found))
     preference, words = modifier_preference(phrase.words)
     exact = index.labels.get(tuple(words))
     if not exact and any(w in index.world_words for w in words[:-1]):

@@ -180,6 +180,7 @@ class Phrase:
     unlisted: bool = False
     said: tuple[str, ...] = ()  # the words of a short form read as a full name ("the hotel" -> "Grand Hotel")
     head_stop: int | None = None  # where the noun phrase ends, before what follows it ("of Ben", "that is red")
+    named: frozenset[str] = frozenset()  # the places whose names hold every word said, in another order ("the rail siding")
 
     def __post_init__(self) -> None:
         if self.head_stop is None:  # the whole phrase is its noun phrase; a later extension ("..., the big one") is not
@@ -601,12 +602,24 @@ def _name_part(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str
             continue
         return Phrase(first=i, stop=after, quantifier=kind, words=label, plural=False, said=words)
     if as_set is not None:  # "Main and 3rd", "the Lake Ave Walgreens": the name's words in another order
-        end, region = as_set
-        label = _unique_label(index, region)
-        if _goes_on(tokens, end, index, _proper(tokens[j:end])) or label is None:
-            return None
-        return Phrase(first=i, stop=end, quantifier=kind, words=label, plural=False)
+        return _set_phrase(index, tokens, i, j, kind, *as_set)
     return None
+
+
+def _set_phrase(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str, stop: int,
+                regions: frozenset[str]) -> Phrase | None:
+    """The phrase of a run of name words read as a set (`short_names.name_set_end`): one place's full name, or
+    the few places whose names all hold the words, to ask about."""
+    if _goes_on(tokens, stop, index, _proper(tokens[j:stop])):
+        return None
+    if len(regions) > 1:
+        said = tuple(t.norm for t in tokens[j:stop])
+        several = tokens[stop - 1].plural and tokens[stop - 1].lower not in index.plural_names
+        return Phrase(first=i, stop=stop, quantifier=kind, words=said, plural=several, said=said, named=regions)
+    label = _unique_label(index, next(iter(regions)))
+    if label is None:
+        return None
+    return Phrase(first=i, stop=stop, quantifier=kind, words=label, plural=False)
 
 
 def _name_set(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str, end: int,
@@ -617,13 +630,9 @@ def _name_set(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str,
     if kind not in ("definite", "bare") or (kind == "bare" and (i == 0 or tokens[i - 1].lower not in _NAME_CUES)):
         return None
     found = name_set_end(index, tokens, j)
-    if found is None or found[0] < end or found[0] <= label_end or tokens[found[0] - 1].plural:
+    if found is None or found[0] < end or found[0] <= label_end:
         return None
-    stop, region = found
-    label = _unique_label(index, region)
-    if _goes_on(tokens, stop, index, _proper(tokens[j:stop])) or label is None:
-        return None
-    return Phrase(first=i, stop=stop, quantifier=kind, words=label, plural=False)
+    return _set_phrase(index, tokens, i, j, kind, *found)
 
 
 def _unique_label(index: WorldIndex, region: str) -> tuple[str, ...] | None:
@@ -637,6 +646,8 @@ _GRAMMAR_WORDS = STOP_WORDS | frozenset(ORDINALS) | {"last", "next", "twice", "t
                                                      "less", "fewer", "now", "asap", "please", "pls", "plz",
                                                      "today", "tonight", "tomorrow", "soon", "thanks", "thx",
                                                      "ok", "okay"}  # "financial aid asap" ends the name
+_ADVERB_PAIRS = frozenset({("real", "quick"), ("real", "quickly"), ("right", "away"), ("right", "now"),
+                           ("straight", "away"), ("right", "after"), ("right", "before"), ("as", "soon")})
 
 
 def _goes_on(tokens: list[Token], k: int, index: WorldIndex | None = None, named: bool = False) -> bool:
@@ -645,6 +656,8 @@ def _goes_on(tokens: list[Token], k: int, index: WorldIndex | None = None, named
     number: "pier 39 real quick"), only a word of the map or a capitalised word goes on."""
     if k >= len(tokens) or tokens[k].boundary_before or tokens[k].lower in _GRAMMAR_WORDS:
         return False
+    if k + 1 < len(tokens) and (tokens[k].lower, tokens[k + 1].lower) in _ADVERB_PAIRS:
+        return False  # "the newsroom real quick", "the newsroom right away": how, not which
     if len(tokens[k].lower) > 4 and tokens[k].lower.endswith("ly"):
         return False  # "go to alvarez exactly twice": an adverb ends the name
     if named and index is not None:
@@ -716,6 +729,8 @@ def _kind_noun(tokens: list[Token], i: int, j: int, kind: str) -> Phrase | None:
     end = kind_noun_end(tokens, j, determined=kind != "bare")
     if end == j:
         return None
+    if kind in _CHOICE_KINDS and tokens[j].norm in NON_PLACE_NOUNS and kind_noun_end(tokens, j + 1, True) == end:
+        return None  # "any order works", "every time works": "works" is a verb here, no factory
     words = tuple(t.norm for t in tokens[j:end])
     quantifier = "definite" if kind == "bare" else kind
     return Phrase(first=i, stop=end, quantifier=quantifier, words=words, plural=tokens[end - 1].plural)

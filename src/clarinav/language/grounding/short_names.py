@@ -33,13 +33,14 @@ def _telling(index: WorldIndex, word: str) -> bool:
     """A word that narrows the places down: a word of few names, not a street, grammar, order or common word
     ("third floor" is no short form of "third floor stair core"), nor a generic noun."""
     owners = index.descriptors.get(word, frozenset())
-    few = max(2, len(index.entries) // 3)
-    return 0 < len(owners) <= few and word not in STREET_WORDS and not is_generic(word) and word not in CLOSED_CLASS
+    return 0 < len(owners) <= few_names(index) and word not in STREET_WORDS and not is_generic(word) and word not in CLOSED_CLASS
 
 
-def name_set_end(index: WorldIndex, tokens: list[Token], j: int) -> tuple[int, str] | None:
-    """(end, region) for the longest run of words from j, read as a set of name words, that only one region's
-    names hold entirely; None when no run of two words or more does."""
+def name_set_end(index: WorldIndex, tokens: list[Token], j: int) -> tuple[int, frozenset[str]] | None:
+    """(end, regions) for the longest run of words from j, read as a set of name words, that the names of one
+    region, or of a few (at most a third of the map's), hold entirely: "the rail siding" for "Rail Transfer
+    Siding - North" and "... - South" is one of the two, to ask about, never an unknown place; None when no run
+    of two words or more does."""
     start = corner_start(tokens, j)
     run: list[Token] = []
     for m in range(start, min(len(tokens), start + index.longest_label + 3)):
@@ -50,10 +51,11 @@ def name_set_end(index: WorldIndex, tokens: list[Token], j: int) -> tuple[int, s
         if not joiner and (
             token.norm not in index.descriptors
             or ((token.norm,) in index.acronyms and not token.raw.isupper())  # "or" is no "OR" (operating room)
-            or (token.plural and token.lower not in index.plural_names)  # "all three classrooms" is a set
         ):
             break
         run.append(token)
+        if _several(index, token):
+            break  # "avoid the rail sidings": the last word, the places so named together
     for length in range(len(run), MIN_WORDS - 1, -1):
         span = run[:length]
         if span[-1].lower in _JOINERS or span[-1].lower in STOP_WORDS:
@@ -64,7 +66,19 @@ def name_set_end(index: WorldIndex, tokens: list[Token], j: int) -> tuple[int, s
             continue  # a part of a name as it is written is for the contiguous rules (`phrases._name_part`)
         owners = frozenset.intersection(*(index.descriptors[w] for w in words))
         owners = frozenset(r for r in owners if words <= index.name_words[r])
-        if len(owners) == 1:
-            (region,) = owners
-            return start + length, region
+        if _several(index, span[-1]) and len(owners) < 2:
+            continue  # "all three classrooms" is a set, not one place's name
+        if owners and (len(owners) == 1 or (len(owners) <= few_names(index) and not any(
+                t.lower in _JOINERS for t in span))):  # "Main and 3rd" with two such corners is left to ask below
+            return start + length, owners
     return None
+
+
+def _several(index: WorldIndex, token: Token) -> bool:
+    """A plural word that no name holds as it is ("sidings", not the "Commons")."""
+    return token.plural and token.lower not in index.plural_names
+
+
+def few_names(index: WorldIndex) -> int:
+    """How many places a word may name and still tell places apart: a third of the map's, at least two."""
+    return max(2, len(index.entries) // 3)
