@@ -20,7 +20,8 @@ from clarinav.world import World, load_world
 DATA = Path(__file__).resolve().parents[3] / "data" / "referring"
 RECORDS = [
     json.loads(line)
-    for name in ("short_names.jsonl", "short_names_check.jsonl")  # the second was written after the rules
+    # the second was written after the rules; the third (session 11) on three maps of new domains
+    for name in ("short_names.jsonl", "short_names_check.jsonl", "short_names_sites.jsonl")
     for line in (DATA / name).read_text(encoding="utf-8").splitlines() if line
 ]
 
