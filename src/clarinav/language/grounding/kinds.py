@@ -445,7 +445,10 @@ def by_kind(index: WorldIndex, phrase: Phrase, reading: Reading) -> Reading:
             said.modifiers) and all(
             all(w in index.name_words[r] for r in mapped) for w in said.modifiers)
         if understood:
-            extra = match.strong - mapped
+            # the kinds whose names hold the word said ("hotel" for a Holiday Inn); not a wider kind that is
+            # only one way to say it ("the dock" is a warehouse, but a "Cold Storage Room" is no dock)
+            named = [k for k in said.kinds if said.said in lexicon()[k].names]
+            extra = places_of(index.world, named).strong - mapped if named else frozenset()
             if said.modifiers or len(said.said) > 1 or reading.status != "resolved" or not extra or not index.names(
                     said.said):  # a phrase of several words that a name holds is that name ("the assembly line")
                 return reading

@@ -179,8 +179,11 @@ def select(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str], s
         among = candidates if candidates and _is_colour(word) else category
         found = fit(index, word, among, confirm=generic, framed_too=True, several=several)
         fits = None if found is None else found.regions
-        if fits is None and category and index.kin(word) and not index.kin(word) & category:
-            fits = frozenset()  # "the dentist's office" beside a post office: a word of another place's kind
+        if fits is None and category and index.kin(word):
+            # "the dentist's office" beside a post office: a word of another place's kind, so none fits;
+            # "the scene shop" for the only shop, "Scenic Carpentry Shop": the head says which kind, the word's
+            # stem which of them
+            fits = index.kin(word) & category
         if fits is None or (not fits and index.is_head(word) and not found.colour and head[-1] not in LOOSE_HEADS
                             and not index.proper_word(word)):  # "the Verizon kiosk" is no other place's kiosk
             ignored += 1  # "the office kitchen"; but "the coffee shop" is not the print shop: a shop of coffee
