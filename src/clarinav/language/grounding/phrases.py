@@ -296,6 +296,31 @@ def _designator_end(tokens: list[Token], end: int) -> int:
     return end
 
 
+_EVENT_OPENERS = frozenset({"after", "before", "until", "till", "once", "when", "whenever", "while", "if", "unless"})
+
+
+def _event_subject(index: WorldIndex, tokens: list[Token], i: int, j: int, end: int) -> bool:
+    """ "after the cleaners finish", "before the porters arrive": a determined phrase of no word of the map,
+    right after a word that opens an event clause and followed by its verb (a lower-case word neither the map
+    nor the grammar knows), is who acts, not a place."""
+    return (
+        0 < i < j < end < len(tokens)
+        and tokens[i - 1].lower in _EVENT_OPENERS
+        and not tokens[end].boundary_before
+        and tokens[end].raw.isalpha() and tokens[end].raw.islower()
+        and tokens[end].lower not in _NO_VERBS
+        and tokens[end].norm not in index.descriptors and tokens[end].norm not in PLACE_NOUNS
+        and not any(t.norm in index.descriptors for t in tokens[j:end])
+    )
+
+
+# Words that never start the verb of a clause: "before the lab and the office" is no "the lab" acting.
+_NO_VERBS = frozenset({"and", "or", "nor", "then", "of", "in", "on", "at", "to", "for", "with", "from", "by", "near",
+                       "next", "the", "a", "an", "that", "which", "who", "where", "first", "again", "too", "also",
+                       "please", "now", "as", "but", "so", "if", "than", "into", "onto", "through", "via", "past",
+                       "without", "twice", "once", "more", "last"})
+
+
 def _ends_phrase(tokens: list[Token], k: int) -> bool:
     """True when no noun phrase continues at k (so a capital "A" before it is a name, not an article)."""
     return k >= len(tokens) or tokens[k].boundary_before or tokens[k].lower in STOP_WORDS
@@ -334,7 +359,10 @@ def _parse_at(index: WorldIndex, tokens: list[Token], i: int, memo: dict[int, Ph
     """The phrase starting at token i, parsed once: nested phrases ("the room in the room in ...") are
     looked at again from several places."""
     if i not in memo:
-        memo[i] = _parse_uncached(index, tokens, i, memo)
+        phrase = _parse_uncached(index, tokens, i, memo)
+        if phrase is not None and _event_subject(index, tokens, i, _prefix(tokens, i)[1], phrase.stop):
+            phrase = None
+        memo[i] = phrase
     return memo[i]
 
 

@@ -288,7 +288,7 @@ def _broken(tokens: list[Token], m: int, k: int) -> bool:
     return any(tokens[t].boundary_before for t in range(m + 1, k + 1))
 
 
-def _verb_cued(tokens: list[Token], k: int, stop: int) -> bool:
+def _verb_cued(index: WorldIndex, tokens: list[Token], k: int, stop: int) -> bool:
     """The phrase [k, stop) is the object of a place word: "patrol X", "until X", "finish at X", "stop by X",
     "before X," (ending there)."""
     m = _skip_back(tokens, k)
@@ -297,7 +297,7 @@ def _verb_cued(tokens: list[Token], k: int, stop: int) -> bool:
     cue = tokens[m].lower
     before = tokens[m - 1].lower if m >= 1 else ""
     if cue in _ENDED_CUES | _UNTIL:
-        return _clause_ends(tokens, stop) and not _subject_and_verb(tokens, k, stop)
+        return _clause_ends(tokens, stop) and not _subject_and_verb(index, tokens, k, stop)
     if cue == "at":
         return before in _AT_VERBS
     if cue == "by":
@@ -311,15 +311,19 @@ def _verb_cued(tokens: list[Token], k: int, stop: int) -> bool:
     return cue in _POSITION_CUES
 
 
-def _subject_and_verb(tokens: list[Token], k: int, stop: int) -> bool:
-    """ "before the bell rings": the phrase's last word is a verb in the present tense after a singular
-    subject (an -s form after a word without one, and no place noun: "before the loading docks" is a place),
-    so the phrase is a clause, not a name."""
+def _subject_and_verb(index: WorldIndex, tokens: list[Token], k: int, stop: int) -> bool:
+    """ "before the bell rings", "before the cleaners arrive": the phrase's last word is a verb in the present
+    tense after its subject (an -s form after a word without one, or a plain form after a plural; no place noun:
+    "before the loading docks" is a place), so the phrase is a clause, not a name."""
     from clarinav.language.grounding.kinds import said_words
 
     words = [t for t in tokens[k:stop] if t.lower not in DEFINITE]
-    return (len(words) >= 2 and words[-1].plural and not words[-2].plural and words[-1].raw.islower()
-            and words[-1].norm not in said_words() and words[-1].norm not in PLACE_NOUNS)
+    if len(words) < 2 or not words[-1].raw.islower() or words[-1].norm in said_words() or words[-1].norm in PLACE_NOUNS or (
+            words[-1].norm in index.descriptors):  # "before the rail sidings": a word of the map's names
+        return False
+    if words[-2].plural and not words[-1].plural:
+        return words[-2].raw.islower()  # "before the cleaners arrive": a plural subject and its verb
+    return words[-1].plural and not words[-2].plural
 
 
 def _sequence_cued(tokens: list[Token], k: int) -> bool:
@@ -504,7 +508,7 @@ def unplaced_spans(index: WorldIndex, tokens: list[Token],
     extra: list[tuple[int, int, int]] = []
     while True:  # a list is read member by member: "X, left luggage, and Smith & Sons" from X on
         others = [(k, stop) for k, _, stop in pending]
-        found_one = next((span for span in pending if _in_place_position(tokens, span, places, others)), None)
+        found_one = next((span for span in pending if _in_place_position(index, tokens, span, places, others)), None)
         if found_one is None:
             return sorted(extra)
         pending.remove(found_one)
@@ -525,7 +529,7 @@ def _candidates(index: WorldIndex, tokens: list[Token], taken: set[int]) -> Iter
         k = extent[1]
 
 
-def _in_place_position(tokens: list[Token], span: tuple[int, int, int], places: list[tuple[int, int]],
+def _in_place_position(index: WorldIndex, tokens: list[Token], span: tuple[int, int, int], places: list[tuple[int, int]],
                        others: list[tuple[int, int]]) -> bool:
     """Whether the phrase stands where a place goes (see the module doc). A bare lower-case word is a place
     in a list only after a place and before another list member (`others`: the phrases not read yet), or
@@ -539,9 +543,9 @@ def _in_place_position(tokens: list[Token], span: tuple[int, int, int], places: 
     if j == k and not any(_proper_word(t) for t in tokens[j:stop]):
         member_after = after or any(start >= stop and _list_link(tokens, stop, start) for start, _ in others)
         listed = (before and member_after) or (before and _joined(tokens, k) and _clause_ends(tokens, stop))
-        return listed or subject or _verb_cued(tokens, k, stop)
+        return listed or subject or _verb_cued(index, tokens, k, stop)
     listed = _item_ends(tokens, stop) and (before or after)
-    return listed or subject or _verb_cued(tokens, k, stop) or _sequence_cued(tokens, k)
+    return listed or subject or _verb_cued(index, tokens, k, stop) or _sequence_cued(tokens, k)
 
 
 def _clause_ends(tokens: list[Token], stop: int) -> bool:
