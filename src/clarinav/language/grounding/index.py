@@ -637,12 +637,13 @@ class WorldIndex:
             or token.norm in COLOUR_WORDS
             or colour_name(token.norm, framed=True)
             or token.norm in said_words()  # "the shoe store", "the info desk": words of the kind lexicon
-            or token.norm in NON_PLACE_NOUNS or token.norm in COMMON_WORDS  # "any order works" is no "border"
         ):
             return token
         fixed = self._typos.correct(token.norm, min_length)
         if fixed is None:
             return token
+        if fixed in self.descriptors and (token.norm in NON_PLACE_NOUNS or token.norm in COMMON_WORDS):
+            return token  # "any order works" is no "Customs & Border ...": an English word, not a misspelt name
         if fixed in STOP_WORDS and len(token.norm) < MIN_TYPO_LENGTH:
             return token  # "the band room" is no "the and room": a short word before a place noun describes it
         if fixed in CLOSED_CLASS:
