@@ -119,6 +119,8 @@ _ABBREVIATED = {
     "bro": "brother", "univ": "university", "hosp": "hospital", "med": "medical", "natl": "national",
     "intl": "international", "apts": "apartment", "apt": "apartment", "pl": "place", "ct": "court",
     "hts": "height", "mkt": "market", "jct": "junction", "sta": "station", "bldg": "building", "ste": "suite",
+    "sec": "section", "dept": "department", "rm": "room", "lvl": "level", "ofc": "office",
+    "maint": "maintenance", "div": "division",
 }
 _FIRST_ABBREVIATED = {"st": "saint", "dr": "doctor"}
 _LATER_ABBREVIATED = {"st": "street", "dr": "drive"}
