@@ -5,7 +5,9 @@
 Every distinct (map, text) of the data sets with a text and a map (data/*.jsonl, data/referring/*.jsonl) is
 grounded and translated by the shipped translator. Per file, the table counts:
 - answered: a formula came back; `lacks` counts the answers whose formula still leaves out a place a mention
-  found (none of its candidates is an atom): that is a dropped place, and must be 0;
+  found (none of its candidates is an atom): that is a dropped place, and must be 0; `permitted` counts those
+  whose missing places are only allowed ("feel free to pass through X", `recognise.permitted_places`), which
+  by design asks for nothing;
 - refused, leaves out: the final check (`validation.dropped_places`) refused a formula that left out a
   mention's place: the translator lost a place the grounding found;
 - refused, unknown: some mention has no candidate ("no region called ..."), so nothing may be planned;
@@ -28,6 +30,8 @@ sys.path.append(str(ROOT / "src"))  # after PYTHONPATH: --baseline runs put anot
 from clarinav.errors import ClarinavError  # noqa: E402
 from clarinav.language import ground  # noqa: E402
 from clarinav.language.translate import translate  # noqa: E402
+from clarinav.language.translate.lifting import lift_instruction  # noqa: E402
+from clarinav.language.translate.recognise import permitted_places  # noqa: E402
 from clarinav.world import World, load_world  # noqa: E402
 
 MAP_DIRS = (ROOT / "worlds", ROOT / "data" / "patterns", ROOT / "data" / "referring" / "worlds",
@@ -40,6 +44,17 @@ def _world(name: str, cache: dict[str, World | None]) -> World | None:
         path = next((d / f"{name}.yaml" for d in MAP_DIRS if (d / f"{name}.yaml").exists()), None)
         cache[name] = load_world(path) if path else None
     return cache[name]
+
+
+def _permitted(text: str, world: World) -> set[str]:
+    """The words of the places the sentence only allows (`recognise.permitted_places`), which a formula
+    leaves out by design."""
+    try:
+        lifted = lift_instruction(text, world)
+    except ClarinavError:
+        return set()
+    allowed = permitted_places(lifted.lifted)
+    return {slot.text for slot in lifted.slots if f"p{slot.token[2:]}" in allowed}
 
 
 def _files(given: list[Path]) -> list[Path]:
@@ -83,16 +98,20 @@ def main() -> int:
                     examples[kind].append(f"{name}: {text!r}\n    {reason}\n    got {said}")
                 continue
             row["answered"] += 1
-            if any(m.candidates and not set(m.candidates) & atoms for m in mentions):
+            missing = {m.text for m in mentions if m.candidates and not set(m.candidates) & atoms}
+            if missing and missing <= _permitted(text, world):
+                row["permitted"] += 1  # "feel free to pass through X": being allowed somewhere asks for nothing
+            elif missing:
                 row["lacks"] += 1
                 examples["answered, lacks"].append(f"{name}: {text!r}\n    got {said}")
-    columns = ("commands", "answered", "lacks", "refused, leaves out", "refused, unknown", "refused, other")
-    print(f"{'file':<34}" + "".join(f"{c:>21}" for c in columns))
+    columns = ("commands", "answered", "permitted", "lacks", "refused, leaves out", "refused, unknown",
+               "refused, other")
+    print(f"{'file':<30}" + "".join(f"{c:>20}" for c in columns))
     total: collections.Counter = collections.Counter()
     for name, row in rows.items():
         total.update(row)
-        print(f"{name:<34}" + "".join(f"{row[c]:>21}" for c in columns))
-    print(f"{'ALL':<34}" + "".join(f"{total[c]:>21}" for c in columns))
+        print(f"{name:<30}" + "".join(f"{row[c]:>20}" for c in columns))
+    print(f"{'ALL':<30}" + "".join(f"{total[c]:>20}" for c in columns))
     for kind, found in examples.items():
         print(f"\n{kind}:\n" + "\n".join(found))
     return 0

@@ -296,6 +296,18 @@ def _designator_end(tokens: list[Token], end: int) -> int:
     return end
 
 
+_COMMAND_VERBS = frozenset({"start", "begin", "finish", "end", "stop", "rest", "wait", "stay", "return", "head",
+                            "exit", "leave", "park", "charge", "patrol", "circle", "loop", "repeat"})
+
+
+def _commanded(tokens: list[Token], i: int) -> bool:
+    """A verb of the route said first in its clause and followed by more of it ("Start by visiting ...",
+    "and then wait at ..."), which a map name or alias ("start area", "Waiting Room") does not make a place."""
+    opens = i == 0 or tokens[i].boundary_before or tokens[i - 1].lower in ("and", "then")
+    return (opens and tokens[i].lower in _COMMAND_VERBS and i + 1 < len(tokens) and not tokens[i + 1].boundary_before
+            and tokens[i + 1].lower in STOP_WORDS)
+
+
 _EVENT_OPENERS = frozenset({"after", "before", "until", "till", "once", "when", "whenever", "while", "if", "unless"})
 
 
@@ -378,6 +390,8 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
     if kind == "bare" and tokens[i].norm in ORDINALS and i > 0 and not tokens[i].boundary_before and index.is_head(
             tokens[i - 1].norm):
         return None  # "check Li's office first and Ana's office": "first" says when, not which office
+    if kind == "bare" and _commanded(tokens, i):
+        return None  # "Start by visiting the blue room": the verb of the command, not the start area
     determined = kind != "bare"
     coordinated = _coordination(index, tokens, i, j, kind)
     if coordinated is not None:
