@@ -121,6 +121,8 @@ _ABBREVIATED = {
     "bro": "brother", "univ": "university", "hosp": "hospital", "med": "medical", "natl": "national",
     "intl": "international", "apts": "apartment", "apt": "apartment", "pl": "place", "ct": "court",
     "hts": "height", "mkt": "market", "jct": "junction", "sta": "station", "bldg": "building", "ste": "suite",
+    "sec": "section", "dept": "department", "rm": "room", "lvl": "level", "ofc": "office",
+    "maint": "maintenance", "div": "division",
 }
 _FIRST_ABBREVIATED = {"st": "saint", "dr": "doctor"}
 _LATER_ABBREVIATED = {"st": "street", "dr": "drive"}
@@ -639,6 +641,8 @@ class WorldIndex:
         fixed = self._typos.correct(token.norm, min_length)
         if fixed is None:
             return token
+        if fixed in self.descriptors and (token.norm in NON_PLACE_NOUNS or token.norm in COMMON_WORDS):
+            return token  # "any order works" is no "Customs & Border ...": an English word, not a misspelt name
         if fixed in STOP_WORDS and len(token.norm) < MIN_TYPO_LENGTH:
             return token  # "the band room" is no "the and room": a short word before a place noun describes it
         if fixed in CLOSED_CLASS:

@@ -17,7 +17,7 @@ from dataclasses import dataclass, replace
 from clarinav.language.grounding.attachments import attribute_end, relative_copula
 from clarinav.language.grounding.colours import HEDGES, choose, colour_name, framed, nearness
 from clarinav.language.grounding.index import COLOUR_KEYS, WorldIndex, is_designator, is_generic
-from clarinav.language.grounding.kinds import BUSINESS_HEADS, kind_phrase, places_of
+from clarinav.language.grounding.kinds import BUSINESS_HEADS, kind_phrase, lexicon, places_of
 from clarinav.language.grounding.model import Status
 from clarinav.language.grounding.phrases import Phrase
 from clarinav.language.grounding.preferences import clause_preference, leaves_the_choice, modifier_preference
@@ -181,8 +181,11 @@ def select(index: WorldIndex, head: tuple[str, ...], modifiers: Sequence[str], s
         among = candidates if candidates and _is_colour(word) else category
         found = fit(index, word, among, confirm=generic, framed_too=True, several=several)
         fits = None if found is None else found.regions
-        if fits is None and category and index.kin(word) and not index.kin(word) & category:
-            fits = frozenset()  # "the dentist's office" beside a post office: a word of another place's kind
+        if fits is None and category and index.kin(word):
+            # "the dentist's office" beside a post office: a word of another place's kind, so none fits;
+            # "the scene shop" for the only shop, "Scenic Carpentry Shop": the head says which kind, the word's
+            # stem which of them
+            fits = index.kin(word) & category
         if fits is None or (not fits and index.is_head(word) and not found.colour and head[-1] not in LOOSE_HEADS
                             and not index.proper_word(word)):  # "the Verizon kiosk" is no other place's kiosk
             ignored += 1  # "the office kitchen"; but "the coffee shop" is not the print shop: a shop of coffee
@@ -454,7 +457,10 @@ def by_kind(index: WorldIndex, phrase: Phrase, reading: Reading) -> Reading:
             said.modifiers) and all(
             all(w in index.name_words[r] for r in mapped) for w in said.modifiers)
         if understood:
-            extra = match.strong - mapped
+            # the kinds whose names hold the word said ("hotel" for a Holiday Inn); not a wider kind that is
+            # only one way to say it ("the dock" is a warehouse, but a "Cold Storage Room" is no dock)
+            named = [k for k in said.kinds if said.said in lexicon()[k].names]
+            extra = places_of(index.world, named).strong - mapped if named else frozenset()
             if said.modifiers or len(said.said) > 1 or reading.status != "resolved" or not extra or not index.names(
                     said.said):  # a phrase of several words that a name holds is that name ("the assembly line")
                 return reading
@@ -647,6 +653,9 @@ def read(index: WorldIndex, phrase: Phrase) -> Reading:
         return _read_anchored(index, phrase, phrase.anchor)
     if phrase.modifier_only:
         found = index.sort(index.descriptors.get(phrase.words[0], ()))
+        return Reading(found, by_quantifier(phrase, found))
+    if phrase.named:  # "the rail siding": the places whose names hold every word said
+        found = index.sort(phrase.named)
         return Reading(found, by_quantifier(phrase, found))
     preference, words = modifier_preference(phrase.words)
     exact = index.labels.get(tuple(words))
