@@ -160,6 +160,7 @@ class Phrase:
     unlisted: bool = False
     said: tuple[str, ...] = ()  # the words of a short form read as a full name ("the hotel" -> "Grand Hotel")
     head_stop: int | None = None  # where the noun phrase ends, before what follows it ("of Ben", "that is red")
+    named: frozenset[str] = frozenset()  # the places whose names hold every word said, in another order ("the rail siding")
 
     def __post_init__(self) -> None:
         if self.head_stop is None:  # the whole phrase is its noun phrase; a later extension ("..., the big one") is not
@@ -275,6 +276,43 @@ def _designator_end(tokens: list[Token], end: int) -> int:
     return end
 
 
+_COMMAND_VERBS = frozenset({"start", "begin", "finish", "end", "stop", "rest", "wait", "stay", "return", "head",
+                            "exit", "leave", "park", "charge", "patrol", "circle", "loop", "repeat"})
+
+
+def _commanded(tokens: list[Token], i: int) -> bool:
+    """A verb of the route said first in its clause and followed by more of it ("Start by visiting ...",
+    "and then wait at ..."), which a map name or alias ("start area", "Waiting Room") does not make a place."""
+    opens = i == 0 or tokens[i].boundary_before or tokens[i - 1].lower in ("and", "then")
+    return (opens and tokens[i].lower in _COMMAND_VERBS and i + 1 < len(tokens) and not tokens[i + 1].boundary_before
+            and tokens[i + 1].lower in STOP_WORDS)
+
+
+_EVENT_OPENERS = frozenset({"after", "before", "until", "till", "once", "when", "whenever", "while", "if", "unless"})
+
+
+def _event_subject(index: WorldIndex, tokens: list[Token], i: int, j: int, end: int) -> bool:
+    """ "after the cleaners finish", "before the porters arrive": a determined phrase of no word of the map,
+    right after a word that opens an event clause and followed by its verb (a lower-case word neither the map
+    nor the grammar knows), is who acts, not a place."""
+    return (
+        0 < i < j < end < len(tokens)
+        and tokens[i - 1].lower in _EVENT_OPENERS
+        and not tokens[end].boundary_before
+        and tokens[end].raw.isalpha() and tokens[end].raw.islower()
+        and tokens[end].lower not in _NO_VERBS
+        and tokens[end].norm not in index.descriptors and tokens[end].norm not in PLACE_NOUNS
+        and not any(t.norm in index.descriptors for t in tokens[j:end])
+    )
+
+
+# Words that never start the verb of a clause: "before the lab and the office" is no "the lab" acting.
+_NO_VERBS = frozenset({"and", "or", "nor", "then", "of", "in", "on", "at", "to", "for", "with", "from", "by", "near",
+                       "next", "the", "a", "an", "that", "which", "who", "where", "first", "again", "too", "also",
+                       "please", "now", "as", "but", "so", "if", "than", "into", "onto", "through", "via", "past",
+                       "without", "twice", "once", "more", "last"})
+
+
 def _ends_phrase(tokens: list[Token], k: int) -> bool:
     """True when no noun phrase continues at k (so a capital "A" before it is a name, not an article)."""
     return k >= len(tokens) or tokens[k].boundary_before or tokens[k].lower in STOP_WORDS
@@ -313,7 +351,10 @@ def _parse_at(index: WorldIndex, tokens: list[Token], i: int, memo: dict[int, Ph
     """The phrase starting at token i, parsed once: nested phrases ("the room in the room in ...") are
     looked at again from several places."""
     if i not in memo:
-        memo[i] = _parse_uncached(index, tokens, i, memo)
+        phrase = _parse_uncached(index, tokens, i, memo)
+        if phrase is not None and _event_subject(index, tokens, i, _prefix(tokens, i)[1], phrase.stop):
+            phrase = None
+        memo[i] = phrase
     return memo[i]
 
 
@@ -329,6 +370,8 @@ def _parse_uncached(index: WorldIndex, tokens: list[Token], i: int, memo: dict[i
     if kind == "bare" and tokens[i].norm in ORDINALS and i > 0 and not tokens[i].boundary_before and index.is_head(
             tokens[i - 1].norm):
         return None  # "check Li's office first and Ana's office": "first" says when, not which office
+    if kind == "bare" and _commanded(tokens, i):
+        return None  # "Start by visiting the blue room": the verb of the command, not the start area
     determined = kind != "bare"
     coordinated = _coordination(index, tokens, i, j, kind)
     if coordinated is not None:
@@ -581,12 +624,24 @@ def _name_part(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str
             continue
         return Phrase(first=i, stop=after, quantifier=kind, words=label, plural=False, said=words)
     if as_set is not None:  # "Main and 3rd", "the Lake Ave Walgreens": the name's words in another order
-        end, region = as_set
-        label = _unique_label(index, region)
-        if _goes_on(tokens, end, index, _proper(tokens[j:end])) or label is None:
-            return None
-        return Phrase(first=i, stop=end, quantifier=kind, words=label, plural=False)
+        return _set_phrase(index, tokens, i, j, kind, *as_set)
     return None
+
+
+def _set_phrase(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str, stop: int,
+                regions: frozenset[str]) -> Phrase | None:
+    """The phrase of a run of name words read as a set (`short_names.name_set_end`): one place's full name, or
+    the few places whose names all hold the words, to ask about."""
+    if _goes_on(tokens, stop, index, _proper(tokens[j:stop])):
+        return None
+    if len(regions) > 1:
+        said = tuple(t.norm for t in tokens[j:stop])
+        several = tokens[stop - 1].plural and tokens[stop - 1].lower not in index.plural_names
+        return Phrase(first=i, stop=stop, quantifier=kind, words=said, plural=several, said=said, named=regions)
+    label = _unique_label(index, next(iter(regions)))
+    if label is None:
+        return None
+    return Phrase(first=i, stop=stop, quantifier=kind, words=label, plural=False)
 
 
 def _name_set(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str, end: int,
@@ -597,13 +652,9 @@ def _name_set(index: WorldIndex, tokens: list[Token], i: int, j: int, kind: str,
     if kind not in ("definite", "bare") or (kind == "bare" and (i == 0 or tokens[i - 1].lower not in _NAME_CUES)):
         return None
     found = name_set_end(index, tokens, j)
-    if found is None or found[0] < end or found[0] <= label_end or tokens[found[0] - 1].plural:
+    if found is None or found[0] < end or found[0] <= label_end:
         return None
-    stop, region = found
-    label = _unique_label(index, region)
-    if _goes_on(tokens, stop, index, _proper(tokens[j:stop])) or label is None:
-        return None
-    return Phrase(first=i, stop=stop, quantifier=kind, words=label, plural=False)
+    return _set_phrase(index, tokens, i, j, kind, *found)
 
 
 def _unique_label(index: WorldIndex, region: str) -> tuple[str, ...] | None:
@@ -617,6 +668,8 @@ _GRAMMAR_WORDS = STOP_WORDS | frozenset(ORDINALS) | {"last", "next", "twice", "t
                                                      "less", "fewer", "now", "asap", "please", "pls", "plz",
                                                      "today", "tonight", "tomorrow", "soon", "thanks", "thx",
                                                      "ok", "okay"}  # "financial aid asap" ends the name
+_ADVERB_PAIRS = frozenset({("real", "quick"), ("real", "quickly"), ("right", "away"), ("right", "now"),
+                           ("straight", "away"), ("right", "after"), ("right", "before"), ("as", "soon")})
 
 
 def _goes_on(tokens: list[Token], k: int, index: WorldIndex | None = None, named: bool = False) -> bool:
@@ -625,6 +678,8 @@ def _goes_on(tokens: list[Token], k: int, index: WorldIndex | None = None, named
     number: "pier 39 real quick"), only a word of the map or a capitalised word goes on."""
     if k >= len(tokens) or tokens[k].boundary_before or tokens[k].lower in _GRAMMAR_WORDS:
         return False
+    if k + 1 < len(tokens) and (tokens[k].lower, tokens[k + 1].lower) in _ADVERB_PAIRS:
+        return False  # "the newsroom real quick", "the newsroom right away": how, not which
     if len(tokens[k].lower) > 4 and tokens[k].lower.endswith("ly"):
         return False  # "go to alvarez exactly twice": an adverb ends the name
     if named and index is not None:
@@ -696,6 +751,8 @@ def _kind_noun(tokens: list[Token], i: int, j: int, kind: str) -> Phrase | None:
     end = kind_noun_end(tokens, j, determined=kind != "bare")
     if end == j:
         return None
+    if kind in _CHOICE_KINDS and tokens[j].norm in NON_PLACE_NOUNS and kind_noun_end(tokens, j + 1, True) == end:
+        return None  # "any order works", "every time works": "works" is a verb here, no factory
     words = tuple(t.norm for t in tokens[j:end])
     quantifier = "definite" if kind == "bare" else kind
     return Phrase(first=i, stop=end, quantifier=quantifier, words=words, plural=tokens[end - 1].plural)
