@@ -232,16 +232,20 @@ def _initials(world: World, world_words: tuple[str, ...], words: frozenset[str])
     """Initials that stand for a name, said in capitals: "MFA" for "Museum of Fine Arts Fairmont" (the map's
     own name left out), "OSHC" for "Okafor Student Health Center"; of the whole name and of its first part
     ("Fairmont Public Library - Main Branch" -> FPL), three to five letters, never a word the map or the
-    grammar has."""
+    grammar has; and of the words before a place noun that ends the name, from two letters ("QC" for "Quality
+    Control Lab", "PT" for "Physical Therapy Gym")."""
     found: dict[str, list[str]] = defaultdict(list)
     for region in world.places:
         for label in region.labels:
             first = re.split(r"\s[-–]\s|[,(#@/]", label)[0]
             for part in dict.fromkeys((label, first)):
                 said = [w for w in re.findall(r"[A-Za-z0-9]+(?:['’][A-Za-z]+)?", part) if w.lower() not in _NOT_INITIALLED]
-                for kept in (said, [w for w in said if w.lower() not in world_words]):
+                kinds = [(kept, 3) for kept in (said, [w for w in said if w.lower() not in world_words])]
+                if len(said) >= 3 and said[-1].lower() in PLACE_NOUNS:  # "QC" for "Quality Control Lab"
+                    kinds.append((said[:-1], 2))
+                for kept, shortest in kinds:
                     letters = "".join(w if w.isupper() else w[0] for w in kept).lower()
-                    if 3 <= len(letters) <= 5 and letters not in words and letters not in CLOSED_CLASS and letters.isalpha():
+                    if shortest <= len(letters) <= 5 and letters not in words and letters not in CLOSED_CLASS and letters.isalpha():
                         found[letters].append(region.id)
     return {letters: tuple(dict.fromkeys(ids)) for letters, ids in found.items()}
 

@@ -11,6 +11,7 @@ singular reference; clauses, anchors and "of <place>" refine the reading.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
@@ -23,7 +24,7 @@ from clarinav.language.grounding.phrases import Phrase
 from clarinav.language.grounding.preferences import clause_preference, leaves_the_choice, modifier_preference
 from clarinav.language.grounding.spatial import nearest
 from clarinav.language.grounding.synonyms import similar
-from clarinav.language.text import Token, british
+from clarinav.language.text import Token, british, phrase_words
 from clarinav.language.grounding.vocabulary import (
     SYNONYMS,
     COLOURS,
@@ -425,6 +426,23 @@ def _kind_filtered(index: WorldIndex, modifiers: Sequence[str], pool: frozenset[
     return pool, sure
 
 
+_NAME_PARTS = re.compile(r"\s[-–]\s|[,(#@/&)]")
+
+
+def _headed(index: WorldIndex, region: str, word: str) -> bool:
+    """True when `word` is the head noun of a part of the region's name or alias ("hotel" in "Grand Hotel",
+    "dock" in "Loading Dock 3 (North Apron)", "canteen" in "Stevedores' Canteen & Locker Rooms"), not one of
+    its modifiers ("receiving" in "Shipping & Receiving Office"); the noun before "of" heads what follows it
+    ("Bank of America Financial Center")."""
+    for label in index.world.place(region).labels:
+        for part in _NAME_PARTS.split(label):
+            words = [w for w in phrase_words(part) if not is_designator(w)]
+            before_of = words[: words.index("of")] if "of" in words[1:] else []  # "Bank of America ..."
+            if word in (words[-1:] + before_of[-1:]):
+                return True
+    return False
+
+
 def by_kind(index: WorldIndex, phrase: Phrase, reading: Reading) -> Reading:
     """`reading` of a phrase that names a kind of place, decided with the kind lexicon (module docstring).
 
@@ -457,8 +475,11 @@ def by_kind(index: WorldIndex, phrase: Phrase, reading: Reading) -> Reading:
         if understood:
             # the kinds whose names hold the word said ("hotel" for a Holiday Inn); not a wider kind that is
             # only one way to say it ("the dock" is a warehouse, but a "Cold Storage Room" is no dock)
+            # and only when the word is what the place is called ("Grand Hotel"), not a word that says which
+            # ("receiving" in "Shipping & Receiving Office")
             named = [k for k in said.kinds if said.said in lexicon()[k].names]
-            extra = places_of(index.world, named).strong - mapped if named else frozenset()
+            headed = all(_headed(index, region, said.said[-1]) for region in mapped)
+            extra = places_of(index.world, named).strong - mapped if named and headed else frozenset()
             if said.modifiers or len(said.said) > 1 or reading.status != "resolved" or not extra or not index.names(
                     said.said):  # a phrase of several words that a name holds is that name ("the assembly line")
                 return reading
