@@ -215,11 +215,16 @@ def _label_end(index: WorldIndex, tokens: list[Token], j: int) -> int:
     return j
 
 
+_ONE_IDIOMS = frozenset({"after", "by", "at", "more", "last", "time", "visit", "apiece", "each", "per", "another"})
+
+
 def _anaphoric_one(index: WorldIndex, tokens: list[Token], m: int) -> bool:
     """ "one" standing for a place ("the big one", "the one that is pink", "the one in pink"), not a number
     after a noun ("landmark one")."""
     if tokens[m].lower not in ("one", "ones") or m == 0:
         return False
+    if m + 1 < len(tokens) and not tokens[m + 1].boundary_before and tokens[m + 1].lower in _ONE_IDIOMS:
+        return False  # "X, Y one after another", "one by one", "one at a time": how, not which
     before = tokens[m - 1]
     if before.lower in ("the", "that"):
         return _described_after(index, tokens, m + 1)
@@ -270,6 +275,8 @@ def _designator_end(tokens: list[Token], end: int) -> int:
     "room C"."""
     if end < len(tokens) and not tokens[end].boundary_before:
         token = tokens[end]
+        if token.lower == "one" and end + 1 < len(tokens) and tokens[end + 1].lower in _ONE_IDIOMS:
+            return end  # "meeting room A one after another" is no room "A 1"
         if token.norm.isdigit() or _CODE.fullmatch(token.raw) or (
                 token.is_upper_letter and token.raw != "I" and _ends_phrase(tokens, end + 1)):
             return end + 1
@@ -286,6 +293,38 @@ def _commanded(tokens: list[Token], i: int) -> bool:
     opens = i == 0 or tokens[i].boundary_before or tokens[i - 1].lower in ("and", "then")
     return (opens and tokens[i].lower in _COMMAND_VERBS and i + 1 < len(tokens) and not tokens[i + 1].boundary_before
             and tokens[i + 1].lower in STOP_WORDS)
+
+
+# Fixed pairs whose last word a map may hold in a name ("Union Square Fountain", "Forth Bridge", "Now Deli")
+_BINOMIALS = frozenset({("fair", "and", "square"), ("back", "and", "forth"), ("to", "and", "fro"),
+                        ("up", "and", "down"), ("here", "and", "there"), ("now", "and", "then"),
+                        ("over", "and", "over"), ("safe", "and", "sound"), ("by", "and", "large"),
+                        ("more", "or", "less"), ("sooner", "or", "later"), ("give", "or", "take"),
+                        ("once", "and", "for"), ("far", "and", "wide"), ("high", "and", "low"),
+                        ("round", "and", "round"), ("again", "and", "again"), ("on", "and", "off")})
+
+
+def _binomial(tokens: list[Token], i: int, phrase: Phrase) -> bool:
+    """ "fair and square", "back and forth": the last word of a fixed pair is no place."""
+    return i >= 2 and phrase.first == i and (tokens[i - 2].lower, tokens[i - 1].lower, tokens[i].lower) in _BINOMIALS
+
+
+_RESTART_BEFORE = frozenset({"again", "over", "afresh", "anew"})
+_RESTART_AFTER = frozenset({"again", "over", "every", "each"})
+_LIST_NOUNS = frozenset({"list", "route", "loop", "sequence", "round", "cycle", "circuit", "order", "tour"})
+
+
+def _restarted(tokens: list[Token], i: int, phrase: Phrase) -> bool:
+    """ "then again from the start", "cycling back to the beginning every time", "the top of the list": the
+    start of the list or the round, not the region the robot started in ("go back to the start" still is)."""
+    if phrase.words not in (("start",), ("beginning",), ("top",)) or i == 0:
+        return False
+    before = [t.lower for t in tokens[max(0, i - 2):i]]
+    after = [t.lower for t in tokens[phrase.stop:phrase.stop + 3] if not t.boundary_before or t is tokens[phrase.stop]]
+    following = tokens[phrase.stop] if phrase.stop < len(tokens) else None
+    return ((before[-1:] == ["from"] and bool(set(before[:-1]) & _RESTART_BEFORE))
+            or (following is not None and not following.boundary_before and (
+                following.lower in _RESTART_AFTER or (after[:1] == ["of"] and bool(set(after[1:]) & _LIST_NOUNS)))))
 
 
 _EVENT_OPENERS = frozenset({"after", "before", "until", "till", "once", "when", "whenever", "while", "if", "unless"})
@@ -352,7 +391,8 @@ def _parse_at(index: WorldIndex, tokens: list[Token], i: int, memo: dict[int, Ph
     looked at again from several places."""
     if i not in memo:
         phrase = _parse_uncached(index, tokens, i, memo)
-        if phrase is not None and _event_subject(index, tokens, i, _prefix(tokens, i)[1], phrase.stop):
+        if phrase is not None and (_event_subject(index, tokens, i, _prefix(tokens, i)[1], phrase.stop)
+                                   or _restarted(tokens, i, phrase) or _binomial(tokens, i, phrase)):
             phrase = None
         memo[i] = phrase
     return memo[i]
