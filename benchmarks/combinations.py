@@ -176,7 +176,7 @@ def lifted_table(wordings: list[CombinationWording], writers: list[str] | None, 
         if read is None:
             singles["single"] += 1
             continue
-        from clarinav.language.translate import patterns
+        from clarinav.ltl import patterns
 
         gold = patterns.build(rendered.pattern, [Atom("p" + p[2:]) for p in rendered.order], rendered.count)
         same = spot.are_equivalent(spot.formula(to_spot(read[0])), spot.formula(to_spot(gold)))

@@ -33,7 +33,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
 
-from clarinav.language.translate import patterns  # noqa: E402
+from clarinav.ltl import patterns  # noqa: E402
 from clarinav.language.translate.combination_decision import train_classifier  # noqa: E402
 from clarinav.language.translate.embedded import EmbeddedTranslator  # noqa: E402
 from clarinav.language.translate.lifting import fill, lift_instruction  # noqa: E402

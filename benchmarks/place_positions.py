@@ -29,7 +29,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
 
 from clarinav.language import ground  # noqa: E402
-from clarinav.language.translate import patterns  # noqa: E402
+from clarinav.ltl import patterns  # noqa: E402
 from clarinav.language.translate.embedded import EmbeddedTranslator  # noqa: E402
 from clarinav.language.translate.types import TranslationError  # noqa: E402
 from clarinav.ltl import Atom, conj, to_spot  # noqa: E402

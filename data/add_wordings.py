@@ -24,7 +24,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
 
-from clarinav.language.translate import patterns  # noqa: E402
+from clarinav.ltl import patterns  # noqa: E402
 from clarinav.language.translate.wordings import SLOT, Wording, render  # noqa: E402
 
 TARGET = ROOT / "data" / "pattern_wordings.jsonl"

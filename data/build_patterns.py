@@ -21,7 +21,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
 
-from clarinav.language.translate import patterns  # noqa: E402
+from clarinav.ltl import patterns  # noqa: E402
 from clarinav.ltl import Atom, to_spot  # noqa: E402
 from clarinav.world import load_world  # noqa: E402
 

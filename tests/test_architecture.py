@@ -132,8 +132,6 @@ def _initialised(module: str, target: str) -> set[str]:
     return {target} | {p for p in packages if not (module == p or module.startswith(p + "."))}
 
 
-@pytest.mark.xfail(strict=True, reason="verbalize imports translate.patterns, which runs translate/__init__ -> "
-                                       "embedded -> verbalize (embedded and llm import verbalize in a function)")
 def test_no_import_circle_through_a_package_init():
     graph = {module: {t for target in IMPORTS[module] for t in _initialised(module, target)
                       if t in MODULES and t != module} for module in MODULES}

@@ -2,7 +2,7 @@
 
 Common shapes get natural wording: a chain of F(a & F(b & ...)) becomes "Go to a, then b"; G !a "never
 enter a"; !a U b "do not enter a until you reach b"; G a "stay in a". Every mission pattern of the
-catalogue (translate/patterns.py) is recognised by rebuilding it over the formula's places and comparing:
+catalogue (`clarinav.ltl.patterns`) is recognised by rebuilding it over the formula's places and comparing:
 "Keep visiting a and b forever", "Visit a at most 3 times", "Whenever you reach a, go to b next". The
 top-level conjunction is said clause by clause, visits first. Anything else is read literally, operator by
 operator, so every formula gets a faithful reading.
@@ -16,7 +16,7 @@ from functools import lru_cache
 from itertools import permutations
 
 from clarinav.language.grounding import describe
-from clarinav.language.translate import patterns
+from clarinav.ltl import patterns
 from clarinav.ltl import (
     Always,
     And,

@@ -11,7 +11,7 @@ import pytest
 from sklearn.base import clone
 
 from clarinav.language.translate import EmbeddedTranslator, TranslationError
-from clarinav.language.translate import patterns as catalogue
+from clarinav.ltl import patterns as catalogue
 from clarinav.language.translate.combination_decision import (
     COMBINATION,
     SINGLE,

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from clarinav.language.translate import EmbeddedTranslator, TranslationError
-from clarinav.language.translate import patterns as catalogue
+from clarinav.ltl import patterns as catalogue
 from clarinav.language.translate.combination_wordings import load_combination_wordings, part_formula
 from clarinav.language.translate.combinations import split, then
 from clarinav.ltl import Always, Atom, Eventually, Not, conj, to_spot

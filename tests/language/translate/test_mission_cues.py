@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 from clarinav.language.translate import EmbeddedTranslator, translate
-from clarinav.language.translate import patterns as catalogue
+from clarinav.ltl import patterns as catalogue
 from clarinav.language.translate.recognise import recognise
 from clarinav.language.translate.relations import FEATURE_NAMES, relation_names
 from clarinav.ltl import Atom, to_spot

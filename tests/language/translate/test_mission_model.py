@@ -8,7 +8,7 @@ from collections import Counter
 
 import pytest
 
-from clarinav.language.translate import patterns
+from clarinav.ltl import patterns
 from clarinav.language.translate.mission_model import MissionModel, label, read_count, role_text
 from clarinav.language.translate.mission_training import train_mission_model
 from clarinav.language.translate.wordings import Wording, load_wordings, render, rendered_examples

@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 from clarinav.language.translate import EmbeddedTranslator, translate
-from clarinav.language.translate import patterns as catalogue
+from clarinav.ltl import patterns as catalogue
 from clarinav.ltl import Atom, to_spot
 from clarinav.world import load_world
 

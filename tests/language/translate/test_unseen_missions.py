@@ -20,7 +20,7 @@ from pathlib import Path
 import pytest
 
 from clarinav.language.translate import EmbeddedTranslator, TranslationError
-from clarinav.language.translate import patterns
+from clarinav.ltl import patterns
 from clarinav.language.translate.combination_wordings import part_formula
 from clarinav.ltl import Atom, Formula, conj, to_spot
 from clarinav.world import load_world

@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 from clarinav.language.translate import EmbeddedTranslator, translate
-from clarinav.language.translate import patterns as catalogue
+from clarinav.ltl import patterns as catalogue
 from clarinav.language.translate.mission_model import _fits
 from clarinav.language.translate.parser import avoided_places
 from clarinav.language.translate.recognise import (

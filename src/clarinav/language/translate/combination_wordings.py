@@ -19,7 +19,7 @@ from typing import Any
 
 from clarinav.datasets.jsonl import read_jsonl
 from clarinav.errors import InputError
-from clarinav.language.translate import patterns
+from clarinav.ltl import patterns
 from clarinav.language.translate.combinations import then
 from clarinav.ltl import Formula, conj
 from clarinav.resources import data_file

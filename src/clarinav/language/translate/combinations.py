@@ -33,7 +33,7 @@ from dataclasses import dataclass
 from itertools import permutations
 from typing import TYPE_CHECKING
 
-from clarinav.language.translate import patterns
+from clarinav.ltl import patterns
 from clarinav.ltl import (
     Always,
     And,

@@ -27,7 +27,7 @@ import numpy as np
 
 from clarinav.language.text import CORRELATIVE_NEGATORS, NEGATION_WORDS, alternation
 from clarinav.language.text import normalise_text as normalise
-from clarinav.language.translate import patterns
+from clarinav.ltl import patterns
 from clarinav.language.translate.recognise import (
     says_a_bound,
     says_at_once,

@@ -39,7 +39,7 @@ def combination_sentences() -> list[str]:
     grammar. Compared as Spot formulas, which are equal when they differ only in the order of & and |."""
     import spot
 
-    from clarinav.language.translate import patterns
+    from clarinav.ltl import patterns
     from clarinav.language.translate.corpus import project_examples
     from clarinav.language.translate.training import lifted_examples
     from clarinav.ltl import Atom, to_spot

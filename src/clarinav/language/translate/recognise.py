@@ -22,7 +22,7 @@ from functools import lru_cache
 from clarinav.language.text import (NEGATING_DETERMINER, NEGATION_WORDS, NOT_WORDS, VERB_NEGATORS, WITHOUT,
                                     alternation)
 from clarinav.language.text import normalise_text as normalise
-from clarinav.language.translate import patterns
+from clarinav.ltl import patterns
 from clarinav.ltl import Atom, Formula, conj
 
 PLACE = re.compile(r"^ph(\d+)$")

@@ -22,7 +22,7 @@ from pathlib import Path
 
 from clarinav.datasets.jsonl import read_jsonl
 from clarinav.errors import InputError
-from clarinav.language.translate import patterns
+from clarinav.ltl import patterns
 from clarinav.resources import data_file
 
 WORDINGS_FILE = "pattern_wordings.jsonl"

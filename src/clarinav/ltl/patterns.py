@@ -15,7 +15,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
-from clarinav.ltl import Always, Atom, Equiv, Eventually, Formula, Implies, Next, Not, Until, WeakUntil, conj
+from .formula import Always, Atom, Equiv, Eventually, Formula, Implies, Next, Not, Until, WeakUntil, conj
 
 MAX_COUNT = 5  # restricted avoidance is defined (and fast to plan) up to five visits
 

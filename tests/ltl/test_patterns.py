@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from clarinav.language.translate import patterns
+from clarinav.ltl import patterns
 from clarinav.ltl import Atom, to_spot
 
 spot = pytest.importorskip("spot")
