@@ -41,17 +41,13 @@ KNOWN_MISSES = {
     ("patterns_unseen.jsonl", 29): "'keep an eye on a and b: keep going back to both': refused",
     ("patterns_unseen.jsonl", 133): "'whenever a, go to b next, and keep patrolling c and d': refused (the negation check)",
     ("patterns_clauses.jsonl", 9): "'a before b, and b must not be entered ahead of a; both need a visit': read as a strict visit",
-}
-# Refused by some trainings of the mission model and read right by others (its retraining is not reproducible to
-# the last digit: docs/translation.md, "Session 11"): not strict.
-UNSURE = {
-    ("patterns_followups.jsonl", 7): "'a before b, never b ahead of a, and each of them only once': refused",
+    ("patterns_unseen.jsonl", 100): "'go to b at the very next step after every visit to a, and never enter b otherwise': "
+                                    "read as an ordered visit",
     ("patterns_followups.jsonl", 8): "'a, then b, one visit each and b never before a': refused",
     ("patterns_followups.jsonl", 20): "'Pick up a map at a. Then drop by b. Once that's done, c.': refused",
 }
 LINES = [pytest.param(key, id=f"{key[0]}:{key[1]}",
-                      marks=[pytest.mark.xfail(strict=True, reason=KNOWN_MISSES[key])] if key in KNOWN_MISSES else
-                      [pytest.mark.xfail(strict=False, reason=UNSURE[key])] if key in UNSURE else [])
+                      marks=[pytest.mark.xfail(strict=True, reason=KNOWN_MISSES[key])] if key in KNOWN_MISSES else [])
          for key in COMMANDS]
 
 

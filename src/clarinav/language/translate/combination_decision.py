@@ -282,7 +282,7 @@ def default_classifier_path() -> Path:
     from clarinav.language.embedders import cache_dir
     from clarinav.resources import data_file, source_digest
 
-    digest = source_digest(("language/translate",))
+    digest = source_digest(("language/text", "language/translate", "language/grounding", "ltl"))  # as the mission model
     digest.update(MODEL_VERSION.encode())
     from clarinav.language.translate.combination_wordings import COMBINATIONS_FILE
     from clarinav.language.translate.wordings import WORDINGS_FILE

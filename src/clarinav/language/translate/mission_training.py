@@ -19,7 +19,9 @@ from clarinav.language.translate.wordings import WORDINGS_FILE, Wording, load_wo
 
 MODEL_VERSION = "mission-1"
 PER_WORDING = 3
-CODE_PACKAGES = ("language/text", "language/translate")  # the text layer cuts the words it learns from
+# What the training examples are made by: the text layer cuts the words, grounding lifts the project's
+# instructions into the combination sentences, ltl/patterns.py builds the labels' formulas.
+CODE_PACKAGES = ("language/text", "language/translate", "language/grounding", "ltl")
 
 
 def train_mission_model(wordings: Iterable[Wording], embeddings: bool, seed: int = 0,
