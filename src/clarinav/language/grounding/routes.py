@@ -53,7 +53,7 @@ def _is_passage(index: WorldIndex, tokens: list[Token], phrase: Phrase, reading:
     if tokens[phrase.stop - 1].norm in PASSAGE_NOUNS:
         return True
     return bool(reading.candidates) and all(
-        r not in index.rooms and index.world.region(r).name.lower().split()[-1:] in ([n] for n in PASSAGE_NOUNS)
+        r not in index.rooms and (index.world.region(r).name.lower().split() or [""])[-1] in PASSAGE_NOUNS
         for r in reading.candidates)
 
 

@@ -280,9 +280,10 @@ def train_classifier(exclude_writers: Iterable[str] = (), **options: float) -> C
 
 def default_classifier_path() -> Path:
     from clarinav.language.embedders import cache_dir
+    from clarinav.language.translate.mission_training import CODE_PACKAGES  # made from the same wordings
     from clarinav.resources import data_file, source_digest
 
-    digest = source_digest(("language/text", "language/translate", "language/grounding", "ltl"))  # as the mission model
+    digest = source_digest(CODE_PACKAGES)
     digest.update(MODEL_VERSION.encode())
     from clarinav.language.translate.combination_wordings import COMBINATIONS_FILE
     from clarinav.language.translate.wordings import WORDINGS_FILE

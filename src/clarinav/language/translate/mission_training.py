@@ -41,10 +41,9 @@ def combination_sentences() -> list[str]:
     grammar. Compared as Spot formulas, which are equal when they differ only in the order of & and |."""
     import spot
 
-    from clarinav.ltl import patterns
     from clarinav.language.translate.corpus import project_examples
     from clarinav.language.translate.training import lifted_examples
-    from clarinav.ltl import Atom, to_spot
+    from clarinav.ltl import Atom, patterns, to_spot
 
     sentences = []
     for example in lifted_examples(project_examples()):
